@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(girdle VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GIRDLE_BUILD_TESTS "Build the unit tests" ON)
+option(GIRDLE_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+
+# SuiteSparse 5.x on Debian 12 ships no CMake config: find the pieces by hand.
+# Only CHOLMOD's Core and Cholesky modules (LGPL-2.1+) and AMD/COLAMD (BSD) are
+# called; see docs/licences.md.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(girdle_suitesparse INTERFACE)
+target_include_directories(girdle_suitesparse SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(girdle_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+
+# One library; each folder contributes its sources (one concept per file).
+set(GIRDLE_CORE_DIRS multibody geometry muscles optim io)
+set(GIRDLE_SOURCES "")
+foreach(dir ${GIRDLE_CORE_DIRS})
+  file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(APPEND GIRDLE_SOURCES ${dir_sources})
+endforeach()
+add_library(girdle_lib ${GIRDLE_SOURCES})
+set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle)
+target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(girdle_lib
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse)
+target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(girdle ${CLI_SOURCES})
+target_link_libraries(girdle PRIVATE girdle_lib CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(girdle PRIVATE -Wall -Wextra -Wpedantic)
+
+if(GIRDLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GIRDLE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

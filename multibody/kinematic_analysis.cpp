@@ -1,0 +1,112 @@
+#include "multibody/kinematic_analysis.hpp"
+
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+
+#include "multibody/assembly.hpp"
+#include "multibody/sparse_cholesky.hpp"
+
+namespace girdle {
+
+namespace {
+
+// Solves min ½ xᵀWx s.t. J x = r for the J in ws.jacobian; returns false if J W⁻¹ Jᵀ was
+// singular (then a tiny Tikhonov term was added and the answer is a least-squares one).
+bool leastNormSolve(const Workspace& ws, const Eigen::VectorXd& weights, const Eigen::VectorXd& r,
+                    Eigen::VectorXd& x) {
+  const Eigen::SparseMatrix<double>& J = ws.jacobian;
+  Eigen::VectorXd inv_w(weights.size());
+  for (int j = 0; j < weights.size(); ++j) inv_w[j] = std::isinf(weights[j]) ? 0.0 : 1.0 / weights[j];
+  const Eigen::SparseMatrix<double> JW = J * inv_w.asDiagonal();
+  Eigen::SparseMatrix<double> K = JW * J.transpose();
+  SparseCholesky chol;
+  bool regular = chol.factorize(K);
+  if (!regular) {
+    const double eps = 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff());
+    Eigen::SparseMatrix<double> I(K.rows(), K.cols());
+    I.setIdentity();
+    K += eps * I;
+    if (!chol.factorize(K)) {
+      x = Eigen::VectorXd::Zero(J.cols());
+      return false;
+    }
+  }
+  x = JW.transpose() * chol.solve(r);
+  return regular;
+}
+
+}  // namespace
+
+Eigen::VectorXd defaultKinematicWeights(const Model& model) {
+  Eigen::VectorXd w(model.velocityCoordinateCount());
+  for (int i = 0; i < model.bodyCount(); ++i) {
+    w.segment<3>(6 * i).setConstant(1.0);
+    w.segment<3>(6 * i + 3).setConstant(0.01);
+  }
+  return w;
+}
+
+ProjectionResult projectPositions(const Model& model, Workspace& ws, const Eigen::VectorXd& q_guess) {
+  return projectPositions(model, ws, q_guess, defaultKinematicWeights(model));
+}
+
+ProjectionResult projectPositions(const Model& model, Workspace& ws, const Eigen::VectorXd& q_guess,
+                                  const Eigen::VectorXd& weights, const ProjectionOptions& options) {
+  ProjectionResult out;
+  out.q = q_guess;
+  if (!q_guess.allFinite()) {
+    out.message = "the starting pose contains NaN or infinite coordinates";
+    out.max_residual = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  normaliseEulerParameters(model, out.q);
+  Eigen::VectorXd phi, dx;
+  double previous = std::numeric_limits<double>::infinity();
+  for (int it = 0;; ++it) {
+    setPositions(model, ws, out.q);
+    constraintResiduals(model, ws, phi);
+    out.max_residual = phi.size() ? phi.cwiseAbs().maxCoeff() : 0.0;
+    out.iterations = it;
+    if (out.max_residual <= options.tolerance_m) {
+      out.converged = true;
+      return out;
+    }
+    if (it == options.max_iterations || !std::isfinite(out.max_residual)) break;
+    // Stalled well away from the manifold: the pose cannot be assembled from here.
+    if (it > 10 && out.max_residual > 0.5 * previous && out.max_residual > 1e-6) break;
+    previous = out.max_residual;
+    constraintJacobian(model, ws);
+    if (!leastNormSolve(ws, weights, -phi, dx)) out.rank_deficient = true;
+    integratePositions(model, out.q, dx);
+  }
+  out.message = "could not assemble the pose: max constraint residual " + std::to_string(out.max_residual) +
+                " after " + std::to_string(out.iterations) + " Newton iterations";
+  return out;
+}
+
+Eigen::VectorXd projectVelocities(const Model& model, Workspace& ws, const Eigen::VectorXd& v_desired,
+                                  const Eigen::VectorXd& weights) {
+  constraintJacobian(model, ws);
+  Eigen::VectorXd dx;
+  leastNormSolve(ws, weights, -(ws.jacobian * v_desired), dx);
+  return v_desired + dx;
+}
+
+Eigen::VectorXd projectAccelerations(const Model& model, Workspace& ws, const Eigen::VectorXd& a_desired,
+                                     const Eigen::VectorXd& weights) {
+  constraintJacobian(model, ws);
+  Eigen::VectorXd gamma, dx;
+  constraintGamma(model, ws, gamma);
+  leastNormSolve(ws, weights, gamma - ws.jacobian * a_desired, dx);
+  return a_desired + dx;
+}
+
+int constraintJacobianRank(const Model& model, Workspace& ws, double relative_tolerance) {
+  constraintJacobian(model, ws);
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Eigen::MatrixXd(ws.jacobian));
+  qr.setThreshold(relative_tolerance);
+  return static_cast<int>(qr.rank());
+}
+
+}  // namespace girdle

@@ -1,0 +1,9 @@
+find_package(GTest REQUIRED)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(girdle_tests ${TEST_SOURCES})
+target_link_libraries(girdle_tests PRIVATE girdle_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(girdle_tests PRIVATE GIRDLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+include(GoogleTest)
+gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
+# The command-line tool is tested through its real binary.
+add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
