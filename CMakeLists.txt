@@ -36,9 +36,25 @@ foreach(dir ${GIRDLE_CORE_DIRS})
   file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(APPEND GIRDLE_SOURCES ${dir_sources})
 endforeach()
-add_library(girdle_lib ${GIRDLE_SOURCES})
+# Built-in models: every models/*.yaml is compiled into the library (io/builtin_models.cpp).
+file(GLOB BUILTIN_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.yaml)
+set(BUILTIN_MODEL_ARGS "")
+foreach(path ${BUILTIN_MODEL_FILES})
+  get_filename_component(model_name ${path} NAME_WE)
+  list(APPEND BUILTIN_MODEL_ARGS "${model_name}=${path}")
+endforeach()
+set(BUILTIN_MODELS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/io/builtin_models_data.hpp)
+string(JOIN "|" BUILTIN_MODEL_LIST ${BUILTIN_MODEL_ARGS})
+add_custom_command(
+  OUTPUT ${BUILTIN_MODELS_HEADER}
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${BUILTIN_MODELS_HEADER}" "-DMODELS=${BUILTIN_MODEL_LIST}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_models.cmake
+  DEPENDS ${BUILTIN_MODEL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_models.cmake
+  COMMENT "Embedding built-in models")
+
+add_library(girdle_lib ${GIRDLE_SOURCES} ${BUILTIN_MODELS_HEADER})
 set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle)
-target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen
@@ -48,6 +64,7 @@ target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(girdle ${CLI_SOURCES})
 target_link_libraries(girdle PRIVATE girdle_lib CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(girdle PRIVATE GIRDLE_VERSION="${PROJECT_VERSION}")
 target_compile_options(girdle PRIVATE -Wall -Wextra -Wpedantic)
 
 if(GIRDLE_BUILD_TESTS)

@@ -1,0 +1,28 @@
+// The `girdle` command: one subcommand per job. Each subcommand lives in its own file and
+// registers itself here.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "multibody/model_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"girdle: muscle and joint forces of the human shoulder and arm"};
+  app.set_version_flag("--version", std::string("girdle ") + GIRDLE_VERSION);
+  app.require_subcommand(1);
+  girdle::cli::addModelCommands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return girdle::cli::runSelected(app);
+  } catch (const girdle::ModelError& e) {
+    std::cerr << "girdle: model error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "girdle: error: " << e.what() << "\n";
+    return 1;
+  }
+}

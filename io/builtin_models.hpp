@@ -1,0 +1,20 @@
+// Models compiled into the library, so that the default job needs no file: the text of
+// models/<name>.yaml at build time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "multibody/model.hpp"
+
+namespace girdle {
+
+/// Names of the built-in models ("quental2012", ...).
+std::vector<std::string> builtinModelNames();
+/// The YAML text of a built-in model, if `name` is one.
+std::optional<std::string> builtinModelText(const std::string& name);
+/// A model given either as a file path or as the name of a built-in model.
+Model loadModel(const std::string& path_or_name);
+
+}  // namespace girdle

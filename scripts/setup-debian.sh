@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs what girdle needs on Debian 12 (as root), skipping apt entirely when everything
+# is already there.
+set -euo pipefail
+packages=(
+  cmake make g++ pkg-config python3
+  libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libfcl-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  googletest libgtest-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "girdle setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Tests of the girdle command through its real binary: usage: run_cli_tests.sh GIRDLE SRC_DIR
+set -uo pipefail
+girdle=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# model check --json on the built-in model: the paper's counts and an assembled reference pose.
+if "$girdle" model check quental2012 --json >"$tmp/check.json"; then
+  python3 - "$tmp/check.json" <<'PY' || fail "model check --json values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+for key in ("bodies", "coordinates", "constraints", "dof", "reference_residual_m"):
+    assert key in j, key
+assert (j["bodies"], j["coordinates"], j["constraints"], j["dof"]) == (7, 49, 40, 9), j
+assert 0 <= j["reference_residual_m"] < 5e-5, j["reference_residual_m"]
+assert j["jacobian_rank"] == 33, j["jacobian_rank"]
+PY
+else
+  fail "model check quental2012 --json exited non-zero"
+fi
+
+# The model file itself gives the same answer as the built-in copy.
+"$girdle" model check "$src/models/quental2012.yaml" --json >"$tmp/file.json" || fail "model check FILE"
+cmp -s <(grep -v '"model"' "$tmp/check.json") <(grep -v '"model"' "$tmp/file.json") || fail "file and built-in model differ"
+
+# Human-readable output names the counts.
+"$girdle" model check | grep -q "degrees of freedom     9" || fail "text output lacks the dof line"
+
+# A broken model: exit code 2 and a message with the element, field and line.
+sed 's/mass_kg: 0.94898/mass_kg: -0.94898/' "$src/models/quental2012.yaml" >"$tmp/bad.yaml"
+grep -q "mass_kg: -0.94898" "$tmp/bad.yaml" || fail "test setup: the scapula mass line was not found"
+"$girdle" model check "$tmp/bad.yaml" 2>"$tmp/err.txt"
+rc=$?
+[ "$rc" -eq 2 ] || fail "bad model: exit code $rc, expected 2"
+line=$(grep -n "mass_kg: -0.94898" "$tmp/bad.yaml" | cut -d: -f1)
+grep -q "Scapula" "$tmp/err.txt" || fail "bad model: error does not name the body: $(cat "$tmp/err.txt")"
+grep -q "mass" "$tmp/err.txt" || fail "bad model: error does not name the field"
+grep -q "line $line" "$tmp/err.txt" || fail "bad model: error does not give line $line: $(cat "$tmp/err.txt")"
+
+# A missing file is an error too, not a crash.
+"$girdle" model check "$tmp/none.yaml" 2>/dev/null
+[ $? -eq 2 ] || fail "missing model file should exit with 2"
+
+[ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }
