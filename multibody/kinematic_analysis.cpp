@@ -13,14 +13,14 @@ namespace {
 
 // Solves min ½ xᵀWx s.t. J x = r for the J in ws.jacobian; returns false if J W⁻¹ Jᵀ was
 // singular (then a tiny Tikhonov term was added and the answer is a least-squares one).
-bool leastNormSolve(const Workspace& ws, const Eigen::VectorXd& weights, const Eigen::VectorXd& r,
+bool leastNormSolve(Workspace& ws, const Eigen::VectorXd& weights, const Eigen::VectorXd& r,
                     Eigen::VectorXd& x) {
   const Eigen::SparseMatrix<double>& J = ws.jacobian;
   Eigen::VectorXd inv_w(weights.size());
   for (int j = 0; j < weights.size(); ++j) inv_w[j] = std::isinf(weights[j]) ? 0.0 : 1.0 / weights[j];
   const Eigen::SparseMatrix<double> JW = J * inv_w.asDiagonal();
   Eigen::SparseMatrix<double> K = JW * J.transpose();
-  SparseCholesky chol;
+  SparseCholesky& chol = *ws.cholesky;
   bool regular = chol.factorize(K);
   if (!regular) {
     const double eps = 1e-12 * std::max(1.0, K.diagonal().cwiseAbs().maxCoeff());

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <Eigen/SparseCore>
+#include <memory>
 #include <vector>
 
 #include "multibody/model.hpp"
+#include "multibody/sparse_cholesky.hpp"
 
 namespace girdle {
 
@@ -18,6 +20,10 @@ class Workspace {
   /// Φ_v (velocity-space constraint Jacobian): pattern fixed at construction, values
   /// written by constraintJacobian.
   Eigen::SparseMatrix<double> jacobian;
+
+  /// Factorisation reused by the kinematic analyses (its symbolic analysis is kept while
+  /// the pattern of Φ_v W⁻¹ Φ_vᵀ stays the same).
+  std::unique_ptr<SparseCholesky> cholesky = std::make_unique<SparseCholesky>();
 
   // Internal: per-constraint dense blocks and where their entries go in jacobian.valuePtr().
   std::vector<RowBlock> block_a, block_b;
