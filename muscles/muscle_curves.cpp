@@ -1,0 +1,34 @@
+#include "muscles/muscle_curves.hpp"
+
+namespace girdle {
+
+std::string_view curveFamilyName(CurveFamily family) {
+  switch (family) {
+    case CurveFamily::DeGroote2016: return "degroote2016";
+    case CurveFamily::Thelen2003: return "thelen2003";
+  }
+  return "unknown";
+}
+
+std::optional<CurveFamily> curveFamilyFromName(std::string_view name) {
+  if (name == "degroote2016") return CurveFamily::DeGroote2016;
+  if (name == "thelen2003") return CurveFamily::Thelen2003;
+  return std::nullopt;
+}
+
+CurveValue MuscleCurves::activeForceLength(double l) const {
+  if (const auto* t = thelen()) return thelenActiveForceLength(*t, l);
+  return deGrooteActiveForceLength(*deGroote(), l);
+}
+
+CurveValue MuscleCurves::passiveForceLength(double l) const {
+  if (const auto* t = thelen()) return thelenPassiveForceLength(*t, l);
+  return deGrootePassiveForceLength(*deGroote(), l);
+}
+
+CurveValue MuscleCurves::forceVelocity(double v) const {
+  if (const auto* t = thelen()) return thelenForceVelocity(*t, v, t->fv_activation);
+  return deGrooteForceVelocity(*deGroote(), v);
+}
+
+}  // namespace girdle
