@@ -18,6 +18,12 @@ std::string mm(double metres) {
   s << metres * 1e3 << " mm";
   return s.str();
 }
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
 bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 }  // namespace
 
@@ -72,7 +78,7 @@ int ModelBuilder::addBody(const std::string& name, double mass_kg, const Mat3& i
   if (name == "ground") throw ModelError(element, "name", "'ground' is reserved for the global frame");
   if (hasBody(name)) throw ModelError(element, "name", "duplicate body name");
   if (!std::isfinite(mass_kg) || mass_kg < 0.0)
-    throw ModelError(element, "mass", "must be a finite number >= 0, got " + std::to_string(mass_kg));
+    throw ModelError(element, "mass", "must be a finite number >= 0, got " + number(mass_kg));
   if (!finite(inertia_B)) throw ModelError(element, "inertia", "must be finite");
   if ((inertia_B - inertia_B.transpose()).cwiseAbs().maxCoeff() > 1e-12)
     throw ModelError(element, "inertia", "must be symmetric");
@@ -85,8 +91,8 @@ int ModelBuilder::addBody(const std::string& name, double mass_kg, const Mat3& i
   if (!finite(R_GB) || !isRotationMatrix(R_GB, 1e-5)) {
     const double err = (R_GB.transpose() * R_GB - Mat3::Identity()).cwiseAbs().maxCoeff();
     throw ModelError(element, "axes",
-                     "must be orthonormal and right-handed (max |RᵀR − I| = " + std::to_string(err) +
-                         ", det = " + std::to_string(R_GB.determinant()) + ")");
+                     "must be orthonormal and right-handed (max |RᵀR − I| = " + number(err) +
+                         ", det = " + number(R_GB.determinant()) + ")");
   }
   if (mass_kg == 0.0) addWarning(element + ": massless");
   Body body;
@@ -127,9 +133,10 @@ BodyFrame ModelBuilder::referenceFrame(int body) const {
   return body == kGround ? BodyFrame{} : model_.bodies_[body].reference;
 }
 
-void ModelBuilder::checkNewConstraintName(const std::string& name) const {
-  if (name.empty()) throw ModelError("joint", "name", "must not be empty");
-  if (model_.findConstraint(name)) throw ModelError("joint " + name, "name", "duplicate joint name");
+void ModelBuilder::checkNewConstraintName(const std::string& kind, const std::string& name) const {
+  if (name.empty()) throw ModelError(kind, "name", "must not be empty");
+  if (model_.findConstraint(name))
+    throw ModelError(kind + " " + name, "name", "duplicate name (joints and contacts share one namespace)");
 }
 
 void ModelBuilder::addConstraint(std::shared_ptr<const Constraint> c) {
@@ -139,7 +146,7 @@ void ModelBuilder::addConstraint(std::shared_ptr<const Constraint> c) {
 
 void ModelBuilder::addSphericalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
                                      const std::string& body_b, const Vec3& s_B) {
-  checkNewConstraintName(name);
+  checkNewConstraintName("joint", name);
   const std::string element = "joint " + name;
   const int a = bodyIndex(element, "parent", body_a);
   const int b = bodyIndex(element, "child", body_b);
@@ -153,7 +160,7 @@ void ModelBuilder::addSphericalJoint(const std::string& name, const std::string&
 
 void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
                                     const Vec3& h_A, const std::string& body_b, const Vec3& s_B, const Vec3& h_B) {
-  checkNewConstraintName(name);
+  checkNewConstraintName("joint", name);
   const std::string element = "joint " + name;
   const int a = bodyIndex(element, "parent", body_a);
   const int b = bodyIndex(element, "child", body_b);
@@ -168,13 +175,13 @@ void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& 
   const double angle = std::acos(std::clamp((fa.R_GB * h_A.normalized()).dot(fb.R_GB * h_B.normalized()), -1.0, 1.0));
   // An axis misalignment of `angle` moves a point 0.1 m along the axis by 0.1·angle.
   if (!(0.1 * angle <= joint_tolerance_m_))
-    throw ModelError(element, "child axis", "the two hinge axes differ by " + std::to_string(angle * 180 / M_PI) +
+    throw ModelError(element, "child axis", "the two hinge axes differ by " + number(angle * 180 / M_PI) +
                                                 " deg at the reference pose");
   addConstraint(std::make_shared<RevoluteJoint>(name, a, s_A, h_A, b, s_B, h_B));
 }
 
 void ModelBuilder::addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b) {
-  checkNewConstraintName(name);
+  checkNewConstraintName("joint", name);
   const std::string element = "joint " + name;
   const int a = bodyIndex(element, "parent", body_a);
   const int b = bodyIndex(element, "child", body_b);
@@ -189,7 +196,7 @@ void ModelBuilder::addWeldJoint(const std::string& name, const std::string& body
 
 void ModelBuilder::addPointOnEllipsoid(const std::string& name, const std::string& ellipsoid_body,
                                        const Ellipsoid& ellipsoid, const std::string& point_body, const Vec3& s_B) {
-  checkNewConstraintName(name);
+  checkNewConstraintName("contact", name);
   const std::string element = "contact " + name;
   const int a = bodyIndex(element, "ellipsoid body", ellipsoid_body);
   const int b = bodyIndex(element, "point body", point_body);

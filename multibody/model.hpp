@@ -117,7 +117,7 @@ class ModelBuilder {
 
  private:
   int bodyIndex(const std::string& element, const std::string& field, const std::string& body) const;
-  void checkNewConstraintName(const std::string& name) const;
+  void checkNewConstraintName(const std::string& kind, const std::string& name) const;
   void addConstraint(std::shared_ptr<const Constraint> c);
   BodyFrame referenceFrame(int body) const;
 

@@ -1,0 +1,777 @@
+#include "io/model_reader.hpp"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace girdle {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+// The criterion of ModelBuilder::addBody (max |RᵀR − I| <= 1e-5, det > 0), checked here
+// axis by axis so that the error can point at the line of the faulty axis.
+constexpr double kAxesTolerance = 1e-5;
+
+const std::vector<std::string_view> kTopKeys = {"format_version", "name",   "gravity", "joint_tolerance_m",
+                                                "bodies",         "joints", "contacts"};
+const std::vector<std::string_view> kBodyKeys = {"name", "mass_kg", "inertia", "position_m", "axes", "landmarks"};
+const std::vector<std::string_view> kInertiaKeys = {"principal", "matrix"};
+const std::vector<std::string_view> kAxesKeys = {"x", "y", "z"};
+const std::vector<std::string_view> kJointCommonKeys = {"name", "type", "parent", "child"};
+const std::vector<std::string_view> kSphericalKeys = {"parent_point", "child_point"};
+const std::vector<std::string_view> kRevoluteKeys = {"parent_point", "child_point",       "parent_axis",
+                                                     "child_axis",   "parent_axis_point", "child_axis_point"};
+const std::vector<std::string_view> kContactKeys = {"name", "type", "ellipsoid_body", "ellipsoid", "point_body", "point"};
+const std::vector<std::string_view> kEllipsoidKeys = {"centre_m", "semi_axes_m", "axes"};
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+std::string join(const std::vector<std::string_view>& words) {
+  std::string s;
+  for (const auto& w : words) {
+    if (!s.empty()) s += ", ";
+    s += w;
+  }
+  return s;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  return join(std::vector<std::string_view>(words.begin(), words.end()));
+}
+
+/// Edit distance, for "did you mean" hints.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      row[j] = std::min({above + 1, row[j - 1] + 1, substitution});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean 'x'?)" when one candidate is close to `word`, else "".
+std::string suggestion(std::string_view word, const std::vector<std::string_view>& candidates) {
+  std::string_view best;
+  std::size_t best_distance = 3;  // suggest only within two edits
+  for (const auto& c : candidates) {
+    const std::size_t d = editDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best.empty() ? std::string() : "; did you mean '" + std::string(best) + "'?";
+}
+
+std::string kindOf(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "an empty value";
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      return "'" + (s.size() <= 60 ? s : s.substr(0, 57) + "...") + "'";
+    }
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "nothing";
+  }
+}
+
+int lineOf(const YAML::Node& node, int fallback) {
+  if (!node.IsDefined()) return fallback;
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? fallback : mark.line + 1;
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// A value of the file and the line to blame for it: the line of its key for a map entry,
+/// its own line for a list entry.
+struct Item {
+  YAML::Node node;
+  int line = 0;
+};
+
+/// One element being read ("body Scapula"): the name used in its error messages.
+struct Element {
+  std::string name;
+};
+
+/// How a ModelBuilder field maps onto the file: the key to name and the line to blame.
+struct FieldLocation {
+  std::string_view builder_field;
+  std::string file_field;
+  int line;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  Model read(const YAML::Node& root);
+
+  [[noreturn]] void fail(const Element& e, const std::string& field, int line, const std::string& problem) const {
+    throw ModelError(e.name, field, problem).at(source_, line);
+  }
+
+ private:
+  class MapView;
+
+  // Scalars and vectors.
+  double number(const Element& e, const std::string& field, const Item& item) const;
+  double numberAt(const Element& e, const std::string& field, const YAML::Node& node, int line,
+                  const std::string& what) const;
+  Vec3 vec3(const Element& e, const std::string& field, const Item& item) const;
+  std::string text(const Element& e, const std::string& field, const Item& item) const;
+  std::string identifier(const Element& e, const std::string& field, const Item& item) const;
+
+  // Model pieces.
+  void readBody(ModelBuilder& builder, const Item& item, int index);
+  /// The inertia matrix and the key it was given by ("inertia.principal" or "inertia.matrix").
+  std::pair<Mat3, std::string> readInertia(const Element& e, const Item& item) const;
+  Mat3 readAxes(const Element& e, const std::string& field, const Item& item) const;
+  void readJoint(ModelBuilder& builder, const Item& item, int index);
+  void readContact(ModelBuilder& builder, const Item& item, int index);
+  std::string bodyReference(const Element& e, const std::string& field, const Item& item, bool allow_ground);
+  Vec3 point(const ModelBuilder& builder, const Element& e, const std::string& field, const Item& item,
+             const std::string& body) const;
+  void claimConstraintName(const Element& e, const std::string& name, int line);
+  std::vector<Item> listEntries(const Element& e, const std::string& field, const Item& item) const;
+
+  /// Runs a ModelBuilder call; a ModelError it throws gets the file's key name and line.
+  template <class F>
+  void located(F&& call, std::initializer_list<FieldLocation> where, int default_line) const {
+    try {
+      call();
+    } catch (const ModelError& error) {
+      for (const auto& w : where)
+        if (error.field() == w.builder_field)
+          throw ModelError(error.element(), w.file_field, error.problem()).at(source_, w.line);
+      throw error.at(source_, default_line);
+    }
+  }
+
+  std::string source_;
+  std::map<std::string, int> body_lines_;                    // body name -> line of its entry
+  std::vector<std::string> body_order_;                      // as declared
+  std::map<std::string, std::vector<std::string>> landmarks_;  // body -> its landmark names
+  std::map<std::string, std::string> constraint_names_;      // name -> "joint at line N"
+  std::set<std::string> connected_;                          // bodies used by a joint or contact
+};
+
+/// A YAML map checked for duplicate and unknown keys, with its entries in file order.
+class Reader::MapView {
+ public:
+  MapView(const Reader& reader, const Element& e, const std::string& field, const Item& item)
+      : reader_(reader), line_(item.line), prefix_(field.empty() ? std::string() : field + ".") {
+    if (!item.node.IsMap())
+      reader.fail(e, field, item.line, "expected a map of keys, got " + kindOf(item.node));
+    for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+      const int key_line = lineOf(it->first, item.line);
+      if (!it->first.IsScalar() || it->first.Scalar().empty())
+        reader.fail(e, field, key_line, "keys must be plain names, got " + kindOf(it->first));
+      entries_.push_back({it->first.Scalar(), Entry{it->second, key_line}});
+    }
+  }
+
+  /// Rejects a key given twice and, unless `allowed` is empty, every key not in `allowed`
+  /// (naming the closest allowed key). Call it once the element's name is known.
+  void checkKeys(const Element& e, const std::vector<std::string_view>& allowed) const {
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      const auto& [key, entry] = entries_[i];
+      for (std::size_t j = 0; j < i; ++j)
+        if (entries_[j].first == key)
+          reader_.fail(e, prefix_ + key, entry.key_line,
+                       "key '" + key + "' appears twice (first at line " + std::to_string(entries_[j].second.key_line) +
+                           ")");
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        reader_.fail(e, prefix_ + key, entry.key_line,
+                     "unknown key '" + key + "'" + suggestion(key, allowed) + " (allowed here: " + join(allowed) + ")");
+    }
+  }
+
+  std::optional<Item> find(std::string_view key) const {
+    for (const auto& [k, entry] : entries_)
+      if (k == key) return Item{entry.value, entry.key_line};
+    return std::nullopt;
+  }
+
+  Item require(const Element& e, std::string_view key) const {
+    if (auto item = find(key)) return *item;
+    reader_.fail(e, field(key), line_, "missing required key '" + std::string(key) + "'");
+  }
+
+  std::string field(std::string_view key) const { return prefix_ + std::string(key); }
+  int line() const { return line_; }
+  const auto& entries() const { return entries_; }
+
+ private:
+  struct Entry {
+    YAML::Node value;
+    int key_line;
+  };
+  const Reader& reader_;
+  int line_;
+  std::string prefix_;
+  std::vector<std::pair<std::string, Entry>> entries_;
+};
+
+// ---- scalars and vectors ------------------------------------------------------------------
+
+double Reader::numberAt(const Element& e, const std::string& field, const YAML::Node& node, int line,
+                        const std::string& what) const {
+  const std::string prefix = what.empty() ? std::string() : what + ": ";
+  if (node.IsNull()) fail(e, field, line, prefix + "has no value; expected a number");
+  if (!node.IsScalar()) fail(e, field, line, prefix + "expected a number, got " + kindOf(node));
+  const std::string& s = node.Scalar();
+  const std::string& tag = node.Tag();
+  if (tag == "!") fail(e, field, line, prefix + "expected a number, got the quoted string \"" + s + "\"");
+  if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")
+    fail(e, field, line, prefix + "expected a number, got a value tagged '" + tag + "'");
+  // YAML's spellings of infinity and not-a-number.
+  std::string lower = s;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf")
+    fail(e, field, line, prefix + "must be a finite number, got " + s);
+  std::string_view digits = s;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (digits.empty() || (ec != std::errc() && ec != std::errc::result_out_of_range) ||
+      end != digits.data() + digits.size())
+    fail(e, field, line, prefix + "expected a number, got '" + s + "'");
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
+    fail(e, field, line, prefix + "must be a finite number, got " + s);
+  return value;
+}
+
+double Reader::number(const Element& e, const std::string& field, const Item& item) const {
+  return numberAt(e, field, item.node, item.line, "");
+}
+
+Vec3 Reader::vec3(const Element& e, const std::string& field, const Item& item) const {
+  if (!item.node.IsSequence()) fail(e, field, item.line, "expected a list of 3 numbers [x, y, z], got " + kindOf(item.node));
+  if (item.node.size() != 3)
+    fail(e, field, item.line, "expected a list of 3 numbers [x, y, z], got " + std::to_string(item.node.size()));
+  Vec3 v;
+  static constexpr std::array<const char*, 3> kNames = {"x", "y", "z"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const YAML::Node component = item.node[i];
+    v[static_cast<int>(i)] = numberAt(e, field, component, lineOf(component, item.line),
+                                      std::string("component ") + kNames[i]);
+  }
+  return v;
+}
+
+std::string Reader::text(const Element& e, const std::string& field, const Item& item) const {
+  if (item.node.IsNull()) fail(e, field, item.line, "has no value");
+  if (!item.node.IsScalar()) fail(e, field, item.line, "expected a name, got " + kindOf(item.node));
+  return item.node.Scalar();
+}
+
+std::string Reader::identifier(const Element& e, const std::string& field, const Item& item) const {
+  const std::string s = text(e, field, item);
+  if (!isIdentifier(s))
+    fail(e, field, item.line,
+         "'" + s + "' is not a valid name (a letter followed by letters, digits or '_'; no spaces)");
+  return s;
+}
+
+std::vector<Item> Reader::listEntries(const Element& e, const std::string& field, const Item& item) const {
+  if (!item.node.IsSequence())
+    fail(e, field, item.line, "expected a list (entries starting with '- '), got " + kindOf(item.node));
+  std::vector<Item> entries;
+  for (std::size_t i = 0; i < item.node.size(); ++i) {
+    const YAML::Node entry = item.node[i];
+    entries.push_back({entry, lineOf(entry, item.line)});
+  }
+  return entries;
+}
+
+// ---- the model ------------------------------------------------------------------------------
+
+Model Reader::read(const YAML::Node& root) {
+  Element e{"model"};
+  const Item root_item{root, lineOf(root, 1)};
+  if (!root.IsMap())
+    fail(e, "", root_item.line, "the file must be a map with the keys name, bodies, joints, …; got " + kindOf(root));
+  const MapView top(*this, e, "", root_item);
+  std::string name;
+  const auto name_item = top.find("name");
+  if (name_item) {
+    name = text(e, "name", *name_item);
+    if (name.empty() || std::any_of(name.begin(), name.end(), [](unsigned char c) { return std::iscntrl(c); }))
+      fail(e, "name", name_item->line, "must be a non-empty single-line text");
+    e.name = "model " + name;
+  }
+  top.checkKeys(e, kTopKeys);
+  top.require(e, "name");
+  if (const auto version = top.find("format_version")) {
+    const double v = number(e, "format_version", *version);
+    if (v != kFormatVersion)
+      fail(e, "format_version", version->line,
+           "this reader understands format_version " + std::to_string(kFormatVersion) + ", got " + fmt(v));
+  }
+
+  ModelBuilder builder(name);
+  if (const auto gravity = top.find("gravity")) {
+    const Vec3 g = vec3(e, "gravity", *gravity);
+    located([&] { builder.setGravity(g); }, {{"gravity", "gravity", gravity->line}}, gravity->line);
+  }
+  if (const auto tolerance = top.find("joint_tolerance_m")) {
+    const double t = number(e, "joint_tolerance_m", *tolerance);
+    if (!(t > 0.0)) fail(e, "joint_tolerance_m", tolerance->line, "must be > 0, got " + fmt(t));
+    builder.setJointTolerance(t);
+  }
+
+  const Item bodies = top.require(e, "bodies");
+  const std::vector<Item> body_entries = listEntries(e, "bodies", bodies);
+  if (body_entries.empty()) fail(e, "bodies", bodies.line, "a model needs at least one body");
+  for (std::size_t i = 0; i < body_entries.size(); ++i) readBody(builder, body_entries[i], static_cast<int>(i));
+
+  const Item joints = top.require(e, "joints");
+  const std::vector<Item> joint_entries = listEntries(e, "joints", joints);
+  for (std::size_t i = 0; i < joint_entries.size(); ++i) readJoint(builder, joint_entries[i], static_cast<int>(i));
+
+  if (const auto contacts = top.find("contacts")) {
+    const std::vector<Item> contact_entries = listEntries(e, "contacts", *contacts);
+    for (std::size_t i = 0; i < contact_entries.size(); ++i)
+      readContact(builder, contact_entries[i], static_cast<int>(i));
+  }
+
+  for (const auto& body : body_order_)
+    if (!connected_.count(body))
+      builder.addWarning("body " + body + " (" + source_ + " line " + std::to_string(body_lines_[body]) +
+                         ") is in no joint or contact: it moves freely");
+
+  std::optional<Model> model;
+  located([&] { model.emplace(std::move(builder).build()); }, {}, root_item.line);
+  return std::move(*model);
+}
+
+void Reader::readBody(ModelBuilder& builder, const Item& item, int index) {
+  Element e{"body #" + std::to_string(index + 1)};
+  const MapView m(*this, e, "", item);
+  std::string name;
+  if (const auto name_item = m.find("name")) {
+    name = identifier(e, "name", *name_item);
+    e.name = "body " + name;
+    if (name == "ground") fail(e, "name", name_item->line, "'ground' is reserved for the global frame");
+    if (const auto previous = body_lines_.find(name); previous != body_lines_.end())
+      fail(e, "name", name_item->line,
+           "duplicate body name (already used by the body at line " + std::to_string(previous->second) + ")");
+  }
+  m.checkKeys(e, kBodyKeys);
+  const Item name_item = m.require(e, "name");
+
+  const Item mass_item = m.require(e, "mass_kg");
+  const double mass = number(e, "mass_kg", mass_item);
+  if (mass < 0.0) fail(e, "mass_kg", mass_item.line, "must be >= 0, got " + fmt(mass));
+  const Item inertia_item = m.require(e, "inertia");
+  const auto [inertia, inertia_field] = readInertia(e, inertia_item);
+  const Item position_item = m.require(e, "position_m");
+  const Vec3 position = vec3(e, "position_m", position_item);
+  const Item axes_item = m.require(e, "axes");
+  const Mat3 axes = readAxes(e, "axes", axes_item);
+
+  located([&] { builder.addBody(name, mass, inertia, position, axes); },
+          {{"name", "name", name_item.line},
+           {"mass", "mass_kg", mass_item.line},
+           {"inertia", inertia_field, inertia_item.line},
+           {"position", "position_m", position_item.line},
+           {"axes", "axes", axes_item.line}},
+          item.line);
+  body_lines_[name] = item.line;
+  body_order_.push_back(name);
+  auto& names = landmarks_[name];
+
+  if (const auto landmarks = m.find("landmarks")) {
+    const MapView lm(*this, e, "landmarks", *landmarks);
+    lm.checkKeys(e, {});
+    for (const auto& [key, entry] : lm.entries()) {
+      const std::string field = lm.field(key);
+      if (!isIdentifier(key))
+        fail(e, field, entry.key_line,
+             "'" + key + "' is not a valid landmark name (a letter followed by letters, digits or '_'; no spaces)");
+      const Vec3 p = vec3(e, field, Item{entry.value, entry.key_line});
+      located([&] { builder.addLandmark(name, key, p); }, {}, entry.key_line);
+      names.push_back(key);
+    }
+  }
+}
+
+std::pair<Mat3, std::string> Reader::readInertia(const Element& e, const Item& item) const {
+  const MapView m(*this, e, "inertia", item);
+  m.checkKeys(e, kInertiaKeys);
+  const auto principal = m.find("principal");
+  const auto matrix = m.find("matrix");
+  if (principal && matrix)
+    fail(e, "inertia.matrix", matrix->line, "give either 'principal' or 'matrix', not both");
+  if (principal) {
+    const Vec3 moments = vec3(e, "inertia.principal", *principal);
+    for (int i = 0; i < 3; ++i)
+      if (moments[i] < 0.0)
+        fail(e, "inertia.principal", principal->line, "principal moments must be >= 0, got " + fmt(moments[i]));
+    return {moments.asDiagonal(), "inertia.principal"};
+  }
+  if (matrix) {
+    const std::vector<Item> rows = listEntries(e, "inertia.matrix", *matrix);
+    if (rows.size() != 3)
+      fail(e, "inertia.matrix", matrix->line,
+           "expected 3 rows of 3 numbers, got " + std::to_string(rows.size()) + " rows");
+    Mat3 I;
+    for (int r = 0; r < 3; ++r) I.row(r) = vec3(e, "inertia.matrix", rows[static_cast<std::size_t>(r)]).transpose();
+    return {I, "inertia.matrix"};
+  }
+  fail(e, "inertia", item.line, "give either 'principal: [Ixx, Iyy, Izz]' or a 3x3 'matrix' (kg m²)");
+}
+
+Mat3 Reader::readAxes(const Element& e, const std::string& field, const Item& item) const {
+  const MapView m(*this, e, field, item);
+  m.checkKeys(e, kAxesKeys);
+  Mat3 R;
+  std::array<int, 3> lines{};
+  for (int i = 0; i < 3; ++i) {
+    const std::string_view axis = kAxesKeys[static_cast<std::size_t>(i)];
+    const Item a = m.require(e, axis);
+    R.col(i) = vec3(e, m.field(axis), a);
+    lines[static_cast<std::size_t>(i)] = a.line;
+    const double norm = R.col(i).norm();
+    if (std::abs(R.col(i).squaredNorm() - 1.0) > kAxesTolerance)
+      fail(e, m.field(axis), a.line, "must be a unit vector, its length is " + fmt(norm));
+  }
+  for (int j = 1; j < 3; ++j)
+    for (int i = 0; i < j; ++i) {
+      const double dot = R.col(i).dot(R.col(j));
+      if (std::abs(dot) > kAxesTolerance) {
+        const double angle_deg = std::acos(std::clamp(dot / (R.col(i).norm() * R.col(j).norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+        fail(e, m.field(kAxesKeys[static_cast<std::size_t>(j)]), lines[static_cast<std::size_t>(j)],
+             "must be perpendicular to " + m.field(kAxesKeys[static_cast<std::size_t>(i)]) + " (dot product " +
+                 fmt(dot) + ", angle " + fmt(angle_deg) + " deg)");
+      }
+    }
+  if (R.determinant() < 0.0) fail(e, field, item.line, "x, y, z are left-handed; z must be x × y");
+  return R;
+}
+
+std::string Reader::bodyReference(const Element& e, const std::string& field, const Item& item, bool allow_ground) {
+  const std::string name = text(e, field, item);
+  if (name == "ground") {
+    if (!allow_ground) fail(e, field, item.line, "must be a body, not ground");
+    return name;
+  }
+  if (!body_lines_.count(name)) {
+    std::vector<std::string_view> candidates(body_order_.begin(), body_order_.end());
+    if (allow_ground) candidates.push_back("ground");
+    fail(e, field, item.line,
+         "unknown body '" + name + "'" + suggestion(name, candidates) + " (bodies: " + join(body_order_) +
+             (allow_ground ? "; or ground" : "") + ")");
+  }
+  connected_.insert(name);
+  return name;
+}
+
+Vec3 Reader::point(const ModelBuilder& builder, const Element& e, const std::string& field, const Item& item,
+                   const std::string& body) const {
+  if (item.node.IsSequence()) return vec3(e, field, item);
+  if (!item.node.IsScalar())
+    fail(e, field, item.line,
+         "expected a landmark name of body " + body + " or a point [x, y, z], got " + kindOf(item.node));
+  const std::string name = item.node.Scalar();
+  if (body == "ground")
+    fail(e, field, item.line,
+         "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + name + "'");
+  const auto& names = landmarks_.at(body);
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    const std::vector<std::string_view> candidates(names.begin(), names.end());
+    fail(e, field, item.line,
+         "body " + body + " has no landmark '" + name + "'" + suggestion(name, candidates) + " (its landmarks: " +
+             (names.empty() ? std::string("none") : join(names)) + ")");
+  }
+  Vec3 p;
+  located([&] { p = builder.landmark(e.name, body, name); }, {{"landmark", field, item.line}}, item.line);
+  return p;
+}
+
+void Reader::claimConstraintName(const Element& e, const std::string& name, int line) {
+  const auto [it, inserted] = constraint_names_.emplace(name, e.name.substr(0, e.name.find(' ')) + " at line " +
+                                                                  std::to_string(line));
+  if (!inserted) fail(e, "name", line, "duplicate name (already used by the " + it->second + ")");
+}
+
+void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
+  Element e{"joint #" + std::to_string(index + 1)};
+  const MapView m(*this, e, "", item);
+  std::string name;
+  const auto name_item = m.find("name");
+  if (name_item) {
+    name = identifier(e, "name", *name_item);
+    e.name = "joint " + name;
+  }
+  const auto type_item = m.find("type");
+  std::string type;
+  std::vector<std::string_view> allowed = kJointCommonKeys;
+  if (type_item) {
+    type = text(e, "type", *type_item);
+    if (type == "spherical")
+      allowed.insert(allowed.end(), kSphericalKeys.begin(), kSphericalKeys.end());
+    else if (type == "revolute")
+      allowed.insert(allowed.end(), kRevoluteKeys.begin(), kRevoluteKeys.end());
+    else if (type != "weld")
+      fail(e, "type", type_item->line,
+           "unknown joint type '" + type + "'" + suggestion(type, {"spherical", "revolute", "weld"}) +
+               " (expected spherical, revolute or weld; contacts go in the 'contacts' list)");
+  }
+  m.checkKeys(e, allowed);
+  m.require(e, "name");
+  claimConstraintName(e, name, name_item->line);
+  m.require(e, "type");
+
+  const Item parent_item = m.require(e, "parent");
+  const Item child_item = m.require(e, "child");
+  const std::string parent = bodyReference(e, "parent", parent_item, true);
+  const std::string child = bodyReference(e, "child", child_item, type != "weld");
+  if (parent == child) fail(e, "child", child_item.line, "joins body '" + parent + "' to itself");
+
+  if (type == "weld") {
+    located([&] { builder.addWeldJoint(name, parent, child); },
+            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line}}, item.line);
+    return;
+  }
+
+  const Item parent_point_item = m.require(e, "parent_point");
+  const Item child_point_item = m.require(e, "child_point");
+  const Vec3 s_A = point(builder, e, "parent_point", parent_point_item, parent);
+  const Vec3 s_B = point(builder, e, "child_point", child_point_item, child);
+
+  if (type == "spherical") {
+    // The two sides have been checked above; "child" is now only the gap at the reference pose.
+    located([&] { builder.addSphericalJoint(name, parent, s_A, child, s_B); },
+            {{"parent", "parent", parent_item.line}, {"child", "child_point", child_point_item.line}}, item.line);
+    return;
+  }
+
+  // Revolute: each axis either as a vector or as a second landmark (axis = landmark − point).
+  struct Axis {
+    Vec3 h;
+    std::string field;
+    int line;
+  };
+  const auto axis = [&](const std::string& side, const std::string& body, const Vec3& s) {
+    const auto vector = m.find(side + "_axis");
+    const auto second = m.find(side + "_axis_point");
+    if (vector && second)
+      fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
+    if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
+    if (second)
+      return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
+    fail(e, side + "_axis", m.line(),
+         "missing required key '" + side + "_axis' (a vector) or '" + side + "_axis_point' (a second point on the axis)");
+  };
+  const Axis h_A = axis("parent", parent, s_A);
+  const Axis h_B = axis("child", child, s_B);
+  located([&] { builder.addRevoluteJoint(name, parent, s_A, h_A.h, child, s_B, h_B.h); },
+          {{"parent", "parent", parent_item.line},
+           {"child", "child_point", child_point_item.line},
+           {"parent axis", h_A.field, h_A.line},
+           {"child axis", h_B.field, h_B.line}},
+          item.line);
+}
+
+void Reader::readContact(ModelBuilder& builder, const Item& item, int index) {
+  Element e{"contact #" + std::to_string(index + 1)};
+  const MapView m(*this, e, "", item);
+  std::string name;
+  const auto name_item = m.find("name");
+  if (name_item) {
+    name = identifier(e, "name", *name_item);
+    e.name = "contact " + name;
+  }
+  m.checkKeys(e, kContactKeys);
+  m.require(e, "name");
+  claimConstraintName(e, name, name_item->line);
+  const Item type_item = m.require(e, "type");
+  const std::string type = text(e, "type", type_item);
+  if (type != "point_on_ellipsoid")
+    fail(e, "type", type_item.line, "unknown contact type '" + type + "' (expected point_on_ellipsoid)");
+
+  const Item ellipsoid_body_item = m.require(e, "ellipsoid_body");
+  const std::string ellipsoid_body = bodyReference(e, "ellipsoid_body", ellipsoid_body_item, true);
+
+  const Item ellipsoid_item = m.require(e, "ellipsoid");
+  const MapView em(*this, e, "ellipsoid", ellipsoid_item);
+  em.checkKeys(e, kEllipsoidKeys);
+  Ellipsoid ellipsoid;
+  ellipsoid.centre_A = vec3(e, "ellipsoid.centre_m", em.require(e, "centre_m"));
+  const Item semi_axes_item = em.require(e, "semi_axes_m");
+  ellipsoid.semi_axes = vec3(e, "ellipsoid.semi_axes_m", semi_axes_item);
+  if (ellipsoid.semi_axes.minCoeff() <= 0.0)
+    fail(e, "ellipsoid.semi_axes_m", semi_axes_item.line,
+         "must be three positive lengths, got a minimum of " + fmt(ellipsoid.semi_axes.minCoeff()));
+  const auto axes_item = em.find("axes");
+  if (axes_item) ellipsoid.axes_A = readAxes(e, "ellipsoid.axes", *axes_item);
+
+  const Item point_body_item = m.require(e, "point_body");
+  const std::string point_body = bodyReference(e, "point_body", point_body_item, true);
+  if (point_body == ellipsoid_body)
+    fail(e, "point_body", point_body_item.line, "the point and the ellipsoid are on the same body");
+  const Item point_item = m.require(e, "point");
+  const Vec3 s_B = point(builder, e, "point", point_item, point_body);
+
+  located([&] { builder.addPointOnEllipsoid(name, ellipsoid_body, ellipsoid, point_body, s_B); },
+          {{"ellipsoid body", "ellipsoid_body", ellipsoid_body_item.line},
+           {"point body", "point_body", point_body_item.line},
+           {"semi_axes", "ellipsoid.semi_axes_m", semi_axes_item.line},
+           {"axes", "ellipsoid.axes", axes_item ? axes_item->line : ellipsoid_item.line},
+           {"point", "point", point_item.line}},
+          item.line);
+}
+
+}  // namespace
+
+namespace {
+
+/// Counts the documents of a YAML stream and remembers where the second one starts.
+///
+/// yaml-cpp 0.7's YAML::LoadAll loops forever, allocating, on some malformed streams (a
+/// document that starts with ',': jbeder/yaml-cpp#1040, fixed upstream in 2024 by #1319),
+/// so the reader loads the first document with YAML::Load and asks at most twice for a
+/// next document here.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  YAML::Mark second_start = YAML::Mark::null_mark();
+
+  void OnDocumentStart(const YAML::Mark&) override { ++documents; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    note(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& mark) {
+    if (documents == 2 && second_start.is_null()) second_start = mark;
+  }
+};
+
+/// 1-based line of the first line that is not blank, a comment, a directive or a document
+/// marker; 0 if there is none.
+int firstContentLine(const std::string& yaml) {
+  std::istringstream in(yaml);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const std::string_view rest = std::string_view(line).substr(first);
+    if (rest.front() == '#' || rest.front() == '%') continue;
+    if (rest == "---" || rest == "..." || rest.starts_with("--- #")) continue;
+    return n;
+  }
+  return 0;
+}
+
+YAML::Node loadSingleDocument(const std::string& yaml, const std::string& source_name) {
+  const Element file{"model file"};
+  YAML::Node root;
+  int documents = 0;
+  YAML::Mark second_start = YAML::Mark::null_mark();
+  try {
+    root = YAML::Load(yaml);
+    std::istringstream stream(yaml);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    }
+    documents = counter.documents;
+    second_start = counter.second_start;
+  } catch (const YAML::ParserException& error) {
+    const int line = error.mark.is_null() ? 1 : error.mark.line + 1;
+    const std::string column =
+        error.mark.is_null() ? std::string() : " (column " + std::to_string(error.mark.column + 1) + ")";
+    throw ModelError(file.name, "", "YAML syntax error: " + error.msg + column).at(source_name, line);
+  }
+  if (root.IsNull()) {
+    const int line = firstContentLine(yaml);
+    if (line == 0) throw ModelError(file.name, "", "the file holds no model (it is empty or only comments)").at(source_name, 1);
+    throw ModelError(file.name, "",
+                     "the file holds no model: YAML reads an empty document, the content from this line on is not a "
+                     "map of keys (a character out of place?)")
+        .at(source_name, line);
+  }
+  // A root that is not a map is reported by the reader, at the root's line.
+  if (root.IsMap() && documents > 1)
+    throw ModelError(file.name, "",
+                     "a second YAML document starts here, but a model file holds one (a stray '---', '...' or "
+                     "'%' line above?)")
+        .at(source_name, second_start.is_null() ? 1 : second_start.line + 1);
+  return root;
+}
+
+}  // namespace
+
+Model readModelString(const std::string& yaml, const std::string& source_name) {
+  try {
+    return Reader(source_name).read(loadSingleDocument(yaml, source_name));
+  } catch (const ModelError& error) {
+    if (error.file().empty()) throw error.at(source_name, 0);
+    throw;
+  } catch (const YAML::Exception& error) {
+    const int line = error.mark.is_null() ? 0 : error.mark.line + 1;
+    throw ModelError("model file", "", "YAML error: " + error.msg).at(source_name, line);
+  } catch (const std::exception& error) {
+    throw ModelError("model file", "",
+                     std::string("internal error while reading the model (please report): ") + error.what())
+        .at(source_name, 0);
+  }
+}
+
+Model readModelFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError("model file", "", "cannot open the file").at(path, 0);
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) throw ModelError("model file", "", "cannot read the file").at(path, 0);
+  return readModelString(contents.str(), path);
+}
+
+}  // namespace girdle
