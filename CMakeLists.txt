@@ -30,7 +30,7 @@ target_include_directories(girdle_suitesparse SYSTEM INTERFACE ${CHOLMOD_INCLUDE
 target_link_libraries(girdle_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 # One library; each folder contributes its sources (one concept per file).
-set(GIRDLE_CORE_DIRS multibody geometry muscles optim io)
+set(GIRDLE_CORE_DIRS multibody geometry muscles optim io motion)
 set(GIRDLE_SOURCES "")
 foreach(dir ${GIRDLE_CORE_DIRS})
   file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -58,7 +58,7 @@ target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT)
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

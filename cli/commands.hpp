@@ -12,5 +12,6 @@ void registerAction(CLI::App* subcommand, std::function<int()> action);
 int runSelected(CLI::App& app);
 
 void addModelCommands(CLI::App& app);
+void addMotionCommands(CLI::App&);
 
 }  // namespace girdle::cli

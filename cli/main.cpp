@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("girdle ") + GIRDLE_VERSION);
   app.require_subcommand(1);
   girdle::cli::addModelCommands(app);
+  girdle::cli::addMotionCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

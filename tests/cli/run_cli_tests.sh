@@ -45,4 +45,23 @@ grep -q "line $line" "$tmp/err.txt" || fail "bad model: error does not give line
 "$girdle" model check "$tmp/none.yaml" 2>/dev/null
 [ $? -eq 2 ] || fail "missing model file should exit with 2"
 
+# The default abduction: generated, written, read back with the same frames and residuals.
+if "$girdle" motion abduction --out "$tmp/abd.sto" >"$tmp/gen.txt"; then
+  "$girdle" motion check "$tmp/abd.sto" >"$tmp/chk.txt" || fail "motion check of the written abduction"
+  grep -q "frames *141" "$tmp/chk.txt" || fail "abduction should have 141 frames: $(grep frames "$tmp/chk.txt")"
+  grep -q "ok 141" "$tmp/chk.txt" || fail "every abduction frame should be ok"
+  python3 - "$tmp/chk.txt" <<'PY' || fail "abduction residuals too large"
+import re, sys
+t = open(sys.argv[1]).read()
+phi = float(re.search(r"max \|Phi\| +([0-9.eE+-]+)", t).group(1))
+assert phi < 1e-9, phi
+PY
+else
+  fail "motion abduction exited non-zero"
+fi
+# A motion file with a NaN is reported with its row, not crashed on.
+awk 'NR==1,/endheader/ {print; next} {if (!done) {$2="nan"; done=1}; print}' OFS='\t' "$tmp/abd.sto" >"$tmp/nan.sto"
+"$girdle" motion check "$tmp/nan.sto" >"$tmp/nan.txt" 2>&1
+grep -qi "nan" "$tmp/nan.txt" || fail "a NaN in a motion file is not reported: $(head -3 "$tmp/nan.txt")"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }

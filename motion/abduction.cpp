@@ -1,0 +1,217 @@
+#include "motion/abduction.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "motion/euler_angles.hpp"
+#include "motion/time_profile.hpp"
+
+namespace girdle::motion {
+
+double planeOfElevation(ElevationPlane plane) {
+  switch (plane) {
+    case ElevationPlane::coronal:
+      return 0.0;
+    case ElevationPlane::scapular:
+      return radians(35.0);
+    case ElevationPlane::flexion:
+      return radians(90.0);
+  }
+  return 0.0;
+}
+
+ElevationPlane parseElevationPlane(const std::string& text) {
+  if (text == "coronal" || text == "abduction") return ElevationPlane::coronal;
+  if (text == "scapular") return ElevationPlane::scapular;
+  if (text == "flexion" || text == "sagittal") return ElevationPlane::flexion;
+  throw MotionError("unknown plane of elevation '" + text + "' (coronal, scapular or flexion)");
+}
+
+Eigen::VectorXd shoulderWeights(const ShoulderKinematics& sk, const ShoulderWeights& w) {
+  const Model& model = sk.model();
+  const ShoulderBodies& b = sk.bodies();
+  Eigen::VectorXd out = defaultKinematicWeights(model);
+  for (int i = 0; i < model.bodyCount(); ++i) out.segment<3>(6 * i).setConstant(w.translation);
+  const double inf = std::numeric_limits<double>::infinity();
+  out.segment<3>(6 * b.clavicle + 3) = w.hold_clavicle ? Vec3::Constant(inf) : w.clavicle;
+  out.segment<3>(6 * b.scapula + 3) = w.scapula;
+  out.segment<3>(6 * b.humerus + 3).setConstant(inf);
+  out.segment<3>(6 * b.ulna + 3).setConstant(w.forearm);
+  out.segment<3>(6 * b.radius + 3).setConstant(w.forearm);
+  return out;
+}
+
+std::vector<PointMass> handLoads(const Model& model, const HandLoadOptions& o) {
+  if (o.mass_kg == 0.0) return {};
+  if (!(o.mass_kg > 0.0) || !std::isfinite(o.mass_kg))
+    throw MotionError("hand mass must be a non-negative number of kg, got " + std::to_string(o.mass_kg));
+  PointMass m;
+  m.mass_kg = o.mass_kg;
+  if (o.point_B) {
+    m.p_B = *o.point_B;
+  } else {
+    const auto rs = model.findLandmark("Radius", "RS");
+    if (!rs) throw MotionError("model '" + model.name() + "' has no landmark Radius/RS to place the hand load at");
+    m.p_B = model.landmarks()[*rs].p_BL_B + Vec3(0.0, -0.07, 0.0);
+  }
+  return {m};
+}
+
+Eigen::VectorXd frameTimes(double duration_s, double rate_hz) {
+  if (!(duration_s > 0.0) || !(rate_hz > 0.0) || !std::isfinite(duration_s) || !std::isfinite(rate_hz))
+    throw MotionError("duration and rate must be positive (got " + std::to_string(duration_s) + " s, " +
+                      std::to_string(rate_hz) + " Hz)");
+  const long n = std::lround(duration_s * rate_hz) + 1;
+  if (n < 2 || n > 10'000'000) throw MotionError("duration × rate gives " + std::to_string(n) + " frames");
+  Eigen::VectorXd t(n);
+  for (long k = 0; k < n; ++k) t[k] = static_cast<double>(k) / rate_hz;
+  return t;
+}
+
+// ---------------------------------------------------------------- abduction
+
+AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOptions& o) : sk_(&sk), o_(o) {
+  if (!(o.duration_s > 0.0)) throw MotionError("abduction: the duration must be positive");
+  if (!std::isfinite(o.start_deg) || !std::isfinite(o.end_deg) || o.start_deg < 1.0 || o.end_deg < 1.0 ||
+      o.start_deg > 179.0 || o.end_deg > 179.0)
+    throw MotionError("abduction: humeral elevation must stay within 1° to 179° (the Y-Z-Y angles are singular at 0 "
+                      "and 180°), got " + std::to_string(o.start_deg) + "° to " + std::to_string(o.end_deg) + "°");
+  const AngleVector& ref = sk.referenceAngles();
+  plane_ = o.plane_deg ? radians(*o.plane_deg) : planeOfElevation(o.plane);
+  axial_ = ref[kHumerusPlane] + ref[kHumerusAxial] - plane_ + radians(o.humerus_axial_offset_deg);
+  elbow_ = o.elbow_deg ? radians(*o.elbow_deg) : ref[kElbowFlexion];
+  forearm_ = o.forearm_deg ? radians(*o.forearm_deg) : ref[kForearmRotation];
+  hz_ref_ = ref[kHumerusElevation];
+  g_rest_ = deGrootBrand2001(0.0, hz_ref_, o.rest);
+}
+
+AngleVector AbductionPath::girdleChange(double elevation) const {
+  const GirdleAngles g = deGrootBrand2001(plane_, elevation, o_.rest);
+  AngleVector d = AngleVector::Zero();
+  d.segment<3>(kClavicleProtraction) = g.clavicle - g_rest_.clavicle;
+  d.segment<3>(kScapulaProtraction) = g.scapula - g_rest_.scapula;
+  return d;
+}
+
+void AbductionPath::angles(double t, AngleVector& a, AngleVector& da, AngleVector& dda) const {
+  const ProfileValue s = minimumJerk(t / o_.duration_s);
+  const double range = radians(o_.end_deg - o_.start_deg);
+  const double hz = radians(o_.start_deg) + range * s.value;
+  const double dhz = range * s.rate / o_.duration_s;
+  const double ddhz = range * s.acceleration / (o_.duration_s * o_.duration_s);
+
+  a = sk_->referenceAngles() + girdleChange(hz);
+  a[kHumerusPlane] = plane_;
+  a[kHumerusElevation] = hz;
+  a[kHumerusAxial] = axial_;
+  a[kElbowFlexion] = elbow_;
+  a[kForearmRotation] = forearm_;
+
+  // The regression is linear in Hz: the girdle rates are its slopes times Ḣz.
+  const RhythmSlopes k = deGrootBrand2001Slopes();
+  da = AngleVector::Zero();
+  dda = AngleVector::Zero();
+  da.segment<3>(kClavicleProtraction) = k.clavicle_d_elevation * dhz;
+  da.segment<3>(kScapulaProtraction) = k.scapula_d_elevation * dhz;
+  da[kHumerusElevation] = dhz;
+  dda.segment<3>(kClavicleProtraction) = k.clavicle_d_elevation * ddhz;
+  dda.segment<3>(kScapulaProtraction) = k.scapula_d_elevation * ddhz;
+  dda[kHumerusElevation] = ddhz;
+}
+
+PrescribedFrame AbductionPath::operator()(double t) const {
+  AngleVector a, da, dda;
+  angles(t, a, da, dda);
+  PrescribedFrame f;
+  f.q = sk_->pose(a);
+  sk_->bodyRates(a, da, dda, f.v, f.vdot);
+  return f;
+}
+
+namespace {
+
+void measureAngles(const ShoulderKinematics& sk, Motion& m) {
+  m.angles.resize(kJointAngleCount, m.frames());
+  for (int k = 0; k < m.frames(); ++k) m.angles.col(k) = sk.angles(m.q.col(k));
+}
+
+}  // namespace
+
+Motion generateAbduction(const Model& model, const AbductionOptions& o) {
+  const ShoulderKinematics sk(model);
+  const AbductionPath path(sk, o);
+  const Eigen::VectorXd times = frameTimes(o.duration_s, o.rate_hz);
+  Motion m;
+  m.loads = handLoads(model, o.load);
+  computeMotion(model, [&path](double t) { return path(t); }, times, shoulderWeights(sk, o.weights), o.kinematics, m);
+  measureAngles(sk, m);
+  std::ostringstream d;
+  d << "girdle motion abduction: humeral elevation " << o.start_deg << " to " << o.end_deg << " deg (minimum jerk) in "
+    << o.duration_s << " s at " << o.rate_hz << " Hz, plane of elevation " << degrees(planeOfElevation(o.plane))
+    << " deg";
+  if (o.plane_deg) d << " (given " << *o.plane_deg << " deg)";
+  d << ", clavicle and scapula by de Groot & Brand 2001 relative to the reference pose";
+  if (o.load.mass_kg > 0) d << ", hand mass " << o.load.mass_kg << " kg";
+  m.description = d.str();
+  return m;
+}
+
+// ---------------------------------------------------------------- shrug
+
+ShrugPath::ShrugPath(const ShoulderKinematics& sk, const ShrugOptions& o) : sk_(&sk), o_(o) {
+  if (!(o.duration_s > 0.0)) throw MotionError("shrug: the duration must be positive");
+  if (!(o.rise_fraction > 0.0 && o.rise_fraction <= 0.5))
+    throw MotionError("shrug: rise_fraction must be in (0, 0.5], got " + std::to_string(o.rise_fraction));
+  base_ = sk.referenceAngles();
+  if (o.arm_elevation_deg) {
+    if (!(*o.arm_elevation_deg >= 1.0 && *o.arm_elevation_deg <= 179.0))
+      throw MotionError("shrug: arm elevation must be within 1° to 179°");
+    const double axial = base_[kHumerusPlane] + base_[kHumerusAxial];
+    base_[kHumerusPlane] = 0.0;
+    base_[kHumerusElevation] = radians(*o.arm_elevation_deg);
+    base_[kHumerusAxial] = axial;
+  }
+  if (o.elbow_deg) base_[kElbowFlexion] = radians(*o.elbow_deg);
+  if (o.forearm_deg) base_[kForearmRotation] = radians(*o.forearm_deg);
+  rise_s_ = o.rise_fraction * o.duration_s;
+}
+
+void ShrugPath::angles(double t, AngleVector& a, AngleVector& da, AngleVector& dda) const {
+  SmoothProfile p(0.0);
+  p.rampTo(radians(o_.elevation_deg), rise_s_).hold(o_.duration_s - 2.0 * rise_s_).rampTo(0.0, rise_s_);
+  const ProfileValue e = p.at(t);
+  a = base_;
+  a[kClavicleElevation] += e.value;
+  da = AngleVector::Zero();
+  dda = AngleVector::Zero();
+  da[kClavicleElevation] = e.rate;
+  dda[kClavicleElevation] = e.acceleration;
+}
+
+PrescribedFrame ShrugPath::operator()(double t) const {
+  AngleVector a, da, dda;
+  angles(t, a, da, dda);
+  PrescribedFrame f;
+  f.q = sk_->pose(a);
+  sk_->bodyRates(a, da, dda, f.v, f.vdot);
+  return f;
+}
+
+Motion generateShrug(const Model& model, const ShrugOptions& o) {
+  const ShoulderKinematics sk(model);
+  const ShrugPath path(sk, o);
+  const Eigen::VectorXd times = frameTimes(o.duration_s, o.rate_hz);
+  Motion m;
+  m.loads = handLoads(model, o.load);
+  computeMotion(model, [&path](double t) { return path(t); }, times, shoulderWeights(sk, o.weights), o.kinematics, m);
+  measureAngles(sk, m);
+  std::ostringstream d;
+  d << "girdle motion shrug: clavicle elevation +" << o.elevation_deg << " deg and back (minimum jerk ramps of "
+    << o.rise_fraction * o.duration_s << " s) in " << o.duration_s << " s at " << o.rate_hz << " Hz, arm still";
+  if (o.load.mass_kg > 0) d << ", hand mass " << o.load.mass_kg << " kg";
+  m.description = d.str();
+  return m;
+}
+
+}  // namespace girdle::motion

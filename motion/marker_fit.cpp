@@ -1,0 +1,121 @@
+#include "motion/marker_fit.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "multibody/assembly.hpp"
+#include "multibody/kinematic_analysis.hpp"
+
+namespace girdle::motion {
+
+std::vector<ModelMarker> defaultModelMarkers(const Model& model) {
+  struct Entry {
+    const char* marker;
+    const char* body;
+    const char* landmark;
+  };
+  static const Entry table[] = {{"IJ", "Thorax", "IJ"},  {"SC", "Clavicle", "SC"}, {"AC", "Scapula", "AC"},
+                                {"TS", "Scapula", "TS"}, {"AI", "Scapula", "AI"},  {"GH", "Humerus", "GH"},
+                                {"US", "Ulna", "US"},    {"RS", "Radius", "RS"},   {"EJC", "Humerus", "HUC"},
+                                {"HUC", "Humerus", "HUC"}, {"EL_EM", "Humerus", "HUC"}};
+  std::vector<ModelMarker> out;
+  for (const Entry& e : table) {
+    const auto body = model.findBody(e.body);
+    const auto lm = model.findLandmark(e.body, e.landmark);
+    if (body && lm) out.push_back({e.marker, *body, model.landmarks()[*lm].p_BL_B, 1.0});
+  }
+  return out;
+}
+
+MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<ModelMarker>& markers,
+                           const Eigen::VectorXd& targets, const Eigen::VectorXd& q_start,
+                           const MarkerFitOptions& o) {
+  const int nv = model.velocityCoordinateCount();
+  const int nc = model.velocityConstraintCount();
+  const int nm = static_cast<int>(markers.size());
+  MarkerFitResult out;
+  out.q = q_start;
+  normaliseEulerParameters(model, out.q);
+  const Eigen::VectorXd D = defaultKinematicWeights(model);
+  Eigen::MatrixXd K(nv + nc, nv + nc);
+  Eigen::VectorXd rhs(nv + nc), phi;
+  int present = 0;
+  for (int m = 0; m < nm; ++m)
+    if (targets.segment<3>(3 * m).allFinite() && markers[m].weight > 0.0) ++present;
+  if (present == 0) {
+    out.message = "no marker with a position and a positive weight";
+    out.max_residual_m = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  double step = std::numeric_limits<double>::infinity();
+  for (int it = 0;; ++it) {
+    setPositions(model, ws, out.q);
+    constraintResiduals(model, ws, phi);
+    out.max_residual_m = phi.size() ? phi.cwiseAbs().maxCoeff() : 0.0;
+    out.iterations = it;
+    if (step <= o.step_tolerance && out.max_residual_m <= o.constraint_tolerance_m) {
+      out.converged = true;
+      break;
+    }
+    if (it == o.max_iterations || !std::isfinite(out.max_residual_m)) break;
+    constraintJacobian(model, ws);
+    K.setZero();
+    rhs.setZero();
+    for (int m = 0; m < nm; ++m) {
+      const Vec3 x = targets.segment<3>(3 * m);
+      if (!x.allFinite() || markers[m].weight <= 0.0) continue;
+      const BodyFrame& f = ws.frames[static_cast<std::size_t>(markers[m].body)];
+      const Vec3 e = f.pointToGlobal(markers[m].p_B) - x;
+      Eigen::Matrix<double, 3, 6> J;
+      J.leftCols<3>().setIdentity();
+      J.rightCols<3>() = -f.R_GB * skew(markers[m].p_B);
+      const int c = 6 * markers[m].body;
+      K.block<6, 6>(c, c) += markers[m].weight * J.transpose() * J;
+      rhs.segment<6>(c) -= markers[m].weight * J.transpose() * e;
+    }
+    for (int j = 0; j < nv; ++j) K(j, j) += o.damping * D[j];
+    const Eigen::MatrixXd Jc(ws.jacobian);
+    K.topRightCorner(nv, nc) = Jc.transpose();
+    K.bottomLeftCorner(nc, nv) = Jc;
+    rhs.tail(nc) = -phi;
+    Eigen::VectorXd delta = Eigen::PartialPivLU<Eigen::MatrixXd>(K).solve(rhs).head(nv);
+    if (!delta.allFinite()) {
+      out.message = "singular marker-fit system";
+      break;
+    }
+    // Newton decrement: the decrease of the objective the step promises. Directions the
+    // markers cannot see (curvature μD only) carry round-off steps that never vanish; the
+    // decrement weighs them by their tiny curvature and so ignores them.
+    const double decrement = delta.dot(K.topLeftCorner(nv, nv) * delta);
+    if (decrement <= o.decrement_tolerance && out.max_residual_m <= o.constraint_tolerance_m) {
+      out.converged = true;
+      break;
+    }
+    double scale = 1.0;
+    for (int i = 0; i < model.bodyCount(); ++i) {
+      scale = std::min(scale, 0.05 / std::max(0.05, delta.segment<3>(6 * i).norm()));
+      scale = std::min(scale, 0.2 / std::max(0.2, delta.segment<3>(6 * i + 3).norm()));
+    }
+    delta *= scale;
+    step = delta.cwiseAbs().maxCoeff();
+    integratePositions(model, out.q, delta);
+  }
+  if (!out.converged && out.message.empty()) {
+    std::ostringstream m;
+    m << "the marker fit did not converge in " << out.iterations << " iterations (last step " << step
+      << ", max constraint residual " << out.max_residual_m << " m)";
+    out.message = m.str();
+  }
+  setPositions(model, ws, out.q);
+  out.error_m = Eigen::VectorXd::Constant(nm, std::numeric_limits<double>::quiet_NaN());
+  for (int m = 0; m < nm; ++m) {
+    const Vec3 x = targets.segment<3>(3 * m);
+    if (x.allFinite())
+      out.error_m[m] = (ws.frames[static_cast<std::size_t>(markers[m].body)].pointToGlobal(markers[m].p_B) - x).norm();
+  }
+  return out;
+}
+
+}  // namespace girdle::motion

@@ -1,0 +1,440 @@
+#include "motion/measured_input.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "io/storage.hpp"
+
+namespace girdle::motion {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kSpace = " \t\r\n\f\v";
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(kSpace);
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(kSpace) - b + 1);
+}
+
+std::string unquote(std::string s) {
+  s = trim(s);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
+  return s;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string extension(const std::string& path) {
+  const auto slash = path.find_last_of("/\\");
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  return lower(path.substr(dot));
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::vector<std::string> splitWhitespace(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+/// Fields separated by `sep`, each trimmed (empty fields kept).
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t e = s.find(sep, i);
+    out.push_back(trim(s.substr(i, e == std::string::npos ? std::string::npos : e - i)));
+    if (e == std::string::npos) break;
+    i = e + 1;
+  }
+  return out;
+}
+
+std::string fmt(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+enum class Token { ok, empty, nan, infinite, not_a_number };
+
+Token parseToken(const std::string& raw, double& x) {
+  const std::string tok = unquote(raw);
+  if (tok.empty()) return Token::empty;
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  if (*b == '+') ++b;
+  const auto r = std::from_chars(b, e, x, std::chars_format::general);
+  if (r.ec == std::errc::result_out_of_range) {
+    x = std::strtod(tok.c_str(), nullptr);
+  } else if (r.ec != std::errc() || r.ptr != e) {
+    // from_chars reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as well
+    // if they start with nan.
+    if (lower(tok).find("nan") != std::string::npos) return Token::nan;
+    return Token::not_a_number;
+  }
+  if (std::isnan(x)) return Token::nan;
+  if (std::isinf(x)) return Token::infinite;
+  return Token::ok;
+}
+
+const char* describe(Token t) {
+  switch (t) {
+    case Token::empty:
+      return "is empty";
+    case Token::nan:
+      return "is NaN";
+    case Token::infinite:
+      return "is infinite";
+    case Token::not_a_number:
+      return "is not a number";
+    case Token::ok:
+      break;
+  }
+  return "";
+}
+
+/// Collects rows by the rules of the header comment.
+class Collector {
+ public:
+  Collector(std::string source, std::vector<std::string> columns)
+      : source_(std::move(source)), columns_(std::move(columns)) {}
+
+  /// One data row: its time token and its value tokens (one per column); `count_problem`
+  /// non-empty means the row's value count is wrong.
+  void row(int line, const std::string& time_token, const std::vector<std::string>& values,
+           const std::string& count_problem = {}) {
+    const int data_row = ++rows_seen_;
+    double t = 0.0;
+    const Token tt = parseToken(time_token, t);
+    const std::string at = source_ + " line " + std::to_string(line) + " (data row " + std::to_string(data_row);
+    if (tt != Token::ok) {
+      issues_.push_back({-1, data_row, kNaN, "time",
+                         at + "), column 'time': '" + unquote(time_token) + "' " + describe(tt) +
+                             ": the row cannot be placed in time and is not used as a frame"});
+      return;
+    }
+    if (!time_.empty() && !(t > time_.back())) {
+      issues_.push_back({-1, data_row, t, "time",
+                         at + "), column 'time': time " + fmt(t) + " s is not after " + fmt(time_.back()) +
+                             " s of data row " + std::to_string(data_rows_.back()) +
+                             " (time must increase): the row is not used as a frame"});
+      return;
+    }
+    const int frame = static_cast<int>(time_.size());
+    const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + fmt(t) + " s)";
+    std::vector<double> v(columns_.size(), kNaN);
+    if (!count_problem.empty()) {
+      issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
+    } else {
+      for (std::size_t c = 0; c < columns_.size(); ++c) {
+        const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
+        if (k != Token::ok) {
+          v[c] = kNaN;
+          const std::string shown = c < values.size() ? unquote(values[c]) : std::string();
+          issues_.push_back({frame, data_row, t, columns_[c],
+                             where + ", column '" + columns_[c] + "': " +
+                                 (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)
+                                                                     : "'" + shown + "' " + describe(k)) +
+                                 ": treated as missing"});
+        }
+      }
+    }
+    time_.push_back(t);
+    rows_.push_back(std::move(v));
+    data_rows_.push_back(data_row);
+    lines_.push_back(line);
+  }
+
+  void finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::vector<int>& data_rows, std::vector<int>& lines,
+              std::vector<FrameIssue>& issues) {
+    const int n = static_cast<int>(time_.size());
+    time = Eigen::Map<const Eigen::VectorXd>(time_.data(), n);
+    values.resize(n, static_cast<Eigen::Index>(columns_.size()));
+    for (int r = 0; r < n; ++r)
+      for (std::size_t c = 0; c < columns_.size(); ++c) values(r, static_cast<Eigen::Index>(c)) = rows_[r][c];
+    data_rows = data_rows_;
+    lines = lines_;
+    issues.insert(issues.end(), issues_.begin(), issues_.end());
+  }
+
+ private:
+  std::string source_;
+  std::vector<std::string> columns_;
+  int rows_seen_ = 0;
+  std::vector<double> time_;
+  std::vector<std::vector<double>> rows_;
+  std::vector<int> data_rows_, lines_;
+  std::vector<FrameIssue> issues_;
+};
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MotionError(path + ": cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool isTimeLabel(const std::string& label) {
+  const std::string l = lower(unquote(label));
+  return l == "time" || l == "t" || l.rfind("time ", 0) == 0 || l.rfind("time(", 0) == 0 || l.rfind("time_", 0) == 0 ||
+         l.rfind("time[", 0) == 0;
+}
+
+char csvDelimiter(const std::string& label_line) {
+  for (char c : {',', ';', '\t'})
+    if (label_line.find(c) != std::string::npos) return c;
+  return ',';
+}
+
+/// First non-empty, non-comment line at or after `from`.
+int nextContentLine(const std::vector<std::string>& lines, int from) {
+  for (int i = from; i < static_cast<int>(lines.size()); ++i) {
+    const std::string t = trim(lines[i]);
+    if (!t.empty() && t[0] != '#') return i;
+  }
+  return -1;
+}
+
+// ------------------------------------------------------------------ angle tables
+
+SampledTable readStorageLike(const std::vector<std::string>& lines, const std::string& source) {
+  int end = -1;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    if (lower(unquote(lines[i])) == "endheader") {
+      end = i;
+      break;
+    }
+  if (end < 0) throw MotionError(source + ": no 'endheader' line (not an OpenSim .mot/.sto table)");
+  int label_line = end + 1;
+  while (label_line < static_cast<int>(lines.size()) && trim(lines[label_line]).empty()) ++label_line;
+  if (label_line >= static_cast<int>(lines.size())) throw MotionError(source + ": no column labels after 'endheader'");
+  std::string header;
+  for (int i = 0; i <= label_line; ++i) header += lines[i] + "\n";
+  const Table t = readStorageString(header, source);  // header and labels only: StorageError if malformed
+  SampledTable out;
+  out.source = source;
+  out.in_degrees = t.in_degrees;
+  out.warnings = t.warnings;
+  const bool time_inserted = std::any_of(t.warnings.begin(), t.warnings.end(), [](const std::string& w) {
+    return w.find("no time column") != std::string::npos;
+  });
+  if (time_inserted)
+    throw MotionError(source + " line " + std::to_string(label_line + 1) + ": the first column must be 'time' (got '" +
+                      t.labels[1] + "')");
+  out.warnings.erase(std::remove_if(out.warnings.begin(), out.warnings.end(),
+                                    [](const std::string& w) { return w.find(" rows, the file has ") != std::string::npos; }),
+                     out.warnings.end());
+  out.columns.assign(t.labels.begin() + 1, t.labels.end());
+  Collector rows(source, out.columns);
+  const std::size_t expected = t.labels.size();
+  for (int i = label_line + 1; i < static_cast<int>(lines.size()); ++i) {
+    const auto tok = splitWhitespace(lines[i]);
+    if (tok.empty()) continue;
+    std::string problem;
+    if (tok.size() != expected)
+      problem = "the row has " + std::to_string(tok.size()) + " values for " + std::to_string(expected) + " columns";
+    rows.row(i + 1, tok[0], std::vector<std::string>(tok.begin() + 1, tok.end()), problem);
+  }
+  rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
+  return out;
+}
+
+SampledTable readCsvTable(const std::vector<std::string>& lines, const std::string& source) {
+  const int li = nextContentLine(lines, 0);
+  if (li < 0) throw MotionError(source + ": empty file (no label line)");
+  const char sep = csvDelimiter(lines[li]);
+  std::vector<std::string> labels = splitOn(lines[li], sep);
+  for (auto& l : labels) l = unquote(l);
+  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+  if (labels.empty() || !isTimeLabel(labels[0]))
+    throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time (labelled 'time'), got '" +
+                      (labels.empty() ? std::string() : labels[0]) + "'");
+  for (std::size_t c = 1; c < labels.size(); ++c)
+    if (labels[c].empty())
+      throw MotionError(source + " line " + std::to_string(li + 1) + ": column " + std::to_string(c + 1) + " has no label");
+  SampledTable out;
+  out.source = source;
+  out.columns.assign(labels.begin() + 1, labels.end());
+  Collector rows(source, out.columns);
+  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
+    const std::string t = trim(lines[i]);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> f = splitOn(lines[i], sep);
+    while (f.size() > labels.size() && f.back().empty()) f.pop_back();
+    std::string problem;
+    if (f.size() != labels.size())
+      problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(labels.size()) + " columns";
+    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
+  }
+  rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
+  return out;
+}
+
+}  // namespace
+
+SampledTable readAngleText(const std::string& text, const std::string& source, const AngleReadOptions& options) {
+  const auto lines = splitLines(text);
+  if (extension(source) == ".csv") {
+    SampledTable t = readCsvTable(lines, source);
+    t.in_degrees = options.csv_in_degrees;
+    return t;
+  }
+  return readStorageLike(lines, source);
+}
+
+SampledTable readAngleFile(const std::string& path, const AngleReadOptions& options) {
+  return readAngleText(readText(path), path, options);
+}
+
+// ------------------------------------------------------------------ markers
+
+namespace {
+
+double unitScale(const std::string& units, const std::string& source) {
+  const std::string u = lower(trim(units));
+  if (u == "mm" || u == "millimeters" || u == "millimetres") return 1e-3;
+  if (u == "cm") return 1e-2;
+  if (u == "m" || u == "meters" || u == "metres") return 1.0;
+  throw MotionError(source + ": unknown units '" + units + "' (mm, cm or m)");
+}
+
+void scaleAndFinish(MarkerTable& out, Collector& rows, double scale) {
+  Eigen::MatrixXd v;
+  rows.finish(out.time, v, out.data_rows, out.lines, out.issues);
+  out.xyz = v * scale;
+}
+
+MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& source) {
+  if (lines.size() < 5) throw MotionError(source + ": a .trc file needs 5 header lines, it has " + std::to_string(lines.size()));
+  const auto keys = splitOn(lines[1], '\t');
+  const auto vals = splitOn(lines[2], '\t');
+  std::map<std::string, std::string> header;
+  for (std::size_t i = 0; i < keys.size() && i < vals.size(); ++i)
+    if (!keys[i].empty()) header[lower(keys[i])] = vals[i];
+  const auto units = header.find("units");
+  if (units == header.end()) throw MotionError(source + " line 2: no 'Units' entry in the .trc header");
+  const double scale = unitScale(units->second, source + " line 3");
+
+  const auto names_line = splitOn(lines[3], '\t');
+  if (names_line.size() < 2 || lower(names_line[0]).rfind("frame", 0) != 0 || lower(names_line[1]) != "time")
+    throw MotionError(source + " line 4: expected 'Frame#', 'Time' and the marker names");
+  MarkerTable out;
+  out.source = source;
+  for (std::size_t i = 2; i < names_line.size(); ++i)
+    if (!names_line[i].empty()) out.markers.push_back(names_line[i]);
+  if (out.markers.empty()) throw MotionError(source + " line 4: no marker names");
+  if (const auto nm = header.find("nummarkers"); nm != header.end() && nm->second != std::to_string(out.markers.size()))
+    out.warnings.push_back(source + ": the header says NumMarkers " + nm->second + ", line 4 names " +
+                           std::to_string(out.markers.size()));
+  std::vector<std::string> columns;
+  for (const auto& m : out.markers)
+    for (const char* a : {"_x", "_y", "_z"}) columns.push_back(m + a);
+  Collector rows(source, columns);
+  for (int i = 5; i < static_cast<int>(lines.size()); ++i) {
+    if (trim(lines[i]).empty()) continue;
+    std::vector<std::string> f =
+        lines[i].find('\t') != std::string::npos ? splitOn(lines[i], '\t') : splitWhitespace(lines[i]);
+    while (f.size() > columns.size() + 2 && f.back().empty()) f.pop_back();
+    std::string problem;
+    if (f.size() < 2)
+      problem = "the row has no time";
+    else if (f.size() > columns.size() + 2)
+      problem = "the row has " + std::to_string(f.size() - 2) + " coordinates for " + std::to_string(out.markers.size()) +
+                " markers";
+    const std::string time_token = f.size() >= 2 ? f[1] : std::string();
+    std::vector<std::string> values(f.size() > 2 ? f.begin() + 2 : f.end(), f.end());
+    values.resize(columns.size());  // trailing missing markers are empty fields
+    rows.row(i + 1, time_token, values, problem);
+  }
+  scaleAndFinish(out, rows, scale);
+  return out;
+}
+
+MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::string& source, double scale) {
+  const int li = nextContentLine(lines, 0);
+  if (li < 0) throw MotionError(source + ": empty file (no label line)");
+  const char sep = csvDelimiter(lines[li]);
+  std::vector<std::string> labels = splitOn(lines[li], sep);
+  for (auto& l : labels) l = unquote(l);
+  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+  if (labels.empty() || !isTimeLabel(labels[0]))
+    throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time");
+  MarkerTable out;
+  out.source = source;
+  // Columns come in x, y, z triples of one marker.
+  if ((labels.size() - 1) % 3 != 0)
+    throw MotionError(source + " line " + std::to_string(li + 1) + ": " + std::to_string(labels.size() - 1) +
+                      " coordinate columns is not a multiple of 3 (x, y, z per marker)");
+  for (std::size_t c = 1; c < labels.size(); c += 3) {
+    std::string name;
+    for (int a = 0; a < 3; ++a) {
+      const std::string& l = labels[c + static_cast<std::size_t>(a)];
+      const std::string low = lower(l);
+      const char axis = "xyz"[a];
+      const bool ok = low.size() > 2 && low.back() == axis && (low[low.size() - 2] == '_' || low[low.size() - 2] == '.');
+      if (!ok)
+        throw MotionError(source + " line " + std::to_string(li + 1) + ", column " + std::to_string(c + a + 1) + " '" + l +
+                          "': expected <marker>_" + axis + " (x, y, z columns per marker)");
+      const std::string stem = l.substr(0, l.size() - 2);
+      if (a == 0) name = stem;
+      else if (stem != name)
+        throw MotionError(source + " line " + std::to_string(li + 1) + ", column '" + l + "': expected " + name + "_" + axis);
+    }
+    out.markers.push_back(name);
+  }
+  std::vector<std::string> columns(labels.begin() + 1, labels.end());
+  Collector rows(source, columns);
+  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
+    const std::string t = trim(lines[i]);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> f = splitOn(lines[i], sep);
+    while (f.size() > labels.size() && f.back().empty()) f.pop_back();
+    std::string problem;
+    if (f.size() != labels.size())
+      problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(labels.size()) + " columns";
+    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
+  }
+  scaleAndFinish(out, rows, scale);
+  return out;
+}
+
+}  // namespace
+
+MarkerTable readMarkerText(const std::string& text, const std::string& source, const MarkerReadOptions& options) {
+  const auto lines = splitLines(text);
+  if (extension(source) == ".csv") return readMarkerCsv(lines, source, options.csv_units_to_m);
+  if (!lines.empty() && lower(trim(lines[0])).rfind("pathfiletype", 0) == 0) return readTrc(lines, source);
+  throw MotionError(source + ": not a .trc file (line 1 must start with 'PathFileType') nor a .csv file");
+}
+
+MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& options) {
+  return readMarkerText(readText(path), path, options);
+}
+
+}  // namespace girdle::motion

@@ -1,0 +1,450 @@
+#include "motion/measured_motion.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "motion/euler_angles.hpp"
+#include "motion/signal.hpp"
+#include "multibody/kinematic_analysis.hpp"
+
+namespace girdle::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+/// One smoothed, interpolated column.
+struct Smoothed {
+  CubicSpline spline;
+  std::vector<bool> valid;
+  double t_lo = 0.0, t_hi = 0.0;
+
+  /// Value and derivatives at t. Up to `margin` outside the valid range the spline's end
+  /// cubics continue it (so that central differences at the first and last valid frames see a
+  /// smooth path); further out it is held at its end value, at rest.
+  void at(double t, double margin, double& y, double& dy, double& ddy) const {
+    if (t < t_lo - margin || t > t_hi + margin) {
+      spline.evaluate(t < t_lo ? t_lo : t_hi, y, dy, ddy);
+      dy = ddy = 0.0;
+      return;
+    }
+    spline.evaluate(t, y, dy, ddy);
+  }
+};
+
+bool uniformlySampled(const Eigen::VectorXd& t, double& rate) {
+  const int n = static_cast<int>(t.size());
+  if (n < 3) return false;
+  std::vector<double> dt(static_cast<std::size_t>(n - 1));
+  for (int k = 1; k < n; ++k) dt[static_cast<std::size_t>(k - 1)] = t[k] - t[k - 1];
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  rate = 1.0 / median;
+  for (double d : dt)
+    if (std::abs(d - median) > 0.01 * median) return false;
+  return true;
+}
+
+/// Smooths column x (NaN = missing) of time t. Throws MotionError if no sample is valid.
+Smoothed smoothColumn(const Eigen::VectorXd& t, const Eigen::VectorXd& x, double cutoff_hz, bool filter,
+                      double rate, const std::string& source, const std::string& column) {
+  Smoothed s;
+  const int n = static_cast<int>(x.size());
+  s.valid.resize(static_cast<std::size_t>(n));
+  int count = 0;
+  for (int k = 0; k < n; ++k) count += (s.valid[static_cast<std::size_t>(k)] = std::isfinite(x[k])) ? 1 : 0;
+  if (count == 0) throw MotionError(source + ", column '" + column + "': no valid value in any frame");
+  Eigen::VectorXd y = fillGapsLinear(t, x, s.valid);
+  if (filter && cutoff_hz > 0.0 && n >= 3) y = butterworthLowPass(y, rate, cutoff_hz);
+  Eigen::VectorXd tk(count), yk(count);
+  for (int k = 0, j = 0; k < n; ++k)
+    if (s.valid[static_cast<std::size_t>(k)]) {
+      tk[j] = t[k];
+      yk[j++] = y[k];
+    }
+  s.spline = CubicSpline(tk, yk);
+  s.t_lo = tk[0];
+  s.t_hi = tk[count - 1];
+  return s;
+}
+
+/// Frame status from the columns used: interpolated inside a column's valid range, extrapolated outside.
+void markFrames(const Eigen::VectorXd& t, const std::vector<const Smoothed*>& cols, std::vector<FrameStatus>& status) {
+  for (int k = 0; k < t.size(); ++k)
+    for (const Smoothed* c : cols) {
+      if (c->valid[static_cast<std::size_t>(k)]) continue;
+      FrameStatus& s = status[static_cast<std::size_t>(k)];
+      const FrameStatus here = (t[k] < c->t_lo || t[k] > c->t_hi) ? FrameStatus::extrapolated : FrameStatus::interpolated;
+      if (static_cast<int>(here) > static_cast<int>(s)) s = here;
+    }
+}
+
+void unwrap(Eigen::VectorXd& x) {
+  double offset = 0.0, prev = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < x.size(); ++k) {
+    if (!std::isfinite(x[k])) continue;
+    if (std::isfinite(prev)) {
+      const double d = x[k] + offset - prev;
+      if (d > kPi) offset -= 2.0 * kPi * std::round(d / (2.0 * kPi));
+      else if (d < -kPi) offset += 2.0 * kPi * std::round(-d / (2.0 * kPi));
+    }
+    x[k] += offset;
+    prev = x[k];
+  }
+}
+
+void endIssues(const std::string& source, const std::string& column, const Smoothed& s, const Eigen::VectorXd& t,
+               std::vector<FrameIssue>& issues) {
+  const int n = static_cast<int>(t.size());
+  int first = 0, last = n - 1;
+  while (first < n && !s.valid[static_cast<std::size_t>(first)]) ++first;
+  while (last >= 0 && !s.valid[static_cast<std::size_t>(last)]) --last;
+  if (first > 0)
+    issues.push_back({0, -1, t[0], column,
+                      source + ", column '" + column + "': no valid value before frame " + std::to_string(first) +
+                          " (t = " + fmt(t[first]) + " s): frames 0 to " + std::to_string(first - 1) +
+                          " hold its first valid value (status extrapolated)"});
+  if (last < n - 1)
+    issues.push_back({last + 1, -1, t[last + 1], column,
+                      source + ", column '" + column + "': no valid value after frame " + std::to_string(last) +
+                          " (t = " + fmt(t[last]) + " s): frames " + std::to_string(last + 1) + " to " +
+                          std::to_string(n - 1) + " hold its last valid value (status extrapolated)"});
+}
+
+void mergeStatus(std::vector<FrameStatus>& into, const std::vector<FrameStatus>& from) {
+  for (std::size_t k = 0; k < into.size(); ++k)
+    if (static_cast<int>(from[k]) > static_cast<int>(into[k])) into[k] = from[k];
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ joint angles
+
+Motion motionFromJointAngles(const Model& model, const SampledTable& table, const AngleMotionOptions& o) {
+  const ShoulderKinematics sk(model);
+  const int n = static_cast<int>(table.time.size());
+  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
+  std::vector<FrameIssue> issues = table.issues;
+
+  // 1. columns
+  std::array<int, kJointAngleCount> col;
+  col.fill(-1);
+  const auto& names = jointAngleNames();
+  std::string known;
+  for (const auto& nm : names) known += (known.empty() ? "" : ", ") + nm;
+  for (int c = 0; c < static_cast<int>(table.columns.size()); ++c) {
+    const std::string l = lower(table.columns[c]);
+    const auto it = std::find(names.begin(), names.end(), l);
+    if (it == names.end()) {
+      issues.push_back({-1, -1, 0.0, table.columns[c],
+                        table.source + ", column '" + table.columns[c] + "' (column " + std::to_string(c + 2) +
+                            "): not a girdle joint angle, ignored (the angles girdle reads: " + known + ")"});
+      continue;
+    }
+    const int a = static_cast<int>(it - names.begin());
+    if (col[a] >= 0) {
+      issues.push_back({-1, -1, 0.0, table.columns[c],
+                        table.source + ", column '" + table.columns[c] + "' (column " + std::to_string(c + 2) +
+                            "): a second column for " + names[a] + ", ignored"});
+      continue;
+    }
+    col[a] = c;
+  }
+  for (int a : {kHumerusPlane, kHumerusElevation})
+    if (col[a] < 0)
+      throw MotionError(table.source + ": no column '" + names[a] +
+                        "': a joint-angle motion needs at least the humerus's plane of elevation and elevation");
+
+  // 2. smoothing
+  double rate = 0.0;
+  const bool uniform = uniformlySampled(table.time, rate);
+  if (o.cutoff_hz > 0.0 && !uniform && n >= 3)
+    issues.push_back({-1, -1, 0.0, "time",
+                      table.source + ": the sampling is not uniform (time steps differ by more than 1 %): no low-pass "
+                                     "filter applied, the angles are only interpolated by splines"});
+  const double to_rad = table.in_degrees ? kPi / 180.0 : 1.0;
+  std::array<Smoothed, kJointAngleCount> sm;
+  std::vector<const Smoothed*> used;
+  for (int a = 0; a < kJointAngleCount; ++a) {
+    if (col[a] < 0) continue;
+    Eigen::VectorXd x = table.values.col(col[a]) * to_rad;
+    unwrap(x);
+    sm[a] = smoothColumn(table.time, x, o.cutoff_hz, uniform, rate, table.source, table.columns[col[a]]);
+    used.push_back(&sm[a]);
+    endIssues(table.source, table.columns[col[a]], sm[a], table.time, issues);
+  }
+  std::vector<FrameStatus> input_status(static_cast<std::size_t>(n), FrameStatus::ok);
+  markFrames(table.time, used, input_status);
+
+  // 3. the prescribed path
+  const AngleVector ref = sk.referenceAngles();
+  const double margin = 1.5 * o.kinematics.step_s;
+  const GirdleAngles g_rest = deGrootBrand2001(0.0, ref[kHumerusElevation], o.rest);
+  const RhythmSlopes slopes = deGrootBrand2001Slopes();
+  const auto angles = [&](double t, AngleVector& a, AngleVector& da, AngleVector& dda) {
+    a = ref;
+    da.setZero();
+    dda.setZero();
+    for (int i = 0; i < kJointAngleCount; ++i)
+      if (col[i] >= 0) sm[i].at(t, margin, a[i], da[i], dda[i]);
+    const double hy = a[kHumerusPlane], hz = a[kHumerusElevation];
+    const GirdleAngles g = deGrootBrand2001(hy, hz, o.rest);
+    const Vec3 gc[2] = {g.clavicle - g_rest.clavicle, g.scapula - g_rest.scapula};
+    const Vec3 sp[2] = {slopes.clavicle_d_plane, slopes.scapula_d_plane};
+    const Vec3 se[2] = {slopes.clavicle_d_elevation, slopes.scapula_d_elevation};
+    for (int b = 0; b < 2; ++b)
+      for (int j = 0; j < 3; ++j) {
+        const int i = 3 * b + j;
+        if (col[i] >= 0) continue;
+        a[i] = ref[i] + gc[b][j];
+        da[i] = sp[b][j] * da[kHumerusPlane] + se[b][j] * da[kHumerusElevation];
+        dda[i] = sp[b][j] * dda[kHumerusPlane] + se[b][j] * dda[kHumerusElevation];
+      }
+    if (col[kHumerusAxial] < 0) {
+      a[kHumerusAxial] = ref[kHumerusPlane] + ref[kHumerusAxial] - hy;
+      da[kHumerusAxial] = -da[kHumerusPlane];
+      dda[kHumerusAxial] = -dda[kHumerusPlane];
+    }
+  };
+  const PrescribedPath path = [&](double t) {
+    AngleVector a, da, dda;
+    angles(t, a, da, dda);
+    PrescribedFrame f;
+    f.q = sk.pose(a);
+    sk.bodyRates(a, da, dda, f.v, f.vdot);
+    return f;
+  };
+  bool regression = false;
+  for (int i = 0; i < 6; ++i) regression = regression || col[i] < 0;
+  if (regression)
+    issues.push_back({-1, -1, 0.0, "",
+                      table.source + ": clavicle or scapula angles missing: they follow de Groot & Brand 2001 from the "
+                                     "humerus angles"});
+
+  // 4. poses and rates
+  Motion m;
+  computeMotion(model, path, table.time, shoulderWeights(sk, o.weights), o.kinematics, m);
+  mergeStatus(m.status, input_status);
+  m.angles.resize(kJointAngleCount, n);
+  for (int k = 0; k < n; ++k) m.angles.col(k) = sk.angles(m.q.col(k));
+  issues.insert(issues.end(), m.issues.begin(), m.issues.end());
+  m.issues = issues;
+  std::ostringstream d;
+  d << "joint angles from " << table.source << ", low-pass " << (o.cutoff_hz > 0.0 && uniform ? fmt(o.cutoff_hz) + " Hz" : "none")
+    << (regression ? ", girdle from de Groot & Brand 2001" : "");
+  m.description = d.str();
+  return m;
+}
+
+// ------------------------------------------------------------------ markers
+
+Mat3 isbThoraxFrame(const Vec3& IJ, const Vec3& PX, const Vec3& C7, const Vec3& T8) {
+  const Vec3 lower_mid = 0.5 * (PX + T8);
+  const Vec3 y = (0.5 * (IJ + C7) - lower_mid).normalized();
+  const Vec3 z = (C7 - IJ).cross(lower_mid - IJ).normalized();
+  const Vec3 x = y.cross(z).normalized();
+  Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
+}
+
+MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& o) {
+  const int n = table.frames();
+  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
+  std::vector<FrameIssue> issues = table.issues;
+  const auto findMarker = [&](const std::string& name) -> int {
+    for (std::size_t i = 0; i < table.markers.size(); ++i)
+      if (lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
+    return -1;
+  };
+
+  // Positions per frame, registered to the thorax if possible.
+  Eigen::MatrixXd xyz = table.xyz;
+  const int iIJ = findMarker("IJ"), iPX = findMarker("PX"), iC7 = findMarker("C7"), iT8 = findMarker("T8");
+  const bool thorax = o.thorax_from_markers && iIJ >= 0 && iPX >= 0 && iC7 >= 0 && iT8 >= 0;
+  if (!thorax)
+    issues.push_back({-1, -1, 0.0, "",
+                      table.source + (o.thorax_from_markers ? ": not all of IJ, PX, C7, T8 are present" : ": thorax registration off") +
+                          ": marker positions are taken as given, in the model's thorax frame (origin IJ, X anterior, Y "
+                          "superior, Z right)"});
+  if (thorax) {
+    for (int k = 0; k < n; ++k) {
+      if (!(table.present(k, iIJ) && table.present(k, iPX) && table.present(k, iC7) && table.present(k, iT8))) {
+        issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], table.time[k], "",
+                          table.source + " frame " + std::to_string(k) + " (t = " + fmt(table.time[k]) +
+                              " s): a thorax marker (IJ, PX, C7, T8) is missing: the frame's markers cannot be put in the "
+                              "thorax frame and are treated as missing"});
+        xyz.row(k).setConstant(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      const Vec3 origin = table.position(k, iIJ);
+      const Mat3 R = isbThoraxFrame(origin, table.position(k, iPX), table.position(k, iC7), table.position(k, iT8));
+      for (int m = 0; m < static_cast<int>(table.markers.size()); ++m)
+        xyz.row(k).segment<3>(3 * m) = (R.transpose() * (table.position(k, m) - origin)).transpose();
+    }
+  }
+
+  // Model markers present in the table.
+  std::vector<ModelMarker> candidates = defaultModelMarkers(model);
+  for (const ModelMarker& e : o.extra_markers) {
+    auto it = std::find_if(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return lower(c.name) == lower(e.name); });
+    if (it != candidates.end()) *it = e;
+    else candidates.push_back(e);
+  }
+  std::vector<ModelMarker> markers;
+  std::vector<Eigen::MatrixXd> columns;  // n × 3 per used marker
+  std::vector<bool> used_table(table.markers.size(), false);
+  const int iEL = findMarker("EL"), iEM = findMarker("EM");
+  for (const ModelMarker& c : candidates) {
+    int i = findMarker(c.name);
+    Eigen::MatrixXd block(n, 3);
+    if (i >= 0) {
+      block = xyz.middleCols(3 * i, 3);
+      used_table[static_cast<std::size_t>(i)] = true;
+    } else if (lower(c.name) == "el_em" && iEL >= 0 && iEM >= 0 && findMarker("EJC") < 0 && findMarker("HUC") < 0) {
+      block = 0.5 * (xyz.middleCols(3 * iEL, 3) + xyz.middleCols(3 * iEM, 3));
+      used_table[static_cast<std::size_t>(iEL)] = used_table[static_cast<std::size_t>(iEM)] = true;
+    } else {
+      continue;
+    }
+    ModelMarker mm = c;
+    for (const auto& [name, w] : o.weights)
+      if (lower(name) == lower(c.name) || (lower(c.name) == "el_em" && (lower(name) == "el" || lower(name) == "em"))) mm.weight = w;
+    markers.push_back(mm);
+    columns.push_back(block);
+  }
+  for (std::size_t i = 0; i < table.markers.size(); ++i) {
+    if (used_table[i]) continue;
+    const std::string l = lower(table.markers[i]);
+    if (thorax && (l == "px" || l == "c7" || l == "t8")) continue;
+    issues.push_back({-1, -1, 0.0, table.markers[i],
+                      table.source + ", marker '" + table.markers[i] +
+                          "': no model landmark of that name, ignored (the model's markers: IJ, SC, AC, TS, AI, GH, "
+                          "EJC or EL+EM, US, RS; more can be given as extra markers)"});
+  }
+  if (markers.empty()) throw MotionError(table.source + ": none of the markers has a model landmark");
+
+  // Smoothing.
+  double rate = 0.0;
+  const bool uniform = uniformlySampled(table.time, rate);
+  if (o.cutoff_hz > 0.0 && !uniform && n >= 3)
+    issues.push_back({-1, -1, 0.0, "time", table.source + ": the sampling is not uniform: no low-pass filter applied"});
+  std::vector<Smoothed> sm;
+  sm.reserve(3 * markers.size());
+  std::vector<std::vector<bool>> measured(markers.size(), std::vector<bool>(static_cast<std::size_t>(n)));
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    for (int k = 0; k < n; ++k) measured[m][static_cast<std::size_t>(k)] = columns[m].row(k).allFinite();
+    for (int a = 0; a < 3; ++a) {
+      Eigen::VectorXd x = columns[m].col(a);
+      for (int k = 0; k < n; ++k)
+        if (!measured[m][static_cast<std::size_t>(k)]) x[k] = std::numeric_limits<double>::quiet_NaN();
+      sm.push_back(smoothColumn(table.time, x, o.cutoff_hz, uniform, rate, table.source, markers[m].name + "_" + "xyz"[a]));
+    }
+    endIssues(table.source, markers[m].name, sm.back(), table.time, issues);
+  }
+  std::vector<const Smoothed*> used;
+  for (const Smoothed& s : sm) used.push_back(&s);
+  std::vector<FrameStatus> input_status(static_cast<std::size_t>(n), FrameStatus::ok);
+  markFrames(table.time, used, input_status);
+  const double margin = 1.5 * o.step_s;
+  const auto targets = [&](double t) {
+    Eigen::VectorXd x(3 * static_cast<Eigen::Index>(markers.size()));
+    double dy, ddy;
+    for (std::size_t j = 0; j < sm.size(); ++j) sm[j].at(t, margin, x[static_cast<Eigen::Index>(j)], dy, ddy);
+    return x;
+  };
+
+  // Fits.
+  MarkerMotion out;
+  Motion& mo = out.motion;
+  mo.resize(model, n);
+  mo.time = table.time;
+  Workspace ws(model);
+  const Eigen::VectorXd W = defaultKinematicWeights(model);
+  Eigen::VectorXd warm = projectPositions(model, ws, model.referencePositions()).q;
+  MarkerResiduals& res = out.residuals;
+  for (const auto& mk : markers) res.markers.push_back(mk.name);
+  res.error_mm = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
+  res.rms_mm = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  res.worst_mm = res.rms_mm;
+  res.worst_marker.assign(static_cast<std::size_t>(n), -1);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.velocityCoordinateCount());
+  for (int k = 0; k < n; ++k) {
+    const double t = table.time[k];
+    const MarkerFitResult f = fitMarkers(model, ws, markers, targets(t), warm, o.fit);
+    mo.q.col(k) = f.q;
+    mo.max_residual_m[k] = f.max_residual_m;
+    if (!f.converged) {
+      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
+      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
+                        table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) + " s): " + f.message});
+      mo.v.col(k).setZero();
+      mo.vdot.col(k).setZero();
+    } else {
+      warm = f.q;
+      const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, o.fit);
+      const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, o.fit);
+      Eigen::VectorXd v, vd;
+      if (plus.converged && minus.converged) {
+        consistentRates(model, ws, f.q, minus.q, plus.q, o.step_s, W, zero, zero, v, vd);
+      } else {
+        issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
+                          table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) +
+                              " s): the fit at t ± δ did not converge: velocity and acceleration set to the consistent "
+                              "values nearest zero"});
+        consistentRates(model, ws, f.q, f.q, f.q, o.step_s, W, zero, zero, v, vd);
+      }
+      mo.v.col(k) = v;
+      mo.vdot.col(k) = vd;
+    }
+    // Residuals against the markers measured in this frame.
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t m = 0; m < markers.size(); ++m) {
+      if (!measured[m][static_cast<std::size_t>(k)]) continue;
+      const double e = 1000.0 * f.error_m[static_cast<Eigen::Index>(m)];
+      res.error_mm(static_cast<Eigen::Index>(m), k) = e;
+      sum += e * e;
+      ++count;
+      if (res.worst_marker[static_cast<std::size_t>(k)] < 0 || e > res.worst_mm[k]) {
+        res.worst_mm[k] = e;
+        res.worst_marker[static_cast<std::size_t>(k)] = static_cast<int>(m);
+      }
+    }
+    if (count > 0) res.rms_mm[k] = std::sqrt(sum / count);
+  }
+  mergeStatus(mo.status, input_status);
+  try {
+    const ShoulderKinematics sk(model);
+    mo.angles.resize(kJointAngleCount, n);
+    for (int k = 0; k < n; ++k) mo.angles.col(k) = sk.angles(mo.q.col(k));
+  } catch (const MotionError&) {
+    mo.angles.resize(0, 0);
+  }
+  mo.issues = issues;
+  std::ostringstream d;
+  d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
+    << (o.cutoff_hz > 0.0 && uniform ? fmt(o.cutoff_hz) + " Hz" : "none")
+    << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "");
+  mo.description = d.str();
+  return out;
+}
+
+}  // namespace girdle::motion

@@ -1,0 +1,50 @@
+#include "motion/motion.hpp"
+
+#include <algorithm>
+
+namespace girdle::motion {
+
+const char* toString(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::ok:
+      return "ok";
+    case FrameStatus::interpolated:
+      return "interpolated";
+    case FrameStatus::extrapolated:
+      return "extrapolated";
+    case FrameStatus::unassembled:
+      return "unassembled";
+  }
+  return "unknown";
+}
+
+void Motion::resize(const Model& model, int n) {
+  time.setZero(n);
+  q.setZero(model.positionCoordinateCount(), n);
+  v.setZero(model.velocityCoordinateCount(), n);
+  vdot.setZero(model.velocityCoordinateCount(), n);
+  status.assign(static_cast<std::size_t>(n), FrameStatus::ok);
+  max_residual_m.setZero(n);
+  model_name = model.name();
+}
+
+std::vector<PointLoad> Motion::pointLoads(const Model& model, int k) const {
+  std::vector<PointLoad> out;
+  for (const PointMass& m : loads) {
+    const auto body = model.findBody(m.body);
+    if (!body) throw MotionError("load '" + m.name + "': model '" + model.name() + "' has no body '" + m.body + "'");
+    const int i = *body;
+    const Vec4 p = q.col(k).segment<4>(kPositionCoordinatesPerBody * i + 3);
+    const Mat3 R = rotationMatrix(p);
+    const Vec3 w = v.col(k).segment<3>(kVelocityCoordinatesPerBody * i + 3);
+    const Vec3 dw = vdot.col(k).segment<3>(kVelocityCoordinatesPerBody * i + 3);
+    const Vec3 a_r = vdot.col(k).segment<3>(kVelocityCoordinatesPerBody * i);
+    const Vec3 a_P = a_r + R * (dw.cross(m.p_B) + w.cross(w.cross(m.p_B)));
+    out.push_back({i, m.p_B, m.mass_kg * (model.gravity_G() - a_P)});
+  }
+  return out;
+}
+
+int Motion::count(FrameStatus s) const { return static_cast<int>(std::count(status.begin(), status.end(), s)); }
+
+}  // namespace girdle::motion
