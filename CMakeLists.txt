@@ -58,7 +58,9 @@ target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
+# FCL segment/solid collision checks (geometry/path_collision.cpp).
+target_compile_definitions(girdle_lib PUBLIC GIRDLE_WITH_FCL)
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

@@ -1,0 +1,130 @@
+#include "geometry/path_definition.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "multibody/model_error.hpp"
+
+namespace girdle {
+
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+std::string elementName(const PathDefinition& path, std::size_t k) {
+  std::string s = "path " + (path.name.empty() ? std::string("(unnamed)") : path.name) + ", ";
+  if (k < path.element_labels.size() && !path.element_labels[k].empty()) return s + path.element_labels[k];
+  return s + "element " + std::to_string(k + 1) + " (" + elementKindName(path.elements[k]) + ")";
+}
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+}  // namespace
+
+std::string elementKindName(const PathElement& e) {
+  return std::visit(Overloaded{[](const FixedPoint&) { return std::string("fixed point"); },
+                               [](const SphereObstacle&) { return std::string("sphere"); },
+                               [](const CylinderObstacle&) { return std::string("cylinder"); },
+                               [](const DoubleCylinderObstacle&) { return std::string("double cylinder"); },
+                               [](const StubObstacle&) { return std::string("stub"); }},
+                    e);
+}
+
+void validatePath(const PathDefinition& path, int body_count, double rotation_tolerance) {
+  const std::string whole = "path " + (path.name.empty() ? std::string("(unnamed)") : path.name);
+  if (path.elements.size() < 2) throw ModelError(whole, "elements", "needs at least an origin and an insertion");
+  if (!path.element_labels.empty() && path.element_labels.size() != path.elements.size())
+    throw ModelError(whole, "element_labels", "must be empty or have one label per element");
+  const std::size_t n = path.elements.size();
+  auto isFixed = [&](std::size_t k) { return std::holds_alternative<FixedPoint>(path.elements[k]); };
+  if (!isFixed(0)) throw ModelError(elementName(path, 0), "kind", "the first element (origin) must be a fixed point");
+  if (!isFixed(n - 1))
+    throw ModelError(elementName(path, n - 1), "kind", "the last element (insertion) must be a fixed point");
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string name = elementName(path, k);
+    auto checkBody = [&](int body, const std::string& field) {
+      if (body < kGround || body >= body_count)
+        throw ModelError(name, field,
+                         "body index " + std::to_string(body) + " does not exist (the model has " +
+                             std::to_string(body_count) + " bodies; -1 is the ground)");
+    };
+    auto checkPoint = [&](const Vec3& p, const std::string& field) {
+      if (!finite(p)) throw ModelError(name, field, "must be finite");
+    };
+    auto checkDiameter = [&](double d, const std::string& field) {
+      if (!std::isfinite(d)) throw ModelError(name, field, "must be a finite number");
+      if (d == 0.0) throw ModelError(name, field, "must be non-zero (radius = |diameter|/2)");
+    };
+    auto checkFrame = [&](const Mat3& R, const std::string& field) {
+      if (!R.allFinite()) throw ModelError(name, field, "must be finite");
+      const double err = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+      if (err > rotation_tolerance || R.determinant() <= 0.0)
+        throw ModelError(name, field,
+                         "the obstacle axes must be orthonormal and right-handed (error " + std::to_string(err) +
+                             ", det " + std::to_string(R.determinant()) +
+                             "); see obstacleFrameFromAxes to build a frame from printed axes");
+    };
+    auto checkCylinder = [&](const CylinderObstacle& c, const std::string& prefix) {
+      checkBody(c.body, prefix + "body");
+      checkPoint(c.p_BO_B, prefix + "centre");
+      checkFrame(c.R_BO, prefix + "axes");
+      checkDiameter(c.diameter, prefix + "diameter");
+    };
+    std::visit(Overloaded{[&](const FixedPoint& p) {
+                            checkBody(p.body, "body");
+                            checkPoint(p.p_BP_B, "position");
+                          },
+                          [&](const SphereObstacle& s) {
+                            checkBody(s.body, "body");
+                            checkPoint(s.p_BO_B, "centre");
+                            checkDiameter(s.diameter, "diameter");
+                          },
+                          [&](const CylinderObstacle& c) { checkCylinder(c, ""); },
+                          [&](const DoubleCylinderObstacle& c) {
+                            checkCylinder(c.first, "first cylinder ");
+                            checkCylinder(c.second, "second cylinder ");
+                          },
+                          [&](const StubObstacle& s) {
+                            checkBody(s.body, "body");
+                            checkPoint(s.p_BO_B, "centre");
+                            checkFrame(s.R_BO, "axes");
+                            checkDiameter(s.diameter, "diameter");
+                          }},
+               path.elements[k]);
+    if (!isFixed(k) && (!isFixed(k - 1) || !isFixed(k + 1)))
+      throw ModelError(name, "position in path",
+                       "an obstacle must have a fixed point (origin, via point or insertion) just before and just "
+                       "after it");
+  }
+}
+
+Mat3 obstacleFrameFromAxes(const Vec3& x_axis, const Vec3& y_axis, const Vec3& z_axis, double* deviation) {
+  const double nz = z_axis.norm();
+  if (!(nz > 0.0)) throw std::invalid_argument("obstacleFrameFromAxes: the z axis is zero");
+  const Vec3 z = z_axis / nz;
+  const Vec3 x_perp = x_axis - x_axis.dot(z) * z;
+  if (!(x_perp.norm() > 1e-6 * x_axis.norm()) || !(x_axis.norm() > 0.0))
+    throw std::invalid_argument("obstacleFrameFromAxes: the x axis is zero or parallel to the z axis");
+  const Vec3 x = x_perp.normalized();
+  const Vec3 y = z.cross(x);
+  Mat3 R;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
+  if (deviation) {
+    Mat3 printed;
+    printed.col(0) = x_axis;
+    printed.col(1) = y_axis;
+    printed.col(2) = z_axis;
+    *deviation = (printed - R).cwiseAbs().maxCoeff();
+  }
+  return R;
+}
+
+}  // namespace girdle
