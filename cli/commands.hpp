@@ -13,5 +13,8 @@ int runSelected(CLI::App& app);
 
 void addModelCommands(CLI::App& app);
 void addMotionCommands(CLI::App&);
+/// `girdle model reference-lengths` (needs addModelCommands first) and `girdle paths`.
+void addReferenceLengthsCommand(CLI::App& app);
+void addPathsCommand(CLI::App& app);
 
 }  // namespace girdle::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   girdle::cli::addModelCommands(app);
   girdle::cli::addMotionCommands(app);
+  girdle::cli::addReferenceLengthsCommand(app);
+  girdle::cli::addPathsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

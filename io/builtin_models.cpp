@@ -25,4 +25,11 @@ Model loadModel(const std::string& path_or_name) {
   return readModelFile(path_or_name);
 }
 
+MusculoskeletalModel loadMusculoskeletalModel(const std::string& path_or_name) {
+  if (!std::filesystem::exists(path_or_name))
+    if (const auto text = builtinModelText(path_or_name))
+      return readMusculoskeletalModelString(*text, "built-in model " + path_or_name);
+  return readMusculoskeletalModelFile(path_or_name);
+}
+
 }  // namespace girdle

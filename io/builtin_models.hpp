@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "multibody/model.hpp"
+#include "muscles/musculoskeletal_model.hpp"
 
 namespace girdle {
 
@@ -16,5 +17,7 @@ std::vector<std::string> builtinModelNames();
 std::optional<std::string> builtinModelText(const std::string& name);
 /// A model given either as a file path or as the name of a built-in model.
 Model loadModel(const std::string& path_or_name);
+/// The same with the model's muscles (an empty segment list if the file has none).
+MusculoskeletalModel loadMusculoskeletalModel(const std::string& path_or_name);
 
 }  // namespace girdle

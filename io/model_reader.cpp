@@ -20,6 +20,9 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/path_definition.hpp"
+#include "muscles/muscle_curves.hpp"
+
 namespace girdle {
 
 namespace {
@@ -30,7 +33,7 @@ constexpr int kFormatVersion = 1;
 constexpr double kAxesTolerance = 1e-5;
 
 const std::vector<std::string_view> kTopKeys = {"format_version", "name",   "gravity", "joint_tolerance_m",
-                                                "bodies",         "joints", "contacts"};
+                                                "bodies",         "joints", "contacts", "muscles"};
 const std::vector<std::string_view> kBodyKeys = {"name", "mass_kg", "inertia", "position_m", "axes", "landmarks"};
 const std::vector<std::string_view> kInertiaKeys = {"principal", "matrix"};
 const std::vector<std::string_view> kAxesKeys = {"x", "y", "z"};
@@ -40,6 +43,28 @@ const std::vector<std::string_view> kRevoluteKeys = {"parent_point", "child_poin
                                                      "child_axis",   "parent_axis_point", "child_axis_point"};
 const std::vector<std::string_view> kContactKeys = {"name", "type", "ellipsoid_body", "ellipsoid", "point_body", "point"};
 const std::vector<std::string_view> kEllipsoidKeys = {"centre_m", "semi_axes_m", "axes"};
+const std::vector<std::string_view> kMuscleKeys = {"name",
+                                                   "muscle",
+                                                   "curves",
+                                                   "max_isometric_force_N",
+                                                   "optimal_fibre_length_m",
+                                                   "tendon_slack_length_m",
+                                                   "pennation_deg",
+                                                   "max_contraction_velocity_L0_per_s",
+                                                   "pcsa_m2",
+                                                   "volume_m3",
+                                                   "activation_time_constant_s",
+                                                   "deactivation_time_constant_s",
+                                                   "min_activation",
+                                                   "max_activation",
+                                                   "path"};
+const std::vector<std::string_view> kPathTypes = {"origin", "via",      "insertion",      "sphere",
+                                                  "cylinder", "double_cylinder", "stub"};
+const std::vector<std::string_view> kPointElementKeys = {"type", "body", "point"};
+const std::vector<std::string_view> kSphereKeys = {"type", "body", "centre_m", "diameter_m"};
+const std::vector<std::string_view> kCylinderKeys = {"type", "body", "centre_m", "axes", "diameter_m"};
+const std::vector<std::string_view> kCylinderPartKeys = {"body", "centre_m", "axes", "diameter_m"};
+const std::vector<std::string_view> kDoubleCylinderKeys = {"type", "first", "second"};
 
 std::string fmt(double x) {
   char buf[32];
@@ -139,6 +164,10 @@ class Reader {
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
   Model read(const YAML::Node& root);
+  /// The `muscles:` list of the root read by read(), against the built skeleton.
+  std::vector<MuscleSegment> readMuscles(const Model& model) const;
+  /// The musculoskeletal model; a ModelError of its constructor gets the segment's line.
+  MusculoskeletalModel assemble(Model model, std::vector<MuscleSegment> segments) const;
 
   [[noreturn]] void fail(const Element& e, const std::string& field, int line, const std::string& problem) const {
     throw ModelError(e.name, field, problem).at(source_, line);
@@ -168,6 +197,16 @@ class Reader {
   void claimConstraintName(const Element& e, const std::string& name, int line);
   std::vector<Item> listEntries(const Element& e, const std::string& field, const Item& item) const;
 
+  // Muscles.
+  MuscleSegment readSegment(const Model& model, const Item& item, int index,
+                            std::map<std::string, int>& segment_lines) const;
+  PathElement readPathElement(const Model& model, const Element& e, const Item& item, std::size_t index,
+                              std::size_t count, std::string& label) const;
+  int pathBody(const Model& model, const Element& e, const std::string& field, const Item& item) const;
+  CylinderObstacle readCylinder(const Model& model, const Element& e, const std::string& prefix, const Item& item,
+                                const std::vector<std::string_view>& keys) const;
+  double diameter(const Element& e, const std::string& field, const Item& item, bool signed_allowed) const;
+
   /// Runs a ModelBuilder call; a ModelError it throws gets the file's key name and line.
   template <class F>
   void located(F&& call, std::initializer_list<FieldLocation> where, int default_line) const {
@@ -187,6 +226,8 @@ class Reader {
   std::map<std::string, std::vector<std::string>> landmarks_;  // body -> its landmark names
   std::map<std::string, std::string> constraint_names_;      // name -> "joint at line N"
   std::set<std::string> connected_;                          // bodies used by a joint or contact
+  std::optional<Item> muscles_item_;                         // the `muscles:` list, if any
+  mutable std::map<std::string, int> segment_lines_;         // segment name -> line of its entry
 };
 
 /// A YAML map checked for duplicate and unknown keys, with its entries in file order.
@@ -363,6 +404,7 @@ Model Reader::read(const YAML::Node& root) {
   const std::vector<Item> joint_entries = listEntries(e, "joints", joints);
   for (std::size_t i = 0; i < joint_entries.size(); ++i) readJoint(builder, joint_entries[i], static_cast<int>(i));
 
+  muscles_item_ = top.find("muscles");
   if (const auto contacts = top.find("contacts")) {
     const std::vector<Item> contact_entries = listEntries(e, "contacts", *contacts);
     for (std::size_t i = 0; i < contact_entries.size(); ++i)
@@ -657,6 +699,238 @@ void Reader::readContact(ModelBuilder& builder, const Item& item, int index) {
           item.line);
 }
 
+// ---- muscles ------------------------------------------------------------------------------
+
+MusculoskeletalModel Reader::assemble(Model model, std::vector<MuscleSegment> segments) const {
+  try {
+    return MusculoskeletalModel(std::move(model), std::move(segments));
+  } catch (const ModelError& error) {
+    // The reader checks everything first; this is the safety net of the model's own checks.
+    int line = muscles_item_ ? muscles_item_->line : 0;
+    const std::string& where = error.element();
+    for (const auto& [name, entry_line] : segment_lines_)
+      if (where == "muscle " + name || where.rfind("muscle " + name + ",", 0) == 0) line = entry_line;
+    throw error.at(source_, line);
+  }
+}
+
+std::vector<MuscleSegment> Reader::readMuscles(const Model& model) const {
+  std::vector<MuscleSegment> segments;
+  segment_lines_.clear();
+  if (!muscles_item_) return segments;
+  const Element e{"model " + model.name()};
+  const std::vector<Item> entries = listEntries(e, "muscles", *muscles_item_);
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    segments.push_back(readSegment(model, entries[i], static_cast<int>(i), segment_lines_));
+  return segments;
+}
+
+MuscleSegment Reader::readSegment(const Model& model, const Item& item, int index,
+                                  std::map<std::string, int>& segment_lines) const {
+  Element e{"muscle #" + std::to_string(index + 1)};
+  const MapView m(*this, e, "", item);
+  std::string name;
+  const auto name_item = m.find("name");
+  if (name_item) {
+    name = identifier(e, "name", *name_item);
+    e.name = "muscle " + name;
+    if (const auto previous = segment_lines.find(name); previous != segment_lines.end())
+      fail(e, "name", name_item->line,
+           "duplicate muscle segment name (already used by the segment at line " + std::to_string(previous->second) +
+               ")");
+  }
+  m.checkKeys(e, kMuscleKeys);
+  m.require(e, "name");
+  segment_lines[name] = item.line;
+
+  MuscleSegment segment;
+  segment.name = name;
+  segment.muscle = identifier(e, "muscle", m.require(e, "muscle"));
+  MuscleParameters& p = segment.parameters;
+  p.name = name;
+  if (const auto curves = m.find("curves")) {
+    const std::string family = text(e, "curves", *curves);
+    const auto parsed = curveFamilyFromName(family);
+    if (!parsed)
+      fail(e, "curves", curves->line,
+           "unknown curve family '" + family + "'" + suggestion(family, {"degroote2016", "thelen2003"}) +
+               " (expected degroote2016 or thelen2003)");
+    p.curves = *parsed == CurveFamily::Thelen2003 ? MuscleCurves::thelen2003() : MuscleCurves::deGroote2016();
+  }
+
+  // Numbers: the key, and the line to blame when validate() rejects the value.
+  std::map<std::string, std::pair<std::string, int>> located_fields;
+  const auto requiredNumber = [&](const char* key, const char* parameter) {
+    const Item value = m.require(e, key);
+    located_fields[parameter] = {key, value.line};
+    return number(e, key, value);
+  };
+  const auto optionalNumber = [&](const char* key, const char* parameter, double default_value) {
+    const auto value = m.find(key);
+    located_fields[parameter] = {key, value ? value->line : item.line};
+    return value ? number(e, key, *value) : default_value;
+  };
+  p.max_isometric_force = requiredNumber("max_isometric_force_N", "max_isometric_force");
+  p.optimal_fibre_length = requiredNumber("optimal_fibre_length_m", "optimal_fibre_length");
+  p.tendon_slack_length = requiredNumber("tendon_slack_length_m", "tendon_slack_length");
+  p.pennation_at_optimal = requiredNumber("pennation_deg", "pennation_at_optimal") * std::numbers::pi / 180.0;
+  p.max_contraction_velocity =
+      optionalNumber("max_contraction_velocity_L0_per_s", "max_contraction_velocity", p.max_contraction_velocity);
+  p.pcsa = requiredNumber("pcsa_m2", "pcsa");
+  p.volume = requiredNumber("volume_m3", "volume");
+  p.activation_time_constant =
+      optionalNumber("activation_time_constant_s", "activation_time_constant", p.activation_time_constant);
+  p.deactivation_time_constant =
+      optionalNumber("deactivation_time_constant_s", "deactivation_time_constant", p.deactivation_time_constant);
+  p.min_activation = optionalNumber("min_activation", "min_activation", p.min_activation);
+  p.max_activation = optionalNumber("max_activation", "max_activation", p.max_activation);
+  try {
+    validate(p);
+  } catch (const ModelError& error) {
+    const auto it = located_fields.find(error.field());
+    if (it == located_fields.end()) fail(e, error.field(), item.line, error.problem());
+    std::string problem = error.problem();
+    if (error.field() == "pennation_at_optimal")
+      problem = "must lie in [0, 90) degrees, got " + fmt(p.pennation_at_optimal * 180.0 / std::numbers::pi);
+    fail(e, it->second.first, it->second.second, problem);
+  }
+
+  // The path: origin, then via points and obstacles, then insertion; an obstacle always
+  // between two fixed points (the straight segment it acts on).
+  const Item path_item = m.require(e, "path");
+  const std::vector<Item> entries = listEntries(e, "path", path_item);
+  if (entries.size() < 2)
+    fail(e, "path", path_item.line,
+         "a path needs at least an origin and an insertion, got " + std::to_string(entries.size()) + " element" +
+             (entries.size() == 1 ? "" : "s"));
+  segment.path.name = name;
+  std::vector<bool> fixed;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    std::string label;
+    segment.path.elements.push_back(readPathElement(model, e, entries[k], k, entries.size(), label));
+    segment.path.element_labels.push_back(label);
+    fixed.push_back(std::holds_alternative<FixedPoint>(segment.path.elements.back()));
+  }
+  for (std::size_t k = 1; k + 1 < entries.size(); ++k)
+    if (!fixed[k] && (!fixed[k - 1] || !fixed[k + 1])) {
+      const Element where{e.name + ", " + segment.path.element_labels[k]};
+      fail(where, "type", entries[k].line,
+           "an obstacle needs a fixed point (origin, via or insertion) just before and just after it; element " +
+               std::to_string(fixed[k - 1] ? k + 2 : k) + " is an obstacle too (add a via point between them)");
+    }
+  return segment;
+}
+
+int Reader::pathBody(const Model& model, const Element& e, const std::string& field, const Item& item) const {
+  const std::string body = text(e, field, item);
+  if (body == "ground") return kGround;
+  if (const auto index = model.findBody(body)) return *index;
+  std::vector<std::string_view> candidates(body_order_.begin(), body_order_.end());
+  candidates.push_back("ground");
+  fail(e, field, item.line,
+       "unknown body '" + body + "'" + suggestion(body, candidates) + " (bodies: " + join(body_order_) + "; or ground)");
+}
+
+double Reader::diameter(const Element& e, const std::string& field, const Item& item, bool signed_allowed) const {
+  const double d = number(e, field, item);
+  if (d == 0.0)
+    fail(e, field, item.line,
+         "diameter must be non-zero (radius = |diameter|/2" +
+             std::string(signed_allowed ? "; its sign sets the wrapping sense about the obstacle's z axis)" : ")"));
+  if (!signed_allowed && d < 0.0)
+    fail(e, field, item.line, "a sphere has no wrapping sense: give a positive diameter, got " + fmt(d));
+  return d;
+}
+
+CylinderObstacle Reader::readCylinder(const Model& model, const Element& e, const std::string& prefix,
+                                      const Item& item, const std::vector<std::string_view>& keys) const {
+  const MapView m(*this, e, prefix, item);
+  m.checkKeys(e, keys);
+  CylinderObstacle c;
+  c.body = pathBody(model, e, m.field("body"), m.require(e, "body"));
+  c.p_BO_B = vec3(e, m.field("centre_m"), m.require(e, "centre_m"));
+  const Item axes_item = m.require(e, "axes");
+  // The same rules as a body's axes (unit, perpendicular, right-handed to 1e-5), then made
+  // exactly orthonormal with the z axis (the cylinder axis) kept.
+  const Mat3 printed = readAxes(e, m.field("axes"), axes_item);
+  c.R_BO = obstacleFrameFromAxes(printed.col(0), printed.col(1), printed.col(2));
+  c.diameter = diameter(e, m.field("diameter_m"), m.require(e, "diameter_m"), true);
+  return c;
+}
+
+PathElement Reader::readPathElement(const Model& model, const Element& segment, const Item& item, std::size_t index,
+                                    std::size_t count, std::string& label) const {
+  label = "element " + std::to_string(index + 1);
+  Element e{segment.name + ", " + label};
+  const MapView m(*this, e, "", item);
+  const Item type_item = m.require(e, "type");
+  const std::string type = text(e, "type", type_item);
+  if (std::find(kPathTypes.begin(), kPathTypes.end(), type) == kPathTypes.end())
+    fail(e, "type", type_item.line,
+         "unknown path element type '" + type + "'" + suggestion(type, kPathTypes) + " (expected " + join(kPathTypes) +
+             ")");
+  label += " (" + type + ")";
+  e.name = segment.name + ", " + label;
+  const bool first = index == 0, last = index + 1 == count;
+  if (first && type != "origin")
+    fail(e, "type", type_item.line, "the first element of a path must be the origin, got '" + type + "'");
+  if (last && type != "insertion")
+    fail(e, "type", type_item.line, "the last element of a path must be the insertion, got '" + type + "'");
+  if (!first && type == "origin")
+    fail(e, "type", type_item.line, "only the first element can be the origin (use 'via' for a point on the way)");
+  if (!last && type == "insertion")
+    fail(e, "type", type_item.line, "only the last element can be the insertion (use 'via' for a point on the way)");
+
+  if (type == "origin" || type == "via" || type == "insertion") {
+    m.checkKeys(e, kPointElementKeys);
+    const Item body_item = m.require(e, "body");
+    FixedPoint p;
+    p.body = pathBody(model, e, "body", body_item);
+    const Item point_item = m.require(e, "point");
+    if (point_item.node.IsSequence()) {
+      p.p_BP_B = vec3(e, "point", point_item);
+    } else {
+      if (!point_item.node.IsScalar())
+        fail(e, "point", point_item.line,
+             "expected a landmark name or a point [x, y, z], got " + kindOf(point_item.node));
+      const std::string landmark = point_item.node.Scalar();
+      const std::string body = text(e, "body", body_item);
+      if (p.body == kGround)
+        fail(e, "point", point_item.line,
+             "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + landmark + "'");
+      const auto found = model.findLandmark(body, landmark);
+      if (!found) {
+        const auto& names = landmarks_.at(body);
+        const std::vector<std::string_view> candidates(names.begin(), names.end());
+        fail(e, "point", point_item.line,
+             "body " + body + " has no landmark '" + landmark + "'" + suggestion(landmark, candidates) +
+                 " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
+      }
+      p.p_BP_B = model.landmarks().at(static_cast<std::size_t>(*found)).p_BL_B;
+    }
+    return p;
+  }
+  if (type == "sphere") {
+    m.checkKeys(e, kSphereKeys);
+    SphereObstacle s;
+    s.body = pathBody(model, e, "body", m.require(e, "body"));
+    s.p_BO_B = vec3(e, "centre_m", m.require(e, "centre_m"));
+    s.diameter = diameter(e, "diameter_m", m.require(e, "diameter_m"), false);
+    return s;
+  }
+  if (type == "cylinder") return readCylinder(model, e, "", item, kCylinderKeys);
+  if (type == "stub") {
+    const CylinderObstacle c = readCylinder(model, e, "", item, kCylinderKeys);
+    return StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
+  }
+  // double_cylinder
+  m.checkKeys(e, kDoubleCylinderKeys);
+  DoubleCylinderObstacle d;
+  d.first = readCylinder(model, e, "first", m.require(e, "first"), kCylinderPartKeys);
+  d.second = readCylinder(model, e, "second", m.require(e, "second"), kCylinderPartKeys);
+  return d;
+}
+
 }  // namespace
 
 namespace {
@@ -710,6 +984,20 @@ int firstContentLine(const std::string& yaml) {
   return 0;
 }
 
+/// False when no line starts with a document marker ("---", "...") or a directive ('%'): a
+/// YAML stream without them holds at most one document, and counting the documents (a second
+/// full parse) can be skipped. True is only a "maybe".
+bool mayHoldSeveralDocuments(const std::string& yaml) {
+  for (std::size_t start = 0; start < yaml.size();) {
+    const std::string_view line = std::string_view(yaml).substr(start, 3);
+    if (line.starts_with("---") || line.starts_with("...") || line.starts_with("%")) return true;
+    const std::size_t end = yaml.find('\n', start);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
+
 YAML::Node loadSingleDocument(const std::string& yaml, const std::string& source_name) {
   const Element file{"model file"};
   YAML::Node root;
@@ -717,13 +1005,16 @@ YAML::Node loadSingleDocument(const std::string& yaml, const std::string& source
   YAML::Mark second_start = YAML::Mark::null_mark();
   try {
     root = YAML::Load(yaml);
-    std::istringstream stream(yaml);
-    YAML::Parser parser(stream);
-    DocumentCounter counter;
-    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    documents = 1;
+    if (mayHoldSeveralDocuments(yaml)) {
+      std::istringstream stream(yaml);
+      YAML::Parser parser(stream);
+      DocumentCounter counter;
+      for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+      }
+      documents = counter.documents;
+      second_start = counter.second_start;
     }
-    documents = counter.documents;
-    second_start = counter.second_start;
   } catch (const YAML::ParserException& error) {
     const int line = error.mark.is_null() ? 1 : error.mark.line + 1;
     const std::string column =
@@ -749,9 +1040,13 @@ YAML::Node loadSingleDocument(const std::string& yaml, const std::string& source
 
 }  // namespace
 
-Model readModelString(const std::string& yaml, const std::string& source_name) {
+namespace {
+
+/// Runs a reading step; anything it throws becomes a ModelError located in the source.
+template <class F>
+auto withReadErrors(const std::string& source_name, F&& step) -> decltype(step()) {
   try {
-    return Reader(source_name).read(loadSingleDocument(yaml, source_name));
+    return step();
   } catch (const ModelError& error) {
     if (error.file().empty()) throw error.at(source_name, 0);
     throw;
@@ -765,13 +1060,35 @@ Model readModelString(const std::string& yaml, const std::string& source_name) {
   }
 }
 
-Model readModelFile(const std::string& path) {
+std::string readWholeFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError("model file", "", "cannot open the file").at(path, 0);
   std::ostringstream contents;
   contents << in.rdbuf();
   if (in.bad()) throw ModelError("model file", "", "cannot read the file").at(path, 0);
-  return readModelString(contents.str(), path);
+  return contents.str();
 }
+
+}  // namespace
+
+MusculoskeletalModel readMusculoskeletalModelString(const std::string& yaml, const std::string& source_name) {
+  return withReadErrors(source_name, [&] {
+    Reader reader(source_name);
+    Model skeleton = reader.read(loadSingleDocument(yaml, source_name));
+    std::vector<MuscleSegment> segments = reader.readMuscles(skeleton);
+    return reader.assemble(std::move(skeleton), std::move(segments));
+  });
+}
+
+Model readModelString(const std::string& yaml, const std::string& source_name) {
+  // The muscles are read and checked too (never silently ignored); the skeleton is returned.
+  return readMusculoskeletalModelString(yaml, source_name).skeleton();
+}
+
+MusculoskeletalModel readMusculoskeletalModelFile(const std::string& path) {
+  return readMusculoskeletalModelString(readWholeFile(path), path);
+}
+
+Model readModelFile(const std::string& path) { return readModelString(readWholeFile(path), path); }
 
 }  // namespace girdle

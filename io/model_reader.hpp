@@ -18,11 +18,19 @@
 // ("body Scapula", "joint GH"), the field ("mass_kg", "axes.y", "child_point") and the
 // 1-based line in the source. Nothing else escapes these functions, and no malformed
 // value is replaced by a default.
+//
+// Muscles. A file may also hold a `muscles:` list (docs/model-format.md §6): per segment its
+// muscle (group) name, Hill parameters and obstacle-set path. readMusculoskeletalModel*
+// returns the skeleton with its segments; readModel* returns the skeleton alone, but still
+// reads and checks the muscles, so that a broken muscle entry is never silently ignored.
+// Errors name the segment and the path element: "muscle DLTa, element 3 (stub), field
+// 'diameter_m': must be non-zero ... (my.yaml line 812)".
 #pragma once
 
 #include <string>
 
 #include "multibody/model.hpp"
+#include "muscles/musculoskeletal_model.hpp"
 
 namespace girdle {
 
@@ -32,5 +40,9 @@ Model readModelFile(const std::string& path);
 
 /// Reads a model from YAML text; `source_name` is the file name used in error messages.
 Model readModelString(const std::string& yaml, const std::string& source_name);
+
+/// Reads the skeleton and the `muscles:` list (none if the file has no such list).
+MusculoskeletalModel readMusculoskeletalModelFile(const std::string& path);
+MusculoskeletalModel readMusculoskeletalModelString(const std::string& yaml, const std::string& source_name);
 
 }  // namespace girdle

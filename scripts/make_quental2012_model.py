@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
-"""Generate models/quental2012.yaml, the skeleton of the Quental et al. (2012) upper-limb model.
+"""Generate models/quental2012.yaml, the Quental et al. (2012) upper-limb model (skeleton and muscles).
 
 Inputs (copies of the paper's tables, see models/quental2012/source/README.md):
     models/quental2012/source/bodies.csv     Tables 1, 2, 3: mass, principal inertia, COM, axes
     models/quental2012/source/landmarks.csv  Table 6: bony landmarks in the body frames
+    models/quental2012/source/muscle_paths.csv               Table 5: the 37 muscle paths
+    models/quental2012/source/muscle_parameter_sources.csv   F0, source L0/LTs/pennation per segment
+    models/quental2012/source/reference_path_lengths.csv     written by the C++ path engine
+        (girdle model reference-lengths): each path's length at the reference pose and its
+        range over the default abduction; see the muscle part below and the model README
 
 Output: models/quental2012.yaml (girdle model format, docs/model-format.md), with a comment
 on every number saying which table it comes from. The only derived numbers are the
@@ -14,6 +19,8 @@ Usage:
     python3 scripts/make_quental2012_model.py            # (re)write the model file
     python3 scripts/make_quental2012_model.py --check    # exit 1 if the file is out of date
     python3 scripts/make_quental2012_model.py --stdout   # print instead of writing
+    python3 scripts/make_quental2012_model.py --bootstrap  # provisional parameters (new paths)
+    python3 scripts/make_quental2012_model.py --report   # the parameter table (Markdown)
 
 Standard-library Python 3 only.
 """
@@ -221,6 +228,537 @@ def surface_check(semi, pts):
     return out
 
 
+# ======================================================================================
+# The muscle part: Table 5 paths (37 segments, 21 muscles) and Hill parameters
+# ======================================================================================
+#
+# Two-stage regeneration (models/quental2012/README.md, section 6):
+#   stage 1  this script writes the model; the parameters need each segment's path length at
+#            the reference pose (wrap included) and its range over the default abduction, which
+#            only the C++ path engine computes, so they are read from
+#            models/quental2012/source/reference_path_lengths.csv;
+#   stage 2  build/girdle model reference-lengths models/quental2012.yaml \
+#                --out models/quental2012/source/reference_path_lengths.csv
+#            writes that file from the paths of the model (the parameters do not enter it).
+# The paths do not depend on the parameters, so when a path changes: run stage 1 with
+# --bootstrap (provisional parameters from straight-line lengths), stage 2, then stage 1.
+# The script refuses a lengths file whose straight-line lengths disagree with the paths it
+# writes (a stale file).
+
+MUSCLE_PATHS_CSV = SOURCE_DIR / "muscle_paths.csv"
+PARAMETER_SOURCES_CSV = SOURCE_DIR / "muscle_parameter_sources.csv"
+REFERENCE_LENGTHS_CSV = SOURCE_DIR / "reference_path_lengths.csv"
+LENGTHS_COMMAND = ("build/girdle model reference-lengths models/quental2012.yaml "
+                   "--out models/quental2012/source/reference_path_lengths.csv")
+
+# Table 5 segment -> muscle (group). 21 muscles: rhomboid minor and major are one muscle,
+# "rhomboids", as in the paper's count of 21 (reference README typo #15).
+MUSCLE_OF_SEGMENT = {
+    "SBCL": "subclavius",
+    "SRAs": "serratus_anterior", "SRAm": "serratus_anterior", "SRAi": "serratus_anterior",
+    "TRPc": "trapezius", "TRPc7": "trapezius", "TRPt1": "trapezius", "TRPt": "trapezius",
+    "LVS": "levator_scapulae",
+    "RMN": "rhomboids", "RMJt2": "rhomboids", "RMJt3": "rhomboids",
+    "PMN": "pectoralis_minor",
+    "PMJc": "pectoralis_major", "PMJs": "pectoralis_major", "PMJr": "pectoralis_major",
+    "LTDt": "latissimus_dorsi", "LTDl": "latissimus_dorsi", "LTDi": "latissimus_dorsi",
+    "DLTc": "deltoid", "DLTa": "deltoid", "DLTs": "deltoid",
+    "SUPR": "supraspinatus",
+    "INFR": "infraspinatus",
+    "SBSC": "subscapularis",
+    "TMN": "teres_minor",
+    "TMJ": "teres_major",
+    "CRCB": "coracobrachialis",
+    "TRClg": "triceps", "TRCm": "triceps", "TRClt": "triceps",
+    "BICs": "biceps", "BICl": "biceps",
+    "BRA": "brachialis",
+    "BRD": "brachioradialis",
+    "SUP": "supinator",
+    "PRNT": "pronator_teres",
+}
+
+# Parameter rule (reference/muscle-parameters.md, "Decided").
+SPECIFIC_TENSION_PA = 0.33e6     # rule 5: sigma = F0/PCSA = 33 N/cm^2
+MAX_CONTRACTION_VELOCITY = 10.0  # rule 6: L0/s
+# Time constants: seed 001's text gives none; its published model (the TSM .osim,
+# reference/muscle-parameters.md section 1.2) uses 0.01 s / 0.04 s for every muscle.
+ACTIVATION_TIME_CONSTANT_S = 0.01
+DEACTIVATION_TIME_CONSTANT_S = 0.04
+WORKING_RANGE = (0.5, 1.6)       # rule 3: 0.5 <= l~ <= 1.6 over the default abduction
+ADJUSTMENT_STEP = 0.02           # rule 3: L0 up 2 %, LTs down by the same length
+MAX_ADJUSTMENTS = 60
+LENGTH_TOLERANCE_M = 5e-6        # straight-line lengths: this script vs the C++ engine
+
+# ---- the Table 5 typos (reference/quental2012/README.md, "Suspected typos") ----------
+# Every item of the reference list, with what this model does about it. The numbers are the
+# reference README's; items 7, 13, 14 and 16 concern the skeleton or missing data and are
+# handled there (this script's skeleton part, models/quental2012/README.md).
+TYPO_DECISIONS = {
+    1: ("LTDt first (thorax) cylinder, x axis printed (0.982399, 0.041482, 0.182131)",
+        "CORRECTED to x = (-0.982399, 0.041482, 0.182131): y x z reproduces the printed x except "
+        "for this sign; with it the triad is orthonormal to 1e-6 (det +1), as printed det = -0.93. "
+        "The cylinder uses only its z axis, which agrees with the corrected triad, so the path is "
+        "the same either way; the file must hold a rotation."),
+    2: ("BICs first (scapula) cylinder, y axis printed (0.468255, 0.672356, -0.537345)",
+        "CORRECTED: frame rebuilt from the printed z (the axis, unit to 2e-7) and x (made "
+        "orthogonal to z), y = z x x = (0.468185, 0.672378, -0.573333); the reference's digit-swap "
+        "reading -0.57335 agrees to 2e-5. The printed x is itself 3.4e-5 off unit length, so no "
+        "one-digit fix makes the triad orthonormal. Only z enters the cylinder: no effect on the path."),
+    3: ("TMN stub, y axis y component printed -0.221267 (y.z = -4.3e-5)",
+        "CORRECTED (minor): frame rebuilt from the printed z and x, y = z x x (y_y = -0.221222). "
+        "The stub is symmetric about z, so the path does not change."),
+    4: ("LTDl/LTDi humerus cylinder: printed triad off-orthogonal by 5.7e-3 (y.z)",
+        "KEPT the printed z axis (normalised, |z| - 1 = -2e-5); x made orthogonal to it and "
+        "y = z x x (x, y move by up to 5.6e-3). No single-digit change fixes the triad, so the error "
+        "is probably in the source data; the cylinder uses only z, so the path is as printed."),
+    5: ("INFR stub printed in the Scapula frame",
+        "CORRECTED to the Humerus frame: read there the centre is 5.5 mm from the humeral-head "
+        "centre (TMN's humeral stub: 4.7 mm) and one radius (25 mm) from the muscle line; read in "
+        "the scapula frame it is 161 mm from the muscle line (radius 25.5 mm), where it cannot act."),
+    6: ("TRClg second (humerus) cylinder: z axis not printed",
+        "COMPLETED z = x x y = (0.133099, 0.061723, 0.989179) (right-handed); the printed x and y are "
+        "orthonormal to 3e-7."),
+    7: ("Table 3 ulna z_x printed with 7 decimals (-0.2159271)",
+        "KEPT as printed (skeleton): it agrees with x x y to rounding."),
+    8: ("BICl via point z printed 0.0130018 (7 decimals)",
+        "KEPT as printed: the point lies 0.35 mm outside the humeral-head sphere, which is where a "
+        "via point after a sphere belongs; 0.13 would put it 12 cm off the bone."),
+    9: ("Stub obstacles (DLTc, DLTa, DLTs, INFR, TMN) have no cylinder length",
+        "KEPT (no length) with girdle's reading (geometry/stub_wrap.hpp, docs/wrapping.md): a "
+        "semi-infinite cylinder from the printed centre along -z, capped by the hemisphere z >= 0 "
+        "about the centre. The data support it: TMN's insertion lies on the cylinder surface below "
+        "the centre, and DLTs's humeral via point above the centre, outside the cap but within the "
+        "cylinder's radius, which the opposite direction would put inside the stub."),
+    10: ("BICl sphere has no axes printed",
+         "KEPT: a sphere needs none (it wraps the short way, in the plane of its two end points and "
+         "the centre), so the file gives none; its centre is Humerus GH and its radius 24.25 mm."),
+    11: ("RMN and RMJt2 share the cylinder centre and axes but print diameters 0.14166 and 0.15166",
+         "KEPT both as printed: they are different muscles and each origin lies just outside its own "
+         "radius (RMN 0.2 mm, RMJt2 1.7 mm at the reference pose), as Garner & Pandy's fits place "
+         "origins; nothing shows that either digit is wrong."),
+    12: ("Diameters printed with mixed precision (0.0441, 0.0946, 0.1412, -0.140, -0.209, 0.058, 0.1029)",
+         "KEPT as printed (trailing zeros of -0.140 written as printed)."),
+    13: ("Table 1 Izz printed with 7 decimals", "KEPT as printed (skeleton)."),
+    14: ("Table 1 gaps (no rib-cage row, thorax '-')", "Skeleton: mass 0 for both welded bodies."),
+    15: ("21 muscles vs 22 names (rhomboid minor and major)",
+         "21 muscles: rhomboid minor (RMN) and major (RMJt2, RMJt3) form the muscle 'rhomboids'."),
+    16: ("Missing parameters (muscle parameters of Garner & Pandy 2003, rib-cage semi-axes, ...)",
+         "Muscle parameters by the Decided rule of reference/muscle-parameters.md (below); "
+         "semi-axes derived in the skeleton part."),
+    17: ("LTDl printed twice (page-break artefact, identical copies)", "KEPT once (as the CSV has it)."),
+}
+
+# Which path element each decision touches: (segment, element index, part) -> typo number.
+AXES_DECISIONS = {("LTDt", 2, "first"): 1, ("BICs", 2, "first"): 2, ("TMN", 3, ""): 3,
+                  ("LTDl", 3, "second"): 4, ("LTDi", 3, "second"): 4, ("TRClg", 3, "second"): 6}
+FRAME_CORRECTIONS = {("INFR", 3): ("Humerus", 5)}
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def scale(a, s):
+    return [x * s for x in a]
+
+
+def unit(a):
+    return scale(a, 1.0 / norm(a))
+
+
+def obstacle_frame(x, z):
+    """The obstacle frame as geometry/path_definition.hpp obstacleFrameFromAxes builds it:
+    z normalised (the axis), x made orthogonal to z and normalised, y = z x x."""
+    zu = unit(z)
+    xu = unit(sub(x, scale(zu, dot(x, zu))))
+    return xu, cross(zu, xu), zu
+
+
+def triad_error(x, y, z):
+    return max(abs(dot(x, x) - 1), abs(dot(y, y) - 1), abs(dot(z, z) - 1),
+               abs(dot(x, y)), abs(dot(x, z)), abs(dot(y, z)))
+
+
+def fmt6(values):
+    return "[" + ", ".join(f"{v:.6f}" for v in values) + "]"
+
+
+class PathElementRow:
+    def __init__(self, row):
+        self.row = row
+        self.index = int(row["element_index"])
+        self.kind = row["element_kind"]
+        self.part = row["double_cylinder_part"]
+        self.frame = row["frame"]
+        self.xyz = [row["x_m"], row["y_m"], row["z_m"]]
+        self.axes = {a: [row[f"{a}_axis_{c}"] for c in "xyz"] for a in "xyz"}
+        self.diameter = row["diameter_m"]
+        self.note = row["note"]
+
+    def point(self):
+        return [float(v) for v in self.xyz]
+
+
+class Segment:
+    def __init__(self, index, name, abbreviation):
+        self.index = index
+        self.paper_name = name
+        self.name = abbreviation
+        self.elements = []  # PathElementRow, printed order (a double cylinder is two rows)
+
+    def fixed_points(self):
+        return [e for e in self.elements if e.kind in ("origin", "via", "insertion")]
+
+
+def read_muscle_paths():
+    segments = []
+    with open(MUSCLE_PATHS_CSV, newline="") as f:
+        for row in csv.DictReader(f):
+            if not segments or segments[-1].name != row["abbreviation"]:
+                segments.append(Segment(int(row["segment_index"]), row["muscle_name"], row["abbreviation"]))
+            segments[-1].elements.append(PathElementRow(row))
+    names = [s.name for s in segments]
+    if len(segments) != 37 or set(names) != set(MUSCLE_OF_SEGMENT):
+        sys.exit("muscle_paths.csv: expected the 37 segments of Table 5, got " + ", ".join(names))
+    return segments
+
+
+def read_parameter_sources():
+    with open(PARAMETER_SOURCES_CSV, newline="") as f:
+        return {row["segment"]: row for row in csv.DictReader(f)}
+
+
+def read_reference_lengths():
+    if not REFERENCE_LENGTHS_CSV.exists():
+        return None, []
+    with open(REFERENCE_LENGTHS_CSV, newline="") as f:
+        lines = f.read().splitlines()
+    header = [ln[1:].strip() for ln in lines if ln.startswith("#")]
+    rows = list(csv.DictReader([ln for ln in lines if not ln.startswith("#")]))
+    return {r["segment"]: r for r in rows}, header
+
+
+def straight_length(bodies, segment):
+    pts = [bodies[e.frame].to_global(e.point()) for e in segment.fixed_points()]
+    return sum(norm(sub(b, a)) for a, b in zip(pts, pts[1:]))
+
+
+def element_frame_name(segment, e):
+    corrected = FRAME_CORRECTIONS.get((segment.name, e.index))
+    return corrected[0] if corrected else e.frame
+
+
+def axes_lines(segment, e, indent):
+    """The axes to write for an obstacle row, and the comment lines that explain them."""
+    printed = {a: ([float(v) for v in e.axes[a]] if "" not in e.axes[a] else None) for a in "xyz"}
+    typo = AXES_DECISIONS.get((segment.name, e.index, e.part))
+    comments = []
+    if typo is None:
+        x, y, z = printed["x"], printed["y"], printed["z"]
+        err = triad_error(x, y, z)
+        if err > 1e-5:
+            sys.exit(f"{segment.name} element {e.index}: printed axes off by {err:.1e} without a decision")
+        text = {a: "[" + ", ".join(e.axes[a]) + "]" for a in "xyz"}
+        return text, comments
+    what, decision = TYPO_DECISIONS[typo]
+    comments.extend(wrap_words(f"Table 5 typo #{typo} (reference README): {what}. {decision}", 90 - indent))
+    shown = {a: ("[" + ", ".join(e.axes[a]) + "]" if printed[a] else "not printed") for a in "xyz"}
+    comments.append(f"printed: x {shown['x']}, y {shown['y']}, z {shown['z']}")
+    if typo == 1:
+        x = [-printed["x"][0]] + printed["x"][1:]
+        y, z = printed["y"], printed["z"]
+        if triad_error(x, y, z) > 2e-6:
+            sys.exit("LTDt: the sign fix does not make the triad orthonormal")
+        text = {"x": "[" + ", ".join(["-" + e.axes["x"][0]] + e.axes["x"][1:]) + "]",
+                "y": "[" + ", ".join(e.axes["y"]) + "]", "z": "[" + ", ".join(e.axes["z"]) + "]"}
+        return text, comments
+    if typo == 6:
+        x, y = printed["x"], printed["y"]
+        z = cross(x, y)
+        text = {"x": "[" + ", ".join(e.axes["x"]) + "]", "y": "[" + ", ".join(e.axes["y"]) + "]", "z": fmt6(z)}
+        return text, comments
+    x, y, z = obstacle_frame(printed["x"], printed["z"])
+    return {"x": fmt6(x), "y": fmt6(y), "z": fmt6(z)}, comments
+
+
+def wrap_words(text, width):
+    lines, line = [], ""
+    for word in text.split():
+        if line and len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = word if not line else line + " " + word
+    if line:
+        lines.append(line)
+    return lines
+
+
+# ---- parameters ----------------------------------------------------------------------
+
+class Parameters:
+    pass
+
+
+def normalised_fibre_length(L, L0, LTs, alpha):
+    """l~ of the rigid-tendon, constant-width muscle (muscles/muscle_state.hpp); 0 if slack."""
+    x = L - LTs
+    if x <= 0.0:
+        return 0.0
+    return math.hypot(x, L0 * math.sin(alpha)) / L0
+
+
+def segment_parameters(segment, source, straight, lengths, rhomboid_split):
+    """Apply the Decided rule to one segment. Returns a Parameters object."""
+    p = Parameters()
+    p.name = segment.name
+    p.source = source["source"]
+    p.source_note = source["note"]
+    f0 = source["max_isometric_force_N"]
+    if f0.startswith("split:"):
+        total = float(f0.split(":")[1])
+        share = rhomboid_split[segment.name]
+        p.F0 = total * share
+        p.F0_note = (f"rule 2: {total:g} N ({p.source}) split by straight-line length at the reference pose, "
+                     f"share {share:.4f}")
+    else:
+        p.F0 = float(f0)
+        p.F0_note = "ESTIMATE (rule 1: no public value)" if p.source == "estimate" else p.source
+    p.L0_source = float(source["source_optimal_fibre_length_m"])
+    p.LTs_source = float(source["source_tendon_slack_length_m"])
+    p.pennation_deg_text = source["pennation_deg"]
+    p.alpha = math.radians(float(p.pennation_deg_text))
+    p.ratio = p.L0_source / (p.L0_source + p.LTs_source)  # r = L0/(L0 + LTs) of the source
+    if lengths is None:
+        p.Lref = straight
+        p.Lmin = p.Lmax = None
+        p.provisional = True
+    else:
+        p.Lref = float(lengths["reference_length_m"])
+        p.Lmin = float(lengths["motion_min_length_m"])
+        p.Lmax = float(lengths["motion_max_length_m"])
+        p.provisional = False
+    # Rule 3 with the pennation model of muscle_state.hpp: l~ = 1 needs L - LTs = L0 cos(alpha0)
+    # (the fibre width L0 sin(alpha0) is constant), so with LTs/L0 = (1 - r)/r kept,
+    # L0 = Lref / (cos(alpha0) + (1 - r)/r); for alpha0 = 0 this is L0 + LTs = Lref.
+    k = (1.0 - p.ratio) / p.ratio
+    p.L0 = p.Lref / (math.cos(p.alpha) + k)
+    p.LTs = k * p.L0
+    p.L0_rule, p.LTs_rule = p.L0, p.LTs
+    p.adjustments = []
+    if not p.provisional:
+        lo, hi = p.range()
+        while not (lo >= WORKING_RANGE[0] and hi <= WORKING_RANGE[1]):
+            if len(p.adjustments) >= MAX_ADJUSTMENTS:
+                sys.exit(f"{p.name}: l~ still {lo:.3f}-{hi:.3f} after {MAX_ADJUSTMENTS} adjustments")
+            step = ADJUSTMENT_STEP * p.L0
+            # LTs down by the same length along the tendon (step cos(alpha0): = step when
+            # alpha0 = 0), which keeps l~ = 1 at the reference pose.
+            new_LTs = p.LTs - step * math.cos(p.alpha)
+            if new_LTs < 0.0:
+                sys.exit(f"{p.name}: the 2 % rule would make LTs negative (l~ {lo:.3f}-{hi:.3f})")
+            p.adjustments.append((lo, hi))
+            p.L0 += step
+            p.LTs = new_LTs
+            lo, hi = p.range()
+    p.pcsa = p.F0 / SPECIFIC_TENSION_PA
+    p.volume = p.pcsa * p.L0
+    return p
+
+
+def _range(self):
+    if self.Lmin is None:
+        return None, None
+    values = [normalised_fibre_length(L, self.L0, self.LTs, self.alpha) for L in (self.Lmin, self.Lmax)]
+    return min(values), max(values)
+
+
+Parameters.range = _range
+
+
+def rule_range(p):
+    if p.Lmin is None:
+        return None, None
+    values = [normalised_fibre_length(L, p.L0_rule, p.LTs_rule, p.alpha) for L in (p.Lmin, p.Lmax)]
+    return min(values), max(values)
+
+
+def compute_muscles(bodies, bootstrap):
+    segments = read_muscle_paths()
+    sources = read_parameter_sources()
+    lengths, lengths_header = read_reference_lengths()
+    straight = {s.name: straight_length(bodies, s) for s in segments}
+    if lengths is not None:
+        problems = []
+        for s in segments:
+            row = lengths.get(s.name)
+            if row is None:
+                problems.append(f"{s.name} missing")
+            elif abs(float(row["straight_length_m"]) - straight[s.name]) > LENGTH_TOLERANCE_M:
+                problems.append(f"{s.name} straight length {float(row['straight_length_m']):.6f} m there, "
+                                f"{straight[s.name]:.6f} m here")
+        if problems:
+            if not bootstrap:
+                sys.exit(f"{REFERENCE_LENGTHS_CSV.relative_to(ROOT)} is stale ({'; '.join(problems[:3])}): "
+                         f"run this script with --bootstrap, then {LENGTHS_COMMAND}, then this script again")
+            lengths = None
+    elif not bootstrap:
+        sys.exit(f"{REFERENCE_LENGTHS_CSV.relative_to(ROOT)} is missing: run this script with --bootstrap, "
+                 f"then {LENGTHS_COMMAND}, then this script again")
+    if bootstrap:
+        lengths = None
+    rh = ["RMJt2", "RMJt3"]
+    rhomboid_split = {n: straight[n] / sum(straight[m] for m in rh) for n in rh}
+    params = {s.name: segment_parameters(s, sources[s.name], straight[s.name],
+                                         None if lengths is None else lengths[s.name], rhomboid_split)
+              for s in segments}
+    return segments, params, straight, lengths, lengths_header
+
+
+def g6(x):
+    return f"{x:.6g}"
+
+
+def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
+    out = []
+    w = out.append
+    w("muscles:")
+    w("  # Table 5 of the paper (Appendix): 37 muscle segments of 21 muscles, Garner & Pandy (2000)")
+    w("  # obstacle sets. Points and centres are in the frame of the body named by `body` (the frame")
+    w("  # printed on the Table 5 row); axes are unit vectors in that frame, z = cylinder/stub axis.")
+    w("  # The signed diameter is as printed: radius = |d|/2, and the sign is the wrapping sense about")
+    w("  # +z (+ = counter-clockwise seen from +z, travelling from the point before the obstacle to")
+    w("  # the one after it; docs/wrapping.md). Every Table 5 typo of reference/quental2012/README.md")
+    w("  # is handled at its element (see also models/quental2012/README.md section 6):")
+    for number in sorted(TYPO_DECISIONS):
+        what, decision = TYPO_DECISIONS[number]
+        lines = wrap_words(f"#{number} {what}: {decision}", 84)
+        w("  #   " + lines[0])
+        for ln in lines[1:]:
+            w("  #     " + ln)
+    w("  #")
+    w("  # Parameters: reference/muscle-parameters.md, 'Decided' rule, per segment from")
+    w("  # models/quental2012/source/muscle_parameter_sources.csv:")
+    w("  #   F0 (rule 1, 2) as the sources file gives it (RMJt2/RMJt3 share 407.4 N by straight length);")
+    w("  #   L0, LTs (rule 3): the source ratio r = L0/(L0 + LTs) kept, scaled so that l~ = 1 at the")
+    w("  #     reference pose: L0 cos(alpha0) + LTs = reference path length (wrap included, from")
+    w("  #     models/quental2012/source/reference_path_lengths.csv); for alpha0 = 0, L0 + LTs = length;")
+    w("  #     then 2 % steps (L0 up 2 %, LTs down by as much) until 0.5 <= l~ <= 1.6 over the")
+    w("  #     default abduction; each step is listed at its segment;")
+    w("  #   pennation (rule 4) from the sources file; PCSA = F0/0.33 MPa, V = PCSA L0 (rule 5);")
+    w("  #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no")
+    w("  #     time constants, its published model (TSM) uses these for every muscle.")
+    if lengths is None:
+        w("  # PROVISIONAL: written with --bootstrap, L0 + LTs = the STRAIGHT-LINE length at the reference")
+        w("  # pose and no abduction check. Run stage 2 and this script again (README section 6).")
+    else:
+        for ln in lengths_header:
+            w("  # lengths file: " + ln)
+    for s in segments:
+        p = params[s.name]
+        w("")
+        w(f"  # ---- Table 5 segment {s.index}: {s.paper_name} ----")
+        w(f"  - name: {s.name}")
+        w(f"    muscle: {MUSCLE_OF_SEGMENT[s.name]}")
+        w("    curves: degroote2016")
+        w(f"    max_isometric_force_N: {g6(p.F0)}  # {p.F0_note}")
+        if p.source_note and not p.F0_note.startswith("rule 2"):
+            for ln in wrap_words("sources file note: " + p.source_note, 84):
+                w(f"    # {ln}")
+        length_what = ("straight-line length (PROVISIONAL)" if p.provisional
+                       else "reference path length")
+        w(f"    # source L0 {p.L0_source:g} m, LTs {p.LTs_source:g} m: r = {p.ratio:.4f}; {length_what} "
+          f"{p.Lref:.6f} m")
+        if not p.provisional:
+            lo, hi = rule_range(p)
+            w(f"    # by rule 3 alone: L0 {p.L0_rule:.7f} m, LTs {p.LTs_rule:.7f} m; l~ over the abduction "
+              f"{lo:.3f}-{hi:.3f} (path {p.Lmin:.6f}-{p.Lmax:.6f} m)")
+            for k, (a, b) in enumerate(p.adjustments):
+                w(f"    # ADJUSTED step {k + 1}: l~ was {a:.3f}-{b:.3f}; L0 +2 %, LTs down by as much")
+            if p.adjustments:
+                lo, hi = p.range()
+                w(f"    # after {len(p.adjustments)} step(s): l~ {lo:.3f}-{hi:.3f}")
+        w(f"    optimal_fibre_length_m: {p.L0:.7f}")
+        w(f"    tendon_slack_length_m: {p.LTs:.7f}")
+        w(f"    pennation_deg: {p.pennation_deg_text}  # rule 4, sources file")
+        w(f"    max_contraction_velocity_L0_per_s: {MAX_CONTRACTION_VELOCITY:g}")
+        w(f"    pcsa_m2: {g6(p.pcsa)}  # F0 / 0.33 MPa")
+        w(f"    volume_m3: {g6(p.volume)}  # PCSA L0")
+        w(f"    activation_time_constant_s: {ACTIVATION_TIME_CONSTANT_S:g}")
+        w(f"    deactivation_time_constant_s: {DEACTIVATION_TIME_CONSTANT_S:g}")
+        w(f"    path:  # straight-line length at the reference pose {straight[s.name]:.6f} m")
+        rows = s.elements
+        k = 0
+        element_number = 0
+        while k < len(rows):
+            e = rows[k]
+            element_number += 1
+            if e.kind in ("origin", "via", "insertion"):
+                note = ""
+                if e.note:
+                    note = "  # " + e.note
+                w(f"      - {{type: {e.kind}, body: {e.frame}, point: [{', '.join(e.xyz)}]}}{note}")
+                k += 1
+                continue
+            if e.kind == "sphere":
+                w("      # sphere (the humeral head: centre = Humerus GH); no axes (Table 5 typo #10)")
+                w(f"      - {{type: sphere, body: {e.frame}, centre_m: [{', '.join(e.xyz)}], diameter_m: {e.diameter}}}")
+                k += 1
+                continue
+            if e.kind == "double_cylinder":
+                first, second = rows[k], rows[k + 1]
+                if (first.part, second.part) != ("first", "second"):
+                    sys.exit(f"{s.name}: double cylinder rows out of order")
+                w("      - type: double_cylinder")
+                for label, part in (("first", first), ("second", second)):
+                    w(f"        {label}:")
+                    emit_obstacle_body(w, s, part, "          ")
+                k += 2
+                continue
+            kind = "cylinder" if e.kind == "single_cylinder" else "stub"
+            if kind == "stub":
+                w("      # stub (sphere-capped cylinder): no length printed (Table 5 typo #9): a semi-infinite")
+                w("      # cylinder from the centre along -z, capped by the hemisphere z >= 0 about the centre")
+            w(f"      - type: {kind}")
+            emit_obstacle_body(w, s, e, "        ")
+            k += 1
+    return out
+
+
+def emit_obstacle_body(w, segment, e, indent):
+    frame = element_frame_name(segment, e)
+    corrected = FRAME_CORRECTIONS.get((segment.name, e.index))
+    if corrected:
+        what, decision = TYPO_DECISIONS[corrected[1]]
+        for ln in wrap_words(f"Table 5 typo #{corrected[1]} (reference README): {what}. {decision}", 90 - len(indent)):
+            w(f"{indent}# {ln}")
+    w(f"{indent}body: {frame}" + (f"  # printed: {e.frame}" if corrected else ""))
+    w(f"{indent}centre_m: [{', '.join(e.xyz)}]")
+    text, comments = axes_lines(segment, e, len(indent))
+    for c in comments:
+        w(f"{indent}# {c}")
+    w(f"{indent}axes: {{x: {text['x']}, y: {text['y']}, z: {text['z']}}}")
+    note = ""
+    if segment.name in ("RMN", "RMJt2"):
+        note = "  # Table 5 typo #11: kept as printed"
+    w(f"{indent}diameter_m: {e.diameter}{note}")
+
+
+def parameter_report(segments, params):
+    """A Markdown table of the parameters and the l~ check (for models/quental2012/README.md)."""
+    lines = ["| segment | muscle | F0 (N) | r | L_ref (m) | L0 (m) | LTs (m) | α0 (°) | l̃ range, rule 3 | steps | l̃ range, final |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in segments:
+        p = params[s.name]
+        lo0, hi0 = rule_range(p)
+        lo, hi = p.range()
+        rr = "–" if lo0 is None else f"{lo0:.3f}–{hi0:.3f}"
+        fr = "–" if lo is None else f"{lo:.3f}–{hi:.3f}"
+        lines.append(f"| {s.name} | {MUSCLE_OF_SEGMENT[s.name]} | {p.F0:.1f} | {p.ratio:.3f} | {p.Lref:.4f} | "
+                     f"{p.L0:.4f} | {p.LTs:.4f} | {p.pennation_deg_text} | {rr} | {len(p.adjustments)} | {fr} |")
+    return "\n".join(lines) + "\n"
+
+
 # ---- writing the YAML ------------------------------------------------------------------
 
 def landmark_role(bodies, body, name):
@@ -248,7 +786,7 @@ def vec(strings):
     return "[" + ", ".join(strings) + "]"
 
 
-def generate():
+def generate(bootstrap=False):
     bodies = read_tables()
     semi, diag = ellipsoid_semi_axes(bodies)
     semi_str = [f"{s:.7f}" for s in semi]
@@ -260,17 +798,21 @@ def generate():
 
     out = []
     w = out.append
-    w("# Quental et al. (2012) upper-limb model: the skeleton (bodies, joints, scapulothoracic contact).")
+    w("# Quental et al. (2012) upper-limb model: the skeleton (bodies, joints, scapulothoracic contact)")
+    w("# and the 37 muscle segments of Table 5 (21 muscles) with their Hill parameters.")
     w("#")
     w(f"# GENERATED by {SCRIPT} from models/quental2012/source/*.csv -- do not edit.")
     w(f"# Change the script or its sources and run: python3 {SCRIPT}")
+    w("# (two stages when a muscle path changes: models/quental2012/README.md section 6).")
     w("#")
     w("# Source: C. Quental, J. Folgado, J. Ambrosio, J. Monteiro (2012). A multibody biomechanical")
     w("# model of the upper limb including the shoulder girdle. Multibody Syst Dyn 28:83-108.")
     w("#   Table 1: masses and principal moments of inertia   Table 2: centres of mass (global)")
     w("#   Table 3: body axes (direction cosines, global)      Table 6: bony landmarks (body frames)")
-    w("# Numbers are copied digit for digit as printed; the only derived numbers are the rib-cage")
-    w("# ellipsoid's semi-axes. Derivation and assumptions: models/quental2012/README.md.")
+    w("#   Table 5: muscle paths (obstacle sets)")
+    w("# Numbers are copied digit for digit as printed; the derived numbers are the rib-cage")
+    w("# ellipsoid's semi-axes, the corrected Table 5 axes (each marked at its element) and the")
+    w("# muscle parameters (rule at the muscles section). Derivation: models/quental2012/README.md.")
     w("#")
     w("# Frames: global = thorax frame (ISB: X anterior, Y superior, Z right, origin at IJ).")
     w("# Each body frame has its origin at the body's COM (Table 2) and the Table 3 axes, which are")
@@ -374,15 +916,26 @@ def generate():
         w("      axes: {x: [1.0, 0.0, 0.0], y: [0.0, 1.0, 0.0], z: [0.0, 0.0, 1.0]}  # the RibCage axes")
         w("    point_body: Scapula")
         w(f"    point: {proj}  # Table 6")
-    return "\n".join(out) + "\n", semi, checks
+    w("")
+    segments, params, straight, lengths, lengths_header = compute_muscles(bodies, bootstrap)
+    out.extend(muscle_lines(bodies, segments, params, straight, lengths, lengths_header))
+    return "\n".join(out) + "\n", semi, checks, (segments, params)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="exit 1 if the model file is not up to date")
     parser.add_argument("--stdout", action="store_true", help="print the model instead of writing it")
+    parser.add_argument("--bootstrap", action="store_true",
+                        help="write provisional muscle parameters (straight-line lengths) so that stage 2 "
+                             "can compute the path lengths; see models/quental2012/README.md section 6")
+    parser.add_argument("--report", action="store_true",
+                        help="print the parameter table (Markdown) and exit")
     args = parser.parse_args()
-    text, semi, checks = generate()
+    text, semi, checks, (segments, params) = generate(bootstrap=args.bootstrap)
+    if args.report:
+        sys.stdout.write(parameter_report(segments, params))
+        return 0
     if args.stdout:
         sys.stdout.write(text)
         return 0
@@ -394,7 +947,10 @@ def main():
         print(f"{OUTPUT.relative_to(ROOT)} is up to date")
         return 0
     OUTPUT.write_text(text)
-    print(f"wrote {OUTPUT.relative_to(ROOT)}")
+    print(f"wrote {OUTPUT.relative_to(ROOT)}" + (" (PROVISIONAL muscle parameters: run stage 2)" if args.bootstrap else ""))
+    adjusted = [p for p in params.values() if p.adjustments]
+    print(f"37 segments; {len(adjusted)} adjusted by the 2 % rule" +
+          (": " + ", ".join(f"{p.name} ({len(p.adjustments)})" for p in adjusted) if adjusted else ""))
     print("rib-cage ellipsoid semi-axes a, b, c = " + ", ".join(f"{s:.7f}" for s in semi) + " m")
     for proj, bony, phi, ang in checks:
         print(f"  {proj}: surface residual {phi * 1e3:+.6f} mm, normal vs {bony}->{proj}: {ang:.4f} deg")

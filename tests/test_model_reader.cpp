@@ -221,7 +221,7 @@ TEST(ModelReader, UnknownKey) {
   expectError(tinyWith(4, "    mas_kg: 1.5"), "body Arm", "mas_kg", 4, "did you mean 'mass_kg'?");
   expectError(tinyWith(5, "    inertia: {principal: [0.01, 0.01, 0.002], units: SI}"), "body Arm", "inertia.units", 5,
               "unknown key 'units'");
-  expectError(tinyPlus({"muscles: []"}), "model tiny", "muscles", 21, "unknown key 'muscles'");
+  expectError(tinyPlus({"muscle: []"}), "model tiny", "muscle", 21, "did you mean 'muscles'?");
   // A key of another joint type is unknown here.
   expectError(tinyPlus({"    child_axis: [0, 0, 1]"}), "joint shoulder", "child_axis", 21);
 }
@@ -406,15 +406,29 @@ TEST(ModelReader, DamagedFilesOnlyEverGiveModelError) {
   for (std::size_t i = 0; i < original.size(); ++i)
     if (original[i] == '\n') line_starts.push_back(i + 1);
 
-  // Truncated at every line and inside lines.
-  for (std::size_t start : line_starts) attempt(original.substr(0, start), "truncated at " + std::to_string(start));
+  // Which lines to truncate at and delete: every line of the skeleton and of the first three
+  // muscle segments (every kind of line the file has), then every 9th line of the 34 other,
+  // repetitive segments; each attempt parses the whole file, so all 1250 lines twice would
+  // take ~30 s.
+  std::vector<bool> exhaustive(line_starts.size(), true);
+  {
+    const std::size_t muscles = original.find("\nmuscles:");
+    std::size_t fourth = muscles;
+    for (int k = 0; k < 4 && fourth != std::string::npos; ++k) fourth = original.find("\n  - name: ", fourth + 1);
+    for (std::size_t k = 0; k < line_starts.size(); ++k)
+      if (fourth != std::string::npos && line_starts[k] > fourth) exhaustive[k] = k % 9 == 0;
+  }
+  // Truncated at those lines and inside lines.
+  for (std::size_t k = 0; k < line_starts.size(); ++k)
+    if (exhaustive[k]) attempt(original.substr(0, line_starts[k]), "truncated at " + std::to_string(line_starts[k]));
   std::uniform_int_distribution<std::size_t> position(0, original.size() - 1);
   for (int i = 0; i < 300; ++i) {
     const std::size_t at = position(rng);
     attempt(original.substr(0, at), "truncated at " + std::to_string(at));
   }
-  // Each line deleted in turn.
+  // Each of those lines deleted in turn.
   for (std::size_t k = 0; k + 1 < line_starts.size(); ++k) {
+    if (!exhaustive[k]) continue;
     std::string s = original;
     s.erase(line_starts[k], line_starts[k + 1] - line_starts[k]);
     attempt(s, "line " + std::to_string(k + 1) + " deleted");

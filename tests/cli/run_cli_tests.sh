@@ -64,4 +64,42 @@ awk 'NR==1,/endheader/ {print; next} {if (!done) {$2="nan"; done=1}; print}' OFS
 "$girdle" motion check "$tmp/nan.sto" >"$tmp/nan.txt" 2>&1
 grep -qi "nan" "$tmp/nan.txt" || fail "a NaN in a motion file is not reported: $(head -3 "$tmp/nan.txt")"
 
+# girdle paths: every segment at every frame of the default abduction, as .sto and CSV.
+if "$girdle" paths --motion abduction --out "$tmp/paths" >"$tmp/paths.txt"; then
+  grep -q "37 segments of 21 muscles" "$tmp/paths.txt" || fail "paths: summary lacks the counts"
+  grep -q "OUTSIDE" "$tmp/paths.txt" && fail "paths: a segment leaves 0.5-1.6 over the abduction"
+  python3 - "$tmp/paths.sto" "$tmp/paths.csv" <<'PY' || fail "paths: output files"
+import csv, sys
+lines = open(sys.argv[1]).read().splitlines()
+end = lines.index("endheader")
+labels = lines[end + 1].split("\t")
+rows = [l.split("\t") for l in lines[end + 2:] if l.strip()]
+assert len(labels) == 1 + 4 * 37 and labels[1] == "SBCL_length_m" and labels[-1] == "PRNT_status", labels[:3]
+assert len(rows) == 141, len(rows)
+table = list(csv.DictReader(open(sys.argv[2])))
+assert len(table) == 141 and table[0]["frame_status"] == "ok"
+for seg in ("DLTa", "INFR", "LTDt"):
+    l = [float(r[seg + "_norm_fibre_length"]) for r in table]
+    assert 0.5 <= min(l) and max(l) <= 1.6, (seg, min(l), max(l))
+    assert all(r[seg + "_status"] in ("no_contact", "wrapped") for r in table), seg
+    assert abs(float(rows[70][labels.index(seg + "_length_m")]) - float(table[70][seg + "_length_m"])) < 1e-9
+PY
+  # The same motion from a motion file gives the same table.
+  "$girdle" paths --motion "$tmp/abd.sto" --out "$tmp/paths_file" --format csv >/dev/null || fail "paths --motion FILE"
+  cmp -s "$tmp/paths.csv" "$tmp/paths_file.csv" || fail "paths: abduction and its motion file differ"
+else
+  fail "paths --motion abduction exited non-zero"
+fi
+"$girdle" paths --motion sweep --out "$tmp/sweep" --format sto >/dev/null || fail "paths --motion sweep"
+[ -s "$tmp/sweep.sto" ] && [ ! -e "$tmp/sweep.csv" ] || fail "paths --format sto should write the .sto only"
+"$girdle" paths --motion nonsense --out "$tmp/x" 2>"$tmp/err.txt" && fail "paths: an unknown motion should fail"
+grep -q "abduction" "$tmp/err.txt" || fail "paths: the error should list the motions: $(cat "$tmp/err.txt")"
+
+# Stage 2 of the model's regeneration reproduces the committed lengths file byte for byte.
+"$girdle" model reference-lengths quental2012 --out "$tmp/lengths.csv" >/dev/null || fail "model reference-lengths"
+cmp -s "$tmp/lengths.csv" "$src/models/quental2012/source/reference_path_lengths.csv" ||
+  fail "model reference-lengths differs from models/quental2012/source/reference_path_lengths.csv (regenerate, README section 7)"
+# ... and the committed model is what the generator writes from its inputs.
+python3 "$src/scripts/make_quental2012_model.py" --check >/dev/null || fail "models/quental2012.yaml is out of date"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }

@@ -1,0 +1,35 @@
+// The motions the muscle-path commands (`girdle paths`, `girdle model reference-lengths`)
+// evaluate, chosen by one word or a file:
+//   abduction  the default job: motion/abduction.hpp with its default options (coronal plane,
+//              humeral elevation 13° → 109° in 7 s at 20 Hz, de Groot & Brand 2001 girdle);
+//   sweep      a simple built-in humeral elevation sweep without shoulder rhythm: the arm
+//              (humerus, ulna, radius) turned rigidly about the glenohumeral centre Scapula GH,
+//              about the thorax's −X axis (coronal abduction of the right arm), from the
+//              reference pose by 0° → 100° at 10°/s, 20 Hz; clavicle and scapula stay at the
+//              reference pose. Each pose is put on the constraints by projectPositions with
+//              the humerus rotation held (it already satisfies them to the assembly tolerance);
+//              velocities are the exact rigid-rotation rates, projected;
+//   FILE       a motion file written by `girdle motion ... --out FILE` (motion/motion_file.hpp).
+// Frames are SI; the sweep's angle is reported in degrees only in its description.
+#pragma once
+
+#include <string>
+
+#include "geometry/path_state.hpp"
+#include "motion/motion.hpp"
+#include "multibody/model.hpp"
+
+namespace girdle::cli {
+
+/// The motion named by `spec` (abduction, sweep or a motion file) for `model`.
+motion::Motion pathMotion(const Model& model, const std::string& spec);
+
+/// The built-in sweep described above (rate in Hz, total rotation in degrees).
+motion::Motion humeralElevationSweep(const Model& model, double total_deg = 100.0, double rate_deg_per_s = 10.0,
+                                     double frame_rate_hz = 20.0);
+
+/// Each obstacle's status in path order, ';'-separated, a double cylinder's two parts joined by
+/// '+' ("wrapped;no_contact", "wrapped+no_contact"); "none" for a path without obstacles.
+std::string obstacleStatusText(const PathState& state);
+
+}  // namespace girdle::cli

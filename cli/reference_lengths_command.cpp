@@ -1,0 +1,128 @@
+// `girdle model reference-lengths MODEL --out CSV [--motion abduction|sweep|FILE]`
+//
+// Stage 2 of the Quental model's regeneration (models/quental2012/README.md §6): for every
+// muscle segment, the path length at the model's reference pose (wrap included, the C++ path
+// engine), its straight-line length (origin → via points → insertion, for the generator's
+// staleness check), the obstacle statuses there, and the range of the path length over a
+// motion (default: the default abduction). The generator scripts/make_quental2012_model.py
+// reads the CSV to set L0 and LTs (rule 3 of reference/muscle-parameters.md, "Decided").
+// The parameters of the model do not enter this file, only its skeleton and paths; the output
+// has no time stamp, so rerunning on an unchanged model reproduces it byte for byte.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <variant>
+
+#include "cli/commands.hpp"
+#include "cli/path_motion.hpp"
+#include "geometry/path_evaluation.hpp"
+#include "io/builtin_models.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/kinematic_analysis.hpp"
+#include "muscles/musculoskeletal_model.hpp"
+
+namespace girdle::cli {
+
+namespace {
+
+struct ReferenceLengthsOptions {
+  std::string model = "quental2012";
+  std::string out;
+  std::string motion = "abduction";
+};
+
+std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9f", x);
+  return buf;
+}
+
+double straightLength(const PathDefinition& path, const std::vector<BodyFrame>& frames) {
+  double length = 0.0;
+  bool have_previous = false;
+  Vec3 previous = Vec3::Zero();
+  for (const PathElement& e : path.elements) {
+    const auto* p = std::get_if<FixedPoint>(&e);
+    if (!p) continue;
+    const Vec3 p_G =
+        p->body == kGround ? p->p_BP_B : frames[static_cast<std::size_t>(p->body)].pointToGlobal(p->p_BP_B);
+    if (have_previous) length += (p_G - previous).norm();
+    previous = p_G;
+    have_previous = true;
+  }
+  return length;
+}
+
+int runReferenceLengths(const ReferenceLengthsOptions& o) {
+  const MusculoskeletalModel mm = loadMusculoskeletalModel(o.model);
+  const Model& model = mm.skeleton();
+  if (mm.segmentCount() == 0) throw std::runtime_error("model " + model.name() + " has no muscles");
+
+  // The reference pose as the model file gives it (the paper's pose; Table 5 is given there).
+  Workspace ws(model);
+  setPositions(model, ws, model.referencePositions());
+  const std::vector<BodyFrame> reference_frames = ws.frames;
+  std::vector<PathState> reference;
+  evaluateMusclePaths(mm, reference_frames, reference);
+
+  const motion::Motion m = pathMotion(model, o.motion);
+  const int n = mm.segmentCount();
+  std::vector<double> lo(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<double> hi(static_cast<std::size_t>(n), -std::numeric_limits<double>::infinity());
+  std::vector<PathState> states;
+  int used = 0;
+  for (int k = 0; k < m.frames(); ++k) {
+    if (!motion::isConsistent(m.status[static_cast<std::size_t>(k)])) continue;
+    ++used;
+    setPositions(model, ws, m.q.col(k));
+    evaluateMusclePaths(mm, ws.frames, states);
+    for (int i = 0; i < n; ++i) {
+      lo[static_cast<std::size_t>(i)] =
+          std::min(lo[static_cast<std::size_t>(i)], states[static_cast<std::size_t>(i)].length);
+      hi[static_cast<std::size_t>(i)] =
+          std::max(hi[static_cast<std::size_t>(i)], states[static_cast<std::size_t>(i)].length);
+    }
+  }
+  if (used == 0) throw std::runtime_error("the motion has no assembled frame");
+
+  std::ofstream file;
+  if (!o.out.empty()) {
+    file.open(o.out);
+    if (!file) throw std::runtime_error(o.out + ": cannot open for writing");
+  }
+  std::ostream& out = o.out.empty() ? std::cout : file;
+  out << "# girdle model reference-lengths: muscle path lengths of model " << model.name()
+      << " (C++ path engine, geometry/path_evaluation.hpp)\n"
+      << "# reference = the model's reference pose; motion = " << m.description << "; " << used << " of " << m.frames()
+      << " frames assembled and used\n"
+      << "segment,muscle,straight_length_m,reference_length_m,reference_statuses,motion_min_length_m,"
+         "motion_max_length_m,motion_frames\n";
+  for (int i = 0; i < n; ++i) {
+    const MuscleSegment& s = mm.segment(i);
+    const std::size_t u = static_cast<std::size_t>(i);
+    out << s.name << "," << s.muscle << "," << number(straightLength(s.path, reference_frames)) << ","
+        << number(reference[u].length) << "," << obstacleStatusText(reference[u]) << "," << number(lo[u]) << ","
+        << number(hi[u]) << "," << used << "\n";
+  }
+  if (!o.out.empty()) std::cout << "wrote " << o.out << ": " << n << " segments, " << used << " frames\n";
+  return 0;
+}
+
+}  // namespace
+
+void addReferenceLengthsCommand(CLI::App& app) {
+  CLI::App* model = app.get_subcommand("model");
+  auto o = std::make_shared<ReferenceLengthsOptions>();
+  CLI::App* cmd = model->add_subcommand(
+      "reference-lengths", "muscle path lengths at the reference pose and their range over a motion (CSV)");
+  cmd->add_option("MODEL", o->model, "model file, or a built-in model name (default quental2012)");
+  cmd->add_option("--out", o->out, "write the CSV here (default: standard output)");
+  cmd->add_option("--motion", o->motion, "abduction (default), sweep, or a motion file");
+  registerAction(cmd, [o] { return runReferenceLengths(*o); });
+}
+
+}  // namespace girdle::cli
