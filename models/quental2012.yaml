@@ -286,8 +286,9 @@ muscles:
   #   L0, LTs (rule 3): the source ratio r = L0/(L0 + LTs) kept, scaled so that l~ = 1 at the
   #     reference pose: L0 cos(alpha0) + LTs = reference path length (wrap included, from
   #     models/quental2012/source/reference_path_lengths.csv); for alpha0 = 0, L0 + LTs = length;
-  #     then 2 % steps (L0 up 2 %, LTs down by as much) until 0.5 <= l~ <= 1.6 over the
-  #     default abduction; each step is listed at its segment;
+  #     then 2 % steps (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1
+  #     at the reference pose) until 0.5 <= l~ <= 1.6 over the default abduction; each step
+  #     is listed at its segment;
   #   pennation (rule 4) from the sources file; PCSA = F0/0.33 MPa, V = PCSA L0 (rule 5);
   #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no
   #     time constants, its published model (TSM) uses these for every muscle.
@@ -813,13 +814,13 @@ muscles:
     max_isometric_force_N: 2597.8  # seed001 Table 1 Deltoideus_M
     # source L0 0.0748 m, LTs 0.064 m: r = 0.5389; reference path length 0.175745 m
     # by rule 3 alone: L0 0.0949046 m, LTs 0.0812018 m; l~ over the abduction 0.436-0.931 (path 0.121731-0.169178 m)
-    # ADJUSTED step 1: l~ was 0.436-0.931; L0 +2 %, LTs down by as much
-    # ADJUSTED step 2: l~ was 0.447-0.932; L0 +2 %, LTs down by as much
-    # ADJUSTED step 3: l~ was 0.458-0.934; L0 +2 %, LTs down by as much
-    # ADJUSTED step 4: l~ was 0.468-0.935; L0 +2 %, LTs down by as much
-    # ADJUSTED step 5: l~ was 0.478-0.936; L0 +2 %, LTs down by as much
-    # ADJUSTED step 6: l~ was 0.489-0.938; L0 +2 %, LTs down by as much
-    # ADJUSTED step 7: l~ was 0.498-0.939; L0 +2 %, LTs down by as much
+    # ADJUSTED step 1: l~ was 0.436-0.931; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 2: l~ was 0.447-0.932; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 3: l~ was 0.458-0.934; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 4: l~ was 0.468-0.935; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 5: l~ was 0.478-0.936; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 6: l~ was 0.489-0.938; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 7: l~ was 0.498-0.939; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
     # after 7 step(s): l~ 0.508-0.940
     optimal_fibre_length_m: 0.1090156
     tendon_slack_length_m: 0.0671446

@@ -643,8 +643,9 @@ def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
     w("  #   L0, LTs (rule 3): the source ratio r = L0/(L0 + LTs) kept, scaled so that l~ = 1 at the")
     w("  #     reference pose: L0 cos(alpha0) + LTs = reference path length (wrap included, from")
     w("  #     models/quental2012/source/reference_path_lengths.csv); for alpha0 = 0, L0 + LTs = length;")
-    w("  #     then 2 % steps (L0 up 2 %, LTs down by as much) until 0.5 <= l~ <= 1.6 over the")
-    w("  #     default abduction; each step is listed at its segment;")
+    w("  #     then 2 % steps (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1")
+    w("  #     at the reference pose) until 0.5 <= l~ <= 1.6 over the default abduction; each step")
+    w("  #     is listed at its segment;")
     w("  #   pennation (rule 4) from the sources file; PCSA = F0/0.33 MPa, V = PCSA L0 (rule 5);")
     w("  #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no")
     w("  #     time constants, its published model (TSM) uses these for every muscle.")
@@ -673,8 +674,9 @@ def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
             lo, hi = rule_range(p)
             w(f"    # by rule 3 alone: L0 {p.L0_rule:.7f} m, LTs {p.LTs_rule:.7f} m; l~ over the abduction "
               f"{lo:.3f}-{hi:.3f} (path {p.Lmin:.6f}-{p.Lmax:.6f} m)")
+            factor = "" if p.alpha == 0.0 else f" x cos(alpha0) = {math.cos(p.alpha):.4f}"
             for k, (a, b) in enumerate(p.adjustments):
-                w(f"    # ADJUSTED step {k + 1}: l~ was {a:.3f}-{b:.3f}; L0 +2 %, LTs down by as much")
+                w(f"    # ADJUSTED step {k + 1}: l~ was {a:.3f}-{b:.3f}; L0 +2 %, LTs down by as much{factor}")
             if p.adjustments:
                 lo, hi = p.range()
                 w(f"    # after {len(p.adjustments)} step(s): l~ {lo:.3f}-{hi:.3f}")

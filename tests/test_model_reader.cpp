@@ -406,17 +406,26 @@ TEST(ModelReader, DamagedFilesOnlyEverGiveModelError) {
   for (std::size_t i = 0; i < original.size(); ++i)
     if (original[i] == '\n') line_starts.push_back(i + 1);
 
-  // Which lines to truncate at and delete: every line of the skeleton and of the first three
-  // muscle segments (every kind of line the file has), then every 9th line of the 34 other,
-  // repetitive segments; each attempt parses the whole file, so all 1250 lines twice would
-  // take ~30 s.
+  // Which lines to truncate at and delete: every line of the skeleton and of five muscle
+  // segments that between them have every kind of line (SBCL: points only, SRAs: cylinder,
+  // LTDt: double cylinder, DLTa: stub, BICl: sphere), then every 20th line of the other,
+  // repetitive segments. Each attempt parses the whole file (~7 ms for 1300 lines), so
+  // every line twice would take ~20 s.
   std::vector<bool> exhaustive(line_starts.size(), true);
-  {
-    const std::size_t muscles = original.find("\nmuscles:");
-    std::size_t fourth = muscles;
-    for (int k = 0; k < 4 && fourth != std::string::npos; ++k) fourth = original.find("\n  - name: ", fourth + 1);
-    for (std::size_t k = 0; k < line_starts.size(); ++k)
-      if (fourth != std::string::npos && line_starts[k] > fourth) exhaustive[k] = k % 9 == 0;
+  if (const std::size_t muscles = original.find("\nmuscles:"); muscles != std::string::npos) {
+    std::vector<std::pair<std::size_t, std::size_t>> keep;  // character ranges kept exhaustive
+    for (const char* name : {"SBCL", "SRAs", "LTDt", "DLTa", "BICl"}) {
+      const std::size_t from = original.find(std::string("\n  - name: ") + name + "\n");
+      if (from == std::string::npos) continue;
+      keep.emplace_back(from, original.find("\n  - name: ", from + 1));
+    }
+    const std::size_t first_segment = original.find("\n  - name: ", muscles);
+    for (std::size_t k = 0; k < line_starts.size(); ++k) {
+      if (first_segment == std::string::npos || line_starts[k] <= first_segment) continue;
+      bool kept = k % 20 == 0;
+      for (const auto& [from, to] : keep) kept = kept || (line_starts[k] > from && line_starts[k] <= to);
+      exhaustive[k] = kept;
+    }
   }
   // Truncated at those lines and inside lines.
   for (std::size_t k = 0; k < line_starts.size(); ++k)
