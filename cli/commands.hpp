@@ -16,5 +16,6 @@ void addMotionCommands(CLI::App&);
 /// `girdle model reference-lengths` (needs addModelCommands first) and `girdle paths`.
 void addReferenceLengthsCommand(CLI::App& app);
 void addPathsCommand(CLI::App& app);
+void addSolveCommands(CLI::App& app);
 
 }  // namespace girdle::cli

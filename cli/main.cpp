@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   girdle::cli::addMotionCommands(app);
   girdle::cli::addReferenceLengthsCommand(app);
   girdle::cli::addPathsCommand(app);
+  girdle::cli::addSolveCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -279,6 +279,14 @@ muscles:
   #     reference/muscle-parameters.md (below); semi-axes derived in the skeleton part.
   #   #17 LTDl printed twice (page-break artefact, identical copies): KEPT once (as the
   #     CSV has it).
+  #   #18 TRPc insertion printed in the Scapula frame (found by girdle, not in the
+  #     reference list): CORRECTED to the Clavicle frame: read there the point lies on the
+  #     lateral third of the clavicle (at 77 % of SC -> AC, 24 mm from its axis,
+  #     postero-superior), where the clavicular trapezius of Garner & Pandy inserts; read in
+  #     the scapula frame it floats 46 mm behind the scapular plane (no other scapular
+  #     attachment is more than 34 mm off it). With it on the scapula no muscle can roll the
+  #     clavicle backwards about SC -> AC, which spherical SC and AC joints leave to the
+  #     muscles: gravity alone then makes every frame infeasible.
   #
   # Parameters: reference/muscle-parameters.md, 'Decided' rule, per segment from
   # models/quental2012/source/muscle_parameter_sources.csv:
@@ -286,9 +294,11 @@ muscles:
   #   L0, LTs (rule 3): the source ratio r = L0/(L0 + LTs) kept, scaled so that l~ = 1 at the
   #     reference pose: L0 cos(alpha0) + LTs = reference path length (wrap included, from
   #     models/quental2012/source/reference_path_lengths.csv); for alpha0 = 0, L0 + LTs = length;
-  #     then 2 % steps (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1
-  #     at the reference pose) until 0.5 <= l~ <= 1.6 over the default abduction; each step
-  #     is listed at its segment;
+  #     then, until 0.65 <= l~ <= 1.1 over the default abduction (DEVIATION from the rule's
+  #     0.5-1.6, models/quental2012/README.md section 6), a tendon shift (LTs moved, L0 kept)
+  #     that puts the violated end on its bound, or, where the range is wider than that,
+  #     2 % steps first (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1
+  #     at the reference pose); each step and shift is listed at its segment;
   #   pennation (rule 4) from the sources file; PCSA = F0/0.33 MPa, V = PCSA L0 (rule 5);
   #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no
   #     time constants, its published model (TSM) uses these for every muscle.
@@ -304,8 +314,10 @@ muscles:
     # from pectoralis minor (seed001), also an estimate
     # source L0 0.1183 m, LTs 0.032 m: r = 0.7871; reference path length 0.063951 m
     # by rule 3 alone: L0 0.0503357 m, LTs 0.0136157 m; l~ over the abduction 1.006-1.129 (path 0.064278-0.070446 m)
+    # SHIFTED (README section 6): l~ was 1.006-1.129; LTs 0.0136157 -> 0.0150769 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.977-1.100, 0.971 at the reference pose
     optimal_fibre_length_m: 0.0503357
-    tendon_slack_length_m: 0.0136157
+    tendon_slack_length_m: 0.0150769
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00030303  # F0 / 0.33 MPa
@@ -323,8 +335,10 @@ muscles:
     max_isometric_force_N: 387.8  # seed001 Table 1 SerratusAnterior_S
     # source L0 0.0945 m, LTs 0 m: r = 1.0000; reference path length 0.083407 m
     # by rule 3 alone: L0 0.0834075 m, LTs 0.0000000 m; l~ over the abduction 1.036-1.318 (path 0.086409-0.109915 m)
+    # SHIFTED (README section 6): l~ was 1.036-1.318; LTs 0.0000000 -> 0.0181672 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.818-1.100, 0.782 at the reference pose
     optimal_fibre_length_m: 0.0834075
-    tendon_slack_length_m: 0.0000000
+    tendon_slack_length_m: 0.0181672
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00117515  # F0 / 0.33 MPa
@@ -394,24 +408,34 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 201.6  # seed001 Table 1 TrapeziusClavicle
     # sources file note: C1-C6 fibres insert on the clavicle
-    # source L0 0.1116 m, LTs 0.027 m: r = 0.8052; reference path length 0.195508 m
-    # by rule 3 alone: L0 0.1574222 m, LTs 0.0380860 m; l~ over the abduction 1.006-1.038 (path 0.196398-0.201429 m)
-    optimal_fibre_length_m: 0.1574222
-    tendon_slack_length_m: 0.0380860
+    # source L0 0.1116 m, LTs 0.027 m: r = 0.8052; reference path length 0.147831 m
+    # by rule 3 alone: L0 0.1190325 m, LTs 0.0287982 m; l~ over the abduction 0.581-0.967 (path 0.097954-0.143858 m)
+    # SHIFTED (README section 6): l~ was 0.581-0.967; LTs 0.0287982 -> 0.0205832 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-1.036, 1.069 at the reference pose
+    optimal_fibre_length_m: 0.1190325
+    tendon_slack_length_m: 0.0205832
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000610909  # F0 / 0.33 MPa
-    volume_m3: 9.61706e-05  # PCSA L0
+    volume_m3: 7.2718e-05  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
-    path:  # straight-line length at the reference pose 0.195382 m
+    path:  # straight-line length at the reference pose 0.141754 m
       - {type: origin, body: Thorax, point: [-0.085240, 0.142730, 0.001710]}
       - type: cylinder
         body: Thorax
         centre_m: [-0.069970, 0.090340, 0.039220]
         axes: {x: [0.141858, 0.245031, 0.959081], y: [0.982514, 0.083181, -0.166575], z: [-0.120593, 0.965940, -0.228946]}
         diameter_m: 0.0441
-      - {type: insertion, body: Scapula, point: [-0.016578, 0.001596, 0.045698]}
+      # Table 5 typo #18 (reference README): TRPc insertion printed in the Scapula frame
+      # (found by girdle, not in the reference list). CORRECTED to the Clavicle frame: read
+      # there the point lies on the lateral third of the clavicle (at 77 % of SC -> AC, 24
+      # mm from its axis, postero-superior), where the clavicular trapezius of Garner &
+      # Pandy inserts; read in the scapula frame it floats 46 mm behind the scapular plane
+      # (no other scapular attachment is more than 34 mm off it). With it on the scapula no
+      # muscle can roll the clavicle backwards about SC -> AC, which spherical SC and AC
+      # joints leave to the muscles: gravity alone then makes every frame infeasible.
+      - {type: insertion, body: Clavicle, point: [-0.016578, 0.001596, 0.045698]}  # printed: Scapula
 
   # ---- Table 5 segment 6: Trapezius (C7) ----
   - name: TRPc7
@@ -421,8 +445,10 @@ muscles:
     # sources file note: superior scapular part mapped to the C7 segment
     # source L0 0.1127 m, LTs 0.027 m: r = 0.8067; reference path length 0.175520 m
     # by rule 3 alone: L0 0.1415968 m, LTs 0.0339229 m; l~ over the abduction 0.641-0.970 (path 0.124638-0.171234 m)
+    # SHIFTED (README section 6): l~ was 0.641-0.970; LTs 0.0339229 -> 0.0326005 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-0.979, 1.009 at the reference pose
     optimal_fibre_length_m: 0.1415968
-    tendon_slack_length_m: 0.0339229
+    tendon_slack_length_m: 0.0326005
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00316061  # F0 / 0.33 MPa
@@ -495,8 +521,10 @@ muscles:
     max_isometric_force_N: 280  # seed001 Table 1 LevatorScapulae
     # source L0 0.1578 m, LTs 0.019 m: r = 0.8925; reference path length 0.141119 m
     # by rule 3 alone: L0 0.1259538 m, LTs 0.0151655 m; l~ over the abduction 1.035-1.369 (path 0.145547-0.187616 m)
+    # SHIFTED (README section 6): l~ was 1.035-1.369; LTs 0.0151655 -> 0.0490668 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.766-1.100, 0.731 at the reference pose
     optimal_fibre_length_m: 0.1259538
-    tendon_slack_length_m: 0.0151655
+    tendon_slack_length_m: 0.0490668
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000848485  # F0 / 0.33 MPa
@@ -515,8 +543,10 @@ muscles:
     # sources file note: rhomboid minor = superior part
     # source L0 0.0986 m, LTs 0.015 m: r = 0.8680; reference path length 0.112435 m
     # by rule 3 alone: L0 0.0975887 m, LTs 0.0148461 m; l~ over the abduction 1.030-1.379 (path 0.115351-0.149386 m)
+    # SHIFTED (README section 6): l~ was 1.030-1.379; LTs 0.0148461 -> 0.0420386 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.751-1.100, 0.721 at the reference pose
     optimal_fibre_length_m: 0.0975887
-    tendon_slack_length_m: 0.0148461
+    tendon_slack_length_m: 0.0420386
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000606667  # F0 / 0.33 MPa
@@ -539,8 +569,10 @@ muscles:
     max_isometric_force_N: 200.297  # rule 2: 407.4 N (seed001 Table 1 Rhomboideus_I) split by straight-line length at the reference pose, share 0.4916
     # source L0 0.1152 m, LTs 0.028 m: r = 0.8045; reference path length 0.111286 m
     # by rule 3 alone: L0 0.0895262 m, LTs 0.0217598 m; l~ over the abduction 1.031-1.401 (path 0.114103-0.147145 m)
+    # SHIFTED (README section 6): l~ was 1.031-1.401; LTs 0.0217598 -> 0.0486662 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.731-1.100, 0.699 at the reference pose
     optimal_fibre_length_m: 0.0895262
-    tendon_slack_length_m: 0.0217598
+    tendon_slack_length_m: 0.0486662
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00060696  # F0 / 0.33 MPa
@@ -563,12 +595,21 @@ muscles:
     max_isometric_force_N: 207.103  # rule 2: 407.4 N (seed001 Table 1 Rhomboideus_I) split by straight-line length at the reference pose, share 0.5084
     # source L0 0.1152 m, LTs 0.028 m: r = 0.8045; reference path length 0.113494 m
     # by rule 3 alone: L0 0.0913025 m, LTs 0.0221916 m; l~ over the abduction 1.042-1.541 (path 0.117321-0.162903 m)
-    optimal_fibre_length_m: 0.0913025
-    tendon_slack_length_m: 0.0221916
+    # ADJUSTED step 1: l~ was 1.042-1.541; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.041-1.531; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.040-1.520; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.039-1.510; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.039-1.500; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.038-1.490; L0 +2 %, LTs down by as much
+    # after 6 step(s): l~ 1.037-1.481
+    # SHIFTED (README section 6): l~ was 1.037-1.481; LTs 0.0106726 -> 0.0497997 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.619 at the reference pose
+    optimal_fibre_length_m: 0.1028214
+    tendon_slack_length_m: 0.0497997
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000627586  # F0 / 0.33 MPa
-    volume_m3: 5.73001e-05  # PCSA L0
+    volume_m3: 6.45292e-05  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.113378 m
@@ -587,8 +628,10 @@ muscles:
     max_isometric_force_N: 429.8  # seed001 Table 1 PectoralisMinor
     # source L0 0.1183 m, LTs 0.032 m: r = 0.7871; reference path length 0.124205 m
     # by rule 3 alone: L0 0.0977612 m, LTs 0.0264443 m; l~ over the abduction 1.023-1.350 (path 0.126473-0.158411 m)
+    # SHIFTED (README section 6): l~ was 1.023-1.350; LTs 0.0264443 -> 0.0508732 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.773-1.100, 0.750 at the reference pose
     optimal_fibre_length_m: 0.0977612
-    tendon_slack_length_m: 0.0264443
+    tendon_slack_length_m: 0.0508732
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00130242  # F0 / 0.33 MPa
@@ -606,8 +649,10 @@ muscles:
     max_isometric_force_N: 408.8  # seed001 Table 1 PectoralisMajor_C
     # source L0 0.1087 m, LTs 0.014 m: r = 0.8859; reference path length 0.183183 m
     # by rule 3 alone: L0 0.1622816 m, LTs 0.0209010 m; l~ over the abduction 1.084-1.212 (path 0.196881-0.217611 m)
+    # SHIFTED (README section 6): l~ was 1.084-1.212; LTs 0.0209010 -> 0.0391015 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.972-1.100, 0.888 at the reference pose
     optimal_fibre_length_m: 0.1622816
-    tendon_slack_length_m: 0.0209010
+    tendon_slack_length_m: 0.0391015
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00123879  # F0 / 0.33 MPa
@@ -630,8 +675,10 @@ muscles:
     max_isometric_force_N: 683.2  # seed001 Table 1 PectoralisMajor_TM
     # source L0 0.15 m, LTs 0.026 m: r = 0.8523; reference path length 0.185040 m
     # by rule 3 alone: L0 0.1577042 m, LTs 0.0273354 m; l~ over the abduction 1.108-1.532 (path 0.202127-0.268952 m)
+    # SHIFTED (README section 6): l~ was 1.108-1.532; LTs 0.0273354 -> 0.0954770 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.676-1.100, 0.568 at the reference pose
     optimal_fibre_length_m: 0.1577042
-    tendon_slack_length_m: 0.0273354
+    tendon_slack_length_m: 0.0954770
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0020703  # F0 / 0.33 MPa
@@ -654,8 +701,10 @@ muscles:
     max_isometric_force_N: 571.2  # seed001 Table 1 PectoralisMajor_TI
     # source L0 0.183 m, LTs 0.043 m: r = 0.8097; reference path length 0.241817 m
     # by rule 3 alone: L0 0.1958079 m, LTs 0.0460095 m; l~ over the abduction 1.050-1.354 (path 0.251538-0.311074 m)
+    # SHIFTED (README section 6): l~ was 1.050-1.354; LTs 0.0460095 -> 0.0956850 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.796-1.100, 0.746 at the reference pose
     optimal_fibre_length_m: 0.1958079
-    tendon_slack_length_m: 0.0460095
+    tendon_slack_length_m: 0.0956850
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00173091  # F0 / 0.33 MPa
@@ -678,12 +727,25 @@ muscles:
     max_isometric_force_N: 201.6  # seed001 Table 1 LatissimusDorsi_S
     # source L0 0.2109 m, LTs 0.081 m: r = 0.7225; reference path length 0.277201 m
     # by rule 3 alone: L0 0.2002798 m, LTs 0.0769211 m; l~ over the abduction 1.026-1.568 (path 0.282348-0.391048 m)
-    optimal_fibre_length_m: 0.2002798
-    tendon_slack_length_m: 0.0769211
+    # ADJUSTED step 1: l~ was 1.026-1.568; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.025-1.557; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.025-1.546; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.024-1.536; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.024-1.525; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.023-1.515; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 1.023-1.505; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 1.022-1.495; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 1.022-1.485; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 1.022-1.476; L0 +2 %, LTs down by as much
+    # after 10 step(s): l~ 1.021-1.466
+    # SHIFTED (README section 6): l~ was 1.021-1.466; LTs 0.0330610 -> 0.1224942 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.655-1.100, 0.634 at the reference pose
+    optimal_fibre_length_m: 0.2441400
+    tendon_slack_length_m: 0.1224942
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000610909  # F0 / 0.33 MPa
-    volume_m3: 0.000122353  # PCSA L0
+    volume_m3: 0.000149147  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.257304 m
@@ -715,8 +777,10 @@ muscles:
     max_isometric_force_N: 315  # seed001 Table 1 LatissimusDorsi_M
     # source L0 0.2656 m, LTs 0.095 m: r = 0.7366; reference path length 0.417775 m
     # by rule 3 alone: L0 0.3077119 m, LTs 0.1100626 m; l~ over the abduction 1.006-1.327 (path 0.419526-0.518443 m)
+    # SHIFTED (README section 6): l~ was 1.006-1.327; LTs 0.1100626 -> 0.1799600 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.779-1.100, 0.773 at the reference pose
     optimal_fibre_length_m: 0.3077119
-    tendon_slack_length_m: 0.1100626
+    tendon_slack_length_m: 0.1799600
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000954545  # F0 / 0.33 MPa
@@ -751,8 +815,10 @@ muscles:
     max_isometric_force_N: 270.2  # seed001 Table 1 LatissimusDorsi_I
     # source L0 0.3062 m, LTs 0.062 m: r = 0.8316; reference path length 0.456239 m
     # by rule 3 alone: L0 0.3794146 m, LTs 0.0768246 m; l~ over the abduction 1.002-1.205 (path 0.456819-0.533842 m)
+    # SHIFTED (README section 6): l~ was 1.002-1.205; LTs 0.0768246 -> 0.1164859 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.897-1.100, 0.895 at the reference pose
     optimal_fibre_length_m: 0.3794146
-    tendon_slack_length_m: 0.0768246
+    tendon_slack_length_m: 0.1164859
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000818788  # F0 / 0.33 MPa
@@ -787,8 +853,10 @@ muscles:
     max_isometric_force_N: 707.7  # seed001 Table 1 Deltoideus_A
     # source L0 0.094 m, LTs 0.088 m: r = 0.5165; reference path length 0.167590 m
     # by rule 3 alone: L0 0.0867278 m, LTs 0.0811920 m; l~ over the abduction 0.966-1.174 (path 0.164670-0.182735 m)
+    # SHIFTED (README section 6): l~ was 0.966-1.174; LTs 0.0811920 -> 0.0876348 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.893-1.100, 0.926 at the reference pose
     optimal_fibre_length_m: 0.0867278
-    tendon_slack_length_m: 0.0811920
+    tendon_slack_length_m: 0.0876348
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00214455  # F0 / 0.33 MPa
@@ -820,14 +888,15 @@ muscles:
     # ADJUSTED step 4: l~ was 0.468-0.935; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
     # ADJUSTED step 5: l~ was 0.478-0.936; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
     # ADJUSTED step 6: l~ was 0.489-0.938; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 7: l~ was 0.498-0.939; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # after 7 step(s): l~ 0.508-0.940
-    optimal_fibre_length_m: 0.1090156
-    tendon_slack_length_m: 0.0671446
+    # after 6 step(s): l~ 0.498-0.939
+    # SHIFTED (README section 6): l~ was 0.498-0.939; LTs 0.0692740 -> 0.0528872 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-1.092, 1.153 at the reference pose
+    optimal_fibre_length_m: 0.1068780
+    tendon_slack_length_m: 0.0528872
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00787212  # F0 / 0.33 MPa
-    volume_m3: 0.000858184  # PCSA L0
+    volume_m3: 0.000841357  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.167140 m
@@ -849,8 +918,10 @@ muscles:
     max_isometric_force_N: 1324.4  # seed001 Table 1 Deltoideus_P
     # source L0 0.0949 m, LTs 0.076 m: r = 0.5553; reference path length 0.185767 m
     # by rule 3 alone: L0 0.1033741 m, LTs 0.0827864 m; l~ over the abduction 0.579-0.866 (path 0.141947-0.171888 m)
+    # SHIFTED (README section 6): l~ was 0.579-0.866; LTs 0.0827864 -> 0.0753604 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-0.938, 1.072 at the reference pose
     optimal_fibre_length_m: 0.1033741
-    tendon_slack_length_m: 0.0827864
+    tendon_slack_length_m: 0.0753604
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00401333  # F0 / 0.33 MPa
@@ -900,8 +971,10 @@ muscles:
     # sources file note: one segment: F0 summed; L0, LTs, pennation F0-weighted means
     # source L0 0.06871 m, LTs 0.06759 m: r = 0.5041; reference path length 0.113929 m
     # by rule 3 alone: L0 0.0574328 m, LTs 0.0564966 m; l~ over the abduction 1.016-1.277 (path 0.114835-0.129852 m)
+    # SHIFTED (README section 6): l~ was 1.016-1.277; LTs 0.0564966 -> 0.0666763 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.839-1.100, 0.823 at the reference pose
     optimal_fibre_length_m: 0.0574328
-    tendon_slack_length_m: 0.0564966
+    tendon_slack_length_m: 0.0666763
     pennation_deg: 0.00  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00607515  # F0 / 0.33 MPa
@@ -958,12 +1031,24 @@ muscles:
     max_isometric_force_N: 695.8  # seed001 Table 1 TeresMinor
     # source L0 0.055 m, LTs 0.051 m: r = 0.5189; reference path length 0.082162 m
     # by rule 3 alone: L0 0.0426310 m, LTs 0.0395306 m; l~ over the abduction 1.005-1.543 (path 0.082391-0.105305 m)
-    optimal_fibre_length_m: 0.0426310
-    tendon_slack_length_m: 0.0395306
+    # ADJUSTED step 1: l~ was 1.005-1.543; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.005-1.532; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.005-1.522; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.005-1.512; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.005-1.502; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.005-1.492; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 1.005-1.482; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 1.005-1.473; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 1.005-1.463; L0 +2 %, LTs down by as much
+    # after 9 step(s): l~ 1.005-1.454
+    # SHIFTED (README section 6): l~ was 1.005-1.454; LTs 0.0312136 -> 0.0492622 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.650-1.100, 0.646 at the reference pose
+    optimal_fibre_length_m: 0.0509480
+    tendon_slack_length_m: 0.0492622
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00210848  # F0 / 0.33 MPa
-    volume_m3: 8.98869e-05  # PCSA L0
+    volume_m3: 0.000107423  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.082162 m
@@ -989,8 +1074,10 @@ muscles:
     max_isometric_force_N: 851.2  # seed001 Table 1 TeresMajor
     # source L0 0.141 m, LTs 0.006 m: r = 0.9592; reference path length 0.127428 m
     # by rule 3 alone: L0 0.1222264 m, LTs 0.0052011 m; l~ over the abduction 0.968-1.205 (path 0.123463-0.152474 m)
+    # SHIFTED (README section 6): l~ was 0.968-1.205; LTs 0.0052011 -> 0.0180248 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.863-1.100, 0.895 at the reference pose
     optimal_fibre_length_m: 0.1222264
-    tendon_slack_length_m: 0.0052011
+    tendon_slack_length_m: 0.0180248
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00257939  # F0 / 0.33 MPa
@@ -1022,13 +1109,18 @@ muscles:
     # ADJUSTED step 7: l~ was 1.121-1.626; L0 +2 %, LTs down by as much
     # ADJUSTED step 8: l~ was 1.119-1.614; L0 +2 %, LTs down by as much
     # ADJUSTED step 9: l~ was 1.116-1.602; L0 +2 %, LTs down by as much
-    # after 9 step(s): l~ 1.114-1.590
-    optimal_fibre_length_m: 0.0791207
-    tendon_slack_length_m: 0.0878935
+    # ADJUSTED step 10: l~ was 1.114-1.590; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 1.112-1.579; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 1.110-1.567; L0 +2 %, LTs down by as much
+    # after 12 step(s): l~ 1.108-1.556
+    # SHIFTED (README section 6): l~ was 1.108-1.556; LTs 0.0830506 -> 0.1213598 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.651-1.100, 0.544 at the reference pose
+    optimal_fibre_length_m: 0.0839636
+    tendon_slack_length_m: 0.1213598
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00196424  # F0 / 0.33 MPa
-    volume_m3: 0.000155412  # PCSA L0
+    volume_m3: 0.000164925  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.167014 m
@@ -1048,8 +1140,10 @@ muscles:
     max_isometric_force_N: 1580.6  # seed001 Table 1 TricepsLong
     # source L0 0.0969 m, LTs 0.241 m: r = 0.2868; reference path length 0.310859 m
     # by rule 3 alone: L0 0.0895356 m, LTs 0.2226841 m; l~ over the abduction 0.992-1.356 (path 0.310137-0.343138 m)
+    # SHIFTED (README section 6): l~ was 0.992-1.356; LTs 0.2226841 -> 0.2458833 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.738-1.100, 0.746 at the reference pose
     optimal_fibre_length_m: 0.0895356
-    tendon_slack_length_m: 0.2226841
+    tendon_slack_length_m: 0.2458833
     pennation_deg: 10  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0047897  # F0 / 0.33 MPa
@@ -1136,8 +1230,10 @@ muscles:
     max_isometric_force_N: 693  # seed001 Table 1 Biceps_B
     # source L0 0.1264 m, LTs 0.212 m: r = 0.3735; reference path length 0.327023 m
     # by rule 3 alone: L0 0.1221503 m, LTs 0.2048723 m; l~ over the abduction 1.066-1.247 (path 0.335061-0.357143 m)
+    # SHIFTED (README section 6): l~ was 1.066-1.247; LTs 0.2048723 -> 0.2227772 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.919-1.100, 0.853 at the reference pose
     optimal_fibre_length_m: 0.1221503
-    tendon_slack_length_m: 0.2048723
+    tendon_slack_length_m: 0.2227772
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0021  # F0 / 0.33 MPa

@@ -284,7 +284,12 @@ MAX_CONTRACTION_VELOCITY = 10.0  # rule 6: L0/s
 # reference/muscle-parameters.md section 1.2) uses 0.01 s / 0.04 s for every muscle.
 ACTIVATION_TIME_CONSTANT_S = 0.01
 DEACTIVATION_TIME_CONSTANT_S = 0.04
-WORKING_RANGE = (0.5, 1.6)       # rule 3: 0.5 <= l~ <= 1.6 over the default abduction
+# Rule 3's check over the default abduction. DEVIATION (models/quental2012/README.md section 6):
+# the Decided rule's 0.5 <= l~ <= 1.6 fits Thelen's curves (f_L(0.5) = 0.57), not the De Groote
+# curves this model uses, on which f_L(0.5) = 0.054 and f_PE(1.6) = 1.0: a fibre at either end
+# can neither act nor stay passive, while the paper reports passive contributions negligible
+# over this motion. girdle keeps f_L >= 0.52 and f_PE <= 1.8 % over the abduction.
+WORKING_RANGE = (0.65, 1.1)
 ADJUSTMENT_STEP = 0.02           # rule 3: L0 up 2 %, LTs down by the same length
 MAX_ADJUSTMENTS = 60
 LENGTH_TOLERANCE_M = 5e-6        # straight-line lengths: this script vs the C++ engine
@@ -346,12 +351,19 @@ TYPO_DECISIONS = {
          "Muscle parameters by the Decided rule of reference/muscle-parameters.md (below); "
          "semi-axes derived in the skeleton part."),
     17: ("LTDl printed twice (page-break artefact, identical copies)", "KEPT once (as the CSV has it)."),
+    18: ("TRPc insertion printed in the Scapula frame (found by girdle, not in the reference list)",
+         "CORRECTED to the Clavicle frame: read there the point lies on the lateral third of the "
+         "clavicle (at 77 % of SC -> AC, 24 mm from its axis, postero-superior), where the "
+         "clavicular trapezius of Garner & Pandy inserts; read in the scapula frame it floats 46 mm "
+         "behind the scapular plane (no other scapular attachment is more than 34 mm off it). With "
+         "it on the scapula no muscle can roll the clavicle backwards about SC -> AC, which spherical "
+         "SC and AC joints leave to the muscles: gravity alone then makes every frame infeasible."),
 }
 
 # Which path element each decision touches: (segment, element index, part) -> typo number.
 AXES_DECISIONS = {("LTDt", 2, "first"): 1, ("BICs", 2, "first"): 2, ("TMN", 3, ""): 3,
                   ("LTDl", 3, "second"): 4, ("LTDi", 3, "second"): 4, ("TRClg", 3, "second"): 6}
-FRAME_CORRECTIONS = {("INFR", 3): ("Humerus", 5)}
+FRAME_CORRECTIONS = {("INFR", 3): ("Humerus", 5), ("TRPc", 3): ("Clavicle", 18)}
 
 
 def cross(a, b):
@@ -439,7 +451,7 @@ def read_reference_lengths():
 
 
 def straight_length(bodies, segment):
-    pts = [bodies[e.frame].to_global(e.point()) for e in segment.fixed_points()]
+    pts = [bodies[element_frame_name(segment, e)].to_global(e.point()) for e in segment.fixed_points()]
     return sum(norm(sub(b, a)) for a, b in zip(pts, pts[1:]))
 
 
@@ -546,14 +558,25 @@ def segment_parameters(segment, source, straight, lengths, rhomboid_split):
     p.LTs = k * p.L0
     p.L0_rule, p.LTs_rule = p.L0, p.LTs
     p.adjustments = []
+    p.shift = None   # (l~ min, l~ max, LTs) before the tendon shift, if one was made
     if not p.provisional:
         lo, hi = p.range()
-        while not (lo >= WORKING_RANGE[0] and hi <= WORKING_RANGE[1]):
+        while not (lo >= WORKING_RANGE[0] - 1e-9 and hi <= WORKING_RANGE[1] + 1e-9):
+            # First try moving the range without changing L0: the tendon takes up (or gives
+            # back) the length that puts the violated end on its bound.
+            bound, length = (WORKING_RANGE[1], p.Lmax) if hi > WORKING_RANGE[1] else (WORKING_RANGE[0], p.Lmin)
+            shifted = length - math.sqrt((bound * p.L0) ** 2 - (p.L0 * math.sin(p.alpha)) ** 2)
+            a, b = (normalised_fibre_length(L, p.L0, shifted, p.alpha) for L in (p.Lmin, p.Lmax))
+            if shifted >= 0.0 and a >= WORKING_RANGE[0] - 1e-9 and b <= WORKING_RANGE[1] + 1e-9:
+                p.shift = (lo, hi, p.LTs)
+                p.LTs = shifted
+                break
+            # The range is wider than the window: Seth et al.'s step (L0 up 2 %, LTs down by
+            # the same length along the tendon, step cos(alpha0), which keeps l~ = 1 at the
+            # reference pose) narrows it.
             if len(p.adjustments) >= MAX_ADJUSTMENTS:
                 sys.exit(f"{p.name}: l~ still {lo:.3f}-{hi:.3f} after {MAX_ADJUSTMENTS} adjustments")
             step = ADJUSTMENT_STEP * p.L0
-            # LTs down by the same length along the tendon (step cos(alpha0): = step when
-            # alpha0 = 0), which keeps l~ = 1 at the reference pose.
             new_LTs = p.LTs - step * math.cos(p.alpha)
             if new_LTs < 0.0:
                 sys.exit(f"{p.name}: the 2 % rule would make LTs negative (l~ {lo:.3f}-{hi:.3f})")
@@ -643,9 +666,11 @@ def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
     w("  #   L0, LTs (rule 3): the source ratio r = L0/(L0 + LTs) kept, scaled so that l~ = 1 at the")
     w("  #     reference pose: L0 cos(alpha0) + LTs = reference path length (wrap included, from")
     w("  #     models/quental2012/source/reference_path_lengths.csv); for alpha0 = 0, L0 + LTs = length;")
-    w("  #     then 2 % steps (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1")
-    w("  #     at the reference pose) until 0.5 <= l~ <= 1.6 over the default abduction; each step")
-    w("  #     is listed at its segment;")
+    w("  #     then, until 0.65 <= l~ <= 1.1 over the default abduction (DEVIATION from the rule's")
+    w("  #     0.5-1.6, models/quental2012/README.md section 6), a tendon shift (LTs moved, L0 kept)")
+    w("  #     that puts the violated end on its bound, or, where the range is wider than that,")
+    w("  #     2 % steps first (L0 up 2 %, LTs down by as much, times cos(alpha0) so that l~ stays 1")
+    w("  #     at the reference pose); each step and shift is listed at its segment;")
     w("  #   pennation (rule 4) from the sources file; PCSA = F0/0.33 MPa, V = PCSA L0 (rule 5);")
     w("  #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no")
     w("  #     time constants, its published model (TSM) uses these for every muscle.")
@@ -678,8 +703,15 @@ def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
             for k, (a, b) in enumerate(p.adjustments):
                 w(f"    # ADJUSTED step {k + 1}: l~ was {a:.3f}-{b:.3f}; L0 +2 %, LTs down by as much{factor}")
             if p.adjustments:
+                a, b = p.range() if not p.shift else p.shift[:2]
+                w(f"    # after {len(p.adjustments)} step(s): l~ {a:.3f}-{b:.3f}")
+            if p.shift:
                 lo, hi = p.range()
-                w(f"    # after {len(p.adjustments)} step(s): l~ {lo:.3f}-{hi:.3f}")
+                end = "longest" if p.LTs > p.shift[2] else "shortest"
+                w(f"    # SHIFTED (README section 6): l~ was {p.shift[0]:.3f}-{p.shift[1]:.3f}; LTs {p.shift[2]:.7f} -> "
+                  f"{p.LTs:.7f} m puts the {end} path of")
+                w(f"    #   the abduction on the working range's bound; l~ now {lo:.3f}-{hi:.3f}, "
+                  f"{normalised_fibre_length(p.Lref, p.L0, p.LTs, p.alpha):.3f} at the reference pose")
         w(f"    optimal_fibre_length_m: {p.L0:.7f}")
         w(f"    tendon_slack_length_m: {p.LTs:.7f}")
         w(f"    pennation_deg: {p.pennation_deg_text}  # rule 4, sources file")
@@ -699,7 +731,13 @@ def muscle_lines(bodies, segments, params, straight, lengths, lengths_header):
                 note = ""
                 if e.note:
                     note = "  # " + e.note
-                w(f"      - {{type: {e.kind}, body: {e.frame}, point: [{', '.join(e.xyz)}]}}{note}")
+                corrected = FRAME_CORRECTIONS.get((s.name, e.index))
+                if corrected:
+                    what, decision = TYPO_DECISIONS[corrected[1]]
+                    for ln in wrap_words(f"Table 5 typo #{corrected[1]} (reference README): {what}. {decision}", 84):
+                        w(f"      # {ln}")
+                    note = f"  # printed: {e.frame}"
+                w(f"      - {{type: {e.kind}, body: {element_frame_name(s, e)}, point: [{', '.join(e.xyz)}]}}{note}")
                 k += 1
                 continue
             if e.kind == "sphere":
@@ -748,16 +786,17 @@ def emit_obstacle_body(w, segment, e, indent):
 
 def parameter_report(segments, params):
     """A Markdown table of the parameters and the l~ check (for models/quental2012/README.md)."""
-    lines = ["| segment | muscle | F0 (N) | r | L_ref (m) | L0 (m) | LTs (m) | α0 (°) | l̃ range, rule 3 | steps | l̃ range, final |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| segment | muscle | F0 (N) | r | L_ref (m) | L0 (m) | LTs (m) | α0 (°) | l̃ range, rule 3 | steps | LTs shift (m) | l̃ range, final |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in segments:
         p = params[s.name]
         lo0, hi0 = rule_range(p)
         lo, hi = p.range()
         rr = "–" if lo0 is None else f"{lo0:.3f}–{hi0:.3f}"
         fr = "–" if lo is None else f"{lo:.3f}–{hi:.3f}"
+        cap = "–" if not p.shift else f"{p.shift[2]:.4f} → {p.LTs:.4f}"
         lines.append(f"| {s.name} | {MUSCLE_OF_SEGMENT[s.name]} | {p.F0:.1f} | {p.ratio:.3f} | {p.Lref:.4f} | "
-                     f"{p.L0:.4f} | {p.LTs:.4f} | {p.pennation_deg_text} | {rr} | {len(p.adjustments)} | {fr} |")
+                     f"{p.L0:.4f} | {p.LTs:.4f} | {p.pennation_deg_text} | {rr} | {len(p.adjustments)} | {cap} | {fr} |")
     return "\n".join(lines) + "\n"
 
 
@@ -953,6 +992,8 @@ def main():
     adjusted = [p for p in params.values() if p.adjustments]
     print(f"37 segments; {len(adjusted)} adjusted by the 2 % rule" +
           (": " + ", ".join(f"{p.name} ({len(p.adjustments)})" for p in adjusted) if adjusted else ""))
+    shifted = [p.name for p in params.values() if p.shift]
+    print(f"{len(shifted)} with a tendon shift into {WORKING_RANGE[0]:g} <= l~ <= {WORKING_RANGE[1]:g}: " + ", ".join(shifted))
     print("rib-cage ellipsoid semi-axes a, b, c = " + ", ".join(f"{s:.7f}" for s in semi) + " m")
     for proj, bony, phi, ang in checks:
         print(f"  {proj}: surface residual {phi * 1e3:+.6f} mm, normal vs {bony}->{proj}: {ang:.4f} deg")

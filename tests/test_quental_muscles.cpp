@@ -1,8 +1,9 @@
 // The 37 muscle segments of the Quental et al. (2012) model (models/quental2012.yaml, Table 5):
 // the model loads with its counts and the typo decisions of models/quental2012/README.md §6;
-// at the reference pose every path is plausible, regular and clear of its own obstacles, and
-// l̃ = 1 (parameter rule 3); over the default abduction (motion/abduction.hpp, 13° → 109°) every
-// l̃ stays in 0.5–1.6; the generalised force of a unit tension agrees with central differences
+// at the reference pose every path is plausible, regular and clear of its own obstacles; over
+// the default abduction (motion/abduction.hpp, 13° → 109°) every l̃ stays in the model's working
+// range 0.65–1.1, and a segment whose l̃ is not 1 at the reference pose (parameter rule 3) has
+// its tendon shifted so that one end of that range is met exactly; the generalised force of a unit tension agrees with central differences
 // of the length on the constraint manifold; and the lengths are continuous along the motion.
 #include <gtest/gtest.h>
 
@@ -247,10 +248,7 @@ TEST(QuentalMuscles, ReferencePosePathsArePlausibleAndClear) {
       }
     EXPECT_GE(st.length, straight - 1e-12);
     expectClear(s, clearance(s.path, st, frames), "reference pose");
-    // Rule 3: l̃ = 1 at the reference pose (L0, LTs are written to 0.1 µm).
-    const MuscleState ms = muscleState(s.parameters, st.length, 0.0);
-    EXPECT_TRUE(ms.ok());
-    EXPECT_NEAR(ms.norm_fibre_length, 1.0, 5e-6);
+    EXPECT_TRUE(muscleState(s.parameters, st.length, 0.0).ok());
   }
 }
 
@@ -282,13 +280,27 @@ TEST(QuentalMuscles, NormalisedFibreLengthsStayInTheWorkingRangeOverTheAbduction
       closest = std::min(closest, c.own);
     }
   }
+  // The model's working range (models/quental2012/README.md §6): f_L ≥ 0.52 and f_PE ≤ 1.8 % F0
+  // on the De Groote curves. L0 and LTs are written to 0.1 µm, hence the tolerance.
+  constexpr double kModelRangeMin = 0.65, kModelRangeMax = 1.1, kWritten = 1e-5;
+  std::vector<PathState> reference;
+  evaluateMusclePaths(mm, framesAt(model, model.referencePositions()), reference);
   std::printf("l~ over the default abduction (141 frames), min - max:\n");
+  int shifted = 0;
   for (int i = 0; i < n; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
     std::printf("  %-6s %.3f - %.3f%s", mm.segment(i).name.c_str(), lo[u], hi[u], i % 4 == 3 ? "\n" : "");
-    EXPECT_GE(lo[u], kWorkingRangeMin) << mm.segment(i).name;
-    EXPECT_LE(hi[u], kWorkingRangeMax) << mm.segment(i).name;
+    EXPECT_GE(lo[u], kModelRangeMin - kWritten) << mm.segment(i).name;
+    EXPECT_LE(hi[u], kModelRangeMax + kWritten) << mm.segment(i).name;
+    // Rule 3 (l̃ = 1 at the reference pose), or the tendon shift that puts an end on a bound.
+    const double at_reference = muscleState(mm.segment(i).parameters, reference[u].length, 0.0).norm_fibre_length;
+    if (std::abs(at_reference - 1.0) > 5e-6) {
+      ++shifted;
+      EXPECT_TRUE(std::abs(lo[u] - kModelRangeMin) < kWritten || std::abs(hi[u] - kModelRangeMax) < kWritten)
+          << mm.segment(i).name << ": l~ " << at_reference << " at the reference pose, " << lo[u] << " - " << hi[u];
+    }
   }
+  EXPECT_EQ(shifted, 24);  // models/quental2012/README.md §6
   std::printf("\n  closest approach of a straight piece to the obstacle acting on it: %.3g m\n", closest);
 }
 

@@ -102,4 +102,32 @@ cmp -s "$tmp/lengths.csv" "$src/models/quental2012/source/reference_path_lengths
 # ... and the committed model is what the generator writes from its inputs.
 python3 "$src/scripts/make_quental2012_model.py" --check >/dev/null || fail "models/quental2012.yaml is out of date"
 
+# solve: the default abduction end to end; the summary has the documented keys and the files exist.
+if "$girdle" solve --out "$tmp/solve" --json >"$tmp/solve.json"; then
+  python3 - "$tmp/solve.json" <<'PY' || fail "solve --json values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+for key in ("status", "frames", "variables", "equality_constraints", "inequality_constraints", "objective",
+            "max_equation_residual", "min_gh_stability_margin", "min_st_compression_N", "solve_seconds",
+            "peak_muscle_force_N", "peak_reaction_BW", "body_weight_N", "reserves_max"):
+    assert key in j, key
+assert j["status"] == "optimal" and j["frames"] == 141, (j["status"], j["frames"])
+assert j["variables"] == 141 * (37 + 33 + 15), j["variables"]
+assert j["max_equation_residual"] < 1e-6, j["max_equation_residual"]
+assert j["min_gh_stability_margin"] > -1e-7 and j["min_st_compression_N"] > -1e-6
+assert len(j["peak_muscle_force_N"]) == 37 and "GH" in j["peak_reaction_BW"]
+PY
+else
+  fail "solve (default abduction) exited non-zero"
+fi
+for f in activations forces forces_active forces_passive reactions_N reactions_BW reserves; do
+  [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
+done
+cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
+# A motion with a NaN: exit code non-zero and a message naming the frame.
+"$girdle" motion abduction --out "$tmp/abd.sto" >/dev/null || fail "motion abduction for the NaN test"
+awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' OFS='\t' "$tmp/abd.sto" >"$tmp/nan.sto"
+"$girdle" solve --motion "$tmp/nan.sto" --out "$tmp/nan" 2>"$tmp/err.txt" && fail "solve: a NaN motion should fail"
+grep -q "line [0-9]* (data row 5)" "$tmp/err.txt" || fail "solve: the NaN error should name the line and row: $(cat "$tmp/err.txt")"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }

@@ -1,0 +1,137 @@
+#include "optim/model_sharing_problem.hpp"
+
+#include <cmath>
+
+#include "geometry/path_evaluation.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/workspace.hpp"
+#include "muscles/muscle_force.hpp"
+#include "optim/stability_constraints.hpp"
+
+namespace girdle {
+
+namespace {
+
+std::string frameLabel(int t, double time) { return "frame " + std::to_string(t) + " (t = " + std::to_string(time) + " s)"; }
+
+int requireConstraint(const Model& m, const std::string& name, const std::string& what) {
+  const auto k = m.findConstraint(name);
+  if (!k) throw SharingProblemError("model " + m.name() + ": no " + what + " named '" + name + "'");
+  return *k;
+}
+
+}  // namespace
+
+ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const MotionFrames& motion,
+                                        const ModelProblemOptions& options) {
+  const Model& skel = model.skeleton();
+  const int nb = skel.bodyCount(), nv = skel.velocityCoordinateCount(), m = model.segmentCount();
+  const int frames = static_cast<int>(motion.time.size());
+  if (motion.q.cols() != frames || motion.v.cols() != frames || motion.vdot.cols() != frames ||
+      motion.q.rows() != skel.positionCoordinateCount() || motion.v.rows() != nv || motion.vdot.rows() != nv)
+    throw SharingProblemError("motion: q, v, v̇ must have one column per frame and the model's coordinate counts");
+
+  ModelSharingProblem out;
+  SharingProblem& p = out.problem;
+  p.objective = options.objective;
+  p.coupling = options.coupling;
+  for (const MuscleSegment& s : model.segments()) p.muscles.push_back(sharingMuscle(s.parameters));
+  for (int i = 0; i < nb; ++i) {
+    const std::string& body = skel.body(i).name;
+    for (const char* axis : {"x", "y", "z"}) {
+      p.coordinate_labels.push_back(body + "_f" + axis);
+    }
+    for (const char* axis : {"x", "y", "z"}) p.coordinate_labels.push_back(body + "_m" + axis);
+    if (options.reserves && skel.body(i).mass_kg > 0.0)
+      for (int j = 0; j < 3; ++j)
+        p.reserves.push_back({body + "_reserve_m" + std::string(1, "xyz"[j]), 6 * i + 3 + j, options.reserve_strength_Nm,
+                              options.reserve_weight, kUnbounded});
+  }
+  for (int k = 0; k < static_cast<int>(skel.constraints().size()); ++k)
+    for (int r = 0; r < skel.constraint(k).rows(); ++r)
+      p.multiplier_labels.push_back(skel.constraint(k).name() + "_" + std::to_string(r));
+
+  // Joint-stability geometry that does not change with the pose.
+  const int gh = requireConstraint(skel, options.glenohumeral_joint, "glenohumeral joint");
+  const auto scapula = skel.findBody(options.scapula_body);
+  if (!scapula) throw SharingProblemError("model " + skel.name() + ": no body '" + options.scapula_body + "'");
+  const Constraint& gh_joint = skel.constraint(gh);
+  if (gh_joint.bodyA() != *scapula && gh_joint.bodyB() != *scapula)
+    throw SharingProblemError("joint " + gh_joint.name() + " does not involve body '" + options.scapula_body + "'");
+  const bool humerus_is_body_b = gh_joint.bodyA() == *scapula;
+  std::vector<int> st;
+  for (const auto& name : options.scapulothoracic_contacts) st.push_back(requireConstraint(skel, name, "contact"));
+
+  Workspace ws(skel);
+  const Eigen::SparseMatrix<double> M = massMatrix(skel);
+  out.paths.resize(frames);
+  out.states.resize(frames);
+  p.frames.resize(frames);
+  Eigen::VectorXd g;
+  for (int t = 0; t < frames; ++t) {
+    const std::string where = frameLabel(t, motion.time[t]);
+    if (!motion.q.col(t).allFinite() || !motion.v.col(t).allFinite() || !motion.vdot.col(t).allFinite())
+      throw SharingProblemError(where + ": the motion has NaN or infinite coordinates");
+    SharingFrame& f = p.frames[t];
+    f.time_s = motion.time[t];
+    setPositions(skel, ws, motion.q.col(t));
+    setVelocities(skel, ws, motion.v.col(t));
+    constraintJacobian(skel, ws);
+    f.constraint_jacobian = ws.jacobian;
+    f.inertial_force = M * motion.vdot.col(t);
+    const std::vector<PointLoad> none;
+    appliedForces(skel, ws, t < static_cast<int>(motion.loads.size()) ? motion.loads[t] : none, g);
+    f.applied_force = g;
+
+    evaluateMusclePaths(model, ws.frames, out.paths[t]);
+    std::vector<Eigen::Triplet<double>> q_entries;
+    f.active_tendon_coefficient.resize(m);
+    f.passive_tendon_force.resize(m);
+    f.active_fibre_coefficient.resize(m);
+    out.states[t].resize(m);
+    for (int i = 0; i < m; ++i) {
+      const PathState& path = out.paths[t][i];
+      if (!std::isfinite(path.length))
+        throw SharingProblemError(where + ": the path of segment " + model.segment(i).name + " has no finite length");
+      const double v_mt = lengtheningVelocity(path, ws.twists);
+      const MuscleState state = muscleState(model.segment(i).parameters, path.length, v_mt);
+      out.states[t][i] = state;
+      const MuscleForce force = muscleForce(model.segment(i).parameters, state);
+      f.active_tendon_coefficient[i] = force.active_tendon_coefficient;
+      f.active_fibre_coefficient[i] = force.active_fibre_coefficient;
+      f.passive_tendon_force[i] = options.exclude_passive_force ? 0.0 : force.passive_tendon_force;
+      for (const BodyForceBlock& block : unitTensionForce(path))
+        for (int j = 0; j < 6; ++j)
+          if (block.force[j] != 0.0) q_entries.emplace_back(6 * block.body + j, i, block.force[j]);
+    }
+    f.unit_tension_force.resize(nv, m);
+    f.unit_tension_force.setFromTriplets(q_entries.begin(), q_entries.end());
+
+    if (options.glenohumeral_stability) {
+      GlenohumeralStabilitySpec spec;
+      spec.name = options.glenohumeral_joint;
+      spec.multiplier_offset = skel.rowOffset(gh);
+      spec.reaction_sign = glenohumeralReactionSign(humerus_is_body_b);
+      const Mat3& R_scap = ws.frames[*scapula].R_GB;
+      spec.glenoid.normal_G = R_scap.col(0);
+      spec.glenoid.zero_direction_G = R_scap.col(1);
+      // 90° anterior: n × e0 = scapula +z points posteriorly in this model, so turn the other way.
+      spec.glenoid.sense = R_scap.col(2).x() > 0.0 ? +1 : -1;
+      addGlenohumeralStability(f, m, spec);
+    }
+    if (options.scapulothoracic_compression)
+      for (int k : st) {
+        ScapulothoracicContactSpec spec;
+        spec.name = skel.constraint(k).name();
+        spec.multiplier_row = skel.rowOffset(k);
+        // |reaction| per unit λ: the norm of the force part of the contact's Jacobian row.
+        spec.force_per_unit_multiplier = ws.block_b[k].block<1, 3>(0, 0).norm();
+        spec.min_compression_N = options.min_scapulothoracic_compression_N;
+        addScapulothoracicCompression(f, spec);
+      }
+  }
+  validate(p);
+  return out;
+}
+
+}  // namespace girdle

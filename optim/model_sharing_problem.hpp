@@ -1,0 +1,64 @@
+// From a musculoskeletal model and a motion to the numbers of the sharing problem.
+//
+// For every frame (q, v, v̇ and the external point loads): the constraint Jacobian Φ_v,
+// M v̇ and g (gravity, gyroscopic terms, loads); each segment's path (length, lengthening
+// velocity, generalised force of a unit tension Q_i) and Hill state (C_i, P_i, K_i); the
+// glenohumeral stability rows and the scapulothoracic compression bounds; reserve
+// actuators on the rotational coordinates of the moving bodies.
+//
+// The glenoid frame (docs/sharing-problem.md): the normal n is the scapula's +x axis (from
+// the scapular body through the glenoid towards the humeral head: TS → AC in Table 6), 0°
+// is the scapula's +y axis (superior in the scapular plane), and 90° is anterior. Quental
+// et al. (2012) do not give theirs; this is the simplest one the model's frames define.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "geometry/path_state.hpp"
+#include "multibody/dynamics.hpp"
+#include "muscles/muscle_state.hpp"
+#include "muscles/musculoskeletal_model.hpp"
+#include "optim/sharing_problem.hpp"
+
+namespace girdle {
+
+/// The kinematics of a motion as the builder needs them (one column per frame).
+struct MotionFrames {
+  Eigen::VectorXd time;   // s
+  Eigen::MatrixXd q;      // 7 per body
+  Eigen::MatrixXd v;      // 6 per body
+  Eigen::MatrixXd vdot;   // 6 per body
+  std::vector<std::vector<PointLoad>> loads;  // per frame (may be empty)
+};
+
+struct ModelProblemOptions {
+  std::string glenohumeral_joint = "GH";
+  std::string scapula_body = "Scapula";
+  std::vector<std::string> scapulothoracic_contacts = {"TS_proj", "AI_proj"};
+  bool glenohumeral_stability = true;
+  bool scapulothoracic_compression = true;
+  double min_scapulothoracic_compression_N = 0.0;
+  /// Reserve moments on the three rotational coordinates of every body with mass.
+  bool reserves = true;
+  double reserve_strength_Nm = 1.0;
+  double reserve_weight = 1e6;   // J per (N·m)²: far dearer than any muscle
+  /// Drop the passive muscle force (as OpenSim's static optimisation does).
+  bool exclude_passive_force = false;
+  SharingObjective objective;
+  CouplingOptions coupling;
+};
+
+struct ModelSharingProblem {
+  SharingProblem problem;
+  std::vector<std::vector<PathState>> paths;    // [frame][segment]
+  std::vector<std::vector<MuscleState>> states; // [frame][segment]
+};
+
+/// Throws SharingProblemError naming the frame for a NaN pose, a missing joint or contact,
+/// or a segment whose path cannot be evaluated.
+ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const MotionFrames& motion,
+                                        const ModelProblemOptions& options = {});
+
+}  // namespace girdle

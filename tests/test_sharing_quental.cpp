@@ -1,0 +1,94 @@
+// The sharing problem on the real model: the Quental et al. (2012) model along the default
+// abduction (motion/abduction.hpp: 13° → 109° in 7 s, 141 frames), as `girdle solve` builds it.
+// What is asserted is what docs/sharing-problem.md and validation/sharing-abduction.md claim:
+// optimal at every frame with the equations met to 1e-6 and the GH stability and ST compression
+// constraints held; the only reserve ever used is the clavicle's moment about its own axis
+// (z, the SC → AC direction), which no muscle of Table 5 can supply around t = 1 s; without
+// coupling the global and per-frame modes agree; different starting points reach one optimum.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/builtin_models.hpp"
+#include "motion/abduction.hpp"
+#include "optim/model_sharing_problem.hpp"
+#include "optim/sharing_results.hpp"
+#include "optim/sharing_solver.hpp"
+
+namespace girdle {
+namespace {
+
+const ModelSharingProblem& abductionProblem() {
+  static const ModelSharingProblem built = [] {
+    const MusculoskeletalModel model = loadMusculoskeletalModel("quental2012");
+    const Model& skel = model.skeleton();
+    const motion::Motion m = motion::generateAbduction(skel, motion::AbductionOptions{});
+    MotionFrames frames{m.time, m.q, m.v, m.vdot, {}};
+    for (int k = 0; k < m.frames(); ++k) frames.loads.push_back(m.pointLoads(skel, k));
+    return buildSharingProblem(model, frames);
+  }();
+  return built;
+}
+
+SolverOptions options(SharingMode mode) {
+  SolverOptions o;
+  o.mode = mode;
+  o.ipopt.tol = 1e-10;
+  return o;
+}
+
+TEST(SharingQuental, DefaultAbductionIsOptimalAndFeasibleEverywhere) {
+  const SharingProblem& p = abductionProblem().problem;
+  ASSERT_EQ(p.frameCount(), 141);
+  ASSERT_EQ(p.muscleCount(), 37);
+  ASSERT_EQ(p.multiplierCount(), 33);
+  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  ASSERT_TRUE(s.success()) << toString(s.status);
+  EXPECT_FALSE(s.used_fallback);
+  const SharingSummary sum = summarise(p, s);
+  EXPECT_LT(sum.max_equation_residual, 1e-6);
+  EXPECT_GT(sum.min_gh_stability_margin, -1e-7);
+  EXPECT_LE(sum.max_gh_utilisation, 1.0 + 1e-7);
+  EXPECT_GT(sum.min_st_compression_N, -1e-6);
+  const Eigen::MatrixXd u = reserveForces(p, s);
+  double clavicle_axial = 0.0;
+  for (int j = 0; j < p.reserveCount(); ++j) {
+    const double peak = u.row(j).cwiseAbs().maxCoeff();
+    if (p.reserves[j].name == "Clavicle_reserve_mz") clavicle_axial = peak;
+    else EXPECT_LT(peak, 1e-3) << p.reserves[j].name;  // N·m
+  }
+  // validation/sharing-abduction.md: 0.020 N·m at most (2 N at 1 cm), and only there.
+  EXPECT_GT(clavicle_axial, 1e-3);
+  EXPECT_LT(clavicle_axial, 0.03);
+}
+
+TEST(SharingQuental, GlobalWithoutCouplingEqualsPerFrame) {
+  SharingProblem p = abductionProblem().problem;
+  p.coupling.activation_dynamics = false;
+  const SharingSolution g = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution f = solveSharing(p, options(SharingMode::PerFrame));
+  ASSERT_TRUE(g.success());
+  ASSERT_TRUE(f.success());
+  EXPECT_LT((g.activations - f.activations).lpNorm<Eigen::Infinity>(), 1e-5);
+  EXPECT_NEAR(g.objective, f.objective, 1e-7 * std::abs(f.objective));
+}
+
+TEST(SharingQuental, ThreeStartingPointsReachOneOptimum) {
+  const SharingProblem& p = abductionProblem().problem;
+  const int m = p.muscleCount(), n = p.frameCount();
+  const SharingSolution high = startingPoint(p, Eigen::MatrixXd::Constant(m, n, 0.8));
+  Eigen::MatrixXd ramp(m, n);
+  for (int i = 0; i < m; ++i) ramp.row(i).setConstant((i + 1.0) / (m + 1.0));
+  const SharingSolution ramped = startingPoint(p, ramp);
+  const SharingSolution s0 = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution s1 = solveSharing(p, options(SharingMode::Global), &high);
+  const SharingSolution s2 = solveSharing(p, options(SharingMode::Global), &ramped);
+  for (const SharingSolution* s : {&s0, &s1, &s2}) ASSERT_TRUE(s->success());
+  EXPECT_NEAR(s1.objective, s0.objective, 1e-8 * std::abs(s0.objective));
+  EXPECT_NEAR(s2.objective, s0.objective, 1e-8 * std::abs(s0.objective));
+  EXPECT_LT((s1.activations - s0.activations).lpNorm<Eigen::Infinity>(), 1e-5);
+  EXPECT_LT((s2.activations - s0.activations).lpNorm<Eigen::Infinity>(), 1e-5);
+}
+
+}  // namespace
+}  // namespace girdle
