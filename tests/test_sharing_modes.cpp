@@ -7,36 +7,16 @@
 
 #include "optim/sharing_results.hpp"
 #include "optim/sharing_solver.hpp"
+#include "sharing_fixtures.hpp"
 #include "optim/synthetic_problem.hpp"
 
 using namespace girdle;
 
 namespace {
 
-/// A 1-DOF joint: −Σ a_i C_i r_i = e_t (see test_sharing_known_answers.cpp).
+/// The 1-DOF joint of sharing_fixtures.hpp with Σ a² (closed-form optima).
 SharingProblem oneDof(const std::vector<double>& C, const std::vector<double>& r, const std::vector<double>& e, double dt) {
-  SharingProblem p;
-  const int m = static_cast<int>(C.size());
-  for (int i = 0; i < m; ++i) {
-    SharingMuscle mu;
-    mu.name = "M" + std::to_string(i);
-    mu.pcsa = C[i] / 0.33e6;
-    mu.volume = mu.pcsa * 0.1;
-    p.muscles.push_back(mu);
-  }
-  p.coordinate_labels = {"elbow"};
-  for (std::size_t t = 0; t < e.size(); ++t) {
-    SharingFrame f;
-    f.time_s = dt * static_cast<double>(t);
-    f.constraint_jacobian.resize(0, 1);
-    f.inertial_force = Eigen::VectorXd::Zero(1);
-    f.applied_force = Eigen::VectorXd::Constant(1, e[t]);
-    f.unit_tension_force.resize(1, m);
-    for (int i = 0; i < m; ++i) f.unit_tension_force.insert(0, i) = r[i];
-    f.active_tendon_coefficient = Eigen::Map<const Eigen::VectorXd>(C.data(), m);
-    f.passive_tendon_force = Eigen::VectorXd::Zero(m);
-    p.frames.push_back(f);
-  }
+  SharingProblem p = test::oneDofProblem(C, r, e, dt);
   p.objective.kind = ObjectiveKind::ActivationPower;
   return p;
 }
