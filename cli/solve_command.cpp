@@ -170,6 +170,31 @@ int runSolve(const SolveOptions& o) {
               << "frames      " << problem.frameCount() << "\n"
               << "solve time  " << sol.seconds() << " s (" << sol.iterations() << " Ipopt iterations)\n"
               << "residual    " << std::scientific << summary.max_equation_residual << std::fixed << " N or N m\n";
+    // A failed frame is named with the equation it could not meet; the others are kept.
+    std::vector<int> failed;
+    for (int k = 0; k < problem.frameCount(); ++k)
+      if (sol.frames[k].status != SolveStatus::Optimal || !sol.frames[k].within_tolerance) failed.push_back(k);
+    if (!failed.empty()) {
+      std::cout << "FAILED      " << failed.size() << " of " << problem.frameCount() << " frames, e.g.";
+      for (std::size_t n = 0; n < std::min<std::size_t>(3, failed.size()); ++n) {
+        const FrameResult& f = sol.frames[failed[n]];
+        std::cout << " t = " << std::setprecision(2) << mot.time[failed[n]] << " s (" << toString(f.status);
+        if (!f.diagnostics.largest_residuals.empty())
+          std::cout << ", " << f.diagnostics.largest_residuals.front().label << " off by " << std::scientific
+                    << std::setprecision(2) << f.diagnostics.largest_residuals.front().residual << std::fixed;
+        std::cout << ")";
+      }
+      std::cout << "; the other frames' results are kept\n";
+    }
+    // Reserves are not muscles: say plainly when and where the model needed them.
+    const Eigen::MatrixXd u = reserveForces(problem, sol);
+    Eigen::Index j = 0, t = 0;
+    const double peak = u.size() ? u.cwiseAbs().maxCoeff(&j, &t) : 0.0;
+    if (peak > 1e-6)
+      std::cout << "reserves    " << std::setprecision(4) << peak << " N m at most (" << problem.reserves[j].name
+                << ", t = " << std::setprecision(2) << mot.time[t] << " s); see reserves.csv\n";
+    else
+      std::cout << "reserves    none used\n";
     std::vector<int> order(model.segmentCount());
     for (int i = 0; i < model.segmentCount(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),

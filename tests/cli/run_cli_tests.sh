@@ -124,6 +124,13 @@ for f in activations forces forces_active forces_passive reactions_N reactions_B
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
 cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
+# Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
+# frames named with the equation they miss (validation/sharing-abduction.md), results kept.
+"$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
+rc=$?
+[ "$rc" -eq 3 ] || fail "solve --no-reserves: exit code $rc, expected 3"
+grep -q "FAILED .*Clavicle_mz" "$tmp/nores.txt" || fail "solve --no-reserves should name Clavicle_mz: $(head -8 "$tmp/nores.txt")"
+[ -s "$tmp/nores/activations.csv" ] || fail "solve --no-reserves should still write the results"
 # A motion with a NaN: exit code non-zero and a message naming the frame.
 "$girdle" motion abduction --out "$tmp/abd.sto" >/dev/null || fail "motion abduction for the NaN test"
 awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' OFS='\t' "$tmp/abd.sto" >"$tmp/nan.sto"
