@@ -58,7 +58,10 @@ struct IpoptSettings {
   double mumps_pivtol = 1e-6;                ///< `mumps_pivtol`
   int mumps_mem_percent = 100;               ///< `mumps_mem_percent` (Ipopt raises it if MUMPS needs more)
   int mumps_permuting_scaling = 7;           ///< `mumps_permuting_scaling`
-  int mumps_pivot_order = 7;                 ///< `mumps_pivot_order` (7: automatic)
+  /// `mumps_pivot_order`: 0 = AMD. Measured on the coupled 100 Hz abduction (701 frames, same
+  /// iterations): AMD 21.6 s, QAMD 22.0 s, PORD 29.9 s, METIS and automatic 36.8 s of CPU;
+  /// no difference at 141 frames.
+  int mumps_pivot_order = 0;
   int mumps_scaling = 77;                    ///< `mumps_scaling`
   /// Declare constant Jacobians and (for a quadratic objective) a constant Hessian.
   bool declare_constant_derivatives = true;

@@ -206,7 +206,10 @@ TEST(SharingModes, ForwardEulerBoundsAreLeftOutWhenTheStepExceedsTheTimeConstant
 }
 
 TEST(SharingModes, SmoothnessPenaltyCouplesFramesAndPerFrameFollowsIt) {
+  // Σ a³: its optimum splits each moment as a_i ∝ √b_i, while the smallest activation change
+  // for a change of moment is ∝ b_i; under Σ a² both are ∝ b_i and smoothing would change nothing.
   SharingProblem p = oneDof({1000, 200}, {0.05, 0.05}, {-2, -20, -2, -20}, 0.01);
+  p.objective.exponent = 3.0;
   p.coupling.activation_dynamics = false;
   const SharingSolution plain = solveSharing(p, options(SharingMode::Global));
   p.coupling.smoothness_weight = 0.05;
@@ -216,7 +219,7 @@ TEST(SharingModes, SmoothnessPenaltyCouplesFramesAndPerFrameFollowsIt) {
   auto roughness = [](const Eigen::MatrixXd& A) {
     return (A.rightCols(A.cols() - 1) - A.leftCols(A.cols() - 1)).squaredNorm();
   };
-  EXPECT_LT(roughness(smooth.activations), roughness(plain.activations));
+  EXPECT_LT(roughness(smooth.activations), 0.99 * roughness(plain.activations));
   double total = 0;
   for (int t = 0; t < p.frameCount(); ++t) total += frameObjective(p, smooth, t);
   EXPECT_NEAR(total, smooth.objective, 1e-9 * smooth.objective);

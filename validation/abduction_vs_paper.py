@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Compares girdle's default abduction with what Quental et al. (2012) report for theirs.
 
-Runs `girdle solve` twice on the built-in model and the built-in abduction (13 -> 109 deg in
-7 s, 141 frames): with the GH stability and ST compression constraints (the default) and
-without them, then writes validation/reports/abduction-vs-paper.md: one row per comparison,
+Runs `girdle solve` three times on the built-in model: the built-in abduction (13 -> 109 deg in
+7 s, 141 frames, coronal plane) with the GH stability and ST compression constraints (the
+default) and without them, and the same abduction in the scapular plane (35 deg) with them;
+then writes validation/reports/abduction-vs-paper.md: one row per comparison,
 with the paper's value, ours, the tolerance and the source, and whether it holds.
 
 The paper's numbers: reference/validation-data.md, "What the paper itself reports" (seed 004,
@@ -46,17 +47,17 @@ def elevation(time):
     return 13.0 + 96.0 * (10 * s**3 - 15 * s**4 + 6 * s**5)
 
 
-def on_span(forces, name):
-    """Elevations (deg) at which the segment's active force exceeds ON_N: first, last, fraction on."""
-    t, f = forces["time"], forces[name]
-    on = [elevation(ti) for ti, fi in zip(t, f) if fi > ON_N]
+def fraction_on(forces, name, lo_deg=0.0, hi_deg=180.0):
+    """Fraction of the frames with elevation in [lo_deg, hi_deg] where the active force > ON_N."""
+    picked = [f for t, f in zip(forces["time"], forces[name]) if lo_deg <= elevation(t) <= hi_deg]
+    return sum(f > ON_N for f in picked) / len(picked)
+
+
+def describe(forces, name):
+    on = [elevation(t) for t, f in zip(forces["time"], forces[name]) if f > ON_N]
     if not on:
-        return None
-    return on[0], on[-1], len(on) / len(t)
-
-
-def describe(span):
-    return "off throughout" if span is None else f"on {span[0]:.0f}-{span[1]:.0f} deg ({100 * span[2]:.0f} % of frames)"
+        return "off throughout"
+    return f"on {on[0]:.0f}-{on[-1]:.0f} deg ({100 * fraction_on(forces, name):.0f} % of frames)"
 
 
 def rows_for(label, summary, forces, reactions):
@@ -82,21 +83,22 @@ def rows_for(label, summary, forces, reactions):
         add(f"{joint} reaction peak", "below 10 % BW", f"{value:.1f} % BW", "< 10 % BW", value < 10.0)
     st = max(max(reactions["TS_proj_f"]), max(reactions["AI_proj_f"]))
     add("ST contact peak (either point)", "7 % BW", f"{st:.1f} % BW", "< 10 % BW", st < 10.0)
+    # (segment, the paper's words, the fraction of frames on in an elevation window that says it)
     patterns = [
-        ("SRAs", "active until about 75 deg", lambda s: s is not None and s[1] < 95),
-        ("SRAm", "active throughout", lambda s: s is not None and s[2] > 0.8),
-        ("SRAi", "active throughout", lambda s: s is not None and s[2] > 0.8),
-        ("DLTc", "inactive", lambda s: s is None or s[2] < 0.2),
-        ("PMJc", "inactive (pectoralis major)", lambda s: s is None or s[2] < 0.2),
-        ("PMJs", "inactive (pectoralis major)", lambda s: s is None or s[2] < 0.2),
-        ("PMJr", "inactive (pectoralis major)", lambda s: s is None or s[2] < 0.2),
-        ("SUPR", "rises until about 70 deg", lambda s: s is not None and s[0] < 40),
-        ("INFR", "noteworthy after about 70 deg", lambda s: s is not None and s[1] > 90),
-        ("BICs", "active at the end", lambda s: s is not None and s[1] > 100),
+        ("SRAs", "active until about 75 deg", lambda f: f(13, 75) >= 0.5 and f(95, 109) <= 0.2),
+        ("SRAm", "active throughout", lambda f: f() >= 0.8),
+        ("SRAi", "active throughout", lambda f: f() >= 0.8),
+        ("DLTc", "inactive", lambda f: f() <= 0.2),
+        ("PMJc", "inactive (pectoralis major)", lambda f: f() <= 0.2),
+        ("PMJs", "inactive (pectoralis major)", lambda f: f() <= 0.2),
+        ("PMJr", "inactive (pectoralis major)", lambda f: f() <= 0.2),
+        ("SUPR", "rises until about 70 deg", lambda f: f(13, 70) >= 0.5),
+        ("INFR", "noteworthy after about 70 deg", lambda f: f(70, 109) >= 0.5),
+        ("BICs", "active at the end", lambda f: f(100, 109) >= 0.5),
     ]
     for name, paper, check in patterns:
-        span = on_span(forces, name)
-        add(f"{name} on/off (> 1 N active)", paper, describe(span), "qualitative", check(span))
+        holds = check(lambda lo=0.0, hi=180.0: fraction_on(forces, name, lo, hi))
+        add(f"{name} on/off (> 1 N active)", paper, describe(forces, name), "mostly on/off in that range", holds)
     add("reserve moments", "none (the paper has no reserves)", f"{summary['reserves_max']:.4f} N m at most",
         "< 0.001 N m", summary["reserves_max"] < 1e-3)
     add("body weight used for % BW", "not stated (Table 1 masses fit 75-80 kg)", f"{bw:.0f} N (77.5 kg)", "-", True,
@@ -111,8 +113,15 @@ def main():
     args = parser.parse_args()
     rows, summaries = [], {}
     with tempfile.TemporaryDirectory() as tmp:
-        for label, extra in (("with stability", []), ("without stability", ["--no-stability"])):
-            out = pathlib.Path(tmp) / label.replace(" ", "_")
+        scapular = pathlib.Path(tmp) / "scapular.sto"
+        made = subprocess.run([args.girdle, "motion", "abduction", "--plane", "scapular", "--out", str(scapular)],
+                              capture_output=True, text=True)
+        if made.returncode != 0:
+            sys.exit(f"girdle motion abduction --plane scapular failed: {made.stderr.strip()}")
+        runs = (("with stability", []), ("without stability", ["--no-stability"]),
+                ("scapular plane, with stability", ["--motion", str(scapular)]))
+        for label, extra in runs:
+            out = pathlib.Path(tmp) / label.replace(" ", "_").replace(",", "")
             summary, forces, reactions = solve(args.girdle, out, extra)
             summaries[label] = summary
             rows += rows_for(label, summary, forces, reactions)
