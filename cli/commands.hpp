@@ -17,5 +17,6 @@ void addMotionCommands(CLI::App&);
 void addReferenceLengthsCommand(CLI::App& app);
 void addPathsCommand(CLI::App& app);
 void addSolveCommands(CLI::App& app);
+void addEmgCommands(CLI::App& app);
 
 }  // namespace girdle::cli

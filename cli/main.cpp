@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   girdle::cli::addReferenceLengthsCommand(app);
   girdle::cli::addPathsCommand(app);
   girdle::cli::addSolveCommands(app);
+  girdle::cli::addEmgCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -124,6 +124,37 @@ for f in activations forces forces_active forces_passive reactions_N reactions_B
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
 cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
+# emg onoff on a synthesised recording with known bursts; emg compare against the solve above.
+python3 - "$tmp/emg.csv" <<'PY'
+import random, sys
+random.seed(3)
+bursts = {"Deltoid": [(1.0, 6.9)], "Pectoralis": []}
+with open(sys.argv[1], "w") as f:
+    f.write("time," + ",".join(bursts) + "\n")
+    for i in range(7001):
+        t = i / 1000
+        row = [0.05 + random.gauss(0, 0.3 if any(a <= t <= b for a, b in v) else 0.01) for v in bursts.values()]
+        f.write(f"{t:.3f}," + ",".join(f"{x:.6f}" for x in row) + "\n")
+PY
+if "$girdle" emg onoff "$tmp/emg.csv" --out "$tmp/emg" --json >"$tmp/onoff.json"; then
+  python3 - "$tmp/onoff.json" <<'PY' || fail "emg onoff --json values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["Pectoralis"] == [], j["Pectoralis"]
+(on, off), = j["Deltoid"]
+assert abs(on - 1.0) < 0.1 and abs(off - 6.9) < 0.1, (on, off)
+PY
+else
+  fail "emg onoff exited non-zero"
+fi
+[ -s "$tmp/emg/envelopes.sto" ] && [ -s "$tmp/emg/onoff.json" ] || fail "emg onoff --out did not write its files"
+printf 'Deltoid: DLTa, DLTc, DLTs\nPectoralis: PMJc, PMJs, PMJr\n' >"$tmp/map.txt"
+"$girdle" emg compare "$tmp/solve" "$tmp/emg.csv" --map "$tmp/map.txt" --json >"$tmp/cmp.json" || fail "emg compare exited non-zero"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert 0 <= j['Deltoid']['agreement'] <= 1 and j['Pectoralis']['segments'] == ['PMJc','PMJs','PMJr'], j" "$tmp/cmp.json" || fail "emg compare --json values"
+printf 'Deltoid DLTa\n' >"$tmp/badmap.txt"
+"$girdle" emg compare "$tmp/solve" "$tmp/emg.csv" --map "$tmp/badmap.txt" 2>"$tmp/err.txt" && fail "emg compare: a bad map should fail"
+grep -q "line 1" "$tmp/err.txt" || fail "emg compare: the map error should name the line: $(cat "$tmp/err.txt")"
+
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
