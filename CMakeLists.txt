@@ -16,6 +16,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)  # the .osim reader (io/osim_reader.cpp)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
 
@@ -58,7 +59,7 @@ target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
+  PRIVATE yaml-cpp pugixml::pugixml nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
 # FCL segment/solid collision checks (geometry/path_collision.cpp).
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_WITH_FCL)
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config python3
   libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libfcl-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev
   googletest libgtest-dev libbenchmark-dev
 )
 missing=()

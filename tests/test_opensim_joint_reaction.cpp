@@ -55,6 +55,7 @@
 #include "multibody/reactions.hpp"
 #include "multibody/revolute_joint.hpp"
 #include "multibody/workspace.hpp"
+#include "opensim_compare.hpp"
 
 using namespace girdle;
 
@@ -64,8 +65,6 @@ const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/opensim-joint-reactio
 
 /// OpenSim's tolerance in testJointReactions (absolute RMS per column).
 constexpr double kOpenSimTolerance = 1e-5;
-/// A std row is "at" a state time when the times differ by less than this (s).
-constexpr double kTimeMatch = 1e-9;
 
 /// An OpenSim pin: a girdle revolute joint driven by one coordinate (angle in rad, rate in
 /// rad/s). The joint's parent must come earlier in the list than the joint's child.
@@ -219,56 +218,6 @@ Table computeReactions(const Model& model, const std::vector<Pin>& pin_names, co
     }
   }
   return out;
-}
-
-struct ColumnRms {
-  std::string label;
-  double rms = 0.0;
-};
-
-/// Per-column RMS of `ours` − `standard` over ours' first `frames` rows (all if negative;
-/// OpenSim's N − 1 form), for every column of the standard; the standard row is the one
-/// nearest in time.
-std::vector<ColumnRms> compareWithStandard(const Table& ours, const Table& standard, int frames = -1) {
-  const int n = frames < 0 ? ours.rows() : std::min(frames, ours.rows());
-  std::vector<int> std_row(n);
-  for (int f = 0; f < n; ++f) {
-    std_row[f] = standard.nearestRow(ours.data(f, 0));
-    EXPECT_LT(std::abs(standard.data(std_row[f], 0) - ours.data(f, 0)), kTimeMatch)
-        << "no standard row at t = " << ours.data(f, 0);
-  }
-  std::vector<ColumnRms> out;
-  for (int c = 1; c < standard.columns(); ++c) {
-    const std::string& label = standard.labels[c];
-    const auto ours_col = ours.findColumn(label);
-    EXPECT_TRUE(ours_col.has_value()) << "girdle has no column " << label;
-    if (!ours_col) continue;
-    double sum = 0.0;
-    for (int f = 0; f < n; ++f) {
-      const double d = ours.data(f, *ours_col) - standard.data(std_row[f], c);
-      sum += d * d;
-    }
-    out.push_back({label, std::sqrt(sum / std::max(1, n - 1))});
-  }
-  return out;
-}
-
-/// Prints every column's RMS and the worst, asserts each below `tolerance`, and returns
-/// the worst.
-double reportAndCheck(const std::string& what, const std::vector<ColumnRms>& rms, double tolerance) {
-  std::ostringstream s;
-  s << std::scientific << std::setprecision(2);
-  s << "[ girdle vs " << what << " ] per-column RMS (" << rms.size() << " columns, tolerance " << tolerance << "):\n";
-  const ColumnRms* worst = nullptr;
-  for (const ColumnRms& c : rms) {
-    s << "    " << std::left << std::setw(40) << c.label << " " << c.rms << "\n";
-    if (!worst || c.rms > worst->rms) worst = &c;
-    EXPECT_LT(c.rms, tolerance) << what << " column " << c.label;
-  }
-  if (worst) s << "  worst: " << worst->label << " RMS " << worst->rms << "\n";
-  std::cout << s.str();
-  EXPECT_FALSE(rms.empty());
-  return worst ? worst->rms : 0.0;
 }
 
 Eigen::MatrixXd columns(const Table& t, const std::vector<std::string>& labels, double scale = 1.0) {

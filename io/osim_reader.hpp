@@ -1,0 +1,41 @@
+// Reads an OpenSim model file (.osim, XML) into girdle's Cartesian model plus the joint
+// coordinates that prescribe it (multibody/joint_coordinates.hpp). docs/osim-import.md
+// lists what is read and what is rejected.
+//
+// The subset: bodies (mass, mass_center, inertia), WeldJoint, PinJoint, BallJoint and
+// CustomJoint whose SpatialTransform has constant axes, no translation and at most one
+// rotation that is not identically zero, a constant or a linear function of one
+// coordinate; coordinates with default value, range and lock; gravity. Both layouts are
+// read: joints inside bodies (OpenSim 1.9 to 3.x) and a JointSet with offset frames (4.x).
+// Anything outside the subset is a ModelError naming the element type, its name, the
+// field and what to do, with the file line — never a silently different model.
+//
+// Frames. An OpenSim body frame has its origin where the file puts it, with the centre of
+// mass at `mass_center`; a girdle body frame has the same axes and its origin at the
+// centre of mass. Every body point is therefore shifted by −mass_center. The reference
+// pose is the one of the coordinates' default values.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "multibody/joint_coordinates.hpp"
+#include "multibody/model.hpp"
+
+namespace girdle {
+
+struct OsimModel {
+  Model model;                           // bodies, joints as constraints, gravity
+  JointCoordinates joints;               // the joint tree and its coordinates
+  std::vector<Vec3> mass_center;         // per body: the OpenSim mass_center (OpenSim body frame)
+  int version = 0;                       // the file's OpenSimDocument Version
+  std::vector<std::string> warnings;     // what was read but not imported (e.g. the forces)
+
+  /// The OpenSim frame of body i (origin at the OpenSim body origin) at the cached pose.
+  BodyFrame opensimBodyFrame(const BodyFrame& girdle_frame, int body) const;
+};
+
+OsimModel readOsimFile(const std::string& path);
+OsimModel readOsimString(const std::string& xml, const std::string& source_name);
+
+}  // namespace girdle
