@@ -1,0 +1,154 @@
+#include "io/osim_muscle_reader.hpp"
+
+#include <pugixml.hpp>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace girdle {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+class Reader {
+ public:
+  Reader(std::string source, const std::string& text) : source_(std::move(source)) {
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') newlines_.push_back(static_cast<std::ptrdiff_t>(i));
+  }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& element, const std::string& field,
+                         const std::string& problem) const {
+    const std::ptrdiff_t off = n.offset_debug();
+    const int line = off < 0 ? 0 : 1 + static_cast<int>(std::lower_bound(newlines_.begin(), newlines_.end(), off) - newlines_.begin());
+    throw ModelError(element, field, problem, source_, line);
+  }
+  std::vector<double> numbers(const pugi::xml_node& owner, const std::string& element, const char* field,
+                              std::size_t count, bool required) const {
+    const pugi::xml_node n = owner.child(field);
+    if (!n) {
+      if (required) fail(owner, element, field, "is missing");
+      return {};
+    }
+    std::istringstream in(n.text().get());
+    std::vector<double> out;
+    for (std::string w; in >> w;) {
+      char* end = nullptr;
+      const double v = std::strtod(w.c_str(), &end);
+      if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail(n, element, field, "'" + w + "' is not a finite number");
+      out.push_back(v);
+    }
+    if (out.size() != count) fail(n, element, field, "needs " + std::to_string(count) + " number(s), has " + std::to_string(out.size()));
+    return out;
+  }
+  double number(const pugi::xml_node& owner, const std::string& element, const char* field, double fallback,
+                bool required = false) const {
+    const std::vector<double> v = numbers(owner, element, field, 1, required);
+    return v.empty() ? fallback : v[0];
+  }
+
+ private:
+  std::string source_;
+  std::vector<std::ptrdiff_t> newlines_;
+};
+
+bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
+
+}  // namespace
+
+std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
+                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
+  const Reader r(source_name, xml);
+  pugi::xml_document doc;
+  if (!doc.load_buffer(xml.data(), xml.size())) throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
+  const pugi::xml_node forces = doc.child("OpenSimDocument").child("Model").child("ForceSet").child("objects");
+  std::vector<MuscleSegment> out;
+  for (const pugi::xml_node& f : forces.children()) {
+    if (f.type() != pugi::node_element) continue;
+    const std::string type = f.name(), name = f.attribute("name").value();
+    const std::string element = type + " " + name;
+    if ((f.child("isDisabled") && isTrue(f.child("isDisabled"))) ||
+        (f.child("appliesForce") && trim(f.child("appliesForce").text().get()) == "false")) {
+      warnings.push_back(element + " is disabled and was not imported");
+      continue;
+    }
+    if (type != "Thelen2003Muscle")
+      r.fail(f, element, "type", "is not supported; girdle imports Thelen2003Muscle forces only: remove or convert it");
+
+    MuscleParameters p;
+    p.name = name;
+    p.max_isometric_force = r.number(f, element, "max_isometric_force", 0.0, true);
+    p.optimal_fibre_length = r.number(f, element, "optimal_fiber_length", 0.0, true);
+    p.tendon_slack_length = r.number(f, element, "tendon_slack_length", 0.0, true);
+    p.pennation_at_optimal = r.number(f, element, "pennation_angle_at_optimal", 0.0);
+    p.max_contraction_velocity = r.number(f, element, "max_contraction_velocity", 10.0);
+    p.activation_time_constant = r.number(f, element, "activation_time_constant", p.activation_time_constant);
+    p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
+    p.min_activation = r.number(f, element, "min_control", 0.0);
+    p.max_activation = r.number(f, element, "max_control", 1.0);
+    Thelen2003Curves c = Thelen2003Curves::openSim4();
+    c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
+    c.passive_shape = r.number(f, element, "KshapePassive", c.passive_shape);
+    c.passive_strain_at_one = r.number(f, element, "FmaxMuscleStrain", c.passive_strain_at_one);
+    c.af = r.number(f, element, "Af", c.af);
+    c.flen = r.number(f, element, "Flen", c.flen);
+    p.curves = MuscleCurves::thelen2003(c);
+    const PcsaAndVolume pv = pcsaAndVolumeFromSpecificTension(p.max_isometric_force, p.optimal_fibre_length);
+    p.pcsa = pv.pcsa;
+    p.volume = pv.volume;
+
+    const pugi::xml_node path = f.child("GeometryPath");
+    if (!path) r.fail(f, element, "GeometryPath", "is missing");
+    PathDefinition def;
+    def.name = name;
+    for (const pugi::xml_node& pt : path.child("PathPointSet").child("objects").children()) {
+      if (pt.type() != pugi::node_element) continue;
+      const std::string pt_type = pt.name();
+      if (pt_type != "PathPoint")
+        r.fail(pt, element, pt_type + " " + pt.attribute("name").value(),
+               "girdle imports fixed PathPoints only (a conditional or moving point would change the path): "
+               "replace it by a PathPoint");
+      std::string body = trim(pt.child("body").text().get());
+      if (body.empty()) body = trim(pt.child("socket_parent_frame").text().get());  // 4.x
+      body = body.substr(body.find_last_of('/') == std::string::npos ? 0 : body.find_last_of('/') + 1);
+      int b = kGround;
+      if (body != "ground") {
+        const auto found = osim.model.findBody(body);
+        if (!found) r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()), "names '" + body + "', which is not a body");
+        b = *found;
+      }
+      const std::vector<double> loc = r.numbers(pt, element, "location", 3, true);
+      const Vec3 shift = b == kGround ? Vec3::Zero() : osim.mass_center.at(static_cast<std::size_t>(b));
+      def.elements.push_back(FixedPoint{b, Vec3(loc[0], loc[1], loc[2]) - shift});
+      def.element_labels.push_back("PathPoint " + std::string(pt.attribute("name").value()));
+    }
+    for (const pugi::xml_node& w : path.child("PathWrapSet").child("objects").children()) {
+      if (w.type() != pugi::node_element) continue;
+      const std::string wrap = trim(w.child("wrap_object").text().get());
+      if (!options.drop_wrap_objects)
+        r.fail(w, element, "PathWrapSet",
+               "wraps over '" + wrap + "'; girdle does not import OpenSim wrap objects (its obstacle sets behave "
+               "differently): model the wrapping in a girdle model file, or read with drop_wrap_objects to inspect "
+               "the path without it");
+      warnings.push_back(element + ": wrap object " + wrap + " dropped");
+    }
+    out.push_back({name, name, std::move(def), std::move(p)});
+  }
+  return out;
+}
+
+std::vector<MuscleSegment> readOsimMusclesFile(const std::string& path, const OsimModel& osim,
+                                               const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError("file", "path", "cannot open " + path, path, 0);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return readOsimMuscles(s.str(), path, osim, options, warnings);
+}
+
+}  // namespace girdle

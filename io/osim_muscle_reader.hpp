@@ -1,0 +1,37 @@
+// Reads the muscles of an OpenSim model file (its ForceSet) into girdle muscle segments for
+// the skeleton io/osim_reader made of the same file (docs/osim-import.md §Muscles).
+//
+// Read: Thelen2003Muscle (max_isometric_force, optimal_fiber_length, tendon_slack_length,
+// pennation_angle_at_optimal, max_contraction_velocity, activation and deactivation time
+// constants, min_control/max_control as the activation bounds, and the curve constants
+// KshapeActive, KshapePassive, FmaxMuscleStrain, Af, Flen into girdle's thelen2003 curves),
+// with a GeometryPath of PathPoints (shifted by −mass_center into girdle's body frames).
+// girdle's tendon is rigid, so FmaxTendonStrain is not used; PCSA and volume, which only
+// girdle's energy cost needs, come from F0 at the default specific tension.
+//
+// Rejected with a ModelError naming the muscle: other force types, ConditionalPathPoint and
+// MovingPathPoint, and wrap objects (PathWrapSet) — girdle's obstacle sets are not OpenSim's
+// wrap objects, so a path that wraps in OpenSim would silently be a different path. The
+// option drop_wrap_objects imports such paths without their wraps, and says so in the
+// warnings; it exists for inspection, not for comparisons with OpenSim.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/osim_reader.hpp"
+#include "muscles/musculoskeletal_model.hpp"
+
+namespace girdle {
+
+struct OsimMuscleOptions {
+  bool drop_wrap_objects = false;
+};
+
+/// Muscle segments of the ForceSet; disabled forces are skipped with a warning.
+std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
+                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings);
+std::vector<MuscleSegment> readOsimMusclesFile(const std::string& path, const OsimModel& osim,
+                                               const OsimMuscleOptions& options, std::vector<std::string>& warnings);
+
+}  // namespace girdle
