@@ -4,8 +4,15 @@
 
 #include "io/builtin_models_data.hpp"
 #include "io/model_reader.hpp"
+#include "io/osim_muscle_reader.hpp"
+#include "io/osim_reader.hpp"
 
 namespace girdle {
+
+namespace {
+/// OpenSim model files are recognised by their extension (docs/osim-import.md).
+bool isOsim(const std::string& path) { return std::filesystem::path(path).extension() == ".osim"; }
+}  // namespace
 
 std::vector<std::string> builtinModelNames() {
   std::vector<std::string> names;
@@ -22,6 +29,7 @@ std::optional<std::string> builtinModelText(const std::string& name) {
 Model loadModel(const std::string& path_or_name) {
   if (!std::filesystem::exists(path_or_name))
     if (const auto text = builtinModelText(path_or_name)) return readModelString(*text, "built-in model " + path_or_name);
+  if (isOsim(path_or_name)) return readOsimFile(path_or_name).model;
   return readModelFile(path_or_name);
 }
 
@@ -29,6 +37,12 @@ MusculoskeletalModel loadMusculoskeletalModel(const std::string& path_or_name) {
   if (!std::filesystem::exists(path_or_name))
     if (const auto text = builtinModelText(path_or_name))
       return readMusculoskeletalModelString(*text, "built-in model " + path_or_name);
+  if (isOsim(path_or_name)) {
+    OsimModel osim = readOsimFile(path_or_name);
+    std::vector<std::string> warnings;
+    std::vector<MuscleSegment> segments = readOsimMusclesFile(path_or_name, osim, {}, warnings);
+    return MusculoskeletalModel(std::move(osim.model), std::move(segments));
+  }
   return readMusculoskeletalModelFile(path_or_name);
 }
 

@@ -27,6 +27,24 @@ fi
 "$girdle" model check "$src/models/quental2012.yaml" --json >"$tmp/file.json" || fail "model check FILE"
 cmp -s <(grep -v '"model"' "$tmp/check.json") <(grep -v '"model"' "$tmp/file.json") || fail "file and built-in model differ"
 
+# An OpenSim model file: arm26 has 2 bodies, 2 pins (10 rows) and 2 degrees of freedom.
+if "$girdle" model check "$src/tests/data/opensim-arm26/arm26.osim" --json >"$tmp/osim.json"; then
+  python3 - "$tmp/osim.json" <<'PY' || fail "model check arm26.osim values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert (j["bodies"], j["dof"]) == (2, 2), j
+assert 0 <= j["reference_residual_m"] < 1e-12, j["reference_residual_m"]
+PY
+else
+  fail "model check arm26.osim exited non-zero"
+fi
+# An unsupported OpenSim joint: exit code 2 and a message naming the joint and its line.
+sed 's/CustomJoint/UniversalJoint/g' "$src/tests/data/opensim-arm26/arm26.osim" >"$tmp/bad.osim"
+"$girdle" model check "$tmp/bad.osim" 2>"$tmp/osim_err.txt"
+rc=$?
+[ "$rc" -eq 2 ] || fail "bad .osim: exit code $rc, expected 2"
+grep -q "UniversalJoint r_shoulder.*not supported.*line 176" "$tmp/osim_err.txt" || fail "bad .osim: message: $(cat "$tmp/osim_err.txt")"
+
 # Human-readable output names the counts.
 "$girdle" model check | grep -q "degrees of freedom     9" || fail "text output lacks the dof line"
 
