@@ -98,3 +98,49 @@ TEST(InverseDynamics, PassiveMotionNeedsNoGeneralisedForce) {
   std::cout << "[ DoublePendulum3D ] largest |τ| of the passive motion: " << worst << " N m\n";
   EXPECT_LT(worst, 1e-3);
 }
+
+TEST(InverseDynamics, VirtualPowerCustomJointWithSlopeAndOffset) {
+  // angle = 2 q + 0.3 about a tilted axis, with rotated joint frames: τ is the generalised
+  // force of q (twice the moment about the axis), which virtual power confirms.
+  const std::string xml = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000"><Model name="custom">
+  <gravity>0 -9.81 0</gravity><Ground name="ground"/>
+  <BodySet name="bodyset"><objects><Body name="rod"><mass>1.2</mass><mass_center>0.01 -0.25 0.02</mass_center>
+    <inertia>0.03 0.008 0.028 0.001 0 0.002</inertia></Body></objects></BodySet>
+  <JointSet name="jointset"><objects><CustomJoint name="c">
+    <socket_parent_frame>g_off</socket_parent_frame><socket_child_frame>r_off</socket_child_frame>
+    <coordinates><Coordinate name="q"><default_value>0.1</default_value></Coordinate></coordinates>
+    <frames>
+      <PhysicalOffsetFrame name="g_off"><socket_parent>/ground</socket_parent>
+        <translation>0.05 0.1 -0.02</translation><orientation>0.2 0.1 -0.3</orientation></PhysicalOffsetFrame>
+      <PhysicalOffsetFrame name="r_off"><socket_parent>/bodyset/rod</socket_parent>
+        <translation>0 0.05 0</translation><orientation>-0.1 0.4 0</orientation></PhysicalOffsetFrame>
+    </frames>
+    <SpatialTransform>
+      <TransformAxis name="rotation1"><coordinates>q</coordinates><axis>0.2 0.1 1</axis>
+        <LinearFunction name="function"><coefficients>2 0.3</coefficients></LinearFunction></TransformAxis>
+      <TransformAxis name="rotation2"><coordinates></coordinates><axis>0 1 0</axis>
+        <Constant name="function"><value>0</value></Constant></TransformAxis>
+      <TransformAxis name="translation1"><coordinates></coordinates><axis>1 0 0</axis>
+        <Constant name="function"><value>0</value></Constant></TransformAxis>
+    </SpatialTransform>
+  </CustomJoint></objects></JointSet></Model></OpenSimDocument>)";
+  const OsimModel m = readOsimString(xml, "custom.osim");
+  ASSERT_EQ(m.joints.joints[0].kind, "revolute");
+  EXPECT_DOUBLE_EQ(m.joints.joints[0].rotations[0].slope, 2.0);
+  expectVirtualPower(m, Eigen::VectorXd::Constant(1, 0.6), Eigen::VectorXd::Constant(1, -1.3),
+                     Eigen::VectorXd::Constant(1, 4.0));
+  // The composed state satisfies the imported revolute joint.
+  Workspace ws(m.model);
+  const CartesianState s = composeState(m.model, m.joints, Eigen::VectorXd::Constant(1, 0.6),
+                                        Eigen::VectorXd::Constant(1, -1.3), Eigen::VectorXd::Constant(1, 4.0));
+  setPositions(m.model, ws, s.q);
+  Eigen::VectorXd phi, gamma;
+  constraintResiduals(m.model, ws, phi);
+  EXPECT_LT(phi.cwiseAbs().maxCoeff(), 1e-14);
+  setVelocities(m.model, ws, s.v);
+  constraintJacobian(m.model, ws);
+  EXPECT_LT((ws.jacobian * s.v).cwiseAbs().maxCoeff(), 1e-13);
+  constraintGamma(m.model, ws, gamma);
+  EXPECT_LT((ws.jacobian * s.vdot - gamma).cwiseAbs().maxCoeff(), 1e-12);  // v̇ is consistent too
+}
