@@ -18,5 +18,7 @@ void addReferenceLengthsCommand(CLI::App& app);
 void addPathsCommand(CLI::App& app);
 void addSolveCommands(CLI::App& app);
 void addEmgCommands(CLI::App& app);
+/// `girdle report DIR` (report/html_report.hpp).
+void addReportCommand(CLI::App& app);
 
 }  // namespace girdle::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   girdle::cli::addPathsCommand(app);
   girdle::cli::addSolveCommands(app);
   girdle::cli::addEmgCommands(app);
+  girdle::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,7 @@
 #include "optim/model_sharing_problem.hpp"
 #include "optim/sharing_results.hpp"
 #include "optim/sharing_solver.hpp"
+#include "report/html_report.hpp"
 
 namespace girdle::cli {
 
@@ -37,6 +39,7 @@ struct SolveOptions {
   double reserve_weight = ModelProblemOptions{}.reserve_weight;
   bool json = false;
   bool quiet = false;
+  bool no_report = false;
   // Quental et al. do not state the subject's mass; their Table 1 segment masses match
   // 75–80 kg with common segment-mass ratios (reference/validation-data.md).
   double body_mass_kg = 77.5;
@@ -138,6 +141,37 @@ int runSolve(const SolveOptions& o) {
   if (!reserve_names.empty()) writeTable(dir, "reserves", mot.time, reserve_names, reserveForces(problem, sol));
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
+  // The GH reaction in the glenoid frame, per frame, for the report's stability plot
+  // (only when the problem has the GH stability spec, i.e. without --no-stability).
+  const auto gh = glenohumeralStates(problem, sol);
+  if (!gh.empty() && std::all_of(gh.begin(), gh.end(), [](const auto& f) { return !f.empty(); })) {
+    Eigen::MatrixXd g(8, mot.frames());
+    for (int t = 0; t < mot.frames(); ++t) {
+      const GlenohumeralState& s = gh[t].front();
+      // Without compression the ratio is undefined (glenohumeralState reports it as 0): NaN,
+      // so no reader mistakes it for a centred load.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const bool c = s.compression_N > 0.0;
+      g.col(t) << s.compression_N, s.shear_N, c ? s.ratio(0) : nan, c ? s.ratio(1) : nan, s.direction_deg,
+          s.limit_ratio, s.margin, s.utilisation;
+    }
+    const std::vector<std::string> gh_labels = {"compression_N", "shear_N", "ratio_e0",    "ratio_e90",
+                                                "direction_deg", "limit",   "margin",      "utilisation"};
+    if (g.allFinite()) {
+      writeTable(dir, "gh_stability", mot.time, gh_labels, g);
+    } else {
+      // .sto files hold finite numbers only; the CSV keeps nan/inf for the frames without compression.
+      Table t;
+      t.labels = {"time"};
+      t.labels.insert(t.labels.end(), gh_labels.begin(), gh_labels.end());
+      t.data.resize(mot.frames(), 9);
+      t.data.col(0) = mot.time;
+      t.data.rightCols(8) = g.transpose();
+      writeCsv((dir / "gh_stability.csv").string(), t);
+      std::cerr << "girdle solve: note: some frames have no GH compression; gh_stability.csv has nan/inf there "
+                   "and gh_stability.sto is not written\n";
+    }
+  }
 
   nlohmann::json j;
   j["status"] = toString(sol.status);
@@ -159,9 +193,21 @@ int runSolve(const SolveOptions& o) {
   j["body_weight_N"] = bw;
   j["reserves_max"] = summary.max_reserve;
   for (int i = 0; i < model.segmentCount(); ++i) j["peak_muscle_force_N"][names[i]] = summary.peak_tendon_force_N[i];
+  // Which muscle each segment belongs to: the report groups its plots by muscle.
+  for (const auto& seg : model.segments()) j["segment_muscle"][seg.name] = seg.muscle;
   for (int k = 0; k < nc; ++k)
     j["peak_reaction_BW"][skel.constraint(k).name()] = reactions.row(4 * k + 3).maxCoeff() / bw * 100.0;
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
+  // The report is a view of the files just written; failing to write it does not undo the
+  // solve, so it is a warning on stderr and the solve's exit code stands.
+  std::string report_path;
+  if (!o.no_report) {
+    try {
+      report_path = report::writeReport(dir).string();
+    } catch (const std::exception& e) {
+      std::cerr << "girdle solve: warning: report.html not written: " << e.what() << "\n";
+    }
+  }
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -209,6 +255,7 @@ int runSolve(const SolveOptions& o) {
         std::cout << "  " << std::left << std::setw(8) << skel.constraint(k).name() << std::right << std::setw(9)
                   << reactions.row(4 * k + 3).maxCoeff() / bw * 100.0 << "\n";
     std::cout << "written to  " << dir.string() << "\n";
+    if (!report_path.empty()) std::cout << "report      " << report_path << "\n";
   }
   return sol.success() ? 0 : 3;
 }
@@ -231,6 +278,7 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)");
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
+  solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");
   registerAction(solve, [o] { return runSolve(*o); });
 }
 

@@ -1,0 +1,371 @@
+#include "report/html_report.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+#include "optim/joint_stability.hpp"
+#include "report/glenoid_plot.hpp"
+#include "report/interval_chart.hpp"
+#include "report/result_tables.hpp"
+#include "report/svg_plot.hpp"
+
+namespace girdle::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kStyle = R"(
+body { font-family: "DejaVu Sans", Arial, sans-serif; margin: 20px 28px; color: #222; max-width: 1400px; }
+h1 { font-size: 22px; margin-bottom: 4px; } h2 { font-size: 17px; margin-top: 28px; border-bottom: 1px solid #ccc; }
+p.note { font-size: 13px; color: #444; max-width: 1000px; }
+.grid-plots { display: flex; flex-wrap: wrap; gap: 6px 10px; }
+figure { margin: 0; }
+table.kv { border-collapse: collapse; font-size: 13px; } table.kv td, table.kv th { border: 1px solid #ccc; padding: 3px 8px; }
+table.kv th { background: #f3f3f3; text-align: left; } td.num { text-align: right; font-variant-numeric: tabular-nums; }
+.bad { color: #b00; font-weight: bold; } .good { color: #070; font-weight: bold; }
+svg text { font-family: "DejaVu Sans", Arial, sans-serif; fill: #222; }
+svg .ttl { font-size: 12px; font-weight: bold; } svg .tk { font-size: 10px; fill: #444; }
+svg .lbl { font-size: 11px; } svg .leg { font-size: 10px; }
+svg .grid { stroke: #e6e6e6; stroke-width: 1; } svg .frame { fill: none; stroke: #555; stroke-width: 1; }
+)";
+
+fs::path need(const fs::path& dir, const std::string& name) {
+  const fs::path p = dir / name;
+  if (!fs::exists(p))
+    throw ReportError(dir.string() + ": no " + name + " (is this a folder written by `girdle solve`?)");
+  return p;
+}
+
+std::string figure(const std::string& svg) { return "<figure>" + svg + "</figure>\n"; }
+
+std::vector<double> column(const ResultTable& t, std::size_t c) { return t.columns.at(c); }
+
+std::string numberCell(const nlohmann::json& v) {
+  if (v.is_null()) return "–";
+  if (v.is_number()) {
+    std::ostringstream s;
+    s << std::setprecision(4) << v.get<double>();
+    return s.str();
+  }
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_string()) return escapeXml(v.get<std::string>());
+  return escapeXml(v.dump());
+}
+
+// Groups of column indices of a per-segment table: by muscle when summary.json maps segments
+// to muscles, else one group per segment. Order: first appearance in the table.
+std::vector<std::pair<std::string, std::vector<std::size_t>>> segmentGroups(const ResultTable& t,
+                                                                            const nlohmann::json& summary) {
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
+  std::map<std::string, std::size_t> index;
+  const bool by_muscle = summary.contains("segment_muscle") && summary["segment_muscle"].is_object();
+  for (std::size_t c = 0; c < t.labels.size(); ++c) {
+    std::string g = t.labels[c];
+    if (by_muscle && summary["segment_muscle"].contains(g)) g = summary["segment_muscle"][g].get<std::string>();
+    auto [it, fresh] = index.try_emplace(g, groups.size());
+    if (fresh) groups.push_back({g, {}});
+    groups[it->second].second.push_back(c);
+  }
+  return groups;
+}
+
+std::string prettyMuscle(std::string s) {
+  for (char& c : s)
+    if (c == '_') c = ' ';
+  if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  return s;
+}
+
+std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, const std::string& y_label,
+                           bool activation) {
+  std::string out = "<div class=\"grid-plots\">\n";
+  for (const auto& [group, cols] : segmentGroups(t, summary)) {
+    std::vector<Series> series;
+    std::string title = prettyMuscle(group);
+    if (cols.size() > 1 || t.labels[cols[0]] != group) title += " (" + std::to_string(cols.size()) + " segment" + (cols.size() > 1 ? "s" : "") + ")";
+    for (std::size_t c : cols) series.push_back({t.labels[c], t.time, column(t, c), "", false});
+    PlotOptions o;
+    o.title = title;
+    o.x_label = "time (s)";
+    o.y_label = y_label;
+    o.y_from_zero = true;
+    o.legend = true;
+    if (activation) o.fixed_y = true, o.y_min = 0.0, o.y_max = 1.0;
+    // One segment: still name it in the legend (the title is the muscle's name).
+    if (series.size() == 1) o.title = prettyMuscle(group) + (t.labels[cols[0]] != group ? " — " + t.labels[cols[0]] : "");
+    out += figure(linePlot(o, series));
+  }
+  return out + "</div>\n";
+}
+
+std::string summarySection(const nlohmann::json& s) {
+  std::ostringstream h;
+  h << "<section id=\"summary\"><h2>Solve summary</h2>\n";
+  const bool ok = s.value("success", false);
+  h << "<p>Status <span class=\"" << (ok ? "good" : "bad") << "\">" << escapeXml(s.value("status", std::string("unknown")))
+    << (ok ? "" : " (not every frame met the tolerances)") << "</span></p>\n<table class=\"kv\">\n";
+  const std::vector<std::pair<const char*, const char*>> rows = {
+      {"mode", "solver mode"},
+      {"objective_kind", "objective"},
+      {"frames", "frames"},
+      {"iterations", "Ipopt iterations"},
+      {"objective", "objective value"},
+      {"max_equation_residual", "largest equation residual (N or N·m)"},
+      {"min_gh_stability_margin", "smallest GH stability margin (ratio units, > 0 inside)"},
+      {"max_gh_utilisation", "largest GH utilisation (≤ 1 stable)"},
+      {"min_st_compression_N", "smallest ST compression (N)"},
+      {"reserves_max", "largest reserve |u| (–; 0 = no reserve used)"},
+      {"body_weight_N", "body weight (N)"},
+      {"solve_seconds", "solve time (s)"}};
+  for (const auto& [key, label] : rows)
+    if (s.contains(key)) h << "<tr><th>" << label << "</th><td class=\"num\">" << numberCell(s[key]) << "</td></tr>\n";
+  h << "</table>\n";
+  if (s.contains("peak_reaction_BW") && s["peak_reaction_BW"].is_object()) {
+    h << "<p class=\"note\">Peak joint reactions (% body weight):</p><table class=\"kv\"><tr>";
+    for (const auto& [k, v] : s["peak_reaction_BW"].items()) h << "<th>" << escapeXml(k) << "</th>";
+    h << "</tr><tr>";
+    for (const auto& [k, v] : s["peak_reaction_BW"].items()) h << "<td class=\"num\">" << numberCell(v) << "</td>";
+    h << "</tr></table>\n";
+  }
+  h << "</section>\n";
+  return h.str();
+}
+
+// Joints of the shoulder model in anatomical order; other models: every *_f column.
+std::vector<std::string> reactionJoints(const ResultTable& bw) {
+  const std::vector<std::string> preferred = {"SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"};
+  std::vector<std::string> out;
+  for (const auto& j : preferred)
+    if (bw.find(j + "_f")) out.push_back(j);
+  if (!out.empty()) return out;
+  for (const auto& l : bw.labels)
+    if (l.size() > 2 && l.compare(l.size() - 2, 2, "_f") == 0) out.push_back(l.substr(0, l.size() - 2));
+  return out;
+}
+
+std::string reactionsSection(const ResultTable& bw) {
+  std::string h = "<section id=\"reactions\"><h2>Joint reaction magnitudes</h2>\n"
+                  "<p class=\"note\">Magnitude of each joint's reaction force on its child body, in % of body weight. "
+                  "TS_proj and AI_proj are the scapulothoracic contacts (trigonum spinae, angulus inferior).</p>\n"
+                  "<div class=\"grid-plots\">\n";
+  for (const std::string& j : reactionJoints(bw)) {
+    PlotOptions o;
+    o.title = j + " reaction";
+    o.x_label = "time (s)";
+    o.y_label = "|force| (% body weight)";
+    o.y_from_zero = true;
+    h += figure(linePlot(o, {{j, bw.time, column(bw, *bw.find(j + "_f")), "", false}}));
+  }
+  return h + "</div></section>\n";
+}
+
+std::string glenoidSection(const fs::path& dir) {
+  std::string h = "<section id=\"glenoid\"><h2>Glenohumeral stability</h2>\n";
+  const fs::path p = dir / "gh_stability.csv";
+  if (!fs::exists(p))
+    return h + "<p class=\"note\">No gh_stability.csv in this folder (a solve without the GH stability constraint, or an "
+               "older solve): nothing to show.</p></section>\n";
+  const ResultTable g = readResultTable(p.string());
+  for (const char* c : {"compression_N", "shear_N", "ratio_e0", "ratio_e90", "utilisation"})
+    if (!g.find(c)) throw ReportError(p.string() + ": no column '" + c + "'");
+  std::vector<GlenoidPoint> pts;
+  int no_compression = 0;
+  const auto& e0 = g.columns[*g.find("ratio_e0")];
+  const auto& e90 = g.columns[*g.find("ratio_e90")];
+  for (std::size_t r = 0; r < g.time.size(); ++r) {
+    pts.push_back({g.time[r], e0[r], e90[r]});
+    if (!std::isfinite(e0[r]) || !std::isfinite(e90[r])) ++no_compression;
+  }
+  h += "<p class=\"note\">Direction of the humeral head's load on the glenoid per unit compression "
+       "(shear/compression), one dot per frame (light: early, dark: late), inside the stability polygon of the 8 "
+       "directional limits of Lippitt &amp; Matsen (1993). A dot outside the polygon is a potentially dislocating "
+       "load. In the built-in Quental 2012 model 90° is anterior (docs/sharing-problem.md §4).";
+  if (no_compression) h += " " + std::to_string(no_compression) + " frame(s) without compression have no ratio and are not drawn.";
+  h += "</p>\n<div class=\"grid-plots\">\n";
+  std::array<double, 8> ratios = kLippittMatsenRatios;
+  h += figure(glenoidPlot(ratios, pts, "(anterior)", "(posterior)"));
+  PlotOptions u;
+  u.title = "GH utilisation of the stability limit";
+  u.x_label = "time (s)";
+  u.y_label = "ratio / limit (–)";
+  u.y_from_zero = true;
+  const std::vector<double> one(g.time.size(), 1.0);
+  h += figure(linePlot(u, {{"utilisation", g.time, g.columns[*g.find("utilisation")], "", false},
+                           {"limit (1)", g.time, one, "#b00", true}}));
+  PlotOptions f;
+  f.title = "GH compression and shear";
+  f.x_label = "time (s)";
+  f.y_label = "force (N)";
+  f.y_from_zero = true;
+  h += figure(linePlot(f, {{"compression", g.time, g.columns[*g.find("compression_N")], "", false},
+                           {"shear", g.time, g.columns[*g.find("shear_N")], "", false}}));
+  return h + "</div></section>\n";
+}
+
+std::string scapulothoracicSection(const ResultTable& n) {
+  std::string h = "<section id=\"scapulothoracic\"><h2>Scapulothoracic contact forces</h2>\n"
+                  "<p class=\"note\">Force of the rib cage on the scapula at the two contact points (TS: trigonum spinae, "
+                  "AI: angulus inferior), normal to the rib-cage ellipsoid; the solve only admits compression.</p>\n";
+  std::vector<Series> s;
+  for (const char* j : {"TS_proj", "AI_proj"})
+    if (auto c = n.find(std::string(j) + "_f")) s.push_back({j, n.time, column(n, *c), "", false});
+  if (s.empty()) return h + "<p class=\"note\">This model has no TS_proj/AI_proj contact.</p></section>\n";
+  PlotOptions o;
+  o.title = "Scapulothoracic contact force";
+  o.x_label = "time (s)";
+  o.y_label = "force (N)";
+  o.y_from_zero = true;
+  o.width = 460;
+  o.height = 240;
+  return h + "<div class=\"grid-plots\">" + figure(linePlot(o, s)) + "</div></section>\n";
+}
+
+std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) {
+  std::string h = "<section id=\"reserves\"><h2>Reserve actuators</h2>\n";
+  const fs::path p = dir / "reserves.csv";
+  if (!fs::exists(p)) return h + "<p class=\"note\">The solve had no reserves.</p></section>\n";
+  const ResultTable r = readResultTable(p.string());
+  h += "<p class=\"note\">Reserves are not muscles: non-zero values mark where the muscles alone could not balance "
+       "the motion. Largest |u|: " + numberCell(summary.value("reserves_max", nlohmann::json(nullptr))) + ".</p>\n"
+       "<div class=\"grid-plots\">\n";
+  // One plot per body: labels are BODY_reserve_mx etc.
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
+  for (std::size_t c = 0; c < r.labels.size(); ++c) {
+    const std::string& l = r.labels[c];
+    const auto cut = l.find("_reserve");
+    const std::string body = cut == std::string::npos ? l : l.substr(0, cut);
+    if (groups.empty() || groups.back().first != body) groups.push_back({body, {}});
+    groups.back().second.push_back(c);
+  }
+  for (const auto& [body, cols] : groups) {
+    std::vector<Series> s;
+    for (std::size_t c : cols) {
+      const std::string& l = r.labels[c];
+      s.push_back({l.substr(l.find_last_of('_') + 1), r.time, column(r, c), "", false});
+    }
+    PlotOptions o;
+    o.title = body + " reserves";
+    o.x_label = "time (s)";
+    o.y_label = "moment (N·m)";
+    o.y_from_zero = true;
+    h += figure(linePlot(o, s));
+  }
+  return h + "</div></section>\n";
+}
+
+std::vector<std::pair<double, double>> intervals(const nlohmann::json& j) {
+  std::vector<std::pair<double, double>> out;
+  if (!j.is_array()) return out;
+  for (const auto& i : j)
+    if (i.is_array() && i.size() == 2 && i[0].is_number() && i[1].is_number()) out.push_back({i[0].get<double>(), i[1].get<double>()});
+  return out;
+}
+
+std::string emgSection(const fs::path& dir, double t0, double t1) {
+  const fs::path p = dir / "emg_compare.json";
+  if (!fs::exists(p)) return "";
+  nlohmann::json j;
+  try {
+    std::ifstream f(p);
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw ReportError(p.string() + ": " + e.what());
+  }
+  std::vector<IntervalRow> rows;
+  for (const auto& [channel, c] : j.items()) {
+    IntervalRow row;
+    row.channel = channel;
+    row.emg_on = intervals(c.value("emg_intervals", nlohmann::json()));
+    row.model_on = intervals(c.value("model_intervals", nlohmann::json()));
+    if (c.contains("agreement") && c["agreement"].is_number()) {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(0) << 100.0 * c["agreement"].get<double>() << " % agreement";
+      row.note = s.str();
+    }
+    rows.push_back(row);
+  }
+  return "<section id=\"emg\"><h2>EMG on/off against the model</h2>\n<p class=\"note\">From emg_compare.json "
+         "(`girdle emg compare`): per channel, when the EMG is on (grey) and when the largest activation of its model "
+         "segments is above the threshold (blue).</p>\n<div class=\"grid-plots\">" +
+         figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
+}
+
+nlohmann::json readSummary(const fs::path& dir) {
+  const fs::path p = need(dir, "summary.json");
+  try {
+    std::ifstream f(p);
+    return nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw ReportError(p.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::string buildReport(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw ReportError("no such folder: " + dir.string());
+  const nlohmann::json summary = readSummary(dir);
+  const ResultTable act = readResultTable(need(dir, "activations.csv").string());
+  const ResultTable force = readResultTable(need(dir, "forces.csv").string());
+  const ResultTable rn = readResultTable(need(dir, "reactions_N.csv").string());
+  const ResultTable rbw = readResultTable(need(dir, "reactions_BW.csv").string());
+  const double t0 = act.time.empty() ? 0.0 : act.time.front(), t1 = act.time.empty() ? 1.0 : act.time.back();
+
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>girdle report: "
+    << escapeXml(dir.filename().string()) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
+    << "<h1>girdle solve report</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string())
+    << "</code>; " << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. "
+    << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#activations\">activations</a> · "
+    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#reactions\">joint reactions</a> · "
+    << "<a href=\"#glenoid\">GH stability</a> · <a href=\"#scapulothoracic\">scapulothoracic contact</a> · "
+    << "<a href=\"#reserves\">reserves</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
+    << "</p>\n";
+  h << summarySection(summary);
+  h << "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">Activation of each segment "
+       "(0 = none, 1 = maximal), one plot per muscle.</p>\n"
+    << smallMultiples(act, summary, "activation (–)", true) << "</section>\n";
+  h << "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon force of each segment "
+       "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
+    << smallMultiples(force, summary, "force (N)", false) << "</section>\n";
+  h << reactionsSection(rbw);
+  h << glenoidSection(dir);
+  h << scapulothoracicSection(rn);
+  h << reservesSection(dir, summary);
+  h << emgSection(dir, t0, t1);
+  h << "</body>\n</html>\n";
+  return h.str();
+}
+
+fs::path writeReport(const fs::path& dir) {
+  const std::string html = buildReport(dir);
+  const fs::path final_path = dir / "report.html";
+  // Same folder, so the rename is atomic on one file system; the pid keeps two writers apart.
+  const fs::path tmp = dir / (".report.html.tmp-" + std::to_string(::getpid()));
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << html;
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw ReportError("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, final_path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw ReportError("cannot rename the report to " + final_path.string());
+  }
+  return final_path;
+}
+
+}  // namespace girdle::report
