@@ -128,10 +128,18 @@ std::string summarySection(const nlohmann::json& s) {
     if (s.contains(key)) h << "<tr><th>" << label << "</th><td class=\"num\">" << numberCell(s[key]) << "</td></tr>\n";
   h << "</table>\n";
   if (s.contains("peak_reaction_BW") && s["peak_reaction_BW"].is_object()) {
+    // The shoulder's joints in anatomical order (the welds that fix thorax and rib cage are
+    // not joints a reader asks about); another model: every entry.
+    const nlohmann::json& peaks = s["peak_reaction_BW"];
+    std::vector<std::string> keys;
+    for (const char* k : {"SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"})
+      if (peaks.contains(k)) keys.push_back(k);
+    if (keys.empty())
+      for (const auto& [k, v] : peaks.items()) keys.push_back(k);
     h << "<p class=\"note\">Peak joint reactions (% body weight):</p><table class=\"kv\"><tr>";
-    for (const auto& [k, v] : s["peak_reaction_BW"].items()) h << "<th>" << escapeXml(k) << "</th>";
+    for (const auto& k : keys) h << "<th>" << escapeXml(k) << "</th>";
     h << "</tr><tr>";
-    for (const auto& [k, v] : s["peak_reaction_BW"].items()) h << "<td class=\"num\">" << numberCell(v) << "</td>";
+    for (const auto& k : keys) h << "<td class=\"num\">" << numberCell(peaks[k]) << "</td>";
     h << "</tr></table>\n";
   }
   h << "</section>\n";

@@ -53,7 +53,7 @@ struct PlotOptions {
   std::string title;
   std::string x_label;  ///< with unit, e.g. "time (s)"
   std::string y_label;  ///< with unit, e.g. "force (N)"
-  int width = 330, height = 210;
+  int width = 320, height = 210;  // four to a row in a 1400-px window
   bool fixed_y = false;  ///< use y_min..y_max as given instead of the data range
   double y_min = 0.0, y_max = 1.0;
   bool y_from_zero = false;  ///< include 0 in the y range (forces, magnitudes)

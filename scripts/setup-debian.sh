@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libfcl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev
   googletest libgtest-dev libbenchmark-dev
+  chromium  # headless browser for the report test (tests/report/run_browser_test.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -173,6 +173,69 @@ printf 'Deltoid DLTa\n' >"$tmp/badmap.txt"
 "$girdle" emg compare "$tmp/solve" "$tmp/emg.csv" --map "$tmp/badmap.txt" 2>"$tmp/err.txt" && fail "emg compare: a bad map should fail"
 grep -q "line 1" "$tmp/err.txt" || fail "emg compare: the map error should name the line: $(cat "$tmp/err.txt")"
 
+# report: solve wrote report.html by default; every section has its plots, one <svg> per
+# figure, no NaN in any coordinate; with emg_compare.json (written above) the EMG section too.
+check_report() {
+  python3 - "$1" "$2" <<'PY'
+import re, sys
+html = open(sys.argv[1], encoding="utf-8").read()
+want_emg = sys.argv[2] == "emg"
+sections = dict(re.findall(r'<section id="([a-z]+)">(.*?)</section>', html, re.S))
+expected = {"summary": 0, "activations": 21, "forces": 21, "reactions": 7, "glenoid": 3, "scapulothoracic": 1, "reserves": 5}
+if want_emg: expected["emg"] = 1
+for name, n in expected.items():
+    assert name in sections, "missing section " + name
+    got = sections[name].count("<svg")
+    assert got == n, f"{name}: {got} svg, expected {n}"
+    assert sections[name].count("<figure>") == n, name
+assert ("emg" in sections) == want_emg, "emg section presence"
+assert html.count("<svg") == html.count("</svg>") == sum(expected.values())
+for a in re.findall(r'\b(?:x1|y1|x2|y2|x|y|cx|cy|width|height|points)="([^"]*)"', html):
+    for v in re.split(r"[ ,]+", a.strip()):
+        float(v)  # raises on nan, inf, empty
+assert "NaN" not in html and not re.search(r'="[^"]*nan', html), "NaN in the report"
+for joint in ("SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"):
+    assert f">{joint} reaction<" in html, joint
+assert "activation (–)" in html and "force (N)" in html and "|force| (% body weight)" in html
+assert "Deltoid (3 segments)" in html, "plots grouped by muscle"
+PY
+}
+[ -s "$tmp/solve/report.html" ] || fail "solve did not write report.html"
+[ -s "$tmp/solve/gh_stability.csv" ] && [ -s "$tmp/solve/gh_stability.sto" ] || fail "solve did not write gh_stability.csv/.sto"
+head -1 "$tmp/solve/gh_stability.csv" | grep -q "^time,compression_N,shear_N,ratio_e0,ratio_e90,direction_deg,limit,margin,utilisation$" ||
+  fail "gh_stability.csv header: $(head -1 "$tmp/solve/gh_stability.csv")"
+python3 - "$tmp/solve/gh_stability.csv" "$tmp/solve/summary.json" <<'PY' || fail "gh_stability.csv values"
+import csv, json, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+s = json.load(open(sys.argv[2]))
+assert len(rows) == s["frames"], len(rows)
+util = max(float(r["utilisation"]) for r in rows)
+margin = min(float(r["margin"]) for r in rows)
+assert abs(util - s["max_gh_utilisation"]) < 1e-9 and abs(margin - s["min_gh_stability_margin"]) < 1e-9, (util, margin)
+for r in rows:
+    c, sh = float(r["compression_N"]), float(r["shear_N"])
+    assert c > 0, r
+    assert abs(math.hypot(float(r["ratio_e0"]), float(r["ratio_e90"])) - sh / c) < 1e-9, r
+PY
+check_report "$tmp/solve/report.html" none || fail "report.html written by solve (before emg compare)"
+mv "$tmp/solve/report.html" "$tmp/solve/report_prev.html"
+"$girdle" report "$tmp/solve" >"$tmp/report.txt" || fail "girdle report exited non-zero"
+grep -q "written to .*report.html" "$tmp/report.txt" || fail "girdle report output: $(cat "$tmp/report.txt")"
+check_report "$tmp/solve/report.html" emg || fail "report.html written by girdle report"
+ls -a "$tmp/solve" | grep -q "tmp" && fail "girdle report left a temporary file: $(ls -a "$tmp/solve")"
+rm "$tmp/solve/emg_compare.json"
+"$girdle" report "$tmp/solve" --quiet || fail "girdle report without emg_compare.json"
+check_report "$tmp/solve/report.html" none || fail "report.html without EMG"
+"$girdle" solve --quiet --no-report --out "$tmp/norep" || fail "solve --no-report exited non-zero"
+[ -e "$tmp/norep/report.html" ] && fail "solve --no-report wrote report.html"
+# Bad input: one clear line and a non-zero exit.
+"$girdle" report "$tmp/does-not-exist" 2>"$tmp/err.txt" && fail "report of a missing folder should fail"
+[ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "no such folder" "$tmp/err.txt" || fail "report of a missing folder: $(cat "$tmp/err.txt")"
+rm "$tmp/norep/forces.csv"
+"$girdle" report "$tmp/norep" 2>"$tmp/err.txt" && fail "report without forces.csv should fail"
+[ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "no forces.csv" "$tmp/err.txt" || fail "report without forces.csv: $(cat "$tmp/err.txt")"
+[ -e "$tmp/norep/report.html" ] && fail "a failed report left report.html behind"
+
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
