@@ -98,6 +98,7 @@ std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, 
     o.y_from_zero = true;
     o.legend = true;
     if (activation) o.fixed_y = true, o.y_min = 0.0, o.y_max = 1.0;
+    else o.min_y_span = 1.0;  // N
     // One segment: still name it in the legend (the title is the muscle's name).
     if (series.size() == 1) o.title = prettyMuscle(group) + (t.labels[cols[0]] != group ? " — " + t.labels[cols[0]] : "");
     out += figure(linePlot(o, series));
@@ -169,6 +170,7 @@ std::string reactionsSection(const ResultTable& bw) {
     o.x_label = "time (s)";
     o.y_label = "|force| (% body weight)";
     o.y_from_zero = true;
+    o.min_y_span = 1.0;  // % BW
     h += figure(linePlot(o, {{j, bw.time, column(bw, *bw.find(j + "_f")), "", false}}));
   }
   return h + "</div></section>\n";
@@ -230,6 +232,7 @@ std::string scapulothoracicSection(const ResultTable& n) {
   o.x_label = "time (s)";
   o.y_label = "force (N)";
   o.y_from_zero = true;
+  o.min_y_span = 1.0;  // N
   o.width = 460;
   o.height = 240;
   return h + "<div class=\"grid-plots\">" + figure(linePlot(o, s)) + "</div></section>\n";
@@ -263,6 +266,7 @@ std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) 
     o.x_label = "time (s)";
     o.y_label = "moment (N·m)";
     o.y_from_zero = true;
+    o.min_y_span = 0.01;  // N·m: optimiser noise (1e-6) stays flat
     h += figure(linePlot(o, s));
   }
   return h + "</div></section>\n";

@@ -112,6 +112,11 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
   if (!std::isfinite(xlo)) xlo = 0.0, xhi = 1.0, ylo = 0.0, yhi = 1.0;
   if (xhi == xlo) xhi = xlo + 1.0;
   if (o.y_from_zero) ylo = std::min(ylo, 0.0), yhi = std::max(yhi, 0.0);
+  if (yhi - ylo < o.min_y_span) {
+    if (ylo >= 0.0) yhi = ylo + o.min_y_span;
+    else if (yhi <= 0.0) ylo = yhi - o.min_y_span;
+    else ylo = 0.5 * (ylo + yhi - o.min_y_span), yhi = ylo + o.min_y_span;
+  }
   std::pair<double, double> yd = o.fixed_y ? std::make_pair(o.y_min, o.y_max) : niceDomain(ylo, yhi);
 
   const bool show_legend = o.legend && series.size() > 1;
@@ -143,13 +148,13 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
     const std::string py = formatNumber(sy(t), 6);
     svg << "<line x1=\"" << left << "\" y1=\"" << py << "\" x2=\"" << left + pw << "\" y2=\"" << py
         << "\" class=\"grid\"/><text x=\"" << left - 4 << "\" y=\"" << py << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">"
-        << formatNumber(t, 3) << "</text>\n";
+        << formatNumber(t, 6) << "</text>\n";
   }
   for (double t : niceTicks(xlo, xhi, 5)) {
     const std::string px = formatNumber(sx(t), 6);
     svg << "<line x1=\"" << px << "\" y1=\"" << top << "\" x2=\"" << px << "\" y2=\"" << top + ph
         << "\" class=\"grid\"/><text x=\"" << px << "\" y=\"" << top + ph + 13 << "\" class=\"tk\" text-anchor=\"middle\">"
-        << formatNumber(t, 3) << "</text>\n";
+        << formatNumber(t, 6) << "</text>\n";
   }
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" class=\"frame\"/>\n";
   svg << "<text x=\"" << formatNumber(left + pw / 2) << "\" y=\"" << o.height - 6 << "\" class=\"lbl\" text-anchor=\"middle\">"

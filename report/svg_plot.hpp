@@ -57,6 +57,9 @@ struct PlotOptions {
   bool fixed_y = false;  ///< use y_min..y_max as given instead of the data range
   double y_min = 0.0, y_max = 1.0;
   bool y_from_zero = false;  ///< include 0 in the y range (forces, magnitudes)
+  /// Smallest y range shown: a segment that carries 1e-9 N of solver noise should look flat,
+  /// not fill its plot like a real force.
+  double min_y_span = 0.0;
   bool legend = true;        ///< name the series above the plot area (when more than one)
 };
 
