@@ -71,9 +71,12 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
     svg << "<line x1=\"" << px(0) << "\" y1=\"" << py(0) << "\" x2=\"" << px(e90) << "\" y2=\"" << py(e0)
         << "\" stroke=\"#bbb\" stroke-dasharray=\"2 2\"/>\n";
     // Limit labels just outside each vertex.
-    const double lr = r + 0.06 * extent;
-    svg << "<text x=\"" << px(lr * std::sin(th)) << "\" y=\"" << py(lr * std::cos(th))
-        << "\" class=\"tk\" text-anchor=\"middle\" dy=\"0.32em\">" << d * 45 << "°: " << formatNumber(r, 2) << "</text>\n";
+    // Anchored away from the polygon so the text never sits on an edge.
+    const double lr = r + 0.04 * extent, sn = std::sin(th);
+    const char* anchor = sn > 0.1 ? "start" : sn < -0.1 ? "end" : "middle";
+    svg << "<text x=\"" << px(lr * sn) << "\" y=\"" << py(lr * std::cos(th)) << "\" class=\"tk\" text-anchor=\"" << anchor
+        << "\" dy=\"" << (std::cos(th) > 0.1 ? "-0.2em" : std::cos(th) < -0.1 ? "0.9em" : "0.32em") << "\">" << d * 45
+        << "°: " << formatNumber(r, 2) << "</text>\n";
   }
   svg << "<polygon points=\"" << poly << "\" fill=\"#e8f3e8\" fill-opacity=\"0.6\" stroke=\"#2a7a2a\" stroke-width=\"1.5\">"
       << "<title>stability limits (Lippitt &amp; Matsen 1993)</title></polygon>\n";

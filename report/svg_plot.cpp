@@ -120,9 +120,23 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
   std::pair<double, double> yd = o.fixed_y ? std::make_pair(o.y_min, o.y_max) : niceDomain(ylo, yhi);
 
   const bool show_legend = o.legend && series.size() > 1;
-  const int legend_rows = show_legend ? static_cast<int>((series.size() + 4) / 5) : 0;
-  const double left = 56, right = 12, top = 24 + 13.0 * legend_rows, bottom = 38;
-  const double pw = o.width - left - right, ph = o.height - top - bottom;
+  // Legend entries flow left to right and wrap; the width of a name is estimated at 6.2 px a
+  // character (10-px sans serif), enough that neighbours never overlap.
+  const double left = 56, right = 12, bottom = 38, avail = o.width - left - right;
+  std::vector<std::pair<double, int>> slots;  // x offset, row
+  int rows = 0;
+  if (show_legend) {
+    double x = 0.0;
+    rows = 1;
+    for (const Series& s : series) {
+      const double w = 22.0 + 6.2 * static_cast<double>(s.name.size());
+      if (x > 0.0 && x + w > avail) x = 0.0, ++rows;
+      slots.push_back({x, rows - 1});
+      x += w;
+    }
+  }
+  const double top = 24 + 13.0 * rows;
+  const double pw = avail, ph = o.height - top - bottom;
   const LinearScale sx{xlo, xhi, left, left + pw};
   const LinearScale sy{yd.first, yd.second, top + ph, top};
 
@@ -132,16 +146,13 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
       << "\">\n";
   svg << "<title>" << escapeXml(o.title) << "</title>\n";
   svg << "<text x=\"" << left << "\" y=\"15\" class=\"ttl\">" << escapeXml(o.title) << "</text>\n";
-  if (show_legend) {
-    // Five entries per row; each entry is a short line in the series' colour and its name.
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      const double lx = left + static_cast<double>(i % 5) * (pw / 5.0), ly = 30 + 13.0 * static_cast<double>(i / 5);
-      const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;
-      svg << "<line x1=\"" << formatNumber(lx) << "\" y1=\"" << ly - 3 << "\" x2=\"" << formatNumber(lx + 12) << "\" y2=\""
-          << ly - 3 << "\" stroke=\"" << c << "\" stroke-width=\"2\"" << (series[i].dashed ? " stroke-dasharray=\"4 2\"" : "")
-          << "/><text x=\"" << formatNumber(lx + 15) << "\" y=\"" << ly << "\" class=\"leg\">" << escapeXml(series[i].name)
-          << "</text>\n";
-    }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const double lx = left + slots[i].first, ly = 30 + 13.0 * slots[i].second;
+    const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;
+    svg << "<line x1=\"" << formatNumber(lx) << "\" y1=\"" << ly - 3 << "\" x2=\"" << formatNumber(lx + 14) << "\" y2=\""
+        << ly - 3 << "\" stroke=\"" << c << "\" stroke-width=\"2\"" << (series[i].dashed ? " stroke-dasharray=\"4 2\"" : "")
+        << "/><text x=\"" << formatNumber(lx + 17) << "\" y=\"" << ly << "\" class=\"leg\">" << escapeXml(series[i].name)
+        << "</text>\n";
   }
   // Grid and tick labels.
   for (double t : niceTicks(yd.first, yd.second, 4)) {
