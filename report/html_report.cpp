@@ -1,5 +1,6 @@
 #include "report/html_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -99,8 +100,10 @@ std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, 
     o.legend = true;
     if (activation) o.fixed_y = true, o.y_min = 0.0, o.y_max = 1.0;
     else o.min_y_span = 1.0;  // N
-    // One segment: still name it in the legend (the title is the muscle's name).
-    if (series.size() == 1) o.title = prettyMuscle(group) + (t.labels[cols[0]] != group ? " — " + t.labels[cols[0]] : "");
+    // One segment: its name in the legend like the others, so every plot area of the grid
+    // has the same size and the rows line up.
+    if (series.size() == 1) o.title = prettyMuscle(group);
+    o.legend_for_one = true;
     out += figure(linePlot(o, series));
   }
   return out + "</div>\n";
@@ -205,10 +208,17 @@ std::string glenoidSection(const fs::path& dir) {
   u.title = "GH utilisation of the stability limit";
   u.x_label = "time (s)";
   u.y_label = "ratio / limit (–)";
-  u.y_from_zero = true;
+  // Room above 1, so a load riding on the limit (utilisation 1) shows as a line, not as the
+  // plot's top edge; the limit is drawn first, underneath.
+  const auto& util = g.columns[*g.find("utilisation")];
+  double umax = 0.0;
+  for (double v : util)
+    if (std::isfinite(v)) umax = std::max(umax, v);
+  u.fixed_y = true;
+  u.y_min = 0.0;
+  u.y_max = std::max(1.2, niceDomain(0.0, 1.1 * umax).second);
   const std::vector<double> one(g.time.size(), 1.0);
-  h += figure(linePlot(u, {{"utilisation", g.time, g.columns[*g.find("utilisation")], "", false},
-                           {"limit (1)", g.time, one, "#b00", true}}));
+  h += figure(linePlot(u, {{"limit (1)", g.time, one, "#b00", true}, {"utilisation", g.time, util, "#0072B2", false}}));
   PlotOptions f;
   f.title = "GH compression and shear";
   f.x_label = "time (s)";

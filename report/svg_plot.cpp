@@ -117,9 +117,10 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
     else if (yhi <= 0.0) ylo = yhi - o.min_y_span;
     else ylo = 0.5 * (ylo + yhi - o.min_y_span), yhi = ylo + o.min_y_span;
   }
-  std::pair<double, double> yd = o.fixed_y ? std::make_pair(o.y_min, o.y_max) : niceDomain(ylo, yhi);
+  // Same tick target as the labels below, so the axis ends on a labelled tick.
+  std::pair<double, double> yd = o.fixed_y ? std::make_pair(o.y_min, o.y_max) : niceDomain(ylo, yhi, 4);
 
-  const bool show_legend = o.legend && series.size() > 1;
+  const bool show_legend = o.legend && (series.size() > 1 || (o.legend_for_one && series.size() == 1));
   // Legend entries flow left to right and wrap; the width of a name is estimated at 6.2 px a
   // character (10-px sans serif), enough that neighbours never overlap.
   const double left = 56, right = 12, bottom = 38, avail = o.width - left - right;
@@ -173,7 +174,7 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
   const std::string ly = formatNumber(top + ph / 2);
   svg << "<text x=\"13\" y=\"" << ly << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << ly << ")\">"
       << escapeXml(o.y_label) << "</text>\n";
-  // Series, clipped to the plot area so a fixed range does not let lines spill over labels.
+  // Series last, on top of the grid.
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;
     for (const std::string& pts : polylinePoints(series[i].x, series[i].y, sx, sy))

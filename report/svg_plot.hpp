@@ -61,6 +61,7 @@ struct PlotOptions {
   /// not fill its plot like a real force.
   double min_y_span = 0.0;
   bool legend = true;        ///< name the series above the plot area (when more than one)
+  bool legend_for_one = false;  ///< ... also a single series: small multiples then keep equal plot areas
 };
 
 /// A complete <svg> element: frame, grid, ticks, axis labels, title, legend and the series.
