@@ -308,14 +308,17 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
     row.model_on = intervals(c.value("model_intervals", nlohmann::json()));
     if (c.contains("agreement") && c["agreement"].is_number()) {
       std::ostringstream s;
-      s << std::fixed << std::setprecision(0) << 100.0 * c["agreement"].get<double>() << " % agreement";
+      s << std::fixed << std::setprecision(0) << 100.0 * c["agreement"].get<double>() << " % agree";
+      // Onset difference, model − EMG (s): the number a reader compares with the literature.
+      if (c.contains("onset_diff_s") && c["onset_diff_s"].is_number())
+        s << std::showpos << std::setprecision(2) << ", onset " << c["onset_diff_s"].get<double>() << " s";
       row.note = s.str();
     }
     rows.push_back(row);
   }
   return "<section id=\"emg\"><h2>EMG on/off against the model</h2>\n<p class=\"note\">From emg_compare.json "
          "(`girdle emg compare`): per channel, when the EMG is on (grey) and when the largest activation of its model "
-         "segments is above the threshold (blue).</p>\n<div class=\"grid-plots\">" +
+         "segments is above the threshold (blue); under each name the fraction of frames on which they agree and the onset difference, model − EMG.</p>\n<div class=\"grid-plots\">" +
          figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
 }
 
