@@ -220,12 +220,6 @@ Table computeReactions(const Model& model, const std::vector<Pin>& pin_names, co
   return out;
 }
 
-Eigen::MatrixXd columns(const Table& t, const std::vector<std::string>& labels, double scale = 1.0) {
-  Eigen::MatrixXd m(t.rows(), static_cast<Eigen::Index>(labels.size()));
-  for (std::size_t j = 0; j < labels.size(); ++j) m.col(static_cast<Eigen::Index>(j)) = scale * t.data.col(t.column(labels[j]));
-  return m;
-}
-
 }  // namespace
 
 TEST(OpenSimJointReaction, SinglePin) {

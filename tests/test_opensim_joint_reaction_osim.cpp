@@ -74,12 +74,6 @@ Table reactions(const OsimModel& osim, const Eigen::VectorXd& time, const Eigen:
   return out;
 }
 
-Eigen::MatrixXd columns(const Table& t, const std::vector<std::string>& labels, double scale = 1.0) {
-  Eigen::MatrixXd m(t.rows(), static_cast<Eigen::Index>(labels.size()));
-  for (std::size_t j = 0; j < labels.size(); ++j) m.col(static_cast<Eigen::Index>(j)) = scale * t.data.col(t.column(labels[j]));
-  return m;
-}
-
 }  // namespace
 
 TEST(OpenSimJointReactionOsim, SinglePinImported) {
