@@ -10,6 +10,7 @@ endif()
 
 option(GIRDLE_BUILD_TESTS "Build the unit tests" ON)
 option(GIRDLE_BUILD_BENCH "Build the benchmarks" ON)
+option(GIRDLE_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -53,12 +54,13 @@ add_custom_command(
   COMMENT "Embedding built-in models")
 
 add_library(girdle_lib ${GIRDLE_SOURCES} ${BUILTIN_MODELS_HEADER})
-set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle)
+# Position-independent so that the Python extension module can link the static library.
+set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle POSITION_INDEPENDENT_CODE ON)
 target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
 # FCL segment/solid collision checks (geometry/path_collision.cpp).
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_WITH_FCL)
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -69,6 +71,17 @@ target_link_libraries(girdle PRIVATE girdle_lib CLI11::CLI11 nlohmann_json::nloh
 target_compile_definitions(girdle PRIVATE GIRDLE_VERSION="${PROJECT_VERSION}")
 target_compile_options(girdle PRIVATE -Wall -Wextra -Wpedantic)
 
+install(TARGETS girdle RUNTIME DESTINATION bin)
+if(GIRDLE_BUILD_PYTHON)
+  # Debian's interpreter, for which python3-numpy and python3-pytest are installed; a
+  # python3 found earlier on PATH (pyenv, a venv) may lack them. -DPython3_EXECUTABLE=...
+  # overrides. Found here rather than in python/ so that tests/ sees Python3_EXECUTABLE.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
+endif()
 if(GIRDLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

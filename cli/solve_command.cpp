@@ -14,11 +14,7 @@
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
 #include "motion/motion_file.hpp"
-#include "multibody/assembly.hpp"
-#include "multibody/reactions.hpp"
-#include "optim/model_sharing_problem.hpp"
-#include "optim/sharing_results.hpp"
-#include "optim/sharing_solver.hpp"
+#include "optim/sharing_analysis.hpp"
 
 namespace girdle::cli {
 
@@ -34,12 +30,11 @@ struct SolveOptions {
   bool no_stability = false;
   bool no_reserves = false;
   bool no_passive = false;
-  double reserve_weight = ModelProblemOptions{}.reserve_weight;
+  double reserve_weight = AnalysisOptions{}.reserve_weight;
+  double body_mass_kg = AnalysisOptions{}.body_mass_kg;
+  std::vector<std::string> disable;
   bool json = false;
   bool quiet = false;
-  // Quental et al. do not state the subject's mass; their Table 1 segment masses match
-  // 75–80 kg with common segment-mass ratios (reference/validation-data.md).
-  double body_mass_kg = 77.5;
 };
 
 void writeCsv(const std::string& path, const Table& t) {
@@ -67,100 +62,53 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
   writeCsv((dir / (name + ".csv")).string(), t);
 }
 
-ObjectiveKind objectiveFromName(const std::string& s) {
-  if (s == "energy") return ObjectiveKind::Energy;
-  if (s == "activation2") return ObjectiveKind::ActivationPower;
-  if (s == "stress2") return ObjectiveKind::StressPower;
-  if (s == "minmax") return ObjectiveKind::MinMaxActivation;
-  throw std::invalid_argument("unknown objective '" + s + "' (energy, activation2, stress2, minmax)");
-}
-
 int runSolve(const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
   const Model& skel = model.skeleton();
   const motion::Motion mot = o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
                                                    : motion::readMotion(o.motion, skel);
-  for (int k = 0; k < mot.frames(); ++k)
-    if (!motion::isConsistent(mot.status[k]))
-      throw std::runtime_error("motion frame " + std::to_string(k) + " (t = " + std::to_string(mot.time[k]) +
-                               " s) could not be assembled; fix or trim the motion first");
+  AnalysisOptions aopt;
+  aopt.mode = parseSharingMode(o.mode);
+  aopt.objective = parseObjectiveKind(o.objective);
+  aopt.coupling = !o.no_coupling;
+  aopt.stability = !o.no_stability;
+  aopt.reserves = !o.no_reserves;
+  aopt.reserve_weight = o.reserve_weight;
+  aopt.passive = !o.no_passive;
+  aopt.body_mass_kg = o.body_mass_kg;
+  aopt.disabled_segments = o.disable;
+  if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
+  const SharingAnalysis a = analyseSharing(model, mot, aopt);
+  const SharingProblem& problem = a.problem;
+  const SharingSolution& sol = a.solution;
+  const SharingSummary& summary = a.summary;
+  const std::vector<std::string>& names = a.segment_names;
+  const double bw = a.body_weight_N;
+  const int nc = static_cast<int>(a.joint_names.size());
 
-  MotionFrames frames{mot.time, mot.q, mot.v, mot.vdot, {}};
-  for (int k = 0; k < mot.frames(); ++k) frames.loads.push_back(mot.pointLoads(skel, k));
-  ModelProblemOptions popt;
-  popt.objective.kind = objectiveFromName(o.objective);
-  popt.glenohumeral_stability = popt.scapulothoracic_compression = !o.no_stability;
-  if (o.no_coupling) popt.coupling.activation_dynamics = false;
-  popt.reserves = !o.no_reserves;
-  popt.reserve_weight = o.reserve_weight;
-  popt.exclude_passive_force = o.no_passive;
-  const ModelSharingProblem built = buildSharingProblem(model, frames, popt);
-  const SharingProblem& problem = built.problem;
-
-  SolverOptions sopt;
-  if (o.mode == "per-frame") sopt.mode = SharingMode::PerFrame;
-  else if (o.mode != "global") throw std::invalid_argument("unknown mode '" + o.mode + "' (global, per-frame)");
-  if (!o.quiet && !o.json) std::cerr << "solving " << problem.frameCount() << " frames (" << o.mode << ") ...\n";
-  const SharingSolution sol = solveSharing(problem, sopt);
-  const SharingSummary summary = summarise(problem, sol);
-  const MuscleForceSeries forces = muscleForces(problem, sol);
-
-  // Joint reactions on each joint's child body, global frame, N and % body weight.
-  if (!(o.body_mass_kg > 0.0)) throw std::invalid_argument("--body-mass-kg must be positive");
-  const double bw = o.body_mass_kg * skel.gravity_G().norm();
+  // The CLI's reaction tables: fx, fy, fz and |f| of each joint.
   std::vector<std::string> reaction_labels;
-  const int nc = static_cast<int>(skel.constraints().size());
-  for (int k = 0; k < nc; ++k)
-    for (const char* c : {"fx", "fy", "fz", "f"}) reaction_labels.push_back(skel.constraint(k).name() + "_" + c);
-  Eigen::MatrixXd reactions(4 * nc, mot.frames());
-  Workspace ws(skel);
-  for (int t = 0; t < mot.frames(); ++t) {
-    setPositions(skel, ws, mot.q.col(t));
-    constraintJacobian(skel, ws);
-    for (int k = 0; k < nc; ++k) {
-      const ReactionWrench w = reactionOnBody(skel, ws, k, skel.constraint(k).bodyB(), sol.multipliers.col(t));
-      reactions.block<3, 1>(4 * k, t) = w.force_G;
-      reactions(4 * k + 3, t) = w.force_G.norm();
-    }
+  Eigen::MatrixXd reactions(4 * nc, a.frames());
+  for (int k = 0; k < nc; ++k) {
+    for (const char* c : {"fx", "fy", "fz", "f"}) reaction_labels.push_back(a.joint_names[k] + "_" + c);
+    reactions.middleRows(4 * k, 3) = a.reaction_force_N.middleRows(3 * k, 3);
+    reactions.row(4 * k + 3) = a.reactionMagnitude(k).transpose();
   }
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
-  std::vector<std::string> names;
-  for (const auto& s : model.segments()) names.push_back(s.name);
   writeTable(dir, "activations", mot.time, names, sol.activations);
-  writeTable(dir, "forces", mot.time, names, forces.tendon);
-  writeTable(dir, "forces_active", mot.time, names, forces.active_tendon);
-  writeTable(dir, "forces_passive", mot.time, names, forces.passive_tendon);
-  std::vector<std::string> reserve_names;
-  for (const auto& r : problem.reserves) reserve_names.push_back(r.name);
-  if (!reserve_names.empty()) writeTable(dir, "reserves", mot.time, reserve_names, reserveForces(problem, sol));
+  writeTable(dir, "forces", mot.time, names, a.forces.tendon);
+  writeTable(dir, "forces_active", mot.time, names, a.forces.active_tendon);
+  writeTable(dir, "forces_passive", mot.time, names, a.forces.passive_tendon);
+  if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
 
-  nlohmann::json j;
-  j["status"] = toString(sol.status);
-  j["success"] = sol.success();
-  j["mode"] = o.mode;
-  j["objective_kind"] = o.objective;
-  j["frames"] = problem.frameCount();
-  j["variables"] = sol.variables;
-  j["equality_constraints"] = sol.equality_constraints;
-  j["inequality_constraints"] = sol.inequality_constraints;
-  j["objective"] = sol.objective;
-  j["iterations"] = sol.iterations();
-  j["max_equation_residual"] = summary.max_equation_residual;
-  j["min_gh_stability_margin"] = std::isfinite(summary.min_gh_stability_margin) ? nlohmann::json(summary.min_gh_stability_margin) : nlohmann::json(nullptr);
-  j["max_gh_utilisation"] = summary.max_gh_utilisation;
-  j["min_st_compression_N"] = std::isfinite(summary.min_st_compression_N) ? nlohmann::json(summary.min_st_compression_N) : nlohmann::json(nullptr);
-  j["solve_seconds"] = sol.seconds();
+  nlohmann::json j = analysisSummary(a);
+  // The CLI's total includes loading the model and making the motion.
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  j["body_weight_N"] = bw;
-  j["reserves_max"] = summary.max_reserve;
-  for (int i = 0; i < model.segmentCount(); ++i) j["peak_muscle_force_N"][names[i]] = summary.peak_tendon_force_N[i];
-  for (int k = 0; k < nc; ++k)
-    j["peak_reaction_BW"][skel.constraint(k).name()] = reactions.row(4 * k + 3).maxCoeff() / bw * 100.0;
   std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
 
   if (o.json) {
@@ -171,9 +119,7 @@ int runSolve(const SolveOptions& o) {
               << "solve time  " << sol.seconds() << " s (" << sol.iterations() << " Ipopt iterations)\n"
               << "residual    " << std::scientific << summary.max_equation_residual << std::fixed << " N or N m\n";
     // A failed frame is named with the equation it could not meet; the others are kept.
-    std::vector<int> failed;
-    for (int k = 0; k < problem.frameCount(); ++k)
-      if (sol.frames[k].status != SolveStatus::Optimal || !sol.frames[k].within_tolerance) failed.push_back(k);
+    const std::vector<int>& failed = a.failed_frames;
     if (!failed.empty()) {
       std::cout << "FAILED      " << failed.size() << " of " << problem.frameCount() << " frames, e.g.";
       for (std::size_t n = 0; n < std::min<std::size_t>(3, failed.size()); ++n) {
@@ -187,7 +133,7 @@ int runSolve(const SolveOptions& o) {
       std::cout << "; the other frames' results are kept\n";
     }
     // Reserves are not muscles: say plainly when and where the model needed them.
-    const Eigen::MatrixXd u = reserveForces(problem, sol);
+    const Eigen::MatrixXd& u = a.reserves;
     Eigen::Index j = 0, t = 0;
     const double peak = u.size() ? u.cwiseAbs().maxCoeff(&j, &t) : 0.0;
     if (peak > 1e-6)
@@ -205,8 +151,8 @@ int runSolve(const SolveOptions& o) {
                 << summary.peak_tendon_force_N[order[r]] << "\n";
     std::cout << "peak joint reactions (% body weight):\n";
     for (int k = 0; k < nc; ++k)
-      if (skel.constraint(k).kind() != "weld")
-        std::cout << "  " << std::left << std::setw(8) << skel.constraint(k).name() << std::right << std::setw(9)
+      if (a.joint_kinds[k] != "weld")
+        std::cout << "  " << std::left << std::setw(8) << a.joint_names[k] << std::right << std::setw(9)
                   << reactions.row(4 * k + 3).maxCoeff() / bw * 100.0 << "\n";
     std::cout << "written to  " << dir.string() << "\n";
   }
@@ -229,6 +175,8 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e6)");
   solve->add_flag("--no-passive", o->no_passive, "leave out the passive muscle force (as OpenSim's static optimisation)");
   solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)");
+  solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
+      ->delimiter(',');
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   registerAction(solve, [o] { return runSolve(*o); });

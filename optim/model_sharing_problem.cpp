@@ -36,6 +36,13 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
   p.objective = options.objective;
   p.coupling = options.coupling;
   for (const MuscleSegment& s : model.segments()) p.muscles.push_back(sharingMuscle(s.parameters));
+  std::vector<bool> disabled(m, false);
+  for (const std::string& name : options.disabled_segments) {
+    const auto i = model.findSegment(name);
+    if (!i) throw SharingProblemError("model " + skel.name() + ": no muscle segment named '" + name + "' to disable");
+    disabled[*i] = true;
+    p.muscles[*i].min_activation = p.muscles[*i].max_activation = 0.0;
+  }
   for (int i = 0; i < nb; ++i) {
     const std::string& body = skel.body(i).name;
     for (const char* axis : {"x", "y", "z"}) {
@@ -99,7 +106,7 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
       const MuscleForce force = muscleForce(model.segment(i).parameters, state);
       f.active_tendon_coefficient[i] = force.active_tendon_coefficient;
       f.active_fibre_coefficient[i] = force.active_fibre_coefficient;
-      f.passive_tendon_force[i] = options.exclude_passive_force ? 0.0 : force.passive_tendon_force;
+      f.passive_tendon_force[i] = options.exclude_passive_force || disabled[i] ? 0.0 : force.passive_tendon_force;
       for (const BodyForceBlock& block : unitTensionForce(path))
         for (int j = 0; j < 6; ++j)
           if (block.force[j] != 0.0) q_entries.emplace_back(6 * block.body + j, i, block.force[j]);

@@ -46,6 +46,10 @@ struct ModelProblemOptions {
   double reserve_weight = 1e6;   // J per (N·m)²: far dearer than any muscle
   /// Drop the passive muscle force (as OpenSim's static optimisation does).
   bool exclude_passive_force = false;
+  /// Segments that carry no force, as if removed (a torn or paralysed muscle): activation
+  /// fixed at 0 and no passive force. They keep their place in every result (zeros), so
+  /// intact and disabled runs line up. An unknown name throws SharingProblemError.
+  std::vector<std::string> disabled_segments;
   SharingObjective objective;
   CouplingOptions coupling;
 };

@@ -6,6 +6,7 @@ packages=(
   cmake make g++ pkg-config python3
   libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libfcl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest
   googletest libgtest-dev libbenchmark-dev
 )
 missing=()

@@ -7,3 +7,13 @@ include(GoogleTest)
 gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
 # The command-line tool is tested through its real binary.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
+# The Python module: one ctest per pytest file (they run in parallel), against the build tree.
+if(GIRDLE_BUILD_PYTHON)
+  file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test ${PYTHON_TESTS})
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test})
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GIRDLE_CLI=$<TARGET_FILE:girdle>;GIRDLE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,137 @@
+#include "optim/sharing_analysis.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "multibody/assembly.hpp"
+#include "multibody/reactions.hpp"
+#include "multibody/workspace.hpp"
+
+namespace girdle {
+
+ObjectiveKind parseObjectiveKind(const std::string& s) {
+  if (s == "energy") return ObjectiveKind::Energy;
+  if (s == "activation2") return ObjectiveKind::ActivationPower;
+  if (s == "stress2") return ObjectiveKind::StressPower;
+  if (s == "minmax") return ObjectiveKind::MinMaxActivation;
+  throw std::invalid_argument("unknown objective '" + s + "' (energy, activation2, stress2, minmax)");
+}
+
+const char* objectiveName(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::Energy: return "energy";
+    case ObjectiveKind::ActivationPower: return "activation2";
+    case ObjectiveKind::StressPower: return "stress2";
+    case ObjectiveKind::MinMaxActivation: return "minmax";
+  }
+  return "?";
+}
+
+SharingMode parseSharingMode(const std::string& s) {
+  if (s == "global") return SharingMode::Global;
+  if (s == "per-frame") return SharingMode::PerFrame;
+  throw std::invalid_argument("unknown mode '" + s + "' (global, per-frame)");
+}
+
+Eigen::VectorXd SharingAnalysis::reactionMagnitude(int joint) const {
+  Eigen::VectorXd n(frames());
+  for (int t = 0; t < frames(); ++t) n[t] = reaction_force_N.block<3, 1>(3 * joint, t).norm();
+  return n;
+}
+
+SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::Motion& mot,
+                               const AnalysisOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  // Checked before the (long) build so that a bad option fails at once.
+  if (!(o.body_mass_kg > 0.0) || !std::isfinite(o.body_mass_kg))
+    throw std::invalid_argument("--body-mass-kg must be positive");
+  const Model& skel = model.skeleton();
+  for (int k = 0; k < mot.frames(); ++k)
+    if (!motion::isConsistent(mot.status[k]))
+      throw std::runtime_error("motion frame " + std::to_string(k) + " (t = " + std::to_string(mot.time[k]) +
+                               " s) could not be assembled; fix or trim the motion first");
+
+  MotionFrames frames{mot.time, mot.q, mot.v, mot.vdot, {}};
+  for (int k = 0; k < mot.frames(); ++k) frames.loads.push_back(mot.pointLoads(skel, k));
+  ModelProblemOptions popt;
+  popt.objective.kind = o.objective;
+  popt.glenohumeral_stability = popt.scapulothoracic_compression = o.stability;
+  if (!o.coupling) popt.coupling.activation_dynamics = false;
+  popt.reserves = o.reserves;
+  popt.reserve_weight = o.reserve_weight;
+  popt.exclude_passive_force = !o.passive;
+  popt.disabled_segments = o.disabled_segments;
+
+  SharingAnalysis a;
+  a.options = o;
+  a.time = mot.time;
+  a.problem = buildSharingProblem(model, frames, popt).problem;
+  SolverOptions sopt;
+  sopt.mode = o.mode;
+  a.solution = solveSharing(a.problem, sopt);
+  a.summary = summarise(a.problem, a.solution);
+  a.forces = muscleForces(a.problem, a.solution);
+  a.reserves = reserveForces(a.problem, a.solution);
+  for (const auto& s : model.segments()) a.segment_names.push_back(s.name);
+  for (const auto& r : a.problem.reserves) a.reserve_names.push_back(r.name);
+  for (int t = 0; t < a.problem.frameCount(); ++t)
+    if (a.solution.frames[t].status != SolveStatus::Optimal || !a.solution.frames[t].within_tolerance)
+      a.failed_frames.push_back(t);
+
+  // Joint reactions on each joint's body B, global frame.
+  a.body_weight_N = o.body_mass_kg * skel.gravity_G().norm();
+  const int nc = static_cast<int>(skel.constraints().size());
+  for (int k = 0; k < nc; ++k) {
+    a.joint_names.push_back(skel.constraint(k).name());
+    a.joint_kinds.emplace_back(skel.constraint(k).kind());
+  }
+  a.reaction_force_N.resize(3 * nc, mot.frames());
+  a.reaction_moment_Nm.resize(3 * nc, mot.frames());
+  Workspace ws(skel);
+  for (int t = 0; t < mot.frames(); ++t) {
+    setPositions(skel, ws, mot.q.col(t));
+    constraintJacobian(skel, ws);
+    for (int k = 0; k < nc; ++k) {
+      const ReactionWrench w = reactionOnBody(skel, ws, k, skel.constraint(k).bodyB(), a.solution.multipliers.col(t));
+      a.reaction_force_N.block<3, 1>(3 * k, t) = w.force_G;
+      a.reaction_moment_Nm.block<3, 1>(3 * k, t) = w.moment_G;
+    }
+  }
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return a;
+}
+
+nlohmann::json analysisSummary(const SharingAnalysis& a) {
+  const SharingSolution& sol = a.solution;
+  const SharingSummary& summary = a.summary;
+  // JSON has no infinity: an absent GH or ST constraint is null.
+  const auto finiteOrNull = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  nlohmann::json j;
+  j["status"] = toString(sol.status);
+  j["success"] = sol.success();
+  j["mode"] = toString(a.options.mode);
+  j["objective_kind"] = objectiveName(a.options.objective);
+  j["frames"] = a.problem.frameCount();
+  j["variables"] = sol.variables;
+  j["equality_constraints"] = sol.equality_constraints;
+  j["inequality_constraints"] = sol.inequality_constraints;
+  j["objective"] = sol.objective;
+  j["iterations"] = sol.iterations();
+  j["max_equation_residual"] = summary.max_equation_residual;
+  j["min_gh_stability_margin"] = finiteOrNull(summary.min_gh_stability_margin);
+  j["max_gh_utilisation"] = summary.max_gh_utilisation;
+  j["min_st_compression_N"] = finiteOrNull(summary.min_st_compression_N);
+  j["solve_seconds"] = sol.seconds();
+  j["total_seconds"] = a.seconds;
+  j["body_weight_N"] = a.body_weight_N;
+  j["reserves_max"] = summary.max_reserve;
+  j["disabled_segments"] = a.options.disabled_segments;
+  for (std::size_t i = 0; i < a.segment_names.size(); ++i)
+    j["peak_muscle_force_N"][a.segment_names[i]] = summary.peak_tendon_force_N[static_cast<Eigen::Index>(i)];
+  for (std::size_t k = 0; k < a.joint_names.size(); ++k)
+    j["peak_reaction_BW"][a.joint_names[k]] = a.reactionMagnitude(static_cast<int>(k)).maxCoeff() / a.body_weight_N * 100.0;
+  return j;
+}
+
+}  // namespace girdle

@@ -1,0 +1,77 @@
+// The muscle-force-sharing analysis of a motion, end to end: model and motion in; the
+// solution, muscle forces, joint reactions (N and % body weight), reserves and the summary
+// out. `girdle solve` and the Python module both call this, so they cannot drift apart.
+//
+// Units: N, N·m, s; reactions are the wrench of each constraint on its body B (the child in
+// the Quental model), global components, moment about the joint point (conventions.md §4).
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "motion/motion.hpp"
+#include "muscles/musculoskeletal_model.hpp"
+#include "optim/model_sharing_problem.hpp"
+#include "optim/sharing_results.hpp"
+#include "optim/sharing_solver.hpp"
+
+namespace girdle {
+
+/// The options of `girdle solve` (its flags name them).
+struct AnalysisOptions {
+  SharingMode mode = SharingMode::Global;
+  ObjectiveKind objective = ObjectiveKind::Energy;
+  bool coupling = true;       ///< activation dynamics between frames
+  bool stability = true;      ///< GH stability polygon and ST compression
+  bool reserves = true;
+  double reserve_weight = ModelProblemOptions{}.reserve_weight;
+  bool passive = true;        ///< the passive muscle force
+  /// Quental et al. do not state the subject's mass; their Table 1 segment masses match
+  /// 75–80 kg with common segment-mass ratios (reference/validation-data.md).
+  double body_mass_kg = 77.5;
+  /// Segments that carry no force (ModelProblemOptions::disabled_segments).
+  std::vector<std::string> disabled_segments;
+};
+
+/// "energy", "activation2", "stress2", "minmax" (the CLI's names); throws std::invalid_argument.
+ObjectiveKind parseObjectiveKind(const std::string& name);
+const char* objectiveName(ObjectiveKind kind);
+/// "global", "per-frame"; throws std::invalid_argument.
+SharingMode parseSharingMode(const std::string& name);
+
+struct SharingAnalysis {
+  AnalysisOptions options;
+  Eigen::VectorXd time;                      ///< s, one per frame
+  std::vector<std::string> segment_names;    ///< m
+  std::vector<std::string> reserve_names;    ///< r (empty without reserves)
+  std::vector<std::string> joint_names;      ///< one per constraint of the model
+  std::vector<std::string> joint_kinds;      ///< Constraint::kind() ("spherical", "weld", ...)
+  SharingProblem problem;
+  SharingSolution solution;
+  SharingSummary summary;
+  MuscleForceSeries forces;                  ///< m × frames
+  Eigen::MatrixXd reserves;                  ///< r × frames (N·m)
+  Eigen::MatrixXd reaction_force_N;          ///< 3 per joint × frames
+  Eigen::MatrixXd reaction_moment_Nm;        ///< 3 per joint × frames
+  double body_weight_N = 0.0;
+  std::vector<int> failed_frames;            ///< not optimal or not within tolerance
+  double seconds = 0.0;                      ///< wall time of the analysis (build, solve, post-processing)
+
+  int frames() const { return static_cast<int>(time.size()); }
+  /// |reaction force| of joint k per frame (N).
+  Eigen::VectorXd reactionMagnitude(int joint) const;
+};
+
+/// Builds the problem, solves it and post-processes it. Throws std::invalid_argument for a
+/// bad option (naming it), std::runtime_error for a motion frame that is not assembled, and
+/// SharingProblemError for problem data the builder rejects. A failed solve is not an
+/// exception: see solution.status and failed_frames.
+SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::Motion& motion,
+                               const AnalysisOptions& options = {});
+
+/// The summary as `girdle solve` writes it to summary.json (total_seconds = analysis.seconds).
+nlohmann::json analysisSummary(const SharingAnalysis& analysis);
+
+}  // namespace girdle

@@ -1,0 +1,116 @@
+"""girdle: muscle forces, activations and joint reactions of the shoulder and arm.
+
+    import girdle
+    model = girdle.load_model("quental2012")          # a built-in name or a model file
+    motion = girdle.abduction(model, end_deg=90)      # or girdle.read_motion("abd.sto", model)
+    res = girdle.solve(model, motion, objective="energy")
+    res.forces[:, res.segment_names.index("DLTa")]    # N, one value per frame
+
+`solve` takes the options of `girdle solve`; the Results it returns hold numpy arrays, name
+lists and the summary dict of summary.json, and pickle, so a study can farm solves out to a
+process pool (concurrent.futures.ProcessPoolExecutor or multiprocessing). Never solve from
+several threads: Ipopt with Debian's sequential MUMPS is not thread-safe; the module holds
+the GIL during a solve so that threads are safe but serial.
+
+Errors raise exceptions with the CLI's messages: ModelError (a bad model file names the
+element, field and line), MotionError, StorageError, SharingProblemError (all ValueError),
+ValueError for a bad option, RuntimeError for a motion frame that is not assembled.
+"""
+
+import json
+
+from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError,
+                          builtin_models, load_model, read_motion)
+from girdle import _core
+
+__all__ = ["Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
+           "builtin_models", "load_model", "read_motion", "abduction", "solve"]
+
+# Last axis of Results.reactions_N and Results.reactions_BW.
+REACTION_COMPONENTS = ("fx", "fy", "fz", "mx", "my", "mz")
+
+
+def abduction(model, start_deg=13.0, end_deg=109.0, duration_s=7.0, rate_hz=20.0, plane="coronal",
+              hand_mass_kg=0.0):
+    """The built-in abduction (minimum-jerk humeral elevation, de Groot & Brand rhythm).
+
+    plane: "coronal", "scapular" or "flexion"; hand_mass_kg: a point mass at the hand.
+    The defaults are `girdle motion abduction`'s: 13° to 109° in 7 s at 20 Hz.
+    """
+    return _core.abduction(model, float(start_deg), float(end_deg), float(duration_s), float(rate_hz), plane,
+                           float(hand_mass_kg))
+
+
+class Results:
+    """One solve. Arrays are indexed by frame first.
+
+    time            (F,)          s
+    activations     (F, m)        segment activations
+    forces          (F, m)        tendon force a C + P (N); forces_active (a C), forces_passive (P)
+    reserves        (F, r)        reserve moments (N m), names in reserve_names
+    reactions_N     (F, J, 6)     wrench of joint j on its child body, global axes:
+                                  force (N) and moment about the joint point (N m), REACTION_COMPONENTS
+    reactions_BW    (F, J, 3)     the force components in % body weight
+    summary         dict          the keys of summary.json (status, objective, peaks, ...)
+    failed_frames   list of frame indices that are not optimal or not within tolerance
+    """
+
+    def __init__(self, raw):
+        summary_json = raw.pop("summary_json")
+        self.__dict__.update(raw)
+        self.summary = json.loads(summary_json)
+
+    @property
+    def success(self):
+        return self.summary["success"]
+
+    @property
+    def status(self):
+        return self.summary["status"]
+
+    def segment(self, name):
+        """Column of segment `name` in the (F, m) arrays."""
+        return self.segment_names.index(name)
+
+    def joint(self, name):
+        """Index of joint `name` in the reaction arrays."""
+        return self.joint_names.index(name)
+
+    def joint_force_BW(self, name):
+        """|reaction force| of joint `name` per frame, % body weight."""
+        import numpy as np
+        return np.linalg.norm(self.reactions_BW[:, self.joint(name), :], axis=1)
+
+    # Plain attributes only, so the default pickling (by __dict__) round-trips exactly.
+    def __getstate__(self):
+        return self.__dict__.copy()
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+
+    def __repr__(self):
+        return (f"<girdle.Results {self.status}: {len(self.time)} frames, {len(self.segment_names)} segments, "
+                f"objective {self.summary['objective']:.6g}>")
+
+
+def solve(model, motion="abduction", *, mode="global", objective="energy", coupling=True, stability=True,
+          reserves=True, reserve_weight=_core.default_reserve_weight, passive=True,
+          body_mass_kg=_core.default_body_mass_kg, disabled_segments=()):
+    """Muscle-force sharing along a motion, as `girdle solve`.
+
+    model: a Model, or a built-in name or model file; motion: a Motion, "abduction" (the
+    default one) or a motion file. mode: "global" (one NLP) or "per-frame"; objective:
+    "energy", "activation2", "stress2" or "minmax"; coupling: activation dynamics between
+    frames; stability: GH stability and ST compression; reserves and reserve_weight (J per
+    (N m)^2); passive: the passive muscle force; body_mass_kg for % body weight;
+    disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
+    """
+    if isinstance(model, str):
+        model = load_model(model)
+    if isinstance(motion, str):
+        motion = abduction(model) if motion == "abduction" else read_motion(motion, model)
+    if isinstance(disabled_segments, str):
+        disabled_segments = [disabled_segments]
+    raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(reserves),
+                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments))
+    return Results(raw)

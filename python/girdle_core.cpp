@@ -1,0 +1,157 @@
+// girdle._core: the C++ library as seen from Python (pybind11). The user-facing API, with
+// its keyword arguments and the picklable Results class, is python/girdle/__init__.py.
+//
+// The GIL is deliberately kept during a solve: Ipopt with Debian's sequential MUMPS is not
+// thread-safe, so Python threads must not solve at the same time; holding the GIL makes
+// threads safe (and serial). Parallel studies use processes.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "io/builtin_models.hpp"
+#include "io/storage.hpp"
+#include "motion/abduction.hpp"
+#include "motion/motion_file.hpp"
+#include "multibody/model_error.hpp"
+#include "optim/sharing_analysis.hpp"
+
+namespace py = pybind11;
+using namespace girdle;
+
+namespace {
+
+std::vector<std::string> segmentNames(const MusculoskeletalModel& m) {
+  std::vector<std::string> n;
+  for (const auto& s : m.segments()) n.push_back(s.name);
+  return n;
+}
+
+std::vector<std::string> bodyNames(const MusculoskeletalModel& m) {
+  std::vector<std::string> n;
+  for (int i = 0; i < m.skeleton().bodyCount(); ++i) n.push_back(m.skeleton().body(i).name);
+  return n;
+}
+
+std::vector<std::string> jointNames(const MusculoskeletalModel& m) {
+  std::vector<std::string> n;
+  for (const auto& c : m.skeleton().constraints()) n.push_back(c->name());
+  return n;
+}
+
+/// Frames × items from the library's items × frames.
+Eigen::MatrixXd byFrame(const Eigen::MatrixXd& items_by_frame) { return items_by_frame.transpose(); }
+
+/// Frames × joints × 6 (force N, moment N·m) and frames × joints × 3 (force, % BW).
+py::array_t<double> reactionArray(const SharingAnalysis& a, bool body_weight) {
+  const py::ssize_t F = a.frames(), J = static_cast<py::ssize_t>(a.joint_names.size()), C = body_weight ? 3 : 6;
+  py::array_t<double> out({F, J, C});
+  auto r = out.mutable_unchecked<3>();
+  for (py::ssize_t t = 0; t < F; ++t)
+    for (py::ssize_t k = 0; k < J; ++k)
+      for (py::ssize_t c = 0; c < 3; ++c) {
+        const double f = a.reaction_force_N(3 * k + c, t);
+        r(t, k, c) = body_weight ? f / a.body_weight_N * 100.0 : f;
+        if (!body_weight) r(t, k, 3 + c) = a.reaction_moment_Nm(3 * k + c, t);
+      }
+  return out;
+}
+
+py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, const std::string& mode, const std::string& objective,
+               bool coupling, bool stability, bool reserves, double reserve_weight, bool passive, double body_mass_kg,
+               const std::vector<std::string>& disabled_segments) {
+  if (mot.q.rows() != model.skeleton().positionCoordinateCount())
+    throw std::invalid_argument("the motion has " + std::to_string(mot.q.rows() / 7) + " bodies, model " +
+                                model.name() + " has " + std::to_string(model.skeleton().bodyCount()));
+  AnalysisOptions o;
+  o.mode = parseSharingMode(mode);
+  o.objective = parseObjectiveKind(objective);
+  o.coupling = coupling;
+  o.stability = stability;
+  o.reserves = reserves;
+  o.reserve_weight = reserve_weight;
+  o.passive = passive;
+  o.body_mass_kg = body_mass_kg;
+  o.disabled_segments = disabled_segments;
+  const SharingAnalysis a = analyseSharing(model, mot, o);
+  py::dict d;
+  d["time"] = a.time;
+  d["segment_names"] = a.segment_names;
+  d["reserve_names"] = a.reserve_names;
+  d["joint_names"] = a.joint_names;
+  d["joint_kinds"] = a.joint_kinds;
+  d["activations"] = byFrame(a.solution.activations);
+  d["forces"] = byFrame(a.forces.tendon);
+  d["forces_active"] = byFrame(a.forces.active_tendon);
+  d["forces_passive"] = byFrame(a.forces.passive_tendon);
+  d["reserves"] = byFrame(a.reserves);
+  d["reactions_N"] = reactionArray(a, false);
+  d["reactions_BW"] = reactionArray(a, true);
+  d["failed_frames"] = a.failed_frames;
+  d["summary_json"] = analysisSummary(a).dump();
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "girdle's C++ core; use the `girdle` package";
+  // Same messages as the CLI (which prints "girdle: model error: <message>").
+  py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
+  py::register_exception<motion::MotionError>(m, "MotionError", PyExc_ValueError);
+  py::register_exception<StorageError>(m, "StorageError", PyExc_ValueError);
+  py::register_exception<SharingProblemError>(m, "SharingProblemError", PyExc_ValueError);
+
+  py::class_<MusculoskeletalModel, std::shared_ptr<MusculoskeletalModel>>(m, "Model")
+      .def_property_readonly("name", &MusculoskeletalModel::name)
+      .def_property_readonly("segment_names", &segmentNames)
+      .def_property_readonly("muscle_names", &MusculoskeletalModel::muscles)
+      .def_property_readonly("body_names", &bodyNames)
+      .def_property_readonly("joint_names", &jointNames)
+      .def("__repr__", [](const MusculoskeletalModel& mm) {
+        return "<girdle.Model " + mm.name() + ": " + std::to_string(mm.skeleton().bodyCount()) + " bodies, " +
+               std::to_string(mm.segmentCount()) + " segments>";
+      });
+
+  py::class_<motion::Motion>(m, "Motion")
+      .def_readonly("time", &motion::Motion::time)
+      .def_readonly("description", &motion::Motion::description)
+      .def_readonly("model_name", &motion::Motion::model_name)
+      .def_property_readonly("frames", &motion::Motion::frames)
+      .def("__repr__", [](const motion::Motion& mo) {
+        return "<girdle.Motion " + std::to_string(mo.frames()) + " frames: " + mo.description + ">";
+      });
+
+  m.def("builtin_models", &builtinModelNames, "names of the models compiled into girdle");
+  m.def(
+      "load_model",
+      [](const std::string& path_or_name) {
+        return std::make_shared<MusculoskeletalModel>(loadMusculoskeletalModel(path_or_name));
+      },
+      py::arg("path_or_name"));
+  m.def(
+      "abduction",
+      [](const MusculoskeletalModel& model, double start_deg, double end_deg, double duration_s, double rate_hz,
+         const std::string& plane, double hand_mass_kg) {
+        motion::AbductionOptions o;
+        o.start_deg = start_deg;
+        o.end_deg = end_deg;
+        o.duration_s = duration_s;
+        o.rate_hz = rate_hz;
+        o.plane = motion::parseElevationPlane(plane);
+        o.load.mass_kg = hand_mass_kg;
+        return motion::generateAbduction(model.skeleton(), o);
+      },
+      py::arg("model"), py::arg("start_deg"), py::arg("end_deg"), py::arg("duration_s"), py::arg("rate_hz"),
+      py::arg("plane"), py::arg("hand_mass_kg"));
+  m.def(
+      "read_motion", [](const std::string& path, const MusculoskeletalModel& model) { return motion::readMotion(path, model.skeleton()); },
+      py::arg("path"), py::arg("model"));
+  m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
+        py::arg("coupling"), py::arg("stability"), py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"),
+        py::arg("body_mass_kg"), py::arg("disabled_segments"));
+  m.attr("default_reserve_weight") = AnalysisOptions{}.reserve_weight;
+  m.attr("default_body_mass_kg") = AnalysisOptions{}.body_mass_kg;
+}

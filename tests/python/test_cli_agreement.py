@@ -1,0 +1,52 @@
+# The Python solve and `girdle solve` run the same library function: the default abduction
+# gives the same summary.json (timings aside) and the same tables.
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+TIMINGS = {"solve_seconds", "total_seconds"}
+
+
+@pytest.fixture(scope="module")
+def cli_run(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("solve")
+    subprocess.run([cli, "solve", "--out", str(out), "--quiet"], check=True)
+    return out
+
+
+def read_csv(path):
+    with open(path) as f:
+        labels = f.readline().strip().split(",")
+    return labels, np.loadtxt(path, delimiter=",", skiprows=1)
+
+
+def test_summary_matches_cli(default_results, cli_run):
+    cli_summary = json.loads((cli_run / "summary.json").read_text())
+    py_summary = default_results.summary
+    assert set(cli_summary) == set(py_summary)
+    for key in set(cli_summary) - TIMINGS:
+        c, p = cli_summary[key], py_summary[key]
+        if isinstance(c, dict):
+            assert c.keys() == p.keys(), key
+            for k in c:
+                assert p[k] == pytest.approx(c[k], rel=1e-9, abs=1e-9), (key, k)
+        elif isinstance(c, float):
+            assert p == pytest.approx(c, rel=1e-9, abs=1e-12), key
+        else:
+            assert p == c, key
+
+
+def test_tables_match_cli(default_results, cli_run):
+    r = default_results
+    labels, act = read_csv(cli_run / "activations.csv")
+    assert labels == ["time"] + r.segment_names
+    np.testing.assert_allclose(act[:, 0], r.time, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(act[:, 1:], r.activations, rtol=1e-8, atol=1e-9)
+    _, forces = read_csv(cli_run / "forces.csv")
+    np.testing.assert_allclose(forces[:, 1:], r.forces, rtol=1e-8, atol=1e-6)
+    labels, bw = read_csv(cli_run / "reactions_BW.csv")
+    gh = labels.index("GH_fx")
+    np.testing.assert_allclose(bw[:, gh:gh + 3], r.reactions_BW[:, r.joint("GH"), :], rtol=1e-8, atol=1e-6)
+    np.testing.assert_allclose(bw[:, gh + 3], r.joint_force_BW("GH"), rtol=1e-8, atol=1e-6)
