@@ -9,11 +9,15 @@ gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 # The Python module: one ctest per pytest file (they run in parallel), against the build tree.
 if(GIRDLE_BUILD_PYTHON)
+  set(python_test_env
+    PYTHONPATH=${CMAKE_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+    GIRDLE_CLI=$<TARGET_FILE:girdle> GIRDLE_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+    GIRDLE_BUILD_DIR=${CMAKE_BINARY_DIR} GIRDLE_CMAKE=${CMAKE_COMMAND}
+    GIRDLE_INSTALL_PREFIX=${CMAKE_INSTALL_PREFIX} GIRDLE_PYTHON_INSTALL_DIR=${GIRDLE_PYTHON_INSTALL_DIR})
   file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(test ${PYTHON_TESTS})
     get_filename_component(name ${test} NAME_WE)
     add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test})
-    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;GIRDLE_CLI=$<TARGET_FILE:girdle>;GIRDLE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_test_env}")
   endforeach()
 endif()

@@ -124,6 +124,17 @@ for f in activations forces forces_active forces_passive reactions_N reactions_B
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
 cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
+# --disable: the segment carries no force, the summary says so; an unknown segment is named.
+"$girdle" solve --disable SUPR --quiet --out "$tmp/nosupr" || fail "solve --disable SUPR exited non-zero"
+python3 - "$tmp/nosupr" <<'PY' || fail "solve --disable SUPR values"
+import csv, json, sys
+j = json.load(open(sys.argv[1] + "/summary.json"))
+assert j["disabled_segments"] == ["SUPR"] and j["peak_muscle_force_N"]["SUPR"] == 0.0, j["disabled_segments"]
+rows = list(csv.DictReader(open(sys.argv[1] + "/forces.csv")))
+assert len(rows) == 141 and all(float(r["SUPR"]) == 0.0 for r in rows)
+PY
+"$girdle" solve --disable SUPR,NOPE --out "$tmp/nope" 2>"$tmp/err.txt" && fail "solve --disable NOPE should fail"
+grep -q "no muscle segment named 'NOPE'" "$tmp/err.txt" || fail "solve --disable NOPE message: $(cat "$tmp/err.txt")"
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
