@@ -1,0 +1,90 @@
+// optim/sharing_analysis.hpp, the end-to-end solve of `girdle solve` and the Python module,
+// on a short abduction of the Quental model: sizes, reactions, summary keys, option names,
+// and disabled segments (no force at all, an unknown name is an error that names it).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "io/builtin_models.hpp"
+#include "motion/abduction.hpp"
+#include "optim/sharing_analysis.hpp"
+
+namespace girdle {
+namespace {
+
+struct ShortAbduction {
+  MusculoskeletalModel model = loadMusculoskeletalModel("quental2012");
+  motion::Motion motion = [this] {
+    motion::AbductionOptions o;
+    o.start_deg = 40.0;
+    o.end_deg = 60.0;
+    o.duration_s = 0.5;
+    o.rate_hz = 10.0;
+    return motion::generateAbduction(model.skeleton(), o);
+  }();
+};
+
+const ShortAbduction& shortAbduction() {
+  static const ShortAbduction s;
+  return s;
+}
+
+TEST(SharingAnalysis, SizesReactionsAndSummary) {
+  const auto& s = shortAbduction();
+  const SharingAnalysis a = analyseSharing(s.model, s.motion);
+  ASSERT_TRUE(a.solution.success());
+  EXPECT_EQ(a.frames(), 6);
+  EXPECT_EQ(a.segment_names.size(), 37u);
+  EXPECT_EQ(a.reserve_names.size(), 15u);
+  const int nc = static_cast<int>(a.joint_names.size());
+  EXPECT_EQ(a.reaction_force_N.rows(), 3 * nc);
+  EXPECT_EQ(a.reaction_moment_Nm.cols(), 6);
+  EXPECT_TRUE(a.failed_frames.empty());
+  const nlohmann::json j = analysisSummary(a);
+  for (const char* key : {"status", "success", "mode", "objective_kind", "frames", "objective", "peak_muscle_force_N",
+                          "peak_reaction_BW", "body_weight_N", "reserves_max", "disabled_segments", "total_seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["mode"], "global");
+  EXPECT_EQ(j["objective_kind"], "energy");
+  EXPECT_NEAR(j["peak_reaction_BW"]["GH"].get<double>(),
+              a.reactionMagnitude(static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") -
+                                                   a.joint_names.begin()))
+                      .maxCoeff() / a.body_weight_N * 100.0,
+              1e-12);
+}
+
+TEST(SharingAnalysis, DisabledSegmentCarriesNoForce) {
+  const auto& s = shortAbduction();
+  AnalysisOptions o;
+  o.disabled_segments = {"SUPR"};
+  const SharingAnalysis a = analyseSharing(s.model, s.motion, o);
+  ASSERT_TRUE(a.solution.success());
+  const int i = *s.model.findSegment("SUPR");
+  EXPECT_EQ(a.problem.muscles[i].max_activation, 0.0);
+  EXPECT_EQ(a.solution.activations.row(i).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(a.forces.tendon.row(i).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(analysisSummary(a)["disabled_segments"], nlohmann::json::array({"SUPR"}));
+}
+
+TEST(SharingAnalysis, BadOptionsAreNamed) {
+  const auto& s = shortAbduction();
+  AnalysisOptions o;
+  o.disabled_segments = {"NOPE"};
+  try {
+    analyseSharing(s.model, s.motion, o);
+    FAIL() << "no exception";
+  } catch (const SharingProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find("no muscle segment named 'NOPE'"), std::string::npos) << e.what();
+  }
+  o = {};
+  o.body_mass_kg = -1.0;
+  EXPECT_THROW(analyseSharing(s.model, s.motion, o), std::invalid_argument);
+  EXPECT_THROW(parseObjectiveKind("fast"), std::invalid_argument);
+  EXPECT_THROW(parseSharingMode("sideways"), std::invalid_argument);
+  for (const char* name : {"energy", "activation2", "stress2", "minmax"})
+    EXPECT_STREQ(objectiveName(parseObjectiveKind(name)), name);
+  EXPECT_EQ(parseSharingMode("per-frame"), SharingMode::PerFrame);
+}
+
+}  // namespace
+}  // namespace girdle
