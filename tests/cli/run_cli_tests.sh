@@ -173,6 +173,17 @@ printf 'Deltoid DLTa\n' >"$tmp/badmap.txt"
 "$girdle" emg compare "$tmp/solve" "$tmp/emg.csv" --map "$tmp/badmap.txt" 2>"$tmp/err.txt" && fail "emg compare: a bad map should fail"
 grep -q "line 1" "$tmp/err.txt" || fail "emg compare: the map error should name the line: $(cat "$tmp/err.txt")"
 
+# --disable: the segment carries no force, the summary says so; an unknown segment is named.
+"$girdle" solve --disable SUPR --quiet --out "$tmp/nosupr" || fail "solve --disable SUPR exited non-zero"
+python3 - "$tmp/nosupr" <<'PY' || fail "solve --disable SUPR values"
+import csv, json, sys
+j = json.load(open(sys.argv[1] + "/summary.json"))
+assert j["disabled_segments"] == ["SUPR"] and j["peak_muscle_force_N"]["SUPR"] == 0.0, j["disabled_segments"]
+rows = list(csv.DictReader(open(sys.argv[1] + "/forces.csv")))
+assert len(rows) == 141 and all(float(r["SUPR"]) == 0.0 for r in rows)
+PY
+"$girdle" solve --disable SUPR,NOPE --out "$tmp/nope" 2>"$tmp/err.txt" && fail "solve --disable NOPE should fail"
+grep -q "no muscle segment named 'NOPE'" "$tmp/err.txt" || fail "solve --disable NOPE message: $(cat "$tmp/err.txt")"
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
