@@ -57,14 +57,17 @@ add_custom_command(
 add_library(girdle_lib ${GIRDLE_SOURCES} ${BUILTIN_MODELS_HEADER})
 # Position-independent so that the Python extension module can link the static library.
 set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle POSITION_INDEPENDENT_CODE ON)
-target_include_directories(girdle_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(girdle_lib
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/girdle>
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp pugixml::pugixml girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
 # FCL segment/solid collision checks (geometry/path_collision.cpp).
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_WITH_FCL)
-target_compile_definitions(girdle_lib PUBLIC GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# For the tests (model files of the source tree); not part of the installed package.
+target_compile_definitions(girdle_lib PUBLIC $<BUILD_INTERFACE:GIRDLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}">)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(girdle ${CLI_SOURCES})
@@ -73,6 +76,7 @@ target_compile_definitions(girdle PRIVATE GIRDLE_VERSION="${PROJECT_VERSION}")
 target_compile_options(girdle PRIVATE -Wall -Wextra -Wpedantic)
 
 install(TARGETS girdle RUNTIME DESTINATION bin)
+include(cmake/install_package.cmake)  # the C++ library, its headers and find_package(girdle)
 if(GIRDLE_BUILD_PYTHON)
   # Debian's interpreter, for which python3-numpy and python3-pytest are installed; a
   # python3 found earlier on PATH (pyenv, a venv) may lack them. -DPython3_EXECUTABLE=...

@@ -21,3 +21,5 @@ if(GIRDLE_BUILD_PYTHON)
     set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_test_env}")
   endforeach()
 endif()
+# The installed C++ package works for a user's own project (examples/cpp).
+add_test(NAME cpp_install_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
