@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/progress_reporter.hpp"
 #include "io/builtin_models.hpp"
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
@@ -35,6 +36,7 @@ struct SolveOptions {
   std::vector<std::string> disable;
   bool json = false;
   bool quiet = false;
+  std::string progress = "auto";
 };
 
 void writeCsv(const std::string& path, const Table& t) {
@@ -79,7 +81,10 @@ int runSolve(const SolveOptions& o) {
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
   if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
+  auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
+  aopt.progress = reporter->callback();
   const SharingAnalysis a = analyseSharing(model, mot, aopt);
+  reporter.reset();  // ends the progress line before the results are printed
   const SharingProblem& problem = a.problem;
   const SharingSolution& sol = a.solution;
   const SharingSummary& summary = a.summary;
@@ -179,6 +184,7 @@ void addSolveCommands(CLI::App& app) {
       ->delimiter(',');
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
+  solve->add_option("--progress", o->progress, "auto (a line on a terminal, default), jsonl (JSON lines on stderr) or none");
   registerAction(solve, [o] { return runSolve(*o); });
 }
 

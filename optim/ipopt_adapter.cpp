@@ -197,6 +197,14 @@ bool IpoptSharingAdapter::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipo
   return true;
 }
 
+bool IpoptSharingAdapter::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
+                                                Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                                Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                                Ipopt::IpoptCalculatedQuantities*) {
+  if (on_iteration) on_iteration(static_cast<int>(iter));
+  return true;
+}
+
 void IpoptSharingAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
                                             const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                                             const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number obj_value,
@@ -302,6 +310,7 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
   }
   if (Ipopt::IsValid(journal)) journal->text.clear();
   Ipopt::SmartPtr<IpoptSharingAdapter> tnlp = new IpoptSharingAdapter(nlp, x0, use_duals ? warm_duals : nullptr);
+  tnlp->on_iteration = on_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpuNow();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <functional>
 #include <vector>
 
 #include "optim/sharing_nlp.hpp"
@@ -45,6 +46,14 @@ class IpoptSharingAdapter final : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  /// Called with the iteration number at every Ipopt iteration (progress reports).
+  std::function<void(int)> on_iteration;
 
   const std::vector<double>& solution() const { return x_; }
   const NlpDuals& duals() const { return duals_out_; }
@@ -87,6 +96,8 @@ struct IpoptRunner {
                   std::vector<double>& x_out, NlpDuals& duals_out);
 
   SolverOptions options;
+  /// Passed to each solve's adapter (IpoptSharingAdapter::on_iteration); may be empty.
+  std::function<void(int)> on_iteration;
   struct App {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     Ipopt::SmartPtr<StringJournal> journal;

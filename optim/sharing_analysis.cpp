@@ -69,6 +69,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   a.problem = buildSharingProblem(model, frames, popt).problem;
   SolverOptions sopt;
   sopt.mode = o.mode;
+  sopt.progress = o.progress;
   a.solution = solveSharing(a.problem, sopt);
   a.summary = summarise(a.problem, a.solution);
   a.forces = muscleForces(a.problem, a.solution);

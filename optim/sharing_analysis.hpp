@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct AnalysisOptions {
   double body_mass_kg = 77.5;
   /// Segments that carry no force (ModelProblemOptions::disabled_segments).
   std::vector<std::string> disabled_segments;
+  /// Progress reports of the solve (SolverOptions::progress); empty: none.
+  std::function<void(const SolveProgress&)> progress;
 };
 
 /// "energy", "activation2", "stress2", "minmax" (the CLI's names); throws std::invalid_argument.

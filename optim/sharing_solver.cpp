@@ -1,7 +1,9 @@
 #include "optim/sharing_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "optim/ipopt_adapter.hpp"
@@ -254,7 +256,8 @@ bool startMatches(const SharingProblem& p, const SharingSolution* start) {
 }
 
 void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::IpoptRunner& runner,
-                   const SharingSolution* start, bool dyn, bool from_fallback, SharingSolution& sol) {
+                   const SharingSolution* start, bool dyn, bool from_fallback, SharingSolution& sol,
+                   const std::function<void(int)>& frame_done) {
   const int n = p.frameCount();
   int prev_ok = -1;  // last frame with a usable solution
   NlpDuals prev_duals;
@@ -299,6 +302,7 @@ void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::Ip
       prev_duals = d;
       have_prev_duals = d.constraints.size() > 0;
     }
+    frame_done(t);
   }
 }
 
@@ -326,8 +330,19 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
   sol.inequality_constraints = ineq;
 
   detail::IpoptRunner runner(opt);
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  if (opt.progress)
+    runner.on_iteration = [&opt, &elapsed, n](int iteration) {
+      if (opt.mode == SharingMode::Global) opt.progress({SharingMode::Global, 0, n, iteration, elapsed()});
+    };
+  const auto frame_done = [&opt, &elapsed, n](int t) {
+    if (opt.progress) opt.progress({SharingMode::PerFrame, t + 1, n, 0, elapsed()});
+  };
   if (opt.mode == SharingMode::PerFrame) {
-    solvePerFrame(p, opt, runner, start, dyn, false, sol);
+    solvePerFrame(p, opt, runner, start, dyn, false, sol, frame_done);
     SolveStatus worst = SolveStatus::Optimal;
     for (const FrameResult& f : sol.frames)
       if (severity(f.status) > severity(worst)) worst = f.status;
@@ -397,7 +412,8 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
       sol.used_fallback = true;
       SolverOptions fb = opt;
       fb.mode = SharingMode::PerFrame;
-      solvePerFrame(p, fb, runner, nullptr, dyn, true, sol);
+      runner.on_iteration = nullptr;  // from here on, progress is counted in frames
+      solvePerFrame(p, fb, runner, nullptr, dyn, true, sol, frame_done);
       // sol.status stays the failed global status.
     }
   }

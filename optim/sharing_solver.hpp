@@ -22,6 +22,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,8 +100,20 @@ enum class CouplingStrategy {
   AllRows,  ///< every row from the start (one solve; 2 m rows per interval)
 };
 
+/// What a long solve reports while it runs (SolverOptions::progress).
+struct SolveProgress {
+  SharingMode mode = SharingMode::Global;
+  int frames_done = 0;      ///< per-frame mode: frames finished so far
+  int frames = 0;           ///< frames of the problem
+  int iteration = 0;        ///< global mode: Ipopt iteration of the running solve
+  double elapsed_s = 0.0;   ///< wall time since solveSharing started
+};
+
 struct SolverOptions {
   SharingMode mode = SharingMode::Global;
+  /// Called after every Ipopt iteration of a global solve and after every frame of the
+  /// per-frame mode (from the solving thread; keep it cheap). Empty: no reports.
+  std::function<void(const SolveProgress&)> progress;
   /// Auto: the reduced formulation (λ eliminated per frame, exact) when every Φ_v has full
   /// row rank and no multiplier regularisation is set, else the full one (sharing_nlp.hpp).
   SharingFormulation formulation = SharingFormulation::Auto;

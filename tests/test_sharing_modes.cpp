@@ -352,3 +352,24 @@ TEST(SharingModes, InvalidProblemsAreRejectedNamingTheField) {
   o.ipopt.extra = {{"no_such_option", "1"}};
   EXPECT_THROW(solveSharing(p, o), std::runtime_error);
 }
+
+TEST(SharingModes, ProgressIsReportedPerIterationAndPerFrame) {
+  SharingProblem p = oneDof({1000, 200}, {0.05, 0.05}, {-2, -20, -2}, 0.01);
+  p.coupling.activation_dynamics = false;
+  for (const SharingMode mode : {SharingMode::Global, SharingMode::PerFrame}) {
+    std::vector<SolveProgress> seen;
+    SolverOptions o = options(mode);
+    o.progress = [&seen](const SolveProgress& r) { seen.push_back(r); };
+    const SharingSolution s = solveSharing(p, o);
+    ASSERT_TRUE(s.success());
+    ASSERT_FALSE(seen.empty());
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].elapsed_s, seen[i - 1].elapsed_s);
+    if (mode == SharingMode::PerFrame) {
+      ASSERT_EQ(seen.size(), 3u);  // one report per frame
+      for (int t = 0; t < 3; ++t) EXPECT_EQ(seen[t].frames_done, t + 1);
+    } else {
+      EXPECT_EQ(seen.back().iteration, s.iterations());  // one report per iteration, from 0
+      EXPECT_EQ(static_cast<int>(seen.size()), s.iterations() + 1);
+    }
+  }
+}

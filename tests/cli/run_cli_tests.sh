@@ -184,6 +184,13 @@ assert len(rows) == 141 and all(float(r["SUPR"]) == 0.0 for r in rows)
 PY
 "$girdle" solve --disable SUPR,NOPE --out "$tmp/nope" 2>"$tmp/err.txt" && fail "solve --disable NOPE should fail"
 grep -q "no muscle segment named 'NOPE'" "$tmp/err.txt" || fail "solve --disable NOPE message: $(cat "$tmp/err.txt")"
+# --progress jsonl: one JSON object per frame on stderr, the last one with every frame done.
+"$girdle" solve --mode per-frame --no-stability --quiet --progress jsonl --out "$tmp/prog" 2>"$tmp/prog.jsonl" || fail "solve --progress jsonl"
+python3 - "$tmp/prog.jsonl" <<'PY' || fail "solve --progress jsonl lines"
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+assert len(lines) == 141 and lines[-1]["frames_done"] == 141 and lines[-1]["mode"] == "per-frame", lines[-1:]
+PY
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
