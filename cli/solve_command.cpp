@@ -51,6 +51,12 @@ void writeCsv(const std::string& path, const Table& t) {
   }
 }
 
+/// Moves a finished file into place: results are written under a temporary name first, so a
+/// file with a result's name is always complete (an interrupted run leaves only *.partial).
+void publish(const std::filesystem::path& partial, const std::filesystem::path& final_path) {
+  std::filesystem::rename(partial, final_path);
+}
+
 /// Writes `name`.sto and `name`.csv in `dir`.
 void writeTable(const std::filesystem::path& dir, const std::string& name, const Eigen::VectorXd& time,
                 const std::vector<std::string>& labels, const Eigen::MatrixXd& columns_by_frame) {
@@ -60,8 +66,12 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
   t.data.resize(time.size(), static_cast<Eigen::Index>(labels.size()) + 1);
   t.data.col(0) = time;
   t.data.rightCols(static_cast<Eigen::Index>(labels.size())) = columns_by_frame.transpose();
-  writeStorage((dir / (name + ".sto")).string(), t, name);
-  writeCsv((dir / (name + ".csv")).string(), t);
+  for (const char* ext : {".sto", ".csv"}) {
+    const std::filesystem::path final_path = dir / (name + ext), partial = dir / (name + ext + std::string(".partial"));
+    if (std::string(ext) == ".sto") writeStorage(partial.string(), t, name);
+    else writeCsv(partial.string(), t);
+    publish(partial, final_path);
+  }
 }
 
 int runSolve(const SolveOptions& o) {
@@ -80,6 +90,13 @@ int runSolve(const SolveOptions& o) {
   aopt.passive = !o.no_passive;
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
+  // The output folder is checked before the solve, not after it.
+  const std::filesystem::path dir(o.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::ofstream(dir / ".write_test"))
+    throw std::runtime_error("cannot write to the output folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  std::filesystem::remove(dir / ".write_test", ec);
   if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
   auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
   aopt.progress = reporter->callback();
@@ -101,8 +118,6 @@ int runSolve(const SolveOptions& o) {
     reactions.row(4 * k + 3) = a.reactionMagnitude(k).transpose();
   }
 
-  const std::filesystem::path dir(o.out);
-  std::filesystem::create_directories(dir);
   writeTable(dir, "activations", mot.time, names, sol.activations);
   writeTable(dir, "forces", mot.time, names, a.forces.tendon);
   writeTable(dir, "forces_active", mot.time, names, a.forces.active_tendon);
@@ -114,7 +129,12 @@ int runSolve(const SolveOptions& o) {
   nlohmann::json j = analysisSummary(a);
   // The CLI's total includes loading the model and making the motion.
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
+  {
+    std::ofstream f(dir / "summary.json.partial");
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
+  }
+  publish(dir / "summary.json.partial", dir / "summary.json");
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";

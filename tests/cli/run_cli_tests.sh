@@ -191,6 +191,10 @@ import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 assert len(lines) == 141 and lines[-1]["frames_done"] == 141 and lines[-1]["mode"] == "per-frame", lines[-1:]
 PY
+# An output folder that cannot be written is refused before the solve, in one line.
+"$girdle" solve --out /proc/girdle-cannot-write --quiet 2>"$tmp/err.txt" && fail "solve: an unwritable folder should fail"
+grep -q "cannot write to the output folder /proc/girdle-cannot-write" "$tmp/err.txt" || fail "solve: unwritable folder message: $(cat "$tmp/err.txt")"
+ls "$tmp/solve" | grep -q partial && fail "solve left *.partial files behind"
 # Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
 # frames named with the equation they miss (validation/sharing-abduction.md), results kept.
 "$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
