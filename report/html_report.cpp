@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "optim/joint_stability.hpp"
 #include "report/glenoid_plot.hpp"
@@ -372,8 +371,8 @@ std::string buildReport(const fs::path& dir) {
 fs::path writeReport(const fs::path& dir) {
   const std::string html = buildReport(dir);
   const fs::path final_path = dir / "report.html";
-  // Same folder, so the rename is atomic on one file system; the pid keeps two writers apart.
-  const fs::path tmp = dir / (".report.html.tmp-" + std::to_string(::getpid()));
+  // Same folder, so the rename is atomic on one file system; *.partial as for the solve's files.
+  const fs::path tmp = dir / "report.html.partial";
   {
     std::ofstream f(tmp, std::ios::binary);
     f << html;
