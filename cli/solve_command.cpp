@@ -129,6 +129,15 @@ int runSolve(const SolveOptions& o) {
   if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
+  // Force and moment of each joint in the axes of its body B (the child: Clavicle for SC, ...).
+  std::vector<std::string> local_labels;
+  Eigen::MatrixXd local(6 * nc, a.frames());
+  for (int k = 0; k < nc; ++k) {
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) local_labels.push_back(a.joint_names[k] + "_" + c);
+    local.middleRows(6 * k, 3) = a.reaction_force_B_N.middleRows(3 * k, 3);
+    local.middleRows(6 * k + 3, 3) = a.reaction_moment_B_Nm.middleRows(3 * k, 3);
+  }
+  writeTable(dir, "reactions_body_frame", mot.time, local_labels, local);
   // The GH reaction in the glenoid frame, per frame, for the report's stability plot
   // (only when the problem has the GH stability spec, i.e. without --no-stability).
   const auto gh = glenohumeralStates(problem, sol);

@@ -89,6 +89,8 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   }
   a.reaction_force_N.resize(3 * nc, mot.frames());
   a.reaction_moment_Nm.resize(3 * nc, mot.frames());
+  a.reaction_force_B_N.resize(3 * nc, mot.frames());
+  a.reaction_moment_B_Nm.resize(3 * nc, mot.frames());
   Workspace ws(skel);
   for (int t = 0; t < mot.frames(); ++t) {
     setPositions(skel, ws, mot.q.col(t));
@@ -97,6 +99,10 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
       const ReactionWrench w = reactionOnBody(skel, ws, k, skel.constraint(k).bodyB(), a.solution.multipliers.col(t));
       a.reaction_force_N.block<3, 1>(3 * k, t) = w.force_G;
       a.reaction_moment_Nm.block<3, 1>(3 * k, t) = w.moment_G;
+      const int b = skel.constraint(k).bodyB();
+      const Mat3 R = b >= 0 ? ws.frames[b].R_GB : Mat3::Identity();
+      a.reaction_force_B_N.block<3, 1>(3 * k, t) = R.transpose() * w.force_G;
+      a.reaction_moment_B_Nm.block<3, 1>(3 * k, t) = R.transpose() * w.moment_G;
     }
   }
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

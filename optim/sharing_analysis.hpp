@@ -59,6 +59,10 @@ struct SharingAnalysis {
   Eigen::MatrixXd reserves;                  ///< r × frames (N·m)
   Eigen::MatrixXd reaction_force_N;          ///< 3 per joint × frames
   Eigen::MatrixXd reaction_moment_Nm;        ///< 3 per joint × frames
+  /// The same wrenches in the axes of each joint's body B (the joint's own frame in the
+  /// Quental model, whose joints are defined on the body axes); global axes if B is ground.
+  Eigen::MatrixXd reaction_force_B_N;        ///< 3 per joint × frames
+  Eigen::MatrixXd reaction_moment_B_Nm;      ///< 3 per joint × frames
   double body_weight_N = 0.0;
   std::vector<int> failed_frames;            ///< not optimal or not within tolerance
   double seconds = 0.0;                      ///< wall time of the analysis (build, solve, post-processing)

@@ -7,6 +7,8 @@
 
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/workspace.hpp"
 #include "optim/sharing_analysis.hpp"
 
 namespace girdle {
@@ -84,6 +86,25 @@ TEST(SharingAnalysis, BadOptionsAreNamed) {
   for (const char* name : {"energy", "activation2", "stress2", "minmax"})
     EXPECT_STREQ(objectiveName(parseObjectiveKind(name)), name);
   EXPECT_EQ(parseSharingMode("per-frame"), SharingMode::PerFrame);
+}
+
+TEST(SharingAnalysis, ReactionsInTheJointBodysAxesAreTheGlobalOnesRotated) {
+  const auto& s = shortAbduction();
+  const SharingAnalysis a = analyseSharing(s.model, s.motion);
+  ASSERT_TRUE(a.solution.success());
+  const Model& skel = s.model.skeleton();
+  const int gh = *skel.findConstraint("GH"), humerus = *skel.findBody("Humerus");
+  ASSERT_EQ(skel.constraint(gh).bodyB(), humerus);
+  Workspace ws(skel);
+  for (int t = 0; t < a.frames(); ++t) {
+    setPositions(skel, ws, s.motion.q.col(t));
+    const Mat3& R = ws.frames[humerus].R_GB;
+    const Vec3 f_G = a.reaction_force_N.block<3, 1>(3 * gh, t), f_B = a.reaction_force_B_N.block<3, 1>(3 * gh, t);
+    EXPECT_LT((R * f_B - f_G).norm(), 1e-9 * f_G.norm());
+    EXPECT_GT(f_G.norm(), 10.0);  // a real load, not a trivial zero
+    const Vec3 m_G = a.reaction_moment_Nm.block<3, 1>(3 * gh, t), m_B = a.reaction_moment_B_Nm.block<3, 1>(3 * gh, t);
+    EXPECT_LT((R * m_B - m_G).norm(), 1e-9 * std::max(1.0, m_G.norm()));
+  }
 }
 
 }  // namespace

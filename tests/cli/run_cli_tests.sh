@@ -138,7 +138,7 @@ PY
 else
   fail "solve (default abduction) exited non-zero"
 fi
-for f in activations forces forces_active forces_passive reactions_N reactions_BW reserves; do
+for f in activations forces forces_active forces_passive reactions_N reactions_BW reactions_body_frame reserves; do
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
 cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
