@@ -69,6 +69,34 @@ Eigen::VectorXd frameTimes(double duration_s, double rate_hz) {
   return t;
 }
 
+namespace {
+
+/// The pose and exact body rates of a path's prescribed angles at t (both motions).
+template <class AnglePath>
+PrescribedFrame prescribedFrame(const ShoulderKinematics& sk, const AnglePath& path, double t) {
+  AngleVector a, da, dda;
+  path.angles(t, a, da, dda);
+  PrescribedFrame f;
+  f.q = sk.pose(a);
+  sk.bodyRates(a, da, dda, f.v, f.vdot);
+  return f;
+}
+
+/// A path sampled at `rate_hz`, fitted to the constraints, with its hand load and the angles
+/// of the delivered poses; the caller writes the description.
+template <class AnglePath, class Options>
+Motion sampledMotion(const Model& model, const ShoulderKinematics& sk, const AnglePath& path, const Options& o) {
+  Motion m;
+  m.loads = handLoads(model, o.load);
+  computeMotion(model, [&path](double t) { return path(t); }, frameTimes(o.duration_s, o.rate_hz),
+                shoulderWeights(sk, o.weights), o.kinematics, m);
+  m.angles.resize(kJointAngleCount, m.frames());
+  for (int k = 0; k < m.frames(); ++k) m.angles.col(k) = sk.angles(m.q.col(k));
+  return m;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------- abduction
 
 AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOptions& o) : sk_(&sk), o_(o) {
@@ -120,32 +148,12 @@ void AbductionPath::angles(double t, AngleVector& a, AngleVector& da, AngleVecto
   dda[kHumerusElevation] = ddhz;
 }
 
-PrescribedFrame AbductionPath::operator()(double t) const {
-  AngleVector a, da, dda;
-  angles(t, a, da, dda);
-  PrescribedFrame f;
-  f.q = sk_->pose(a);
-  sk_->bodyRates(a, da, dda, f.v, f.vdot);
-  return f;
-}
-
-namespace {
-
-void measureAngles(const ShoulderKinematics& sk, Motion& m) {
-  m.angles.resize(kJointAngleCount, m.frames());
-  for (int k = 0; k < m.frames(); ++k) m.angles.col(k) = sk.angles(m.q.col(k));
-}
-
-}  // namespace
+PrescribedFrame AbductionPath::operator()(double t) const { return prescribedFrame(*sk_, *this, t); }
 
 Motion generateAbduction(const Model& model, const AbductionOptions& o) {
   const ShoulderKinematics sk(model);
   const AbductionPath path(sk, o);
-  const Eigen::VectorXd times = frameTimes(o.duration_s, o.rate_hz);
-  Motion m;
-  m.loads = handLoads(model, o.load);
-  computeMotion(model, [&path](double t) { return path(t); }, times, shoulderWeights(sk, o.weights), o.kinematics, m);
-  measureAngles(sk, m);
+  Motion m = sampledMotion(model, sk, path, o);
   std::ostringstream d;
   d << "girdle motion abduction: humeral elevation " << o.start_deg << " to " << o.end_deg << " deg (minimum jerk) in "
     << o.duration_s << " s at " << o.rate_hz << " Hz, plane of elevation " << degrees(planeOfElevation(o.plane))
@@ -189,23 +197,12 @@ void ShrugPath::angles(double t, AngleVector& a, AngleVector& da, AngleVector& d
   dda[kClavicleElevation] = e.acceleration;
 }
 
-PrescribedFrame ShrugPath::operator()(double t) const {
-  AngleVector a, da, dda;
-  angles(t, a, da, dda);
-  PrescribedFrame f;
-  f.q = sk_->pose(a);
-  sk_->bodyRates(a, da, dda, f.v, f.vdot);
-  return f;
-}
+PrescribedFrame ShrugPath::operator()(double t) const { return prescribedFrame(*sk_, *this, t); }
 
 Motion generateShrug(const Model& model, const ShrugOptions& o) {
   const ShoulderKinematics sk(model);
   const ShrugPath path(sk, o);
-  const Eigen::VectorXd times = frameTimes(o.duration_s, o.rate_hz);
-  Motion m;
-  m.loads = handLoads(model, o.load);
-  computeMotion(model, [&path](double t) { return path(t); }, times, shoulderWeights(sk, o.weights), o.kinematics, m);
-  measureAngles(sk, m);
+  Motion m = sampledMotion(model, sk, path, o);
   std::ostringstream d;
   d << "girdle motion shrug: clavicle elevation +" << o.elevation_deg << " deg and back (minimum jerk ramps of "
     << o.rise_fraction * o.duration_s << " s) in " << o.duration_s << " s at " << o.rate_hz << " Hz, arm still";

@@ -265,6 +265,22 @@ SampledTable readStorageLike(const std::vector<std::string>& lines, const std::s
   return out;
 }
 
+/// The data rows of a CSV table after its label line `li` (blank and '#' lines skipped;
+/// trailing empty fields dropped): time and values into `rows`, a wrong field count as the
+/// row's problem.
+void collectCsvRows(const std::vector<std::string>& lines, int li, char sep, std::size_t fields, Collector& rows) {
+  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
+    const std::string t = trim(lines[i]);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> f = splitOn(lines[i], sep);
+    while (f.size() > fields && f.back().empty()) f.pop_back();
+    std::string problem;
+    if (f.size() != fields)
+      problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(fields) + " columns";
+    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
+  }
+}
+
 SampledTable readCsvTable(const std::vector<std::string>& lines, const std::string& source) {
   const int li = nextContentLine(lines, 0);
   if (li < 0) throw MotionError(source + ": empty file (no label line)");
@@ -282,16 +298,7 @@ SampledTable readCsvTable(const std::vector<std::string>& lines, const std::stri
   out.source = source;
   out.columns.assign(labels.begin() + 1, labels.end());
   Collector rows(source, out.columns);
-  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
-    const std::string t = trim(lines[i]);
-    if (t.empty() || t[0] == '#') continue;
-    std::vector<std::string> f = splitOn(lines[i], sep);
-    while (f.size() > labels.size() && f.back().empty()) f.pop_back();
-    std::string problem;
-    if (f.size() != labels.size())
-      problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(labels.size()) + " columns";
-    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
-  }
+  collectCsvRows(lines, li, sep, labels.size(), rows);
   rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
   return out;
 }
@@ -410,16 +417,7 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
   }
   std::vector<std::string> columns(labels.begin() + 1, labels.end());
   Collector rows(source, columns);
-  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
-    const std::string t = trim(lines[i]);
-    if (t.empty() || t[0] == '#') continue;
-    std::vector<std::string> f = splitOn(lines[i], sep);
-    while (f.size() > labels.size() && f.back().empty()) f.pop_back();
-    std::string problem;
-    if (f.size() != labels.size())
-      problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(labels.size()) + " columns";
-    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
-  }
+  collectCsvRows(lines, li, sep, labels.size(), rows);
   scaleAndFinish(out, rows, scale);
   return out;
 }
