@@ -3,18 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/overloaded.hpp"
 #include "multibody/model_error.hpp"
 
 namespace girdle {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::string elementName(const PathDefinition& path, std::size_t k) {
   std::string s = "path " + (path.name.empty() ? std::string("(unnamed)") : path.name) + ", ";

@@ -5,6 +5,7 @@
 
 #include "geometry/cylinder_wrap.hpp"
 #include "geometry/double_cylinder_wrap.hpp"
+#include "geometry/overloaded.hpp"
 #include "geometry/sphere_wrap.hpp"
 #include "geometry/stub_wrap.hpp"
 #include "geometry/wrap_math.hpp"
@@ -12,13 +13,6 @@
 namespace girdle {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 // A body's pose with the rotation normalised (R_GB/|p|²).
 struct Pose {
