@@ -15,20 +15,16 @@
 #include "motion/time_profile.hpp"
 #include "multibody/assembly.hpp"
 
+#include "quental_fixtures.hpp"
+
 using namespace girdle;
 using namespace girdle::motion;
 
 namespace {
 
-const Model& quental() {
-  static const Model m = loadModel("quental2012");
-  return m;
-}
+using test::quental;
 
-const Motion& defaultAbduction() {
-  static const Motion m = generateAbduction(quental(), AbductionOptions{});
-  return m;
-}
+using test::defaultAbduction;
 
 }  // namespace
 

@@ -16,15 +16,14 @@
 #include "motion/measured_motion.hpp"
 #include "motion/motion_file.hpp"
 
+#include "quental_fixtures.hpp"
+
 using namespace girdle;
 using namespace girdle::motion;
 
 namespace {
 
-const Model& quental() {
-  static const Model m = loadModel("quental2012");
-  return m;
-}
+using test::quental;
 
 const Motion& loadedAbduction() {
   static const Motion m = [] {

@@ -13,20 +13,16 @@
 #include "motion/euler_angles.hpp"
 #include "motion/measured_motion.hpp"
 
+#include "quental_fixtures.hpp"
+
 using namespace girdle;
 using namespace girdle::motion;
 
 namespace {
 
-const Model& quental() {
-  static const Model m = loadModel("quental2012");
-  return m;
-}
+using test::quental;
 
-const Motion& abduction() {
-  static const Motion m = generateAbduction(quental(), AbductionOptions{});
-  return m;
-}
+using test::defaultAbduction;
 
 /// The abduction's measured joint angles as a table (degrees), `columns` of them.
 SampledTable angleTable(const Motion& m, const std::vector<int>& columns) {
@@ -95,7 +91,7 @@ double bodyRotationError(const Model& model, const Eigen::VectorXd& a, const Eig
 // velocities from the splines of 20 Hz samples close to the exact ones.
 TEST(MeasuredAngles, TheAbductionsAnglesGiveItsPoses) {
   const Model& model = quental();
-  const Motion& ref = abduction();
+  const Motion& ref = defaultAbduction();
   AngleMotionOptions o;
   o.cutoff_hz = 0.0;
   const Motion m = motionFromJointAngles(model, angleTable(ref, allAngles()), o);
@@ -119,7 +115,7 @@ TEST(MeasuredAngles, TheAbductionsAnglesGiveItsPoses) {
 
 // Only the humerus measured: the girdle comes from the regression, as in the generator.
 TEST(MeasuredAngles, HumerusOnlyUsesTheRegressionLikeTheGenerator) {
-  const Motion& ref = abduction();
+  const Motion& ref = defaultAbduction();
   AngleMotionOptions o;
   o.cutoff_hz = 0.0;
   const Motion m = motionFromJointAngles(quental(), angleTable(ref, {kHumerusPlane, kHumerusElevation}), o);
@@ -130,7 +126,7 @@ TEST(MeasuredAngles, HumerusOnlyUsesTheRegressionLikeTheGenerator) {
 
 TEST(MeasuredAngles, NanAndNonMonotonicRowsAreFilledOrReportedNotDropped) {
   const Model& model = quental();
-  const Motion& ref = abduction();
+  const Motion& ref = defaultAbduction();
   SampledTable t = angleTable(ref, allAngles());
   // Frame 50: one NaN; frames 80 to 82: a whole gap; the last two frames: the elevation missing.
   t.values(50, kScapulaLateralRotation) = std::nan("");
@@ -185,7 +181,7 @@ TEST(MeasuredAngles, ReadFromAFileWithAMissingValue) {
 
 TEST(MeasuredMarkers, ExactLandmarksGiveThePosesBack) {
   const Model& model = quental();
-  const Motion& ref = abduction();
+  const Motion& ref = defaultAbduction();
   MarkerMotionOptions o;
   o.cutoff_hz = 0.0;
   const MarkerMotion r = motionFromMarkers(model, markerTable(model, ref, kLandmarks), o);
@@ -229,7 +225,7 @@ TEST(MeasuredMarkers, ExactLandmarksGiveThePosesBack) {
 // Markers in a laboratory frame with thorax markers, 1 mm noise, a marker missing in a few frames.
 TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
   const Model& model = quental();
-  const Motion& ref = abduction();
+  const Motion& ref = defaultAbduction();
   MarkerTable t = markerTable(model, ref, kLandmarks);
   // Thorax markers in the thorax frame (their ISB frame is the identity), then everything to a lab frame.
   const Vec3 px(0.02, -0.18, 0.0), c7(-0.12, 0.03, 0.0), t8(-0.14, -0.18, 0.0);
