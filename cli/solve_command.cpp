@@ -126,6 +126,17 @@ int runSolve(const SolveOptions& o) {
   writeTable(dir, "forces", mot.time, names, a.forces.tendon);
   writeTable(dir, "forces_active", mot.time, names, a.forces.active_tendon);
   writeTable(dir, "forces_passive", mot.time, names, a.forces.passive_tendon);
+  writeTable(dir, "muscle_lengths", mot.time, names, a.musculotendon_length_m);
+  writeTable(dir, "muscle_velocities", mot.time, names, a.musculotendon_velocity_m_s);
+  {
+    std::ofstream f(dir / "muscle_work.csv.partial");
+    f << std::setprecision(10) << "segment,muscle,positive_J,negative_J,net_J\n";
+    for (std::size_t i = 0; i < a.work.size(); ++i)
+      f << names[i] << ',' << a.segment_muscles[i] << ',' << a.work[i].positive << ',' << a.work[i].negative << ','
+        << a.work[i].net << "\n";
+    if (!f) throw std::runtime_error("cannot write " + (dir / "muscle_work.csv").string());
+  }
+  publish(dir / "muscle_work.csv.partial", dir / "muscle_work.csv");
   if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);

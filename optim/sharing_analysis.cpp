@@ -66,7 +66,8 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   SharingAnalysis a;
   a.options = o;
   a.time = mot.time;
-  a.problem = buildSharingProblem(model, frames, popt).problem;
+  ModelSharingProblem built = buildSharingProblem(model, frames, popt);
+  a.problem = std::move(built.problem);
   SolverOptions sopt;
   sopt.mode = o.mode;
   sopt.progress = o.progress;
@@ -74,6 +75,19 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   a.summary = summarise(a.problem, a.solution);
   a.forces = muscleForces(a.problem, a.solution);
   a.reserves = reserveForces(a.problem, a.solution);
+  const int m = model.segmentCount(), n = mot.frames();
+  a.musculotendon_length_m.resize(m, n);
+  a.musculotendon_velocity_m_s.resize(m, n);
+  for (int t = 0; t < n; ++t)
+    for (int i = 0; i < m; ++i) {
+      a.musculotendon_length_m(i, t) = built.states[t][i].musculotendon_length;
+      a.musculotendon_velocity_m_s(i, t) = built.states[t][i].musculotendon_velocity;
+    }
+  for (int i = 0; i < m; ++i) {
+    const Eigen::VectorXd force = a.forces.tendon.row(i).transpose(), velocity = a.musculotendon_velocity_m_s.row(i).transpose();
+    a.work.push_back(muscleWork({a.time.data(), static_cast<std::size_t>(n)}, {force.data(), static_cast<std::size_t>(n)},
+                                {velocity.data(), static_cast<std::size_t>(n)}, model.segments()[i].name));
+  }
   for (const auto& s : model.segments()) a.segment_names.push_back(s.name), a.segment_muscles.push_back(s.muscle);
   for (const auto& r : a.problem.reserves) a.reserve_names.push_back(r.name);
   for (int t = 0; t < a.problem.frameCount(); ++t)
@@ -136,6 +150,9 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["disabled_segments"] = a.options.disabled_segments;
   for (std::size_t i = 0; i < a.segment_names.size(); ++i)
     j["peak_muscle_force_N"][a.segment_names[i]] = summary.peak_tendon_force_N[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < a.work.size(); ++i)
+    j["muscle_work_J"][a.segment_names[i]] = {
+        {"positive", a.work[i].positive}, {"negative", a.work[i].negative}, {"net", a.work[i].net}};
   for (std::size_t i = 0; i < a.segment_muscles.size(); ++i) j["segment_muscle"][a.segment_names[i]] = a.segment_muscles[i];
   for (std::size_t k = 0; k < a.joint_names.size(); ++k)
     j["peak_reaction_BW"][a.joint_names[k]] = a.reactionMagnitude(static_cast<int>(k)).maxCoeff() / a.body_weight_N * 100.0;

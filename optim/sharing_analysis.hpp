@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "motion/motion.hpp"
+#include "muscles/muscle_work.hpp"
 #include "muscles/musculoskeletal_model.hpp"
 #include "optim/model_sharing_problem.hpp"
 #include "optim/sharing_results.hpp"
@@ -56,6 +57,11 @@ struct SharingAnalysis {
   SharingSolution solution;
   SharingSummary summary;
   MuscleForceSeries forces;                  ///< m × frames
+  Eigen::MatrixXd musculotendon_length_m;    ///< l_MT, m × frames
+  Eigen::MatrixXd musculotendon_velocity_m_s;///< v_MT (lengthening positive), m × frames
+  /// Work of each segment's tendon force on the skeleton over the motion (muscle_work.hpp:
+  /// P = −F_T v_MT, positive when shortening under load), J.
+  std::vector<WorkSummary> work;
   Eigen::MatrixXd reserves;                  ///< r × frames (N·m)
   Eigen::MatrixXd reaction_force_N;          ///< 3 per joint × frames
   Eigen::MatrixXd reaction_moment_Nm;        ///< 3 per joint × frames

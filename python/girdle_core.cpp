@@ -44,18 +44,74 @@ std::vector<std::string> jointNames(const MusculoskeletalModel& m) {
 /// Frames × items from the library's items × frames.
 Eigen::MatrixXd byFrame(const Eigen::MatrixXd& items_by_frame) { return items_by_frame.transpose(); }
 
-/// Frames × joints × 6 (force N, moment N·m) and frames × joints × 3 (force, % BW).
-py::array_t<double> reactionArray(const SharingAnalysis& a, bool body_weight) {
-  const py::ssize_t F = a.frames(), J = static_cast<py::ssize_t>(a.joint_names.size()), C = body_weight ? 3 : 6;
+/// Frames × joints × 6 (force N, moment N·m) from 3-per-joint force and moment rows.
+py::array_t<double> wrenchArray(const Eigen::MatrixXd& force, const Eigen::MatrixXd& moment, double force_scale,
+                                bool with_moment) {
+  const py::ssize_t F = force.cols(), J = force.rows() / 3, C = with_moment ? 6 : 3;
   py::array_t<double> out({F, J, C});
   auto r = out.mutable_unchecked<3>();
   for (py::ssize_t t = 0; t < F; ++t)
     for (py::ssize_t k = 0; k < J; ++k)
       for (py::ssize_t c = 0; c < 3; ++c) {
-        const double f = a.reaction_force_N(3 * k + c, t);
-        r(t, k, c) = body_weight ? f / a.body_weight_N * 100.0 : f;
-        if (!body_weight) r(t, k, 3 + c) = a.reaction_moment_Nm(3 * k + c, t);
+        r(t, k, c) = force(3 * k + c, t) * force_scale;
+        if (with_moment) r(t, k, 3 + c) = moment(3 * k + c, t);
       }
+  return out;
+}
+
+std::vector<std::string> namesOf(const std::vector<int>& indices, const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (int i : indices) out.push_back(i >= 0 && i < static_cast<int>(names.size()) ? names[i] : std::to_string(i));
+  return out;
+}
+
+/// Per-frame status and, for the frames that failed, what could not be balanced.
+py::dict frameDiagnostics(const SharingAnalysis& a) {
+  std::vector<std::string> status;
+  std::vector<double> residual, reserve;
+  std::vector<bool> within;
+  py::dict failed;
+  for (int t = 0; t < a.frames(); ++t) {
+    const FrameResult& f = a.solution.frames[t];
+    status.emplace_back(toString(f.status));
+    residual.push_back(f.max_equation_residual);
+    reserve.push_back(f.max_reserve);
+    within.push_back(f.within_tolerance);
+    if (f.status == SolveStatus::Optimal && f.within_tolerance) continue;
+    py::list rows;
+    for (const ResidualRow& r : f.diagnostics.largest_residuals) rows.append(py::make_tuple(r.label, r.residual));
+    py::dict d;
+    d["largest_residuals"] = rows;
+    d["muscles_at_lower"] = namesOf(f.diagnostics.muscles_at_lower, a.segment_names);
+    d["muscles_at_upper"] = namesOf(f.diagnostics.muscles_at_upper, a.segment_names);
+    d["violated_inequalities"] = f.diagnostics.violated_inequalities;
+    d["violated_coupling"] = namesOf(f.diagnostics.violated_coupling, a.segment_names);
+    d["active_reserves"] = namesOf(f.diagnostics.active_reserves, a.reserve_names);
+    d["from_fallback"] = f.from_fallback;
+    failed[py::int_(t)] = d;
+  }
+  py::dict out;
+  out["frame_status"] = status;
+  out["frame_max_residual"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(residual.data(), a.frames()));
+  out["frame_max_reserve"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(reserve.data(), a.frames()));
+  out["frame_within_tolerance"] = within;
+  out["frame_diagnostics"] = failed;
+  py::list solves;
+  for (const SolveReport& r : a.solution.solves) {
+    py::dict d;
+    d["status"] = toString(r.status);
+    d["ipopt_message"] = r.message;
+    d["first_frame"] = r.first_frame;
+    d["frame_count"] = r.frame_count;
+    d["iterations"] = r.iterations;
+    d["objective"] = r.objective;
+    d["seconds"] = r.seconds;
+    d["cpu_seconds"] = r.cpu_seconds;
+    d["variables"] = r.variables;
+    d["retried_without_mehrotra"] = r.retried_without_mehrotra;
+    solves.append(d);
+  }
+  out["solves"] = solves;
   return out;
 }
 
@@ -87,9 +143,16 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
   d["forces_active"] = byFrame(a.forces.active_tendon);
   d["forces_passive"] = byFrame(a.forces.passive_tendon);
   d["reserves"] = byFrame(a.reserves);
-  d["reactions_N"] = reactionArray(a, false);
-  d["reactions_BW"] = reactionArray(a, true);
+  d["reactions_N"] = wrenchArray(a.reaction_force_N, a.reaction_moment_Nm, 1.0, true);
+  d["reactions_BW"] = wrenchArray(a.reaction_force_N, a.reaction_moment_Nm, 100.0 / a.body_weight_N, false);
+  d["reactions_body_frame"] = wrenchArray(a.reaction_force_B_N, a.reaction_moment_B_Nm, 1.0, true);
+  d["muscle_lengths"] = byFrame(a.musculotendon_length_m);
+  d["muscle_velocities"] = byFrame(a.musculotendon_velocity_m_s);
+  Eigen::MatrixXd work(static_cast<Eigen::Index>(a.work.size()), 3);
+  for (std::size_t i = 0; i < a.work.size(); ++i) work.row(static_cast<Eigen::Index>(i)) << a.work[i].positive, a.work[i].negative, a.work[i].net;
+  d["muscle_work_J"] = work;
   d["failed_frames"] = a.failed_frames;
+  d.attr("update")(frameDiagnostics(a));
   d["summary_json"] = analysisSummary(a).dump();
   return d;
 }

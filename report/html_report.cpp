@@ -14,6 +14,7 @@
 #include "report/interval_chart.hpp"
 #include "report/result_tables.hpp"
 #include "report/svg_plot.hpp"
+#include "report/work_chart.hpp"
 
 namespace girdle::report {
 
@@ -281,6 +282,23 @@ std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) 
   return h + "</div></section>\n";
 }
 
+std::string workSection(const nlohmann::json& summary) {
+  const nlohmann::json& w = summary.value("muscle_work_J", nlohmann::json::object());
+  std::string h = "<section id=\"work\"><h2>Muscle work</h2>\n";
+  if (!w.is_object() || w.empty())
+    return h + "<p class=\"note\">summary.json has no muscle_work_J (a solve of an older girdle).</p></section>\n";
+  std::vector<WorkRow> rows;
+  for (const auto& [segment, v] : w.items())
+    rows.push_back({segment, v.value("positive", 0.0), v.value("negative", 0.0), v.value("net", 0.0)});
+  // summary.json's objects are keyed alphabetically; the segments doing most work come first.
+  std::stable_sort(rows.begin(), rows.end(), [](const WorkRow& a, const WorkRow& b) {
+    return a.positive_J - a.negative_J > b.positive_J - b.negative_J;
+  });
+  return h + "<p class=\"note\">Work of each segment's musculotendon force on the skeleton, P = −F·dl/dt integrated "
+             "over the motion (trapezoidal, split where P changes sign); positive while the segment shortens under load. "
+             "Also in muscle_work.csv.</p>\n" + figure(workChart(rows)) + "</section>\n";
+}
+
 std::vector<std::pair<double, double>> intervals(const nlohmann::json& j) {
   std::vector<std::pair<double, double>> out;
   if (!j.is_array()) return out;
@@ -348,7 +366,8 @@ std::string buildReport(const fs::path& dir) {
     << "<h1>girdle solve report</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string())
     << "</code>; " << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. "
     << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#activations\">activations</a> · "
-    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#reactions\">joint reactions</a> · "
+    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#work\">muscle work</a> · "
+    << "<a href=\"#reactions\">joint reactions</a> · "
     << "<a href=\"#glenoid\">GH stability</a> · <a href=\"#scapulothoracic\">scapulothoracic contact</a> · "
     << "<a href=\"#reserves\">reserves</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
     << "</p>\n";
@@ -359,6 +378,7 @@ std::string buildReport(const fs::path& dir) {
   h << "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon force of each segment "
        "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
     << smallMultiples(force, summary, "force (N)", false) << "</section>\n";
+  h << workSection(summary);
   h << reactionsSection(rbw);
   h << glenoidSection(dir);
   h << scapulothoracicSection(rn);

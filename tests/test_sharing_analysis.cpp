@@ -55,6 +55,42 @@ TEST(SharingAnalysis, SizesReactionsAndSummary) {
               1e-12);
 }
 
+// Work–energy balance: joints, the rib-cage contact and the GH stability rows do no work, so
+// over a motion that starts and ends at rest the muscles' net work equals the rise of the
+// potential energy (reserves off, so nothing else acts). The trapezoidal rule at 100 Hz on a
+// minimum-jerk abduction is accurate to 1e-4 (measured: 2e-7).
+TEST(SharingAnalysis, MuscleWorkEqualsPotentialEnergyGained) {
+  const auto& s = shortAbduction();
+  motion::AbductionOptions o;
+  o.start_deg = 40.0;
+  o.end_deg = 60.0;
+  o.duration_s = 0.5;
+  o.rate_hz = 100.0;
+  const motion::Motion m = motion::generateAbduction(s.model.skeleton(), o);
+  AnalysisOptions ao;
+  ao.reserves = false;
+  ao.coupling = false;
+  const SharingAnalysis a = analyseSharing(s.model, m, ao);
+  ASSERT_TRUE(a.solution.success());
+  const Model& skel = s.model.skeleton();
+  double gained = 0.0;
+  for (int b = 0; b < skel.bodyCount(); ++b) {
+    const Vec3 rise = m.q.col(m.frames() - 1).segment<3>(kPositionCoordinatesPerBody * b) - m.q.col(0).segment<3>(kPositionCoordinatesPerBody * b);
+    gained -= skel.body(b).mass_kg * skel.gravity_G().dot(rise);
+  }
+  double net = 0.0, positive = 0.0, negative = 0.0;
+  for (const WorkSummary& w : a.work) {
+    EXPECT_GE(w.positive, 0.0);
+    EXPECT_LE(w.negative, 0.0);
+    EXPECT_NEAR(w.positive + w.negative, w.net, 1e-9);
+    net += w.net, positive += w.positive, negative += w.negative;
+  }
+  ASSERT_GT(gained, 1.0);  // J: the arm rises by centimetres
+  EXPECT_NEAR(net, gained, 1e-4 * gained) << "positive " << positive << " J, negative " << negative << " J";
+  const nlohmann::json j = analysisSummary(a);
+  EXPECT_NEAR(j["muscle_work_J"]["DLTa"]["net"].get<double>(), a.work[*s.model.findSegment("DLTa")].net, 1e-12);
+}
+
 TEST(SharingAnalysis, DisabledSegmentCarriesNoForce) {
   const auto& s = shortAbduction();
   AnalysisOptions o;

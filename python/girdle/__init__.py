@@ -51,8 +51,19 @@ class Results:
     reactions_N     (F, J, 6)     wrench of joint j on its child body, global axes:
                                   force (N) and moment about the joint point (N m), REACTION_COMPONENTS
     reactions_BW    (F, J, 3)     the force components in % body weight
+    reactions_body_frame (F, J, 6) the same wrenches in the axes of each joint's child body
+    muscle_lengths  (F, m)        musculotendon path length (m); muscle_velocities (m/s, lengthening +)
+    muscle_work_J   (m, 3)        positive, negative and net work of each segment over the motion (J)
     summary         dict          the keys of summary.json (status, objective, peaks, ...)
     failed_frames   list of frame indices that are not optimal or not within tolerance
+    frame_status    list (F,)     solver status of each frame ("optimal", ...)
+    frame_max_residual (F,)       largest equation residual per frame (N or N m)
+    frame_max_reserve  (F,)       largest |reserve| per frame
+    frame_within_tolerance (F,)   residuals, rows and bounds within tolerance
+    frame_diagnostics dict        for each failed frame: largest_residuals [(coordinate, value)],
+                                  muscles_at_lower/upper, violated_inequalities, violated_coupling,
+                                  active_reserves, from_fallback
+    solves          list of dict  one per Ipopt solve: status, ipopt_message, iterations, seconds, ...
     """
 
     def __init__(self, raw):

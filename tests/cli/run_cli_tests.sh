@@ -138,9 +138,20 @@ PY
 else
   fail "solve (default abduction) exited non-zero"
 fi
-for f in activations forces forces_active forces_passive reactions_N reactions_BW reactions_body_frame reserves; do
+for f in activations forces forces_active forces_passive muscle_lengths muscle_velocities reactions_N reactions_BW \
+         reactions_body_frame reserves; do
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
+python3 - "$tmp/solve/muscle_work.csv" "$tmp/solve/summary.json" <<'PY' || fail "muscle_work.csv"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+work = json.load(open(sys.argv[2]))["muscle_work_J"]
+assert len(rows) == 37 and rows[0].keys() == {"segment", "muscle", "positive_J", "negative_J", "net_J"}
+for r in rows:
+    p, n, net = float(r["positive_J"]), float(r["negative_J"]), float(r["net_J"])
+    assert p >= 0 >= n and abs(p + n - net) < 1e-8, r
+    assert abs(work[r["segment"]]["net"] - net) < 1e-8 * max(1, abs(net)), r
+PY
 cmp -s <(python3 -m json.tool "$tmp/solve/summary.json") <(python3 -m json.tool "$tmp/solve.json") || fail "summary.json differs from --json"
 # emg onoff on a synthesised recording with known bursts; emg compare against the solve above.
 python3 - "$tmp/emg.csv" <<'PY'
@@ -181,7 +192,7 @@ import re, sys
 html = open(sys.argv[1], encoding="utf-8").read()
 want_emg = sys.argv[2] == "emg"
 sections = dict(re.findall(r'<section id="([a-z]+)">(.*?)</section>', html, re.S))
-expected = {"summary": 0, "activations": 21, "forces": 21, "reactions": 7, "glenoid": 3, "scapulothoracic": 1, "reserves": 5}
+expected = {"summary": 0, "activations": 21, "forces": 21, "work": 1, "reactions": 7, "glenoid": 3, "scapulothoracic": 1, "reserves": 5}
 if want_emg: expected["emg"] = 1
 for name, n in expected.items():
     assert name in sections, "missing section " + name
@@ -198,6 +209,9 @@ for joint in ("SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"):
     assert f">{joint} reaction<" in html, joint
 assert "activation (–)" in html and "force (N)" in html and "|force| (% body weight)" in html
 assert "Deltoid (3 segments)" in html, "plots grouped by muscle"
+work = sections["work"]
+assert work.count(" J</text>") == 37, "one net-work label per segment"
+assert ">DLTa</text>" in work and 'fill="#0072B2"' in work, "positive work bars"
 PY
 }
 [ -s "$tmp/solve/report.html" ] || fail "solve did not write report.html"

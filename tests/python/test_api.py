@@ -11,7 +11,7 @@ SUMMARY_KEYS = {"status", "success", "mode", "objective_kind", "frames", "variab
                 "inequality_constraints", "objective", "iterations", "max_equation_residual",
                 "min_gh_stability_margin", "max_gh_utilisation", "min_st_compression_N", "solve_seconds",
                 "total_seconds", "body_weight_N", "reserves_max", "peak_muscle_force_N", "peak_reaction_BW",
-                "disabled_segments", "segment_muscle"}
+                "disabled_segments", "segment_muscle", "muscle_work_J"}
 
 
 def test_model_names(model):
@@ -46,6 +46,45 @@ def test_shapes_and_names(default_results):
     np.testing.assert_allclose(r.reactions_BW[:, gh, :], r.reactions_N[:, gh, :3] / bw * 100, rtol=1e-12)
     assert r.joint_force_BW("GH").max() == pytest.approx(r.summary["peak_reaction_BW"]["GH"], rel=1e-12)
     assert r.failed_frames == []
+
+
+def test_lengths_work_body_frame_and_diagnostics(default_results):
+    r = default_results
+    F, m, J = 141, 37, len(r.joint_names)
+    assert r.muscle_lengths.shape == (F, m) and r.muscle_velocities.shape == (F, m)
+    assert np.all(r.muscle_lengths > 0.01)
+    # v = dl/dt: the trapezoidal integral of the velocity is the length change, to O(h²).
+    dl = np.trapz(r.muscle_velocities, r.time, axis=0)
+    np.testing.assert_allclose(dl, r.muscle_lengths[-1] - r.muscle_lengths[0], atol=2e-4)
+    assert r.muscle_work_J.shape == (m, 3)
+    np.testing.assert_allclose(r.muscle_work_J[:, 0] + r.muscle_work_J[:, 1], r.muscle_work_J[:, 2], atol=1e-9)
+    dlta = r.segment("DLTa")
+    assert r.muscle_work_J[dlta, 2] == pytest.approx(r.summary["muscle_work_J"]["DLTa"]["net"], rel=1e-12)
+    # Body-frame wrenches are the global ones rotated: same magnitudes.
+    assert r.reactions_body_frame.shape == (F, J, 6)
+    np.testing.assert_allclose(np.linalg.norm(r.reactions_body_frame[:, :, :3], axis=2),
+                               np.linalg.norm(r.reactions_N[:, :, :3], axis=2), rtol=1e-10, atol=1e-9)
+    assert r.frame_status == ["optimal"] * F and all(r.frame_within_tolerance)
+    assert r.frame_max_residual.shape == (F,) and r.frame_max_residual.max() < 1e-6
+    assert r.frame_max_reserve.max() == pytest.approx(r.summary["reserves_max"], rel=1e-9)
+    assert r.frame_diagnostics == {}
+    assert len(r.solves) == 1 and r.solves[0]["status"] == "optimal" and r.solves[0]["iterations"] > 0
+
+
+def test_failed_frames_come_with_diagnostics(model):
+    # Without the deltoid, the supraspinatus and reserves nothing holds the arm up at 90°.
+    arm_up = girdle.abduction(model, start_deg=85, end_deg=90, duration_s=0.2, rate_hz=10)
+    lifters = [s for s in model.segment_names if s.startswith(("DLT", "SUPR", "INFS", "CRCB", "PMJ", "BIC", "TRI"))]
+    r = girdle.solve(model, arm_up, reserves=False, disabled_segments=lifters)
+    assert not r.success and r.failed_frames
+    for t in r.failed_frames:
+        assert r.frame_status[t] != "optimal" or not r.frame_within_tolerance[t]
+        d = r.frame_diagnostics[t]
+        assert d["largest_residuals"], d
+        label, value = d["largest_residuals"][0]
+        assert isinstance(label, str) and label and abs(value) > 1e-6
+        assert set(d) == {"largest_residuals", "muscles_at_lower", "muscles_at_upper", "violated_inequalities",
+                          "violated_coupling", "active_reserves", "from_fallback"}
 
 
 def test_summary_keys(default_results):
