@@ -2,7 +2,6 @@
 // activations against it (emg/emg_onoff.hpp, emg/emg_compare.hpp).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "emg/emg_compare.hpp"
 #include "emg/emg_onoff.hpp"
 #include "emg/emg_table.hpp"
+#include "io/output_file.hpp"
 #include "io/storage.hpp"
 
 namespace girdle::cli {
@@ -54,13 +54,13 @@ nlohmann::json intervalsJson(const std::vector<emg::Interval>& v) {
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 int runOnOff(EmgOptions& o) {
+  if (!o.out.empty()) requireWritableFolder(o.out);
   const emg::EmgTable t = emg::readEmgTable(o.file);
   const std::vector<emg::ChannelOnOff> channels = detectAll(t, o);
   nlohmann::json j = nlohmann::json::object();
   for (const auto& c : channels) j[c.channel] = intervalsJson(c.intervals);
   if (!o.out.empty()) {
     const std::filesystem::path dir(o.out);
-    std::filesystem::create_directories(dir);
     Table env;
     env.labels.push_back("time");
     env.data.resize(t.time.size(), static_cast<Eigen::Index>(channels.size()) + 1);
@@ -75,7 +75,7 @@ int runOnOff(EmgOptions& o) {
                                      {"threshold", channels[c].threshold}};
     }
     writeStorage((dir / "envelopes.sto").string(), env, "envelopes");
-    std::ofstream(dir / "onoff.json") << detail.dump(2) << "\n";
+    writeFileAtomically(dir / "onoff.json", detail.dump(2) + "\n");
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -104,7 +104,7 @@ int runCompare(EmgOptions& o) {
                     {"mae", number(r.mae)},           {"emg_intervals", intervalsJson(c.intervals)},
                     {"model_intervals", intervalsJson(r.model_intervals)}};
   }
-  std::ofstream(std::filesystem::path(o.results) / "emg_compare.json") << j.dump(2) << "\n";
+  writeFileAtomically(std::filesystem::path(o.results) / "emg_compare.json", j.dump(2) + "\n");
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {

@@ -10,13 +10,14 @@
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, and the
 // issues (input problems with their frame and column).
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
 #include "motion/consistent_kinematics.hpp"
@@ -38,7 +39,7 @@ struct Common {
 
 void addCommon(CLI::App* app, Common& c) {
   app->add_option("--model", c.model, "model file or built-in model name (default quental2012)");
-  app->add_option("--out", c.out, "write the motion to this .sto file");
+  app->add_option("--out", c.out, "write the motion to this .sto file")->check(writableFile());
   app->add_option("--max-issues", c.max_issues, "print at most this many issues (default 20)");
 }
 
@@ -131,8 +132,7 @@ struct MarkersCli {
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
-  std::ofstream out(path);
-  if (!out) throw MotionError(path + ": cannot open for writing");
+  std::ostringstream out;
   out << "time,status,rms_mm,worst_mm,worst_marker";
   for (const auto& n : r.markers) out << "," << n << "_mm";
   out << "\n" << std::setprecision(10);
@@ -143,6 +143,7 @@ void writeResiduals(const std::string& path, const Motion& m, const MarkerResidu
     for (Eigen::Index i = 0; i < r.error_mm.rows(); ++i) out << "," << r.error_mm(i, k);
     out << "\n";
   }
+  writeFileAtomically(path, out.str());
 }
 
 }  // namespace
@@ -221,7 +222,8 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--csv-units", mk->csv_units, "units of CSV coordinates: m (default), cm or mm");
   mar->add_option("--weight", mk->weights, "marker weight NAME=W (repeatable; default 1)");
   mar->add_flag("--no-thorax", mk->no_thorax, "do not build the thorax frame from IJ, PX, C7, T8");
-  mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file");
+  mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
+      ->check(writableFile());
   registerAction(mar, [mk] {
     const Model model = loadModel(mk->c.model);
     MarkerReadOptions ro;

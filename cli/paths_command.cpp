@@ -16,7 +16,6 @@
 // status between consecutive frames.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -25,6 +24,7 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/path_motion.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
@@ -126,8 +126,7 @@ int runPaths(const PathsOptions& o) {
   }
   if (o.format != "sto") {
     const std::string csv = base.string() + ".csv";
-    std::ofstream f(csv);
-    if (!f) throw std::runtime_error(csv + ": cannot open for writing");
+    std::ostringstream f;
     f << "time,frame_status";
     for (const MuscleSegment& s : mm.segments())
       f << "," << s.name << "_length_m," << s.name << "_velocity_m_per_s," << s.name << "_norm_fibre_length," << s.name
@@ -146,6 +145,7 @@ int runPaths(const PathsOptions& o) {
       }
       f << "\n";
     }
+    writeFileAtomically(csv, f.str());
     written.push_back(csv);
   }
 
@@ -183,8 +183,10 @@ void addPathsCommand(CLI::App& app) {
       "paths", "muscle-tendon length, normalised fibre length and wrap status of every segment at every frame");
   cmd->add_option("--model", o->model, "model file or built-in model name (default quental2012)");
   cmd->add_option("--motion", o->motion, "abduction (default), sweep (built-in humeral elevation), or a motion file");
-  cmd->add_option("--out", o->out, "output file; written as FILE.sto and FILE.csv (extension replaced)")->required();
-  cmd->add_option("--format", o->format, "both (default), sto or csv");
+  cmd->add_option("--out", o->out, "output file; written as FILE.sto and FILE.csv (extension replaced)")
+      ->required()
+      ->check(writableFile());
+  cmd->add_option("--format", o->format, "both (default), sto or csv")->check(CLI::IsMember({"both", "sto", "csv"}));
   cmd->add_option("--max-changes", o->max_changes, "print at most this many status changes (default 40)");
   registerAction(cmd, [o] { return runPaths(*o); });
 }

@@ -10,14 +10,15 @@
 // has no time stamp, so rerunning on an unchanged model reproduces it byte for byte.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/path_motion.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
@@ -89,12 +90,7 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
   }
   if (used == 0) throw std::runtime_error("the motion has no assembled frame");
 
-  std::ofstream file;
-  if (!o.out.empty()) {
-    file.open(o.out);
-    if (!file) throw std::runtime_error(o.out + ": cannot open for writing");
-  }
-  std::ostream& out = o.out.empty() ? std::cout : file;
+  std::ostringstream out;
   out << "# girdle model reference-lengths: muscle path lengths of model " << model.name()
       << " (C++ path engine, geometry/path_evaluation.hpp)\n"
       << "# reference = the model's reference pose; motion = " << m.description << "; " << used << " of " << m.frames()
@@ -108,7 +104,12 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
         << number(reference[u].length) << "," << obstacleStatusText(reference[u]) << "," << number(lo[u]) << ","
         << number(hi[u]) << "," << used << "\n";
   }
-  if (!o.out.empty()) std::cout << "wrote " << o.out << ": " << n << " segments, " << used << " frames\n";
+  if (o.out.empty()) {
+    std::cout << out.str();
+  } else {
+    writeFileAtomically(o.out, out.str());
+    std::cout << "wrote " << o.out << ": " << n << " segments, " << used << " frames\n";
+  }
   return 0;
 }
 
@@ -120,7 +121,7 @@ void addReferenceLengthsCommand(CLI::App& app) {
   CLI::App* cmd = model->add_subcommand(
       "reference-lengths", "muscle path lengths at the reference pose and their range over a motion (CSV)");
   cmd->add_option("MODEL", o->model, "model file, or a built-in model name (default quental2012)");
-  cmd->add_option("--out", o->out, "write the CSV here (default: standard output)");
+  cmd->add_option("--out", o->out, "write the CSV here (default: standard output)")->check(writableFile());
   cmd->add_option("--motion", o->motion, "abduction (default), sweep, or a motion file");
   registerAction(cmd, [o] { return runReferenceLengths(*o); });
 }

@@ -3,16 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/progress_reporter.hpp"
 #include "io/builtin_models.hpp"
+#include "io/output_file.hpp"
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
 #include "motion/motion_file.hpp"
@@ -43,9 +45,8 @@ struct SolveOptions {
   std::string progress = "auto";
 };
 
-void writeCsv(const std::string& path, const Table& t) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+std::string csvText(const Table& t) {
+  std::ostringstream f;
   f << std::setprecision(10);
   for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.labels[c];
   f << "\n";
@@ -53,15 +54,10 @@ void writeCsv(const std::string& path, const Table& t) {
     for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.data(r, c);
     f << "\n";
   }
+  return f.str();
 }
 
-/// Moves a finished file into place: results are written under a temporary name first, so a
-/// file with a result's name is always complete (an interrupted run leaves only *.partial).
-void publish(const std::filesystem::path& partial, const std::filesystem::path& final_path) {
-  std::filesystem::rename(partial, final_path);
-}
-
-/// Writes `name`.sto and `name`.csv in `dir`.
+/// Writes `name`.sto and `name`.csv in `dir` (each under *.partial first, io/output_file.hpp).
 void writeTable(const std::filesystem::path& dir, const std::string& name, const Eigen::VectorXd& time,
                 const std::vector<std::string>& labels, const Eigen::MatrixXd& columns_by_frame) {
   Table t;
@@ -70,17 +66,19 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
   t.data.resize(time.size(), static_cast<Eigen::Index>(labels.size()) + 1);
   t.data.col(0) = time;
   t.data.rightCols(static_cast<Eigen::Index>(labels.size())) = columns_by_frame.transpose();
-  for (const char* ext : {".sto", ".csv"}) {
-    const std::filesystem::path final_path = dir / (name + ext), partial = dir / (name + ext + std::string(".partial"));
-    if (std::string(ext) == ".sto") writeStorage(partial.string(), t, name);
-    else writeCsv(partial.string(), t);
-    publish(partial, final_path);
-  }
+  writeStorage((dir / (name + ".sto")).string(), t, name);
+  writeFileAtomically(dir / (name + ".csv"), csvText(t));
 }
 
 int runSolve(const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  // Everything that can be checked is checked before the motion is made and the NLP solved.
+  const std::filesystem::path dir(o.out);
+  requireWritableFolder(dir);
   const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
+  for (const std::string& name : o.disable)
+    if (!model.findSegment(name))
+      throw std::invalid_argument("--disable: model " + model.name() + ": no muscle segment named '" + name + "' to disable");
   const Model& skel = model.skeleton();
   const motion::Motion mot = o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
                                                    : motion::readMotion(o.motion, skel);
@@ -94,13 +92,6 @@ int runSolve(const SolveOptions& o) {
   aopt.passive = !o.no_passive;
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
-  // The output folder is checked before the solve, not after it.
-  const std::filesystem::path dir(o.out);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::ofstream(dir / ".write_test"))
-    throw std::runtime_error("cannot write to the output folder " + dir.string() + (ec ? ": " + ec.message() : ""));
-  std::filesystem::remove(dir / ".write_test", ec);
   if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
   auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
   aopt.progress = reporter->callback();
@@ -129,14 +120,13 @@ int runSolve(const SolveOptions& o) {
   writeTable(dir, "muscle_lengths", mot.time, names, a.musculotendon_length_m);
   writeTable(dir, "muscle_velocities", mot.time, names, a.musculotendon_velocity_m_s);
   {
-    std::ofstream f(dir / "muscle_work.csv.partial");
+    std::ostringstream f;
     f << std::setprecision(10) << "segment,muscle,positive_J,negative_J,net_J\n";
     for (std::size_t i = 0; i < a.work.size(); ++i)
       f << names[i] << ',' << a.segment_muscles[i] << ',' << a.work[i].positive << ',' << a.work[i].negative << ','
         << a.work[i].net << "\n";
-    if (!f) throw std::runtime_error("cannot write " + (dir / "muscle_work.csv").string());
+    writeFileAtomically(dir / "muscle_work.csv", f.str());
   }
-  publish(dir / "muscle_work.csv.partial", dir / "muscle_work.csv");
   if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
@@ -175,8 +165,7 @@ int runSolve(const SolveOptions& o) {
       t.data.resize(mot.frames(), 9);
       t.data.col(0) = mot.time;
       t.data.rightCols(8) = g.transpose();
-      writeCsv((dir / "gh_stability.csv.partial").string(), t);
-      publish(dir / "gh_stability.csv.partial", dir / "gh_stability.csv");
+      writeFileAtomically(dir / "gh_stability.csv", csvText(t));
       std::cerr << "girdle solve: note: some frames have no GH compression; gh_stability.csv has nan/inf there "
                    "and gh_stability.sto is not written\n";
     }
@@ -185,12 +174,7 @@ int runSolve(const SolveOptions& o) {
   nlohmann::json j = analysisSummary(a);
   // The CLI's total includes loading the model and making the motion.
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  {
-    std::ofstream f(dir / "summary.json.partial");
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  }
-  publish(dir / "summary.json.partial", dir / "summary.json");
+  writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
   // The report is a view of the files just written; failing to write it does not undo the
   // solve, so it is a warning on stderr and the solve's exit code stands.
   std::string report_path;
@@ -259,20 +243,25 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--model", o->model, "model file or built-in model (default quental2012)");
   solve->add_option("--motion", o->motion, "'abduction' (built-in) or a motion file from `girdle motion`");
   solve->add_option("--out", o->out, "output folder (default results/abduction)");
-  solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame");
-  solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax");
+  solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame")
+      ->check(CLI::IsMember({"global", "per-frame"}));
+  solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax")
+      ->check(CLI::IsMember({"energy", "activation2", "stress2", "minmax"}));
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");
-  solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e6)");
+  solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e6)")
+      ->check(positiveNumber());
   solve->add_flag("--no-passive", o->no_passive, "leave out the passive muscle force (as OpenSim's static optimisation)");
-  solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)");
+  solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)")
+      ->check(positiveNumber());
   solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
       ->delimiter(',');
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");
-  solve->add_option("--progress", o->progress, "auto (a line on a terminal, default), jsonl (JSON lines on stderr) or none");
+  solve->add_option("--progress", o->progress, "auto (a line on a terminal, default), jsonl (JSON lines on stderr) or none")
+      ->check(CLI::IsMember({"auto", "jsonl", "none"}));
   registerAction(solve, [o] { return runSolve(*o); });
 }
 

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "io/output_file.hpp"
+
 namespace girdle {
 
 namespace {
@@ -385,12 +387,7 @@ std::string formatStorage(const Table& table, const std::string& name) {
 }
 
 void writeStorage(const std::string& path, const Table& table, const std::string& name) {
-  const std::string text = formatStorage(table, name);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw StorageError(path, 0, 0, "", "cannot open the file for writing");
-  out << text;
-  out.flush();
-  if (!out) throw StorageError(path, 0, 0, "", "write error");
+  writeFileAtomically(path, formatStorage(table, name));
 }
 
 }  // namespace girdle

@@ -109,7 +109,8 @@ Table readStorageString(const std::string& text, const std::string& source_name,
 /// The text writeStorage writes. `name` is the first header line (non-empty, one line).
 /// Throws StorageError if the table is malformed (label count, labels, non-finite values).
 std::string formatStorage(const Table& table, const std::string& name);
-/// Writes `table` to `path` in the 4.x Storage style described above.
+/// Writes `table` to `path` in the 4.x Storage style described above, via `path`.partial
+/// renamed when complete (io/output_file.hpp); OutputError if it cannot.
 void writeStorage(const std::string& path, const Table& table, const std::string& name);
 
 }  // namespace girdle

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "io/output_file.hpp"
 #include "io/storage.hpp"
 
 using namespace girdle;
@@ -337,5 +338,5 @@ TEST(Storage, WriterRejectsWhatCannotBeReadBack) {
     EXPECT_EQ(e.dataRow(), 2);
     EXPECT_EQ(e.column(), "a");
   }
-  EXPECT_THROW(writeStorage("/nonexistent-dir/x.sto", t, "x"), StorageError);
+  EXPECT_THROW(writeStorage("/nonexistent-dir/x.sto", t, "x"), OutputError);
 }

@@ -285,4 +285,51 @@ awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' O
 "$girdle" solve --motion "$tmp/nan.sto" --out "$tmp/nan" 2>"$tmp/err.txt" && fail "solve: a NaN motion should fail"
 grep -q "line [0-9]* (data row 5)" "$tmp/err.txt" || fail "solve: the NaN error should name the line and row: $(cat "$tmp/err.txt")"
 
+# Bad arguments, every command: a non-zero exit, one line that names the culprit, at once (no
+# solve or motion is computed first), and no result file left behind. A regular file stands
+# in for an unwritable folder (root may write anywhere else).
+touch "$tmp/a_file"
+bad_args() {  # EXPECTED_TEXT CMD...
+  local want=$1 start out rc
+  shift
+  start=$(date +%s.%N)
+  out=$("$girdle" "$@" 2>&1 >/dev/null)
+  rc=$?
+  [ "$rc" -ne 0 ] || { fail "girdle $*: exit code 0"; return; }
+  grep -q -- "$want" <<<"$out" || fail "girdle $*: message '$out' lacks '$want'"
+  [ "$(head -1 <<<"$out" | wc -c)" -le 300 ] || fail "girdle $*: the first line is too long: $out"
+  python3 -c "import sys; sys.exit(float(sys.argv[2]) - float(sys.argv[1]) > 3)" "$start" "$(date +%s.%N)" ||
+    fail "girdle $*: took more than 3 s to refuse"
+}
+bad_args "cannot open the file (nope.yaml)" solve --model nope.yaml --out "$tmp/bad1"
+bad_args "nope.sto: cannot open the file" solve --motion nope.sto --out "$tmp/bad1"
+bad_args "fast not in" solve --mode fast --out "$tmp/bad1"
+bad_args "--objective: fast not in" solve --objective fast --out "$tmp/bad1"
+bad_args "must be a positive number, got '-1'" solve --reserve-weight -1 --out "$tmp/bad1"
+bad_args "must be a positive number, got 'abc'" solve --body-mass-kg abc --out "$tmp/bad1"
+bad_args "loud not in" solve --progress loud --out "$tmp/bad1"
+bad_args "no muscle segment named 'NOPE'" solve --disable NOPE --out "$tmp/bad1"
+bad_args "cannot write to the output folder $tmp/a_file/sub" solve --out "$tmp/a_file/sub"
+bad_args "not expected: --bogus" solve --bogus
+bad_args "no folder $tmp/a_file (it is a file)" motion abduction --out "$tmp/a_file/m.sto"
+bad_args "no folder $tmp/missing" motion abduction --out "$tmp/missing/m.sto"
+bad_args "it is a folder" motion shrug --out "$tmp"
+bad_args "must stay within 1° to 179°" motion abduction --start-deg 500 --out "$tmp/bad.sto"
+bad_args "nope.mot: cannot open the file" motion angles nope.mot --out "$tmp/bad.sto"
+bad_args "nope.sto: cannot open the file" motion check nope.sto
+bad_args "xml not in" paths --motion abduction --out "$tmp/bad_paths.sto" --format xml
+bad_args "no folder $tmp/a_file" paths --motion abduction --out "$tmp/a_file/p.sto"
+bad_args "no folder $tmp/a_file" model reference-lengths quental2012 --out "$tmp/a_file/r.csv"
+bad_args "cannot open the file (nope.yaml)" model check nope.yaml
+bad_args "no such folder" report "$tmp/missing"
+bad_args "no summary.json" report "$tmp"
+bad_args "nope.csv: cannot open the file" emg onoff nope.csv --out "$tmp/bad_emg"
+bad_args "cannot write to the output folder $tmp/a_file/e" emg onoff "$tmp/emg.csv" --out "$tmp/a_file/e"
+bad_args "activations.csv: cannot open the file" emg compare "$tmp/missing" "$tmp/emg.csv" --map "$tmp/map.txt"
+bad_args "A subcommand is required" motion
+for f in bad1/activations.csv bad.sto bad_paths.sto bad_paths.csv bad_emg/onoff.json; do
+  [ -e "$tmp/$f" ] && fail "a refused command left $f behind"
+done
+ls -a "$tmp" "$tmp"/* 2>/dev/null | grep -q "\.partial$" && fail "a *.partial file was left behind"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }
