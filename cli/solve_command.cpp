@@ -8,14 +8,18 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/progress_reporter.hpp"
 #include "io/builtin_models.hpp"
+#include "io/opensim_setup.hpp"
+#include "io/osim_reader.hpp"
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
 #include "motion/motion_file.hpp"
+#include "motion/opensim_motion.hpp"
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
 #include "report/html_report.hpp"
@@ -41,7 +45,32 @@ struct SolveOptions {
   bool quiet = false;
   bool no_report = false;
   std::string progress = "auto";
+  std::string opensim_setup;
+  double lowpass_hz = -1.0;
+  std::vector<double> time_range;
+  bool model_given = false, motion_given = false, objective_given = false, lowpass_given = false;
 };
+
+bool isOsimModel(const std::string& model) { return std::filesystem::path(model).extension() == ".osim"; }
+
+/// An .osim model's motion: the OpenSim coordinates file prepared as OpenSim's tools do.
+motion::Motion openSimMotion(const SolveOptions& o, const std::optional<OpenSimSetup>& setup) {
+  if (o.motion == "abduction")
+    throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto), e.g. "
+                                "the inverse-kinematics result");
+  motion::OpenSimMotionOptions mo;
+  if (setup) {
+    mo.lowpass_hz = setup->lowpass_hz;
+    mo.initial_time = setup->initial_time;
+    mo.final_time = setup->final_time;
+  }
+  if (o.lowpass_given) mo.lowpass_hz = o.lowpass_hz;
+  if (!o.time_range.empty()) {
+    mo.initial_time = o.time_range[0];
+    mo.final_time = o.time_range[1];
+  }
+  return motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), mo, o.motion);
+}
 
 void writeCsv(const std::string& path, const Table& t) {
   std::ofstream f(path);
@@ -78,20 +107,47 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
   }
 }
 
-int runSolve(const SolveOptions& o) {
+int runSolve(const SolveOptions& given) {
   const auto start = std::chrono::steady_clock::now();
+  SolveOptions o = given;
+  std::optional<OpenSimSetup> setup;
+  if (!o.opensim_setup.empty()) {
+    setup = readOpenSimSetup(o.opensim_setup);
+    if (!o.model_given && !setup->model_file.empty()) o.model = setup->model_file;
+    if (!o.motion_given && !setup->coordinates_file.empty()) o.motion = setup->coordinates_file;
+    if (!isOsimModel(o.model))
+      throw std::invalid_argument("--opensim-setup needs an OpenSim model (.osim); the model is " + o.model);
+  }
+  if (!isOsimModel(o.model) && (o.lowpass_given || !o.time_range.empty()))
+    throw std::invalid_argument("--lowpass-hz and --time-range apply to an OpenSim model's coordinates file only");
+  if (!o.time_range.empty() && !(o.time_range[0] <= o.time_range[1]))
+    throw std::invalid_argument("--time-range: the first time must not exceed the second");
+  const bool osim = isOsimModel(o.model);
   const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
   const Model& skel = model.skeleton();
-  const motion::Motion mot = o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
-                                                   : motion::readMotion(o.motion, skel);
+  const motion::Motion mot = osim ? openSimMotion(o, setup)
+                             : o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
+                                                       : motion::readMotion(o.motion, skel);
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
   aopt.objective = parseObjectiveKind(o.objective);
+  if (setup && setup->static_optimization && !o.objective_given) {
+    aopt.objective = ObjectiveKind::ActivationPower;
+    aopt.objective_exponent = setup->activation_exponent;
+  }
   aopt.coupling = !o.no_coupling;
   aopt.stability = !o.no_stability;
   aopt.reserves = !o.no_reserves;
   aopt.reserve_weight = o.reserve_weight;
   aopt.passive = !o.no_passive;
+  if (osim) {
+    // OpenSim's static optimisation: frames independent, no stability rows (there is no GH
+    // joint), no reserves (the model's force set only), the passive fibre force left out.
+    aopt.coupling = aopt.stability = aopt.reserves = aopt.passive = false;
+    if (!o.quiet && !o.json)
+      std::cerr << "OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, reserves or "
+                   "passive force)\n";
+  }
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
   // The output folder is checked before the solve, not after it.
@@ -245,11 +301,24 @@ int runSolve(const SolveOptions& o) {
 void addSolveCommands(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
   CLI::App* solve = app.add_subcommand("solve", "muscle forces, activations and joint reactions along a motion");
-  solve->add_option("--model", o->model, "model file or built-in model (default quental2012)");
-  solve->add_option("--motion", o->motion, "'abduction' (built-in) or a motion file from `girdle motion`");
+  solve->add_option("--model", o->model, "model file or built-in model (default quental2012)")
+      ->each([o](const std::string&) { o->model_given = true; });
+  solve->add_option("--motion", o->motion,
+                    "'abduction' (built-in) or a motion file from `girdle motion`; with an .osim model, an OpenSim "
+                    "coordinates file (.mot/.sto)")
+      ->each([o](const std::string&) { o->motion_given = true; });
   solve->add_option("--out", o->out, "output folder (default results/abduction)");
   solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame");
-  solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax");
+  solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax")
+      ->each([o](const std::string&) { o->objective_given = true; });
+  solve->add_option("--opensim-setup", o->opensim_setup,
+                    "an OpenSim AnalyzeTool (StaticOptimization) or InverseDynamicsTool setup XML: model, coordinates, "
+                    "time range, low-pass cut-off and activation exponent (explicit options win)");
+  solve->add_option("--lowpass-hz", o->lowpass_hz,
+                    ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none, the default)")
+      ->each([o](const std::string&) { o->lowpass_given = true; });
+  solve->add_option("--time-range", o->time_range, ".osim models: first and last time (s), OpenSim's frame rule")
+      ->expected(2);
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");

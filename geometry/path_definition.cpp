@@ -91,10 +91,32 @@ void validatePath(const PathDefinition& path, int body_count, double rotation_to
                             checkDiameter(s.diameter, "diameter");
                           }},
                path.elements[k]);
+    if (!path.opensim_wraps.empty() && !isFixed(k))
+      throw ModelError(name, "kind", "a path with OpenSim wrap objects can hold fixed points only");
     if (!isFixed(k) && (!isFixed(k - 1) || !isFixed(k + 1)))
       throw ModelError(name, "position in path",
                        "an obstacle must have a fixed point (origin, via point or insertion) just before and just "
                        "after it");
+  }
+  const int points = static_cast<int>(n);
+  for (const OsimPathWrap& w : path.opensim_wraps) {
+    const OsimWrapObject& o = w.object;
+    const std::string name = "muscle path " + path.name + ", " + osimWrapTypeName(o.shape) + " " + o.name;
+    if (o.body < kGround || o.body >= body_count) throw ModelError(name, "body", "is not a body of the model");
+    if (!o.p_BO_B.allFinite()) throw ModelError(name, "translation", "must be finite");
+    const double err = (o.R_BO.transpose() * o.R_BO - Mat3::Identity()).cwiseAbs().maxCoeff();
+    if (!(err <= rotation_tolerance) || o.R_BO.determinant() <= 0.0)
+      throw ModelError(name, "xyz_body_rotation", "does not give a rotation");
+    const bool sized = o.shape == OsimWrapShape::kEllipsoid ? (o.radii.array() > 0.0).all() && o.radii.allFinite()
+                                                            : o.radius > 0.0 && std::isfinite(o.radius);
+    if (!sized) throw ModelError(name, "dimensions", "must be positive and finite");
+    if (o.shape == OsimWrapShape::kCylinder && !(o.length > 0.0 && std::isfinite(o.length)))
+      throw ModelError(name, "length", "must be positive and finite");
+    if (o.quadrant_axis < -1 || o.quadrant_axis > 2 || (o.quadrant_axis >= 0) != (o.quadrant_sign != 0))
+      throw ModelError(name, "quadrant", "is not a valid quadrant");
+    const int first = w.range_first < 0 ? 0 : w.range_first, last = w.range_last < 0 ? points - 1 : w.range_last;
+    if (first >= points || last >= points || first >= last)
+      throw ModelError(name, "range", "must name two different points of the path, first before last");
   }
 }
 

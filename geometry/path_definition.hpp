@@ -28,6 +28,7 @@
 #include <variant>
 #include <vector>
 
+#include "geometry/opensim_wrap.hpp"
 #include "multibody/body_frame.hpp"
 
 namespace girdle {
@@ -64,9 +65,22 @@ struct StubObstacle {
 
 using PathElement = std::variant<FixedPoint, SphereObstacle, CylinderObstacle, DoubleCylinderObstacle, StubObstacle>;
 
+/// An OpenSim PathWrap: a wrap object applied to the segments between two path points
+/// (geometry/opensim_wrap_path.hpp). Indices are 0-based into `elements`; −1 is the first
+/// (range_first) or last (range_last) point, as OpenSim's range "-1 -1".
+struct OsimPathWrap {
+  OsimWrapObject object;
+  int range_first = -1;
+  int range_last = -1;
+};
+
 struct PathDefinition {
   std::string name;                     // e.g. "DLTa"; used in error messages
   std::vector<PathElement> elements;
+  /// OpenSim wrap objects, in the file's PathWrapSet order. When present, every element
+  /// must be a FixedPoint and the path is evaluated by OpenSim's rules
+  /// (opensim_wrap_path.hpp) instead of the obstacle-set method.
+  std::vector<OsimPathWrap> opensim_wraps;
   /// Optional: one label per element (e.g. "element 3 (stub)" or a file line); when empty,
   /// messages say "element k (kind)", k 1-based in `elements`.
   std::vector<std::string> element_labels;

@@ -5,6 +5,7 @@
 
 #include "geometry/cylinder_wrap.hpp"
 #include "geometry/double_cylinder_wrap.hpp"
+#include "geometry/opensim_wrap_path.hpp"
 #include "geometry/overloaded.hpp"
 #include "geometry/sphere_wrap.hpp"
 #include "geometry/stub_wrap.hpp"
@@ -208,6 +209,7 @@ class Evaluator {
 }  // namespace
 
 PathState evaluatePath(const PathDefinition& path, const std::vector<BodyFrame>& frames) {
+  if (!path.opensim_wraps.empty()) return evaluateOsimPath(path, frames);
   return Evaluator(path, frames).run();
 }
 

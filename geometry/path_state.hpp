@@ -38,7 +38,12 @@ struct PathPoint {
   Vec3 p_GP_G = Vec3::Zero();
 };
 
-enum class ObstacleKind { kSphere, kCylinder, kDoubleCylinder, kStub };
+/// The obstacle-set kinds, then OpenSim's wrap objects (opensim_wrap_path.hpp). For an
+/// OpenSim wrap, ObstacleState::element and PathPoint::element index the definition's
+/// opensim_wraps; the status is kNoContact (no wrap), kWrapped, or kEndPointInside (an end
+/// point of every candidate segment lies inside the object: OpenSim leaves the path
+/// straight, and so does girdle).
+enum class ObstacleKind { kSphere, kCylinder, kDoubleCylinder, kStub, kWrapCylinder, kWrapSphere, kWrapEllipsoid };
 
 struct ObstacleState {
   int element = 0;

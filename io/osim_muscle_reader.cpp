@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace girdle {
@@ -59,6 +61,70 @@ class Reader {
 
 bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
 
+/// A wrap object of a body's WrapObjectSet, as read (or why it cannot be).
+struct WrapEntry {
+  OsimWrapObject object;
+  bool active = true;
+  std::string unsupported;  // non-empty: the element type girdle does not import
+  pugi::xml_node node;
+};
+
+// Every wrap object of the model by name: on bodies (3.x and 4.x) and on the 4.x Ground.
+std::map<std::string, WrapEntry> readWrapObjects(const Reader& r, const pugi::xml_node& model, const OsimModel& osim) {
+  std::map<std::string, WrapEntry> out;
+  auto readSet = [&](const pugi::xml_node& owner, const std::string& body_name) {
+    int body = kGround;
+    if (body_name != "ground") {
+      const auto found = osim.model.findBody(body_name);
+      if (!found) return;  // a body the skeleton reader rejected or skipped; it reports it
+      body = *found;
+    }
+    const Vec3 shift = body == kGround ? Vec3::Zero() : osim.mass_center.at(static_cast<std::size_t>(body));
+    for (const pugi::xml_node& w : owner.child("WrapObjectSet").child("objects").children()) {
+      if (w.type() != pugi::node_element) continue;
+      WrapEntry e;
+      e.node = w;
+      const std::string type = w.name(), name = w.attribute("name").value();
+      const std::string element = type + " " + name;
+      e.object.name = name;
+      e.object.body = body;
+      if (type == "WrapCylinder") e.object.shape = OsimWrapShape::kCylinder;
+      else if (type == "WrapSphere") e.object.shape = OsimWrapShape::kSphere;
+      else if (type == "WrapEllipsoid") e.object.shape = OsimWrapShape::kEllipsoid;
+      else {
+        e.unsupported = type;
+        out[name] = e;
+        continue;
+      }
+      if (w.child("active")) e.active = isTrue(w.child("active"));
+      const std::vector<double> rot = r.numbers(w, element, "xyz_body_rotation", 3, false);
+      const std::vector<double> tr = r.numbers(w, element, "translation", 3, false);
+      if (!rot.empty()) e.object.R_BO = osimBodyFixedXYZ(Vec3(rot[0], rot[1], rot[2]));
+      e.object.p_BO_B = (tr.empty() ? Vec3::Zero() : Vec3(tr[0], tr[1], tr[2])) - shift;
+      const std::string quadrant = w.child("quadrant") ? trim(w.child("quadrant").text().get()) : "all";
+      if (!parseOsimQuadrant(quadrant, e.object.quadrant_axis, e.object.quadrant_sign))
+        r.fail(w, element, "quadrant", "'" + quadrant + "' is not all, x, +x, -x, y, +y, -y, z, +z or -z");
+      if (e.object.shape == OsimWrapShape::kEllipsoid) {
+        const std::vector<double> d = r.numbers(w, element, "dimensions", 3, true);
+        e.object.radii = Vec3(d[0], d[1], d[2]);
+        if (!(e.object.radii.array() > 0.0).all()) r.fail(w, element, "dimensions", "must be positive");
+      } else {
+        e.object.radius = r.number(w, element, "radius", 0.0, true);
+        if (!(e.object.radius > 0.0)) r.fail(w, element, "radius", "must be positive");
+        if (e.object.shape == OsimWrapShape::kCylinder) {
+          e.object.length = r.number(w, element, "length", 1.0);  // OpenSim's default length is 1 m
+          if (!(e.object.length > 0.0)) r.fail(w, element, "length", "must be positive");
+        }
+      }
+      out[name] = e;
+    }
+  };
+  for (const pugi::xml_node& b : model.child("BodySet").child("objects").children("Body"))
+    readSet(b, b.attribute("name").value());
+  if (const pugi::xml_node g = model.child("Ground")) readSet(g, "ground");
+  return out;
+}
+
 }  // namespace
 
 std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
@@ -66,7 +132,10 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
   const Reader r(source_name, xml);
   pugi::xml_document doc;
   if (!doc.load_buffer(xml.data(), xml.size())) throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
-  const pugi::xml_node forces = doc.child("OpenSimDocument").child("Model").child("ForceSet").child("objects");
+  const pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
+  const pugi::xml_node forces = model.child("ForceSet").child("objects");
+  const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
+  std::set<std::string> approximated;
   std::vector<MuscleSegment> out;
   for (const pugi::xml_node& f : forces.children()) {
     if (f.type() != pugi::node_element) continue;
@@ -127,15 +196,46 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
       def.elements.push_back(FixedPoint{b, Vec3(loc[0], loc[1], loc[2]) - shift});
       def.element_labels.push_back("PathPoint " + std::string(pt.attribute("name").value()));
     }
+    const int n_points = static_cast<int>(def.elements.size());
     for (const pugi::xml_node& w : path.child("PathWrapSet").child("objects").children()) {
       if (w.type() != pugi::node_element) continue;
       const std::string wrap = trim(w.child("wrap_object").text().get());
-      if (!options.drop_wrap_objects)
-        r.fail(w, element, "PathWrapSet",
-               "wraps over '" + wrap + "'; girdle does not import OpenSim wrap objects (its obstacle sets behave "
-               "differently): model the wrapping in a girdle model file, or read with drop_wrap_objects to inspect "
-               "the path without it");
-      warnings.push_back(element + ": wrap object " + wrap + " dropped");
+      if (options.drop_wrap_objects) {
+        warnings.push_back(element + ": wrap object " + wrap + " dropped");
+        continue;
+      }
+      const auto found = wraps.find(wrap);
+      if (found == wraps.end())
+        r.fail(w, element, "PathWrap", "names wrap object '" + wrap + "', which no body's WrapObjectSet holds: fix the name");
+      const WrapEntry& e = found->second;
+      if (!e.unsupported.empty())
+        r.fail(e.node, e.unsupported + " " + wrap, "type",
+               "is not supported (used by " + element + "); girdle imports WrapCylinder, WrapSphere and WrapEllipsoid: "
+               "replace it by one of those, or read with drop_wrap_objects to inspect the path without it");
+      if (!e.active) {
+        warnings.push_back(element + ": wrap object " + wrap + " is not active and was not applied");
+        continue;
+      }
+      const std::string method = w.child("method") ? trim(w.child("method").text().get()) : "hybrid";
+      if (method != "hybrid" && method != "midpoint" && method != "axial")
+        r.fail(w, element, "PathWrap " + wrap + " method", "'" + method + "' is not hybrid, midpoint or axial");
+      if (e.object.shape == OsimWrapShape::kEllipsoid && method != "midpoint" && approximated.insert(wrap).second)
+        warnings.push_back(element + ": WrapEllipsoid " + wrap + " uses the '" + method +
+                           "' method; girdle places the wrapping plane by the midpoint rule (docs/osim-import.md)");
+      OsimPathWrap pw;
+      pw.object = e.object;
+      const std::vector<double> range = r.numbers(w, element, "range", 2, false);
+      if (!range.empty()) {
+        // 1-based path points; below 1 means the first (last) point.
+        auto index = [&](double v) { return v < 1.0 ? -1 : static_cast<int>(std::lround(v)) - 1; };
+        pw.range_first = index(range[0]);
+        pw.range_last = index(range[1]);
+        const int first = pw.range_first < 0 ? 0 : pw.range_first, last = pw.range_last < 0 ? n_points - 1 : pw.range_last;
+        if (first >= n_points || last >= n_points || first >= last)
+          r.fail(w, element, "PathWrap " + wrap + " range",
+                 "must name two points of the path's " + std::to_string(n_points) + ", the first before the last");
+      }
+      def.opensim_wraps.push_back(pw);
     }
     out.push_back({name, name, std::move(def), std::move(p)});
   }

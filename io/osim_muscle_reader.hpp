@@ -9,11 +9,18 @@
 // girdle's tendon is rigid, so FmaxTendonStrain is not used; PCSA and volume, which only
 // girdle's energy cost needs, come from F0 at the default specific tension.
 //
-// Rejected with a ModelError naming the muscle: other force types, ConditionalPathPoint and
-// MovingPathPoint, and wrap objects (PathWrapSet) — girdle's obstacle sets are not OpenSim's
-// wrap objects, so a path that wraps in OpenSim would silently be a different path. The
-// option drop_wrap_objects imports such paths without their wraps, and says so in the
-// warnings; it exists for inspection, not for comparisons with OpenSim.
+// Wrap objects: WrapCylinder, WrapSphere and WrapEllipsoid of the bodies' (and the 4.x
+// Ground's) WrapObjectSets, referenced by a path's PathWrapSet (wrap_object, range, method),
+// become the path's opensim_wraps, evaluated by OpenSim's rules
+// (geometry/opensim_wrap_path.hpp; semantics and approximations in docs/osim-import.md).
+// An inactive wrap object is skipped with a warning; an ellipsoid whose method is not
+// "midpoint" is approximated by the midpoint rule, with a warning.
+//
+// Rejected with a ModelError naming the element: other force types, ConditionalPathPoint
+// and MovingPathPoint, other wrap types (WrapTorus, WrapDoubleCylinderObst, ...), a
+// PathWrap naming no wrap object, and bad ranges, methods or quadrants. The option
+// drop_wrap_objects imports the paths without their wraps, and says so in the warnings; it
+// exists for inspection, not for comparisons with OpenSim.
 #pragma once
 
 #include <string>

@@ -98,12 +98,7 @@ bool boolOf(const Source& src, const pugi::xml_node& owner, const char* field) {
   src.fail(n, elementName(owner), field, "must be true or false, is '" + t + "'");
 }
 
-/// OpenSim's orientation: body-fixed X-Y-Z rotations (rad).
-Mat3 bodyFixedXYZ(const Vec3& a) {
-  return (Eigen::AngleAxisd(a[0], Vec3::UnitX()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
-          Eigen::AngleAxisd(a[2], Vec3::UnitZ()))
-      .toRotationMatrix();
-}
+Mat3 bodyFixedXYZ(const Vec3& a) { return osimBodyFixedXYZ(a); }
 
 /// The last component of an OpenSim path or socket ("/bodyset/r_humerus" → "r_humerus").
 std::string lastComponent(const std::string& path) {
@@ -512,6 +507,12 @@ OsimModel readOsimFile(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return readOsimString(s.str(), path);
+}
+
+Mat3 osimBodyFixedXYZ(const Vec3& a) {
+  return (Eigen::AngleAxisd(a[0], Vec3::UnitX()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
+          Eigen::AngleAxisd(a[2], Vec3::UnitZ()))
+      .toRotationMatrix();
 }
 
 }  // namespace girdle

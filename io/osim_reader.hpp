@@ -36,6 +36,8 @@ struct OsimModel {
 };
 
 OsimModel readOsimFile(const std::string& path);
+/// OpenSim's orientation angles (joints, wrap objects): body-fixed X-Y-Z rotations (rad).
+Mat3 osimBodyFixedXYZ(const Vec3& angles);
 OsimModel readOsimString(const std::string& xml, const std::string& source_name);
 
 }  // namespace girdle

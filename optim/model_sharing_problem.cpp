@@ -58,16 +58,23 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
     for (int r = 0; r < skel.constraint(k).rows(); ++r)
       p.multiplier_labels.push_back(skel.constraint(k).name() + "_" + std::to_string(r));
 
-  // Joint-stability geometry that does not change with the pose.
-  const int gh = requireConstraint(skel, options.glenohumeral_joint, "glenohumeral joint");
-  const auto scapula = skel.findBody(options.scapula_body);
-  if (!scapula) throw SharingProblemError("model " + skel.name() + ": no body '" + options.scapula_body + "'");
-  const Constraint& gh_joint = skel.constraint(gh);
-  if (gh_joint.bodyA() != *scapula && gh_joint.bodyB() != *scapula)
-    throw SharingProblemError("joint " + gh_joint.name() + " does not involve body '" + options.scapula_body + "'");
-  const bool humerus_is_body_b = gh_joint.bodyA() == *scapula;
+  // Joint-stability geometry that does not change with the pose (only a model with a
+  // shoulder girdle has it: an OpenSim arm model solves without these rows).
+  int gh = -1, scapula = -1;
+  bool humerus_is_body_b = false;
+  if (options.glenohumeral_stability) {
+    gh = requireConstraint(skel, options.glenohumeral_joint, "glenohumeral joint");
+    const auto found = skel.findBody(options.scapula_body);
+    if (!found) throw SharingProblemError("model " + skel.name() + ": no body '" + options.scapula_body + "'");
+    scapula = *found;
+    const Constraint& gh_joint = skel.constraint(gh);
+    if (gh_joint.bodyA() != scapula && gh_joint.bodyB() != scapula)
+      throw SharingProblemError("joint " + gh_joint.name() + " does not involve body '" + options.scapula_body + "'");
+    humerus_is_body_b = gh_joint.bodyA() == scapula;
+  }
   std::vector<int> st;
-  for (const auto& name : options.scapulothoracic_contacts) st.push_back(requireConstraint(skel, name, "contact"));
+  if (options.scapulothoracic_compression)
+    for (const auto& name : options.scapulothoracic_contacts) st.push_back(requireConstraint(skel, name, "contact"));
 
   Workspace ws(skel);
   const Eigen::SparseMatrix<double> M = massMatrix(skel);
@@ -119,7 +126,7 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
       spec.name = options.glenohumeral_joint;
       spec.multiplier_offset = skel.rowOffset(gh);
       spec.reaction_sign = glenohumeralReactionSign(humerus_is_body_b);
-      const Mat3& R_scap = ws.frames[*scapula].R_GB;
+      const Mat3& R_scap = ws.frames[scapula].R_GB;
       spec.glenoid.normal_G = R_scap.col(0);
       spec.glenoid.zero_direction_G = R_scap.col(1);
       // 90° anterior: n × e0 = scapula +z points posteriorly in this model, so turn the other way.

@@ -56,6 +56,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   for (int k = 0; k < mot.frames(); ++k) frames.loads.push_back(mot.pointLoads(skel, k));
   ModelProblemOptions popt;
   popt.objective.kind = o.objective;
+  popt.objective.exponent = o.objective_exponent;
   popt.glenohumeral_stability = popt.scapulothoracic_compression = o.stability;
   if (!o.coupling) popt.coupling.activation_dynamics = false;
   popt.reserves = o.reserves;

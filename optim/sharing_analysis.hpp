@@ -24,6 +24,9 @@ namespace girdle {
 struct AnalysisOptions {
   SharingMode mode = SharingMode::Global;
   ObjectiveKind objective = ObjectiveKind::Energy;
+  /// p of ActivationPower (Σ a^p) and StressPower; 2 for "activation2" and "stress2", and
+  /// OpenSim's activation_exponent with --opensim-setup.
+  double objective_exponent = 2.0;
   bool coupling = true;       ///< activation dynamics between frames
   bool stability = true;      ///< GH stability polygon and ST compression
   bool reserves = true;

@@ -1,8 +1,12 @@
-// The .osim muscle reader on arm26: wrap objects are refused by default (naming the muscle
-// and the wrap); with drop_wrap_objects the six Thelen2003Muscles come in with the file's
-// parameters, their path points shifted into girdle's centre-of-mass frames, and a
-// MusculoskeletalModel accepts them.
+// The .osim muscle reader on arm26: wrap objects come in with their frames, sizes and
+// quadrants; unsupported or broken wraps are refused naming the element; with
+// drop_wrap_objects the six Thelen2003Muscles come in with the file's parameters, their path
+// points shifted into girdle's centre-of-mass frames, and a MusculoskeletalModel accepts them.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "io/osim_muscle_reader.hpp"
 #include "multibody/assembly.hpp"
@@ -12,20 +16,73 @@ using namespace girdle;
 
 namespace {
 const std::string kFile = std::string(GIRDLE_TEST_DATA) + "/opensim-arm26/arm26.osim";
+
+std::string fileText() {
+  std::ifstream in(kFile);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
-TEST(OsimMuscleReader, Arm26WrapObjectsAreRefused) {
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string errorOf(const std::string& xml) {
   const OsimModel osim = readOsimFile(kFile);
   std::vector<std::string> warnings;
   try {
-    readOsimMusclesFile(kFile, osim, {}, warnings);
-    FAIL() << "no error";
+    readOsimMuscles(xml, "edited arm26.osim", osim, {}, warnings);
   } catch (const ModelError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("Thelen2003Muscle TRIlong"), std::string::npos) << m;
-    EXPECT_NE(m.find("'TRI'"), std::string::npos) << m;
-    EXPECT_NE(m.find("drop_wrap_objects"), std::string::npos) << m;
+    return e.what();
   }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(OsimMuscleReader, Arm26WrapObjectsAreImported) {
+  const OsimModel osim = readOsimFile(kFile);
+  std::vector<std::string> warnings;
+  const std::vector<MuscleSegment> segments = readOsimMusclesFile(kFile, osim, {}, warnings);
+  ASSERT_EQ(segments.size(), 6u);
+  const OsimWrapObject& tri = segments[1].path.opensim_wraps.at(0).object;  // TRIlat over TRI
+  EXPECT_EQ(tri.name, "TRI");
+  EXPECT_EQ(tri.shape, OsimWrapShape::kCylinder);
+  EXPECT_EQ(tri.body, 0);  // r_humerus
+  EXPECT_DOUBLE_EQ(tri.radius, 0.016);
+  EXPECT_DOUBLE_EQ(tri.length, 0.05);
+  EXPECT_EQ(tri.quadrant_axis, -1);
+  // The translation is shifted into girdle's centre-of-mass frame (mass_center 0 -0.180496 0).
+  EXPECT_NEAR(tri.p_BO_B.y(), -0.2919 + 0.180496, 1e-12);
+  EXPECT_LT((tri.R_BO - osimBodyFixedXYZ(Vec3(-0.14015, -0.00628319, 0.154985))).norm(), 1e-15);
+  // hybrid ellipsoids are approximated by the midpoint rule, and say so.
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                          [](const std::string& w) { return w.find("BIClonghh uses the 'hybrid' method") != std::string::npos; }));
+}
+
+TEST(OsimMuscleReader, UnsupportedWrapsAreRefusedByName) {
+  const std::string text = fileText();
+  std::string torus = replaced(text, "<WrapCylinder name=\"TRI\">", "<WrapTorus name=\"TRI\">");
+  torus = replaced(torus, "<length>0.05</length>\n\t\t\t\t\t\t\t</WrapCylinder>",
+                   "<length>0.05</length>\n\t\t\t\t\t\t\t</WrapTorus>");
+  const std::string m = errorOf(torus);
+  EXPECT_NE(m.find("WrapTorus TRI"), std::string::npos) << m;
+  EXPECT_NE(m.find("used by Thelen2003Muscle TRIlong"), std::string::npos) << m;
+  EXPECT_NE(m.find("drop_wrap_objects"), std::string::npos) << m;
+
+  const std::string missing = errorOf(replaced(text, "<wrap_object>BIClonghh</wrap_object>", "<wrap_object>BIC</wrap_object>"));
+  EXPECT_NE(missing.find("Thelen2003Muscle BIClong"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("'BIC'"), std::string::npos) << missing;
+
+  const std::string range = errorOf(replaced(text, "<range> 2 3</range>", "<range> 3 2</range>"));
+  EXPECT_NE(range.find("range"), std::string::npos) << range;
+  const std::string quadrant = errorOf(replaced(text, "<quadrant>-y</quadrant>", "<quadrant>up</quadrant>"));
+  EXPECT_NE(quadrant.find("WrapEllipsoid BIClonghh"), std::string::npos) << quadrant;
+  EXPECT_NE(quadrant.find("'up'"), std::string::npos) << quadrant;
 }
 
 TEST(OsimMuscleReader, Arm26WithoutWrapping) {

@@ -271,4 +271,60 @@ awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' O
 "$girdle" solve --motion "$tmp/nan.sto" --out "$tmp/nan" 2>"$tmp/err.txt" && fail "solve: a NaN motion should fail"
 grep -q "line [0-9]* (data row 5)" "$tmp/err.txt" || fail "solve: the NaN error should name the line and row: $(cat "$tmp/err.txt")"
 
+# OpenSim's arm26 from the command line: an .osim model with an IK .mot (degrees, marker
+# columns ignored) solves OpenSim's static optimisation (no coupling, reserves, passive force).
+arm="$src/tests/data/opensim-arm26"
+if "$girdle" solve --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" --objective activation2 \
+    --mode per-frame --quiet --no-report --out "$tmp/arm26"; then
+  python3 - "$tmp/arm26" <<'PY' || fail "solve arm26.osim results"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/activations.csv")))
+assert len(rows) == 121, len(rows)  # unfiltered: the file's own 121 rows
+assert list(rows[0].keys()) == ["time", "TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"], rows[0].keys()
+assert all(1e-5 - 1e-9 <= float(r[m]) <= 1 for r in rows for m in list(r)[1:])
+PY
+else
+  fail "solve arm26.osim exited non-zero"
+fi
+# --opensim-setup: the AnalyzeTool setup gives model, coordinates, 0.25-0.75 s, 6 Hz and
+# activation_exponent 2; the result is OpenSim's within its test's tolerance.
+if "$girdle" solve --opensim-setup "$arm/arm26_Setup_StaticOptimization.xml" --quiet --no-report --out "$tmp/arm26so"; then
+  python3 - "$tmp/arm26so" "$arm" <<'PY' || fail "solve --opensim-setup results"
+import csv, math, sys
+ours = list(csv.DictReader(open(sys.argv[1] + "/activations.csv")))
+assert len(ours) == 61 and abs(float(ours[0]["time"]) - 0.2499997) < 1e-6, (len(ours), ours[0]["time"])
+lines = open(sys.argv[2] + "/std_Thelen2003Muscle_arm26_StaticOptimization_activation.sto").read().split("endheader")[1].split("\n")
+std = [l.split() for l in lines if l.strip()]
+labels, std = std[0], {round(float(r[0]), 6): r for r in std[1:]}
+for j, m in enumerate(labels[1:], 1):
+    d = [float(r[m]) - float(std[round(float(r["time"]), 6)][j]) for r in ours]
+    rms = math.sqrt(sum(x * x for x in d) / (len(d) - 1))
+    assert rms < 0.025, (m, rms)
+PY
+else
+  fail "solve --opensim-setup exited non-zero"
+fi
+# The InverseDynamicsTool setup gives its time range (0 to 1 s: 121 frames of OpenSim's grid).
+"$girdle" solve --model "$arm/arm26.osim" --opensim-setup "$arm/ID/arm26_Setup_InverseDynamics.xml" --objective activation2 \
+    --mode per-frame --quiet --no-report --out "$tmp/arm26id" || fail "solve with the ID setup"
+python3 - "$tmp/arm26id" <<'PY' || fail "solve with the ID setup: frames"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/activations.csv")))
+assert len(rows) == 121 and abs(float(rows[0]["time"]) + 2e-7) < 1e-6, (len(rows), rows[0]["time"])
+PY
+# What girdle would not honour is refused, naming the element.
+cp "$arm/arm26_Setup_StaticOptimization.xml" "$tmp/setup.xml"
+sed -i 's|<external_loads_file>  </external_loads_file>|<external_loads_file>loads.xml</external_loads_file>|' "$tmp/setup.xml"
+"$girdle" solve --opensim-setup "$tmp/setup.xml" --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" \
+  --quiet --out "$tmp/bad" 2>"$tmp/err.txt" && fail "solve: a setup with external loads should fail"
+grep -q "<external_loads_file> is set" "$tmp/err.txt" || fail "solve: external loads message: $(cat "$tmp/err.txt")"
+# An unsupported wrap type: one message naming its type, name and what to do.
+sed 's/WrapCylinder name="TRI"/WrapTorus name="TRI"/' "$arm/arm26.osim" |
+  awk '/<WrapTorus name="TRI">/{t=1} t && /<\/WrapCylinder>/{sub("</WrapCylinder>","</WrapTorus>"); t=0} {print}' >"$tmp/torus.osim"
+"$girdle" solve --model "$tmp/torus.osim" --motion "$arm/arm26_InverseKinematics.mot" --quiet --out "$tmp/torus" 2>"$tmp/err.txt" &&
+  fail "solve: a WrapTorus should be refused"
+grep -q "WrapTorus TRI.*not supported.*WrapCylinder, WrapSphere and WrapEllipsoid" "$tmp/err.txt" ||
+  fail "solve: WrapTorus message: $(cat "$tmp/err.txt")"
+[ "$(grep -c . "$tmp/err.txt")" -eq 1 ] || fail "solve: WrapTorus: one message expected: $(cat "$tmp/err.txt")"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }

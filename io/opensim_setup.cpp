@@ -1,0 +1,118 @@
+#include "io/opensim_setup.hpp"
+
+#include <pugixml.hpp>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace girdle {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+class Setup {
+ public:
+  explicit Setup(std::string path) : path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& element, const std::string& problem) const {
+    throw std::runtime_error(path_ + ": <" + element + "> " + problem);
+  }
+  std::vector<double> numbers(const pugi::xml_node& owner, const char* field) const {
+    std::istringstream in(owner.child(field).text().get());
+    std::vector<double> out;
+    for (std::string w; in >> w;) {
+      char* end = nullptr;
+      const double v = std::strtod(w.c_str(), &end);
+      if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail(field, "'" + w + "' is not a finite number");
+      out.push_back(v);
+    }
+    return out;
+  }
+  std::optional<double> number(const pugi::xml_node& owner, const char* field) const {
+    if (!owner.child(field)) return std::nullopt;
+    const std::vector<double> v = numbers(owner, field);
+    if (v.size() != 1) fail(field, "needs one number");
+    return v[0];
+  }
+  std::string file(const pugi::xml_node& owner, const char* field) const {
+    const std::string f = trim(owner.child(field).text().get());
+    if (f.empty()) return {};
+    const std::filesystem::path p(f);
+    return p.is_absolute() ? f : (std::filesystem::path(path_).parent_path() / p).string();
+  }
+  void refuseNonEmpty(const pugi::xml_node& owner, const char* field, const std::string& what) const {
+    if (!trim(owner.child(field).text().get()).empty())
+      fail(field, "is set; girdle does not read " + what + " from a setup file: remove it or solve without the setup");
+  }
+
+ private:
+  std::string path_;
+};
+
+bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
+
+}  // namespace
+
+OpenSimSetup readOpenSimSetup(const std::string& path) {
+  const Setup s(path);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
+  if (!parsed) throw std::runtime_error(path + ": cannot be read as XML (" + std::string(parsed.description()) + ")");
+  const pugi::xml_node root = doc.child("OpenSimDocument");
+  if (!root) throw std::runtime_error(path + ": not an OpenSim document (no <OpenSimDocument>)");
+  OpenSimSetup out;
+  pugi::xml_node tool = root.child("AnalyzeTool");
+  if (tool) {
+    out.tool = "AnalyzeTool";
+  } else if ((tool = root.child("InverseDynamicsTool"))) {
+    out.tool = "InverseDynamicsTool";
+  } else {
+    const pugi::xml_node first = root.first_child();
+    throw std::runtime_error(path + ": <" + std::string(first ? first.name() : "") +
+                             "> is not a tool girdle reads; give an AnalyzeTool (StaticOptimization) or an "
+                             "InverseDynamicsTool setup");
+  }
+  out.name = tool.attribute("name").value();
+  out.model_file = s.file(tool, "model_file");
+  out.coordinates_file = s.file(tool, "coordinates_file");
+  if (const auto f = s.number(tool, "lowpass_cutoff_frequency_for_coordinates")) out.lowpass_hz = *f;
+  s.refuseNonEmpty(tool, "external_loads_file", "external loads");
+  if (out.tool == "InverseDynamicsTool") {
+    if (tool.child("time_range")) {
+      const std::vector<double> r = s.numbers(tool, "time_range");
+      if (r.size() != 2 || !(r[0] <= r[1])) s.fail("time_range", "needs two increasing times");
+      out.initial_time = r[0];
+      out.final_time = r[1];
+    }
+    return out;
+  }
+  out.initial_time = s.number(tool, "initial_time");
+  out.final_time = s.number(tool, "final_time");
+  s.refuseNonEmpty(tool, "states_file", "a states file (give coordinates_file)");
+  s.refuseNonEmpty(tool, "speeds_file", "a speeds file (speeds come from the coordinates)");
+  s.refuseNonEmpty(tool, "force_set_files", "force-set (reserve actuator) files");
+  for (const pugi::xml_node& a : tool.child("AnalysisSet").child("objects").children()) {
+    if (std::string(a.name()) != "StaticOptimization") continue;
+    if (a.child("on") && !isTrue(a.child("on"))) continue;
+    out.static_optimization = true;
+    if (const auto p = s.number(a, "activation_exponent")) {
+      if (!(*p >= 1.0)) s.fail("activation_exponent", "must be at least 1");
+      out.activation_exponent = *p;
+    }
+    if (a.child("use_muscle_physiology") && !isTrue(a.child("use_muscle_physiology")))
+      s.fail("use_muscle_physiology",
+             "is false; girdle's muscles always use their force-length-velocity physiology: set it to true");
+  }
+  if (!out.static_optimization)
+    throw std::runtime_error(path + ": the AnalyzeTool has no active <StaticOptimization> analysis, the only one "
+                                    "girdle runs");
+  return out;
+}
+
+}  // namespace girdle
