@@ -295,17 +295,23 @@ ours = list(csv.DictReader(open(sys.argv[1] + "/activations.csv")))
 assert len(ours) == 61 and abs(float(ours[0]["time"]) - 0.2499997) < 1e-6, (len(ours), ours[0]["time"])
 lines = open(sys.argv[2] + "/std_Thelen2003Muscle_arm26_StaticOptimization_activation.sto").read().split("endheader")[1].split("\n")
 std = [l.split() for l in lines if l.strip()]
-labels, std = std[0], {round(float(r[0]), 6): r for r in std[1:]}
+labels, std = std[0], [[float(x) for x in r] for r in std[1:]]
+def at(t):  # the standard row at our time
+    row = min(std, key=lambda r: abs(r[0] - t))
+    assert abs(row[0] - t) < 1e-6, (row[0], t)
+    return row
 for j, m in enumerate(labels[1:], 1):
-    d = [float(r[m]) - float(std[round(float(r["time"]), 6)][j]) for r in ours]
+    d = [float(r[m]) - at(float(r["time"]))[j] for r in ours]
     rms = math.sqrt(sum(x * x for x in d) / (len(d) - 1))
     assert rms < 0.025, (m, rms)
 PY
 else
   fail "solve --opensim-setup exited non-zero"
 fi
-# The InverseDynamicsTool setup gives its time range (0 to 1 s: 121 frames of OpenSim's grid).
-"$girdle" solve --model "$arm/arm26.osim" --opensim-setup "$arm/ID/arm26_Setup_InverseDynamics.xml" --objective activation2 \
+# The InverseDynamicsTool setup gives its time range (0 to 1 s: 121 frames of OpenSim's grid);
+# the model and motion given here win over the setup's (ID/ holds no copy of the .mot).
+"$girdle" solve --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" \
+    --opensim-setup "$arm/ID/arm26_Setup_InverseDynamics.xml" --objective activation2 \
     --mode per-frame --quiet --no-report --out "$tmp/arm26id" || fail "solve with the ID setup"
 python3 - "$tmp/arm26id" <<'PY' || fail "solve with the ID setup: frames"
 import csv, sys
