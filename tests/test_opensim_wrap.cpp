@@ -236,7 +236,7 @@ TEST(OsimWrap, Arm26LengthsContinuousAndMomentArmsAreMinusDLdq) {
           // ellipsoid's planar section, and several wraps iterated only to OpenSim's 0.5 mm,
           // are not exact minimisers: there only closeness is asked (OpenSim applies the
           // same forces).
-          const double tol = bent <= 1 && !ellipsoid ? 1e-7 : 2e-3;
+          const double tol = bent <= 1 && !ellipsoid ? 1e-7 : 5e-4;  // BIClonghh: 2.6e-4 at worst
           EXPECT_NEAR(a.momentArm(q, s[m], c), fd, tol)
               << a.segments[m].name << " coordinate " << c << " at shoulder " << shoulder << ", elbow " << elbow;
         }
@@ -245,4 +245,63 @@ TEST(OsimWrap, Arm26LengthsContinuousAndMomentArmsAreMinusDLdq) {
   }
   // The triceps wrap the TRI cylinder over part of the sweep.
   for (int m : {1, 2}) EXPECT_GT(wrapped[static_cast<std::size_t>(m)], 0) << a.segments[static_cast<std::size_t>(m)].name;
+}
+
+TEST(OsimWrap, RangeLimitsTheSegmentsAWrapIsTriedOn) {
+  // Three ground points: P1 → P2 crosses a cylinder at the origin; P2 → P3 passes far away.
+  PathDefinition path;
+  path.name = "test";
+  path.elements = {FixedPoint{kGround, Vec3(0.05, -0.001, 0.0)}, FixedPoint{kGround, Vec3(-0.05, 0.001, 0.0)},
+                   FixedPoint{kGround, Vec3(-0.05, 0.2, 0.0)}};
+  OsimPathWrap w;
+  w.object = cylinder(0.02, 0.1);
+  path.opensim_wraps = {w};
+  validatePath(path, 0);
+  const std::vector<BodyFrame> none;
+  const PathState all = evaluatePath(path, none);
+  ASSERT_EQ(all.obstacles.size(), 1u);
+  EXPECT_EQ(all.obstacles[0].status, ObstacleStatus::kWrapped);
+  ASSERT_EQ(all.points.size(), 5u);  // P1, two tangent points, P2, P3
+  EXPECT_EQ(all.points[1].kind, PathPointKind::kContactFirst);
+  const double straight = 0.1 + 0.2;
+  EXPECT_GT(all.length, straight);
+  // The same wrap restricted to points 2 to 3 (OpenSim's range "2 3") leaves P1 → P2 straight.
+  path.opensim_wraps[0].range_first = 1;
+  path.opensim_wraps[0].range_last = 2;
+  const PathState ranged = evaluatePath(path, none);
+  EXPECT_EQ(ranged.obstacles[0].status, ObstacleStatus::kNoContact);
+  EXPECT_EQ(ranged.points.size(), 3u);
+  EXPECT_NEAR(ranged.length, (Vec3(0.05, -0.001, 0) - Vec3(-0.05, 0.001, 0)).norm() + 0.199, 1e-12);
+  // A range that names no segment is refused.
+  path.opensim_wraps[0].range_first = 2;
+  EXPECT_THROW(validatePath(path, 0), ModelError);
+}
+
+TEST(OsimWrap, TwoWrapsOnOneSegmentAreIteratedToAConsistentPath) {
+  // Two cylinders side by side across one segment: each wraps on the path the other left.
+  PathDefinition path;
+  path.name = "two";
+  path.elements = {FixedPoint{kGround, Vec3(-0.1, 0.0, 0.0)}, FixedPoint{kGround, Vec3(0.1, 0.0, 0.0)}};
+  OsimPathWrap a, b;
+  a.object = cylinder(0.01, 0.1);
+  a.object.name = "a";
+  a.object.p_BO_B = Vec3(-0.03, -0.005, 0.0);
+  b.object = cylinder(0.01, 0.1);
+  b.object.name = "b";
+  b.object.p_BO_B = Vec3(0.03, -0.005, 0.0);
+  path.opensim_wraps = {a, b};
+  validatePath(path, 0);
+  const PathState s = evaluatePath(path, std::vector<BodyFrame>{});
+  ASSERT_EQ(s.points.size(), 6u);
+  EXPECT_EQ(s.obstacles[0].status, ObstacleStatus::kWrapped);
+  EXPECT_EQ(s.obstacles[1].status, ObstacleStatus::kWrapped);
+  // By symmetry the path is the two-cylinder belt: over both tops, with the straight part
+  // between them tangent to both (the common tangent at y = −0.005 + 0.01).
+  EXPECT_NEAR(s.points[2].p_GP_G.y(), 0.005, 1e-3);
+  EXPECT_NEAR(s.points[3].p_GP_G.y(), 0.005, 1e-3);
+  EXPECT_GT(s.length, 0.2);
+  // Every point is on or outside both cylinders.
+  for (const PathPoint& p : s.points)
+    for (const Vec3& c : {a.object.p_BO_B, b.object.p_BO_B})
+      EXPECT_GT((p.p_GP_G - c).head<2>().norm(), 0.01 - 1e-9);
 }
