@@ -18,6 +18,9 @@
 // (ṙ global, ω' body frame). Units: m, m/s; generalised forces in N per N of tension
 // (force, global frame; moment about the body origin, body frame, m).
 //
+// A definition with OpenSim wrap objects (PathDefinition::opensim_wraps) is evaluated by
+// OpenSim's rules instead (opensim_wrap_path.hpp); the result has the same form.
+//
 // Nothing is kept between calls: the result depends only on the definition and the frames.
 #pragma once
 
