@@ -19,6 +19,9 @@
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
 #include "report/html_report.hpp"
+#include "variants/apply_variant.hpp"
+#include "variants/impingement.hpp"
+#include "variants/variant_compare.hpp"
 
 namespace girdle::cli {
 
@@ -37,6 +40,8 @@ struct SolveOptions {
   double reserve_weight = AnalysisOptions{}.reserve_weight;
   double body_mass_kg = AnalysisOptions{}.body_mass_kg;
   std::vector<std::string> disable;
+  std::string variant_file;
+  std::vector<std::string> set;
   bool json = false;
   bool quiet = false;
   bool no_report = false;
@@ -80,10 +85,20 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
 
 int runSolve(const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
+  // The variant: the file's keys first, then --set in order (a later key overrides).
+  variants::VariantSpec spec;
+  if (!o.variant_file.empty()) variants::readVariantFile(spec, o.variant_file);
+  for (const std::string& kv : o.set) variants::setVariantAssignment(spec, kv);
+  const variants::VariantModel variant = variants::applyVariant(o.model, spec, o.body_mass_kg);
+  const MusculoskeletalModel& model = variant.model;
   const Model& skel = model.skeleton();
-  const motion::Motion mot = o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
-                                                   : motion::readMotion(o.motion, skel);
+  motion::AbductionOptions abduction;
+  variants::applyToAbduction(spec, abduction);
+  motion::Motion mot = o.motion == "abduction" ? motion::generateAbduction(skel, abduction) : motion::readMotion(o.motion, skel);
+  if (o.motion != "abduction") variants::applyToMotion(variant, mot);
+  if (mot.count(motion::FrameStatus::unassembled) > 0 && !spec.empty())
+    throw variants::VariantError(spec.describe(), std::to_string(mot.count(motion::FrameStatus::unassembled)) +
+                                                      " frames of the motion cannot be assembled with this variant");
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
   aopt.objective = parseObjectiveKind(o.objective);
@@ -94,6 +109,7 @@ int runSolve(const SolveOptions& o) {
   aopt.passive = !o.no_passive;
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
+  variants::applyToAnalysis(variant, aopt);
   // The output folder is checked before the solve, not after it.
   const std::filesystem::path dir(o.out);
   std::error_code ec;
@@ -172,6 +188,20 @@ int runSolve(const SolveOptions& o) {
   }
 
   nlohmann::json j = analysisSummary(a);
+  if (!spec.empty()) {
+    j["variant"] = variants::variantSummary(variant);
+    // How each segment's length and moment arms changed against the base model on the same
+    // prescribed motion (variant_paths.csv), and the implant's impingement (impingement.csv).
+    const variants::PathComparison cmp =
+        variants::comparePaths(loadMusculoskeletalModel(o.model), model, o.motion, abduction, mot);
+    variants::writePathComparison(cmp, dir / "variant_paths.csv");
+    j["variant"]["paths"] = variants::pathComparisonSummary(cmp);
+    if (variant.reverse) {
+      const variants::ImpingementSeries imp = variants::reverseImpingement(model, *variant.reverse, mot);
+      variants::writeImpingement(imp, dir / "impingement.csv");
+      j["variant"]["impingement"] = variants::impingementSummary(imp);
+    }
+  }
   // The CLI's total includes loading the model and making the motion.
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   {
@@ -258,6 +288,8 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)");
   solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
       ->delimiter(',');
+  solve->add_option("--variant", o->variant_file, "YAML variant file (KEY: VALUE, comments allowed; docs/variants.md)");
+  solve->add_option("--set", o->set, "a variant key, KEY=VALUE (repeatable, after --variant's keys), e.g. rsa=grammont");
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");

@@ -105,6 +105,8 @@ AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOption
       o.start_deg > 179.0 || o.end_deg > 179.0)
     throw MotionError("abduction: humeral elevation must stay within 1° to 179° (the Y-Z-Y angles are singular at 0 "
                       "and 180°), got " + std::to_string(o.start_deg) + "° to " + std::to_string(o.end_deg) + "°");
+  if (!std::isfinite(o.rhythm_scale) || o.rhythm_scale < 0.0)
+    throw MotionError("abduction: the rhythm scale must be a non-negative number, got " + std::to_string(o.rhythm_scale));
   const AngleVector& ref = sk.referenceAngles();
   plane_ = o.plane_deg ? radians(*o.plane_deg) : planeOfElevation(o.plane);
   axial_ = ref[kHumerusPlane] + ref[kHumerusAxial] - plane_ + radians(o.humerus_axial_offset_deg);
@@ -117,8 +119,8 @@ AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOption
 AngleVector AbductionPath::girdleChange(double elevation) const {
   const GirdleAngles g = deGrootBrand2001(plane_, elevation, o_.rest);
   AngleVector d = AngleVector::Zero();
-  d.segment<3>(kClavicleProtraction) = g.clavicle - g_rest_.clavicle;
-  d.segment<3>(kScapulaProtraction) = g.scapula - g_rest_.scapula;
+  d.segment<3>(kClavicleProtraction) = o_.rhythm_scale * (g.clavicle - g_rest_.clavicle);
+  d.segment<3>(kScapulaProtraction) = o_.rhythm_scale * (g.scapula - g_rest_.scapula);
   return d;
 }
 
@@ -140,11 +142,11 @@ void AbductionPath::angles(double t, AngleVector& a, AngleVector& da, AngleVecto
   const RhythmSlopes k = deGrootBrand2001Slopes();
   da = AngleVector::Zero();
   dda = AngleVector::Zero();
-  da.segment<3>(kClavicleProtraction) = k.clavicle_d_elevation * dhz;
-  da.segment<3>(kScapulaProtraction) = k.scapula_d_elevation * dhz;
+  da.segment<3>(kClavicleProtraction) = o_.rhythm_scale * k.clavicle_d_elevation * dhz;
+  da.segment<3>(kScapulaProtraction) = o_.rhythm_scale * k.scapula_d_elevation * dhz;
   da[kHumerusElevation] = dhz;
-  dda.segment<3>(kClavicleProtraction) = k.clavicle_d_elevation * ddhz;
-  dda.segment<3>(kScapulaProtraction) = k.scapula_d_elevation * ddhz;
+  dda.segment<3>(kClavicleProtraction) = o_.rhythm_scale * k.clavicle_d_elevation * ddhz;
+  dda.segment<3>(kScapulaProtraction) = o_.rhythm_scale * k.scapula_d_elevation * ddhz;
   dda[kHumerusElevation] = ddhz;
 }
 
@@ -160,6 +162,7 @@ Motion generateAbduction(const Model& model, const AbductionOptions& o) {
     << " deg";
   if (o.plane_deg) d << " (given " << *o.plane_deg << " deg)";
   d << ", clavicle and scapula by de Groot & Brand 2001 relative to the reference pose";
+  if (o.rhythm_scale != 1.0) d << " (girdle change x " << o.rhythm_scale << ")";
   if (o.load.mass_kg > 0) d << ", hand mass " << o.load.mass_kg << " kg";
   m.description = d.str();
   return m;

@@ -77,6 +77,9 @@ struct AbductionOptions {
   std::optional<double> forearm_deg;
   double humerus_axial_offset_deg = 0.0;
   RhythmRest rest;
+  /// Scales the girdle's (clavicle and scapula) change from the reference pose: 1 = de Groot
+  /// & Brand, 0 = no scapular rotation (all elevation at the GH joint; seed 002's range).
+  double rhythm_scale = 1.0;
   HandLoadOptions load;
   ShoulderWeights weights;
   KinematicsOptions kinematics;

@@ -90,6 +90,21 @@ int StabilityPolygon::closestEdge(const Eigen::Vector2d& x) const {
   return best;
 }
 
+double cupRimHalfAngle(double R, double d) {
+  if (!(R > 0.0) || !(d > 0.0) || d > R || !std::isfinite(R) || !std::isfinite(d))
+    throw std::invalid_argument("cup rim angle: need 0 < depth <= radius (got radius " + std::to_string(R) +
+                                ", depth " + std::to_string(d) + ")");
+  return std::acos(1.0 - d / R);
+}
+
+StabilityPolygon reverseConePolygon(double half_angle) {
+  if (!(half_angle > 0.0) || half_angle >= std::numbers::pi / 2.0)
+    throw std::invalid_argument("reverse cone: the half-angle must be in (0, 90) deg");
+  std::array<double, 8> r;
+  r.fill(std::tan(half_angle));
+  return StabilityPolygon(r);
+}
+
 double glenohumeralReactionSign(bool humerus_is_body_b) { return humerus_is_body_b ? 1.0 : -1.0; }
 
 GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec, const Eigen::Ref<const Eigen::VectorXd>& lambda) {

@@ -104,6 +104,25 @@ class StabilityPolygon {
   std::array<double, 8> distances_;
 };
 
+/// The reverse (inverted) glenohumeral joint of a reverse shoulder arthroplasty: the concave
+/// member is the humeral cup, so the admissible set is a cone fixed to the humerus about the
+/// cup axis (reference/validation-data.md §8, docs/variants.md §5). For a spherical cup of
+/// radius R and depth d (from its rim plane) the rim is seen from the centre of rotation at
+/// θ = arccos(1 − d/R); the joint force on the humerus must stay within θ of the axis that
+/// points from the cup opening into the cup (−cup_axis), i.e. shear/compression ≤ tan θ.
+struct ReverseGlenohumeralStability {
+  std::string humerus_body = "Humerus";
+  Vec3 cup_axis_B = Vec3::UnitY();  ///< unit, humerus frame: out of the cup opening, towards the glenosphere
+  double half_angle_rad = 0.0;      ///< θ_cup, in (0, π/2]
+};
+
+/// θ_cup = arccos(1 − d/R) (rad); throws std::invalid_argument unless 0 < d ≤ R.
+double cupRimHalfAngle(double cup_radius, double cup_depth);
+/// The regular octagon inscribed in the circle of radius tan θ: the linear rows of the cone
+/// (8 directions, like the anatomical polygon). Between the vertices it is conservative by at
+/// most 1 − cos 22.5° = 7.6 % of the limit ratio.
+StabilityPolygon reverseConePolygon(double half_angle_rad);
+
 /// Where the GH multipliers sit and how to read them.
 struct GlenohumeralStabilitySpec {
   std::string name = "GH";

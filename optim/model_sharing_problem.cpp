@@ -66,6 +66,15 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
   if (gh_joint.bodyA() != *scapula && gh_joint.bodyB() != *scapula)
     throw SharingProblemError("joint " + gh_joint.name() + " does not involve body '" + options.scapula_body + "'");
   const bool humerus_is_body_b = gh_joint.bodyA() == *scapula;
+  std::optional<int> humerus;
+  if (options.reverse_stability) {
+    humerus = skel.findBody(options.reverse_stability->humerus_body);
+    if (!humerus || (gh_joint.bodyA() != *humerus && gh_joint.bodyB() != *humerus))
+      throw SharingProblemError("reverse stability: joint " + gh_joint.name() + " does not involve body '" +
+                                options.reverse_stability->humerus_body + "'");
+  }
+  const StabilityPolygon reverse_polygon =
+      options.reverse_stability ? reverseConePolygon(options.reverse_stability->half_angle_rad) : StabilityPolygon{};
   std::vector<int> st;
   for (const auto& name : options.scapulothoracic_contacts) st.push_back(requireConstraint(skel, name, "contact"));
 
@@ -119,11 +128,20 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
       spec.name = options.glenohumeral_joint;
       spec.multiplier_offset = skel.rowOffset(gh);
       spec.reaction_sign = glenohumeralReactionSign(humerus_is_body_b);
-      const Mat3& R_scap = ws.frames[*scapula].R_GB;
-      spec.glenoid.normal_G = R_scap.col(0);
-      spec.glenoid.zero_direction_G = R_scap.col(1);
-      // 90° anterior: n × e0 = scapula +z points posteriorly in this model, so turn the other way.
-      spec.glenoid.sense = R_scap.col(2).x() > 0.0 ? +1 : -1;
+      if (options.reverse_stability) {
+        // The force of the glenosphere on the humerus pushes into the cup: n = −cup axis.
+        const Mat3& R_hum = ws.frames[*humerus].R_GB;
+        spec.glenoid.normal_G = -(R_hum * options.reverse_stability->cup_axis_B.normalized());
+        spec.glenoid.zero_direction_G = R_hum.col(0);
+        spec.glenoid.sense = +1;
+        spec.polygon = reverse_polygon;
+      } else {
+        const Mat3& R_scap = ws.frames[*scapula].R_GB;
+        spec.glenoid.normal_G = R_scap.col(0);
+        spec.glenoid.zero_direction_G = R_scap.col(1);
+        // 90° anterior: n × e0 = scapula +z points posteriorly in this model, so turn the other way.
+        spec.glenoid.sense = R_scap.col(2).x() > 0.0 ? +1 : -1;
+      }
       addGlenohumeralStability(f, m, spec);
     }
     if (options.scapulothoracic_compression)

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct ModelProblemOptions {
   std::string scapula_body = "Scapula";
   std::vector<std::string> scapulothoracic_contacts = {"TS_proj", "AI_proj"};
   bool glenohumeral_stability = true;
+  /// A reverse prosthesis: the GH stability rows are the cone about the humeral cup axis
+  /// (joint_stability.hpp) instead of the anatomical polygon in the glenoid frame. The
+  /// reported GH frame is then the cup frame: n = −cup axis, 0° = the humerus's +x (anterior).
+  std::optional<ReverseGlenohumeralStability> reverse_stability;
   bool scapulothoracic_compression = true;
   double min_scapulothoracic_compression_N = 0.0;
   /// Reserve moments on the three rotational coordinates of every body with mass.

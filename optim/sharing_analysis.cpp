@@ -62,6 +62,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   popt.reserve_weight = o.reserve_weight;
   popt.exclude_passive_force = !o.passive;
   popt.disabled_segments = o.disabled_segments;
+  popt.reverse_stability = o.reverse_stability;
 
   SharingAnalysis a;
   a.options = o;

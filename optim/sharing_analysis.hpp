@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct AnalysisOptions {
   double body_mass_kg = 77.5;
   /// Segments that carry no force (ModelProblemOptions::disabled_segments).
   std::vector<std::string> disabled_segments;
+  /// A reverse prosthesis' GH stability cone instead of the anatomical polygon
+  /// (ModelProblemOptions::reverse_stability; variants/apply_variant.hpp sets it).
+  std::optional<ReverseGlenohumeralStability> reverse_stability;
   /// Progress reports of the solve (SolverOptions::progress); empty: none.
   std::function<void(const SolveProgress&)> progress;
 };

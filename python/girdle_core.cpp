@@ -17,6 +17,7 @@
 #include "motion/motion_file.hpp"
 #include "multibody/model_error.hpp"
 #include "optim/sharing_analysis.hpp"
+#include "variants/apply_variant.hpp"
 
 namespace py = pybind11;
 using namespace girdle;
@@ -61,7 +62,8 @@ py::array_t<double> reactionArray(const SharingAnalysis& a, bool body_weight) {
 
 py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, const std::string& mode, const std::string& objective,
                bool coupling, bool stability, bool reserves, double reserve_weight, bool passive, double body_mass_kg,
-               const std::vector<std::string>& disabled_segments) {
+               const std::vector<std::string>& disabled_segments,
+               const std::optional<ReverseGlenohumeralStability>& reverse = std::nullopt) {
   if (mot.q.rows() != model.skeleton().positionCoordinateCount())
     throw std::invalid_argument("the motion has " + std::to_string(mot.q.rows() / 7) + " bodies, model " +
                                 model.name() + " has " + std::to_string(model.skeleton().bodyCount()));
@@ -75,6 +77,7 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
   o.passive = passive;
   o.body_mass_kg = body_mass_kg;
   o.disabled_segments = disabled_segments;
+  o.reverse_stability = reverse;
   const SharingAnalysis a = analyseSharing(model, mot, o);
   py::dict d;
   d["time"] = a.time;
@@ -103,6 +106,7 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<motion::MotionError>(m, "MotionError", PyExc_ValueError);
   py::register_exception<StorageError>(m, "StorageError", PyExc_ValueError);
   py::register_exception<SharingProblemError>(m, "SharingProblemError", PyExc_ValueError);
+  py::register_exception<variants::VariantError>(m, "VariantError", PyExc_ValueError);
 
   py::class_<MusculoskeletalModel, std::shared_ptr<MusculoskeletalModel>>(m, "Model")
       .def_property_readonly("name", &MusculoskeletalModel::name)
@@ -134,7 +138,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "abduction",
       [](const MusculoskeletalModel& model, double start_deg, double end_deg, double duration_s, double rate_hz,
-         const std::string& plane, double hand_mass_kg) {
+         const std::string& plane, double hand_mass_kg, double rhythm_scale) {
         motion::AbductionOptions o;
         o.start_deg = start_deg;
         o.end_deg = end_deg;
@@ -142,16 +146,50 @@ PYBIND11_MODULE(_core, m) {
         o.rate_hz = rate_hz;
         o.plane = motion::parseElevationPlane(plane);
         o.load.mass_kg = hand_mass_kg;
+        o.rhythm_scale = rhythm_scale;
         return motion::generateAbduction(model.skeleton(), o);
       },
       py::arg("model"), py::arg("start_deg"), py::arg("end_deg"), py::arg("duration_s"), py::arg("rate_hz"),
-      py::arg("plane"), py::arg("hand_mass_kg"));
+      py::arg("plane"), py::arg("hand_mass_kg"), py::arg("rhythm_scale") = 1.0);
+  py::class_<ReverseGlenohumeralStability>(m, "ReverseStability")
+      .def_readonly("half_angle_rad", &ReverseGlenohumeralStability::half_angle_rad)
+      .def_readonly("cup_axis_B", &ReverseGlenohumeralStability::cup_axis_B);
+  // A variant (variants/apply_variant.hpp): the edited model and what the solve needs from it.
+  m.def(
+      "variant_model",
+      [](const std::string& path_or_name, const std::vector<std::pair<std::string, std::string>>& assignments,
+         double base_body_mass_kg) {
+        variants::VariantSpec spec;
+        variants::setVariantMap(spec, assignments);
+        variants::VariantModel v = variants::applyVariant(path_or_name, spec, base_body_mass_kg);
+        py::dict d;
+        d["model"] = std::make_shared<MusculoskeletalModel>(v.model);
+        d["body_mass_kg"] = v.body_mass_kg;
+        d["removed_segments"] = spec.removedSegments();
+        d["hand_load_kg"] = spec.hand_load_kg.value_or(0.0);
+        d["rhythm_scale"] = spec.rhythm_scale.value_or(1.0);
+        d["has_rhythm_scale"] = spec.rhythm_scale.has_value();
+        d["reverse"] = v.reverse ? py::cast(v.reverse->stability()) : py::none();
+        d["summary_json"] = variants::variantSummary(v).dump();
+        return d;
+      },
+      py::arg("path_or_name"), py::arg("assignments"), py::arg("base_body_mass_kg"));
+  m.def(
+      "with_hand_load",
+      [](const MusculoskeletalModel& model, motion::Motion mot, double kg) {
+        motion::HandLoadOptions h;
+        h.mass_kg = kg;
+        const auto loads = motion::handLoads(model.skeleton(), h);
+        mot.loads.insert(mot.loads.end(), loads.begin(), loads.end());
+        return mot;
+      },
+      py::arg("model"), py::arg("motion"), py::arg("mass_kg"));
   m.def(
       "read_motion", [](const std::string& path, const MusculoskeletalModel& model) { return motion::readMotion(path, model.skeleton()); },
       py::arg("path"), py::arg("model"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
         py::arg("coupling"), py::arg("stability"), py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"),
-        py::arg("body_mass_kg"), py::arg("disabled_segments"));
+        py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("reverse") = py::none());
   m.attr("default_reserve_weight") = AnalysisOptions{}.reserve_weight;
   m.attr("default_body_mass_kg") = AnalysisOptions{}.body_mass_kg;
 }

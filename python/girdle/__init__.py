@@ -19,12 +19,12 @@ ValueError for a bad option, RuntimeError for a motion frame that is not assembl
 
 import json
 
-from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError,
+from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError, VariantError,
                           builtin_models, load_model, read_motion)
 from girdle import _core
 
 __all__ = ["Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
-           "builtin_models", "load_model", "read_motion", "abduction", "solve"]
+           "VariantError", "builtin_models", "load_model", "read_motion", "abduction", "variant_model", "solve"]
 
 # Last axis of Results.reactions_N and Results.reactions_BW.
 REACTION_COMPONENTS = ("fx", "fy", "fz", "mx", "my", "mz")
@@ -93,9 +93,29 @@ class Results:
                 f"objective {self.summary['objective']:.6g}>")
 
 
+def variant_model(model, variant, body_mass_kg=_core.default_body_mass_kg):
+    """The model edited by a variant (docs/variants.md): a dict KEY -> value, e.g.
+    {"rsa": "grammont", "rsa.medialise_mm": 25, "weaken.SUPR": 0}; lists give comma-separated
+    values ({"remove": ["SUPR", "INFR"]}). model: a built-in name or a model file (the variant
+    edits the model's file). Returns (Model, info dict); info["summary"] is summary.json's
+    "variant" entry. Bad keys or values raise VariantError naming the key."""
+    if not isinstance(model, str):
+        raise TypeError("a variant edits the model's file: pass the model as a built-in name or a file path")
+    pairs = []
+    for key, value in dict(variant).items():
+        if isinstance(value, (list, tuple)):
+            value = ",".join(str(v) for v in value)
+        pairs.append((str(key), str(value)))
+    raw = _core.variant_model(model, pairs, float(body_mass_kg))
+    info = {k: raw[k] for k in ("body_mass_kg", "removed_segments", "hand_load_kg", "rhythm_scale",
+                                "has_rhythm_scale", "reverse")}
+    info["summary"] = json.loads(raw["summary_json"])
+    return raw["model"], info
+
+
 def solve(model, motion="abduction", *, mode="global", objective="energy", coupling=True, stability=True,
           reserves=True, reserve_weight=_core.default_reserve_weight, passive=True,
-          body_mass_kg=_core.default_body_mass_kg, disabled_segments=()):
+          body_mass_kg=_core.default_body_mass_kg, disabled_segments=(), variant=None):
     """Muscle-force sharing along a motion, as `girdle solve`.
 
     model: a Model, or a built-in name or model file; motion: a Motion, "abduction" (the
@@ -104,7 +124,27 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     frames; stability: GH stability and ST compression; reserves and reserve_weight (J per
     (N m)^2); passive: the passive muscle force; body_mass_kg for % body weight;
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
+    variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
+    model must then be a built-in name or a file, and a given Motion object takes the hand load
+    but not rhythm_scale (which only the built-in abduction has).
     """
+    reverse = None
+    if variant:
+        model, info = variant_model(model, variant, body_mass_kg)
+        body_mass_kg = info["body_mass_kg"]
+        if isinstance(disabled_segments, str):
+            disabled_segments = [disabled_segments]
+        disabled_segments = list(disabled_segments) + [s for s in info["removed_segments"] if s not in disabled_segments]
+        reverse = info["reverse"]
+        if isinstance(motion, str) and motion == "abduction":
+            motion = _core.abduction(model, 13.0, 109.0, 7.0, 20.0, "coronal", info["hand_load_kg"], info["rhythm_scale"])
+        else:
+            if info["has_rhythm_scale"]:
+                raise VariantError("variant key 'rhythm_scale': applies to the built-in abduction only")
+            if isinstance(motion, str):
+                motion = read_motion(motion, model)
+            if info["hand_load_kg"] > 0:
+                motion = _core.with_hand_load(model, motion, info["hand_load_kg"])
     if isinstance(model, str):
         model = load_model(model)
     if isinstance(motion, str):
@@ -112,5 +152,5 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     if isinstance(disabled_segments, str):
         disabled_segments = [disabled_segments]
     raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(reserves),
-                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments))
+                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments), reverse)
     return Results(raw)

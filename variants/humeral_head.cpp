@@ -1,0 +1,86 @@
+#include "variants/humeral_head.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace girdle::variants {
+
+namespace {
+constexpr double kSphereCentreTolerance_m = 1e-3;
+constexpr double kSurfaceBand_m = 0.010;  // head-surface points: within R0 + this of the centre
+
+bool isHeadObstacle(const HumeralHead& h, const std::string& body, const Vec3& c) {
+  if (body == "Humerus") return (c - h.centre_humerus_B).norm() <= h.radius_m;
+  if (body == "Scapula") return (c - h.centre_scapula_B).norm() <= h.radius_m;
+  return false;
+}
+}  // namespace
+
+HumeralHead findHumeralHead(ModelDocument& doc) {
+  HumeralHead h;
+  h.centre_humerus_B = doc.landmark("Humerus", "GH");
+  h.centre_scapula_B = doc.landmark("Scapula", "GH");
+  for (YAML::Node m : doc.root()["muscles"])
+    for (YAML::Node e : m["path"])
+      if (e["type"].as<std::string>() == "sphere" && e["body"].as<std::string>() == "Humerus" &&
+          (readVec3(e["centre_m"]) - h.centre_humerus_B).norm() <= kSphereCentreTolerance_m)
+        h.radius_m = e["diameter_m"].as<double>() / 2.0;
+  if (!(h.radius_m > 0.0))
+    throw std::runtime_error("model " + doc.sourceName() +
+                             ": no sphere obstacle centred at Humerus/GH stands for the humeral head");
+  doc.forEachObstacle([&](const std::string& seg, const std::string& body, Vec3& c, double&) {
+    if (isHeadObstacle(h, body, c)) h.obstacles.push_back(seg + " (" + body + ")");
+  });
+  return h;
+}
+
+double acromiohumeralInterval(const ModelDocument& doc, double radius_m) {
+  // Along the scapula's own y axis (superior in the scapular plane): (0, 1, 0) in its frame.
+  return (doc.landmark("Scapula", "AC") - doc.landmark("Scapula", "GH")).y() - radius_m;
+}
+
+std::vector<std::string> changeHeadRadius(ModelDocument& doc, const HumeralHead& head, double dR) {
+  std::vector<std::string> notes;
+  doc.forEachObstacle([&](const std::string& seg, const std::string& body, Vec3& c, double& r) {
+    if (!isHeadObstacle(head, body, c)) return;
+    r += dR;
+    if (!(r > 0.0)) throw std::runtime_error("the head obstacle of " + seg + " would have a radius <= 0");
+  });
+  int moved = 0;
+  for (YAML::Node m : doc.root()["muscles"])
+    for (YAML::Node e : m["path"]) {
+      if (!e["point"] || !e["point"].IsSequence() || e["body"].as<std::string>() != "Humerus") continue;
+      const Vec3 p = readVec3(e["point"]);
+      const Vec3 d = p - head.centre_humerus_B;
+      if (d.norm() > head.radius_m + kSurfaceBand_m || d.norm() == 0.0) continue;
+      writeVec3(e["point"], p + dR * d.normalized());
+      ++moved;
+    }
+  std::ostringstream o;
+  o << "head radius " << head.radius_m * 1e3 << " -> " << (head.radius_m + dR) * 1e3 << " mm on "
+    << head.obstacles.size() << " head obstacles; " << moved << " humeral head-surface points moved radially";
+  notes.push_back(o.str());
+  return notes;
+}
+
+void moveHeadOnHumerus(ModelDocument& doc, const HumeralHead& head, const Vec3& d_B) {
+  doc.forEachObstacle([&](const std::string&, const std::string& body, Vec3& c, double&) {
+    if (body == "Humerus" && isHeadObstacle(head, body, c)) c += d_B;
+  });
+  for (YAML::Node m : doc.root()["muscles"])
+    for (YAML::Node e : m["path"])
+      if (e["point"] && e["point"].IsSequence() && e["body"].as<std::string>() == "Humerus") {
+        const Vec3 p = readVec3(e["point"]);
+        if ((p - head.centre_humerus_B).norm() <= head.radius_m + kSurfaceBand_m) writeVec3(e["point"], p + d_B);
+      }
+  doc.setLandmark("Humerus", "GH", head.centre_humerus_B + d_B);
+}
+
+void moveCentreOnScapula(ModelDocument& doc, const HumeralHead& head, const Vec3& d_S) {
+  doc.forEachObstacle([&](const std::string&, const std::string& body, Vec3& c, double&) {
+    if (body == "Scapula" && isHeadObstacle(head, body, c)) c += d_S;
+  });
+  doc.setLandmark("Scapula", "GH", head.centre_scapula_B + d_S);
+}
+
+}  // namespace girdle::variants

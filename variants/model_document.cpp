@@ -1,0 +1,173 @@
+#include "variants/model_document.hpp"
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/builtin_models.hpp"
+#include "io/model_reader.hpp"
+
+namespace girdle::variants {
+
+Vec3 readVec3(const YAML::Node& n) {
+  if (!n || !n.IsSequence() || n.size() != 3) throw std::runtime_error("expected a 3-vector");
+  return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
+}
+
+void writeVec3(YAML::Node n, const Vec3& v) {
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (int i = 0; i < 3; ++i) seq.push_back(v[i]);
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  n = seq;
+}
+
+ModelDocument ModelDocument::load(const std::string& path_or_name) {
+  if (const auto text = builtinModelText(path_or_name)) return ModelDocument(YAML::Load(*text), path_or_name);
+  std::ifstream f(path_or_name);
+  if (!f) throw std::runtime_error("cannot open the model file " + path_or_name);
+  std::stringstream s;
+  s << f.rdbuf();
+  return ModelDocument(YAML::Load(s.str()), path_or_name);
+}
+
+ModelDocument::ModelDocument(YAML::Node root, std::string source_name) : root_(std::move(root)), source_(std::move(source_name)) {}
+
+YAML::Node ModelDocument::body(const std::string& name) const {
+  for (YAML::Node b : root_["bodies"])
+    if (b["name"].as<std::string>() == name) return b;
+  throw std::runtime_error("model " + source_ + " has no body '" + name + "'");
+}
+
+bool ModelDocument::hasLandmark(const std::string& b, const std::string& name) const {
+  for (YAML::Node x : root_["bodies"])
+    if (x["name"].as<std::string>() == b) return x["landmarks"] && x["landmarks"][name];
+  return false;
+}
+
+Vec3 ModelDocument::landmark(const std::string& b, const std::string& name) const {
+  const YAML::Node n = body(b)["landmarks"];
+  if (!n || !n[name]) throw std::runtime_error("model " + source_ + " has no landmark " + b + "/" + name);
+  return readVec3(n[name]);
+}
+
+void ModelDocument::setLandmark(const std::string& b, const std::string& name, const Vec3& p) {
+  writeVec3(body(b)["landmarks"][name], p);
+}
+
+Vec3 ModelDocument::position(const std::string& b) const { return readVec3(body(b)["position_m"]); }
+void ModelDocument::setPosition(const std::string& b, const Vec3& r) { writeVec3(body(b)["position_m"], r); }
+
+Mat3 ModelDocument::rotation(const std::string& b) const {
+  const YAML::Node axes = body(b)["axes"];
+  Mat3 R;
+  R.col(0) = readVec3(axes["x"]);
+  R.col(1) = readVec3(axes["y"]);
+  R.col(2) = readVec3(axes["z"]);
+  return R;
+}
+
+Vec3 ModelDocument::jointPoint(const YAML::Node& joint, const std::string& key) const {
+  const YAML::Node p = joint[key];
+  const std::string side = key.rfind("parent", 0) == 0 ? "parent" : "child";
+  if (p.IsScalar()) return landmark(joint[side].as<std::string>(), p.as<std::string>());
+  return readVec3(p);
+}
+
+namespace {
+bool isNumericPoint(const YAML::Node& n) { return n && n.IsSequence(); }
+}  // namespace
+
+void ModelDocument::forEachPoint(const std::function<void(const std::string&, Vec3&)>& fn) {
+  auto visit = [&](const std::string& body, YAML::Node n) {
+    if (!isNumericPoint(n)) return;
+    Vec3 p = readVec3(n);
+    fn(body, p);
+    writeVec3(n, p);
+  };
+  for (YAML::Node b : root_["bodies"]) {
+    const std::string name = b["name"].as<std::string>();
+    if (b["landmarks"])
+      for (auto it : b["landmarks"]) visit(name, b["landmarks"][it.first.as<std::string>()]);
+  }
+  for (YAML::Node j : root_["joints"])
+    for (const char* side : {"parent", "child"})
+      for (const std::string& key : {std::string(side) + "_point", std::string(side) + "_axis_point"})
+        if (j[key] && j[side].as<std::string>() != "ground") visit(j[side].as<std::string>(), j[key]);
+  if (root_["contacts"])
+    for (YAML::Node c : root_["contacts"]) {
+      if (c["ellipsoid"]) visit(c["ellipsoid_body"].as<std::string>(), c["ellipsoid"]["centre_m"]);
+      if (c["point"]) visit(c["point_body"].as<std::string>(), c["point"]);
+    }
+  if (root_["muscles"])
+    for (YAML::Node m : root_["muscles"])
+      for (YAML::Node e : m["path"]) {
+        if (e["point"]) visit(e["body"].as<std::string>(), e["point"]);
+        if (e["centre_m"]) visit(e["body"].as<std::string>(), e["centre_m"]);
+        for (const char* part : {"first", "second"})
+          if (e[part]) visit(e[part]["body"].as<std::string>(), e[part]["centre_m"]);
+      }
+}
+
+void ModelDocument::forEachObstacle(
+    const std::function<void(const std::string&, const std::string&, Vec3&, double&)>& fn) {
+  if (!root_["muscles"]) return;
+  auto visit = [&](const std::string& seg, YAML::Node o) {
+    if (!o["centre_m"] || !o["diameter_m"] || !isNumericPoint(o["centre_m"])) return;
+    Vec3 c = readVec3(o["centre_m"]);
+    const double d = o["diameter_m"].as<double>();
+    double r = std::abs(d) / 2.0;
+    fn(seg, o["body"].as<std::string>(), c, r);
+    writeVec3(o["centre_m"], c);
+    o["diameter_m"] = (d < 0.0 ? -2.0 : 2.0) * r;
+  };
+  for (YAML::Node m : root_["muscles"]) {
+    const std::string seg = m["name"].as<std::string>();
+    for (YAML::Node e : m["path"]) {
+      if (e["centre_m"]) visit(seg, e);
+      for (const char* part : {"first", "second"})
+        if (e[part]) visit(seg, e[part]);
+    }
+  }
+}
+
+void ModelDocument::replaceBodies(const std::function<double(const std::string&)>& weld_scale) {
+  std::map<std::string, Vec3> original;
+  for (YAML::Node b : root_["bodies"]) original[b["name"].as<std::string>()] = readVec3(b["position_m"]);
+  std::set<std::string> placed = {"ground"};
+  // Joints in file order: a parent is listed (placed) before its children in a tree model;
+  // repeat until nothing changes so that any order works.
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (YAML::Node j : root_["joints"]) {
+      const std::string parent = j["parent"].as<std::string>(), child = j["child"].as<std::string>();
+      if (!placed.count(parent) || placed.count(child)) continue;
+      const Vec3 rp = parent == "ground" ? Vec3::Zero() : position(parent);
+      const Mat3 Rp = parent == "ground" ? Mat3::Identity() : rotation(parent);
+      const Vec3 rp0 = parent == "ground" ? Vec3::Zero() : original.at(parent);
+      const std::string type = j["type"].as<std::string>();
+      Vec3 rc;
+      if (type == "weld") {
+        rc = rp + weld_scale(child) * (original.at(child) - rp0);
+      } else {
+        const Vec3 sp = parent == "ground" ? readVec3(j["parent_point"]) : jointPoint(j, "parent_point");
+        rc = rp + Rp * sp - rotation(child) * jointPoint(j, "child_point");
+      }
+      setPosition(child, rc);
+      placed.insert(child);
+      progress = true;
+    }
+  }
+}
+
+std::string ModelDocument::emit() const {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root_;
+  return out.c_str();
+}
+
+MusculoskeletalModel ModelDocument::build() const { return readMusculoskeletalModelString(emit(), source_ + " (variant)"); }
+
+}  // namespace girdle::variants
