@@ -5,6 +5,7 @@
 // hand load (GH force up, equations still balanced), moment arms and impingement.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -207,14 +208,21 @@ TEST(Variants, HeadRadiusResizesTheHeadObstacles) {
   const VariantModel v = applyVariant("quental2012", specOf({"head_radius_mm=28"}));
   const PathDefinition& bicl = v.model.segment(*v.model.findSegment("BICl")).path;
   const PathDefinition& bicl0 = base().segment(*base().findSegment("BICl")).path;
+  // The sphere grows by 3.75 mm, less what keeps BICl's scapular origin outside it (the centre
+  // moved 3.75 mm laterally towards it; obstacle_clearance.hpp), which the notes list.
   bool found = false;
   for (std::size_t e = 0; e < bicl.elements.size(); ++e)
     if (const auto* sph = std::get_if<SphereObstacle>(&bicl.elements[e])) {
-      EXPECT_NEAR(sph->diameter / 2.0, 0.028, 1e-12);
       EXPECT_NEAR(std::get<SphereObstacle>(bicl0.elements[e]).diameter / 2.0, 0.02425, 1e-12);
+      EXPECT_GT(sph->diameter / 2.0, 0.02425 + 0.0025);
+      EXPECT_LE(sph->diameter / 2.0, 0.028 + 1e-12);
       found = true;
     }
   EXPECT_TRUE(found);
+  EXPECT_TRUE(std::any_of(v.notes.begin(), v.notes.end(),
+                          [](const std::string& n) { return n.find("BICl sphere radius reduced by") == 0; }));
+  EXPECT_TRUE(landmarkOf(v.model.skeleton(), "Scapula", "GH")
+                  .isApprox(landmarkOf(base().skeleton(), "Scapula", "GH") + Vec3(0.00375, 0, 0), 1e-12));
   // The head-surface points moved outwards: the cuff paths around the head got longer.
   const std::vector<double> Lb = referencePathLengths(base()), Lv = referencePathLengths(v.model);
   for (const char* seg : {"INFR", "TMN"}) {
@@ -230,10 +238,15 @@ TEST(Variants, HeadOffsetAndAhiMoveTheCentre) {
   const VariantModel ahi = applyVariant("quental2012", specOf({"ahi_mm=10"}));
   const Model& s = ahi.model.skeleton();
   EXPECT_NEAR((landmarkOf(s, "Scapula", "AC") - landmarkOf(s, "Scapula", "GH")).y() - 0.02425, 0.010, 1e-12);
-  // The humerus follows: its GH point in the humerus frame is unchanged, its COM lower.
-  EXPECT_EQ(landmarkOf(s, "Humerus", "GH"), landmarkOf(base().skeleton(), "Humerus", "GH"));
-  const int h = *s.findBody("Humerus");
-  EXPECT_LT(s.body(h).reference.r_GB_G.y(), base().skeleton().body(h).reference.r_GB_G.y() - 0.005);
+  // The humerus follows the centre (up by 19.35 − 10 mm along the scapula's y axis); its GH
+  // point in the humerus frame is unchanged.
+  const Model& b = base().skeleton();
+  EXPECT_EQ(landmarkOf(s, "Humerus", "GH"), landmarkOf(b, "Humerus", "GH"));
+  const double ahi0 = (landmarkOf(b, "Scapula", "AC") - landmarkOf(b, "Scapula", "GH")).y() - 0.02425;
+  EXPECT_NEAR(ahi0, 0.01935, 1e-4);
+  const int h = *s.findBody("Humerus"), sc = *s.findBody("Scapula");
+  const Vec3 up = b.body(sc).reference.R_GB * Vec3(0.0, ahi0 - 0.010, 0.0);
+  EXPECT_LT((s.body(h).reference.r_GB_G - (b.body(h).reference.r_GB_G + up)).norm(), 1e-6);
 }
 
 TEST(Variants, ReverseArthroplastyMovesTheCentreAndTheHumerus) {
@@ -365,6 +378,29 @@ TEST(VariantSolves, ImpingementDistancesAlongTheMotion) {
   EXPECT_GE(s.distance_m.minCoeff(), 0.0);
   // Adduction brings the cup towards the inferior scapula: the distance shrinks as the arm comes down.
   EXPECT_LT(s.distance_m.row(1)[0], s.distance_m.row(1)[m.frames() - 1]);
+}
+
+
+// The what-if of validation/rsa_what_if.py on the default abduction (141 frames): the reverse
+// prosthesis lowers the deltoid force and the GH force, the direction the literature reports
+// (reference/validation-data.md §8).
+TEST(VariantSolves, ReverseProsthesisLowersDeltoidAndGhForceInAbduction) {
+  auto solve = [](const VariantSpec& spec) {
+    const VariantModel v = applyVariant("quental2012", spec);
+    AnalysisOptions ao;
+    applyToAnalysis(v, ao);
+    const SharingAnalysis a = analyseSharing(v.model, motion::generateAbduction(v.model.skeleton(), {}), ao);
+    EXPECT_TRUE(a.solution.success());
+    Eigen::VectorXd deltoid = Eigen::VectorXd::Zero(a.frames());
+    for (const char* seg : {"DLTc", "DLTa", "DLTs"})
+      deltoid += a.forces.tendon.row(*v.model.findSegment(seg)).transpose();
+    const int gh = static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") - a.joint_names.begin());
+    return std::pair{deltoid.mean(), a.reactionMagnitude(gh).mean()};
+  };
+  const auto [deltoid0, gh0] = solve(VariantSpec{});
+  const auto [deltoid1, gh1] = solve(specOf({"rsa=grammont"}));
+  EXPECT_LT(deltoid1, 0.9 * deltoid0);
+  EXPECT_LT(gh1, 0.9 * gh0);
 }
 
 }  // namespace

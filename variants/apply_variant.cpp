@@ -13,6 +13,7 @@
 #include "variants/humeral_head.hpp"
 #include "variants/model_document.hpp"
 #include "variants/muscle_strength.hpp"
+#include "variants/obstacle_clearance.hpp"
 
 namespace girdle::variants {
 
@@ -49,18 +50,21 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
   const bool head = spec.head_radius_mm || spec.head_offset_mm || spec.ahi_mm;
   if (scaled || head || spec.rsa) {
     ModelDocument doc = ModelDocument::load(model_path_or_name);
+    const ModelDocument original = doc.clone();
     try {
       if (scaled) {
         const double M = spec.body_mass_kg.value_or(base_body_mass_kg);
         const BodyScaleFactors f = scaleFactors(doc, spec.height_m.value_or(referenceHeight(doc)), M / base_body_mass_kg);
+        const ModelDocument before = doc.clone();
         scaleDocument(doc, f);
-        doc.replaceBodies([&](const std::string& child) { return f.lengthFactor(child); });
+        doc.replaceBodies(before, [&](const std::string& child) { return f.lengthFactor(child); });
         out.body_mass_kg = M;
         out.notes.push_back("scaled from H0 = " + num(f.reference_height_m) + " m, M0 = " + num(base_body_mass_kg) +
                             " kg to " + num(f.height_m) + " m, " + num(M) + " kg: length factors trunk " +
                             num(f.trunk) + ", upper arm " + num(f.upper_arm) + ", lower arm " + num(f.lower_arm) +
                             "; mass factor " + num(f.mass_factor));
       }
+      const ModelDocument before_head = doc.clone();
       if (head) {
         const HumeralHead h = findHumeralHead(doc);
         double R = h.radius_m;
@@ -68,6 +72,10 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
           R = *spec.head_radius_mm * 1e-3;
           const auto n = changeHeadRadius(doc, h, R - h.radius_m);
           out.notes.insert(out.notes.end(), n.begin(), n.end());
+          // The head's surface stays on the glenoid: its centre moves along the glenoid normal.
+          moveCentreOnScapula(doc, h, (R - h.radius_m) * Vec3::UnitX());
+          out.notes.push_back("GH centre moved " + num((R - h.radius_m) * 1e3) +
+                              " mm along the glenoid normal (the head surface stays on the glenoid)");
         }
         if (spec.head_offset_mm) {
           moveHeadOnHumerus(doc, h, -*spec.head_offset_mm * 1e-3 * Vec3::UnitZ());
@@ -82,7 +90,9 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
         }
       }
       if (spec.rsa) out.reverse = applyReverseArthroplasty(doc, *spec.rsa, out.notes);
-      if (head || spec.rsa) doc.replaceBodies([](const std::string&) { return 1.0; });
+      if (head || spec.rsa) doc.replaceBodies(before_head, [](const std::string&) { return 1.0; });
+      const auto n = keepObstaclesOffTheirPoints(doc, original);
+      out.notes.insert(out.notes.end(), n.begin(), n.end());
     } catch (const VariantError&) {
       throw;
     } catch (const std::exception& e) {

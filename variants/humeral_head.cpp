@@ -1,5 +1,7 @@
 #include "variants/humeral_head.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +18,15 @@ bool isHeadObstacle(const HumeralHead& h, const std::string& body, const Vec3& c
 }
 }  // namespace
 
+namespace {
+
+YAML::Node obstacleNode(const ModelDocument& doc, const ObstacleRef& r) {
+  YAML::Node e = doc.root()["muscles"][r.segment]["path"][r.element];
+  return r.part < 0 ? e : e[r.part == 0 ? "first" : "second"];
+}
+
+}  // namespace
+
 HumeralHead findHumeralHead(ModelDocument& doc) {
   HumeralHead h;
   h.centre_humerus_B = doc.landmark("Humerus", "GH");
@@ -28,11 +39,26 @@ HumeralHead findHumeralHead(ModelDocument& doc) {
   if (!(h.radius_m > 0.0))
     throw std::runtime_error("model " + doc.sourceName() +
                              ": no sphere obstacle centred at Humerus/GH stands for the humeral head");
-  doc.forEachObstacle([&](const std::string& seg, const std::string& body, Vec3& c, double&) {
-    if (isHeadObstacle(h, body, c)) h.obstacles.push_back(seg + " (" + body + ")");
-  });
+  int si = 0;
+  for (YAML::Node m : doc.root()["muscles"]) {
+    int ei = 0;
+    for (YAML::Node e : m["path"]) {
+      for (int part : {-1, 0, 1}) {
+        const YAML::Node o = part < 0 ? e : e[part == 0 ? "first" : "second"];
+        if (!o || !o["centre_m"] || !o["diameter_m"] || !o["centre_m"].IsSequence()) continue;
+        const std::string body = o["body"].as<std::string>();
+        if (isHeadObstacle(h, body, readVec3(o["centre_m"]))) {
+          h.obstacles.push_back(m["name"].as<std::string>() + " (" + body + ")");
+          h.refs.push_back({si, ei, part});
+        }
+      }
+      ++ei;
+    }
+    ++si;
+  }
   return h;
 }
+
 
 double acromiohumeralInterval(const ModelDocument& doc, double radius_m) {
   // Along the scapula's own y axis (superior in the scapular plane): (0, 1, 0) in its frame.
@@ -41,11 +67,15 @@ double acromiohumeralInterval(const ModelDocument& doc, double radius_m) {
 
 std::vector<std::string> changeHeadRadius(ModelDocument& doc, const HumeralHead& head, double dR) {
   std::vector<std::string> notes;
-  doc.forEachObstacle([&](const std::string& seg, const std::string& body, Vec3& c, double& r) {
-    if (!isHeadObstacle(head, body, c)) return;
-    r += dR;
-    if (!(r > 0.0)) throw std::runtime_error("the head obstacle of " + seg + " would have a radius <= 0");
-  });
+  for (const ObstacleRef& ref : head.refs) {
+    YAML::Node o = obstacleNode(doc, ref);
+    const double d = o["diameter_m"].as<double>();
+    const double r = std::abs(d) / 2.0 + dR;
+    if (!(r > 0.0))
+      throw std::runtime_error("the head obstacle of " + doc.root()["muscles"][ref.segment]["name"].as<std::string>() +
+                               " would have a radius <= 0");
+    o["diameter_m"] = (d < 0.0 ? -2.0 : 2.0) * r;
+  }
   int moved = 0;
   for (YAML::Node m : doc.root()["muscles"])
     for (YAML::Node e : m["path"]) {
@@ -64,23 +94,25 @@ std::vector<std::string> changeHeadRadius(ModelDocument& doc, const HumeralHead&
 }
 
 void moveHeadOnHumerus(ModelDocument& doc, const HumeralHead& head, const Vec3& d_B) {
-  doc.forEachObstacle([&](const std::string&, const std::string& body, Vec3& c, double&) {
-    if (body == "Humerus" && isHeadObstacle(head, body, c)) c += d_B;
-  });
+  for (const ObstacleRef& ref : head.refs) {
+    YAML::Node o = obstacleNode(doc, ref);
+    if (o["body"].as<std::string>() == "Humerus") writeVec3(o["centre_m"], readVec3(o["centre_m"]) + d_B);
+  }
   for (YAML::Node m : doc.root()["muscles"])
     for (YAML::Node e : m["path"])
       if (e["point"] && e["point"].IsSequence() && e["body"].as<std::string>() == "Humerus") {
         const Vec3 p = readVec3(e["point"]);
         if ((p - head.centre_humerus_B).norm() <= head.radius_m + kSurfaceBand_m) writeVec3(e["point"], p + d_B);
       }
-  doc.setLandmark("Humerus", "GH", head.centre_humerus_B + d_B);
+  doc.setLandmark("Humerus", "GH", doc.landmark("Humerus", "GH") + d_B);
 }
 
 void moveCentreOnScapula(ModelDocument& doc, const HumeralHead& head, const Vec3& d_S) {
-  doc.forEachObstacle([&](const std::string&, const std::string& body, Vec3& c, double&) {
-    if (body == "Scapula" && isHeadObstacle(head, body, c)) c += d_S;
-  });
-  doc.setLandmark("Scapula", "GH", head.centre_scapula_B + d_S);
+  for (const ObstacleRef& ref : head.refs) {
+    YAML::Node o = obstacleNode(doc, ref);
+    if (o["body"].as<std::string>() == "Scapula") writeVec3(o["centre_m"], readVec3(o["centre_m"]) + d_S);
+  }
+  doc.setLandmark("Scapula", "GH", doc.landmark("Scapula", "GH") + d_S);
 }
 
 }  // namespace girdle::variants

@@ -13,7 +13,8 @@
 //
 // Edits (all in body frames; the bodies are then re-placed so that the joints meet):
 //   head radius R:   every head obstacle's radius += R − R0; the humeral head-surface points
-//                    move radially (from the head centre) by R − R0.
+//                    move radially (from the head centre) by R − R0; the centre of rotation
+//                    moves by R − R0 along the glenoid normal (the surface stays on the glenoid).
 //   head offset o:   the head centre moves medially in the humerus frame (−z, the humerus z
 //                    axis being lateral, Table 3) by o, with its obstacles and surface points;
 //                    the centre of rotation stays in the scapula, so the humeral shaft sits o
@@ -31,11 +32,17 @@
 
 namespace girdle::variants {
 
+/// One obstacle of a path: muscles[segment].path[element], part −1 (single) or 0/1 (double cylinder).
+struct ObstacleRef {
+  int segment = 0, element = 0, part = -1;
+};
+
 struct HumeralHead {
   double radius_m = 0.0;                    ///< R0
   Vec3 centre_humerus_B = Vec3::Zero();     ///< Humerus/GH
   Vec3 centre_scapula_B = Vec3::Zero();     ///< Scapula/GH
   std::vector<std::string> obstacles;       ///< "INFR stub (Humerus)", ...
+  std::vector<ObstacleRef> refs;            ///< the same obstacles
 };
 
 /// Finds the head (throws std::runtime_error naming what is missing).

@@ -1,7 +1,6 @@
 #include "variants/model_document.hpp"
 
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -132,27 +131,31 @@ void ModelDocument::forEachObstacle(
   }
 }
 
-void ModelDocument::replaceBodies(const std::function<double(const std::string&)>& weld_scale) {
-  std::map<std::string, Vec3> original;
-  for (YAML::Node b : root_["bodies"]) original[b["name"].as<std::string>()] = readVec3(b["position_m"]);
+void ModelDocument::replaceBodies(const ModelDocument& before, const std::function<double(const std::string&)>& weld_scale) {
   std::set<std::string> placed = {"ground"};
-  // Joints in file order: a parent is listed (placed) before its children in a tree model;
-  // repeat until nothing changes so that any order works.
+  // Each child moves by its parent's displacement plus the change of the joint's two points
+  // (global): a joint whose points and parent did not change leaves its child exactly where it
+  // was (the base model's joints meet to rounding of its tables, not exactly). Joints in file
+  // order, repeated until nothing changes, so that any order of the list works.
   for (bool progress = true; progress;) {
     progress = false;
     for (YAML::Node j : root_["joints"]) {
       const std::string parent = j["parent"].as<std::string>(), child = j["child"].as<std::string>();
       if (!placed.count(parent) || placed.count(child)) continue;
-      const Vec3 rp = parent == "ground" ? Vec3::Zero() : position(parent);
-      const Mat3 Rp = parent == "ground" ? Mat3::Identity() : rotation(parent);
-      const Vec3 rp0 = parent == "ground" ? Vec3::Zero() : original.at(parent);
+      const bool ground = parent == "ground";
+      const Vec3 rp = ground ? Vec3::Zero() : position(parent), rp0 = ground ? Vec3::Zero() : before.position(parent);
+      const Mat3 Rp = ground ? Mat3::Identity() : rotation(parent);
+      const Vec3 rc0 = before.position(child);
       const std::string type = j["type"].as<std::string>();
       Vec3 rc;
       if (type == "weld") {
-        rc = rp + weld_scale(child) * (original.at(child) - rp0);
+        rc = rc0 + (rp - rp0) + (weld_scale(child) - 1.0) * (rc0 - rp0);
       } else {
-        const Vec3 sp = parent == "ground" ? readVec3(j["parent_point"]) : jointPoint(j, "parent_point");
-        rc = rp + Rp * sp - rotation(child) * jointPoint(j, "child_point");
+        auto point = [&](const ModelDocument& d, const char* key) {
+          return ground && std::string(key) == "parent_point" ? readVec3(j[key]) : d.jointPoint(j, key);
+        };
+        rc = rc0 + (rp - rp0) + Rp * (point(*this, "parent_point") - point(before, "parent_point")) -
+             rotation(child) * (point(*this, "child_point") - point(before, "child_point"));
       }
       setPosition(child, rc);
       placed.insert(child);

@@ -25,6 +25,7 @@ class ModelDocument {
   ModelDocument(YAML::Node root, std::string source_name);
 
   YAML::Node& root() { return root_; }
+  const YAML::Node& root() const { return root_; }
   const std::string& sourceName() const { return source_; }
 
   YAML::Node body(const std::string& name) const;  ///< throws std::runtime_error if absent
@@ -48,10 +49,15 @@ class ModelDocument {
                                                 double& radius)>& fn);
 
   /// Re-places every body of the tree at the reference pose so that each joint's two sides
-  /// meet again after the body-frame points changed: bodies are visited from the root through
-  /// the joints in file order; a weld keeps the child's offset in the parent frame times
-  /// `weld_scale(child)`. Orientations are kept.
-  void replaceBodies(const std::function<double(const std::string& child)>& weld_scale);
+  /// meet again after body-frame points changed (`before`: the document before the edit):
+  /// bodies are visited from the root through the joints; a child moves by its parent's
+  /// displacement plus the change of the joint's points, so an unchanged joint leaves its
+  /// child in place; a weld keeps the child's offset from the parent times `weld_scale(child)`.
+  /// Orientations are kept.
+  void replaceBodies(const ModelDocument& before, const std::function<double(const std::string& child)>& weld_scale);
+
+  /// A deep copy (YAML nodes are shared references otherwise).
+  ModelDocument clone() const { return ModelDocument(YAML::Clone(root_), source_); }
 
   std::string emit() const;
   /// Reads the edited document back (model reader: all its checks).

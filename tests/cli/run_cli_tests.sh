@@ -271,4 +271,36 @@ awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' O
 "$girdle" solve --motion "$tmp/nan.sto" --out "$tmp/nan" 2>"$tmp/err.txt" && fail "solve: a NaN motion should fail"
 grep -q "line [0-9]* (data row 5)" "$tmp/err.txt" || fail "solve: the NaN error should name the line and row: $(cat "$tmp/err.txt")"
 
+# Variants (docs/variants.md): a variant file plus --set, the files a reverse prosthesis writes,
+# and one clear line naming the key for an unknown key, a bad value and a bad combination.
+cat >"$tmp/variant.yaml" <<'YAML'
+# reverse prosthesis, 5 mm more medial than the preset
+rsa:
+  preset: grammont
+  medialise_mm: 25
+YAML
+if "$girdle" solve --variant "$tmp/variant.yaml" --set weaken.SUPR=0.5 --out "$tmp/rsa" --json --no-report >"$tmp/rsa.json"; then
+  python3 - "$tmp/rsa.json" "$tmp/rsa" <<'PY' || fail "solve --variant values"
+import csv, json, sys
+j = json.load(open(sys.argv[1]))
+v = j["variant"]
+assert v["description"] == "rsa=grammont rsa.medialise_mm=25 weaken.SUPR=0.5", v["description"]
+assert v["rsa"]["medialise_mm"] == 25 and abs(v["rsa"]["cone_ratio_limit"] - 1.118) < 1e-3, v["rsa"]
+rows = {r["segment"]: r for r in csv.DictReader(open(sys.argv[2] + "/variant_paths.csv"))}
+assert len(rows) == 37 and float(rows["DLTa"]["mean_arm_variant_mm"]) > float(rows["DLTa"]["mean_arm_base_mm"]), rows["DLTa"]
+imp = list(csv.DictReader(open(sys.argv[2] + "/impingement.csv")))
+assert len(imp) == 141 and all(float(r["min_mm"]) >= 0 for r in imp)
+assert v["impingement"]["impinged_frames"] == sum(int(r["impinged"]) for r in imp)
+PY
+else
+  fail "solve --variant exited non-zero"
+fi
+for bad in "hieght_m=1.8|variant key 'hieght_m': unknown key" "height_m=180|variant key 'height_m': must be in \[1.2, 2.3\] m, got 180" \
+           "rsa.cup_depth_mm=x|variant key 'rsa.cup_depth_mm': expected a number" "weaken.NOPE=0.5|variant key 'weaken.NOPE': model quental2012 has no muscle segment"; do
+  "$girdle" solve --set "${bad%%|*}" --out "$tmp/bad" --quiet 2>"$tmp/err.txt" && fail "solve --set ${bad%%|*} should fail"
+  [ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "${bad#*|}" "$tmp/err.txt" || fail "solve --set ${bad%%|*}: $(cat "$tmp/err.txt")"
+done
+"$girdle" solve --set rsa=grammont --set head_radius_mm=25 --out "$tmp/bad" --quiet 2>"$tmp/err.txt" && fail "rsa with head_radius_mm should fail"
+grep -q "variant key 'head_radius_mm, rsa'" "$tmp/err.txt" || fail "rsa with head_radius_mm: $(cat "$tmp/err.txt")"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }
