@@ -385,9 +385,10 @@ TEST(VariantSolves, ImpingementDistancesAlongTheMotion) {
 // prosthesis lowers the deltoid force and the GH force, the direction the literature reports
 // (reference/validation-data.md §8).
 TEST(VariantSolves, ReverseProsthesisLowersDeltoidAndGhForceInAbduction) {
-  auto solve = [](const VariantSpec& spec) {
+  auto solve = [](const VariantSpec& spec, bool stability) {
     const VariantModel v = applyVariant("quental2012", spec);
     AnalysisOptions ao;
+    ao.stability = stability;
     applyToAnalysis(v, ao);
     const SharingAnalysis a = analyseSharing(v.model, motion::generateAbduction(v.model.skeleton(), {}), ao);
     EXPECT_TRUE(a.solution.success());
@@ -397,10 +398,17 @@ TEST(VariantSolves, ReverseProsthesisLowersDeltoidAndGhForceInAbduction) {
     const int gh = static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") - a.joint_names.begin());
     return std::pair{deltoid.mean(), a.reactionMagnitude(gh).mean()};
   };
-  const auto [deltoid0, gh0] = solve(VariantSpec{});
-  const auto [deltoid1, gh1] = solve(specOf({"rsa=grammont"}));
+  // With the stability constraints (the default): the reverse cone replaces the glenoid polygon.
+  const auto [deltoid0, gh0] = solve(VariantSpec{}, true);
+  const auto [deltoid1, gh1] = solve(specOf({"rsa=grammont"}), true);
   EXPECT_LT(deltoid1, 0.9 * deltoid0);
   EXPECT_LT(gh1, 0.9 * gh0);
+  // Without them (both models): the geometry alone (moved centre, larger deltoid moment arms)
+  // still lowers both, by less (measured: −7.6 % and −18 %; validation/reports/rsa-what-if.md).
+  const auto [deltoid2, gh2] = solve(VariantSpec{}, false);
+  const auto [deltoid3, gh3] = solve(specOf({"rsa=grammont"}), false);
+  EXPECT_LT(deltoid3, 0.97 * deltoid2);
+  EXPECT_LT(gh3, 0.9 * gh2);
 }
 
 }  // namespace

@@ -72,6 +72,11 @@ def stats(time, values):
     return {"peak": max(values), "mean": sum(values) / len(values), **{f"{a:.0f}": at(time, values, a) for a in ANGLES}}
 
 
+def util(summary):
+    u = summary.get("max_gh_utilisation")
+    return "-" if u is None else f"{u:.2f}"
+
+
 def change(new, old):
     return 100.0 * (new - old) / old
 
@@ -98,7 +103,7 @@ def main():
             time, deltoid, gh = curves(out)
             r = {"summary": summary, "deltoid": stats(time, deltoid), "gh": stats(time, gh),
                  "bw": summary["body_weight_N"]}
-            if extra:
+            if "variant" in summary:
                 r["paths"] = read_rows(out / "variant_paths.csv")
                 r["impingement"] = summary["variant"].get("impingement")
             results[name] = r
@@ -111,13 +116,14 @@ def main():
              "Deltoid force = DLTc + DLTa + DLTs tendon force (N); GH = |GH reaction| (N). The 'no stability' "
              "cases solve both models without the GH stability and ST compression constraints, so that only "
              "the geometry differs; each reverse case is compared with the intact case solved the same way.", "",
-             "| case | status | deltoid peak | deltoid mean | deltoid 30/60/90 deg | GH peak | GH mean | GH 30/60/90 deg | GH peak % BW |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| case | status | deltoid peak | deltoid mean | deltoid 30/60/90 deg | GH peak | GH mean | GH 30/60/90 deg | GH peak % BW | max GH utilisation |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in results.items():
         d, g = r["deltoid"], r["gh"]
         lines.append(f"| {name} | {r['summary']['status']} | {d['peak']:.0f} | {d['mean']:.0f} | "
                      f"{d['30']:.0f} / {d['60']:.0f} / {d['90']:.0f} | {g['peak']:.0f} | {g['mean']:.0f} | "
-                     f"{g['30']:.0f} / {g['60']:.0f} / {g['90']:.0f} | {100 * g['peak'] / r['bw']:.1f} |")
+                     f"{g['30']:.0f} / {g['60']:.0f} / {g['90']:.0f} | {100 * g['peak'] / r['bw']:.1f} | "
+                     f"{'-' if name.endswith('no stability') else util(r['summary'])} |")
     lines += ["", "## Direction of change against the literature", "",
               f"Literature ({LITERATURE}): RSA **decreases deltoid force** during abduction and **decreases the "
               "resultant GH force**.", "",
@@ -148,6 +154,22 @@ def main():
         i = r.get("impingement")
         if i:
             lines.append(f"| {name} | {i['min_distance_mm']:.1f} | {i['min_distance_time_s']:.2f} | {i['impinged_frames']} |")
+    lines += ["", "## Reading the numbers", "",
+              "- With the stability constraints, the intact model's GH force is far above the paper's 32 % BW "
+              "(validation/reports/abduction-vs-paper.md): the anatomical polygon (shear/compression 0.29-0.56) "
+              "makes the solution co-contract the cuff to press the head into the glenoid (utilisation 1). The "
+              "preset's reverse cone (ratio 1.12) does not bind (utilisation below 1, and the same forces "
+              "without it), so most of the reverse case's drop in deltoid and GH force there comes from the "
+              "changed stability criterion, not from the moved centre.",
+              "- The 'no stability' pair isolates the geometry (moved COR, humerus lowered, smaller head "
+              "obstacles): the deltoid's elevation moment arms grow (DLTa, DLTs), and the mean deltoid and GH "
+              "forces fall by the amounts in the direction table.",
+              "- Medialising 30 mm makes the cone bind at low elevation (utilisation 1): the force on the "
+              "cup must turn towards the cup axis, which takes co-contraction, so that case's forces are higher "
+              "than the preset's.",
+              "- Impingement: the cup and the inferior pillar primitive touch in adduction (the first frames, "
+              "low elevation), which is where inferior notching arises; the primitives' sizes are estimates "
+              "(docs/variants.md section 6), so the frame counts are indicative only."]
     lines += ["", "## Verdict", ""]
     if all(verdicts.values()):
         lines.append("Every reverse case lowers the mean deltoid force and the mean GH force against the intact model, "
