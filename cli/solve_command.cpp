@@ -42,6 +42,7 @@ struct SolveOptions {
   std::vector<std::string> disable;
   std::string variant_file;
   std::vector<std::string> set;
+  bool no_variant_paths = false;
   bool json = false;
   bool quiet = false;
   bool no_report = false;
@@ -192,10 +193,12 @@ int runSolve(const SolveOptions& o) {
     j["variant"] = variants::variantSummary(variant);
     // How each segment's length and moment arms changed against the base model on the same
     // prescribed motion (variant_paths.csv), and the implant's impingement (impingement.csv).
-    const variants::PathComparison cmp =
-        variants::comparePaths(loadMusculoskeletalModel(o.model), model, o.motion, abduction, mot);
-    variants::writePathComparison(cmp, dir / "variant_paths.csv");
-    j["variant"]["paths"] = variants::pathComparisonSummary(cmp);
+    if (!o.no_variant_paths) {
+      const variants::PathComparison cmp =
+          variants::comparePaths(loadMusculoskeletalModel(o.model), model, o.motion, abduction, mot);
+      variants::writePathComparison(cmp, dir / "variant_paths.csv");
+      j["variant"]["paths"] = variants::pathComparisonSummary(cmp);
+    }
     if (variant.reverse) {
       const variants::ImpingementSeries imp = variants::reverseImpingement(model, *variant.reverse, mot);
       variants::writeImpingement(imp, dir / "impingement.csv");
@@ -290,6 +293,8 @@ void addSolveCommands(CLI::App& app) {
       ->delimiter(',');
   solve->add_option("--variant", o->variant_file, "YAML variant file (KEY: VALUE, comments allowed; docs/variants.md)");
   solve->add_option("--set", o->set, "a variant key, KEY=VALUE (repeatable, after --variant's keys), e.g. rsa=grammont");
+  solve->add_flag("--no-variant-paths", o->no_variant_paths,
+                  "with a variant, skip variant_paths.csv (the base model's path lengths along the same motion)");
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");
