@@ -25,7 +25,8 @@ std::string timeColour(double f) {
 }  // namespace
 
 std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<GlenoidPoint>& points,
-                        const std::string& ninety_label, const std::string& two_seventy_label, int size) {
+                        const std::string& ninety_label, const std::string& two_seventy_label, int size,
+                        const std::string& polygon_title) {
   // Symmetric range that holds the polygon and every finite point (points far outside are
   // clamped to the frame edge rather than shrinking the polygon to a dot).
   double extent = *std::max_element(ratios.begin(), ratios.end());
@@ -79,7 +80,7 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
         << "°: " << formatNumber(r, 2) << "</text>\n";
   }
   svg << "<polygon points=\"" << poly << "\" fill=\"#e8f3e8\" fill-opacity=\"0.6\" stroke=\"#2a7a2a\" stroke-width=\"1.5\">"
-      << "<title>stability limits (Lippitt &amp; Matsen 1993)</title></polygon>\n";
+      << "<title>" << escapeXml(polygon_title) << "</title></polygon>\n";
   // Path in time order, then the points on top.
   std::vector<double> xs, ys;
   for (const GlenoidPoint& p : points) xs.push_back(p.ratio_e90), ys.push_back(p.ratio_e0);

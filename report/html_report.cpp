@@ -130,6 +130,14 @@ std::string summarySection(const nlohmann::json& s) {
   for (const auto& [key, label] : rows)
     if (s.contains(key)) h << "<tr><th>" << label << "</th><td class=\"num\">" << numberCell(s[key]) << "</td></tr>\n";
   h << "</table>\n";
+  // A model variant (docs/variants.md): its keys and what each edit did.
+  if (s.contains("variant") && s["variant"].is_object()) {
+    const nlohmann::json& v = s["variant"];
+    h << "<p>Model variant <code>" << escapeXml(v.value("description", std::string())) << "</code></p>\n<ul class=\"note\">\n";
+    if (v.contains("notes"))
+      for (const auto& n : v["notes"]) h << "<li>" << escapeXml(n.get<std::string>()) << "</li>\n";
+    h << "</ul>\n";
+  }
   if (s.contains("peak_reaction_BW") && s["peak_reaction_BW"].is_object()) {
     // The shoulder's joints in anatomical order (the welds that fix thorax and rib cage are
     // not joints a reader asks about); another model: every entry.
@@ -178,7 +186,7 @@ std::string reactionsSection(const ResultTable& bw) {
   return h + "</div></section>\n";
 }
 
-std::string glenoidSection(const fs::path& dir) {
+std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
   std::string h = "<section id=\"glenoid\"><h2>Glenohumeral stability</h2>\n";
   const fs::path p = dir / "gh_stability.csv";
   if (!fs::exists(p))
@@ -195,14 +203,26 @@ std::string glenoidSection(const fs::path& dir) {
     pts.push_back({g.time[r], e0[r], e90[r]});
     if (!std::isfinite(e0[r]) || !std::isfinite(e90[r])) ++no_compression;
   }
-  h += "<p class=\"note\">Direction of the humeral head's load on the glenoid per unit compression "
-       "(shear/compression), one dot per frame (light: early, dark: late), inside the stability polygon of the 8 "
-       "directional limits of Lippitt &amp; Matsen (1993). A dot outside the polygon is a potentially dislocating "
-       "load. In the built-in Quental 2012 model 90° is anterior (docs/sharing-problem.md §4).";
+  // A reverse prosthesis (docs/variants.md §5): the cone about the humeral cup axis, in the cup frame.
+  const bool reverse = summary.contains("variant") && summary["variant"].contains("rsa");
+  std::array<double, 8> ratios = kLippittMatsenRatios;
+  if (reverse) {
+    ratios.fill(summary["variant"]["rsa"]["cone_ratio_limit"].get<double>());
+    h += "<p class=\"note\">Reverse prosthesis: direction of the force on the humeral cup per unit compression "
+         "(shear/compression in the cup frame: 0° = the humerus's anterior axis), one dot per frame (light: early, "
+         "dark: late), inside the octagon inscribed in the reverse stability cone (half-angle " +
+         formatNumber(summary["variant"]["rsa"]["cone_half_angle_deg"].get<double>(), 3) +
+         "°, docs/variants.md §5). A dot outside it is a potentially dislocating load.";
+  } else {
+    h += "<p class=\"note\">Direction of the humeral head's load on the glenoid per unit compression "
+         "(shear/compression), one dot per frame (light: early, dark: late), inside the stability polygon of the 8 "
+         "directional limits of Lippitt &amp; Matsen (1993). A dot outside the polygon is a potentially dislocating "
+         "load. In the built-in Quental 2012 model 90° is anterior (docs/sharing-problem.md §4).";
+  }
   if (no_compression) h += " " + std::to_string(no_compression) + " frame(s) without compression have no ratio and are not drawn.";
   h += "</p>\n<div class=\"grid-plots\">\n";
-  std::array<double, 8> ratios = kLippittMatsenRatios;
-  h += figure(glenoidPlot(ratios, pts, "(anterior)", "(posterior)"));
+  h += figure(reverse ? glenoidPlot(ratios, pts, "(90°)", "(270°)", 440, "reverse cone about the cup axis")
+                      : glenoidPlot(ratios, pts, "(anterior)", "(posterior)"));
   PlotOptions u;
   u.title = "GH utilisation of the stability limit";
   u.x_label = "time (s)";
@@ -360,7 +380,7 @@ std::string buildReport(const fs::path& dir) {
        "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
     << smallMultiples(force, summary, "force (N)", false) << "</section>\n";
   h << reactionsSection(rbw);
-  h << glenoidSection(dir);
+  h << glenoidSection(dir, summary);
   h << scapulothoracicSection(rn);
   h << reservesSection(dir, summary);
   h << emgSection(dir, t0, t1);

@@ -292,6 +292,11 @@ imp = list(csv.DictReader(open(sys.argv[2] + "/impingement.csv")))
 assert len(imp) == 141 and all(float(r["min_mm"]) >= 0 for r in imp)
 assert v["impingement"]["impinged_frames"] == sum(int(r["impinged"]) for r in imp)
 PY
+  # The report names the variant and draws the reverse cone, not the glenoid polygon.
+  "$girdle" report "$tmp/rsa" >/dev/null || fail "report of a variant solve"
+  grep -q "Model variant <code>rsa=grammont rsa.medialise_mm=25 weaken.SUPR=0.5</code>" "$tmp/rsa/report.html" ||
+    fail "report.html does not name the variant"
+  grep -q "<title>reverse cone about the cup axis</title>" "$tmp/rsa/report.html" || fail "report.html: no reverse cone"
 else
   fail "solve --variant exited non-zero"
 fi
