@@ -381,6 +381,30 @@ TEST(VariantSolves, ImpingementDistancesAlongTheMotion) {
 }
 
 
+// Implant placement against impingement: more medialisation, more impinged frames; more
+// distalisation, fewer (validation/reports/rsa-what-if.md has the full table at 20 Hz).
+TEST(VariantSolves, ImpingementGrowsWithMedialisationAndShrinksWithDistalisation) {
+  auto impinged = [](const char* medialise, const char* distalise) {
+    VariantSpec spec = specOf({"rsa=grammont"});
+    setVariantAssignment(spec, medialise);
+    setVariantAssignment(spec, distalise);
+    const VariantModel v = applyVariant("quental2012", spec);
+    motion::AbductionOptions o;
+    o.rate_hz = 4.0;
+    const ImpingementSeries s = reverseImpingement(v.model, *v.reverse, motion::generateAbduction(v.model.skeleton(), o));
+    return std::pair{static_cast<int>(s.contact_frames.size()), s.min_distance_m.minCoeff()};
+  };
+  const auto m10 = impinged("rsa.medialise_mm=10", "rsa.distalise_mm=0");
+  const auto m30 = impinged("rsa.medialise_mm=30", "rsa.distalise_mm=0");
+  const auto d20 = impinged("rsa.medialise_mm=20", "rsa.distalise_mm=20");
+  const auto d0 = impinged("rsa.medialise_mm=20", "rsa.distalise_mm=0");
+  EXPECT_GT(m30.first, m10.first);
+  EXPECT_GT(m10.first, 0);
+  EXPECT_GT(d0.first, 0);
+  EXPECT_EQ(d20.first, 0);
+  EXPECT_GT(d20.second, 0.002);
+}
+
 // The what-if of validation/rsa_what_if.py on the default abduction (141 frames): the reverse
 // prosthesis lowers the deltoid force and the GH force, the direction the literature reports
 // (reference/validation-data.md §8).

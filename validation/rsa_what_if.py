@@ -154,6 +154,19 @@ def main():
         i = r.get("impingement")
         if i:
             lines.append(f"| {name} | {i['min_distance_mm']:.1f} | {i['min_distance_time_s']:.2f} | {i['impinged_frames']} |")
+    lines += ["", "### Impinged frames (of 141) by implant position", "",
+              "Humeral elevation range of the motion: 13-109 deg; impingement happens in the first (adducted) frames.", "",
+              "| distalise \\ medialise | " + " | ".join(f"{m} mm" for m in (10, 20, 30)) + " |", "|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for d in (0, 10, 20):
+            cells = []
+            for m in (10, 20, 30):
+                out = pathlib.Path(tmp) / f"d{d}m{m}"
+                summary = solve(args.girdle, out, ["--set", "rsa=grammont", "--set", f"rsa.distalise_mm={d}",
+                                                   "--set", f"rsa.medialise_mm={m}", "--no-variant-paths"])
+                i = summary["variant"]["impingement"]
+                cells.append(f"{i['impinged_frames']} (min {i['min_distance_mm']:.1f} mm)")
+            lines.append(f"| {d} mm | " + " | ".join(cells) + " |")
     lines += ["", "## Reading the numbers", "",
               "- With the stability constraints, the intact model's GH force is far above the paper's 32 % BW "
               "(validation/reports/abduction-vs-paper.md): the anatomical polygon (shear/compression 0.29-0.56) "
@@ -168,7 +181,9 @@ def main():
               "cup must turn towards the cup axis, which takes co-contraction, so that case's forces are higher "
               "than the preset's.",
               "- Impingement: the cup and the inferior pillar primitive touch in adduction (the first frames, "
-              "low elevation), which is where inferior notching arises; the primitives' sizes are estimates "
+              "low elevation), which is where inferior notching arises. More medialisation gives more impinged "
+              "frames and more distalisation fewer, the trends reported clinically for notching (from memory of "
+              "the literature, not in validation-data.md); the primitives' sizes are estimates "
               "(docs/variants.md section 6), so the frame counts are indicative only."]
     lines += ["", "## Verdict", ""]
     if all(verdicts.values()):
