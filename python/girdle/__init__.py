@@ -12,8 +12,11 @@ process pool (concurrent.futures.ProcessPoolExecutor or multiprocessing). Never 
 several threads: Ipopt with Debian's sequential MUMPS is not thread-safe; the module holds
 the GIL during a solve so that threads are safe but serial.
 
+Model variants (docs/variants.md): solve("quental2012", variant={"rsa": "grammont"}) or
+variant_model(name, {...}); a bad key raises VariantError naming it.
+
 Errors raise exceptions with the CLI's messages: ModelError (a bad model file names the
-element, field and line), MotionError, StorageError, SharingProblemError (all ValueError),
+element, field and line), MotionError, StorageError, SharingProblemError, VariantError (all ValueError),
 ValueError for a bad option, RuntimeError for a motion frame that is not assembled.
 """
 
@@ -31,14 +34,16 @@ REACTION_COMPONENTS = ("fx", "fy", "fz", "mx", "my", "mz")
 
 
 def abduction(model, start_deg=13.0, end_deg=109.0, duration_s=7.0, rate_hz=20.0, plane="coronal",
-              hand_mass_kg=0.0):
+              hand_mass_kg=0.0, rhythm_scale=1.0):
     """The built-in abduction (minimum-jerk humeral elevation, de Groot & Brand rhythm).
 
-    plane: "coronal", "scapular" or "flexion"; hand_mass_kg: a point mass at the hand.
-    The defaults are `girdle motion abduction`'s: 13° to 109° in 7 s at 20 Hz.
+    plane: "coronal", "scapular" or "flexion"; hand_mass_kg: a point mass at the hand;
+    rhythm_scale: the clavicle's and scapula's change from the reference pose x k (0: no
+    scapular rotation; docs/variants.md). The defaults are `girdle motion abduction`'s:
+    13° to 109° in 7 s at 20 Hz.
     """
     return _core.abduction(model, float(start_deg), float(end_deg), float(duration_s), float(rate_hz), plane,
-                           float(hand_mass_kg))
+                           float(hand_mass_kg), float(rhythm_scale))
 
 
 class Results:
@@ -137,7 +142,7 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
         disabled_segments = list(disabled_segments) + [s for s in info["removed_segments"] if s not in disabled_segments]
         reverse = info["reverse"]
         if isinstance(motion, str) and motion == "abduction":
-            motion = _core.abduction(model, 13.0, 109.0, 7.0, 20.0, "coronal", info["hand_load_kg"], info["rhythm_scale"])
+            motion = abduction(model, hand_mass_kg=info["hand_load_kg"], rhythm_scale=info["rhythm_scale"])
         else:
             if info["has_rhythm_scale"]:
                 raise VariantError("variant key 'rhythm_scale': applies to the built-in abduction only")
