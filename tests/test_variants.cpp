@@ -312,6 +312,24 @@ TEST(Variants, MomentArmIsMinusTheLengthSlope) {
   for (int k = 1; k < 6; ++k) EXPECT_NEAR(r(1, k), -0.02 * th[k], 1e-12);
 }
 
+TEST(Variants, PathComparisonOfTheBaseWithItselfIsZeroAndRsaLengthensTheDeltoid) {
+  motion::AbductionOptions o;
+  o.rate_hz = 2.0;
+  const motion::Motion m = motion::generateAbduction(base().skeleton(), o);
+  const PathComparison same = comparePaths(base(), base(), "abduction", o, m);
+  ASSERT_TRUE(same.has_moment_arms);
+  EXPECT_EQ((same.length_variant - same.length_base).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(same.arm_variant.allFinite());
+  const VariantModel v = applyVariant("quental2012", specOf({"rsa=grammont"}));
+  const PathComparison rsa =
+      comparePaths(base(), v.model, "abduction", o, motion::generateAbduction(v.model.skeleton(), o));
+  const int dlta = *base().findSegment("DLTa"), trpc = *base().findSegment("TRPc");
+  // The humerus is lowered: the deltoid is tensioned; a muscle between trunk and clavicle is untouched.
+  EXPECT_GT(rsa.reference_length_variant[dlta], rsa.reference_length_base[dlta] + 0.003);
+  EXPECT_NEAR(rsa.reference_length_variant[trpc], rsa.reference_length_base[trpc], 1e-5);
+  EXPECT_GT(rsa.arm_variant.row(dlta).mean(), rsa.arm_base.row(dlta).mean());
+}
+
 // ------------------------------------------------------------------ solves (6 frames)
 
 motion::AbductionOptions shortAbduction() {
