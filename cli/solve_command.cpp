@@ -25,6 +25,9 @@
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
 #include "report/html_report.hpp"
+#include "variants/apply_variant.hpp"
+#include "variants/impingement.hpp"
+#include "variants/variant_compare.hpp"
 
 namespace girdle::cli {
 
@@ -43,6 +46,9 @@ struct SolveOptions {
   double reserve_weight = AnalysisOptions{}.reserve_weight;
   double body_mass_kg = AnalysisOptions{}.body_mass_kg;
   std::vector<std::string> disable;
+  std::string variant_file;
+  std::vector<std::string> set;
+  bool no_variant_paths = false;
   bool json = false;
   bool quiet = false;
   bool no_report = false;
@@ -118,14 +124,27 @@ int runSolve(const SolveOptions& given) {
   // Everything that can be checked is checked before the motion is made and the NLP solved.
   const std::filesystem::path dir(o.out);
   requireWritableFolder(dir);
-  const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
+  // The variant: the file's keys first, then --set in order (a later key overrides).
+  variants::VariantSpec spec;
+  if (!o.variant_file.empty()) variants::readVariantFile(spec, o.variant_file);
+  for (const std::string& kv : o.set) variants::setVariantAssignment(spec, kv);
+  if (osim && !spec.empty())
+    throw std::invalid_argument("--set and --variant edit girdle models; " + o.model + " is an OpenSim model");
+  const variants::VariantModel variant = variants::applyVariant(o.model, spec, o.body_mass_kg);
+  const MusculoskeletalModel& model = variant.model;
   for (const std::string& name : o.disable)
     if (!model.findSegment(name))
       throw std::invalid_argument("--disable: model " + model.name() + ": no muscle segment named '" + name + "' to disable");
   const Model& skel = model.skeleton();
-  const motion::Motion mot = osim ? openSimMotion(o, setup)
-                             : o.motion == "abduction" ? motion::generateAbduction(skel, motion::AbductionOptions{})
-                                                       : motion::readMotion(o.motion, skel);
+  motion::AbductionOptions abduction;
+  variants::applyToAbduction(spec, abduction);
+  motion::Motion mot = osim ? openSimMotion(o, setup)
+                       : o.motion == "abduction" ? motion::generateAbduction(skel, abduction)
+                                                 : motion::readMotion(o.motion, skel);
+  if (!osim && o.motion != "abduction") variants::applyToMotion(variant, mot);
+  if (mot.count(motion::FrameStatus::unassembled) > 0 && !spec.empty())
+    throw variants::VariantError(spec.describe(), std::to_string(mot.count(motion::FrameStatus::unassembled)) +
+                                                      " frames of the motion cannot be assembled with this variant");
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
   aopt.objective = parseObjectiveKind(o.objective);
@@ -148,6 +167,7 @@ int runSolve(const SolveOptions& given) {
   }
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.disabled_segments = o.disable;
+  variants::applyToAnalysis(variant, aopt);
   if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
   auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
   aopt.progress = reporter->callback();
@@ -228,6 +248,22 @@ int runSolve(const SolveOptions& given) {
   }
 
   nlohmann::json j = analysisSummary(a);
+  if (!spec.empty()) {
+    j["variant"] = variants::variantSummary(variant);
+    // How each segment's length and moment arms changed against the base model on the same
+    // prescribed motion (variant_paths.csv), and the implant's impingement (impingement.csv).
+    if (!o.no_variant_paths) {
+      const variants::PathComparison cmp =
+          variants::comparePaths(loadMusculoskeletalModel(o.model), model, o.motion, abduction, mot);
+      variants::writePathComparison(cmp, dir / "variant_paths.csv");
+      j["variant"]["paths"] = variants::pathComparisonSummary(cmp);
+    }
+    if (variant.reverse) {
+      const variants::ImpingementSeries imp = variants::reverseImpingement(model, *variant.reverse, mot);
+      variants::writeImpingement(imp, dir / "impingement.csv");
+      j["variant"]["impingement"] = variants::impingementSummary(imp);
+    }
+  }
   // The CLI's total includes loading the model and making the motion.
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
@@ -326,6 +362,10 @@ void addSolveCommands(CLI::App& app) {
       ->check(positiveNumber());
   solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
       ->delimiter(',');
+  solve->add_option("--variant", o->variant_file, "YAML variant file (KEY: VALUE, comments allowed; docs/variants.md)");
+  solve->add_option("--set", o->set, "a variant key, KEY=VALUE (repeatable, after --variant's keys), e.g. rsa=grammont");
+  solve->add_flag("--no-variant-paths", o->no_variant_paths,
+                  "with a variant, skip variant_paths.csv (the base model's path lengths along the same motion)");
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");
