@@ -10,6 +10,8 @@
 #include <IpSolveStatistics.hpp>
 #include <sys/resource.h>
 
+#include "optim/heap_retention.hpp"
+
 namespace girdle::detail {
 
 namespace {
@@ -249,6 +251,7 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
   require(o.SetStringValue("mehrotra_algorithm", mehrotra ? "yes" : "no"), "mehrotra_algorithm");
   if (!s.mu_strategy.empty()) require(o.SetStringValue("mu_strategy", s.mu_strategy), "mu_strategy");
   require(o.SetStringValue("nlp_scaling_method", s.nlp_scaling_method), "nlp_scaling_method");
+  require(o.SetNumericValue("nlp_scaling_max_gradient", s.nlp_scaling_max_gradient), "nlp_scaling_max_gradient");
   require(o.SetNumericValue("bound_push", s.bound_push), "bound_push");
   require(o.SetNumericValue("bound_frac", s.bound_push), "bound_frac");
   require(o.SetNumericValue("bound_relax_factor", s.bound_relax_factor), "bound_relax_factor");
@@ -313,7 +316,9 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
   tnlp->on_iteration = on_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpuNow();
+  if (options.ipopt.retain_heap) retainHeapForSolves();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
+  if (options.ipopt.retain_heap) releaseHeapAfterSolve();
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.cpu_seconds = cpuNow() - c0;
   rep.formulation = nlp.formulation();

@@ -74,7 +74,10 @@ struct IpoptSettings {
   int mehrotra_max_iter = 200;
   std::string mu_strategy = "";              ///< "" = Ipopt's choice ("adaptive" with Mehrotra)
   std::string nlp_scaling_method = "gradient-based";
-  double bound_push = 1e-2;                  ///< `bound_push` and `bound_frac` (cold start)
+  /// `nlp_scaling_max_gradient` (Ipopt: 100). 1 and bound_push 0.1 take the coupled 100 Hz
+  /// abduction from 39 to 23 iterations and the uncoupled one from 33 to 20 (measured).
+  double nlp_scaling_max_gradient = 1.0;
+  double bound_push = 0.1;                   ///< `bound_push` and `bound_frac` (cold start; Ipopt: 0.01)
   /// `bound_relax_factor`. Ipopt's default 1e-8 relaxes every bound and then clips the
   /// result back (honor_original_bounds), which leaves equation residuals of order
   /// 1e-8 × |C Q| ≈ 1e-5 N; 0 keeps the iterates inside the true bounds.
@@ -82,6 +85,9 @@ struct IpoptSettings {
   std::string derivative_test = "none";      ///< "none", "first-order", "second-order"
   double derivative_test_perturbation = 1e-8;
   double derivative_test_tol = 1e-4;
+  /// Keep the heap between MUMPS factorisations (heap_retention.hpp): a process-wide glibc
+  /// setting, made once, with the unused memory handed back after each solve.
+  bool retain_heap = true;
   bool capture_log = false;                  ///< collect Ipopt's output in SolveReport::log
   int log_level = 5;                         ///< print level of the captured log
   /// Further options, set after the ones above (name, value as text, converted to the type
