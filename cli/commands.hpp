@@ -20,5 +20,7 @@ void addSolveCommands(CLI::App& app);
 void addEmgCommands(CLI::App& app);
 /// `girdle report DIR` (report/html_report.hpp).
 void addReportCommand(CLI::App& app);
+/// `girdle study plan|run|merge|slurm|sensitivity` (study/).
+void addStudyCommands(CLI::App& app);
 
 }  // namespace girdle::cli

@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "multibody/model_error.hpp"
+#include "study/study_file.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"girdle: muscle and joint forces of the human shoulder and arm"};
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   girdle::cli::addSolveCommands(app);
   girdle::cli::addEmgCommands(app);
   girdle::cli::addReportCommand(app);
+  girdle::cli::addStudyCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +26,9 @@ int main(int argc, char** argv) {
   }
   try {
     return girdle::cli::runSelected(app);
+  } catch (const girdle::study::StudyError& e) {
+    std::cerr << "girdle: study error: " << e.what() << "\n";
+    return 2;
   } catch (const girdle::ModelError& e) {
     std::cerr << "girdle: model error: " << e.what() << "\n";
     return 2;

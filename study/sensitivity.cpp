@@ -1,0 +1,147 @@
+#include "study/sensitivity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "report/svg_plot.hpp"
+#include "study/study_plan.hpp"
+#include "study/text_table.hpp"
+
+namespace girdle::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool parseNumber(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+std::string fileStem(const std::string& output) {
+  std::string s = output;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
+  return s;
+}
+
+}  // namespace
+
+Sensitivity studySensitivity(const std::string& run_dir, const std::string& output, std::vector<std::string> inputs) {
+  const nlohmann::json manifest = readManifest(run_dir);
+  const fs::path merged = fs::path(run_dir) / "merged" / "subjects.csv";
+  if (!fs::exists(merged)) throw StudyError(run_dir + ": no merged/subjects.csv; run `girdle study merge " + run_dir + "` first");
+  const TextTable t = readCsv(merged.string());
+  if (inputs.empty()) inputs = manifest.value("inputs", std::vector<std::string>{});
+  if (inputs.empty()) throw StudyError("the study samples no inputs; name them with --inputs KEY,...");
+  std::vector<int> in_cols;
+  for (const auto& k : inputs) {
+    if (t.column(k) < 0) throw StudyError(merged.string() + " has no input column '" + k + "'");
+    in_cols.push_back(t.column(k));
+  }
+  // The output columns: OUTPUT itself, or OUTPUT@Edeg for each elevation.
+  std::vector<std::pair<int, double>> out_cols;
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    const std::string& h = t.header[c];
+    if (h == output) out_cols.emplace_back(static_cast<int>(c), NAN);
+    else if (h.rfind(output + "@", 0) == 0 && h.size() > output.size() + 4 && h.substr(h.size() - 3) == "deg")
+      out_cols.emplace_back(static_cast<int>(c), std::stod(h.substr(output.size() + 1)));
+  }
+  if (out_cols.empty())
+    throw StudyError(merged.string() + " has no output '" + output + "' (nor " + output +
+                     "@Edeg columns; ask for the curve at elevations with outputs.at_elevation_deg)");
+  const int status_col = t.column("status");
+
+  Sensitivity s;
+  s.inputs = inputs;
+  for (const auto& [col, elevation] : out_cols) {
+    std::vector<std::vector<double>> xs;
+    std::vector<double> ys;
+    for (const auto& row : t.rows) {
+      if (row[status_col] != "ok") continue;
+      double y = 0.0;
+      std::vector<double> x(in_cols.size());
+      bool ok = parseNumber(row[col], y);
+      for (std::size_t j = 0; j < in_cols.size() && ok; ++j) ok = parseNumber(row[in_cols[j]], x[j]);
+      if (ok) xs.push_back(x), ys.push_back(y);
+    }
+    Eigen::MatrixXd x(static_cast<Eigen::Index>(xs.size()), static_cast<Eigen::Index>(in_cols.size()));
+    Eigen::VectorXd y(static_cast<Eigen::Index>(ys.size()));
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      y[static_cast<Eigen::Index>(i)] = ys[i];
+      for (std::size_t j = 0; j < in_cols.size(); ++j) x(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = xs[i][j];
+    }
+    try {
+      s.rows.push_back({t.header[col], elevation, linearRegression(x, y)});
+    } catch (const std::invalid_argument& e) {
+      throw StudyError(t.header[col] + ": " + e.what());
+    }
+  }
+  std::sort(s.rows.begin(), s.rows.end(),
+            [](const SensitivityRow& a, const SensitivityRow& b) { return a.elevation_deg < b.elevation_deg; });
+
+  const fs::path dir = fs::path(run_dir) / "sensitivity";
+  fs::create_directories(dir);
+  const std::string stem = fileStem(output);
+  nlohmann::json j;
+  j["output"] = output;
+  j["inputs"] = inputs;
+  TextTable csv;
+  csv.header = {"output", "elevation_deg", "n", "r2", "adjusted_r2", "input", "coefficient", "standardised",
+                "ci95_low", "ci95_high"};
+  for (const auto& r : s.rows) {
+    nlohmann::json jr = {{"column", r.output}, {"n", r.regression.n}, {"r2", r.regression.r2},
+                         {"adjusted_r2", r.regression.adjusted_r2}, {"intercept", r.regression.intercept}};
+    jr["elevation_deg"] = std::isfinite(r.elevation_deg) ? nlohmann::json(r.elevation_deg) : nlohmann::json(nullptr);
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      jr["coefficients"][inputs[k]] = {{"coefficient", r.regression.coefficient[k]},
+                                        {"standardised", r.regression.standardised[k]},
+                                        {"ci95", {r.regression.ci_low[k], r.regression.ci_high[k]}}};
+      csv.rows.push_back({r.output, std::isfinite(r.elevation_deg) ? formatValue(r.elevation_deg) : "",
+                          std::to_string(r.regression.n), formatValue(r.regression.r2),
+                          formatValue(r.regression.adjusted_r2), inputs[k], formatValue(r.regression.coefficient[k]),
+                          formatValue(r.regression.standardised[k]), formatValue(r.regression.ci_low[k]),
+                          formatValue(r.regression.ci_high[k])});
+    }
+    j["regressions"].push_back(jr);
+  }
+  writeFileAtomically((dir / (stem + ".json")).string(), j.dump(2) + "\n");
+  writeFileAtomically((dir / (stem + ".csv")).string(), toCsv(csv));
+  s.files = {(dir / (stem + ".json")).string(), (dir / (stem + ".csv")).string()};
+  if (s.rows.size() >= 2 && std::isfinite(s.rows.front().elevation_deg)) {
+    std::vector<report::Series> series;
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      report::Series mid{inputs[k], {}, {}, report::paletteColour(static_cast<int>(k)), false};
+      // The interval as one dashed series: the lower bounds, a NaN break, the upper bounds.
+      report::Series band{inputs[k] + " 95% CI", {}, {}, mid.colour, true};
+      for (const auto& r : s.rows) {
+        mid.x.push_back(r.elevation_deg), mid.y.push_back(r.regression.standardised[k]);
+        band.x.push_back(r.elevation_deg), band.y.push_back(r.regression.ci_low[k]);
+      }
+      band.x.push_back(NAN), band.y.push_back(NAN);
+      for (const auto& r : s.rows) band.x.push_back(r.elevation_deg), band.y.push_back(r.regression.ci_high[k]);
+      series.push_back(mid), series.push_back(band);
+    }
+    report::PlotOptions po;
+    po.title = "Sensitivity of " + output + " (R² " + formatValue(std::round(s.rows.front().regression.r2 * 100) / 100) +
+               "–" + formatValue(std::round(s.rows.back().regression.r2 * 100) / 100) + ")";
+    po.x_label = "humeral elevation (deg)";
+    po.y_label = "standardised coefficient";
+    po.width = 640, po.height = 420;
+    // A file of its own needs the styles the HTML report otherwise supplies.
+    std::string svg = report::linePlot(po, series);
+    const auto head_end = svg.find('>') + 1;
+    svg.insert(head_end, "\n<style>.ttl{font:bold 12px sans-serif}.tk{font:10px sans-serif;fill:#444}"
+                         ".lbl{font:11px sans-serif}.leg{font:10px sans-serif}.grid{stroke:#e6e6e6}"
+                         ".frame{fill:none;stroke:#555}</style>");
+    writeFileAtomically((dir / (stem + ".svg")).string(), svg + "\n");
+    s.files.push_back((dir / (stem + ".svg")).string());
+  }
+  return s;
+}
+
+}  // namespace girdle::study

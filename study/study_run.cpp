@@ -1,0 +1,208 @@
+#include "study/study_run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "study/process_pool.hpp"
+#include "study/subject_result.hpp"
+#include "study/text_table.hpp"
+
+namespace girdle::study {
+
+namespace fs = std::filesystem;
+
+std::pair<int, int> shardRange(int n, int k, int shards) {
+  const int base = n / shards, extra = n % shards;
+  const int first = k * base + std::min(k, extra);
+  return {first, first + base + (k < extra ? 1 : 0)};
+}
+
+std::vector<std::string> solveArguments(const std::vector<Setting>& settings) {
+  std::vector<std::string> args;
+  for (const auto& [key, value] : settings) {
+    if (key.rfind("--", 0) == 0) {
+      if (value == "false") continue;
+      args.push_back(key);
+      if (value != "true") args.push_back(value);
+    } else {
+      args.push_back("--set");
+      args.push_back(key + "=" + value);
+    }
+  }
+  return args;
+}
+
+namespace {
+
+std::string duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+struct StatusRow {
+  std::string status, message;
+  double seconds = 0.0;
+  int exit_code = 0;
+};
+
+void writeStatus(const fs::path& path, const std::vector<Subject>& subjects, int first, int last,
+                 const std::map<std::string, StatusRow>& rows) {
+  TextTable t;
+  t.header = {"subject", "status", "seconds", "exit_code", "message"};
+  for (int i = first; i < last; ++i) {
+    const auto it = rows.find(subjects[i].id);
+    if (it == rows.end()) t.rows.push_back({subjects[i].id, "pending", "", "", ""});
+    else
+      t.rows.push_back({subjects[i].id, it->second.status, formatValue(std::round(it->second.seconds * 1000) / 1000),
+                        std::to_string(it->second.exit_code), it->second.message});
+  }
+  writeFileAtomically(path.string(), toCsv(t));
+}
+
+}  // namespace
+
+RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream& log) {
+  const nlohmann::json manifest = readManifest(run_dir);
+  const std::vector<Subject> subjects = readSubjects(run_dir);
+  if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
+    throw StudyError("--shard must be in 0.." + std::to_string(o.shards - 1));
+  const auto [first, last] = shardRange(static_cast<int>(subjects.size()), o.shard, o.shards);
+  const fs::path dir(run_dir), results = dir / "results", work = dir / "work";
+  fs::create_directories(results);
+  fs::create_directories(work);
+  const double timeout = o.timeout_s > 0.0 ? o.timeout_s : manifest.value("timeout_s", 600.0);
+  const std::vector<std::string> curves = manifest.at("curves").get<std::vector<std::string>>();
+  const std::vector<double> at_deg = manifest.at("at_elevation_deg").get<std::vector<double>>();
+  std::map<std::string, ElevationCurve> elevation;
+  {
+    std::ifstream f(dir / "motions.json");
+    if (f) {
+      const nlohmann::json m = nlohmann::json::parse(f);
+      for (const auto& [name, c] : m.items())
+        elevation[name] = {c.at("time_s").get<std::vector<double>>(), c.at("elevation_deg").get<std::vector<double>>()};
+    }
+  }
+  const std::string model = manifest.at("model").get<std::string>();
+  const fs::path status_path = dir / (o.shards > 1 ? "status-shard-" + std::to_string(o.shard) + ".csv" : "status.csv");
+
+  RunCounts counts;
+  counts.subjects = last - first;
+  std::map<std::string, StatusRow> rows;
+  std::vector<ProcessJob> jobs;
+  std::map<std::string, int> index;
+  for (int i = first; i < last; ++i) {
+    const Subject& s = subjects[i];
+    index[s.id] = i;
+    const fs::path result = results / (s.id + ".json");
+    if (fs::exists(result)) {
+      try {
+        std::ifstream f(result);
+        const nlohmann::json r = nlohmann::json::parse(f);
+        const std::string st = r.at("status").get<std::string>();
+        if (st == "ok" || st == "infeasible") {
+          rows[s.id] = {st, r.value("message", ""), r.value("seconds", 0.0), r.value("exit_code", 0)};
+          ++counts.skipped;
+          continue;
+        }
+      } catch (const std::exception&) {
+        // An unreadable result is solved again.
+      }
+    }
+    // A fresh folder per attempt (this process's pid in its name): nothing left over from an
+    // earlier, interrupted attempt can mix into it.
+    const fs::path out = work / (s.id + "." + std::to_string(getpid()));
+    fs::remove_all(out);
+    fs::create_directories(out);
+    ProcessJob job;
+    job.id = s.id;
+    job.argv = {o.girdle_exe, "solve", "--model", model, "--motion", s.motion, "--out", (out / "solve").string(),
+                "--no-report", "--quiet", "--progress", "none"};
+    for (auto& a : solveArguments(s.settings)) job.argv.push_back(std::move(a));
+    job.log_path = (out / "log.txt").string();
+    job.timeout_s = timeout;
+    jobs.push_back(std::move(job));
+  }
+
+  const bool terminal = o.progress == "auto" && isatty(2);
+  const bool quiet = o.progress == "none";
+  const auto start = std::chrono::steady_clock::now();
+  auto last_line = start - std::chrono::hours(1);
+  auto last_status = start;
+  int done = 0;
+  const auto progress = [&](bool final) {
+    const auto now = std::chrono::steady_clock::now();
+    if (quiet || (!final && !terminal && now - last_line < std::chrono::seconds(5))) return;
+    last_line = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const int left = static_cast<int>(jobs.size()) - done;
+    const double eta = done > 0 ? elapsed / done * left : NAN;
+    char head[96];
+    std::snprintf(head, sizeof head, "study: %d/%zu solved", done, jobs.size());
+    log << (terminal ? "\r" : "") << head << " (ok " << counts.ok << ", infeasible " << counts.infeasible << ", failed "
+        << counts.failed << ", timeout " << counts.timeout << "; " << counts.skipped << " done before), elapsed "
+        << duration(elapsed);
+    if (left > 0) log << ", about " << duration(eta) << " left";
+    log << (terminal && !final ? "   " : "\n") << std::flush;
+  };
+  if (!quiet)
+    log << "study: " << counts.subjects << " subjects" << (o.shards > 1 ? " in shard " + std::to_string(o.shard) : "")
+        << ", " << counts.skipped << " already done, " << jobs.size() << " to solve on " << o.workers << " worker"
+        << (o.workers == 1 ? "" : "s") << "\n";
+
+  runProcesses(jobs, o.workers, [&](const ProcessJob& job, const ProcessEnd& end) {
+    const fs::path out = fs::path(job.log_path).parent_path();
+    const Subject& s = subjects[index[job.id]];
+    SubjectOutcome outcome = classifySolve(end.exit_code, end.timed_out, timeout, out / "solve", job.log_path);
+    outcome.seconds = end.seconds;
+    nlohmann::json r;
+    if (outcome.status == "ok" || outcome.status == "infeasible") {
+      try {
+        const auto e = elevation.find(s.motion);
+        r = reduceSolveOutput(out / "solve", curves, e == elevation.end() ? nullptr : &e->second, at_deg);
+      } catch (const std::exception& ex) {
+        outcome.status = "failed";
+        outcome.message = std::string("the solve's output could not be read: ") + ex.what();
+        r = nlohmann::json::object();
+      }
+    }
+    r["subject"] = s.id;
+    r["status"] = outcome.status;
+    r["message"] = outcome.message;
+    r["exit_code"] = outcome.exit_code;
+    r["seconds"] = outcome.seconds;
+    writeFileAtomically((results / (s.id + ".json")).string(), r.dump() + "\n");
+    // A failed subject keeps its log for a look; the rest of its folder goes.
+    if (outcome.status == "failed" || outcome.status == "timeout") {
+      fs::copy_file(job.log_path, results / (s.id + ".log"), fs::copy_options::overwrite_existing);
+    } else {
+      std::error_code ec;
+      fs::remove(results / (s.id + ".log"), ec);
+    }
+    fs::remove_all(out);
+    rows[s.id] = {outcome.status, outcome.message, outcome.seconds, outcome.exit_code};
+    ++done;
+    (outcome.status == "ok" ? counts.ok : outcome.status == "infeasible" ? counts.infeasible
+                                        : outcome.status == "timeout"    ? counts.timeout
+                                                                         : counts.failed)++;
+    if (std::chrono::steady_clock::now() - last_status > std::chrono::seconds(2)) {
+      writeStatus(status_path, subjects, first, last, rows);
+      last_status = std::chrono::steady_clock::now();
+    }
+    progress(false);
+  });
+  writeStatus(status_path, subjects, first, last, rows);
+  progress(true);
+  return counts;
+}
+
+}  // namespace girdle::study

@@ -1,0 +1,31 @@
+// The CSV files of a study (subject table, merged outputs, status): a header row and rows of
+// text fields, quoted when they hold a comma, quote or newline (a setting such as
+// `--disable: SUPR,INFR`). Numbers are written with formatValue so that the same double
+// always gives the same text — the merged result of a resumed run is compared byte for byte.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace girdle::study {
+
+struct TextTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /// Index of a header column, or -1.
+  int column(const std::string& name) const;
+};
+
+/// %.10g; "nan" for NaN, "inf"/"-inf"; "" never.
+std::string formatValue(double value);
+
+std::string toCsv(const TextTable& table);
+/// Throws StudyError naming the file and line for a row with the wrong field count.
+TextTable readCsv(const std::string& path);
+TextTable parseCsv(const std::string& text, const std::string& source);
+
+/// Writes `content` to PATH.partial and renames it to PATH: a file with the final name is
+/// always complete, whatever interrupts the writer.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace girdle::study
