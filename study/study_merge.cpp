@@ -30,9 +30,10 @@ MergeCounts mergeStudy(const std::string& run_dir) {
   std::map<std::string, std::vector<double>> elevation;
   {
     std::ifstream f(dir / "motions.json");
-    if (f)
-      for (const auto& [name, c] : nlohmann::json::parse(f).items())
-        elevation[name] = c.at("elevation_deg").get<std::vector<double>>();
+    if (f) {
+      const nlohmann::json motions = nlohmann::json::parse(f);
+      for (const auto& [name, c] : motions.items()) elevation[name] = c.at("elevation_deg").get<std::vector<double>>();
+    }
   }
 
   MergeCounts counts;

@@ -28,3 +28,11 @@ if(GIRDLE_BUILD_PYTHON)
 endif()
 # The installed C++ package works for a user's own project (examples/cpp).
 add_test(NAME cpp_install_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+# `girdle study`: plan, worker processes, statuses, resume after a kill, merge, sensitivity.
+add_test(NAME study_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_study_tests.sh $<TARGET_FILE:girdle>)
+set_tests_properties(study_cli PROPERTIES TIMEOUT 600)
+# A 4-subject Slurm job array on a single-node Slurm started by the test (munge, slurmctld,
+# slurmd on localhost) against a local 2-worker run; skipped (77) with a message only when
+# Slurm cannot start here.
+add_test(NAME study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_slurm_test.sh $<TARGET_FILE:girdle>)
+set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

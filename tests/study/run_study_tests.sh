@@ -25,7 +25,7 @@ inputs:
   --body-mass-kg: {uniform: [60, 100]}
   --reserve-weight: {uniform: [1.0e4, 1.0e6]}
 outputs:
-  curves: [reactions_N.GH_f, forces.DLTm, gh_stability.margin]
+  curves: [reactions_N.GH_f, forces.DLTa, gh_stability.margin]
   at_elevation_deg: [30, 50, 70, 90]
 timeout_s: 120
 YAML
@@ -78,7 +78,7 @@ for _ in $(seq 1 600); do
   sleep 0.1
 done
 kill -KILL "$runner"
-wait "$runner" 2>/dev/null
+wait "$runner" 2>/dev/null  # bash reports the intended kill ("Killed") here
 runner=""
 done_before=$(ls "$tmp/B/results" | grep -c '\.json$')
 [ "$done_before" -ge 2 ] && [ "$done_before" -lt 6 ] || fail "kill midway: $done_before results before the kill (want 2..5)"
@@ -96,7 +96,7 @@ python3 - "$tmp/A/merged" <<'PY' || fail "merged tables"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1] + "/subjects.csv")))
 assert len(rows) == 6 and all(r["status"] == "ok" for r in rows), rows
-for key in ("peak_reaction_N.GH", "peak_reaction_BW.GH", "peak_force_N.DLTm", "min_gh_stability_margin",
+for key in ("peak_reaction_N.GH", "peak_reaction_BW.GH", "peak_force_N.DLTa", "min_gh_stability_margin",
             "reactions_N.GH_f@30deg", "reactions_N.GH_f@90deg", "gh_stability.margin@70deg"):
     assert key in rows[0], key
 for r in rows:
@@ -105,7 +105,7 @@ for r in rows:
     assert 0 < float(r["reactions_N.GH_f@90deg"]) <= float(r["peak_reaction_N.GH"]) * (1 + 1e-9)
 curves = list(csv.DictReader(open(sys.argv[1] + "/curves.csv")))
 assert len(curves) == 6 * 29, len(curves)
-assert set(curves[0]) == {"subject", "time", "elevation_deg", "reactions_N.GH_f", "forces.DLTm", "gh_stability.margin"}, curves[0].keys()
+assert set(curves[0]) == {"subject", "time", "elevation_deg", "reactions_N.GH_f", "forces.DLTa", "gh_stability.margin"}, curves[0].keys()
 peak = max(float(c["reactions_N.GH_f"]) for c in curves if c["subject"] == rows[0]["subject"])
 assert abs(peak - float(rows[0]["peak_reaction_N.GH"])) < 1e-6 * peak, (peak, rows[0]["peak_reaction_N.GH"])
 PY
