@@ -9,6 +9,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest
   googletest libgtest-dev libbenchmark-dev
   chromium  # headless browser for the report test (tests/report/run_browser_test.sh)
+  munge slurmctld slurmd slurm-client  # the single-node Slurm of tests/study/run_slurm_test.sh
 )
 missing=()
 for p in "${packages[@]}"; do
