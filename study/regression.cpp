@@ -38,8 +38,12 @@ double betaFraction(double a, double b, double x) {
 }
 
 double studentTCdf(double t, double dof) {
-  const double tail = 0.5 * incompleteBeta(dof / 2.0, 0.5, dof / (dof + t * t));
-  return t > 0 ? 1.0 - tail : tail;
+  // P(|T| > |t|) = I_{ν/(ν+t²)}(ν/2, 1/2) = 1 − I_{t²/(ν+t²)}(1/2, ν/2); the second form keeps
+  // its precision near t = 0, where ν/(ν+t²) rounds to 1.
+  const double t2 = t * t;
+  const double beyond = t2 < dof ? 1.0 - incompleteBeta(0.5, dof / 2.0, t2 / (dof + t2))
+                                 : incompleteBeta(dof / 2.0, 0.5, dof / (dof + t2));
+  return t > 0 ? 1.0 - 0.5 * beyond : 0.5 * beyond;
 }
 
 double sd(const Eigen::VectorXd& v) {

@@ -50,7 +50,7 @@ timeout_s: 60
   EXPECT_EQ(s.inputs[0].distribution.max, 2.0);
   EXPECT_EQ(s.inputs[2].distribution.kind, Distribution::Kind::truncated_normal);
   EXPECT_EQ(s.inputs[2].distribution.max, 25.0);
-  EXPECT_EQ(s.inputs[1].line, 12);
+  EXPECT_EQ(s.inputs[1].line, 11);  // rhythm_scale's line
   EXPECT_EQ(s.curves.size(), 2u);
   EXPECT_EQ(s.at_elevation_deg, (std::vector<double>{30, 50}));
   EXPECT_EQ(s.timeout_s, 60.0);
