@@ -6,6 +6,7 @@
 #
 #   bash bench/study_population.sh [GIRDLE] [COUNT] [WORKERS] [OUT]
 #   (defaults: build/girdle 1000 2 a new folder under /tmp)
+#   STUDY=other.yaml bash bench/study_population.sh ...   # another study file ("  count: 1000" line)
 #
 # Prints and writes OUT/benchmark.json: subjects per minute, the ideal rate (WORKERS single
 # solves in parallel) and the ratio of the two; the population's statuses; the sensitivity of
@@ -20,17 +21,19 @@ mkdir -p "$out"
 now() { echo "$EPOCHREALTIME"; }   # bash 5
 span() { python3 -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$1" "$2"; }
 
-# One solve of the base subject (the median of three), as each worker runs it.
+study=${STUDY:-$here/examples/studies/seed002_population.yaml}
+
+# One solve of the base model and default abduction (the median of three), as a worker runs it.
 singles=()
 for i in 1 2 3; do
   t0=$(now)
-  "$girdle" solve --out "$out/single" --no-report --quiet --progress none --set body_mass_kg=79 >/dev/null
+  "$girdle" solve --out "$out/single" --no-report --quiet --progress none >/dev/null
   singles+=("$(span "$t0" "$(now)")")
 done
 single=$(printf '%s\n' "${singles[@]}" | sort -g | sed -n 2p)
 rm -rf "$out/single"
 
-sed "s/^  count: 1000$/  count: $count/" "$here/examples/studies/seed002_population.yaml" >"$out/study.yaml"
+sed "s/^  count: 1000$/  count: $count/" "$study" >"$out/study.yaml"
 grep -q "^  count: $count$" "$out/study.yaml" || { echo "could not set the count in the study file"; exit 1; }
 rm -rf "$out/run"
 "$girdle" study plan "$out/study.yaml" -o "$out/run" >/dev/null

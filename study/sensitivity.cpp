@@ -127,8 +127,10 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
       series.push_back(mid), series.push_back(band);
     }
     report::PlotOptions po;
-    po.title = "Sensitivity of " + output + " (R² " + formatValue(std::round(s.rows.front().regression.r2 * 100) / 100) +
-               "–" + formatValue(std::round(s.rows.back().regression.r2 * 100) / 100) + ")";
+    double r2_lo = 1.0, r2_hi = 0.0;
+    for (const auto& r : s.rows) r2_lo = std::min(r2_lo, r.regression.r2), r2_hi = std::max(r2_hi, r.regression.r2);
+    po.title = "Sensitivity of " + output + " (R² " + formatValue(std::round(r2_lo * 100) / 100) +
+               (r2_hi - r2_lo >= 0.005 ? "–" + formatValue(std::round(r2_hi * 100) / 100) : std::string()) + ")";
     po.x_label = "humeral elevation (deg)";
     po.y_label = "standardised coefficient";
     po.width = 640, po.height = 420;
