@@ -1,5 +1,6 @@
 #include "study/subject_result.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -73,6 +74,20 @@ nlohmann::json reduceSolveOutput(const fs::path& dir, const std::vector<std::str
     out["peak_reaction_N." + joint] = pct.get<double>() * bw / 100.0;
   }
   for (const auto& [seg, f] : s.at("peak_muscle_force_N").items()) out["peak_force_N." + seg] = f;
+  // A muscle's force is the sum of its segments' (the deltoid: DLTc + DLTa + DLTs), frame by frame.
+  if (s.contains("segment_muscle") && fs::exists(dir / "forces.csv")) {
+    const TextTable forces = readCsv((dir / "forces.csv").string());
+    std::map<std::string, std::vector<double>> total;
+    for (const auto& [seg, muscle] : s["segment_muscle"].items()) {
+      const int c = forces.column(seg);
+      if (c < 0) continue;
+      std::vector<double>& sum = total[muscle.get<std::string>()];
+      sum.resize(forces.rows.size(), 0.0);
+      for (std::size_t r = 0; r < forces.rows.size(); ++r) sum[r] += number(forces.rows[r][c]);
+    }
+    for (const auto& [muscle, sum] : total)
+      out["peak_muscle_force_N." + muscle] = sum.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::max_element(sum.begin(), sum.end()));
+  }
 
   // The curves, table by table (a table is read once however many of its columns are asked for).
   nlohmann::json c = nlohmann::json::object();

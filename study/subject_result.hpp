@@ -5,6 +5,7 @@
 // Scalar outputs (all from summary.json, or from the curves):
 //   peak_reaction_N.J, peak_reaction_BW.J   peak |reaction| of each joint J, N and % body weight
 //   peak_force_N.SEG                         peak tendon force of each muscle segment
+//   peak_muscle_force_N.MUSCLE               peak of the sum of a muscle's segments (per frame)
 //   min_gh_stability_margin, max_gh_utilisation, min_st_compression_N, reserves_max,
 //   max_equation_residual, objective, iterations, body_weight_N
 //   CURVE@Edeg                               each requested curve at humeral elevation E

@@ -103,6 +103,10 @@ for r in rows:
     m = float(r["--body-mass-kg"])
     assert abs(float(r["peak_reaction_BW.GH"]) - float(r["peak_reaction_N.GH"]) / (m * 9.81) * 100) < 0.01 * float(r["peak_reaction_BW.GH"]), r
     assert 0 < float(r["reactions_N.GH_f@90deg"]) <= float(r["peak_reaction_N.GH"]) * (1 + 1e-9)
+    # The whole deltoid's peak is at least any of its segments' and at most their sum.
+    dlt = [float(r["peak_force_N." + s]) for s in ("DLTc", "DLTa", "DLTs")]
+    whole = float(r["peak_muscle_force_N.deltoid"])
+    assert max(dlt) * (1 - 1e-9) <= whole <= sum(dlt) * (1 + 1e-9), (dlt, whole)
 curves = list(csv.DictReader(open(sys.argv[1] + "/curves.csv")))
 assert len(curves) == 6 * 29, len(curves)
 assert set(curves[0]) == {"subject", "time", "elevation_deg", "reactions_N.GH_f", "forces.DLTa", "gh_stability.margin"}, curves[0].keys()
