@@ -90,15 +90,4 @@ TextTable readCsv(const std::string& path) {
   return parseCsv(s.str(), path);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream f(partial, std::ios::binary);
-    f << content;
-    f.flush();
-    if (!f) throw StudyError("cannot write " + partial);
-  }
-  std::filesystem::rename(partial, path);
-}
-
 }  // namespace girdle::study

@@ -4,6 +4,8 @@
 // always gives the same text — the merged result of a resumed run is compared byte for byte.
 #pragma once
 
+#include "io/output_file.hpp"
+
 #include <string>
 #include <vector>
 
@@ -24,8 +26,7 @@ std::string toCsv(const TextTable& table);
 TextTable readCsv(const std::string& path);
 TextTable parseCsv(const std::string& text, const std::string& source);
 
-/// Writes `content` to PATH.partial and renames it to PATH: a file with the final name is
-/// always complete, whatever interrupts the writer.
-void writeFileAtomically(const std::string& path, const std::string& content);
+// Files are written with girdle::writeFileAtomically (NAME.partial, renamed when complete).
+using girdle::writeFileAtomically;
 
 }  // namespace girdle::study
