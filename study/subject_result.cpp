@@ -47,14 +47,15 @@ double interpolate(const std::vector<double>& time, const std::vector<double>& y
 
 nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+/// The last line of a log that says something: CLI11's closing hint ("Run with --help ...")
+/// is skipped so that the message is the line naming the problem.
 std::string lastLines(const fs::path& log, std::size_t max_chars) {
   std::ifstream f(log);
-  std::ostringstream s;
-  s << f.rdbuf();
-  std::string text = s.str();
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  const auto nl = text.rfind('\n');
-  std::string last = nl == std::string::npos ? text : text.substr(nl + 1);
+  std::string line, last;
+  while (std::getline(f, line)) {
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (!line.empty() && line.rfind("Run with --help", 0) != 0) last = line;
+  }
   if (last.size() > max_chars) last = last.substr(0, max_chars) + "...";
   return last;
 }

@@ -146,7 +146,8 @@ grep -q '^bad_mode,failed,.*sideways' "$tmp/L/status.csv" || fail "status bad_mo
 [ -s "$tmp/L/results/bad_mode.log" ] || fail "the failed subject's log is not kept"
 "$girdle" study run "$tmp/L" --workers 1 2>"$tmp/runL2.txt"
 grep -q "1 already done, 1 to solve" "$tmp/runL2.txt" || fail "rerun of failed: $(cat "$tmp/runL2.txt")"
-"$girdle" study plan "$tmp/list.yaml" -o "$tmp/T" >/dev/null
+printf 'motion: abd.sto\nsubjects:\n  - {id: one}\n  - {id: two, --body-mass-kg: 60}\n' >"$tmp/two.yaml"
+"$girdle" study plan "$tmp/two.yaml" -o "$tmp/T" >/dev/null
 "$girdle" study run "$tmp/T" --workers 2 --timeout-s 0.05 2>/dev/null
 [ $? -eq 4 ] || fail "a run with timeouts should exit 4"
 [ "$(grep -c ',timeout,' "$tmp/T/status.csv")" -eq 2 ] || fail "timeouts: $(cat "$tmp/T/status.csv")"
