@@ -56,12 +56,14 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   for (int k = 0; k < mot.frames(); ++k) frames.loads.push_back(mot.pointLoads(skel, k));
   ModelProblemOptions popt;
   popt.objective.kind = o.objective;
+  popt.objective.exponent = o.objective_exponent;
   popt.glenohumeral_stability = popt.scapulothoracic_compression = o.stability;
   if (!o.coupling) popt.coupling.activation_dynamics = false;
   popt.reserves = o.reserves;
   popt.reserve_weight = o.reserve_weight;
   popt.exclude_passive_force = !o.passive;
   popt.disabled_segments = o.disabled_segments;
+  popt.reverse_stability = o.reverse_stability;
 
   SharingAnalysis a;
   a.options = o;

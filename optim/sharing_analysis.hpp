@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ namespace girdle {
 struct AnalysisOptions {
   SharingMode mode = SharingMode::Global;
   ObjectiveKind objective = ObjectiveKind::Energy;
+  /// p of ActivationPower (Σ a^p) and StressPower; 2 for "activation2" and "stress2", and
+  /// OpenSim's activation_exponent with --opensim-setup.
+  double objective_exponent = 2.0;
   bool coupling = true;       ///< activation dynamics between frames
   bool stability = true;      ///< GH stability polygon and ST compression
   bool reserves = true;
@@ -35,6 +39,9 @@ struct AnalysisOptions {
   double body_mass_kg = 77.5;
   /// Segments that carry no force (ModelProblemOptions::disabled_segments).
   std::vector<std::string> disabled_segments;
+  /// A reverse prosthesis' GH stability cone instead of the anatomical polygon
+  /// (ModelProblemOptions::reverse_stability; variants/apply_variant.hpp sets it).
+  std::optional<ReverseGlenohumeralStability> reverse_stability;
   /// Progress reports of the solve (SolverOptions::progress); empty: none.
   std::function<void(const SolveProgress&)> progress;
 };
