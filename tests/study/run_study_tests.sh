@@ -137,15 +137,26 @@ motion: abd.sto
 subjects:
   - {id: good}
   - {id: bad_mode, --mode: sideways}
+  - {id: tall, height_m: 1.9}          # a model variant: passed as --set height_m=1.9
+  - {id: bad_key, no_such_key: 1}
 YAML
 "$girdle" study plan "$tmp/list.yaml" -o "$tmp/L" >/dev/null || fail "plan list"
 "$girdle" study run "$tmp/L" --workers 2 2>"$tmp/runL.txt"
 [ $? -eq 4 ] || fail "a run with a failed subject should exit 4"
 grep -q '^good,ok,' "$tmp/L/status.csv" || fail "status good: $(cat "$tmp/L/status.csv")"
 grep -q '^bad_mode,failed,.*sideways' "$tmp/L/status.csv" || fail "status bad_mode: $(cat "$tmp/L/status.csv")"
+grep -q '^tall,ok,' "$tmp/L/status.csv" || fail "status tall: $(cat "$tmp/L/status.csv")"
+grep -q '^bad_key,failed,.*no_such_key' "$tmp/L/status.csv" || fail "status bad_key: $(cat "$tmp/L/status.csv")"
 [ -s "$tmp/L/results/bad_mode.log" ] || fail "the failed subject's log is not kept"
+"$girdle" study merge "$tmp/L" >/dev/null || fail "merge L"
+python3 - "$tmp/L/merged/subjects.csv" <<'PY' || fail "the height variant changes the GH force"
+import csv, sys
+rows = {r["subject"]: r for r in csv.DictReader(open(sys.argv[1]))}
+assert rows["tall"]["height_m"] == "1.9" and rows["good"]["height_m"] == "", rows["tall"]
+assert float(rows["tall"]["peak_reaction_N.GH"]) != float(rows["good"]["peak_reaction_N.GH"])
+PY
 "$girdle" study run "$tmp/L" --workers 1 2>"$tmp/runL2.txt"
-grep -q "1 already done, 1 to solve" "$tmp/runL2.txt" || fail "rerun of failed: $(cat "$tmp/runL2.txt")"
+grep -q "2 already done, 2 to solve" "$tmp/runL2.txt" || fail "rerun of failed: $(cat "$tmp/runL2.txt")"
 printf 'motion: abd.sto\nsubjects:\n  - {id: one}\n  - {id: two, --body-mass-kg: 60}\n' >"$tmp/two.yaml"
 "$girdle" study plan "$tmp/two.yaml" -o "$tmp/T" >/dev/null
 "$girdle" study run "$tmp/T" --workers 2 --timeout-s 0.05 2>/dev/null
