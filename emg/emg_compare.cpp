@@ -6,15 +6,11 @@
 #include <limits>
 #include <sstream>
 
+#include "io/text_trim.hpp"
+
 namespace girdle::emg {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
 
 /// Linear interpolation of y(x) at xi (clamped at the ends).
 double interpolate(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double xi) {

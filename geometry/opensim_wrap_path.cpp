@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "geometry/body_poses.hpp"
 #include "geometry/wrap_math.hpp"
 
 namespace girdle {
@@ -14,10 +15,7 @@ namespace {
 constexpr int kMaxPasses = 8;
 constexpr double kLengthConvergence = 0.0005;  // m, between passes
 
-struct Pose {
-  Vec3 r = Vec3::Zero();
-  Mat3 R = Mat3::Identity();
-};
+using Pose = BodyPose;
 
 struct Node {
   int body = kGround;
@@ -38,14 +36,8 @@ ObstacleKind kindOf(OsimWrapShape s) {
 
 class OsimEvaluator {
  public:
-  OsimEvaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames) : path_(path) {
-    poses_.resize(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const double n2 = frames[i].p_GB.squaredNorm();
-      poses_[i].r = frames[i].r_GB_G;
-      poses_[i].R = n2 > 0.0 ? Mat3(frames[i].R_GB / n2) : frames[i].R_GB;
-    }
-  }
+  OsimEvaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
+      : path_(path), poses_(normalisedPoses(frames)) {}
 
   PathState run() {
     for (std::size_t k = 0; k < path_.elements.size(); ++k) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "geometry/body_poses.hpp"
 #include "geometry/cylinder_wrap.hpp"
 #include "geometry/double_cylinder_wrap.hpp"
 #include "geometry/opensim_wrap_path.hpp"
@@ -15,22 +16,12 @@ namespace girdle {
 
 namespace {
 
-// A body's pose with the rotation normalised (R_GB/|p|²).
-struct Pose {
-  Vec3 r = Vec3::Zero();
-  Mat3 R = Mat3::Identity();
-};
+using Pose = BodyPose;
 
 class Evaluator {
  public:
-  Evaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames) : path_(path) {
-    poses_.resize(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const double n2 = frames[i].p_GB.squaredNorm();
-      poses_[i].r = frames[i].r_GB_G;
-      poses_[i].R = n2 > 0.0 ? Mat3(frames[i].R_GB / n2) : frames[i].R_GB;
-    }
-  }
+  Evaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
+      : path_(path), poses_(normalisedPoses(frames)) {}
 
   PathState run() {
     const auto& el = path_.elements;

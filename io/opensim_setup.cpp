@@ -7,15 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/text_trim.hpp"
+
 namespace girdle {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
 
 class Setup {
  public:

@@ -8,15 +8,11 @@
 #include <set>
 #include <sstream>
 
+#include "io/text_trim.hpp"
+
 namespace girdle {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
 
 class Reader {
  public:
@@ -136,6 +132,7 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
   const pugi::xml_node forces = model.child("ForceSet").child("objects");
   const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
   std::set<std::string> approximated;
+  std::vector<std::string> millard_muscles;
   std::vector<MuscleSegment> out;
   for (const pugi::xml_node& f : forces.children()) {
     if (f.type() != pugi::node_element) continue;
@@ -146,8 +143,11 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
       warnings.push_back(element + " is disabled and was not imported");
       continue;
     }
-    if (type != "Thelen2003Muscle")
-      r.fail(f, element, "type", "is not supported; girdle imports Thelen2003Muscle forces only: remove or convert it");
+    const bool millard = type == "Millard2012EquilibriumMuscle";
+    if (type != "Thelen2003Muscle" && !millard)
+      r.fail(f, element, "type",
+             "is not supported; girdle imports Thelen2003Muscle and Millard2012EquilibriumMuscle forces only: remove or "
+             "convert it");
 
     MuscleParameters p;
     p.name = name;
@@ -160,13 +160,22 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
     p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
     p.min_activation = r.number(f, element, "min_control", 0.0);
     p.max_activation = r.number(f, element, "max_control", 1.0);
-    Thelen2003Curves c = Thelen2003Curves::openSim4();
-    c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
-    c.passive_shape = r.number(f, element, "KshapePassive", c.passive_shape);
-    c.passive_strain_at_one = r.number(f, element, "FmaxMuscleStrain", c.passive_strain_at_one);
-    c.af = r.number(f, element, "Af", c.af);
-    c.flen = r.number(f, element, "Flen", c.flen);
-    p.curves = MuscleCurves::thelen2003(c);
+    if (millard) {
+      // Millard's quintic-Bézier curves are not among girdle's curve families; the closed-form
+      // De Groote et al. (2016) curves stand in for their default shapes.
+      p.curves = MuscleCurves{};
+      if (f.child("ActiveForceLengthCurve") || f.child("FiberForceLengthCurve") || f.child("ForceVelocityCurve"))
+        warnings.push_back(element + ": its own curve objects are not read; girdle uses the De Groote 2016 curves");
+      millard_muscles.push_back(name);
+    } else {
+      Thelen2003Curves c = Thelen2003Curves::openSim4();
+      c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
+      c.passive_shape = r.number(f, element, "KshapePassive", c.passive_shape);
+      c.passive_strain_at_one = r.number(f, element, "FmaxMuscleStrain", c.passive_strain_at_one);
+      c.af = r.number(f, element, "Af", c.af);
+      c.flen = r.number(f, element, "Flen", c.flen);
+      p.curves = MuscleCurves::thelen2003(c);
+    }
     const PcsaAndVolume pv = pcsaAndVolumeFromSpecificTension(p.max_isometric_force, p.optimal_fibre_length);
     p.pcsa = pv.pcsa;
     p.volume = pv.volume;
@@ -238,6 +247,13 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
       def.opensim_wraps.push_back(pw);
     }
     out.push_back({name, name, std::move(def), std::move(p)});
+  }
+  if (!millard_muscles.empty()) {
+    std::string list;
+    for (const std::string& m : millard_muscles) list += (list.empty() ? "" : ", ") + m;
+    warnings.push_back("Millard2012EquilibriumMuscle (" + list +
+                       "): imported with the De Groote 2016 curves, a closed-form stand-in for Millard's default "
+                       "Bezier curves, and a rigid tendon, as for every girdle muscle");
   }
   return out;
 }

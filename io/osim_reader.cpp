@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "io/text_trim.hpp"
+
 namespace girdle {
 
 BodyFrame OsimModel::opensimBodyFrame(const BodyFrame& f, int body) const {
@@ -38,12 +40,6 @@ class Source {
   std::string name_;
   std::vector<std::ptrdiff_t> newlines_;
 };
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
 
 std::string elementName(const pugi::xml_node& n) {
   return std::string(n.name()) + " " + (n.attribute("name") ? std::string(n.attribute("name").value()) : "(unnamed)");

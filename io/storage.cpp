@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "io/output_file.hpp"
+#include "io/text_trim.hpp"
 
 namespace girdle {
 
@@ -24,13 +25,6 @@ std::string compose(const std::string& file, int line, int data_row, const std::
 }
 
 constexpr const char* kWhitespace = " \t\r\n\f\v";
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(kWhitespace);
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(kWhitespace);
-  return s.substr(b, e - b + 1);
-}
 
 /// Trimmed, and without one pair of enclosing double quotes (spreadsheets add them).
 std::string cleanHeaderLine(const std::string& raw) {

@@ -10,19 +10,13 @@
 #include <sstream>
 
 #include "io/storage.hpp"
+#include "io/text_trim.hpp"
 
 namespace girdle::motion {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kSpace = " \t\r\n\f\v";
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(kSpace);
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(kSpace) - b + 1);
-}
 
 std::string unquote(std::string s) {
   s = trim(s);

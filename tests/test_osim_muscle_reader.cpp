@@ -122,3 +122,35 @@ TEST(OsimMuscleReader, Arm26WithoutWrapping) {
   for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
   EXPECT_NEAR(states[0].length, length, 1e-12);
 }
+
+// Millard2012EquilibriumMuscle: the same parameters, the De Groote 2016 curves, and one warning
+// that names the approximation and the muscles it applies to.
+TEST(OsimMuscleReader, MillardMusclesComeInWithTheDeGrooteCurves) {
+  std::string xml = fileText();
+  for (std::size_t at = xml.find("Thelen2003Muscle"); at != std::string::npos; at = xml.find("Thelen2003Muscle", at))
+    xml.replace(at, std::string("Thelen2003Muscle").size(), "Millard2012EquilibriumMuscle");
+  const OsimModel osim = readOsimFile(kFile);
+  std::vector<std::string> thelen_warnings, millard_warnings;
+  const std::vector<MuscleSegment> thelen = readOsimMusclesFile(kFile, osim, {}, thelen_warnings);
+  const std::vector<MuscleSegment> millard = readOsimMuscles(xml, "arm26 with Millard muscles", osim, {}, millard_warnings);
+  ASSERT_EQ(millard.size(), thelen.size());
+  for (std::size_t i = 0; i < millard.size(); ++i) {
+    EXPECT_EQ(millard[i].name, thelen[i].name);
+    EXPECT_EQ(millard[i].parameters.curves.family(), CurveFamily::DeGroote2016);
+    EXPECT_EQ(thelen[i].parameters.curves.family(), CurveFamily::Thelen2003);
+    EXPECT_DOUBLE_EQ(millard[i].parameters.max_isometric_force, thelen[i].parameters.max_isometric_force);
+    EXPECT_DOUBLE_EQ(millard[i].parameters.optimal_fibre_length, thelen[i].parameters.optimal_fibre_length);
+    EXPECT_DOUBLE_EQ(millard[i].parameters.tendon_slack_length, thelen[i].parameters.tendon_slack_length);
+    EXPECT_EQ(millard[i].path.opensim_wraps.size(), thelen[i].path.opensim_wraps.size());
+  }
+  const auto note = std::find_if(millard_warnings.begin(), millard_warnings.end(), [](const std::string& w) {
+    return w.find("Millard2012EquilibriumMuscle (TRIlong, TRIlat") != std::string::npos &&
+           w.find("De Groote 2016 curves") != std::string::npos;
+  });
+  EXPECT_NE(note, millard_warnings.end());
+  const std::string other = errorOf(replaced(replaced(fileText(), "<Thelen2003Muscle name=\"TRIlong\">",
+                                                      "<McKibbenActuator name=\"TRIlong\">"),
+                                             "</Thelen2003Muscle>", "</McKibbenActuator>"));
+  EXPECT_NE(other.find("McKibbenActuator TRIlong"), std::string::npos) << other;
+  EXPECT_NE(other.find("Thelen2003Muscle and Millard2012EquilibriumMuscle forces only"), std::string::npos) << other;
+}

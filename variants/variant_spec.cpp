@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/text_trim.hpp"
+
 namespace girdle::variants {
 
 VariantError::VariantError(std::string key, const std::string& problem)
@@ -38,12 +40,6 @@ const std::map<std::string, Range>& scalarRanges() {
       {"rsa.neck_shaft_deg", {120.0, 170.0, false, "deg"}},
   };
   return r;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 std::string fmt(double v) {
