@@ -20,6 +20,7 @@
 #include "io/output_file.hpp"
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
+#include "motion/euler_angles.hpp"
 #include "motion/motion_file.hpp"
 #include "motion/opensim_motion.hpp"
 #include "optim/sharing_analysis.hpp"
@@ -193,6 +194,23 @@ int runSolve(const SolveOptions& given) {
   writeTable(dir, "forces", mot.time, names, a.forces.tendon);
   writeTable(dir, "forces_active", mot.time, names, a.forces.active_tendon);
   writeTable(dir, "forces_passive", mot.time, names, a.forces.passive_tendon);
+  {
+    // Per-frame solver state (and the humeral elevation, for the report's plots over it).
+    std::vector<std::string> labels = {"ok", "within_tolerance", "iterations", "max_equation_residual", "max_reserve"};
+    const bool elevation = mot.angles.rows() == motion::kJointAngleCount && mot.angles.cols() == mot.frames();
+    if (elevation) labels.push_back("humerus_elevation_deg");
+    Eigen::MatrixXd f(static_cast<Eigen::Index>(labels.size()), mot.frames());
+    for (int t = 0; t < mot.frames(); ++t) {
+      const FrameResult& r = sol.frames[t];
+      f(0, t) = r.status == SolveStatus::Optimal && r.within_tolerance ? 1.0 : 0.0;
+      f(1, t) = r.within_tolerance ? 1.0 : 0.0;
+      f(2, t) = r.iterations;
+      f(3, t) = r.max_equation_residual;
+      f(4, t) = r.max_reserve;
+      if (elevation) f(5, t) = motion::degrees(mot.angles(motion::kHumerusElevation, t));
+    }
+    writeTable(dir, "frames", mot.time, labels, f);
+  }
   writeTable(dir, "muscle_lengths", mot.time, names, a.musculotendon_length_m);
   writeTable(dir, "muscle_velocities", mot.time, names, a.musculotendon_velocity_m_s);
   {

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -84,17 +85,23 @@ std::string prettyMuscle(std::string s) {
   return s;
 }
 
+/// The abscissa of a plot grid: time, or another per-frame quantity (humeral elevation).
+struct Abscissa {
+  const std::vector<double>* values;
+  std::string label;
+};
+
 std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, const std::string& y_label,
-                           bool activation) {
+                           bool activation, const Abscissa& x) {
   std::string out = "<div class=\"grid-plots\">\n";
   for (const auto& [group, cols] : segmentGroups(t, summary)) {
     std::vector<Series> series;
     std::string title = prettyMuscle(group);
     if (cols.size() > 1 || t.labels[cols[0]] != group) title += " (" + std::to_string(cols.size()) + " segment" + (cols.size() > 1 ? "s" : "") + ")";
-    for (std::size_t c : cols) series.push_back({t.labels[c], t.time, column(t, c), "", false});
+    for (std::size_t c : cols) series.push_back({t.labels[c], *x.values, column(t, c), "", false});
     PlotOptions o;
     o.title = title;
-    o.x_label = "time (s)";
+    o.x_label = x.label;
     o.y_label = y_label;
     o.y_from_zero = true;
     o.legend = true;
@@ -302,6 +309,42 @@ std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) 
   return h + "</div></section>\n";
 }
 
+/// Per-frame solver state from frames.csv: how many frames are optimal and within tolerance,
+/// which are not, and the largest equation residual and reserve of every frame.
+std::string diagnosticsSection(const fs::path& dir) {
+  std::string h = "<section id=\"diagnostics\"><h2>Solver diagnostics per frame</h2>\n";
+  const fs::path p = dir / "frames.csv";
+  if (!fs::exists(p)) return h + "<p class=\"note\">No frames.csv (a solve of an older girdle).</p></section>\n";
+  const ResultTable f = readResultTable(p.string());
+  const auto ok = f.find("ok"), residual = f.find("max_equation_residual"), reserve = f.find("max_reserve");
+  if (!ok || !residual || !reserve) throw ReportError(p.string() + ": needs the columns ok, max_equation_residual, max_reserve");
+  std::vector<std::string> bad;
+  for (std::size_t k = 0; k < f.time.size(); ++k)
+    if (f.columns[*ok][k] != 1.0) bad.push_back(formatNumber(f.time[k], 4));
+  h += "<p class=\"note\">" + std::to_string(f.time.size() - bad.size()) + " of " + std::to_string(f.time.size()) +
+       " frames optimal and within tolerance";
+  if (!bad.empty()) {
+    h += "; not: t = ";
+    for (std::size_t i = 0; i < std::min<std::size_t>(bad.size(), 20); ++i) h += (i ? ", " : "") + bad[i];
+    h += bad.size() > 20 ? ", … s (all in frames.csv)" : " s";
+  }
+  h += ". Residual: the largest |equation of motion| error of the frame (N or N·m).</p>\n<div class=\"grid-plots\">\n";
+  std::vector<double> log_residual;
+  for (double r : f.columns[*residual]) log_residual.push_back(std::log10(std::max(r, 1e-16)));
+  PlotOptions o;
+  o.title = "equation residual";
+  o.x_label = "time (s)";
+  o.y_label = "log10 max residual";
+  o.min_y_span = 1.0;
+  h += figure(linePlot(o, {{"residual", f.time, log_residual, "", false}}));
+  o.title = "largest reserve";
+  o.y_label = "|reserve| (N·m)";
+  o.y_from_zero = true;
+  o.min_y_span = 0.01;
+  h += figure(linePlot(o, {{"reserve", f.time, f.columns[*reserve], "", false}}));
+  return h + "</div></section>\n";
+}
+
 std::string workSection(const nlohmann::json& summary) {
   const nlohmann::json& w = summary.value("muscle_work_J", nlohmann::json::object());
   std::string h = "<section id=\"work\"><h2>Muscle work</h2>\n";
@@ -386,23 +429,35 @@ std::string buildReport(const fs::path& dir) {
     << "<h1>girdle solve report</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string())
     << "</code>; " << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. "
     << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#activations\">activations</a> · "
-    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#work\">muscle work</a> · "
+    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#elevation\">against elevation</a> · <a href=\"#work\">muscle work</a> · "
     << "<a href=\"#reactions\">joint reactions</a> · "
     << "<a href=\"#glenoid\">GH stability</a> · <a href=\"#scapulothoracic\">scapulothoracic contact</a> · "
-    << "<a href=\"#reserves\">reserves</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
+    << "<a href=\"#reserves\">reserves</a> · <a href=\"#diagnostics\">solver diagnostics</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
     << "</p>\n";
   h << summarySection(summary);
+  const Abscissa by_time{&act.time, "time (s)"};
   h << "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">Activation of each segment "
        "(0 = none, 1 = maximal), one plot per muscle.</p>\n"
-    << smallMultiples(act, summary, "activation (–)", true) << "</section>\n";
+    << smallMultiples(act, summary, "activation (–)", true, by_time) << "</section>\n";
   h << "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon force of each segment "
        "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
-    << smallMultiples(force, summary, "force (N)", false) << "</section>\n";
+    << smallMultiples(force, summary, "force (N)", false, by_time) << "</section>\n";
+  // Against humeral elevation, when the motion has it (frames.csv of a shoulder model).
+  std::optional<ResultTable> frames;
+  if (fs::exists(dir / "frames.csv")) frames = readResultTable((dir / "frames.csv").string());
+  if (frames && frames->find("humerus_elevation_deg") && frames->time.size() == act.time.size()) {
+    const Abscissa by_elevation{&frames->columns[*frames->find("humerus_elevation_deg")], "humeral elevation (°)"};
+    h << "<section id=\"elevation\"><h2>Activations and forces against humeral elevation</h2>\n<p class=\"note\">"
+         "The same curves over the thoracohumeral elevation angle of each frame, as the paper plots them.</p>\n"
+      << smallMultiples(act, summary, "activation (–)", true, by_elevation)
+      << smallMultiples(force, summary, "force (N)", false, by_elevation) << "</section>\n";
+  }
   h << workSection(summary);
   h << reactionsSection(rbw);
   h << glenoidSection(dir, summary);
   h << scapulothoracicSection(rn);
   h << reservesSection(dir, summary);
+  h << diagnosticsSection(dir);
   h << emgSection(dir, t0, t1);
   h << "</body>\n</html>\n";
   return h.str();

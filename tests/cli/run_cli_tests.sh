@@ -138,7 +138,7 @@ PY
 else
   fail "solve (default abduction) exited non-zero"
 fi
-for f in activations forces forces_active forces_passive muscle_lengths muscle_velocities reactions_N reactions_BW \
+for f in activations forces forces_active forces_passive muscle_lengths muscle_velocities frames reactions_N reactions_BW \
          reactions_body_frame reserves; do
   [ -s "$tmp/solve/$f.sto" ] && [ -s "$tmp/solve/$f.csv" ] || fail "solve did not write $f.sto and $f.csv"
 done
@@ -192,7 +192,8 @@ import re, sys
 html = open(sys.argv[1], encoding="utf-8").read()
 want_emg = sys.argv[2] == "emg"
 sections = dict(re.findall(r'<section id="([a-z]+)">(.*?)</section>', html, re.S))
-expected = {"summary": 0, "activations": 21, "forces": 21, "work": 1, "reactions": 7, "glenoid": 3, "scapulothoracic": 1, "reserves": 5}
+expected = {"summary": 0, "activations": 21, "forces": 21, "elevation": 42, "work": 1, "reactions": 7, "glenoid": 3,
+            "scapulothoracic": 1, "reserves": 5, "diagnostics": 2}
 if want_emg: expected["emg"] = 1
 for name, n in expected.items():
     assert name in sections, "missing section " + name
@@ -209,6 +210,8 @@ for joint in ("SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"):
     assert f">{joint} reaction<" in html, joint
 assert "activation (–)" in html and "force (N)" in html and "|force| (% body weight)" in html
 assert "Deltoid (3 segments)" in html, "plots grouped by muscle"
+assert "141 of 141 frames optimal and within tolerance" in sections["diagnostics"], "per-frame diagnostics"
+assert sections["elevation"].count("humeral elevation (°)") == 42, "plots over the humeral elevation"
 work = sections["work"]
 assert work.count(" J</text>") == 37, "one net-work label per segment"
 assert ">DLTa</text>" in work and 'fill="#0072B2"' in work, "positive work bars"
