@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 #include "report/svg_plot.hpp"
@@ -112,6 +113,7 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
   writeFileAtomically((dir / (stem + ".json")).string(), j.dump(2) + "\n");
   writeFileAtomically((dir / (stem + ".csv")).string(), toCsv(csv));
   s.files = {(dir / (stem + ".json")).string(), (dir / (stem + ".csv")).string()};
+  std::string plot;  // the SVG, also embedded in the HTML page
   if (s.rows.size() >= 2 && std::isfinite(s.rows.front().elevation_deg)) {
     std::vector<report::Series> series;
     for (std::size_t k = 0; k < inputs.size(); ++k) {
@@ -142,7 +144,32 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
                          ".frame{fill:none;stroke:#555}</style>");
     writeFileAtomically((dir / (stem + ".svg")).string(), svg + "\n");
     s.files.push_back((dir / (stem + ".svg")).string());
+    plot = svg;
   }
+  // The report: one self-contained page with the plot and the table, readable offline.
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>girdle study sensitivity: "
+    << report::escapeXml(output) << "</title>\n<style>body{font:14px sans-serif;margin:24px;max-width:1100px}"
+    << "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px}td.num{text-align:right}"
+    << ".ttl{font:bold 12px sans-serif}.tk{font:10px sans-serif;fill:#444}.lbl{font:11px sans-serif}"
+    << ".leg{font:10px sans-serif}.grid{stroke:#e6e6e6}.frame{fill:none;stroke:#555}</style>\n</head>\n<body>\n"
+    << "<h1>Sensitivity of " << report::escapeXml(output) << "</h1>\n<p>Multiple linear regression on the sampled "
+    << "inputs of the ok subjects of " << report::escapeXml(std::filesystem::absolute(run_dir).string())
+    << "; standardised coefficients (β · sd(input) / sd(output)) and R², as in seed 002's Fig. 5.</p>\n";
+  if (!plot.empty()) h << "<figure>" << plot << "</figure>\n";
+  h << "<table>\n<tr><th>output</th><th>n</th><th>R²</th>";
+  for (const auto& in : inputs) h << "<th>" << report::escapeXml(in) << "</th>";
+  h << "</tr>\n";
+  for (const auto& r : s.rows) {
+    h << "<tr><td>" << report::escapeXml(r.output) << "</td><td class=\"num\">" << r.regression.n
+      << "</td><td class=\"num\">" << report::formatNumber(r.regression.r2, 3) << "</td>";
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+      h << "<td class=\"num\">" << report::formatNumber(r.regression.standardised[k], 3) << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</table>\n</body>\n</html>\n";
+  writeFileAtomically((dir / (stem + ".html")).string(), h.str());
+  s.files.push_back((dir / (stem + ".html")).string());
   return s;
 }
 

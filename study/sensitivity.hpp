@@ -2,9 +2,10 @@
 // (seed 002's analysis). The output is a scalar column of merged/subjects.csv, e.g.
 // peak_reaction_N.GH, or a curve asked for at elevations, e.g. reactions_N.GH_f, which gives
 // one regression per elevation (reactions_N.GH_f@30deg, @50deg, ...) — seed 002's Fig. 5.
-// Only subjects with status ok enter. Writes RUN/sensitivity/OUTPUT.json, .csv and, for an
-// output at several elevations, .svg (standardised coefficient against elevation, one line
-// per input, with the 95 % interval as dashed lines).
+// Only subjects with status ok enter. Writes RUN/sensitivity/OUTPUT.json, .csv, for an
+// output at several elevations .svg (standardised coefficient against elevation, one line
+// per input, with the 95 % interval as dashed lines), and OUTPUT.html: the report, one
+// self-contained page with that plot and the table of R² and standardised coefficients.
 #pragma once
 
 #include <string>

@@ -127,6 +127,9 @@ for r in j["regressions"]:
     assert c["ci95"][0] <= c["standardised"] <= c["ci95"][1], c
 PY
 grep -q "<svg" "$tmp/A/sensitivity/reactions_N.GH_f.svg" || fail "sensitivity svg"
+html="$tmp/A/sensitivity/reactions_N.GH_f.html"
+[ "$(grep -c "<svg" "$html")" -eq 1 ] && grep -q "<th>R²</th>" "$html" && grep -q "reactions_N.GH_f@" "$html" ||
+  fail "sensitivity report.html: plot and table expected"
 "$girdle" study sensitivity "$tmp/A" --output nonsense 2>"$tmp/err.txt" && fail "unknown sensitivity output should fail"
 grep -q "no output 'nonsense'" "$tmp/err.txt" || fail "sensitivity error: $(cat "$tmp/err.txt")"
 
