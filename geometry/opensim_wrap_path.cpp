@@ -15,7 +15,6 @@ namespace {
 constexpr int kMaxPasses = 8;
 constexpr double kLengthConvergence = 0.0005;  // m, between passes
 
-using Pose = BodyPose;
 
 struct Node {
   int body = kGround;
@@ -37,12 +36,12 @@ ObstacleKind kindOf(OsimWrapShape s) {
 class OsimEvaluator {
  public:
   OsimEvaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
-      : path_(path), poses_(normalisedPoses(frames)) {}
+      : path_(path), poses_(frames) {}
 
   PathState run() {
     for (std::size_t k = 0; k < path_.elements.size(); ++k) {
       const FixedPoint& p = std::get<FixedPoint>(path_.elements[k]);
-      nodes_.push_back({p.body, toGlobal(p.body, p.p_BP_B), static_cast<int>(k), -1, false});
+      nodes_.push_back({p.body, poses_.toGlobal(p.body, p.p_BP_B), static_cast<int>(k), -1, false});
     }
     const int count = static_cast<int>(path_.opensim_wraps.size());
     surface_.assign(count, 0.0);
@@ -64,9 +63,6 @@ class OsimEvaluator {
   }
 
  private:
-  const Pose& pose(int body) const { return body == kGround ? ground_ : poses_[body]; }
-  Vec3 toGlobal(int body, const Vec3& p_B) const { return pose(body).r + pose(body).R * p_B; }
-  Vec3 toBody(int body, const Vec3& p_G) const { return pose(body).R.transpose() * (p_G - pose(body).r); }
 
   int position(int fixed) const {
     for (std::size_t j = 0; j < nodes_.size(); ++j)
@@ -83,8 +79,8 @@ class OsimEvaluator {
     const int n_fixed = static_cast<int>(path_.elements.size());
     const int start = position(pw.range_first < 0 ? 0 : pw.range_first);
     const int end = position(pw.range_last < 0 ? n_fixed - 1 : pw.range_last);
-    const Vec3 c_G = toGlobal(o.body, o.p_BO_B);
-    const Mat3 R_GO = pose(o.body).R * o.R_BO;
+    const Vec3 c_G = poses_.toGlobal(o.body, o.p_BO_B);
+    const Mat3 R_GO = poses_.pose(o.body).R * o.R_BO;
     int best_at = -1;
     OsimSegmentWrap best;
     double best_change = std::numeric_limits<double>::infinity();
@@ -124,13 +120,7 @@ class OsimEvaluator {
   }
 
   void addTerm(PathState& s, int body, const Vec3& p_G, const Vec3& g_G) const {
-    if (body == kGround) return;
-    LengthGradientTerm t;
-    t.body = body;
-    t.p_BP_B = toBody(body, p_G);
-    t.g_G = g_G;
-    t.g_B = pose(body).R.transpose() * g_G;
-    s.gradient.push_back(t);
+    poses_.addGradientTerm(s.gradient, body, p_G, g_G);
   }
 
   PathState state() const {
@@ -143,7 +133,7 @@ class OsimEvaluator {
       p.element = n.wrap < 0 ? n.fixed : n.wrap;
       p.body = n.body;
       p.p_GP_G = n.p_G;
-      p.p_BP_B = toBody(n.body, n.p_G);
+      p.p_BP_B = poses_.toBody(n.body, n.p_G);
       s.points.push_back(p);
       if (j == 0) continue;
       const Node& a = nodes_[j - 1];
@@ -172,8 +162,7 @@ class OsimEvaluator {
   }
 
   const PathDefinition& path_;
-  std::vector<Pose> poses_;
-  Pose ground_;
+  BodyPoses poses_;
   std::vector<Node> nodes_;
   std::vector<double> surface_;
   std::vector<OsimWrapAction> action_;

@@ -16,12 +16,11 @@ namespace girdle {
 
 namespace {
 
-using Pose = BodyPose;
 
 class Evaluator {
  public:
   Evaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
-      : path_(path), poses_(normalisedPoses(frames)) {}
+      : path_(path), poses_(frames) {}
 
   PathState run() {
     const auto& el = path_.elements;
@@ -37,21 +36,10 @@ class Evaluator {
   }
 
  private:
-  const Pose& pose(int body) const { return body == kGround ? ground_ : poses_[body]; }
-  Vec3 toGlobal(int body, const Vec3& p_B) const { return pose(body).r + pose(body).R * p_B; }
-  Vec3 toBody(int body, const Vec3& p_G) const { return pose(body).R.transpose() * (p_G - pose(body).r); }
 
   const FixedPoint& fixed(int k) const { return std::get<FixedPoint>(path_.elements[k]); }
 
-  void addTerm(int body, const Vec3& p_G, const Vec3& g_G) {
-    if (body == kGround) return;
-    LengthGradientTerm t;
-    t.body = body;
-    t.p_BP_B = toBody(body, p_G);
-    t.g_G = g_G;
-    t.g_B = pose(body).R.transpose() * g_G;
-    state_.gradient.push_back(t);
-  }
+  void addTerm(int body, const Vec3& p_G, const Vec3& g_G) { poses_.addGradientTerm(state_.gradient, body, p_G, g_G); }
   // The end-point rule of an obstacle on body `o`: δℓ = g·(δp − δp̄_o), p̄_o the point of o at p.
   void addRelativeTerm(int body, int o, const Vec3& p_G, const Vec3& g_G) {
     if (body == o) return;  // both sides move together: the terms cancel
@@ -66,16 +54,16 @@ class Evaluator {
     p.part = part;
     p.body = body;
     p.p_GP_G = p_G;
-    p.p_BP_B = toBody(body, p_G);
+    p.p_BP_B = poses_.toBody(body, p_G);
     state_.points.push_back(p);
   }
 
   void fixedPoint(int k, const FixedPoint& p) {
-    const Vec3 p_G = toGlobal(p.body, p.p_BP_B);
+    const Vec3 p_G = poses_.toGlobal(p.body, p.p_BP_B);
     addPoint(PathPointKind::kFixed, k, 0, p.body, p_G);
     if (k > 0 && std::holds_alternative<FixedPoint>(path_.elements[k - 1])) {
       const FixedPoint& a = fixed(k - 1);
-      const Vec3 a_G = toGlobal(a.body, a.p_BP_B);
+      const Vec3 a_G = poses_.toGlobal(a.body, a.p_BP_B);
       const Vec3 d = p_G - a_G;
       state_.length += d.norm();
       const Vec3 u = wrap::unitOrZero(d);
@@ -92,7 +80,7 @@ class Evaluator {
   Ends ends(int k) const {
     const FixedPoint& a = fixed(k - 1);
     const FixedPoint& b = fixed(k + 1);
-    return {a.body, b.body, toGlobal(a.body, a.p_BP_B), toGlobal(b.body, b.p_BP_B)};
+    return {a.body, b.body, poses_.toGlobal(a.body, a.p_BP_B), poses_.toGlobal(b.body, b.p_BP_B)};
   }
 
   // Common tail of the single-body obstacles: points, terms, state.
@@ -122,8 +110,8 @@ class Evaluator {
 
   void sphere(int k, const SphereObstacle& o) {
     const Ends e = ends(k);
-    const Vec3 c_G = toGlobal(o.body, o.p_BO_B);
-    const Mat3& R_GO = pose(o.body).R;
+    const Vec3 c_G = poses_.toGlobal(o.body, o.p_BO_B);
+    const Mat3& R_GO = poses_.pose(o.body).R;
     const SurfaceWrap w =
         wrapSphere(R_GO.transpose() * (e.a_G - c_G), R_GO.transpose() * (e.b_G - c_G), 0.5 * std::abs(o.diameter));
     singleBody(k, ObstacleKind::kSphere, o.body, c_G, R_GO, w);
@@ -131,8 +119,8 @@ class Evaluator {
 
   void cylinder(int k, const CylinderObstacle& o) {
     const Ends e = ends(k);
-    const Vec3 c_G = toGlobal(o.body, o.p_BO_B);
-    const Mat3 R_GO = pose(o.body).R * o.R_BO;
+    const Vec3 c_G = poses_.toGlobal(o.body, o.p_BO_B);
+    const Mat3 R_GO = poses_.pose(o.body).R * o.R_BO;
     const SurfaceWrap w = wrapCylinder(R_GO.transpose() * (e.a_G - c_G), R_GO.transpose() * (e.b_G - c_G),
                                        0.5 * std::abs(o.diameter), o.diameter > 0.0 ? 1 : -1);
     singleBody(k, ObstacleKind::kCylinder, o.body, c_G, R_GO, w);
@@ -140,8 +128,8 @@ class Evaluator {
 
   void stub(int k, const StubObstacle& o) {
     const Ends e = ends(k);
-    const Vec3 c_G = toGlobal(o.body, o.p_BO_B);
-    const Mat3 R_GO = pose(o.body).R * o.R_BO;
+    const Vec3 c_G = poses_.toGlobal(o.body, o.p_BO_B);
+    const Mat3 R_GO = poses_.pose(o.body).R * o.R_BO;
     const SurfaceWrap w = wrapStub(R_GO.transpose() * (e.a_G - c_G), R_GO.transpose() * (e.b_G - c_G),
                                    0.5 * std::abs(o.diameter), o.diameter > 0.0 ? 1 : -1);
     singleBody(k, ObstacleKind::kStub, o.body, c_G, R_GO, w);
@@ -149,8 +137,8 @@ class Evaluator {
 
   CylinderPlacement place(const CylinderObstacle& c) const {
     CylinderPlacement p;
-    p.origin_G = toGlobal(c.body, c.p_BO_B);
-    p.R_GO = pose(c.body).R * c.R_BO;
+    p.origin_G = poses_.toGlobal(c.body, c.p_BO_B);
+    p.R_GO = poses_.pose(c.body).R * c.R_BO;
     p.radius = 0.5 * std::abs(c.diameter);
     p.sense = c.diameter > 0.0 ? 1 : -1;
     return p;
@@ -192,8 +180,7 @@ class Evaluator {
   }
 
   const PathDefinition& path_;
-  std::vector<Pose> poses_;
-  Pose ground_;
+  BodyPoses poses_;
   PathState state_;
 };
 
