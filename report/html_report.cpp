@@ -311,13 +311,12 @@ std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) 
 
 /// Per-frame solver state from frames.csv: how many frames are optimal and within tolerance,
 /// which are not, and the largest equation residual and reserve of every frame.
-std::string diagnosticsSection(const fs::path& dir) {
+std::string diagnosticsSection(const std::optional<ResultTable>& frames) {
   std::string h = "<section id=\"diagnostics\"><h2>Solver diagnostics per frame</h2>\n";
-  const fs::path p = dir / "frames.csv";
-  if (!fs::exists(p)) return h + "<p class=\"note\">No frames.csv (a solve of an older girdle).</p></section>\n";
-  const ResultTable f = readResultTable(p.string());
+  if (!frames) return h + "<p class=\"note\">No frames.csv (a solve of an older girdle).</p></section>\n";
+  const ResultTable& f = *frames;
   const auto ok = f.find("ok"), residual = f.find("max_equation_residual"), reserve = f.find("max_reserve");
-  if (!ok || !residual || !reserve) throw ReportError(p.string() + ": needs the columns ok, max_equation_residual, max_reserve");
+  if (!ok || !residual || !reserve) throw ReportError(f.path + ": needs the columns ok, max_equation_residual, max_reserve");
   std::vector<std::string> bad;
   for (std::size_t k = 0; k < f.time.size(); ++k)
     if (f.columns[*ok][k] != 1.0) bad.push_back(formatNumber(f.time[k], 4));
@@ -421,6 +420,8 @@ std::string buildReport(const fs::path& dir) {
   const ResultTable force = readResultTable(need(dir, "forces.csv").string());
   const ResultTable rn = readResultTable(need(dir, "reactions_N.csv").string());
   const ResultTable rbw = readResultTable(need(dir, "reactions_BW.csv").string());
+  std::optional<ResultTable> frames;  // per-frame solver state and humeral elevation
+  if (fs::exists(dir / "frames.csv")) frames = readResultTable((dir / "frames.csv").string());
   const double t0 = act.time.empty() ? 0.0 : act.time.front(), t1 = act.time.empty() ? 1.0 : act.time.back();
 
   std::ostringstream h;
@@ -443,8 +444,6 @@ std::string buildReport(const fs::path& dir) {
        "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
     << smallMultiples(force, summary, "force (N)", false, by_time) << "</section>\n";
   // Against humeral elevation, when the motion has it (frames.csv of a shoulder model).
-  std::optional<ResultTable> frames;
-  if (fs::exists(dir / "frames.csv")) frames = readResultTable((dir / "frames.csv").string());
   if (frames && frames->find("humerus_elevation_deg") && frames->time.size() == act.time.size()) {
     const Abscissa by_elevation{&frames->columns[*frames->find("humerus_elevation_deg")], "humeral elevation (°)"};
     h << "<section id=\"elevation\"><h2>Activations and forces against humeral elevation</h2>\n<p class=\"note\">"
@@ -457,7 +456,7 @@ std::string buildReport(const fs::path& dir) {
   h << glenoidSection(dir, summary);
   h << scapulothoracicSection(rn);
   h << reservesSection(dir, summary);
-  h << diagnosticsSection(dir);
+  h << diagnosticsSection(frames);
   h << emgSection(dir, t0, t1);
   h << "</body>\n</html>\n";
   return h.str();
