@@ -255,6 +255,7 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
   require(o.SetNumericValue("bound_push", s.bound_push), "bound_push");
   require(o.SetNumericValue("bound_frac", s.bound_push), "bound_frac");
   require(o.SetNumericValue("bound_relax_factor", s.bound_relax_factor), "bound_relax_factor");
+  require(o.SetIntegerValue("min_refinement_steps", s.min_refinement_steps), "min_refinement_steps");
   require(o.SetStringValue("derivative_test", s.derivative_test), "derivative_test");
   if (s.derivative_test != "none") {
     require(o.SetNumericValue("derivative_test_perturbation", s.derivative_test_perturbation),
