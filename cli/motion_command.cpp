@@ -2,7 +2,7 @@
 //   girdle motion abduction [--start-deg 13 --end-deg 109 --duration 7 --rate 20
 //                            --plane coronal|scapular|flexion --plane-deg D --elbow-deg --forearm-deg
 //                            --hand-mass-kg M --derivatives fitted|projected] [--out FILE]
-//   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
+//   girdle motion shrug     [--elevation-deg 10 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
 //   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --no-thorax]
 //                           [--out FILE --residuals FILE.csv]
@@ -182,7 +182,7 @@ void addMotionCommands(CLI::App& app) {
   auto sh = std::make_shared<ShrugCli>();
   CLI::App* shr = motion->add_subcommand("shrug", "shoulder shrug with the arm still");
   addCommon(shr, sh->c);
-  shr->add_option("--elevation-deg", sh->o.elevation_deg, "rise of the clavicle elevation (deg, default 20)");
+  shr->add_option("--elevation-deg", sh->o.elevation_deg, "rise of the clavicle elevation (deg, default 10)");
   shr->add_option("--duration", sh->o.duration_s, "duration in s (default 4)");
   shr->add_option("--rate", sh->o.rate_hz, "frames per second (default 20)");
   shr->add_option("--arm-deg", sh->arm_deg, "humeral elevation in the coronal plane (default: the reference pose)");

@@ -585,14 +585,14 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
   std::vector<std::string_view> allowed = kJointCommonKeys;
   if (type_item) {
     type = text(e, "type", *type_item);
-    if (type == "spherical")
+    if (type == "spherical" || type == "ligament")
       allowed.insert(allowed.end(), kSphericalKeys.begin(), kSphericalKeys.end());
     else if (type == "revolute")
       allowed.insert(allowed.end(), kRevoluteKeys.begin(), kRevoluteKeys.end());
-    else if (type != "weld")
+    else if (type != "weld" && type != "ligament")
       fail(e, "type", type_item->line,
-           "unknown joint type '" + type + "'" + suggestion(type, {"spherical", "revolute", "weld"}) +
-               " (expected spherical, revolute or weld; contacts go in the 'contacts' list)");
+           "unknown joint type '" + type + "'" + suggestion(type, {"spherical", "revolute", "weld", "ligament"}) +
+               " (expected spherical, revolute, weld or ligament; contacts go in the 'contacts' list)");
   }
   m.checkKeys(e, allowed);
   m.require(e, "name");
@@ -620,6 +620,14 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
     // The two sides have been checked above; "child" is now only the gap at the reference pose.
     located([&] { builder.addSphericalJoint(name, parent, s_A, child, s_B); },
             {{"parent", "parent", parent_item.line}, {"child", "child_point", child_point_item.line}}, item.line);
+    return;
+  }
+
+  if (type == "ligament") {
+    located([&] { builder.addLigament(name, parent, s_A, child, s_B); },
+            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
+             {"child_point", "child_point", child_point_item.line}},
+            item.line);
     return;
   }
 

@@ -62,6 +62,7 @@ bodies:
     landmarks:  # Table 6 (Clavicle frame)
       SC: [-0.001264, -0.017004, -0.073247]  # SC joint centre (sternoclavicular)
       AC: [-0.001265, -0.017003, 0.080923]  # AC joint centre (acromioclavicular)
+      CT: [-0.010000, -0.008000, 0.036000]  # conoid tubercle, conoid ligament origin (ESTIMATE, see LIGAMENTS)
 
   - name: Scapula
     mass_kg: 0.94898  # Table 1
@@ -79,6 +80,7 @@ bodies:
       AI: [-0.088414, -0.088411, 0.000585]  # angulus inferior (Table 4)
       AI_proj: [-0.083834, -0.085858, -0.020842]  # printed 'AI projected on the rib cage': scapulothoracic contact point
       GH: [0.059398, -0.010938, 0.005177]  # GH joint centre (glenohumeral)
+      CB: [0.026028, 0.018714, -0.041471]  # coracoid base, conoid ligament insertion (ESTIMATE, see LIGAMENTS)
 
   - name: Humerus
     mass_kg: 2.16000  # Table 1
@@ -183,6 +185,15 @@ joints:
     child: Radius
     child_point: RUC
     child_axis_point: PRUC
+  # conoid ligament (coracoclavicular): taut, constant length (20.0 mm at the reference pose), tension only.
+  # Not in the paper's equations of motion; ESTIMATED attachments (models/quental2012/README.md
+  # section 9). Without it nothing but the muscles holds the clavicle's spin about SC -> AC.
+  - name: CONOID
+    type: ligament
+    parent: Clavicle
+    parent_point: CT
+    child: Scapula
+    child_point: CB
 
 contacts:
   # Scapulothoracic gliding plane: the scapula points TS_proj and AI_proj stay on the rib-cage
@@ -313,11 +324,11 @@ muscles:
     # sources file note: no public value (rule 1): 100 N estimate; L0/LTs ratio borrowed
     # from pectoralis minor (seed001), also an estimate
     # source L0 0.1183 m, LTs 0.032 m: r = 0.7871; reference path length 0.063951 m
-    # by rule 3 alone: L0 0.0503357 m, LTs 0.0136157 m; l~ over the abduction 1.006-1.129 (path 0.064278-0.070446 m)
-    # SHIFTED (README section 6): l~ was 1.006-1.129; LTs 0.0136157 -> 0.0150769 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.977-1.100, 0.971 at the reference pose
+    # by rule 3 alone: L0 0.0503357 m, LTs 0.0136157 m; l~ over the abduction 1.006-1.132 (path 0.064276-0.070614 m)
+    # SHIFTED (README section 6): l~ was 1.006-1.132; LTs 0.0136157 -> 0.0152444 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.974-1.100, 0.968 at the reference pose
     optimal_fibre_length_m: 0.0503357
-    tendon_slack_length_m: 0.0150769
+    tendon_slack_length_m: 0.0152444
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00030303  # F0 / 0.33 MPa
@@ -334,11 +345,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 387.8  # seed001 Table 1 SerratusAnterior_S
     # source L0 0.0945 m, LTs 0 m: r = 1.0000; reference path length 0.083407 m
-    # by rule 3 alone: L0 0.0834075 m, LTs 0.0000000 m; l~ over the abduction 1.036-1.318 (path 0.086409-0.109915 m)
-    # SHIFTED (README section 6): l~ was 1.036-1.318; LTs 0.0000000 -> 0.0181672 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.818-1.100, 0.782 at the reference pose
+    # by rule 3 alone: L0 0.0834075 m, LTs 0.0000000 m; l~ over the abduction 1.036-1.326 (path 0.086400-0.110634 m)
+    # SHIFTED (README section 6): l~ was 1.036-1.326; LTs 0.0000000 -> 0.0188858 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.809-1.100, 0.774 at the reference pose
     optimal_fibre_length_m: 0.0834075
-    tendon_slack_length_m: 0.0181672
+    tendon_slack_length_m: 0.0188858
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00117515  # F0 / 0.33 MPa
@@ -360,7 +371,7 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 508  # seed001 Table 1 SerratusAnterior_M
     # source L0 0.1538 m, LTs 0.012 m: r = 0.9276; reference path length 0.160036 m
-    # by rule 3 alone: L0 0.1484529 m, LTs 0.0115828 m; l~ over the abduction 0.749-0.994 (path 0.122842-0.159155 m)
+    # by rule 3 alone: L0 0.1484529 m, LTs 0.0115828 m; l~ over the abduction 0.765-0.994 (path 0.125208-0.159164 m)
     optimal_fibre_length_m: 0.1484529
     tendon_slack_length_m: 0.0115828
     pennation_deg: 0  # rule 4, sources file
@@ -384,7 +395,7 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 430  # seed001 Table 1 SerratusAnterior_I
     # source L0 0.1587 m, LTs 0 m: r = 1.0000; reference path length 0.208806 m
-    # by rule 3 alone: L0 0.2088059 m, LTs 0.0000000 m; l~ over the abduction 0.711-0.980 (path 0.148555-0.204657 m)
+    # by rule 3 alone: L0 0.2088059 m, LTs 0.0000000 m; l~ over the abduction 0.724-0.980 (path 0.151088-0.204685 m)
     optimal_fibre_length_m: 0.2088059
     tendon_slack_length_m: 0.0000000
     pennation_deg: 0  # rule 4, sources file
@@ -409,11 +420,11 @@ muscles:
     max_isometric_force_N: 201.6  # seed001 Table 1 TrapeziusClavicle
     # sources file note: C1-C6 fibres insert on the clavicle
     # source L0 0.1116 m, LTs 0.027 m: r = 0.8052; reference path length 0.147831 m
-    # by rule 3 alone: L0 0.1190325 m, LTs 0.0287982 m; l~ over the abduction 0.581-0.967 (path 0.097954-0.143858 m)
-    # SHIFTED (README section 6): l~ was 0.581-0.967; LTs 0.0287982 -> 0.0205832 m puts the shortest path of
-    #   the abduction on the working range's bound; l~ now 0.650-1.036, 1.069 at the reference pose
+    # by rule 3 alone: L0 0.1190325 m, LTs 0.0287982 m; l~ over the abduction 0.574-0.967 (path 0.097102-0.143913 m)
+    # SHIFTED (README section 6): l~ was 0.574-0.967; LTs 0.0287982 -> 0.0197308 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-1.043, 1.076 at the reference pose
     optimal_fibre_length_m: 0.1190325
-    tendon_slack_length_m: 0.0205832
+    tendon_slack_length_m: 0.0197308
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000610909  # F0 / 0.33 MPa
@@ -444,11 +455,11 @@ muscles:
     max_isometric_force_N: 1043  # seed001 Table 1 TrapeziusScapula_S
     # sources file note: superior scapular part mapped to the C7 segment
     # source L0 0.1127 m, LTs 0.027 m: r = 0.8067; reference path length 0.175520 m
-    # by rule 3 alone: L0 0.1415968 m, LTs 0.0339229 m; l~ over the abduction 0.641-0.970 (path 0.124638-0.171234 m)
-    # SHIFTED (README section 6): l~ was 0.641-0.970; LTs 0.0339229 -> 0.0326005 m puts the shortest path of
-    #   the abduction on the working range's bound; l~ now 0.650-0.979, 1.009 at the reference pose
+    # by rule 3 alone: L0 0.1415968 m, LTs 0.0339229 m; l~ over the abduction 0.633-0.970 (path 0.123523-0.171227 m)
+    # SHIFTED (README section 6): l~ was 0.633-0.970; LTs 0.0339229 -> 0.0314852 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-0.987, 1.017 at the reference pose
     optimal_fibre_length_m: 0.1415968
-    tendon_slack_length_m: 0.0326005
+    tendon_slack_length_m: 0.0314852
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00316061  # F0 / 0.33 MPa
@@ -471,7 +482,7 @@ muscles:
     max_isometric_force_N: 470.4  # seed001 Table 1 TrapeziusScapula_M
     # sources file note: middle scapular part mapped to the T1 segment
     # source L0 0.0832 m, LTs 0.032 m: r = 0.7222; reference path length 0.141607 m
-    # by rule 3 alone: L0 0.1022720 m, LTs 0.0393354 m; l~ over the abduction 0.874-0.977 (path 0.128716-0.139241 m)
+    # by rule 3 alone: L0 0.1022720 m, LTs 0.0393354 m; l~ over the abduction 0.858-0.977 (path 0.127045-0.139224 m)
     optimal_fibre_length_m: 0.1022720
     tendon_slack_length_m: 0.0393354
     pennation_deg: 0  # rule 4, sources file
@@ -496,7 +507,7 @@ muscles:
     max_isometric_force_N: 414.4  # seed001 Table 1 TrapeziusScapula_I
     # sources file note: inferior scapular part mapped to the T2-T7 segment
     # source L0 0.1264 m, LTs 0.035 m: r = 0.7831; reference path length 0.145066 m
-    # by rule 3 alone: L0 0.1136083 m, LTs 0.0314580 m; l~ over the abduction 0.888-0.973 (path 0.132369-0.141948 m)
+    # by rule 3 alone: L0 0.1136083 m, LTs 0.0314580 m; l~ over the abduction 0.890-0.973 (path 0.132568-0.141965 m)
     optimal_fibre_length_m: 0.1136083
     tendon_slack_length_m: 0.0314580
     pennation_deg: 0  # rule 4, sources file
@@ -520,11 +531,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 280  # seed001 Table 1 LevatorScapulae
     # source L0 0.1578 m, LTs 0.019 m: r = 0.8925; reference path length 0.141119 m
-    # by rule 3 alone: L0 0.1259538 m, LTs 0.0151655 m; l~ over the abduction 1.035-1.369 (path 0.145547-0.187616 m)
-    # SHIFTED (README section 6): l~ was 1.035-1.369; LTs 0.0151655 -> 0.0490668 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.766-1.100, 0.731 at the reference pose
+    # by rule 3 alone: L0 0.1259538 m, LTs 0.0151655 m; l~ over the abduction 1.035-1.361 (path 0.145508-0.186529 m)
+    # SHIFTED (README section 6): l~ was 1.035-1.361; LTs 0.0151655 -> 0.0479794 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.774-1.100, 0.739 at the reference pose
     optimal_fibre_length_m: 0.1259538
-    tendon_slack_length_m: 0.0490668
+    tendon_slack_length_m: 0.0479794
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000848485  # F0 / 0.33 MPa
@@ -542,11 +553,11 @@ muscles:
     max_isometric_force_N: 200.2  # seed001 Table 1 Rhomboideus_S
     # sources file note: rhomboid minor = superior part
     # source L0 0.0986 m, LTs 0.015 m: r = 0.8680; reference path length 0.112435 m
-    # by rule 3 alone: L0 0.0975887 m, LTs 0.0148461 m; l~ over the abduction 1.030-1.379 (path 0.115351-0.149386 m)
-    # SHIFTED (README section 6): l~ was 1.030-1.379; LTs 0.0148461 -> 0.0420386 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.751-1.100, 0.721 at the reference pose
+    # by rule 3 alone: L0 0.0975887 m, LTs 0.0148461 m; l~ over the abduction 1.029-1.360 (path 0.115313-0.147558 m)
+    # SHIFTED (README section 6): l~ was 1.029-1.360; LTs 0.0148461 -> 0.0402108 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.770-1.100, 0.740 at the reference pose
     optimal_fibre_length_m: 0.0975887
-    tendon_slack_length_m: 0.0420386
+    tendon_slack_length_m: 0.0402108
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000606667  # F0 / 0.33 MPa
@@ -568,11 +579,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 200.297  # rule 2: 407.4 N (seed001 Table 1 Rhomboideus_I) split by straight-line length at the reference pose, share 0.4916
     # source L0 0.1152 m, LTs 0.028 m: r = 0.8045; reference path length 0.111286 m
-    # by rule 3 alone: L0 0.0895262 m, LTs 0.0217598 m; l~ over the abduction 1.031-1.401 (path 0.114103-0.147145 m)
-    # SHIFTED (README section 6): l~ was 1.031-1.401; LTs 0.0217598 -> 0.0486662 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.731-1.100, 0.699 at the reference pose
+    # by rule 3 alone: L0 0.0895262 m, LTs 0.0217598 m; l~ over the abduction 1.031-1.377 (path 0.114068-0.145030 m)
+    # SHIFTED (README section 6): l~ was 1.031-1.377; LTs 0.0217598 -> 0.0465514 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.754-1.100, 0.723 at the reference pose
     optimal_fibre_length_m: 0.0895262
-    tendon_slack_length_m: 0.0486662
+    tendon_slack_length_m: 0.0465514
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00060696  # F0 / 0.33 MPa
@@ -594,22 +605,19 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 207.103  # rule 2: 407.4 N (seed001 Table 1 Rhomboideus_I) split by straight-line length at the reference pose, share 0.5084
     # source L0 0.1152 m, LTs 0.028 m: r = 0.8045; reference path length 0.113494 m
-    # by rule 3 alone: L0 0.0913025 m, LTs 0.0221916 m; l~ over the abduction 1.042-1.541 (path 0.117321-0.162903 m)
-    # ADJUSTED step 1: l~ was 1.042-1.541; L0 +2 %, LTs down by as much
-    # ADJUSTED step 2: l~ was 1.041-1.531; L0 +2 %, LTs down by as much
-    # ADJUSTED step 3: l~ was 1.040-1.520; L0 +2 %, LTs down by as much
-    # ADJUSTED step 4: l~ was 1.039-1.510; L0 +2 %, LTs down by as much
-    # ADJUSTED step 5: l~ was 1.039-1.500; L0 +2 %, LTs down by as much
-    # ADJUSTED step 6: l~ was 1.038-1.490; L0 +2 %, LTs down by as much
-    # after 6 step(s): l~ 1.037-1.481
-    # SHIFTED (README section 6): l~ was 1.037-1.481; LTs 0.0106726 -> 0.0497997 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.619 at the reference pose
-    optimal_fibre_length_m: 0.1028214
-    tendon_slack_length_m: 0.0497997
+    # by rule 3 alone: L0 0.0913025 m, LTs 0.0221916 m; l~ over the abduction 1.042-1.514 (path 0.117289-0.160456 m)
+    # ADJUSTED step 1: l~ was 1.042-1.514; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.041-1.504; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.040-1.494; L0 +2 %, LTs down by as much
+    # after 3 step(s): l~ 1.039-1.485
+    # SHIFTED (README section 6): l~ was 1.039-1.485; LTs 0.0166031 -> 0.0538758 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.654-1.100, 0.615 at the reference pose
+    optimal_fibre_length_m: 0.0968909
+    tendon_slack_length_m: 0.0538758
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000627586  # F0 / 0.33 MPa
-    volume_m3: 6.45292e-05  # PCSA L0
+    volume_m3: 6.08073e-05  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.113378 m
@@ -627,11 +635,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 429.8  # seed001 Table 1 PectoralisMinor
     # source L0 0.1183 m, LTs 0.032 m: r = 0.7871; reference path length 0.124205 m
-    # by rule 3 alone: L0 0.0977612 m, LTs 0.0264443 m; l~ over the abduction 1.023-1.350 (path 0.126473-0.158411 m)
-    # SHIFTED (README section 6): l~ was 1.023-1.350; LTs 0.0264443 -> 0.0508732 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.773-1.100, 0.750 at the reference pose
+    # by rule 3 alone: L0 0.0977612 m, LTs 0.0264443 m; l~ over the abduction 1.023-1.351 (path 0.126484-0.158518 m)
+    # SHIFTED (README section 6): l~ was 1.023-1.351; LTs 0.0264443 -> 0.0509810 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.772-1.100, 0.749 at the reference pose
     optimal_fibre_length_m: 0.0977612
-    tendon_slack_length_m: 0.0508732
+    tendon_slack_length_m: 0.0509810
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00130242  # F0 / 0.33 MPa
@@ -648,11 +656,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 408.8  # seed001 Table 1 PectoralisMajor_C
     # source L0 0.1087 m, LTs 0.014 m: r = 0.8859; reference path length 0.183183 m
-    # by rule 3 alone: L0 0.1622816 m, LTs 0.0209010 m; l~ over the abduction 1.084-1.212 (path 0.196881-0.217611 m)
-    # SHIFTED (README section 6): l~ was 1.084-1.212; LTs 0.0209010 -> 0.0391015 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.972-1.100, 0.888 at the reference pose
+    # by rule 3 alone: L0 0.1622816 m, LTs 0.0209010 m; l~ over the abduction 1.089-1.223 (path 0.197613-0.219408 m)
+    # SHIFTED (README section 6): l~ was 1.089-1.223; LTs 0.0209010 -> 0.0408985 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.966-1.100, 0.877 at the reference pose
     optimal_fibre_length_m: 0.1622816
-    tendon_slack_length_m: 0.0391015
+    tendon_slack_length_m: 0.0408985
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00123879  # F0 / 0.33 MPa
@@ -674,11 +682,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 683.2  # seed001 Table 1 PectoralisMajor_TM
     # source L0 0.15 m, LTs 0.026 m: r = 0.8523; reference path length 0.185040 m
-    # by rule 3 alone: L0 0.1577042 m, LTs 0.0273354 m; l~ over the abduction 1.108-1.532 (path 0.202127-0.268952 m)
-    # SHIFTED (README section 6): l~ was 1.108-1.532; LTs 0.0273354 -> 0.0954770 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.676-1.100, 0.568 at the reference pose
+    # by rule 3 alone: L0 0.1577042 m, LTs 0.0273354 m; l~ over the abduction 1.108-1.537 (path 0.202123-0.269704 m)
+    # SHIFTED (README section 6): l~ was 1.108-1.537; LTs 0.0273354 -> 0.0962297 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.671-1.100, 0.563 at the reference pose
     optimal_fibre_length_m: 0.1577042
-    tendon_slack_length_m: 0.0954770
+    tendon_slack_length_m: 0.0962297
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0020703  # F0 / 0.33 MPa
@@ -700,11 +708,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 571.2  # seed001 Table 1 PectoralisMajor_TI
     # source L0 0.183 m, LTs 0.043 m: r = 0.8097; reference path length 0.241817 m
-    # by rule 3 alone: L0 0.1958079 m, LTs 0.0460095 m; l~ over the abduction 1.050-1.354 (path 0.251538-0.311074 m)
-    # SHIFTED (README section 6): l~ was 1.050-1.354; LTs 0.0460095 -> 0.0956850 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.796-1.100, 0.746 at the reference pose
+    # by rule 3 alone: L0 0.1958079 m, LTs 0.0460095 m; l~ over the abduction 1.050-1.357 (path 0.251545-0.311686 m)
+    # SHIFTED (README section 6): l~ was 1.050-1.357; LTs 0.0460095 -> 0.0962978 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.793-1.100, 0.743 at the reference pose
     optimal_fibre_length_m: 0.1958079
-    tendon_slack_length_m: 0.0956850
+    tendon_slack_length_m: 0.0962978
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00173091  # F0 / 0.33 MPa
@@ -726,26 +734,25 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 201.6  # seed001 Table 1 LatissimusDorsi_S
     # source L0 0.2109 m, LTs 0.081 m: r = 0.7225; reference path length 0.277201 m
-    # by rule 3 alone: L0 0.2002798 m, LTs 0.0769211 m; l~ over the abduction 1.026-1.568 (path 0.282348-0.391048 m)
-    # ADJUSTED step 1: l~ was 1.026-1.568; L0 +2 %, LTs down by as much
-    # ADJUSTED step 2: l~ was 1.025-1.557; L0 +2 %, LTs down by as much
-    # ADJUSTED step 3: l~ was 1.025-1.546; L0 +2 %, LTs down by as much
-    # ADJUSTED step 4: l~ was 1.024-1.536; L0 +2 %, LTs down by as much
-    # ADJUSTED step 5: l~ was 1.024-1.525; L0 +2 %, LTs down by as much
-    # ADJUSTED step 6: l~ was 1.023-1.515; L0 +2 %, LTs down by as much
-    # ADJUSTED step 7: l~ was 1.023-1.505; L0 +2 %, LTs down by as much
-    # ADJUSTED step 8: l~ was 1.022-1.495; L0 +2 %, LTs down by as much
-    # ADJUSTED step 9: l~ was 1.022-1.485; L0 +2 %, LTs down by as much
-    # ADJUSTED step 10: l~ was 1.022-1.476; L0 +2 %, LTs down by as much
-    # after 10 step(s): l~ 1.021-1.466
-    # SHIFTED (README section 6): l~ was 1.021-1.466; LTs 0.0330610 -> 0.1224942 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.655-1.100, 0.634 at the reference pose
-    optimal_fibre_length_m: 0.2441400
-    tendon_slack_length_m: 0.1224942
+    # by rule 3 alone: L0 0.2002798 m, LTs 0.0769211 m; l~ over the abduction 1.026-1.561 (path 0.282358-0.389525 m)
+    # ADJUSTED step 1: l~ was 1.026-1.561; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.025-1.550; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.025-1.539; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.024-1.528; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.024-1.518; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.023-1.508; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 1.023-1.498; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 1.022-1.488; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 1.022-1.479; L0 +2 %, LTs down by as much
+    # after 9 step(s): l~ 1.022-1.469
+    # SHIFTED (README section 6): l~ was 1.022-1.469; LTs 0.0378480 -> 0.1262369 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.631 at the reference pose
+    optimal_fibre_length_m: 0.2393530
+    tendon_slack_length_m: 0.1262369
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000610909  # F0 / 0.33 MPa
-    volume_m3: 0.000149147  # PCSA L0
+    volume_m3: 0.000146223  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.257304 m
@@ -776,11 +783,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 315  # seed001 Table 1 LatissimusDorsi_M
     # source L0 0.2656 m, LTs 0.095 m: r = 0.7366; reference path length 0.417775 m
-    # by rule 3 alone: L0 0.3077119 m, LTs 0.1100626 m; l~ over the abduction 1.006-1.327 (path 0.419526-0.518443 m)
-    # SHIFTED (README section 6): l~ was 1.006-1.327; LTs 0.1100626 -> 0.1799600 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.779-1.100, 0.773 at the reference pose
+    # by rule 3 alone: L0 0.3077119 m, LTs 0.1100626 m; l~ over the abduction 1.006-1.325 (path 0.419544-0.517911 m)
+    # SHIFTED (README section 6): l~ was 1.006-1.325; LTs 0.1100626 -> 0.1794278 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.780-1.100, 0.775 at the reference pose
     optimal_fibre_length_m: 0.3077119
-    tendon_slack_length_m: 0.1799600
+    tendon_slack_length_m: 0.1794278
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000954545  # F0 / 0.33 MPa
@@ -814,11 +821,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 270.2  # seed001 Table 1 LatissimusDorsi_I
     # source L0 0.3062 m, LTs 0.062 m: r = 0.8316; reference path length 0.456239 m
-    # by rule 3 alone: L0 0.3794146 m, LTs 0.0768246 m; l~ over the abduction 1.002-1.205 (path 0.456819-0.533842 m)
-    # SHIFTED (README section 6): l~ was 1.002-1.205; LTs 0.0768246 -> 0.1164859 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.897-1.100, 0.895 at the reference pose
+    # by rule 3 alone: L0 0.3794146 m, LTs 0.0768246 m; l~ over the abduction 1.002-1.204 (path 0.456839-0.533456 m)
+    # SHIFTED (README section 6): l~ was 1.002-1.204; LTs 0.0768246 -> 0.1160998 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.898-1.100, 0.896 at the reference pose
     optimal_fibre_length_m: 0.3794146
-    tendon_slack_length_m: 0.1164859
+    tendon_slack_length_m: 0.1160998
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000818788  # F0 / 0.33 MPa
@@ -852,11 +859,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 707.7  # seed001 Table 1 Deltoideus_A
     # source L0 0.094 m, LTs 0.088 m: r = 0.5165; reference path length 0.167590 m
-    # by rule 3 alone: L0 0.0867278 m, LTs 0.0811920 m; l~ over the abduction 0.966-1.174 (path 0.164670-0.182735 m)
-    # SHIFTED (README section 6): l~ was 0.966-1.174; LTs 0.0811920 -> 0.0876348 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.893-1.100, 0.926 at the reference pose
+    # by rule 3 alone: L0 0.0867278 m, LTs 0.0811920 m; l~ over the abduction 0.970-1.190 (path 0.164993-0.184142 m)
+    # SHIFTED (README section 6): l~ was 0.970-1.190; LTs 0.0811920 -> 0.0890412 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.880-1.100, 0.910 at the reference pose
     optimal_fibre_length_m: 0.0867278
-    tendon_slack_length_m: 0.0876348
+    tendon_slack_length_m: 0.0890412
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00214455  # F0 / 0.33 MPa
@@ -881,22 +888,21 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 2597.8  # seed001 Table 1 Deltoideus_M
     # source L0 0.0748 m, LTs 0.064 m: r = 0.5389; reference path length 0.175745 m
-    # by rule 3 alone: L0 0.0949046 m, LTs 0.0812018 m; l~ over the abduction 0.436-0.931 (path 0.121731-0.169178 m)
-    # ADJUSTED step 1: l~ was 0.436-0.931; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 2: l~ was 0.447-0.932; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 3: l~ was 0.458-0.934; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 4: l~ was 0.468-0.935; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 5: l~ was 0.478-0.936; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # ADJUSTED step 6: l~ was 0.489-0.938; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
-    # after 6 step(s): l~ 0.498-0.939
-    # SHIFTED (README section 6): l~ was 0.498-0.939; LTs 0.0692740 -> 0.0528872 m puts the shortest path of
-    #   the abduction on the working range's bound; l~ now 0.650-1.092, 1.153 at the reference pose
-    optimal_fibre_length_m: 0.1068780
-    tendon_slack_length_m: 0.0528872
+    # by rule 3 alone: L0 0.0949046 m, LTs 0.0812018 m; l~ over the abduction 0.440-0.931 (path 0.122149-0.169178 m)
+    # ADJUSTED step 1: l~ was 0.440-0.931; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 2: l~ was 0.451-0.932; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 3: l~ was 0.462-0.934; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 4: l~ was 0.472-0.935; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # ADJUSTED step 5: l~ was 0.482-0.936; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9962
+    # after 5 step(s): l~ 0.492-0.938
+    # SHIFTED (README section 6): l~ was 0.492-0.938; LTs 0.0713617 -> 0.0546557 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-1.096, 1.159 at the reference pose
+    optimal_fibre_length_m: 0.1047824
+    tendon_slack_length_m: 0.0546557
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00787212  # F0 / 0.33 MPa
-    volume_m3: 0.000841357  # PCSA L0
+    volume_m3: 0.00082486  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.167140 m
@@ -917,11 +923,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 1324.4  # seed001 Table 1 Deltoideus_P
     # source L0 0.0949 m, LTs 0.076 m: r = 0.5553; reference path length 0.185767 m
-    # by rule 3 alone: L0 0.1033741 m, LTs 0.0827864 m; l~ over the abduction 0.579-0.866 (path 0.141947-0.171888 m)
-    # SHIFTED (README section 6): l~ was 0.579-0.866; LTs 0.0827864 -> 0.0753604 m puts the shortest path of
-    #   the abduction on the working range's bound; l~ now 0.650-0.938, 1.072 at the reference pose
+    # by rule 3 alone: L0 0.1033741 m, LTs 0.0827864 m; l~ over the abduction 0.582-0.866 (path 0.142244-0.171902 m)
+    # SHIFTED (README section 6): l~ was 0.582-0.866; LTs 0.0827864 -> 0.0756573 m puts the shortest path of
+    #   the abduction on the working range's bound; l~ now 0.650-0.935, 1.069 at the reference pose
     optimal_fibre_length_m: 0.1033741
-    tendon_slack_length_m: 0.0753604
+    tendon_slack_length_m: 0.0756573
     pennation_deg: 5  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00401333  # F0 / 0.33 MPa
@@ -948,7 +954,7 @@ muscles:
     max_isometric_force_N: 869.4  # seed001 Table 1 Supraspinatus_A+Supraspinatus_P
     # sources file note: one segment: F0 summed; L0, LTs, pennation F0-weighted means
     # source L0 0.05679 m, LTs 0.02875 m: r = 0.6639; reference path length 0.117608 m
-    # by rule 3 alone: L0 0.0780802 m, LTs 0.0395282 m; l~ over the abduction 0.777-0.950 (path 0.100206-0.113708 m)
+    # by rule 3 alone: L0 0.0780802 m, LTs 0.0395282 m; l~ over the abduction 0.778-0.950 (path 0.100250-0.113708 m)
     optimal_fibre_length_m: 0.0780802
     tendon_slack_length_m: 0.0395282
     pennation_deg: 0.00  # rule 4, sources file
@@ -970,11 +976,11 @@ muscles:
     max_isometric_force_N: 2004.8  # seed001 Table 1 Infraspinatus_S+Infraspinatus_I
     # sources file note: one segment: F0 summed; L0, LTs, pennation F0-weighted means
     # source L0 0.06871 m, LTs 0.06759 m: r = 0.5041; reference path length 0.113929 m
-    # by rule 3 alone: L0 0.0574328 m, LTs 0.0564966 m; l~ over the abduction 1.016-1.277 (path 0.114835-0.129852 m)
-    # SHIFTED (README section 6): l~ was 1.016-1.277; LTs 0.0564966 -> 0.0666763 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.839-1.100, 0.823 at the reference pose
+    # by rule 3 alone: L0 0.0574328 m, LTs 0.0564966 m; l~ over the abduction 1.016-1.266 (path 0.114835-0.129220 m)
+    # SHIFTED (README section 6): l~ was 1.016-1.266; LTs 0.0564966 -> 0.0660438 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.850-1.100, 0.834 at the reference pose
     optimal_fibre_length_m: 0.0574328
-    tendon_slack_length_m: 0.0666763
+    tendon_slack_length_m: 0.0660438
     pennation_deg: 0.00  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00607515  # F0 / 0.33 MPa
@@ -1005,7 +1011,7 @@ muscles:
     max_isometric_force_N: 2003.4  # seed001 Table 1 Subscapularis_S+Subscapularis_M+Subscapularis_I
     # sources file note: one segment: F0 summed; L0, LTs, pennation F0-weighted means
     # source L0 0.07159 m, LTs 0.05778 m: r = 0.5534; reference path length 0.122770 m
-    # by rule 3 alone: L0 0.0679851 m, LTs 0.0548705 m; l~ over the abduction 0.904-0.974 (path 0.116247-0.120986 m)
+    # by rule 3 alone: L0 0.0679851 m, LTs 0.0548705 m; l~ over the abduction 0.904-0.974 (path 0.116204-0.120986 m)
     optimal_fibre_length_m: 0.0679851
     tendon_slack_length_m: 0.0548705
     pennation_deg: 2.87  # rule 4, sources file
@@ -1030,21 +1036,21 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 695.8  # seed001 Table 1 TeresMinor
     # source L0 0.055 m, LTs 0.051 m: r = 0.5189; reference path length 0.082162 m
-    # by rule 3 alone: L0 0.0426310 m, LTs 0.0395306 m; l~ over the abduction 1.005-1.543 (path 0.082391-0.105305 m)
-    # ADJUSTED step 1: l~ was 1.005-1.543; L0 +2 %, LTs down by as much
-    # ADJUSTED step 2: l~ was 1.005-1.532; L0 +2 %, LTs down by as much
-    # ADJUSTED step 3: l~ was 1.005-1.522; L0 +2 %, LTs down by as much
-    # ADJUSTED step 4: l~ was 1.005-1.512; L0 +2 %, LTs down by as much
-    # ADJUSTED step 5: l~ was 1.005-1.502; L0 +2 %, LTs down by as much
-    # ADJUSTED step 6: l~ was 1.005-1.492; L0 +2 %, LTs down by as much
-    # ADJUSTED step 7: l~ was 1.005-1.482; L0 +2 %, LTs down by as much
-    # ADJUSTED step 8: l~ was 1.005-1.473; L0 +2 %, LTs down by as much
-    # ADJUSTED step 9: l~ was 1.005-1.463; L0 +2 %, LTs down by as much
-    # after 9 step(s): l~ 1.005-1.454
-    # SHIFTED (README section 6): l~ was 1.005-1.454; LTs 0.0312136 -> 0.0492622 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.650-1.100, 0.646 at the reference pose
+    # by rule 3 alone: L0 0.0426310 m, LTs 0.0395306 m; l~ over the abduction 1.005-1.540 (path 0.082396-0.105197 m)
+    # ADJUSTED step 1: l~ was 1.005-1.540; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.005-1.530; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.005-1.519; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.005-1.509; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.005-1.499; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.005-1.489; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 1.005-1.480; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 1.005-1.470; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 1.005-1.461; L0 +2 %, LTs down by as much
+    # after 9 step(s): l~ 1.005-1.452
+    # SHIFTED (README section 6): l~ was 1.005-1.452; LTs 0.0312136 -> 0.0491538 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.648 at the reference pose
     optimal_fibre_length_m: 0.0509480
-    tendon_slack_length_m: 0.0492622
+    tendon_slack_length_m: 0.0491538
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00210848  # F0 / 0.33 MPa
@@ -1073,11 +1079,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 851.2  # seed001 Table 1 TeresMajor
     # source L0 0.141 m, LTs 0.006 m: r = 0.9592; reference path length 0.127428 m
-    # by rule 3 alone: L0 0.1222264 m, LTs 0.0052011 m; l~ over the abduction 0.968-1.205 (path 0.123463-0.152474 m)
-    # SHIFTED (README section 6): l~ was 0.968-1.205; LTs 0.0052011 -> 0.0180248 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.863-1.100, 0.895 at the reference pose
+    # by rule 3 alone: L0 0.1222264 m, LTs 0.0052011 m; l~ over the abduction 0.968-1.207 (path 0.123473-0.152755 m)
+    # SHIFTED (README section 6): l~ was 0.968-1.207; LTs 0.0052011 -> 0.0183062 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.860-1.100, 0.893 at the reference pose
     optimal_fibre_length_m: 0.1222264
-    tendon_slack_length_m: 0.0180248
+    tendon_slack_length_m: 0.0183062
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00257939  # F0 / 0.33 MPa
@@ -1099,24 +1105,24 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 648.2  # seed001 Table 1 Coracobrachialis
     # source L0 0.0683 m, LTs 0.104 m: r = 0.3964; reference path length 0.167014 m
-    # by rule 3 alone: L0 0.0662047 m, LTs 0.1008095 m; l~ over the abduction 1.136-1.705 (path 0.176041-0.213720 m)
-    # ADJUSTED step 1: l~ was 1.136-1.705; L0 +2 %, LTs down by as much
-    # ADJUSTED step 2: l~ was 1.134-1.692; L0 +2 %, LTs down by as much
-    # ADJUSTED step 3: l~ was 1.131-1.678; L0 +2 %, LTs down by as much
-    # ADJUSTED step 4: l~ was 1.128-1.665; L0 +2 %, LTs down by as much
-    # ADJUSTED step 5: l~ was 1.126-1.652; L0 +2 %, LTs down by as much
-    # ADJUSTED step 6: l~ was 1.123-1.639; L0 +2 %, LTs down by as much
-    # ADJUSTED step 7: l~ was 1.121-1.626; L0 +2 %, LTs down by as much
-    # ADJUSTED step 8: l~ was 1.119-1.614; L0 +2 %, LTs down by as much
-    # ADJUSTED step 9: l~ was 1.116-1.602; L0 +2 %, LTs down by as much
-    # ADJUSTED step 10: l~ was 1.114-1.590; L0 +2 %, LTs down by as much
-    # ADJUSTED step 11: l~ was 1.112-1.579; L0 +2 %, LTs down by as much
-    # ADJUSTED step 12: l~ was 1.110-1.567; L0 +2 %, LTs down by as much
-    # after 12 step(s): l~ 1.108-1.556
-    # SHIFTED (README section 6): l~ was 1.108-1.556; LTs 0.0830506 -> 0.1213598 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.651-1.100, 0.544 at the reference pose
+    # by rule 3 alone: L0 0.0662047 m, LTs 0.1008095 m; l~ over the abduction 1.136-1.697 (path 0.176037-0.213134 m)
+    # ADJUSTED step 1: l~ was 1.136-1.697; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 1.134-1.683; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 1.131-1.670; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 1.128-1.656; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 1.126-1.644; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 1.123-1.631; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 1.121-1.619; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 1.119-1.606; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 1.116-1.595; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 1.114-1.583; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 1.112-1.571; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 1.110-1.560; L0 +2 %, LTs down by as much
+    # after 12 step(s): l~ 1.107-1.549
+    # SHIFTED (README section 6): l~ was 1.107-1.549; LTs 0.0830506 -> 0.1207741 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.658-1.100, 0.551 at the reference pose
     optimal_fibre_length_m: 0.0839636
-    tendon_slack_length_m: 0.1213598
+    tendon_slack_length_m: 0.1207741
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00196424  # F0 / 0.33 MPa
@@ -1139,11 +1145,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 1580.6  # seed001 Table 1 TricepsLong
     # source L0 0.0969 m, LTs 0.241 m: r = 0.2868; reference path length 0.310859 m
-    # by rule 3 alone: L0 0.0895356 m, LTs 0.2226841 m; l~ over the abduction 0.992-1.356 (path 0.310137-0.343138 m)
-    # SHIFTED (README section 6): l~ was 0.992-1.356; LTs 0.2226841 -> 0.2458833 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.738-1.100, 0.746 at the reference pose
+    # by rule 3 alone: L0 0.0895356 m, LTs 0.2226841 m; l~ over the abduction 0.992-1.358 (path 0.310142-0.343270 m)
+    # SHIFTED (README section 6): l~ was 0.992-1.358; LTs 0.2226841 -> 0.2460155 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.737-1.100, 0.745 at the reference pose
     optimal_fibre_length_m: 0.0895356
-    tendon_slack_length_m: 0.2458833
+    tendon_slack_length_m: 0.2460155
     pennation_deg: 10  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0047897  # F0 / 0.33 MPa
@@ -1229,11 +1235,11 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 693  # seed001 Table 1 Biceps_B
     # source L0 0.1264 m, LTs 0.212 m: r = 0.3735; reference path length 0.327023 m
-    # by rule 3 alone: L0 0.1221503 m, LTs 0.2048723 m; l~ over the abduction 1.066-1.247 (path 0.335061-0.357143 m)
-    # SHIFTED (README section 6): l~ was 1.066-1.247; LTs 0.2048723 -> 0.2227772 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.919-1.100, 0.853 at the reference pose
+    # by rule 3 alone: L0 0.1221503 m, LTs 0.2048723 m; l~ over the abduction 1.066-1.246 (path 0.335056-0.357103 m)
+    # SHIFTED (README section 6): l~ was 1.066-1.246; LTs 0.2048723 -> 0.2227373 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.920-1.100, 0.854 at the reference pose
     optimal_fibre_length_m: 0.1221503
-    tendon_slack_length_m: 0.2227772
+    tendon_slack_length_m: 0.2227373
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0021  # F0 / 0.33 MPa
@@ -1269,7 +1275,7 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 485.8  # seed001 Table 1 Biceps_L
     # source L0 0.1412 m, LTs 0.257 m: r = 0.3546; reference path length 0.366040 m
-    # by rule 3 alone: L0 0.1297961 m, LTs 0.2362437 m; l~ over the abduction 0.989-1.004 (path 0.364672-0.366523 m)
+    # by rule 3 alone: L0 0.1297961 m, LTs 0.2362437 m; l~ over the abduction 0.990-1.004 (path 0.364692-0.366519 m)
     optimal_fibre_length_m: 0.1297961
     tendon_slack_length_m: 0.2362437
     pennation_deg: 0  # rule 4, sources file

@@ -34,7 +34,9 @@ Eigen::VectorXd shoulderWeights(const ShoulderKinematics& sk, const ShoulderWeig
   Eigen::VectorXd out = defaultKinematicWeights(model);
   for (int i = 0; i < model.bodyCount(); ++i) out.segment<3>(6 * i).setConstant(w.translation);
   const double inf = std::numeric_limits<double>::infinity();
-  out.segment<3>(6 * b.clavicle + 3) = w.hold_clavicle ? Vec3::Constant(inf) : w.clavicle;
+  // Holding the clavicle holds its long axis (elevation and protraction); its spin about the
+  // axis stays free, for a ligament between clavicle and scapula (the conoid) to set it.
+  out.segment<3>(6 * b.clavicle + 3) = w.hold_clavicle ? Vec3(inf, inf, w.clavicle.z()) : w.clavicle;
   out.segment<3>(6 * b.scapula + 3) = w.scapula;
   out.segment<3>(6 * b.humerus + 3).setConstant(inf);
   out.segment<3>(6 * b.ulna + 3).setConstant(w.forearm);

@@ -29,7 +29,8 @@
 //
 // Shrug. The arm is still (humerus, elbow, forearm held at the reference or given angles);
 // the clavicle elevation rises by `elevation_deg`, holds, and returns, with minimum-jerk
-// ramps; the clavicle's orientation is held and the scapula follows it on the rib cage.
+// ramps; the clavicle's long axis is held (its spin is left to the conoid ligament) and the
+// scapula follows it on the rib cage.
 //
 // Load. hand_mass_kg > 0 adds a point mass on the Radius at the hand (default: 70 mm distal of
 // the radial styloid RS along the radius's long axis, p_B = RS + (0, −0.07, 0) m).
@@ -54,7 +55,7 @@ struct ShoulderWeights {
   Vec3 clavicle{10.0, 10.0, 0.01};
   Vec3 scapula{0.1, 0.1, 10.0};
   double forearm = 1e6;
-  bool hold_clavicle = false;  // +∞ on the clavicle's rotations (the shrug)
+  bool hold_clavicle = false;  // +∞ on the clavicle's x and y rotations: its long axis (the shrug)
 };
 /// The 6-per-body weight vector described above.
 Eigen::VectorXd shoulderWeights(const ShoulderKinematics& sk, const ShoulderWeights& w);
@@ -109,7 +110,7 @@ class AbductionPath {
 Motion generateAbduction(const Model& model, const AbductionOptions& options);
 
 struct ShrugOptions {
-  double elevation_deg = 20.0;     // rise of the clavicle elevation
+  double elevation_deg = 10.0;     // rise of the clavicle elevation (docs/motions.md §2: above ~12° with the conoid some frames fail)
   double duration_s = 4.0;
   double rate_hz = 20.0;
   double rise_fraction = 0.4;      // of the duration; the return takes as long, the rest is a hold

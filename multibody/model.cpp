@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "multibody/revolute_joint.hpp"
+#include "multibody/ligament_constraint.hpp"
 #include "multibody/spherical_joint.hpp"
 #include "multibody/weld_joint.hpp"
 
@@ -178,6 +179,20 @@ void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& 
     throw ModelError(element, "child axis", "the two hinge axes differ by " + number(angle * 180 / M_PI) +
                                                 " deg at the reference pose");
   addConstraint(std::make_shared<RevoluteJoint>(name, a, s_A, h_A, b, s_B, h_B));
+}
+
+void ModelBuilder::addLigament(const std::string& name, const std::string& body_a, const Vec3& s_A,
+                               const std::string& body_b, const Vec3& s_B) {
+  checkNewConstraintName("joint", name);
+  const std::string element = "joint " + name;
+  const int a = bodyIndex(element, "parent", body_a);
+  const int b = bodyIndex(element, "child", body_b);
+  if (a == b) throw ModelError(element, "child", "joins body '" + body_a + "' to itself");
+  const double length = (referenceFrame(a).pointToGlobal(s_A) - referenceFrame(b).pointToGlobal(s_B)).norm();
+  if (!(length >= 1e-3))
+    throw ModelError(element, "child_point", "the ligament is " + mm(length) +
+                                                 " long at the reference pose (a ligament needs at least 1 mm)");
+  addConstraint(std::make_shared<LigamentConstraint>(name, a, s_A, b, s_B, length));
 }
 
 void ModelBuilder::addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b) {

@@ -100,6 +100,10 @@ class ModelBuilder {
                          const std::string& body_b, const Vec3& s_B);
   void addRevoluteJoint(const std::string& name, const std::string& body_a, const Vec3& s_A, const Vec3& h_A,
                         const std::string& body_b, const Vec3& s_B, const Vec3& h_B);
+  /// A taut ligament (ligament_constraint.hpp) from s_A on body_a to s_B on body_b, its
+  /// length that of the reference pose (at least 1 mm).
+  void addLigament(const std::string& name, const std::string& body_a, const Vec3& s_A, const std::string& body_b,
+                   const Vec3& s_B);
   /// Fixes body_b to body_a as in the reference pose (position and orientation).
   void addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b);
   void addPointOnEllipsoid(const std::string& name, const std::string& ellipsoid_body, const Ellipsoid& ellipsoid,

@@ -161,6 +161,14 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
         spec.min_compression_N = options.min_scapulothoracic_compression_N;
         addScapulothoracicCompression(f, spec);
       }
+    // A ligament can only pull: its multiplier is its tension (ligament_constraint.hpp).
+    for (int k = 0; k < static_cast<int>(skel.constraints().size()); ++k) {
+      if (skel.constraint(k).kind() != "ligament") continue;
+      if (f.multiplier_lower.size() != f.constraint_jacobian.rows())
+        f.multiplier_lower = Eigen::VectorXd::Constant(f.constraint_jacobian.rows(), -kUnbounded);
+      double& lo = f.multiplier_lower[skel.rowOffset(k)];
+      lo = std::max(lo, 0.0);
+    }
   }
   validate(p);
   return out;

@@ -57,6 +57,31 @@ JOINTS = [
     ("RU", "revolute", "Ulna", "Radius", ("RUC", "PRUC"), ("RUC", "PRUC"), "radioulnar"),
 ]
 
+# The conoid ligament (not in the paper's equations of motion; models/quental2012/README.md
+# section 9): a taut ligament of constant length, as in van der Helm's DSEM and AnyBody's
+# shoulder. ESTIMATED attachments, since the paper's ligament data ([47]) are not printed:
+#   CT, conoid tubercle: on the clavicle's postero-inferior surface 45 mm medial to AC
+#     (the tubercle's centre lies 45-47 mm from the lateral end in anatomical series),
+#     10 mm posterior of and 8 mm below the COM like the subclavius insertion (inferior surface);
+#   CB, coracoid base: the scapula point CONOID_LENGTH_M straight below CT at the reference
+#     pose (the ligament hangs nearly vertically; it is 12 mm from the pectoralis minor
+#     insertion on the medial coracoid, where the base is).
+CONOID_TUBERCLE = [-0.010, -0.008, 0.036]  # Clavicle frame: AC z = 0.0809 - 0.045
+CONOID_LENGTH_M = 0.020
+LIGAMENTS = [("CONOID", "Clavicle", "Scapula", "CT", "CB", "conoid ligament (coracoclavicular)")]
+ESTIMATED_LANDMARKS = {
+    ("Clavicle", "CT"): "conoid tubercle, conoid ligament origin (ESTIMATE, see LIGAMENTS)",
+    ("Scapula", "CB"): "coracoid base, conoid ligament insertion (ESTIMATE, see LIGAMENTS)",
+}
+
+
+def add_ligament_landmarks(bodies):
+    clavicle, scapula = bodies["Clavicle"], bodies["Scapula"]
+    clavicle.landmarks.append(("CT", [f"{v:.6f}" for v in CONOID_TUBERCLE], "estimate"))
+    below = sub(clavicle.to_global(CONOID_TUBERCLE), [0.0, CONOID_LENGTH_M, 0.0])
+    scapula.landmarks.append(("CB", [f"{v:.6f}" for v in scapula.to_local(below)], "estimate"))
+
+
 # Landmarks that are not joint or contact points: Table 4 of the paper (ISB, Wu et al. 2005).
 LANDMARK_DESCRIPTIONS = {
     "IJ": "deepest point of the incisura jugularis",
@@ -143,7 +168,9 @@ def read_tables():
             body.landmarks.append((row["landmark"], [row["x_m"], row["y_m"], row["z_m"]], row["note"]))
     if [b.name for b in bodies] != list(BODY_NAMES.values()):
         sys.exit("bodies.csv: unexpected body rows " + str([b.paper_name for b in bodies]))
-    return {b.name: b for b in bodies}
+    by_name = {b.name: b for b in bodies}
+    add_ligament_landmarks(by_name)
+    return by_name
 
 
 # ---- the rib-cage ellipsoid -----------------------------------------------------------
@@ -818,6 +845,8 @@ def landmark_role(bodies, body, name):
     for proj, bony in CONTACT_POINTS:
         if body == "Scapula" and name == proj:
             return f"printed '{bony} projected on the rib cage': scapulothoracic contact point"
+    if (body, name) in ESTIMATED_LANDMARKS:
+        return ESTIMATED_LANDMARKS[(body, name)]
     if name in LANDMARK_DESCRIPTIONS:
         return LANDMARK_DESCRIPTIONS[name] + " (Table 4)"
     return "Table 6"
@@ -932,6 +961,18 @@ def generate(bootstrap=False):
         w(f"    child_point: {cl[0]}")
         if kind == "revolute":
             w(f"    child_axis_point: {cl[1]}")
+    for name, parent, child, pp, cp, long_name in LIGAMENTS:
+        pa, ch = bodies[parent], bodies[child]
+        length = norm(sub(pa.to_global(pa.landmark(pp)), ch.to_global(ch.landmark(cp)))) * 1e3
+        w(f"  # {long_name}: taut, constant length ({length:.1f} mm at the reference pose), tension only.")
+        w("  # Not in the paper's equations of motion; ESTIMATED attachments (models/quental2012/README.md")
+        w("  # section 9). Without it nothing but the muscles holds the clavicle's spin about SC -> AC.")
+        w(f"  - name: {name}")
+        w("    type: ligament")
+        w(f"    parent: {parent}")
+        w(f"    parent_point: {pp}")
+        w(f"    child: {child}")
+        w(f"    child_point: {cp}")
     w("")
 
     w("contacts:")

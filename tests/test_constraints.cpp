@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "multibody/ligament_constraint.hpp"
 #include "multibody/point_on_ellipsoid.hpp"
 #include "multibody/revolute_joint.hpp"
 #include "multibody/spherical_joint.hpp"
@@ -27,6 +28,7 @@ std::vector<std::shared_ptr<Constraint>> sampleConstraints(std::mt19937& rng, in
       std::make_shared<WeldJoint>("weld", a, test::randomVec3(rng, 0.1), b, test::randomVec3(rng, 0.1),
                                   test::randomUnitQuaternion(rng)),
       std::make_shared<PointOnEllipsoid>("ell", a, e, b, test::randomVec3(rng, 0.1)),
+      std::make_shared<LigamentConstraint>("lig", a, test::randomVec3(rng, 0.1), b, test::randomVec3(rng, 0.1), 0.03),
   };
 }
 
@@ -122,4 +124,20 @@ TEST(ConstraintResiduals, EllipsoidResidualIsAScaledDistance) {
   const double rho = e.lengthScale();
   EXPECT_NEAR(phi, rho / 0.08 * 1e-3, 2e-5);  // Φ ≈ ρ |Md| · distance
   EXPECT_NEAR(c.outwardNormal_G(a, b).x(), 1.0, 1e-12);
+}
+
+TEST(ConstraintResiduals, LigamentMeasuresTheStretchAndPullsAlongItself) {
+  // B's point 25 mm straight above A's point on a ligament of 20 mm: Φ ≈ 5 mm of stretch
+  // (exactly (25² − 20²)/(2·20) mm), and a positive multiplier pulls B down towards A.
+  const LigamentConstraint c("lig", kGround, Vec3(0.01, 0.0, 0.0), 0, Vec3(0.0, -0.005, 0.0), 0.020);
+  const BodyFrame b = BodyFrame::fromPose(Vec3(0.01, 0.030, 0.0), Vec4(1, 0, 0, 0));
+  double phi = 0.0;
+  c.residual(BodyFrame{}, b, &phi);
+  EXPECT_NEAR(phi, (0.025 * 0.025 - 0.020 * 0.020) / (2 * 0.020), 1e-15);
+  RowBlock ja = RowBlock::Zero(1, 6), jb = RowBlock::Zero(1, 6);
+  c.jacobian(BodyFrame{}, b, ja, jb);
+  const Eigen::Matrix<double, 6, 1> force_on_b = -jb.row(0).transpose() * 1.0;  // λ = 1 N
+  EXPECT_NEAR(force_on_b[1], -0.025 / 0.020, 1e-12);  // towards A, |d|/L N per unit λ
+  EXPECT_NEAR(force_on_b[0], 0.0, 1e-15);
+  EXPECT_NEAR(force_on_b.tail<3>().norm(), 0.0, 1e-15);  // B's point is straight below its origin
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/model_reader.hpp"
+#include "multibody/ligament_constraint.hpp"
 #include "multibody/point_on_ellipsoid.hpp"
 
 namespace girdle {
@@ -37,12 +38,14 @@ TEST(QuentalModel, LoadsWithThePapersCounts) {
   EXPECT_EQ(model.name(), "quental2012");
   EXPECT_EQ(model.bodyCount(), 7);
   EXPECT_EQ(model.positionCoordinateCount(), 49);
-  EXPECT_EQ(model.positionConstraintCount(), 40);
-  EXPECT_EQ(model.nominalDegreesOfFreedom(), 9);
+  // The paper's 40 constraint rows and 9 degrees of freedom, plus the conoid ligament (one
+  // row; it ties the clavicle's spin to the scapula).
+  EXPECT_EQ(model.positionConstraintCount(), 41);
+  EXPECT_EQ(model.nominalDegreesOfFreedom(), 8);
   const std::vector<std::string> names = {"Thorax", "RibCage", "Clavicle", "Scapula", "Humerus", "Ulna", "Radius"};
   for (int i = 0; i < 7; ++i) EXPECT_EQ(model.body(i).name, names[static_cast<std::size_t>(i)]);
-  EXPECT_EQ(model.landmarks().size(), 21u);
-  EXPECT_EQ(model.constraints().size(), 9u);
+  EXPECT_EQ(model.landmarks().size(), 23u);  // Table 6's 21 and the conoid's two (estimated)
+  EXPECT_EQ(model.constraints().size(), 10u);
   EXPECT_EQ(model.gravity_G(), Vec3(0.0, -9.80665, 0.0));
 }
 
@@ -335,6 +338,27 @@ TEST(ModelReader, RevoluteJoints) {
   expectError(tinyWithHinge("    child_axis_point: elbow"), "joint wrist", "child_axis_point", 34,
               "has no landmark 'elbow'");
   expectError(tinyWithHinge(""), "joint wrist", "child_axis", 27, "missing required key 'child_axis'");
+}
+
+std::string tinyWithLigament(const std::string& parent_point, const std::string& type = "ligament") {
+  return tinyPlus({
+      "  - name: strap",                  // 21
+      "    type: " + type,                // 22
+      "    parent: ground",               // 23
+      "    parent_point: " + parent_point,  // 24
+      "    child: Arm",                   // 25
+      "    child_point: bottom",          // 26
+  });
+}
+
+TEST(ModelReader, Ligaments) {
+  const Model model = readModelString(tinyWithLigament("[0.1, -0.4, 0]"), "inline.yaml");
+  EXPECT_EQ(model.nominalDegreesOfFreedom(), 6 - 3 - 1);
+  const auto& strap = *model.constraints().back();
+  EXPECT_EQ(strap.kind(), "ligament");
+  EXPECT_NEAR(dynamic_cast<const LigamentConstraint&>(strap).length(), 0.1, 1e-12);  // reference-pose distance
+  expectError(tinyWithLigament("[0, -0.4, 0]"), "joint strap", "child_point", 26, "at least 1 mm");
+  expectError(tinyWithLigament("[0.1, -0.4, 0]", "ligamnt"), "joint strap", "type", 22, "did you mean 'ligament'");
 }
 
 std::string tinyWithContact(const std::string& semi_axes, const std::string& point) {

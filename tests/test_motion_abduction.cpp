@@ -307,11 +307,11 @@ TEST(MotionShrug, ClavicleRisesAndReturnsWithTheArmStill) {
   }
   const double ref = sk.referenceAngles()[kClavicleElevation];
   EXPECT_NEAR(m.angles(kClavicleElevation, 0), ref, 1e-12);
-  EXPECT_NEAR(m.angles(kClavicleElevation, 40), ref + radians(20.0), 1e-12);  // the hold
+  EXPECT_NEAR(m.angles(kClavicleElevation, 40), ref + radians(10.0), 1e-12);  // the hold
   EXPECT_NEAR(m.angles(kClavicleElevation, 80), ref, 1e-12);
   // The scapula rises with the clavicle: its centre of mass goes up by centimetres.
   const int s = sk.bodies().scapula;
-  EXPECT_GT(m.q(7 * s + 1, 40) - m.q(7 * s + 1, 0), 0.02);
+  EXPECT_GT(m.q(7 * s + 1, 40) - m.q(7 * s + 1, 0), 0.01);
 }
 
 // A shrug far beyond what the rib-cage ellipsoid allows: the frames that cannot be assembled

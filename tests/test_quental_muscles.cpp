@@ -366,7 +366,7 @@ TEST(QuentalMuscles, UnitTensionForceMatchesCentralDifferencesOnTheManifold) {
     const Eigen::MatrixXd J(ws.jacobian);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
     const int rank = static_cast<int>((svd.singularValues().array() > 1e-10 * svd.singularValues()(0)).count());
-    ASSERT_EQ(nv - rank, 9);  // the paper's 9 degrees of freedom
+    ASSERT_EQ(nv - rank, 8);  // the paper's 9 degrees of freedom less the conoid ligament's one
     const Eigen::MatrixXd null_space = svd.matrixV().rightCols(nv - rank);
     const std::vector<BodyFrame> frames = ws.frames;
     std::vector<PathState> states;
@@ -430,10 +430,10 @@ TEST(QuentalMuscles, UnitTensionForceMatchesCentralDifferencesOnTheManifold) {
     }
   }
   std::printf(
-      "unit-tension force vs central differences on the manifold (h = %g, 6 poses x 9 directions x 37"
+      "unit-tension force vs central differences on the manifold (h = %g, 6 poses x 8 directions x 37"
       " segments): %d compared, %d skipped (status change within h), max error %.2e m (relative %.2e)\n",
       h, compared, skipped, worst, worst_rel);
-  EXPECT_GT(compared, 6 * 9 * 37 * 9 / 10);
+  EXPECT_GT(compared, 6 * 8 * 37 * 9 / 10);
 }
 
 // ---- 5. continuity along the abduction -----------------------------------------------------------

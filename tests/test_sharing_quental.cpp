@@ -2,9 +2,9 @@
 // abduction (motion/abduction.hpp: 13° → 109° in 7 s, 141 frames), as `girdle solve` builds it.
 // What is asserted is what docs/sharing-problem.md and validation/sharing-abduction.md claim:
 // optimal at every frame with the equations met to 1e-6 and the GH stability and ST compression
-// constraints held; the only reserve ever used is the clavicle's moment about its own axis
-// (z, the SC → AC direction), which no muscle of Table 5 can supply around t = 1 s; without
-// coupling the global and per-frame modes agree; different starting points reach one optimum.
+// constraints held; no reserve is needed (the problem solves with the reserves removed, and
+// with them they stay below 1e-3 N·m); the conoid ligament only pulls; without coupling the
+// global and per-frame modes agree; different starting points reach one optimum.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -41,7 +41,7 @@ TEST(SharingQuental, DefaultAbductionIsOptimalAndFeasibleEverywhere) {
   const SharingProblem& p = abductionProblem().problem;
   ASSERT_EQ(p.frameCount(), 141);
   ASSERT_EQ(p.muscleCount(), 37);
-  ASSERT_EQ(p.multiplierCount(), 33);
+  ASSERT_EQ(p.multiplierCount(), 34);  // the paper's 33 and the conoid ligament
   const SharingSolution s = solveSharing(p, options(SharingMode::Global));
   ASSERT_TRUE(s.success()) << toString(s.status);
   EXPECT_FALSE(s.used_fallback);
@@ -50,16 +50,34 @@ TEST(SharingQuental, DefaultAbductionIsOptimalAndFeasibleEverywhere) {
   EXPECT_GT(sum.min_gh_stability_margin, -1e-7);
   EXPECT_LE(sum.max_gh_utilisation, 1.0 + 1e-7);
   EXPECT_GT(sum.min_st_compression_N, -1e-6);
+  // The energy cost has a positive slope at a = 0 and a reserve's cost is quadratic, so the
+  // optimum always borrows a little reserve; here it is ~1e-4 N·m against joint moments of
+  // several N·m.
   const Eigen::MatrixXd u = reserveForces(p, s);
-  double clavicle_axial = 0.0;
-  for (int j = 0; j < p.reserveCount(); ++j) {
-    const double peak = u.row(j).cwiseAbs().maxCoeff();
-    if (p.reserves[j].name == "Clavicle_reserve_mz") clavicle_axial = peak;
-    else EXPECT_LT(peak, 1e-3) << p.reserves[j].name;  // N·m
-  }
-  // validation/sharing-abduction.md: 0.020 N·m at most (2 N at 1 cm), and only there.
-  EXPECT_GT(clavicle_axial, 1e-3);
-  EXPECT_LT(clavicle_axial, 0.03);
+  for (int j = 0; j < p.reserveCount(); ++j)
+    EXPECT_LT(u.row(j).cwiseAbs().maxCoeff(), 1e-3) << p.reserves[j].name;  // N·m
+}
+
+TEST(SharingQuental, DefaultAbductionNeedsNoReserve) {
+  // Before the conoid ligament the clavicle's spin needed 0.02 N·m of reserve near t = 1 s and
+  // the problem without reserves was infeasible.
+  SharingProblem p = abductionProblem().problem;
+  p.reserves.clear();
+  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  ASSERT_TRUE(s.success()) << toString(s.status);
+  EXPECT_LT(summarise(p, s).max_equation_residual, 1e-6);
+}
+
+TEST(SharingQuental, ConoidLigamentOnlyPulls) {
+  const MusculoskeletalModel model = loadMusculoskeletalModel("quental2012");
+  const int conoid = *model.skeleton().findConstraint("CONOID");
+  const int row = model.skeleton().rowOffset(conoid);
+  const SharingProblem& p = abductionProblem().problem;
+  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  ASSERT_TRUE(s.success());
+  // λ is the tension (multibody/ligament_constraint.hpp): never negative, and carrying load.
+  EXPECT_GT(s.multipliers.row(row).minCoeff(), -1e-7);
+  EXPECT_GT(s.multipliers.row(row).maxCoeff(), 1.0);  // N
 }
 
 TEST(SharingQuental, GlobalWithoutCouplingEqualsPerFrame) {

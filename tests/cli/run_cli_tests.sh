@@ -15,9 +15,10 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 for key in ("bodies", "coordinates", "constraints", "dof", "reference_residual_m"):
     assert key in j, key
-assert (j["bodies"], j["coordinates"], j["constraints"], j["dof"]) == (7, 49, 40, 9), j
+# The paper's 40 constraints and 9 dof, with the conoid ligament's row.
+assert (j["bodies"], j["coordinates"], j["constraints"], j["dof"]) == (7, 49, 41, 8), j
 assert 0 <= j["reference_residual_m"] < 5e-5, j["reference_residual_m"]
-assert j["jacobian_rank"] == 33, j["jacobian_rank"]
+assert j["jacobian_rank"] == 34, j["jacobian_rank"]
 PY
 else
   fail "model check quental2012 --json exited non-zero"
@@ -46,7 +47,7 @@ rc=$?
 grep -q "UniversalJoint r_shoulder.*not supported.*line 176" "$tmp/osim_err.txt" || fail "bad .osim: message: $(cat "$tmp/osim_err.txt")"
 
 # Human-readable output names the counts.
-"$girdle" model check | grep -q "degrees of freedom     9" || fail "text output lacks the dof line"
+"$girdle" model check | grep -q "degrees of freedom     8" || fail "text output lacks the dof line"
 
 # A broken model: exit code 2 and a message with the element, field and line.
 sed 's/mass_kg: 0.94898/mass_kg: -0.94898/' "$src/models/quental2012.yaml" >"$tmp/bad.yaml"
@@ -130,7 +131,7 @@ for key in ("status", "frames", "variables", "equality_constraints", "inequality
             "peak_muscle_force_N", "peak_reaction_BW", "body_weight_N", "reserves_max"):
     assert key in j, key
 assert j["status"] == "optimal" and j["frames"] == 141, (j["status"], j["frames"])
-assert j["variables"] == 141 * (37 + 33 + 15), j["variables"]
+assert j["variables"] == 141 * (37 + 34 + 15), j["variables"]
 assert j["max_equation_residual"] < 1e-6, j["max_equation_residual"]
 assert j["min_gh_stability_margin"] > -1e-7 and j["min_st_compression_N"] > -1e-6
 assert len(j["peak_muscle_force_N"]) == 37 and "GH" in j["peak_reaction_BW"]
@@ -275,13 +276,21 @@ PY
 "$girdle" solve --out /proc/girdle-cannot-write --quiet 2>"$tmp/err.txt" && fail "solve: an unwritable folder should fail"
 grep -q "cannot write to the output folder /proc/girdle-cannot-write" "$tmp/err.txt" || fail "solve: unwritable folder message: $(cat "$tmp/err.txt")"
 ls "$tmp/solve" | grep -q partial && fail "solve left *.partial files behind"
-# Without reserves the clavicle's spin cannot be balanced near t = 1 s: exit code 3, the failed
-# frames named with the equation they miss (validation/sharing-abduction.md), results kept.
-"$girdle" solve --no-reserves --no-stability --mode per-frame --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
+# Without reserves and without the deltoid and supraspinatus the arm cannot be raised past
+# ~20 deg: exit code 3, the failed frames named with the equation they miss (the humerus's
+# moment about the thorax's antero-posterior axis), the feasible frames' results kept.
+"$girdle" motion abduction --start-deg 13 --end-deg 40 --duration 2 --rate 5 --out "$tmp/short.sto" >/dev/null ||
+  fail "motion abduction (short)"
+"$girdle" solve --motion "$tmp/short.sto" --no-reserves --no-stability --mode per-frame --disable DLTa,DLTc,DLTs,SUPR \
+  --out "$tmp/nores" >"$tmp/nores.txt" 2>&1
 rc=$?
 [ "$rc" -eq 3 ] || fail "solve --no-reserves: exit code $rc, expected 3"
-grep -q "FAILED .*Clavicle_mz" "$tmp/nores.txt" || fail "solve --no-reserves should name Clavicle_mz: $(head -8 "$tmp/nores.txt")"
+grep -q "FAILED .*Humerus_mx" "$tmp/nores.txt" || fail "solve --no-reserves should name Humerus_mx: $(head -8 "$tmp/nores.txt")"
+grep -q "FAILED      7 of 11 frames" "$tmp/nores.txt" || fail "solve --no-reserves: 7 of 11 frames should fail: $(head -8 "$tmp/nores.txt")"
 [ -s "$tmp/nores/activations.csv" ] || fail "solve --no-reserves should still write the results"
+# With the muscles the default abduction needs no reserve at all (the conoid ligament holds the
+# clavicle's spin; models/quental2012/README.md section 9).
+"$girdle" solve --no-reserves --no-report --quiet --out "$tmp/nores_ok" || fail "solve --no-reserves on the default abduction should succeed"
 # A motion with a NaN: exit code non-zero and a message naming the frame.
 "$girdle" motion abduction --out "$tmp/abd.sto" >/dev/null || fail "motion abduction for the NaN test"
 awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' OFS='\t' "$tmp/abd.sto" >"$tmp/nan.sto"
