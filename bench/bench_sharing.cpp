@@ -18,10 +18,12 @@
 // and within tolerance), coupling_rows, peak_rss_MB (getrusage maximum of the process so far).
 #include <benchmark/benchmark.h>
 
+#include <link.h>
 #include <sys/resource.h>
 
 #include <map>
 #include <memory>
+#include <string>
 
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
@@ -48,6 +50,20 @@ const SharingProblem& problemOf(int frames) {
     slot = std::make_unique<SyntheticSharingProblem>(makeSyntheticSharingProblem(spec));
   }
   return slot->problem;
+}
+
+/// The BLAS library the process loaded (MUMPS's dense kernels run in it; Debian's
+/// alternatives pick OpenBLAS when libopenblas0-serial is installed, else the reference BLAS).
+std::string loadedBlas() {
+  std::string found = "unknown";
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        const std::string name = info->dlpi_name ? info->dlpi_name : "";
+        if (name.find("blas") != std::string::npos) *static_cast<std::string*>(out) = name;
+        return 0;
+      },
+      &found);
+  return found;
 }
 
 /// The real problem: the Quental model along the default abduction sampled at `rate_hz`.
@@ -134,6 +150,7 @@ void BM_SharingModes(benchmark::State& state) { runModes(state, problemOf(static
 /// The same on the real model and motion (argument: sampling rate, Hz).
 void BM_SharingQuentalModes(benchmark::State& state) {
   runModes(state, quentalProblemAt(static_cast<int>(state.range(0))));
+  state.SetLabel("BLAS " + loadedBlas());
 }
 
 void BM_SharingBuildSynthetic(benchmark::State& state) {
