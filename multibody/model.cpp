@@ -145,14 +145,24 @@ void ModelBuilder::addConstraint(std::shared_ptr<const Constraint> c) {
   model_.constraints_.push_back(std::move(c));
 }
 
-void ModelBuilder::addSphericalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
-                                     const std::string& body_b, const Vec3& s_B) {
+ModelBuilder::NewJoint ModelBuilder::newJoint(const std::string& name, const std::string& body_a,
+                                             const std::string& body_b) const {
   checkNewConstraintName("joint", name);
   const std::string element = "joint " + name;
   const int a = bodyIndex(element, "parent", body_a);
   const int b = bodyIndex(element, "child", body_b);
   if (a == b) throw ModelError(element, "child", "joins body '" + body_a + "' to itself");
-  const double gap = (referenceFrame(a).pointToGlobal(s_A) - referenceFrame(b).pointToGlobal(s_B)).norm();
+  return {element, a, b};
+}
+
+double ModelBuilder::referenceDistance(int a, const Vec3& s_A, int b, const Vec3& s_B) const {
+  return (referenceFrame(a).pointToGlobal(s_A) - referenceFrame(b).pointToGlobal(s_B)).norm();
+}
+
+void ModelBuilder::addSphericalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
+                                     const std::string& body_b, const Vec3& s_B) {
+  const auto [element, a, b] = newJoint(name, body_a, body_b);
+  const double gap = referenceDistance(a, s_A, b, s_B);
   if (!(gap <= joint_tolerance_m_))
     throw ModelError(element, "child", "the two joint points are " + mm(gap) + " apart at the reference pose (tolerance " +
                                            mm(joint_tolerance_m_) + ")");
@@ -161,11 +171,7 @@ void ModelBuilder::addSphericalJoint(const std::string& name, const std::string&
 
 void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
                                     const Vec3& h_A, const std::string& body_b, const Vec3& s_B, const Vec3& h_B) {
-  checkNewConstraintName("joint", name);
-  const std::string element = "joint " + name;
-  const int a = bodyIndex(element, "parent", body_a);
-  const int b = bodyIndex(element, "child", body_b);
-  if (a == b) throw ModelError(element, "child", "joins body '" + body_a + "' to itself");
+  const auto [element, a, b] = newJoint(name, body_a, body_b);
   if (!(h_A.norm() > 1e-9)) throw ModelError(element, "parent axis", "must be a non-zero vector");
   if (!(h_B.norm() > 1e-9)) throw ModelError(element, "child axis", "must be a non-zero vector");
   const BodyFrame fa = referenceFrame(a), fb = referenceFrame(b);
@@ -183,12 +189,8 @@ void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& 
 
 void ModelBuilder::addLigament(const std::string& name, const std::string& body_a, const Vec3& s_A,
                                const std::string& body_b, const Vec3& s_B) {
-  checkNewConstraintName("joint", name);
-  const std::string element = "joint " + name;
-  const int a = bodyIndex(element, "parent", body_a);
-  const int b = bodyIndex(element, "child", body_b);
-  if (a == b) throw ModelError(element, "child", "joins body '" + body_a + "' to itself");
-  const double length = (referenceFrame(a).pointToGlobal(s_A) - referenceFrame(b).pointToGlobal(s_B)).norm();
+  const auto [element, a, b] = newJoint(name, body_a, body_b);
+  const double length = referenceDistance(a, s_A, b, s_B);
   if (!(length >= 1e-3))
     throw ModelError(element, "child_point", "the ligament is " + mm(length) +
                                                  " long at the reference pose (a ligament needs at least 1 mm)");
@@ -196,11 +198,7 @@ void ModelBuilder::addLigament(const std::string& name, const std::string& body_
 }
 
 void ModelBuilder::addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b) {
-  checkNewConstraintName("joint", name);
-  const std::string element = "joint " + name;
-  const int a = bodyIndex(element, "parent", body_a);
-  const int b = bodyIndex(element, "child", body_b);
-  if (a == b) throw ModelError(element, "child", "joins body '" + body_a + "' to itself");
+  const auto [element, a, b] = newJoint(name, body_a, body_b);
   if (b == kGround) throw ModelError(element, "child", "the child of a weld must be a body");
   const BodyFrame fa = referenceFrame(a), fb = referenceFrame(b);
   // The child's origin, seen from the parent, and the child's orientation relative to the parent.

@@ -121,6 +121,14 @@ class ModelBuilder {
 
  private:
   int bodyIndex(const std::string& element, const std::string& field, const std::string& body) const;
+  /// The checks every joint starts with: a new name, known bodies, two different bodies.
+  struct NewJoint {
+    std::string element;
+    int a, b;
+  };
+  NewJoint newJoint(const std::string& name, const std::string& body_a, const std::string& body_b) const;
+  /// Distance between s_A on a and s_B on b in the reference pose (m).
+  double referenceDistance(int a, const Vec3& s_A, int b, const Vec3& s_B) const;
   void checkNewConstraintName(const std::string& kind, const std::string& name) const;
   void addConstraint(std::shared_ptr<const Constraint> c);
   BodyFrame referenceFrame(int body) const;
