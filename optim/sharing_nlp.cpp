@@ -199,6 +199,12 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
         const std::size_t mask_at = 2 * (static_cast<std::size_t>(s - 1) * m_ + i);
         const bool want_act = coupling_mask == nullptr || (*coupling_mask)[mask_at] != 0;
         const bool want_deact = coupling_mask == nullptr || (*coupling_mask)[mask_at + 1] != 0;
+        // Each row implies the simple bound on a_t it points at (a_{t−1} within its own bounds
+        // gives a_t ≤ a_max, resp. a_t ≥ a_min), so that bound is left out: the feasible set is
+        // the same, and a muscle resting at a_min no longer has two active constraints on one
+        // variable (degenerate). Measured on the coupled 100 Hz abduction: 22 → 19 iterations,
+        // same optimum. Not for a power objective, whose aᵖ needs a ≥ 0 at every iterate, nor
+        // for a fixed activation (a disabled muscle).
         if (want_act && couplingRowNeeded(st.activation)) {
           coupling_row_of_[mask_at] = row;
           addJac(row, cur, 1.0);
@@ -207,6 +213,7 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
           g_u_.push_back(st.activation * p.muscles[i].max_activation);
           ++row;
           ++coupling_rows_;
+          if (!has_power_ && x_l_[cur] < x_u_[cur]) x_u_[cur] = kInf;
         }
         if (want_deact && couplingRowNeeded(st.deactivation)) {
           coupling_row_of_[mask_at + 1] = row;
@@ -216,6 +223,7 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
           g_u_.push_back(kInf);
           ++row;
           ++coupling_rows_;
+          if (!has_power_ && x_l_[cur] < x_u_[cur]) x_l_[cur] = -kInf;
         }
       }
     }
