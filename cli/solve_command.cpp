@@ -373,7 +373,7 @@ void addSolveCommands(CLI::App& app) {
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");
-  solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e6)")
+  solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e8)")
       ->check(positiveNumber());
   solve->add_flag("--no-passive", o->no_passive, "leave out the passive muscle force (as OpenSim's static optimisation)");
   solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)")

@@ -48,7 +48,10 @@ struct ModelProblemOptions {
   /// Reserve moments on the three rotational coordinates of every body with mass.
   bool reserves = true;
   double reserve_strength_Nm = 1.0;
-  double reserve_weight = 1e6;   // J per (N·m)²: far dearer than any muscle
+  /// J per (N·m)²: far dearer than any muscle. The energy cost rises with a slope at a = 0
+  /// while a reserve's cost is quadratic, so a reserve always takes a share of order
+  /// (muscle slope)/(2 weight): 1e-4 N·m on the default abduction at 1e6, 1e-6 N·m at 1e8.
+  double reserve_weight = 1e8;
   /// Drop the passive muscle force (as OpenSim's static optimisation does).
   bool exclude_passive_force = false;
   /// Segments that carry no force, as if removed (a torn or paralysed muscle): activation

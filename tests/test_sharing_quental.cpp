@@ -51,11 +51,11 @@ TEST(SharingQuental, DefaultAbductionIsOptimalAndFeasibleEverywhere) {
   EXPECT_LE(sum.max_gh_utilisation, 1.0 + 1e-7);
   EXPECT_GT(sum.min_st_compression_N, -1e-6);
   // The energy cost has a positive slope at a = 0 and a reserve's cost is quadratic, so the
-  // optimum always borrows a little reserve; here it is ~1e-4 N·m against joint moments of
-  // several N·m.
+  // optimum always borrows a little reserve; at the default weight it is ~1e-6 N·m against
+  // joint moments of several N·m.
   const Eigen::MatrixXd u = reserveForces(p, s);
   for (int j = 0; j < p.reserveCount(); ++j)
-    EXPECT_LT(u.row(j).cwiseAbs().maxCoeff(), 1e-3) << p.reserves[j].name;  // N·m
+    EXPECT_LT(u.row(j).cwiseAbs().maxCoeff(), 1e-5) << p.reserves[j].name;  // N·m
 }
 
 TEST(SharingQuental, DefaultAbductionNeedsNoReserve) {
