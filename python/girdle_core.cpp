@@ -12,9 +12,11 @@
 #include <memory>
 
 #include "io/builtin_models.hpp"
+#include "io/osim_reader.hpp"
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
 #include "motion/motion_file.hpp"
+#include "motion/opensim_motion.hpp"
 #include "multibody/model_error.hpp"
 #include "optim/sharing_analysis.hpp"
 #include "variants/apply_variant.hpp"
@@ -250,6 +252,21 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "read_motion", [](const std::string& path, const MusculoskeletalModel& model) { return motion::readMotion(path, model.skeleton()); },
       py::arg("path"), py::arg("model"));
+  // An OpenSim coordinates file (.mot/.sto, e.g. an IK result) prepared as OpenSim's tools do
+  // (pad, resample, optional low-pass), as `girdle solve --model X.osim --motion FILE`.
+  m.def(
+      "opensim_motion",
+      [](const std::string& osim_path, const std::string& coordinates_path, double lowpass_hz,
+         std::optional<double> initial_time, std::optional<double> final_time) {
+        motion::OpenSimMotionOptions o;
+        o.lowpass_hz = lowpass_hz;
+        o.initial_time = initial_time;
+        o.final_time = final_time;
+        return motion::openSimCoordinateMotion(readOsimFile(osim_path), readStorage(coordinates_path), o,
+                                               coordinates_path);
+      },
+      py::arg("osim_path"), py::arg("coordinates_path"), py::arg("lowpass_hz"), py::arg("initial_time"),
+      py::arg("final_time"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
         py::arg("coupling"), py::arg("stability"), py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"),
         py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("reverse") = py::none());

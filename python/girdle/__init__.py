@@ -27,7 +27,8 @@ from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblem
 from girdle import _core
 
 __all__ = ["Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
-           "VariantError", "builtin_models", "load_model", "read_motion", "abduction", "variant_model", "solve"]
+           "VariantError", "builtin_models", "load_model", "read_motion", "opensim_motion", "abduction", "variant_model",
+           "solve"]
 
 # Last axis of Results.reactions_N and Results.reactions_BW.
 REACTION_COMPONENTS = ("fx", "fy", "fz", "mx", "my", "mz")
@@ -109,6 +110,19 @@ class Results:
                 f"objective {self.summary['objective']:.6g}>")
 
 
+def _is_osim(model):
+    return isinstance(model, str) and model.endswith(".osim")
+
+
+def opensim_motion(osim_path, coordinates, lowpass_hz=None, time_range=None):
+    """An OpenSim coordinates file (.mot or .sto, e.g. the inverse-kinematics result) as a Motion
+    of the OpenSim model osim_path, prepared as OpenSim's tools do (padded, resampled, low-pass
+    filtered at lowpass_hz if given); time_range = (first, last) in s limits it."""
+    first, last = time_range if time_range is not None else (None, None)
+    return _core.opensim_motion(osim_path, coordinates, -1.0 if lowpass_hz is None else float(lowpass_hz),
+                                first, last)
+
+
 def variant_model(model, variant, body_mass_kg=_core.default_body_mass_kg):
     """The model edited by a variant (docs/variants.md): a dict KEY -> value, e.g.
     {"rsa": "grammont", "rsa.medialise_mm": 25, "weaken.SUPR": 0}; lists give comma-separated
@@ -143,7 +157,21 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
     model must then be a built-in name or a file, and a given Motion object takes the hand load
     but not rhythm_scale (which only the built-in abduction has).
+
+    An OpenSim model (a .osim path) is solved as OpenSim's static optimisation, as `girdle
+    solve` does: motion is its coordinates file (see opensim_motion) or a Motion from it, and
+    coupling, stability, reserves and the passive force are off (objective="activation2" is
+    OpenSim's default cost).
     """
+    if _is_osim(model):
+        if variant:
+            raise VariantError("variants edit girdle models; " + model + " is an OpenSim model")
+        if isinstance(motion, str):
+            if motion == "abduction":
+                raise ValueError("an OpenSim model needs an OpenSim coordinates file (.mot or .sto), "
+                                 "e.g. the inverse-kinematics result")
+            motion = opensim_motion(model, motion)
+        coupling = stability = reserves = passive = False
     reverse = None
     if variant:
         model, info = variant_model(model, variant, body_mass_kg)

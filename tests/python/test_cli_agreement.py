@@ -50,3 +50,25 @@ def test_tables_match_cli(default_results, cli_run):
     gh = labels.index("GH_fx")
     np.testing.assert_allclose(bw[:, gh:gh + 3], r.reactions_BW[:, r.joint("GH"), :], rtol=1e-8, atol=1e-6)
     np.testing.assert_allclose(bw[:, gh + 3], r.joint_force_BW("GH"), rtol=1e-8, atol=1e-6)
+
+
+def test_opensim_model_solves_as_the_cli(cli, source_dir, tmp_path):
+    # arm26 with its IK coordinates and OpenSim's cost (Σa²): the same static optimisation as
+    # `girdle solve --model arm26.osim`, and the same numbers.
+    import girdle
+    data = source_dir / "tests" / "data" / "opensim-arm26"
+    osim, ik = str(data / "arm26.osim"), str(data / "arm26_InverseKinematics.mot")
+    subprocess.run([cli, "solve", "--model", osim, "--motion", ik, "--objective", "activation2",
+                    "--out", str(tmp_path), "--quiet", "--no-report"], check=True)
+    r = girdle.solve(osim, ik, objective="activation2")
+    assert r.success and len(r.segment_names) == 6
+    labels, act = read_csv(tmp_path / "activations.csv")
+    assert labels == ["time"] + r.segment_names
+    np.testing.assert_allclose(act[:, 0], r.time, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(act[:, 1:], r.activations, rtol=1e-8, atol=1e-9)
+    assert r.summary["reserves_max"] == 0.0 and r.activations.min() >= -1e-9
+    # OpenSim's low-pass and time range go through opensim_motion.
+    m = girdle.opensim_motion(osim, ik, lowpass_hz=6, time_range=(0.1, 0.5))
+    assert m.frames > 3 and abs(m.time[0] - 0.1) < 1e-5  # the file's sample nearest 0.1 s
+    with pytest.raises(ValueError, match="coordinates file"):
+        girdle.solve(osim)
