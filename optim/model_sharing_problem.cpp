@@ -85,6 +85,11 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
   if (options.scapulothoracic_compression)
     for (const auto& name : options.scapulothoracic_contacts) st.push_back(requireConstraint(skel, name, "contact"));
 
+  // A ligament can only pull: its multiplier, its tension, is bounded at ≥ 0 in every frame.
+  std::vector<int> ligament_rows;
+  for (int k = 0; k < static_cast<int>(skel.constraints().size()); ++k)
+    if (skel.constraint(k).kind() == "ligament") ligament_rows.push_back(skel.rowOffset(k));
+
   Workspace ws(skel);
   const Eigen::SparseMatrix<double> M = massMatrix(skel);
   out.paths.resize(frames);
@@ -161,14 +166,7 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
         spec.min_compression_N = options.min_scapulothoracic_compression_N;
         addScapulothoracicCompression(f, spec);
       }
-    // A ligament can only pull: its multiplier is its tension (ligament_constraint.hpp).
-    for (int k = 0; k < static_cast<int>(skel.constraints().size()); ++k) {
-      if (skel.constraint(k).kind() != "ligament") continue;
-      if (f.multiplier_lower.size() != f.constraint_jacobian.rows())
-        f.multiplier_lower = Eigen::VectorXd::Constant(f.constraint_jacobian.rows(), -kUnbounded);
-      double& lo = f.multiplier_lower[skel.rowOffset(k)];
-      lo = std::max(lo, 0.0);
-    }
+    for (int row : ligament_rows) addLigamentTension(f, row);
   }
   validate(p);
   return out;

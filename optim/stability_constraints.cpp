@@ -1,5 +1,6 @@
 #include "optim/stability_constraints.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -46,6 +47,15 @@ int addGlenohumeralStability(SharingFrame& frame, int muscle_count, const Glenoh
   return first;
 }
 
+namespace {
+/// Gives the frame both multiplier bound vectors (free where nothing bounds them yet).
+void ensureMultiplierBounds(SharingFrame& frame) {
+  const Eigen::Index k = frame.constraint_jacobian.rows();
+  if (frame.multiplier_upper.size() != k) frame.multiplier_upper = Eigen::VectorXd::Constant(k, kUnbounded);
+  if (frame.multiplier_lower.size() != k) frame.multiplier_lower = Eigen::VectorXd::Constant(k, -kUnbounded);
+}
+}  // namespace
+
 void addScapulothoracicCompression(SharingFrame& frame, const ScapulothoracicContactSpec& spec) {
   const int k = static_cast<int>(frame.constraint_jacobian.rows());
   if (spec.multiplier_row < 0 || spec.multiplier_row >= k)
@@ -55,12 +65,21 @@ void addScapulothoracicCompression(SharingFrame& frame, const ScapulothoracicCon
     throw SharingProblemError("scapulothoracic compression '" + spec.name + "': force_per_unit_multiplier must be > 0");
   if (!(spec.min_compression_N >= 0.0 && std::isfinite(spec.min_compression_N)))
     throw SharingProblemError("scapulothoracic compression '" + spec.name + "': min_compression_N must be finite and >= 0");
-  if (frame.multiplier_upper.size() != k) frame.multiplier_upper = Eigen::VectorXd::Constant(k, kUnbounded);
-  if (frame.multiplier_lower.size() != k) frame.multiplier_lower = Eigen::VectorXd::Constant(k, -kUnbounded);
+  ensureMultiplierBounds(frame);
   const double bound = -spec.min_compression_N / spec.force_per_unit_multiplier;
   double& up = frame.multiplier_upper[spec.multiplier_row];
   up = std::min(up, bound);
   frame.scapulothoracic.push_back(spec);
+}
+
+void addLigamentTension(SharingFrame& frame, int multiplier_row) {
+  const int k = static_cast<int>(frame.constraint_jacobian.rows());
+  if (multiplier_row < 0 || multiplier_row >= k)
+    throw SharingProblemError("ligament tension: multiplier row " + std::to_string(multiplier_row) +
+                              " out of range (k = " + std::to_string(k) + ")");
+  ensureMultiplierBounds(frame);
+  double& lo = frame.multiplier_lower[multiplier_row];
+  lo = std::max(lo, 0.0);
 }
 
 }  // namespace girdle
