@@ -63,7 +63,21 @@ MotionFrames framesOf(const motion::Motion& m) { return {m.time, m.q, m.v, m.vdo
 
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-void report(benchmark::State& state, int frames, double wall, double cpu, long n, bool ok) {
+/// Runs `once` (returning whether it succeeded) for every benchmark iteration and reports
+/// frames per wall and per CPU second.
+template <class Once>
+void measure(benchmark::State& state, int frames, Once once) {
+  double wall = 0.0, cpu = 0.0;
+  long n = 0;
+  bool ok = true;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuSeconds();
+    ok = once() && ok;
+    cpu += cpuSeconds() - c0;
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++n;
+  }
   state.counters["frames"] = frames;
   state.counters["frames_per_s"] = frames * static_cast<double>(n) / wall;
   state.counters["frames_per_cpu_s"] = frames * static_cast<double>(n) / cpu;
@@ -73,17 +87,10 @@ void report(benchmark::State& state, int frames, double wall, double cpu, long n
 void BM_Arm26StaticOptimisationBuild(benchmark::State& state) {
   const Arm26& a = arm26();
   const MotionFrames frames = framesOf(a.motion);
-  double wall = 0.0, cpu = 0.0;
-  long n = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuSeconds();
+  measure(state, a.motion.frames(), [&] {
     benchmark::DoNotOptimize(buildSharingProblem(a.model, frames, problemOptions()));
-    cpu += cpuSeconds() - c0;
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++n;
-  }
-  report(state, a.motion.frames(), wall, cpu, n, true);
+    return true;
+  });
 }
 
 void BM_Arm26StaticOptimisationSolve(benchmark::State& state) {
@@ -91,37 +98,13 @@ void BM_Arm26StaticOptimisationSolve(benchmark::State& state) {
   const SharingProblem p = buildSharingProblem(a.model, framesOf(a.motion), problemOptions()).problem;
   SolverOptions o;
   o.mode = state.range(0) ? SharingMode::Global : SharingMode::PerFrame;
-  double wall = 0.0, cpu = 0.0;
-  long n = 0;
-  bool ok = true;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuSeconds();
-    const SharingSolution s = solveSharing(p, o);
-    cpu += cpuSeconds() - c0;
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ok = ok && s.success();
-    ++n;
-  }
-  report(state, p.frameCount(), wall, cpu, n, ok);
+  measure(state, p.frameCount(), [&] { return solveSharing(p, o).success(); });
 }
 
 void BM_Arm26StaticOptimisationAnalysis(benchmark::State& state) {
   const Arm26& a = arm26();
   const AnalysisOptions o = soOptions(state.range(0) ? SharingMode::Global : SharingMode::PerFrame);
-  double wall = 0.0, cpu = 0.0;
-  long n = 0;
-  bool ok = true;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuSeconds();
-    const SharingAnalysis s = analyseSharing(a.model, a.motion, o);
-    cpu += cpuSeconds() - c0;
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ok = ok && s.failed_frames.empty();
-    ++n;
-  }
-  report(state, a.motion.frames(), wall, cpu, n, ok);
+  measure(state, a.motion.frames(), [&] { return analyseSharing(a.model, a.motion, o).failed_frames.empty(); });
 }
 
 }  // namespace
