@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)  # the .osim reader (io/osim_reader.cpp)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+find_package(LAPACK REQUIRED)  # band Cholesky of optim/schur_kkt_solver.cpp
 
 # SuiteSparse 5.x on Debian 12 ships no CMake config: find the pieces by hand.
 # Only CHOLMOD's Core and Cholesky modules (LGPL-2.1+) and AMD/COLAMD (BSD) are
@@ -63,7 +64,7 @@ target_include_directories(girdle_lib
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp pugixml::pugixml girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL)
+  PRIVATE yaml-cpp pugixml::pugixml girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL LAPACK::LAPACK)
 # FCL segment/solid collision checks (geometry/path_collision.cpp).
 target_compile_definitions(girdle_lib PUBLIC GIRDLE_WITH_FCL)
 # For the tests (model files of the source tree); not part of the installed package.

@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include "optim/heap_retention.hpp"
+#include "optim/ipopt_schur_bridge.hpp"
 
 namespace girdle::detail {
 
@@ -236,14 +237,13 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
   const bool capped = mehrotra && s.retry_without_mehrotra;
   require(o.SetIntegerValue("max_iter", capped ? std::min(s.max_iter, s.mehrotra_max_iter) : s.max_iter), "max_iter");
   require(o.SetNumericValue("max_cpu_time", s.max_cpu_time_s), "max_cpu_time");
-  require(o.SetStringValue("linear_solver", s.linear_solver), "linear_solver");
-  if (s.linear_solver == "mumps") {
-    require(o.SetNumericValue("mumps_pivtol", s.mumps_pivtol), "mumps_pivtol");
-    require(o.SetIntegerValue("mumps_mem_percent", s.mumps_mem_percent), "mumps_mem_percent");
-    require(o.SetIntegerValue("mumps_permuting_scaling", s.mumps_permuting_scaling), "mumps_permuting_scaling");
-    require(o.SetIntegerValue("mumps_pivot_order", s.mumps_pivot_order), "mumps_pivot_order");
-    require(o.SetIntegerValue("mumps_scaling", s.mumps_scaling), "mumps_scaling");
-  }
+  // The linear solver is chosen per NLP (runOnce); MUMPS's settings apply whenever it runs.
+  require(o.SetNumericValue("mumps_pivtol", s.mumps_pivtol), "mumps_pivtol");
+  require(o.SetIntegerValue("mumps_mem_percent", s.mumps_mem_percent), "mumps_mem_percent");
+  require(o.SetIntegerValue("mumps_permuting_scaling", s.mumps_permuting_scaling), "mumps_permuting_scaling");
+  require(o.SetIntegerValue("mumps_pivot_order", s.mumps_pivot_order), "mumps_pivot_order");
+  require(o.SetIntegerValue("mumps_scaling", s.mumps_scaling), "mumps_scaling");
+  require(o.SetStringValue("linear_system_scaling", "none"), "linear_system_scaling");
   if (s.declare_constant_derivatives) {
     require(o.SetStringValue("jac_c_constant", "yes"), "jac_c_constant");
     require(o.SetStringValue("jac_d_constant", "yes"), "jac_d_constant");
@@ -273,13 +273,41 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
   return a;
 }
 
+std::string IpoptRunner::linearSolverFor(const SharingNlp& nlp, std::string& note) const {
+  const std::string& choice = options.ipopt.linear_solver;
+  if (choice != "auto" && choice != "schur") return choice;
+  if (nlp.diagonalPositivePrimalBlock()) return "schur";
+  if (choice == "schur")
+    note = "schur does not apply (a coupled Hessian or a variable without curvature or bounds); used MUMPS";
+  return "mumps";
+}
+
+SolveReport IpoptRunner::runWithFallback(App& a, const SharingNlp& nlp, const std::vector<double>& x0,
+                                         const NlpDuals* warm_duals, std::vector<double>& x_out,
+                                         NlpDuals& duals_out) {
+  std::string note;
+  const std::string solver = linearSolverFor(nlp, note);
+  SolveReport rep = runOnce(a, nlp, x0, warm_duals, x_out, duals_out, solver);
+  if (rep.linear_solver_note.empty()) rep.linear_solver_note = note;
+  if (solver != "schur" || rep.status != SolveStatus::Failed) return rep;
+  SolveReport again = runOnce(a, nlp, x0, warm_duals, x_out, duals_out, "mumps");
+  again.linear_solver_note = "schur ended with " + rep.message +
+                             (rep.linear_solver_note.empty() ? "" : " (" + rep.linear_solver_note + ")") +
+                             "; solved again with MUMPS";
+  again.iterations += rep.iterations;
+  again.seconds += rep.seconds;
+  again.cpu_seconds += rep.cpu_seconds;
+  if (!rep.log.empty()) again.log = rep.log + "\n--- again with MUMPS ---\n" + again.log;
+  return again;
+}
+
 SolveReport IpoptRunner::run(const SharingNlp& nlp, std::vector<double> x0, const NlpDuals* warm_duals,
                              std::vector<double>& x_out, NlpDuals& duals_out) {
-  SolveReport rep = runOnce(primary, nlp, x0, warm_duals, x_out, duals_out);
+  SolveReport rep = runWithFallback(primary, nlp, x0, warm_duals, x_out, duals_out);
   const bool usable = rep.status == SolveStatus::Optimal || rep.status == SolveStatus::Acceptable;
   if (usable || !options.ipopt.mehrotra_algorithm || !options.ipopt.retry_without_mehrotra) return rep;
   if (!robust) robust = std::make_unique<App>(makeApp(options, false));
-  SolveReport again = runOnce(*robust, nlp, x0, nullptr, x_out, duals_out);
+  SolveReport again = runWithFallback(*robust, nlp, x0, nullptr, x_out, duals_out);
   again.retried_without_mehrotra = true;
   again.first_attempt_message = rep.message;
   again.iterations += rep.iterations;
@@ -290,7 +318,7 @@ SolveReport IpoptRunner::run(const SharingNlp& nlp, std::vector<double> x0, cons
 }
 
 SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vector<double>& x0, const NlpDuals* warm_duals,
-                                 std::vector<double>& x_out, NlpDuals& duals_out) {
+                                 std::vector<double>& x_out, NlpDuals& duals_out, const std::string& linear_solver) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = a.app;
   Ipopt::SmartPtr<StringJournal>& journal = a.journal;
   SolveReport rep;
@@ -302,6 +330,10 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
   Ipopt::OptionsList& o = *app->Options();
   const bool hess_const = options.ipopt.declare_constant_derivatives && nlp.hessianConstant();
   o.SetStringValue("hessian_constant", hess_const ? "yes" : "no");
+  const bool schur = linear_solver == "schur";
+  if (schur) installSchurKktSolver();
+  require(o.SetStringValue("linear_solver", schur ? kSchurIpoptSolverName : linear_solver), "linear_solver");
+  rep.linear_solver = linear_solver;
   const bool use_duals = warm_duals != nullptr && warm_duals->bound_lower.size() == nlp.variableCount() &&
                          warm_duals->constraints.size() == nlp.constraintCount();
   o.SetStringValue("warm_start_init_point", use_duals ? "yes" : "no");
@@ -320,6 +352,10 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
   if (options.ipopt.retain_heap) retainHeapForSolves();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
   if (options.ipopt.retain_heap) releaseHeapAfterSolve();
+  if (schur) {
+    if (schurNotApplicableCount() > 0) rep.linear_solver_note = schurNotApplicableReason();
+    releaseSchurKktSolvers();
+  }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.cpu_seconds = cpuNow() - c0;
   rep.formulation = nlp.formulation();

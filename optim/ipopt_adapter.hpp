@@ -107,8 +107,14 @@ struct IpoptRunner {
 
  private:
   static App makeApp(const SolverOptions& options, bool mehrotra);
+  /// IpoptSettings::linear_solver resolved for this NLP ("auto" or "schur" → "schur" where
+  /// SchurKktSolver applies, else "mumps"; `note` says why a requested schur was not used).
+  std::string linearSolverFor(const SharingNlp& nlp, std::string& note) const;
+  /// runOnce with the NLP's linear solver; a failed schur solve is repeated with MUMPS.
+  SolveReport runWithFallback(App& a, const SharingNlp& nlp, const std::vector<double>& x0, const NlpDuals* warm_duals,
+                              std::vector<double>& x_out, NlpDuals& duals_out);
   SolveReport runOnce(App& a, const SharingNlp& nlp, const std::vector<double>& x0, const NlpDuals* warm_duals,
-                      std::vector<double>& x_out, NlpDuals& duals_out);
+                      std::vector<double>& x_out, NlpDuals& duals_out, const std::string& linear_solver);
 };
 
 }  // namespace girdle::detail

@@ -379,6 +379,17 @@ double SharingNlp::frameObjective(const double* x, int s) const {
   return f;
 }
 
+bool SharingNlp::diagonalPositivePrimalBlock() const {
+  for (std::size_t k = 0; k < hess_row_.size(); ++k)
+    if (hess_row_[k] != hess_col_[k]) return false;
+  for (int j = 0; j < variableCount(); ++j) {
+    const bool curved = quad_[j] > 0.0 || (has_power_ && pow_w_[j] > 0.0);
+    const bool bounded = x_l_[j] > -kInf || x_u_[j] < kInf;
+    if (!curved && !bounded) return false;
+  }
+  return true;
+}
+
 double SharingNlp::objective(const double* x) const {
   double f = 0.0;
   for (int s = 0; s < count_; ++s) f += frameObjective(x, s);

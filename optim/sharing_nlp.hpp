@@ -107,6 +107,10 @@ class SharingNlp {
   const std::vector<int>& hessianCols() const { return hess_col_; }
   /// The Hessian of f does not depend on x (every objective term is at most quadratic).
   bool hessianConstant() const { return hessian_constant_; }
+  /// The Hessian is diagonal and every variable has curvature or a bound, so that the primal
+  /// block of Ipopt's KKT matrix is diagonal and positive (what SchurKktSolver needs). False
+  /// with smoothness (off-diagonal Hessian) and in the full formulation (λ free and linear).
+  bool diagonalPositivePrimalBlock() const;
 
   /// The objective as Ipopt sees it: objectiveScale() × Σ frameObjective.
   double objective(const double* x) const;

@@ -55,7 +55,11 @@ struct IpoptSettings {
   int max_iter = 1000;
   double max_cpu_time_s = 1e6;
   int print_level = 0;                       ///< console output (0: none; the library does not print)
-  std::string linear_solver = "mumps";
+  /// Ipopt's linear solver. "auto": SchurKktSolver (optim/schur_kkt_solver.hpp) when the
+  /// NLP's primal block is diagonal (SharingNlp::diagonalPositivePrimalBlock: the reduced
+  /// formulation without smoothness, the default), else MUMPS. "schur" or "mumps" force one;
+  /// a schur solve that fails is repeated with MUMPS (SolveReport::linear_solver_note).
+  std::string linear_solver = "auto";
   double mumps_pivtol = 1e-6;                ///< `mumps_pivtol`
   int mumps_mem_percent = 100;               ///< `mumps_mem_percent` (Ipopt raises it if MUMPS needs more)
   int mumps_permuting_scaling = 7;           ///< `mumps_permuting_scaling`
@@ -165,6 +169,8 @@ struct SolveReport {
   int variables = 0, equality_constraints = 0, inequality_constraints = 0;
   std::string log;                ///< Ipopt's output if IpoptSettings::capture_log
   bool retried_without_mehrotra = false;  ///< the status is the retry's (iterations and times summed)
+  std::string linear_solver;              ///< the one that produced the result: "schur", "mumps", …
+  std::string linear_solver_note;         ///< why schur was not used or was replaced, if it was
   std::string first_attempt_message;      ///< Ipopt's status of the Mehrotra attempt, if retried
 };
 

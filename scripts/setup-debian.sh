@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config python3
   libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libfcl-dev
+  liblapack-dev  # band Cholesky of the KKT solver (optim/schur_kkt_solver.cpp)
   libopenblas0-serial  # optimised single-threaded BLAS for MUMPS's dense fronts (docs/sharing-problem.md §8)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev
   python3-dev pybind11-dev python3-numpy python3-pytest

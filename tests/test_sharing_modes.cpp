@@ -99,6 +99,46 @@ TEST(SharingModes, FullAndReducedFormulationsAgree) {
   EXPECT_FALSE(c.solves[0].formulation_note.empty());
 }
 
+TEST(SharingModes, SchurAndMumpsLinearSolversGiveTheSameOptimum) {
+  // Coupled (exponential activation dynamics, active at Δt = 10 ms), GH and ST rows on.
+  SyntheticSharingProblem sp = smallSynthetic(15, 0.14);
+  sp.problem.coupling.discretisation = ActivationDiscretisation::Exponential;
+  for (const SharingMode mode : {SharingMode::Global, SharingMode::PerFrame}) {
+    SolverOptions schur = options(mode), mumps = schur;
+    schur.ipopt.linear_solver = "schur";
+    mumps.ipopt.linear_solver = "mumps";
+    const SharingSolution a = solveSharing(sp.problem, schur), b = solveSharing(sp.problem, mumps);
+    ASSERT_TRUE(a.success()) << toString(mode);
+    ASSERT_TRUE(b.success()) << toString(mode);
+    EXPECT_EQ(a.solves[0].linear_solver, "schur");
+    EXPECT_TRUE(a.solves[0].linear_solver_note.empty()) << a.solves[0].linear_solver_note;
+    EXPECT_EQ(b.solves[0].linear_solver, "mumps");
+    EXPECT_NEAR(a.objective, b.objective, 1e-9 * std::abs(b.objective)) << toString(mode);
+    EXPECT_LT((a.activations - b.activations).lpNorm<Eigen::Infinity>(), 1e-6) << toString(mode);
+    EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / b.multipliers.lpNorm<Eigen::Infinity>(), 1e-6);
+  }
+  // "auto" (the default) takes it for the reduced formulation.
+  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::Global)).solves[0].linear_solver, "schur");
+}
+
+TEST(SharingModes, SchurFallsBackToMumpsWhereItDoesNotApply) {
+  // The full formulation has free multipliers without curvature: no diagonal primal block.
+  SyntheticSharingProblem sp = smallSynthetic(4, 0.03);
+  SolverOptions o = options(SharingMode::Global);
+  o.formulation = SharingFormulation::Full;
+  EXPECT_EQ(solveSharing(sp.problem, o).solves[0].linear_solver, "mumps");  // auto knows
+  o.ipopt.linear_solver = "schur";                                             // forced
+  const SharingSolution s = solveSharing(sp.problem, o);
+  ASSERT_TRUE(s.success());
+  EXPECT_EQ(s.solves[0].linear_solver, "mumps");
+  EXPECT_NE(s.solves[0].linear_solver_note.find("schur does not apply"), std::string::npos)
+      << s.solves[0].linear_solver_note;
+  SolverOptions m = options(SharingMode::Global);
+  m.formulation = SharingFormulation::Full;
+  m.ipopt.linear_solver = "mumps";
+  EXPECT_NEAR(s.objective, solveSharing(sp.problem, m).objective, 1e-9 * std::abs(s.objective));
+}
+
 TEST(SharingModes, ThreeStartingPointsGiveTheSameOptimum) {
   // Coupled (exponential activation dynamics, Δt = 10 ms, active here), GH and ST on.
   SyntheticSharingProblem sp = smallSynthetic(15, 0.14);
