@@ -13,6 +13,9 @@
 // (Δt = 50 ms ≥ τ_act = 15 ms, = τ_deact = 50 ms): the coupled global NLP has no coupling
 // rows and equals the uncoupled one. At 100 Hz they bind (Δt/τ = 0.67 and 0.2).
 //
+// The global solves use SchurKktSolver (IpoptSettings::linear_solver "auto"); the coupled one
+// is also run with MUMPS in the same run (global_over_mumps_cpu).
+//
 // Counters (seconds are wall time of the Ipopt calls; *_cpu_s process CPU time, the better
 // measure on a shared machine): frames, ipopt_iterations, status (1 = every frame optimal
 // and within tolerance), coupling_rows, peak_rss_MB (getrusage maximum of the process so far).
@@ -107,32 +110,41 @@ void BM_SharingGlobal(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peakRssMB();
 }
 
-/// The three ways on one problem: global coupled (default), global uncoupled, per-frame
-/// (uncoupled, warm-started frame to frame).
+/// The ways on one problem: global coupled (default, SchurKktSolver), the same with MUMPS
+/// (the baseline of the linear solver), global uncoupled, per-frame (uncoupled, warm-started
+/// frame to frame).
 void runModes(benchmark::State& state, SharingProblem p) {
-  SolverOptions per_frame;
+  SolverOptions per_frame, mumps;
   per_frame.mode = SharingMode::PerFrame;
-  double g = 0, gc = 0, u = 0, uc = 0, f = 0, fc = 0;
+  mumps.ipopt.linear_solver = "mumps";
+  double g = 0, gc = 0, mc = 0, u = 0, uc = 0, f = 0, fc = 0;
   int iters_g = 0, iters_u = 0, iters_f = 0, rows = 0;
   bool ok = true;
+  std::string solver;
   for (auto _ : state) {
     p.coupling.activation_dynamics.reset();
     const SharingSolution sg = solveSharing(p);
+    const SharingSolution sm = solveSharing(p, mumps);
     p.coupling.activation_dynamics = false;
     const SharingSolution su = solveSharing(p);
     p.coupling.activation_dynamics.reset();
     const SharingSolution sf = solveSharing(p, per_frame);
     g += sg.seconds(), gc += sg.cpuSeconds(), iters_g = sg.iterations(), rows = sg.solves.back().coupling_rows;
+    mc += sm.cpuSeconds();
     u += su.seconds(), uc += su.cpuSeconds(), iters_u = su.iterations();
     f += sf.seconds(), fc += sf.cpuSeconds(), iters_f = sf.iterations();
-    ok = ok && sg.success() && su.success() && sf.success();
-    // Without coupling, global and per-frame solve the same problem.
+    solver = sg.solves.back().linear_solver;
+    ok = ok && sg.success() && sm.success() && su.success() && sf.success();
+    // Both linear solvers reach the same optimum; without coupling, global and per-frame agree.
+    ok = ok && std::abs(sg.objective - sm.objective) < 1e-8 * std::abs(sm.objective);
     ok = ok && (su.activations - sf.activations).lpNorm<Eigen::Infinity>() < 1e-5;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["frames"] = p.frameCount();
   state.counters["global_s"] = g / n;
   state.counters["global_cpu_s"] = gc / n;
+  state.counters["global_mumps_cpu_s"] = mc / n;
+  state.counters["global_over_mumps_cpu"] = gc / mc;
   state.counters["global_uncoupled_cpu_s"] = uc / n;
   state.counters["per_frame_cpu_s"] = fc / n;
   state.counters["global_over_per_frame_cpu"] = gc / fc;
@@ -144,13 +156,26 @@ void runModes(benchmark::State& state, SharingProblem p) {
   state.counters["coupling_rows"] = rows;
   state.counters["status"] = ok ? 1.0 : 0.0;
   state.counters["peak_rss_MB"] = peakRssMB();
+  state.SetLabel("linear solver " + solver + ", BLAS " + loadedBlas());
 }
 
 void BM_SharingModes(benchmark::State& state) { runModes(state, problemOf(static_cast<int>(state.range(0)))); }
 /// The same on the real model and motion (argument: sampling rate, Hz).
-void BM_SharingQuentalModes(benchmark::State& state) {
-  runModes(state, quentalProblemAt(static_cast<int>(state.range(0))));
-  state.SetLabel("BLAS " + loadedBlas());
+void BM_SharingQuentalModes(benchmark::State& state) { runModes(state, quentalProblemAt(static_cast<int>(state.range(0)))); }
+
+/// Growth with the number of frames at a fixed rate: the coupled 100 Hz abduction cut to its
+/// first `range(0)` frames (every coupling row kept inside the cut).
+void BM_SharingQuentalCoupledFrames(benchmark::State& state) {
+  SharingProblem p = quentalProblemAt(100);
+  p.frames.resize(static_cast<std::size_t>(state.range(0)));
+  SharingSolution s;
+  for (auto _ : state) s = solveSharing(p);
+  state.counters["frames"] = p.frameCount();
+  state.counters["global_cpu_s"] = s.cpuSeconds();
+  state.counters["cpu_ms_per_frame"] = 1e3 * s.cpuSeconds() / p.frameCount();
+  state.counters["iterations"] = s.iterations();
+  state.counters["coupling_rows"] = s.solves.back().coupling_rows;
+  state.counters["status"] = s.success() ? 1.0 : 0.0;
 }
 
 void BM_SharingBuildSynthetic(benchmark::State& state) {
@@ -168,3 +193,4 @@ BENCHMARK(BM_SharingBuildSynthetic)->Arg(141)->Unit(benchmark::kMillisecond)->It
 BENCHMARK(BM_SharingGlobal)->Arg(141)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_SharingModes)->Arg(141)->Arg(701)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SharingQuentalModes)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SharingQuentalCoupledFrames)->Arg(141)->Arg(281)->Arg(701)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -39,6 +39,7 @@ struct SolveOptions {
   std::string motion = "abduction";
   std::string out = "results/abduction";
   std::string mode = "global";
+  std::string linear_solver = "auto";
   std::string objective = "energy";
   bool no_coupling = false;
   bool no_stability = false;
@@ -59,6 +60,13 @@ struct SolveOptions {
   std::vector<double> time_range;
   bool model_given = false, motion_given = false, objective_given = false, lowpass_given = false;
 };
+
+/// "a, b" from a JSON array of strings.
+std::string joined(const nlohmann::json& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
+  return out;
+}
 
 bool isOsimModel(const std::string& model) { return std::filesystem::path(model).extension() == ".osim"; }
 
@@ -148,6 +156,7 @@ int runSolve(const SolveOptions& given) {
                                                       " frames of the motion cannot be assembled with this variant");
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
+  aopt.linear_solver = o.linear_solver;
   aopt.objective = parseObjectiveKind(o.objective);
   if (setup && setup->static_optimization && !o.objective_given) {
     aopt.objective = ObjectiveKind::ActivationPower;
@@ -301,8 +310,10 @@ int runSolve(const SolveOptions& given) {
   } else if (!o.quiet) {
     std::cout << std::fixed << std::setprecision(2) << "status      " << j["status"].get<std::string>() << "\n"
               << "frames      " << problem.frameCount() << "\n"
-              << "solve time  " << sol.seconds() << " s (" << sol.iterations() << " Ipopt iterations)\n"
+              << "solve time  " << sol.seconds() << " s (" << sol.iterations() << " Ipopt iterations, linear solver "
+              << joined(j["linear_solver"]) << ")\n"
               << "residual    " << std::scientific << summary.max_equation_residual << std::fixed << " N or N m\n";
+    for (const auto& note : j["linear_solver_notes"]) std::cout << "note        " << note.get<std::string>() << "\n";
     // A failed frame is named with the equation it could not meet; the others are kept.
     const std::vector<int>& failed = a.failed_frames;
     if (!failed.empty()) {
@@ -359,6 +370,10 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--out", o->out, "output folder (default results/abduction)");
   solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame")
       ->check(CLI::IsMember({"global", "per-frame"}));
+  solve->add_option("--linear-solver", o->linear_solver,
+                    "Ipopt's KKT solver: auto (the structured band solver where it applies, else MUMPS; default), "
+                    "schur or mumps")
+      ->check(CLI::IsMember({"auto", "schur", "mumps"}));
   solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax")
       ->check(CLI::IsMember({"energy", "activation2", "stress2", "minmax"}))
       ->each([o](const std::string&) { o->objective_given = true; });

@@ -223,6 +223,9 @@ void IpoptSharingAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n,
 IpoptRunner::IpoptRunner(const SolverOptions& opts) : options(opts), primary(makeApp(opts, opts.ipopt.mehrotra_algorithm)) {}
 
 IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) {
+  const std::string& solver = opts.ipopt.linear_solver;
+  if (solver != "auto" && solver != "schur" && solver != "mumps")
+    throw std::invalid_argument("linear solver '" + solver + "': use auto, schur or mumps");
   App a;
   Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = a.app;
   app = IpoptApplicationFactory();

@@ -1,5 +1,7 @@
 #include "optim/sharing_analysis.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -73,6 +75,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   SolverOptions sopt;
   sopt.mode = o.mode;
   sopt.progress = o.progress;
+  sopt.ipopt.linear_solver = o.linear_solver;
   a.solution = solveSharing(a.problem, sopt);
   a.summary = summarise(a.problem, a.solution);
   a.forces = muscleForces(a.problem, a.solution);
@@ -141,6 +144,17 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["inequality_constraints"] = sol.inequality_constraints;
   j["objective"] = sol.objective;
   j["iterations"] = sol.iterations();
+  // The linear solvers that produced the result (per-frame mode: every frame's), and why
+  // SchurKktSolver was not used or was replaced where it was not.
+  std::vector<std::string> solvers, notes;
+  for (const SolveReport& r : sol.solves) {
+    if (!r.linear_solver.empty() && std::find(solvers.begin(), solvers.end(), r.linear_solver) == solvers.end())
+      solvers.push_back(r.linear_solver);
+    if (!r.linear_solver_note.empty() && std::find(notes.begin(), notes.end(), r.linear_solver_note) == notes.end())
+      notes.push_back(r.linear_solver_note);
+  }
+  j["linear_solver"] = solvers;
+  j["linear_solver_notes"] = notes;
   j["max_equation_residual"] = summary.max_equation_residual;
   j["min_gh_stability_margin"] = finiteOrNull(summary.min_gh_stability_margin);
   j["max_gh_utilisation"] = summary.max_gh_utilisation;

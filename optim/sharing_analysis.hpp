@@ -44,6 +44,9 @@ struct AnalysisOptions {
   std::optional<ReverseGlenohumeralStability> reverse_stability;
   /// Progress reports of the solve (SolverOptions::progress); empty: none.
   std::function<void(const SolveProgress&)> progress;
+  /// IpoptSettings::linear_solver: "auto" (SchurKktSolver where it applies, else MUMPS),
+  /// "schur" or "mumps".
+  std::string linear_solver = "auto";
 };
 
 /// "energy", "activation2", "stress2", "minmax" (the CLI's names); throws std::invalid_argument.

@@ -9,7 +9,8 @@
 // jac_d_constant, hessian_constant) and Ipopt's options are exposed below; see
 // docs/sharing-problem.md §8 for the choices and the measurements behind them.
 //
-// Threads: Debian's Ipopt 3.11 uses the sequential MUMPS, which is not thread-safe. Never
+// Threads: Debian's Ipopt 3.11 uses the sequential MUMPS, which is not thread-safe, and the
+// SchurKktSolver bridge keeps its solvers in one process-wide table. Never
 // call solveSharing from two threads of one process at the same time; use worker
 // processes for parallel studies.
 //
@@ -59,6 +60,7 @@ struct IpoptSettings {
   /// NLP's primal block is diagonal (SharingNlp::diagonalPositivePrimalBlock: the reduced
   /// formulation without smoothness, the default), else MUMPS. "schur" or "mumps" force one;
   /// a schur solve that fails is repeated with MUMPS (SolveReport::linear_solver_note).
+  /// Any other value: std::invalid_argument.
   std::string linear_solver = "auto";
   double mumps_pivtol = 1e-6;                ///< `mumps_pivtol`
   int mumps_mem_percent = 100;               ///< `mumps_mem_percent` (Ipopt raises it if MUMPS needs more)

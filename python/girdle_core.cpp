@@ -121,7 +121,8 @@ py::dict frameDiagnostics(const SharingAnalysis& a) {
 py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, const std::string& mode, const std::string& objective,
                bool coupling, bool stability, bool reserves, double reserve_weight, bool passive, double body_mass_kg,
                const std::vector<std::string>& disabled_segments,
-               const std::optional<ReverseGlenohumeralStability>& reverse = std::nullopt) {
+               const std::optional<ReverseGlenohumeralStability>& reverse = std::nullopt,
+               const std::string& linear_solver = "auto") {
   if (mot.q.rows() != model.skeleton().positionCoordinateCount())
     throw std::invalid_argument("the motion has " + std::to_string(mot.q.rows() / 7) + " bodies, model " +
                                 model.name() + " has " + std::to_string(model.skeleton().bodyCount()));
@@ -136,6 +137,7 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
   o.body_mass_kg = body_mass_kg;
   o.disabled_segments = disabled_segments;
   o.reverse_stability = reverse;
+  o.linear_solver = linear_solver;
   const SharingAnalysis a = analyseSharing(model, mot, o);
   py::dict d;
   d["time"] = a.time;
@@ -269,7 +271,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("final_time"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
         py::arg("coupling"), py::arg("stability"), py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"),
-        py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("reverse") = py::none());
+        py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("reverse") = py::none(),
+        py::arg("linear_solver") = "auto");
   m.attr("default_reserve_weight") = AnalysisOptions{}.reserve_weight;
   m.attr("default_body_mass_kg") = AnalysisOptions{}.body_mass_kg;
 }

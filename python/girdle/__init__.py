@@ -145,7 +145,7 @@ def variant_model(model, variant, body_mass_kg=_core.default_body_mass_kg):
 
 def solve(model, motion="abduction", *, mode="global", objective="energy", coupling=True, stability=True,
           reserves=True, reserve_weight=_core.default_reserve_weight, passive=True,
-          body_mass_kg=_core.default_body_mass_kg, disabled_segments=(), variant=None):
+          body_mass_kg=_core.default_body_mass_kg, disabled_segments=(), variant=None, linear_solver="auto"):
     """Muscle-force sharing along a motion, as `girdle solve`.
 
     model: a Model, or a built-in name or model file; motion: a Motion, "abduction" (the
@@ -156,7 +156,9 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
     variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
     model must then be a built-in name or a file, and a given Motion object takes the hand load
-    but not rhythm_scale (which only the built-in abduction has).
+    but not rhythm_scale (which only the built-in abduction has). linear_solver: Ipopt's KKT
+    solver, "auto" (girdle's band solver where it applies, else MUMPS), "schur" or "mumps";
+    summary["linear_solver"] names the one used.
 
     An OpenSim model (a .osim path) is solved as OpenSim's static optimisation, as `girdle
     solve` does: motion is its coordinates file (see opensim_motion) or a Motion from it, and
@@ -196,5 +198,6 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     if isinstance(disabled_segments, str):
         disabled_segments = [disabled_segments]
     raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(reserves),
-                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments), reverse)
+                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments), reverse,
+                      str(linear_solver))
     return Results(raw)

@@ -11,7 +11,7 @@ SUMMARY_KEYS = {"status", "success", "mode", "objective_kind", "frames", "variab
                 "inequality_constraints", "objective", "iterations", "max_equation_residual",
                 "min_gh_stability_margin", "max_gh_utilisation", "min_st_compression_N", "solve_seconds",
                 "total_seconds", "body_weight_N", "reserves_max", "peak_muscle_force_N", "peak_reaction_BW",
-                "disabled_segments", "segment_muscle", "muscle_work_J"}
+                "disabled_segments", "segment_muscle", "muscle_work_J", "linear_solver", "linear_solver_notes"}
 
 
 def test_model_names(model):
@@ -91,6 +91,7 @@ def test_summary_keys(default_results):
     s = default_results.summary
     assert set(s) == SUMMARY_KEYS
     assert s["frames"] == 141 and s["mode"] == "global" and s["objective_kind"] == "energy"
+    assert s["linear_solver"] == ["schur"] and s["linear_solver_notes"] == []
     assert len(s["peak_muscle_force_N"]) == 37
     assert len(s["segment_muscle"]) == 37 and s["segment_muscle"]["DLTa"] == "deltoid"
     dlta = default_results.forces[:, default_results.segment("DLTa")]
@@ -159,3 +160,13 @@ def test_process_pool():
         results = list(pool.map(solve_short, [50.0, 70.0]))
     assert [r.success for r in results] == [True, True]
     assert results[0].time.shape == (3,) and results[1].activations.shape == (3, 37)
+
+
+def test_linear_solvers_agree(model, default_results):
+    # girdle's band KKT solver (the default here) and MUMPS reach the same optimum.
+    m = girdle.solve(model, linear_solver="mumps")
+    assert m.summary["linear_solver"] == ["mumps"]
+    assert np.max(np.abs(m.activations - default_results.activations)) < 1e-8
+    assert np.max(np.abs(m.reactions_N - default_results.reactions_N)) < 1e-6
+    with pytest.raises(ValueError, match="use auto, schur or mumps"):
+        girdle.solve(model, linear_solver="no-such-solver")
