@@ -16,6 +16,10 @@ void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, con
 namespace girdle {
 namespace {
 
+// Smallest share of S_jj a Cholesky pivot may keep before the row counts as dependent
+// (about 500 rounding units).
+constexpr double kPivotFloor = 1e-13;
+
 // Breadth-first search from `start` over the nodes not yet `taken`, marking those it reaches
 // with `stamp`; returns them in visiting order and, in `depth`, the level of the last one.
 std::vector<int> breadthFirst(int start, const std::vector<std::vector<int>>& adj, const std::vector<char>& taken,
@@ -205,9 +209,17 @@ SchurKktSolver::Status SchurKktSolver::factorize(std::span<const double> values)
     }
   }
   if (nd > 0) {
+    pivot_scale_.resize(nd);
+    for (int j = 0; j < nd; ++j) pivot_scale_[j] = band[static_cast<std::size_t>(j) * ld];
     int info = 0;
-    dpbtrf_("L", &nd, &kd_, band_.data(), &ld, &info);
+    dpbtrf_("L", &nd, &kd_, band, &ld, &info);
     if (info != 0) return Status::Singular;
+    // A pivot that kept almost nothing of its diagonal (L_jj² = S_jj − Σ L_jk²) is rounding
+    // noise of a dependent row, not information: singular, as a pivoting LDLᵀ would say.
+    for (int j = 0; j < nd; ++j) {
+      const double l = band[static_cast<std::size_t>(j) * ld];
+      if (l * l <= kPivotFloor * pivot_scale_[j]) return Status::Singular;
+    }
   }
   factorised_ = true;
   return Status::Ok;

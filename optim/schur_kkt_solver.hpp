@@ -75,6 +75,7 @@ class SchurKktSolver {
   std::vector<double> h_;            // primal diagonal
   std::vector<double> a_;            // A entries, CSC by primal column (same layout as col_dual_)
   mutable std::vector<double> band_; // Cholesky factor of S in LAPACK lower band storage
+  std::vector<double> pivot_scale_;  // S_jj before the factorisation
   mutable std::vector<double> work_;
   bool factorised_ = false;
 };

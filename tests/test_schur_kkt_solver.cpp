@@ -110,6 +110,10 @@ TEST(SchurKktSolver, DependentConstraintRowsAreSingularUntilRegularised) {
   values[6] = values[7] = -1e-8;  // Ipopt's δ_c
   EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::Ok);
   EXPECT_EQ(s.negativeEigenvalues(), 2);
+  // Rows equal to rounding (1e-15 apart) are dependent too, though the Cholesky runs through.
+  values[6] = values[7] = 0.0;
+  values[5] = -1.0 + 1e-15;
+  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::Singular);
 }
 
 TEST(SchurKktSolver, SaysNotApplicableForACoupledPrimalBlockOrAFreeVariable) {
