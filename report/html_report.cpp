@@ -137,6 +137,11 @@ std::string summarySection(const nlohmann::json& s) {
       {"solve_seconds", "solve time (s)"}};
   for (const auto& [key, label] : rows)
     if (s.contains(key)) h << "<tr><th>" << label << "</th><td class=\"num\">" << numberCell(s[key]) << "</td></tr>\n";
+  if (s.contains("linear_solver") && s["linear_solver"].is_array()) {
+    std::string names;
+    for (const auto& n : s["linear_solver"]) names += (names.empty() ? "" : ", ") + n.get<std::string>();
+    h << "<tr><th>Ipopt's linear solver</th><td>" << escapeXml(names) << "</td></tr>\n";
+  }
   h << "</table>\n";
   // A model variant (docs/variants.md): its keys and what each edit did.
   if (s.contains("variant") && s["variant"].is_object()) {

@@ -212,6 +212,7 @@ for joint in ("SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"):
 assert "activation (–)" in html and "force (N)" in html and "|force| (% body weight)" in html
 assert "Deltoid (3 segments)" in html, "plots grouped by muscle"
 assert "141 of 141 frames optimal and within tolerance" in sections["diagnostics"], "per-frame diagnostics"
+assert "<th>Ipopt's linear solver</th><td>schur</td>" in sections["summary"], "linear solver named"
 assert sections["elevation"].count("humeral elevation (°)") == 42, "plots over the humeral elevation"
 work = sections["work"]
 assert work.count(" J</text>") == 37, "one net-work label per segment"
@@ -291,6 +292,18 @@ grep -q "FAILED      7 of 11 frames" "$tmp/nores.txt" || fail "solve --no-reserv
 # With the muscles the default abduction needs no reserve at all (the conoid ligament holds the
 # clavicle's spin; models/quental2012/README.md section 9).
 "$girdle" solve --no-reserves --no-report --quiet --out "$tmp/nores_ok" || fail "solve --no-reserves on the default abduction should succeed"
+# The two linear solvers: the default one (girdle's band KKT solver) and MUMPS give the same
+# activations; summary.json names each.
+"$girdle" solve --linear-solver mumps --no-report --quiet --out "$tmp/mumps" || fail "solve --linear-solver mumps"
+python3 - "$tmp/norep" "$tmp/mumps" <<'PY' || fail "solve --linear-solver mumps: results differ from the default"
+import csv, json, sys
+default, mumps = (json.load(open(d + "/summary.json")) for d in sys.argv[1:])
+assert default["linear_solver"] == ["schur"] and mumps["linear_solver"] == ["mumps"], (default["linear_solver"], mumps["linear_solver"])
+rows = [list(csv.reader(open(d + "/activations.csv"))) for d in sys.argv[1:]]
+assert rows[0][0] == rows[1][0] and len(rows[0]) == len(rows[1]) == 142
+worst = max(abs(float(a) - float(b)) for ra, rb in zip(rows[0][1:], rows[1][1:]) for a, b in zip(ra, rb))
+assert worst < 1e-8, worst
+PY
 # A motion with a NaN: exit code non-zero and a message naming the frame.
 "$girdle" motion abduction --out "$tmp/abd.sto" >/dev/null || fail "motion abduction for the NaN test"
 awk 'BEGIN{done=0} /^[0-9]/ && !done && ++n == 5 {$3 = "nan"; done=1} {print}' OFS='\t' "$tmp/abd.sto" >"$tmp/nan.sto"
@@ -320,6 +333,7 @@ bad_args "--objective: fast not in" solve --objective fast --out "$tmp/bad1"
 bad_args "must be a positive number, got '-1'" solve --reserve-weight -1 --out "$tmp/bad1"
 bad_args "must be a positive number, got 'abc'" solve --body-mass-kg abc --out "$tmp/bad1"
 bad_args "loud not in" solve --progress loud --out "$tmp/bad1"
+bad_args "--linear-solver: ma57 not in" solve --linear-solver ma57 --out "$tmp/bad1"
 bad_args "no muscle segment named 'NOPE'" solve --disable NOPE --out "$tmp/bad1"
 bad_args "cannot write to the output folder $tmp/a_file/sub" solve --out "$tmp/a_file/sub"
 bad_args "not expected: --bogus" solve --bogus
