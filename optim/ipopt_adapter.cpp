@@ -65,6 +65,8 @@ void setOption(Ipopt::IpoptApplication& app, const std::string& name, const std:
   Ipopt::OptionsList& o = *app.Options();
   const Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(name);
   if (!Ipopt::IsValid(reg)) throw std::runtime_error("Ipopt has no option '" + name + "'");
+  if (name == "linear_solver")  // chosen per NLP by IpoptRunner; an extra one would be overwritten
+    throw std::runtime_error("set the linear solver with IpoptSettings::linear_solver (auto, schur, mumps)");
   bool ok = false;
   try {
     std::size_t used = 0;

@@ -391,6 +391,11 @@ TEST(SharingModes, InvalidProblemsAreRejectedNamingTheField) {
   SolverOptions o;
   o.ipopt.extra = {{"no_such_option", "1"}};
   EXPECT_THROW(solveSharing(p, o), std::runtime_error);
+  o.ipopt.extra = {{"linear_solver", "mumps"}};  // IpoptSettings::linear_solver's job
+  EXPECT_THROW(solveSharing(p, o), std::runtime_error);
+  o.ipopt.extra.clear();
+  o.ipopt.linear_solver = "ma57";
+  EXPECT_THROW(solveSharing(p, o), std::invalid_argument);
 }
 
 TEST(SharingModes, ProgressIsReportedPerIterationAndPerFrame) {
