@@ -1,7 +1,6 @@
 #include "optim/schur_kkt_solver.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -130,7 +129,8 @@ bool SchurKktSolver::analyse(const std::vector<char>& is_primal) {
   // Two candidate orders, the narrower band wins: reverse Cuthill–McKee, and the duals sorted
   // by the first and last primal they touch. The second follows the caller's own variable
   // order; for the sharing NLP (variables frame by frame) it puts each frame's rows next to
-  // the activation rows that leave the frame (half-bandwidth 93 against RCM's 148 at 100 Hz).
+  // the activation rows that leave the frame (half-bandwidth 57 against RCM's 148 on the
+  // coupled 100 Hz abduction).
   std::vector<int> by_primal(nd);
   std::iota(by_primal.begin(), by_primal.end(), 0);
   auto span_of = [&](int d) {
@@ -172,7 +172,6 @@ bool SchurKktSolver::analyse(const std::vector<char>& is_primal) {
     }
     col_start_[p + 1] = static_cast<int>(col_dual_.size());
   }
-  if (std::getenv("GIRDLE_SCHUR_DEBUG")) std::fprintf(stderr, "schur: n=%d primal=%d dual=%d kd=%d entries=%zu\n", n_, np, nd, kd_, col_dual_.size());
   reason_.clear();
   analysed_ = true;
   return true;
