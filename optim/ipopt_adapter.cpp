@@ -278,6 +278,18 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
   return a;
 }
 
+namespace {
+
+/// `later` repeats `first` on the same NLP: iterations and times add up, the logs are joined.
+void addEarlierAttempt(SolveReport& later, const SolveReport& first, const std::string& heading) {
+  later.iterations += first.iterations;
+  later.seconds += first.seconds;
+  later.cpu_seconds += first.cpu_seconds;
+  if (!first.log.empty()) later.log = first.log + "\n--- " + heading + " ---\n" + later.log;
+}
+
+}  // namespace
+
 std::string IpoptRunner::linearSolverFor(const SharingNlp& nlp, std::string& note) const {
   const std::string& choice = options.ipopt.linear_solver;
   if (choice != "auto" && choice != "schur") return choice;
@@ -299,10 +311,7 @@ SolveReport IpoptRunner::runWithFallback(App& a, const SharingNlp& nlp, const st
   again.linear_solver_note = "schur ended with " + rep.message +
                              (rep.linear_solver_note.empty() ? "" : " (" + rep.linear_solver_note + ")") +
                              "; solved again with MUMPS";
-  again.iterations += rep.iterations;
-  again.seconds += rep.seconds;
-  again.cpu_seconds += rep.cpu_seconds;
-  if (!rep.log.empty()) again.log = rep.log + "\n--- again with MUMPS ---\n" + again.log;
+  addEarlierAttempt(again, rep, "again with MUMPS");
   return again;
 }
 
@@ -315,10 +324,7 @@ SolveReport IpoptRunner::run(const SharingNlp& nlp, std::vector<double> x0, cons
   SolveReport again = runWithFallback(*robust, nlp, x0, nullptr, x_out, duals_out);
   again.retried_without_mehrotra = true;
   again.first_attempt_message = rep.message;
-  again.iterations += rep.iterations;
-  again.seconds += rep.seconds;
-  again.cpu_seconds += rep.cpu_seconds;
-  if (!rep.log.empty()) again.log = rep.log + "\n--- retry without Mehrotra ---\n" + again.log;
+  addEarlierAttempt(again, rep, "retry without Mehrotra");
   return again;
 }
 
@@ -358,7 +364,9 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
   if (options.ipopt.retain_heap) releaseHeapAfterSolve();
   if (schur) {
-    if (schurNotApplicableCount() > 0) rep.linear_solver_note = schurNotApplicableReason();
+    if (schurNotApplicableCount() > 0)
+      rep.linear_solver_note = "schur: " + std::to_string(schurNotApplicableCount()) +
+                               " factorisation(s) needed Ipopt's regularisation first: " + schurNotApplicableReason();
     releaseSchurKktSolvers();
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
