@@ -85,8 +85,9 @@ struct IpoptSettings {
   double nlp_scaling_max_gradient = 1.0;
   double bound_push = 0.1;                   ///< `bound_push` and `bound_frac` (cold start; Ipopt: 0.01)
   /// `min_refinement_steps` (Ipopt: 1). The KKT systems of these QPs are solved accurately
-  /// by MUMPS; the compulsory refinement step took a third of the back-solve time at 701
-  /// frames. Ipopt still refines (up to `max_refinement_steps`) when a residual is large.
+  /// (by MUMPS, where this was measured, and by SchurKktSolver, same iterations and optimum);
+  /// the compulsory refinement step took a third of MUMPS's back-solve time at 701 frames.
+  /// Ipopt still refines (up to `max_refinement_steps`) when a residual is large.
   int min_refinement_steps = 0;
   /// `bound_relax_factor`. Ipopt's default 1e-8 relaxes every bound and then clips the
   /// result back (honor_original_bounds), which leaves equation residuals of order
