@@ -33,7 +33,7 @@ target_include_directories(girdle_suitesparse SYSTEM INTERFACE ${CHOLMOD_INCLUDE
 target_link_libraries(girdle_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 # One library; each folder contributes its sources (one concept per file).
-set(GIRDLE_CORE_DIRS multibody geometry muscles optim io motion emg report variants study)
+set(GIRDLE_CORE_DIRS multibody geometry muscles optim io motion emg report variants study subject)
 set(GIRDLE_SOURCES "")
 foreach(dir ${GIRDLE_CORE_DIRS})
   file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${dir}/*.cpp)

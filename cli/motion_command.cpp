@@ -4,12 +4,14 @@
 //                            --hand-mass-kg M --derivatives fitted|projected] [--out FILE]
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
-//   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --no-thorax]
+//   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
+//                           --no-thorax]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE: reads a motion file back and reports it.
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, the ranges
 // of the main DSEM angles and of the 15 ISB angles (deg), and the issues (input problems with
 // their frame and column).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -61,7 +63,8 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
      << "  frames                 " << m.frames();
   if (m.frames() > 0) os << "  (t = " << m.time[0] << " to " << m.time[m.frames() - 1] << " s)";
   os << "\n  status                 ";
-  for (FrameStatus s : {FrameStatus::ok, FrameStatus::interpolated, FrameStatus::extrapolated, FrameStatus::unassembled})
+  for (FrameStatus s : {FrameStatus::ok, FrameStatus::interpolated, FrameStatus::extrapolated, FrameStatus::bridged,
+                        FrameStatus::unassembled})
     os << toString(s) << " " << m.count(s) << "  ";
   os << "\n" << std::scientific << std::setprecision(2)
      << "  max |Phi|              " << worst.position_m << " m   (consistent frames)\n"
@@ -145,6 +148,7 @@ struct MarkersCli {
   MarkerMotionOptions o;
   std::string csv_units = "m";
   std::vector<std::string> weights;
+  std::string marker_map;
   bool no_thorax = false;
 };
 
@@ -248,6 +252,7 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--cutoff-hz", mk->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
   mar->add_option("--csv-units", mk->csv_units, "units of CSV coordinates: m (default), cm or mm");
   mar->add_option("--weight", mk->weights, "marker weight NAME=W (repeatable; default 1)");
+  mar->add_option("--marker-map", mk->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");
   mar->add_flag("--no-thorax", mk->no_thorax, "do not build the thorax frame from IJ, PX, C7, T8");
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
@@ -263,13 +268,22 @@ void addMotionCommands(CLI::App& app) {
       if (eq == std::string::npos) throw MotionError("--weight expects NAME=W, got '" + w + "'");
       o.weights[w.substr(0, eq)] = std::stod(w.substr(eq + 1));
     }
-    const MarkerMotion r = motionFromMarkers(model, readMarkerFile(mk->file, ro), o);
+    MarkerTable table = readMarkerFile(mk->file, ro);
+    renameMarkers(table, parseMarkerMap(mk->marker_map));
+    const MarkerMotion r = motionFromMarkers(model, table, o);
     double rms = 0.0, worst = 0.0;
+    std::vector<double> per_frame;
     for (int k = 0; k < r.motion.frames(); ++k) {
-      if (std::isfinite(r.residuals.rms_mm[k])) rms = std::max(rms, r.residuals.rms_mm[k]);
+      if (std::isfinite(r.residuals.rms_mm[k])) {
+        rms = std::max(rms, r.residuals.rms_mm[k]);
+        per_frame.push_back(r.residuals.rms_mm[k]);
+      }
       if (std::isfinite(r.residuals.worst_mm[k])) worst = std::max(worst, r.residuals.worst_mm[k]);
     }
-    std::cout << "marker residuals: largest per-frame RMS " << rms << " mm, worst marker " << worst << " mm\n";
+    std::sort(per_frame.begin(), per_frame.end());
+    const double median = per_frame.empty() ? std::nan("") : per_frame[per_frame.size() / 2];
+    std::cout << "marker residuals: " << r.residuals.markers.size() << " model markers, median per-frame RMS " << median
+              << " mm, largest " << rms << " mm, worst marker " << worst << " mm\n";
     if (!mk->residuals.empty()) writeResiduals(mk->residuals, r.motion, r.residuals);
     return report(model, r.motion, mk->c, std::cout);
   });

@@ -43,6 +43,9 @@ bodies:
     landmarks:  # Table 6 (Thorax frame)
       IJ: [0.000000, 0.000000, 0.000000]  # deepest point of the incisura jugularis (Table 4)
       SC: [-0.014380, -0.003710, 0.032540]  # SC joint centre (sternoclavicular)
+      PX: [0.047250, -0.171985, -0.001000]  # processus xiphoideus (ESTIMATE from the thoracoscapular model)
+      C7: [-0.094534, 0.049498, -0.000000]  # processus spinosus of C7 (ESTIMATE from the thoracoscapular model)
+      T8: [-0.141784, -0.136963, 0.001000]  # processus spinosus of T8 (ESTIMATE from the thoracoscapular model)
 
   - name: RibCage  # paper: 'Rib cage'
     # Table 1 has no rib-cage row. The rib cage is welded to the thorax, so its mass does
@@ -86,6 +89,7 @@ bodies:
       AI: [-0.088414, -0.088411, 0.000585]  # angulus inferior (Table 4)
       AI_proj: [-0.083834, -0.085858, -0.020842]  # printed 'AI projected on the rib cage': scapulothoracic contact point
       GH: [0.059398, -0.010938, 0.005177]  # GH joint centre (glenohumeral)
+      AA: [0.086829, 0.035305, 0.048525]  # angulus acromialis (ESTIMATE from the thoracoscapular model)
       CB: [0.020493, 0.021358, -0.037287]  # coracoid base, conoid ligament insertion (ESTIMATE, see LIGAMENTS)
 
   - name: Humerus
@@ -102,6 +106,8 @@ bodies:
       GH: [-0.005207, 0.137592, 0.007898]  # GH joint centre (glenohumeral)
       HUC: [-0.005217, -0.166743, 0.007900]  # HU hinge centre (humeroulnar)
       PHUC: [0.016706, -0.163002, 0.105396]  # second point on the HU hinge axis, 100.0004 mm from HUC
+      EL: [0.002346, -0.165452, 0.041534]  # lateral epicondyle (ESTIMATE: on the HU axis, thoracoscapular width)
+      EM: [-0.012780, -0.168034, -0.025734]  # medial epicondyle (ESTIMATE: on the HU axis, thoracoscapular width)
 
   - name: Ulna
     mass_kg: 0.94883  # Table 1

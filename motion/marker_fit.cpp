@@ -1,6 +1,7 @@
 #include "motion/marker_fit.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,21 +11,42 @@
 
 namespace girdle::motion {
 
+const std::vector<IsbMarkerBody>& isbMarkerBodies() {
+  static const std::vector<IsbMarkerBody> table = {
+      {"IJ", "Thorax", "IJ"},    {"PX", "Thorax", "PX"},   {"C7", "Thorax", "C7"},   {"T8", "Thorax", "T8"},
+      {"SC", "Clavicle", "SC"},  {"AC", "Scapula", "AC"},  {"AA", "Scapula", "AA"},  {"TS", "Scapula", "TS"},
+      {"AI", "Scapula", "AI"},   {"PC", "Scapula", "PC"},  {"GH", "Humerus", "GH"},  {"EL", "Humerus", "EL"},
+      {"EM", "Humerus", "EM"},   {"US", "Ulna", "US"},     {"RS", "Radius", "RS"},   {"EJC", "Humerus", "HUC"},
+      {"HUC", "Humerus", "HUC"}, {"EL_EM", "Humerus", "HUC"}};
+  return table;
+}
+
+const std::vector<CompositeMarker>& compositeMarkers() {
+  static const std::vector<CompositeMarker> table = {
+      {"AC", {"ACv", "ACd"}, "ACv and ACd (ventral and dorsal acromioclavicular points)"},
+      {"EL_EM", {"EL", "EM"}, "EL and EM (the epicondyles)"}};
+  return table;
+}
+
 std::vector<ModelMarker> defaultModelMarkers(const Model& model) {
-  struct Entry {
-    const char* marker;
-    const char* body;
-    const char* landmark;
-  };
-  static const Entry table[] = {{"IJ", "Thorax", "IJ"},  {"SC", "Clavicle", "SC"}, {"AC", "Scapula", "AC"},
-                                {"TS", "Scapula", "TS"}, {"AI", "Scapula", "AI"},  {"GH", "Humerus", "GH"},
-                                {"US", "Ulna", "US"},    {"RS", "Radius", "RS"},   {"EJC", "Humerus", "HUC"},
-                                {"HUC", "Humerus", "HUC"}, {"EL_EM", "Humerus", "HUC"}};
   std::vector<ModelMarker> out;
-  for (const Entry& e : table) {
+  const auto taken = [&](const std::string& name) {
+    return std::any_of(out.begin(), out.end(), [&](const ModelMarker& m) { return m.name == name; });
+  };
+  for (const IsbMarkerBody& e : isbMarkerBodies()) {
     const auto body = model.findBody(e.body);
     const auto lm = model.findLandmark(e.body, e.landmark);
     if (body && lm) out.push_back({e.marker, *body, model.landmarks()[*lm].p_BL_B, 1.0});
+  }
+  // Any other landmark whose name only one body carries (a subject model's registered
+  // markers, e.g. PC, ACv, ACd) is a marker of that name.
+  for (const Landmark& l : model.landmarks()) {
+    if (taken(l.name)) continue;
+    const bool isb = std::any_of(isbMarkerBodies().begin(), isbMarkerBodies().end(),
+                                 [&](const IsbMarkerBody& e) { return e.marker == l.name; });
+    const long carriers = std::count_if(model.landmarks().begin(), model.landmarks().end(),
+                                        [&](const Landmark& o) { return o.name == l.name; });
+    if (!isb && carriers == 1 && l.body >= 0) out.push_back({l.name, l.body, l.p_BL_B, 1.0});
   }
   return out;
 }
@@ -63,11 +85,13 @@ MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<
     constraintJacobian(model, ws);
     K.setZero();
     rhs.setZero();
+    out.objective_m2 = 0.0;
     for (int m = 0; m < nm; ++m) {
       const Vec3 x = targets.segment<3>(3 * m);
       if (!x.allFinite() || markers[m].weight <= 0.0) continue;
       const BodyFrame& f = ws.frames[static_cast<std::size_t>(markers[m].body)];
       const Vec3 e = f.pointToGlobal(markers[m].p_B) - x;
+      out.objective_m2 += markers[m].weight * e.squaredNorm();
       Eigen::Matrix<double, 3, 6> J;
       J.leftCols<3>().setIdentity();
       J.rightCols<3>() = -f.R_GB * skew(markers[m].p_B);
@@ -92,7 +116,8 @@ MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<
     // markers cannot see (curvature μD only) carry round-off steps that never vanish; the
     // decrement weighs them by their tiny curvature and so ignores them.
     const double decrement = delta.dot(K.topLeftCorner(nv, nv) * delta);
-    if (decrement <= o.decrement_tolerance && out.max_residual_m <= o.constraint_tolerance_m) {
+    const double decrement_limit = o.decrement_tolerance + o.relative_decrement_tolerance * out.objective_m2;
+    if (decrement <= decrement_limit && out.max_residual_m <= o.constraint_tolerance_m) {
       out.converged = true;
       break;
     }

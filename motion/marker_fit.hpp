@@ -13,14 +13,19 @@
 // Levenberg–Marquardt term); δ is applied by integratePositions (Euler parameters by the
 // exponential map). Steps longer than 0.2 rad or 0.05 m are scaled down. Stops when
 // |Φ|∞ ≤ constraint_tolerance_m and either |δ|∞ ≤ step_tolerance or the Newton decrement
-// δᵀ(H + μD)δ ≤ decrement_tolerance (the first can fail in directions no marker sees, where
-// round-off keeps the step from vanishing; the second weighs those by their curvature). The dense KKT system (6n + rows) is
+// δᵀ(H + μD)δ ≤ decrement_tolerance + relative_decrement_tolerance · Σ w_m|e_m|² (the first
+// can fail in directions no marker sees, where round-off keeps the step from vanishing; the
+// second weighs those by their curvature, and relative to the objective because measured
+// markers never fit exactly: with residuals of centimetres Gauss–Newton converges only
+// linearly, and an absolute test would wait for steps far below any physical meaning). The dense KKT system (6n + rows) is
 // solved by LU; it is small (75 for the Quental model).
 //
-// Default markers: the model's landmarks named as the ISB landmarks, with the body that
-// carries the ISB meaning: IJ (Thorax), SC (Clavicle), AC (Scapula), TS, AI (Scapula),
-// GH (Humerus), US (Ulna), RS (Radius), and the elbow centre HUC (Humerus) for a measured
-// "EJC"/"EL_EM" marker or the midpoint of measured EL and EM (the model has no epicondyles).
+// Default markers: the model's landmarks named as the ISB landmarks (Wu et al. 2005), each on
+// the body that carries its ISB meaning (isbMarkerBodies: IJ, PX, C7, T8 on the Thorax; SC on
+// the Clavicle; AC, AA, TS, AI, PC on the Scapula; GH, EL, EM on the Humerus; US on the Ulna;
+// RS on the Radius; the elbow centre HUC for a measured "EJC"/"HUC" marker or the midpoint
+// "EL_EM" of measured EL and EM), then every other landmark whose name one body alone carries
+// (a personalised model's registered markers such as ACv, ACd).
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +44,22 @@ struct ModelMarker {
   double weight = 1.0;
 };
 
+struct IsbMarkerBody {
+  const char* marker;
+  const char* body;
+  const char* landmark;
+};
+const std::vector<IsbMarkerBody>& isbMarkerBodies();
+
+/// A model marker a file may lack but give as the midpoint of other points (AC from the
+/// ventral and dorsal acromioclavicular points ACv, ACd; the elbow centre EL_EM from EL and EM).
+struct CompositeMarker {
+  std::string target;
+  std::vector<std::string> parts;
+  std::string description;
+};
+const std::vector<CompositeMarker>& compositeMarkers();
+
 /// The default markers above (those the model has landmarks for).
 std::vector<ModelMarker> defaultModelMarkers(const Model& model);
 
@@ -46,6 +67,7 @@ struct MarkerFitOptions {
   double damping = 1e-6;
   double step_tolerance = 1e-13;        // |δ|∞
   double decrement_tolerance = 1e-26;   // δᵀ(H + μD)δ (m², weighted): ~1e-13 m of marker motion
+  double relative_decrement_tolerance = 1e-14;  // × the objective Σ w|e|² (m²)
   double constraint_tolerance_m = 1e-12;
   int max_iterations = 100;
 };
@@ -55,6 +77,7 @@ struct MarkerFitResult {
   bool converged = false;
   int iterations = 0;
   double max_residual_m = 0.0;   // |Φ|∞
+  double objective_m2 = 0.0;     // Σ w_m |e_m|² at q
   Eigen::VectorXd error_m;       // |marker error| per marker (NaN: not measured)
   std::string message;
 };

@@ -329,6 +329,18 @@ void scaleAndFinish(MarkerTable& out, Collector& rows, double scale) {
   Eigen::MatrixXd v;
   rows.finish(out.time, v, out.data_rows, out.lines, out.issues);
   out.xyz = v * scale;
+  // Labs declare more markers than they fill: a marker without a value in any frame gets one
+  // issue instead of one per value.
+  for (std::size_t i = 0; i < out.markers.size(); ++i) {
+    if (out.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().any()) continue;
+    const std::string& m = out.markers[i];
+    out.issues.erase(std::remove_if(out.issues.begin(), out.issues.end(),
+                                    [&](const FrameIssue& f) {
+                                      return f.column == m + "_x" || f.column == m + "_y" || f.column == m + "_z";
+                                    }),
+                     out.issues.end());
+    out.issues.push_back({-1, -1, 0.0, m, out.source + ", marker '" + m + "': declared but has no value in any frame, ignored"});
+  }
 }
 
 MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& source) {
@@ -427,6 +439,51 @@ MarkerTable readMarkerText(const std::string& text, const std::string& source, c
 
 MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& options) {
   return readMarkerText(readText(path), path, options);
+}
+
+void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, std::string>>& renames) {
+  const auto find = [&](const std::string& name) {
+    for (std::size_t i = 0; i < table.markers.size(); ++i)
+      if (lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
+    return -1;
+  };
+  const auto hasValues = [&](int i) { return table.xyz.middleCols(3 * i, 3).array().isFinite().any(); };
+  for (const auto& [from, to] : renames) {
+    const int i = find(from);
+    if (i < 0) throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file has no marker '" + from + "'");
+    const int j = find(to);
+    if (j >= 0 && j != i) {
+      if (hasValues(j))
+        throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file already has a marker '" +
+                          table.markers[static_cast<std::size_t>(j)] + "' with values");
+      // Drop the empty declared column of the new name.
+      const Eigen::Index cols = table.xyz.cols();
+      Eigen::MatrixXd kept(table.xyz.rows(), cols - 3);
+      kept << table.xyz.leftCols(3 * j), table.xyz.rightCols(cols - 3 * j - 3);
+      table.xyz = kept;
+      table.markers.erase(table.markers.begin() + j);
+      table.markers[static_cast<std::size_t>(find(from))] = to;
+      continue;
+    }
+    table.markers[static_cast<std::size_t>(i)] = to;
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> parseMarkerMap(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item = trim(item);
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    const std::string from = eq == std::string::npos ? "" : trim(item.substr(0, eq));
+    const std::string to = eq == std::string::npos ? "" : trim(item.substr(eq + 1));
+    if (from.empty() || to.empty())
+      throw MotionError("marker map entry '" + item + "': expected OLD=NEW (e.g. US2=US,RS2=RS)");
+    out.emplace_back(from, to);
+  }
+  return out;
 }
 
 }  // namespace girdle::motion

@@ -79,6 +79,14 @@ struct MarkerReadOptions {
   double csv_units_to_m = 1.0;  // scale of CSV coordinates (0.001 for mm)
 };
 
+/// Renames markers (OLD → NEW, names matched without regard to case), for labs whose names
+/// differ from the ISB ones (e.g. US2 → US). MotionError if OLD is not a marker of the table,
+/// or NEW is already the name of another marker that has values (an empty declared column of
+/// that name is dropped, since files often declare both).
+void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, std::string>>& renames);
+/// Parses "OLD=NEW,OLD2=NEW2" (MotionError naming the bad entry).
+std::vector<std::pair<std::string, std::string>> parseMarkerMap(const std::string& text);
+
 /// .trc or .csv (by extension).
 MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& options = {});
 MarkerTable readMarkerText(const std::string& text, const std::string& source, const MarkerReadOptions& options = {});

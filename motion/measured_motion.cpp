@@ -8,6 +8,7 @@
 
 #include "motion/euler_angles.hpp"
 #include "motion/signal.hpp"
+#include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 
 namespace girdle::motion {
@@ -129,6 +130,72 @@ void endIssues(const std::string& source, const std::string& column, const Smoot
 void mergeStatus(std::vector<FrameStatus>& into, const std::vector<FrameStatus>& from) {
   for (std::size_t k = 0; k < into.size(); ++k)
     if (static_cast<int>(from[k]) > static_cast<int>(into[k])) into[k] = from[k];
+}
+
+/// Frames whose fit failed (status unassembled on entry to nothing: `fits[k].converged`
+/// false) get the pose interpolated between the nearest fitted frames on either side (or held
+/// at the one side there is), put on the constraints, and the status `bridged`; their rates
+/// come from the neighbouring frames. A frame that even then cannot be assembled stays
+/// `unassembled`. Each gets an issue.
+void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, const std::vector<MarkerFitResult>& fits,
+                  Motion& mo, std::vector<FrameIssue>& issues) {
+  const int n = static_cast<int>(fits.size());
+  const auto ok = [&](int k) { return k >= 0 && k < n && fits[static_cast<std::size_t>(k)].converged; };
+  std::vector<bool> bridged(static_cast<std::size_t>(n), false);
+  for (int k = 0; k < n; ++k) {
+    if (ok(k)) continue;
+    int before = k - 1, after = k + 1;
+    while (before >= 0 && !ok(before)) --before;
+    while (after < n && !ok(after)) ++after;
+    const double t = table.time[k];
+    std::string where = table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) + " s): " +
+                        fits[static_cast<std::size_t>(k)].message;
+    if (before < 0 && after >= n) {
+      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
+      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; no frame of the motion could be fitted"});
+      continue;
+    }
+    Eigen::VectorXd guess;
+    if (before < 0 || after >= n) {
+      guess = mo.q.col(before < 0 ? after : before);
+    } else {
+      const double s = (t - table.time[before]) / (table.time[after] - table.time[before]);
+      guess = (1.0 - s) * mo.q.col(before) + s * mo.q.col(after);
+    }
+    normaliseEulerParameters(model, guess);
+    const ProjectionResult p = projectPositions(model, ws, guess);
+    mo.q.col(k) = p.q;
+    mo.max_residual_m[k] = p.max_residual;
+    if (!p.converged) {
+      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
+      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; bridging failed too: " + p.message});
+      continue;
+    }
+    bridged[static_cast<std::size_t>(k)] = true;
+    mo.status[static_cast<std::size_t>(k)] = FrameStatus::bridged;
+    issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
+                      where + "; bridged: pose " +
+                          (before < 0 || after >= n ? "held at frame " + std::to_string(before < 0 ? after : before)
+                                                    : "interpolated between frames " + std::to_string(before) + " and " +
+                                                          std::to_string(after)) +
+                          ", put on the constraints (status bridged)"});
+  }
+  const Eigen::VectorXd W = defaultKinematicWeights(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.velocityCoordinateCount());
+  for (int k = 0; k < n; ++k) {
+    if (!bridged[static_cast<std::size_t>(k)]) continue;
+    const bool inner = k > 0 && k + 1 < n && isConsistent(mo.status[static_cast<std::size_t>(k - 1)]) &&
+                       isConsistent(mo.status[static_cast<std::size_t>(k + 1)]);
+    const Eigen::VectorXd q = mo.q.col(k);
+    Eigen::VectorXd v, vd;
+    if (inner)
+      consistentRates(model, ws, q, mo.q.col(k - 1), mo.q.col(k + 1), 0.5 * (table.time[k + 1] - table.time[k - 1]), W,
+                      zero, zero, v, vd);
+    else
+      consistentRates(model, ws, q, q, q, 1.0, W, zero, zero, v, vd);
+    mo.v.col(k) = v;
+    mo.vdot.col(k) = vd;
+  }
 }
 
 }  // namespace
@@ -265,43 +332,69 @@ Mat3 isbThoraxFrame(const Vec3& IJ, const Vec3& PX, const Vec3& C7, const Vec3& 
   return R;
 }
 
+MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered) {
+  MarkerTable out = table;
+  const auto find = [&](const char* name) {
+    for (std::size_t i = 0; i < table.markers.size(); ++i)
+      if (lower(table.markers[i]) == lower(name) && table.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().any())
+        return static_cast<int>(i);
+    return -1;
+  };
+  const int iIJ = find("IJ"), iPX = find("PX"), iC7 = find("C7"), iT8 = find("T8");
+  registered = iIJ >= 0 && iPX >= 0 && iC7 >= 0 && iT8 >= 0;
+  if (!registered) {
+    out.issues.push_back({-1, -1, 0.0, "",
+                          table.source + ": not all of IJ, PX, C7, T8 are present: marker positions are taken as given, in "
+                                         "the model's thorax frame (origin IJ, X anterior, Y superior, Z right)"});
+    return out;
+  }
+  for (int k = 0; k < table.frames(); ++k) {
+    if (!(table.present(k, iIJ) && table.present(k, iPX) && table.present(k, iC7) && table.present(k, iT8))) {
+      out.issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], table.time[k], "",
+                            table.source + " frame " + std::to_string(k) + " (t = " + fmt(table.time[k]) +
+                                " s): a thorax marker (IJ, PX, C7, T8) is missing: the frame's markers cannot be put in "
+                                "the thorax frame and are treated as missing"});
+      out.xyz.row(k).setConstant(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const Vec3 origin = table.position(k, iIJ);
+    const Mat3 R = isbThoraxFrame(origin, table.position(k, iPX), table.position(k, iC7), table.position(k, iT8));
+    for (int m = 0; m < static_cast<int>(table.markers.size()); ++m)
+      out.xyz.row(k).segment<3>(3 * m) = (R.transpose() * (table.position(k, m) - origin)).transpose();
+  }
+  return out;
+}
+
 MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& o) {
   const int n = table.frames();
   if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
   std::vector<FrameIssue> issues = table.issues;
+  // A marker without a value in any frame is ignored as if it were not declared (the reader
+  // reported it).
+  std::vector<bool> empty(table.markers.size());
+  for (std::size_t i = 0; i < table.markers.size(); ++i)
+    empty[i] = !table.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().rowwise().all().any();
   const auto findMarker = [&](const std::string& name) -> int {
     for (std::size_t i = 0; i < table.markers.size(); ++i)
-      if (lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
+      if (!empty[i] && lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
     return -1;
   };
 
   // Positions per frame, registered to the thorax if possible.
+  bool thorax = false;
   Eigen::MatrixXd xyz = table.xyz;
-  const int iIJ = findMarker("IJ"), iPX = findMarker("PX"), iC7 = findMarker("C7"), iT8 = findMarker("T8");
-  const bool thorax = o.thorax_from_markers && iIJ >= 0 && iPX >= 0 && iC7 >= 0 && iT8 >= 0;
-  if (!thorax)
+  if (o.thorax_from_markers) {
+    const MarkerTable registered = inThoraxFrame(table, thorax);
+    xyz = registered.xyz;
+    issues.insert(issues.end(), registered.issues.begin() + static_cast<long>(table.issues.size()), registered.issues.end());
+  } else {
     issues.push_back({-1, -1, 0.0, "",
-                      table.source + (o.thorax_from_markers ? ": not all of IJ, PX, C7, T8 are present" : ": thorax registration off") +
-                          ": marker positions are taken as given, in the model's thorax frame (origin IJ, X anterior, Y "
-                          "superior, Z right)"});
-  if (thorax) {
-    for (int k = 0; k < n; ++k) {
-      if (!(table.present(k, iIJ) && table.present(k, iPX) && table.present(k, iC7) && table.present(k, iT8))) {
-        issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], table.time[k], "",
-                          table.source + " frame " + std::to_string(k) + " (t = " + fmt(table.time[k]) +
-                              " s): a thorax marker (IJ, PX, C7, T8) is missing: the frame's markers cannot be put in the "
-                              "thorax frame and are treated as missing"});
-        xyz.row(k).setConstant(std::numeric_limits<double>::quiet_NaN());
-        continue;
-      }
-      const Vec3 origin = table.position(k, iIJ);
-      const Mat3 R = isbThoraxFrame(origin, table.position(k, iPX), table.position(k, iC7), table.position(k, iT8));
-      for (int m = 0; m < static_cast<int>(table.markers.size()); ++m)
-        xyz.row(k).segment<3>(3 * m) = (R.transpose() * (table.position(k, m) - origin)).transpose();
-    }
+                      table.source + ": thorax registration off: marker positions are taken as given, in the model's "
+                                     "thorax frame (origin IJ, X anterior, Y superior, Z right)"});
   }
 
-  // Model markers present in the table.
+  // Model markers present in the table: direct ones first, then composites (a marker the file
+  // lacks, as the midpoint of points it has and the model does not).
   std::vector<ModelMarker> candidates = defaultModelMarkers(model);
   for (const ModelMarker& e : o.extra_markers) {
     auto it = std::find_if(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return lower(c.name) == lower(e.name); });
@@ -311,33 +404,63 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   std::vector<ModelMarker> markers;
   std::vector<Eigen::MatrixXd> columns;  // n × 3 per used marker
   std::vector<bool> used_table(table.markers.size(), false);
-  const int iEL = findMarker("EL"), iEM = findMarker("EM");
+  const auto weightOf = [&](const std::vector<std::string>& names, double w) {
+    for (const auto& [name, value] : o.weights)
+      for (const std::string& n : names)
+        if (lower(name) == lower(n)) w = value;
+    return w;
+  };
+  const auto usedMarker = [&](const std::string& name) {
+    return std::any_of(markers.begin(), markers.end(), [&](const ModelMarker& m) { return lower(m.name) == lower(name); });
+  };
+  std::vector<const ModelMarker*> composite_targets;
   for (const ModelMarker& c : candidates) {
-    int i = findMarker(c.name);
-    Eigen::MatrixXd block(n, 3);
-    if (i >= 0) {
-      block = xyz.middleCols(3 * i, 3);
-      used_table[static_cast<std::size_t>(i)] = true;
-    } else if (lower(c.name) == "el_em" && iEL >= 0 && iEM >= 0 && findMarker("EJC") < 0 && findMarker("HUC") < 0) {
-      block = 0.5 * (xyz.middleCols(3 * iEL, 3) + xyz.middleCols(3 * iEM, 3));
-      used_table[static_cast<std::size_t>(iEL)] = used_table[static_cast<std::size_t>(iEM)] = true;
-    } else {
+    const std::string l = lower(c.name);
+    if (thorax && (l == "px" || l == "c7" || l == "t8")) continue;  // they define the frame
+    const int i = findMarker(c.name);
+    if (i < 0) {
+      composite_targets.push_back(&c);
       continue;
     }
+    used_table[static_cast<std::size_t>(i)] = true;
     ModelMarker mm = c;
-    for (const auto& [name, w] : o.weights)
-      if (lower(name) == lower(c.name) || (lower(c.name) == "el_em" && (lower(name) == "el" || lower(name) == "em"))) mm.weight = w;
+    mm.weight = weightOf({c.name}, c.weight);
     markers.push_back(mm);
-    columns.push_back(block);
+    columns.push_back(xyz.middleCols(3 * i, 3));
   }
+  for (const ModelMarker* c : composite_targets) {
+    for (const CompositeMarker& comp : compositeMarkers()) {
+      if (lower(comp.target) != lower(c->name) || usedMarker(c->name)) continue;
+      std::vector<int> parts;
+      for (const std::string& p : comp.parts)
+        if (const int i = findMarker(p); i >= 0 && !usedMarker(p)) parts.push_back(i);
+      if (parts.size() != comp.parts.size()) continue;
+      Eigen::MatrixXd block = Eigen::MatrixXd::Zero(n, 3);
+      for (int i : parts) {
+        block += xyz.middleCols(3 * i, 3) / static_cast<double>(parts.size());
+        used_table[static_cast<std::size_t>(i)] = true;
+      }
+      ModelMarker mm = *c;
+      std::vector<std::string> names = comp.parts;
+      names.push_back(c->name);
+      mm.weight = weightOf(names, c->weight);
+      markers.push_back(mm);
+      columns.push_back(block);
+      issues.push_back({-1, -1, 0.0, c->name,
+                        table.source + ": model marker " + c->name + " fitted to the midpoint of " + comp.description});
+    }
+  }
+  std::string model_names;
+  for (const IsbMarkerBody& e : isbMarkerBodies())
+    if (std::any_of(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return c.name == e.marker; }))
+      model_names += (model_names.empty() ? "" : ", ") + std::string(e.marker);
   for (std::size_t i = 0; i < table.markers.size(); ++i) {
-    if (used_table[i]) continue;
+    if (used_table[i] || empty[i]) continue;
     const std::string l = lower(table.markers[i]);
     if (thorax && (l == "px" || l == "c7" || l == "t8")) continue;
     issues.push_back({-1, -1, 0.0, table.markers[i],
-                      table.source + ", marker '" + table.markers[i] +
-                          "': no model landmark of that name, ignored (the model's markers: IJ, SC, AC, TS, AI, GH, "
-                          "EJC or EL+EM, US, RS; more can be given as extra markers)"});
+                      table.source + ", marker '" + table.markers[i] + "': no model landmark of that name, ignored (the model's ISB markers: " +
+                          model_names + "; rename with a marker map, or let `girdle subject fit` register it)"});
   }
   if (markers.empty()) throw MotionError(table.source + ": none of the markers has a model landmark");
 
@@ -371,55 +494,69 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
     return x;
   };
 
-  // Fits.
+  // Fits: a forward sweep, each frame starting from the last assembled pose; a backward sweep
+  // retries what it left from the next assembled pose (a bad start is the usual cause); a
+  // frame that still fails is bridged between its assembled neighbours.
   MarkerMotion out;
   Motion& mo = out.motion;
   mo.resize(model, n);
   mo.time = table.time;
   Workspace ws(model);
   const Eigen::VectorXd W = defaultKinematicWeights(model);
+  std::vector<MarkerFitResult> fits(static_cast<std::size_t>(n));
+  const auto fitAt = [&](int k, const Eigen::VectorXd& start) {
+    fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(table.time[k]), start, o.fit);
+    return fits[static_cast<std::size_t>(k)].converged;
+  };
+  const auto fitted = [&](int k) { return fits[static_cast<std::size_t>(k)].converged; };
   Eigen::VectorXd warm = projectPositions(model, ws, model.referencePositions()).q;
+  for (int k = 0; k < n; ++k)
+    if (fitAt(k, warm)) warm = fits[static_cast<std::size_t>(k)].q;
+  for (int k = n - 2; k >= 0; --k)
+    if (!fitted(k) && fitted(k + 1)) {
+      const MarkerFitResult forward = fits[static_cast<std::size_t>(k)];
+      if (!fitAt(k, fits[static_cast<std::size_t>(k + 1)].q)) fits[static_cast<std::size_t>(k)] = forward;
+    }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.velocityCoordinateCount());
+  for (int k = 0; k < n; ++k) {
+    const double t = table.time[k];
+    const MarkerFitResult& f = fits[static_cast<std::size_t>(k)];
+    mo.q.col(k) = f.q;
+    mo.max_residual_m[k] = f.max_residual_m;
+    if (!f.converged) continue;
+    const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, o.fit);
+    const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, o.fit);
+    Eigen::VectorXd v, vd;
+    if (plus.converged && minus.converged) {
+      consistentRates(model, ws, f.q, minus.q, plus.q, o.step_s, W, zero, zero, v, vd);
+    } else {
+      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
+                        table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) +
+                            " s): the fit at t ± δ did not converge: velocity and acceleration set to the consistent "
+                            "values nearest zero"});
+      consistentRates(model, ws, f.q, f.q, f.q, o.step_s, W, zero, zero, v, vd);
+    }
+    mo.v.col(k) = v;
+    mo.vdot.col(k) = vd;
+  }
+  bridgeFrames(model, ws, table, fits, mo, issues);
+
+  // Residuals against the markers measured in each frame.
   MarkerResiduals& res = out.residuals;
   for (const auto& mk : markers) res.markers.push_back(mk.name);
   res.error_mm = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
   res.rms_mm = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   res.worst_mm = res.rms_mm;
   res.worst_marker.assign(static_cast<std::size_t>(n), -1);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.velocityCoordinateCount());
   for (int k = 0; k < n; ++k) {
-    const double t = table.time[k];
-    const MarkerFitResult f = fitMarkers(model, ws, markers, targets(t), warm, o.fit);
-    mo.q.col(k) = f.q;
-    mo.max_residual_m[k] = f.max_residual_m;
-    if (!f.converged) {
-      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
-      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
-                        table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) + " s): " + f.message});
-      mo.v.col(k).setZero();
-      mo.vdot.col(k).setZero();
-    } else {
-      warm = f.q;
-      const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, o.fit);
-      const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, o.fit);
-      Eigen::VectorXd v, vd;
-      if (plus.converged && minus.converged) {
-        consistentRates(model, ws, f.q, minus.q, plus.q, o.step_s, W, zero, zero, v, vd);
-      } else {
-        issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
-                          table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) +
-                              " s): the fit at t ± δ did not converge: velocity and acceleration set to the consistent "
-                              "values nearest zero"});
-        consistentRates(model, ws, f.q, f.q, f.q, o.step_s, W, zero, zero, v, vd);
-      }
-      mo.v.col(k) = v;
-      mo.vdot.col(k) = vd;
-    }
-    // Residuals against the markers measured in this frame.
+    if (!isConsistent(mo.status[static_cast<std::size_t>(k)])) continue;
+    setPositions(model, ws, mo.q.col(k));
     double sum = 0.0;
     int count = 0;
     for (std::size_t m = 0; m < markers.size(); ++m) {
       if (!measured[m][static_cast<std::size_t>(k)]) continue;
-      const double e = 1000.0 * f.error_m[static_cast<Eigen::Index>(m)];
+      const Vec3 p = ws.frames[static_cast<std::size_t>(markers[m].body)].pointToGlobal(markers[m].p_B);
+      const double e = 1000.0 * (p - columns[m].row(k).transpose()).norm();
       res.error_mm(static_cast<Eigen::Index>(m), k) = e;
       sum += e * e;
       ++count;

@@ -65,6 +65,11 @@ struct MarkerMotion {
 
 MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& options = {});
 
+/// The table with every position in the ISB thorax frame its IJ, PX, C7 and T8 define (a frame
+/// missing one of them: all its markers missing, one issue); `registered` false, the table
+/// unchanged and one issue if it lacks one of them.
+MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered);
+
 /// The ISB thorax frame of Wu et al. (2005) from IJ, PX, C7, T8 (lab frame): R (columns:
 /// thorax axes in lab coordinates); the origin is IJ.
 Mat3 isbThoraxFrame(const Vec3& IJ, const Vec3& PX, const Vec3& C7, const Vec3& T8);

@@ -14,6 +14,8 @@ const char* toString(FrameStatus s) {
       return "extrapolated";
     case FrameStatus::unassembled:
       return "unassembled";
+    case FrameStatus::bridged:
+      return "bridged";
   }
   return "unknown";
 }

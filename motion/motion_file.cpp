@@ -81,7 +81,7 @@ Table motionToTable(const Model& model, const Motion& m) {
   if (!d.empty()) t.header["description"] = d;
   t.header["units"] = "SI (m, s, rad); q = r and Euler parameters per body; v = rdot (global) and omega' (body "
                       "frame); vdot = rddot (global) and omega'dot (body frame)";
-  t.header["status_codes"] = "0 ok, 1 interpolated, 2 extrapolated, 3 unassembled";
+  t.header["status_codes"] = "0 ok, 1 interpolated, 2 extrapolated, 3 unassembled, 4 bridged";
   t.header["frames_not_ok"] = std::to_string(n - m.count(FrameStatus::ok));
   std::set<std::string> names;
   for (const PointMass& l : m.loads) {
@@ -175,9 +175,9 @@ Motion motionFromTable(const Model& model, const Table& t, const std::string& so
   if (const auto c = columnOf("status")) {
     for (int k = 0; k < n; ++k) {
       const double s = t.data(k, *c);
-      if (!(s == 0.0 || s == 1.0 || s == 2.0 || s == 3.0))
+      if (!(s == 0.0 || s == 1.0 || s == 2.0 || s == 3.0 || s == 4.0))
         throw MotionError(source + ": data row " + std::to_string(k + 1) + " (frame " + std::to_string(k) +
-                          "), column 'status': " + shortest(s) + " is not a status code (0 to 3)");
+                          "), column 'status': " + shortest(s) + " is not a status code (0 to 4)");
       m.status[static_cast<std::size_t>(k)] = static_cast<FrameStatus>(static_cast<int>(s));
     }
   }

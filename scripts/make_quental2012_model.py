@@ -102,6 +102,66 @@ def add_ligament_landmarks(bodies):
     scapula.landmarks.append(("CB", [f"{v:.6f}" for v in scapula.to_local(below)], "estimate"))
 
 
+# ISB landmarks a lab records that Table 6 does not print (ESTIMATES, both configurations), so
+# that measured landmark files fit without renaming. Taken from the thoracoscapular model's
+# markers (Seth et al. 2019, TSM_subject_noWeight.osim, ../shared/peers/thoracoscapular):
+#   PX, C7, T8: expressed in the ISB thorax frame the TSM's own IJ, PX, C7, T8 define (our
+#     thorax frame is that frame), unscaled (the paper gives no thorax dimension);
+#   AA: expressed in a frame of AC, TS, AI (origin AC, z = AC - TS, x normal to the plane)
+#     and scaled by our |AC - TS| over the TSM's;
+#   EL, EM: on the HU hinge axis through HUC, each half the TSM's epicondylar width (69.8 mm)
+#     from it, EL lateral (the axis points laterally).
+# `girdle subject fit` replaces them with the subject's own positions.
+TSM_THORAX = {"IJ": [0.0047623927, -0.0033277471, 0.0009181394], "C7": [-0.0954116425, 0.0334291880, 0.0],
+              "T8": [-0.1179618490, -0.1576015668, 0.0], "PX": [0.0740354085, -0.1676837806, 0.0]}
+TSM_SCAPULA = {"AC": [-0.0103945633, -0.0018956773, -0.0168493737], "TS": [-0.0720458175, -0.0020277049, -0.0858618457],
+               "AI": [-0.1005859968, -0.1122220203, -0.0869440923], "AA": [-0.0229313064, 0.0067439047, 0.0220190056]}
+TSM_EPICONDYLES = {"EL": [0.00163709, -0.242174, 0.022923], "EM": [0.0018038472, -0.2391128248, -0.0460040241]}
+ISB_ESTIMATES = {
+    ("Thorax", "PX"): "processus xiphoideus (ESTIMATE from the thoracoscapular model)",
+    ("Thorax", "C7"): "processus spinosus of C7 (ESTIMATE from the thoracoscapular model)",
+    ("Thorax", "T8"): "processus spinosus of T8 (ESTIMATE from the thoracoscapular model)",
+    ("Scapula", "AA"): "angulus acromialis (ESTIMATE from the thoracoscapular model)",
+    ("Humerus", "EL"): "lateral epicondyle (ESTIMATE: on the HU axis, thoracoscapular width)",
+    ("Humerus", "EM"): "medial epicondyle (ESTIMATE: on the HU axis, thoracoscapular width)",
+}
+
+
+def isb_thorax_axes(ij, px, c7, t8):
+    """Rows: the ISB thorax axes x, y, z (Wu et al. 2005) in the frame the points are given in."""
+    lower = scale(add(px, t8), 0.5)
+    y = unit(sub(scale(add(ij, c7), 0.5), lower))
+    z = unit(cross(sub(c7, ij), sub(lower, ij)))
+    x = unit(cross(y, z))
+    return [x, cross(z, x), z]
+
+
+def triangle_axes(ac, ts, ai):
+    z = unit(sub(ac, ts))
+    x = unit(cross(sub(ai, ac), z))
+    return [x, cross(z, x), z]
+
+
+def add_isb_landmarks(bodies):
+    fmt = lambda p: [f"{v:.6f}" for v in p]
+    th = TSM_THORAX
+    axes = isb_thorax_axes(th["IJ"], th["PX"], th["C7"], th["T8"])
+    for name in ("PX", "C7", "T8"):
+        bodies["Thorax"].landmarks.append((name, fmt(mat_vec(axes, sub(th[name], th["IJ"]))), "estimate"))
+    scap, ts_ = bodies["Scapula"], TSM_SCAPULA
+    ours = [scap.landmark(n) for n in ("AC", "TS", "AI")]
+    a_tsm, a_ours = triangle_axes(ts_["AC"], ts_["TS"], ts_["AI"]), triangle_axes(*ours)
+    k = norm(sub(ours[0], ours[1])) / norm(sub(ts_["AC"], ts_["TS"]))
+    local = scale(mat_vec(a_tsm, sub(ts_["AA"], ts_["AC"])), k)
+    scap.landmarks.append(("AA", fmt(add(ours[0], mat_t_vec(a_ours, local))), "estimate"))
+    hum = bodies["Humerus"]
+    huc = hum.landmark("HUC")
+    axis = unit(sub(hum.landmark("PHUC"), huc))
+    half = 0.5 * norm(sub(TSM_EPICONDYLES["EL"], TSM_EPICONDYLES["EM"]))
+    hum.landmarks.append(("EL", fmt(add(huc, scale(axis, half))), "estimate"))
+    hum.landmarks.append(("EM", fmt(sub(huc, scale(axis, half))), "estimate"))
+
+
 # Landmarks that are not joint or contact points: Table 4 of the paper (ISB, Wu et al. 2005).
 LANDMARK_DESCRIPTIONS = {
     "IJ": "deepest point of the incisura jugularis",
@@ -1164,6 +1224,8 @@ def landmark_role(bodies, body, name):
             return f"printed '{bony} projected on the rib cage': scapulothoracic contact point"
     if (body, name) in ESTIMATED_LANDMARKS:
         return ESTIMATED_LANDMARKS[(body, name)]
+    if (body, name) in ISB_ESTIMATES:
+        return ISB_ESTIMATES[(body, name)]
     if name in LANDMARK_DESCRIPTIONS:
         return LANDMARK_DESCRIPTIONS[name] + " (Table 4)"
     return "Table 6"
@@ -1175,6 +1237,7 @@ def vec(strings):
 
 def generate(config, bootstrap=False):
     bodies = read_tables()
+    add_isb_landmarks(bodies)
     semi, diag = ellipsoid_semi_axes(bodies)
     semi_str = [f"{s:.7f}" for s in semi]
     semi_rounded = [float(s) for s in semi_str]

@@ -228,22 +228,27 @@ TEST(IsbAngles, AbductionHasTheSignsOfTheBonePinData) {
 }
 
 TEST(IsbAngles, AaFrameNeedsAnAaLandmark) {
+  // The built-in model without its (estimated) AA landmark, and with AA elsewhere.
+  std::ifstream in(std::string(GIRDLE_SOURCE_DIR) + "/models/quental2012.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto aa_at = yaml.find("      AA: [");
+  ASSERT_NE(aa_at, std::string::npos);
+  yaml.erase(aa_at, yaml.find('\n', aa_at) + 1 - aa_at);
+  const Model no_aa = readModelString(yaml, "quental2012-AA");
   try {
-    const IsbKinematics k(quental(), ScapulaFrame::aa);
+    const IsbKinematics k(no_aa, ScapulaFrame::aa);
     FAIL() << "expected a MotionError";
   } catch (const MotionError& e) {
     EXPECT_NE(std::string(e.what()).find("Scapula/AA"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ScapulaFrame::ac"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(isbAngleMatrixIfShoulder(quental(), test::defaultAbduction().q, ScapulaFrame::aa).size() == 0);
+  EXPECT_TRUE(isbAngleMatrixIfShoulder(no_aa, test::defaultAbduction().q, ScapulaFrame::aa).size() == 0);
   EXPECT_EQ(parseScapulaFrame("aa"), ScapulaFrame::aa);
   EXPECT_THROW(parseScapulaFrame("AI"), MotionError);
 
   // A model with AA at AC's place gives the AC frame's angles; with AA elsewhere, other ones.
-  std::ifstream in(std::string(GIRDLE_SOURCE_DIR) + "/models/quental2012.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string yaml = text.str();
   const std::string marker = "(Scapula frame)\n";
   const auto at = yaml.find(marker);
   ASSERT_NE(at, std::string::npos);

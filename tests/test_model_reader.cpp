@@ -56,7 +56,7 @@ TEST(QuentalModel, LoadsWithThePapersCounts) {
   EXPECT_EQ(model.kinematicRowMask()[model.rowOffset(*conoid)], 0.0);
   const std::vector<std::string> names = {"Thorax", "RibCage", "Clavicle", "Scapula", "Humerus", "Ulna", "Radius"};
   for (int i = 0; i < 7; ++i) EXPECT_EQ(model.body(i).name, names[static_cast<std::size_t>(i)]);
-  EXPECT_EQ(model.landmarks().size(), 23u);  // Table 6's 21 and the conoid's two (estimated)
+  EXPECT_EQ(model.landmarks().size(), 29u);  // Table 6's 21, the conoid's two and six ISB landmarks (estimated)
   EXPECT_EQ(model.constraints().size(), 10u);
   EXPECT_EQ(model.gravity_G(), Vec3(0.0, -9.80665, 0.0));
 
@@ -66,7 +66,7 @@ TEST(QuentalModel, LoadsWithThePapersCounts) {
   EXPECT_EQ(paper.nominalDegreesOfFreedom(), 9);
   EXPECT_EQ(paper.forceElementRowCount(), 0);
   EXPECT_EQ(paper.constraints().size(), 9u);  // no ligament
-  EXPECT_EQ(paper.landmarks().size(), 21u);
+  EXPECT_EQ(paper.landmarks().size(), 27u);  // Table 6's 21 and six ISB landmarks (estimated)
 }
 
 TEST(QuentalModel, MassesAndInertiaOfTable1) {

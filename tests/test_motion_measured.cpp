@@ -245,9 +245,9 @@ TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
       xyz.row(k).segment<3>(3 * j) = (R_lab * p + o_lab).transpose();
     }
   }
-  t.markers.insert(t.markers.end(), {"PX", "C7", "T8", "AA"});
+  t.markers.insert(t.markers.end(), {"PX", "C7", "T8", "MCP2"});
   xyz.conservativeResize(Eigen::NoChange, xyz.cols() + 3);
-  xyz.rightCols(3).setZero();  // AA: not a model landmark
+  xyz.rightCols(3).setZero();  // MCP2: not a model landmark
   t.xyz = xyz;
   const int ts = 3;  // TS missing in frames 60–62
   for (int k = 60; k <= 62; ++k) t.xyz.row(k).segment<3>(3 * ts).setConstant(std::nan(""));
@@ -260,7 +260,7 @@ TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
     EXPECT_TRUE(std::isfinite(r.residuals.rms_mm[k]));
   }
   bool aa = false;
-  for (const FrameIssue& i : m.issues) aa = aa || (i.column == "AA" && i.message.find("no model landmark") != std::string::npos);
+  for (const FrameIssue& i : m.issues) aa = aa || (i.column == "MCP2" && i.message.find("no model landmark") != std::string::npos);
   EXPECT_TRUE(aa) << dump(m.issues);
   double rms = 0.0, worst = 0.0, rot = 0.0;
   for (int k = 0; k < m.frames(); ++k) {

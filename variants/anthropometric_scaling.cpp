@@ -16,6 +16,7 @@ double lowerArm(double H) { return kLowerArmSlope * H + kLowerArmOffset; }
 }  // namespace
 
 double BodyScaleFactors::lengthFactor(const std::string& body) const {
+  if (const auto it = per_body.find(body); it != per_body.end()) return it->second;
   if (body == "Humerus") return upper_arm;
   if (body == "Ulna" || body == "Radius") return lower_arm;
   return trunk;

@@ -20,6 +20,7 @@
 // (V = PCSA·L0); F0 and PCSA are not changed (Table I does not scale strength).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct BodyScaleFactors {
   double height_m = 0.0;             ///< H
   double mass_factor = 1.0;          ///< k = M/M0
   double trunk = 1.0, upper_arm = 1.0, lower_arm = 1.0;  ///< length factors
+  std::map<std::string, double> per_body;  ///< overrides by body name (a subject's measured factors)
   double lengthFactor(const std::string& body) const;
 };
 

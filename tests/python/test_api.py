@@ -110,14 +110,14 @@ def test_pickle_round_trip(default_results):
 
 def test_broken_model_file_raises_cli_message(tmp_path, source_dir, cli):
     text = (source_dir / "models" / "quental2012.yaml").read_text().splitlines(keepends=True)
-    assert "mass_kg: 0.94898" in text[73]  # the Scapula's mass, line 74
-    text[73] = text[73].replace("0.94898", "-1.0")
+    line = next(i for i, t in enumerate(text) if "mass_kg: 0.94898" in t)  # the Scapula's mass
+    text[line] = text[line].replace("0.94898", "-1.0")
     bad = tmp_path / "bad.yaml"
     bad.write_text("".join(text))
     with pytest.raises(girdle.ModelError) as err:
         girdle.load_model(str(bad))
     message = str(err.value)
-    assert "body Scapula" in message and "mass_kg" in message and "line 74" in message
+    assert "body Scapula" in message and "mass_kg" in message and f"line {line + 1}" in message
     cli_run = subprocess.run([cli, "model", "check", str(bad)], capture_output=True, text=True)
     assert cli_run.returncode == 2
     assert cli_run.stderr.strip() == "girdle: model error: " + message
