@@ -22,5 +22,7 @@ void addEmgCommands(CLI::App& app);
 void addReportCommand(CLI::App& app);
 /// `girdle study plan|run|merge|slurm|sensitivity` (study/).
 void addStudyCommands(CLI::App& app);
+/// `girdle compare loads` (report/load_comparison.hpp).
+void addCompareCommands(CLI::App& app);
 
 }  // namespace girdle::cli

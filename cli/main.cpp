@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   girdle::cli::addEmgCommands(app);
   girdle::cli::addReportCommand(app);
   girdle::cli::addStudyCommands(app);
+  girdle::cli::addCompareCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

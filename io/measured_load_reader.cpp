@@ -1,0 +1,192 @@
+#include "io/measured_load_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "io/text_trim.hpp"
+
+namespace girdle {
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> splitOn(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream s(line);
+  while (std::getline(s, field, sep)) out.push_back(trim(field));
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+std::vector<std::string> splitWhitespace(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream s(line);
+  for (std::string field; s >> field;) out.push_back(field);
+  return out;
+}
+
+std::optional<std::size_t> findColumn(const std::vector<std::string>& labels, std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    for (std::size_t c = 0; c < labels.size(); ++c)
+      if (lower(labels[c]) == name) return c;
+  return std::nullopt;
+}
+
+// The columns a file uses: time, and all three components or the resultant (or both).
+struct Columns {
+  std::size_t time = 0;
+  std::optional<std::size_t> fx, fy, fz, f;
+};
+
+Columns findForceColumns(const std::vector<std::string>& labels, const std::string& where, bool orthoload) {
+  Columns c;
+  c.time = *findColumn(labels, {"time"});
+  c.fx = orthoload ? findColumn(labels, {"fgx", "fx"}) : findColumn(labels, {"fx"});
+  c.fy = orthoload ? findColumn(labels, {"fgy", "fy"}) : findColumn(labels, {"fy"});
+  c.fz = orthoload ? findColumn(labels, {"fgz", "fz"}) : findColumn(labels, {"fz"});
+  c.f = orthoload ? findColumn(labels, {"fg", "f"}) : findColumn(labels, {"f"});
+  const int components = int(c.fx.has_value()) + int(c.fy.has_value()) + int(c.fz.has_value());
+  const std::string names = orthoload ? "Fgx, Fgy, Fgz" : "Fx, Fy, Fz";
+  if (components == 0 && !c.f)
+    throw MeasuredLoadError(where + ": no force columns: need " + names + " and/or " + (orthoload ? "Fg" : "F"));
+  if (components != 0 && components != 3) {
+    std::string missing;
+    const char* n[3] = {orthoload ? "Fgx" : "Fx", orthoload ? "Fgy" : "Fy", orthoload ? "Fgz" : "Fz"};
+    const bool have[3] = {c.fx.has_value(), c.fy.has_value(), c.fz.has_value()};
+    for (int k = 0; k < 3; ++k)
+      if (!have[k]) missing += std::string(missing.empty() ? "" : ", ") + n[k];
+    throw MeasuredLoadError(where + ": column " + missing + " missing (components need all of " + names + ")");
+  }
+  return c;
+}
+
+enum class Field { Number, Gap, Bad };
+
+Field parseField(const std::string& text, double& value) {
+  if (text.empty()) return Field::Gap;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  if (*end != '\0') return Field::Bad;
+  return std::isnan(value) ? Field::Gap : Field::Number;
+}
+
+// Fills `out` from the data rows (lines[first...]) split by `split`.
+template <class Split>
+void readRows(const std::vector<std::string>& lines, std::size_t first, const std::vector<std::string>& labels,
+              const Columns& c, const std::string& source, Split split, MeasuredLoad& out) {
+  std::vector<std::size_t> used = {c.time};
+  for (const auto& col : {c.fx, c.fy, c.fz, c.f})
+    if (col) used.push_back(*col);
+  for (std::size_t i = first; i < lines.size(); ++i) {
+    const std::string line = trim(lines[i]);
+    if (line.empty()) continue;
+    const int line_no = static_cast<int>(i) + 1;
+    const std::string at = source + " line " + std::to_string(line_no);
+    const std::vector<std::string> fields = split(line);
+    if (fields.size() != labels.size())
+      throw MeasuredLoadError(at + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                              std::to_string(labels.size()));
+    std::vector<double> v(labels.size(), 0.0);
+    bool gap = false;
+    for (std::size_t k : used) {
+      const Field f = parseField(fields[k], v[k]);
+      if (f == Field::Bad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + fields[k] + "' is not a number");
+      if (f == Field::Gap || !std::isfinite(v[k])) gap = true;
+    }
+    if (gap) {
+      out.skipped_lines.push_back(line_no);
+      continue;
+    }
+    if (!out.time_s.empty() && !(v[c.time] > out.time_s.back()))
+      throw MeasuredLoadError(at + ": time " + fields[c.time] + " does not increase");
+    out.time_s.push_back(v[c.time]);
+    if (c.fx) {
+      out.Fx_N.push_back(v[*c.fx]);
+      out.Fy_N.push_back(v[*c.fy]);
+      out.Fz_N.push_back(v[*c.fz]);
+    }
+    if (c.f) out.F_N.push_back(v[*c.f]);
+    else out.F_N.push_back(std::sqrt(v[*c.fx] * v[*c.fx] + v[*c.fy] * v[*c.fy] + v[*c.fz] * v[*c.fz]));
+  }
+  out.resultant_computed = !c.f.has_value();
+}
+
+// OrthoLoad's label line: first field `Time` (the header's "Time:" paragraph is not it).
+bool isOrthoLoadLabelLine(const std::string& line) {
+  const std::vector<std::string> f = splitWhitespace(line);
+  return f.size() >= 2 && lower(f[0]) == "time";
+}
+
+}  // namespace
+
+MeasuredLoad parseMeasuredLoad(const std::string& text, const std::string& source) {
+  std::vector<std::string> lines;
+  {
+    std::istringstream s(text);
+    for (std::string line; std::getline(s, line);) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      lines.push_back(line);
+    }
+  }
+  MeasuredLoad out;
+  out.source = source;
+  std::size_t first = 0;
+  while (first < lines.size() && trim(lines[first]).empty()) ++first;
+  if (first == lines.size()) throw MeasuredLoadError(source + " is empty");
+
+  const std::vector<std::string> csv_header = splitOn(trim(lines[first]), ',');
+  if (csv_header.size() >= 2 && lower(csv_header[0]) == "time") {
+    out.format = "csv";
+    const std::string where = source + " line " + std::to_string(first + 1);
+    const Columns c = findForceColumns(csv_header, where, false);
+    readRows(lines, first + 1, csv_header, c, source, [](const std::string& l) { return splitOn(l, ','); }, out);
+  } else {
+    std::size_t label = first;
+    while (label < lines.size() && !isOrthoLoadLabelLine(lines[label])) ++label;
+    if (label == lines.size())
+      throw MeasuredLoadError(source +
+                              ": not a measured-load file: expected a CSV header 'time,Fx,Fy,Fz[,F]' on the first "
+                              "line, or an OrthoLoad label line starting with 'Time' (Time Fgx Fgy Fgz Fg ...)");
+    out.format = "orthoload";
+    const std::vector<std::string> labels = splitWhitespace(lines[label]);
+    const std::string where = source + " line " + std::to_string(label + 1);
+    const Columns c = findForceColumns(labels, where, true);
+    std::size_t data = label + 1;
+    while (data < lines.size() && trim(lines[data]).empty()) ++data;
+    if (data < lines.size() && trim(lines[data]).front() == '[') {
+      // Units: a force in kN or in % body weight read as N would be silently wrong.
+      const std::vector<std::string> units = splitWhitespace(lines[data]);
+      if (units.size() == labels.size()) {
+        for (const auto& col : {c.fx, c.fy, c.fz, c.f})
+          if (col && units[*col] != "[N]")
+            throw MeasuredLoadError(source + " line " + std::to_string(data + 1) + ", column '" + labels[*col] +
+                                    "': unit " + units[*col] + ", expected [N]");
+      }
+      ++data;
+    }
+    readRows(lines, data, labels, c, source, splitWhitespace, out);
+  }
+  if (out.time_s.size() < 2)
+    throw MeasuredLoadError(source + ": " + std::to_string(out.time_s.size()) + " usable samples, need at least 2");
+  return out;
+}
+
+MeasuredLoad readMeasuredLoad(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw MeasuredLoadError("cannot read " + path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return parseMeasuredLoad(s.str(), path);
+}
+
+}  // namespace girdle
