@@ -2,15 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 namespace girdle::report {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string brief(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
 
 void checkSeries(const LoadSeries& s, const char* what) {
   const std::size_t n = s.time_s.size();
@@ -149,10 +157,11 @@ TimeOffsetSearch findTimeOffset(const PredictedLoad& p, const LoadSeries& m, con
   // Offsets whose overlap [tp0 + o, tp1 + o] ∩ [tm0, tm1] is at least need_s long.
   s.range_lo_s = tm0 - tp1 + need_s;
   s.range_hi_s = tm1 - tp0 - need_s;
-  if (s.range_lo_s > s.range_hi_s)
-    throw std::invalid_argument("the measurement (" + std::to_string(tm1 - tm0) + " s) is shorter than " +
-                                std::to_string(100.0 * options.min_overlap_fraction) +
-                                " % of the predicted duration: no offset overlaps enough");
+  // (which needs the measurement itself to be at least need_s long).
+  if (tm1 - tm0 < need_s || s.range_lo_s > s.range_hi_s)
+    throw std::invalid_argument("the measurement (" + brief(tm1 - tm0) + " s) is shorter than " +
+                                brief(100.0 * options.min_overlap_fraction) + " % of the predicted duration (" +
+                                brief(tp1 - tp0) + " s): no offset overlaps enough");
   const double dt = medianSpacing(m.time_s);
   const double gap_limit_s = options.gap_factor * dt;
   s.fine_step_s = dt;
@@ -210,7 +219,7 @@ LoadComparison compareLoads(const PredictedLoad& p, const LoadSeries& m, double 
     }
   }
   if (used.empty())
-    throw std::invalid_argument("no predicted frame can be compared at offset " + std::to_string(offset_s) + " s (" +
+    throw std::invalid_argument("no predicted frame can be compared at offset " + brief(offset_s) + " s (" +
                                 std::to_string(c.not_solved) + " not solved, " + std::to_string(c.outside_measured) +
                                 " outside the measured time span)");
   const auto gather = [&](const std::vector<double>& v) {
