@@ -303,6 +303,58 @@ rm "$tmp/norep/forces.csv"
 [ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "no forces.csv" "$tmp/err.txt" || fail "report without forces.csv: $(cat "$tmp/err.txt")"
 [ -e "$tmp/norep/report.html" ] && fail "a failed report left report.html behind"
 
+# compare loads: a "measurement" made of the solve's own GH force 0.4 s later (CSV without F, upper
+# case) is found by --time-offset auto with no error left; the S8R rows with the offset of their
+# README; an unknown joint, a malformed file and a bad offset are one line each.
+python3 - "$tmp/solve/reactions_N.csv" "$tmp/meas.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+with open(sys.argv[2], "w") as f:
+    f.write("Time,FX,FY,FZ\n")
+    for r in rows:
+        f.write("%.6f,%s,%s,%s\n" % (float(r["time"]) + 0.4, r["GH_fx"], r["GH_fy"], r["GH_fz"]))
+PY
+if "$girdle" compare loads "$tmp/solve" "$tmp/meas.csv" --time-offset auto --out "$tmp/cmp" --json >"$tmp/cmp_loads.json"; then
+  python3 - "$tmp/cmp_loads.json" "$tmp/cmp" <<'PY' || fail "compare loads --time-offset auto values"
+import csv, json, sys
+j = json.load(open(sys.argv[1]))
+assert j == json.load(open(sys.argv[2] + "/load_comparison.json"))
+a, fr, r = j["alignment"], j["frames"], j["resultant"]
+assert a["method"] == "auto" and abs(a["offset_s"] - 0.4) < 0.05 + 1e-9 and a["search"]["fine_step_s"] > 0, a
+assert j["inputs"]["measured_format"] == "csv" and j["inputs"]["measured_resultant"] == "computed from Fx, Fy, Fz", j["inputs"]
+assert fr["predicted"] == 141 and fr["compared"] + fr["excluded_outside_measured"] == 141 and fr["compared"] >= 132, fr
+assert r["rmse_N"] < 1e-3 and r["correlation"] > 0.99999 and abs(r["bias_N"]) < 1e-3, r
+assert j["components"]["frame"].startswith("gh_stability.csv") and j["by_elevation"]["bands"], j["components"]
+rows = list(csv.DictReader(open(sys.argv[2] + "/load_comparison.csv")))
+assert len(rows) == 141 and sum(r["status"] == "compared" for r in rows) == fr["compared"]
+PY
+  [ "$(grep -c "<svg" "$tmp/cmp/load_comparison.html")" -eq 2 ] || fail "load_comparison.html should have 2 plots"
+else
+  fail "compare loads --time-offset auto exited non-zero"
+fi
+s8r="$src/tests/data/orthoload-s8r/S8R_200809_1_39_MSffkg1_tx_first40.txt"
+"$girdle" compare loads "$tmp/solve" "$s8r" --time-offset 0.812 >"$tmp/cmp_s8r.txt" || fail "compare loads S8R exited non-zero"
+grep -q "time offset      0.8120 s (t_measured = t_predicted + offset; given by --time-offset)" "$tmp/cmp_s8r.txt" ||
+  fail "compare loads S8R summary: $(cat "$tmp/cmp_s8r.txt")"
+python3 - "$tmp/solve/compare_GH/load_comparison.json" <<'PY' || fail "compare loads S8R values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+# 40 samples, 0.812-1.213 s: the predicted frames t = 0 ... 0.40 s fall inside.
+assert j["inputs"]["measured_format"] == "orthoload" and j["inputs"]["measured_samples"] == 40, j["inputs"]
+assert j["alignment"] == {"convention": "t_measured = t_predicted + offset_s", "method": "given", "offset_s": 0.812}, j["alignment"]
+assert j["frames"]["compared"] == 9 and j["frames"]["excluded_outside_measured"] == 132, j["frames"]
+assert j["resultant"]["measured_peak"]["F_N"] == 177.08 and j["components"]["Fz"]["n"] == 9, j["resultant"]
+PY
+"$girdle" compare loads "$tmp/solve" "$s8r" --joint ELBOW --out "$tmp/cmp" 2>"$tmp/err.txt" && fail "compare loads --joint ELBOW should fail"
+[ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "unknown joint 'ELBOW': .*reactions_N.csv has .*SC, AC, GH, HU" "$tmp/err.txt" ||
+  fail "compare loads --joint ELBOW: $(cat "$tmp/err.txt")"
+printf 'time,Fx,Fy,Fz\n0,1,2,3\n0.1,1,two,3\n' >"$tmp/bad_meas.csv"
+"$girdle" compare loads "$tmp/solve" "$tmp/bad_meas.csv" --out "$tmp/cmp" 2>"$tmp/err.txt" && fail "compare loads of a malformed file should fail"
+[ "$(wc -l <"$tmp/err.txt")" -eq 1 ] && grep -q "bad_meas.csv line 3, column 'Fy': 'two' is not a number" "$tmp/err.txt" ||
+  fail "compare loads malformed file: $(cat "$tmp/err.txt")"
+"$girdle" compare loads "$tmp/solve" "$s8r" --time-offset soon 2>"$tmp/err.txt" && fail "compare loads --time-offset soon should fail"
+grep -q "must be a number of seconds or 'auto', got 'soon'" "$tmp/err.txt" || fail "compare loads --time-offset soon: $(cat "$tmp/err.txt")"
+
 # --disable: the segment carries no force, the summary says so; an unknown segment is named.
 "$girdle" solve --disable SUPR --quiet --out "$tmp/nosupr" || fail "solve --disable SUPR exited non-zero"
 python3 - "$tmp/nosupr" <<'PY' || fail "solve --disable SUPR values"
