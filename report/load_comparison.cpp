@@ -144,7 +144,8 @@ ErrorMetrics errorMetrics(const std::vector<double>& predicted, const std::vecto
     smm += dm * dm;
     spm += dp * dm;
   }
-  e.correlation = (e.n >= 2 && spp > 0.0 && smm > 0.0) ? spm / std::sqrt(spp * smm) : kNaN;
+  // Clamped: rounding can put a perfect match a hair above 1.
+  e.correlation = (e.n >= 2 && spp > 0.0 && smm > 0.0) ? std::clamp(spm / std::sqrt(spp * smm), -1.0, 1.0) : kNaN;
   return e;
 }
 
