@@ -24,5 +24,7 @@ void addReportCommand(CLI::App& app);
 void addStudyCommands(CLI::App& app);
 /// `girdle subject fit` (subject/subject_fit.hpp).
 void addSubjectCommands(CLI::App& app);
+/// `girdle compare loads` (report/load_comparison.hpp).
+void addCompareCommands(CLI::App& app);
 
 }  // namespace girdle::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   girdle::cli::addReportCommand(app);
   girdle::cli::addStudyCommands(app);
   girdle::cli::addSubjectCommands(app);
+  girdle::cli::addCompareCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
