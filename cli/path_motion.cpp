@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "motion/abduction.hpp"
+#include "motion/elbow_range.hpp"
 #include "motion/motion_file.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
@@ -99,8 +100,9 @@ std::string obstacleStatusText(const PathState& state) {
 motion::Motion pathMotion(const Model& model, const std::string& spec) {
   if (spec == "abduction") return motion::generateAbduction(model, motion::AbductionOptions{});
   if (spec == "sweep") return humeralElevationSweep(model);
+  if (spec == "elbow") return motion::elbowRangeMotion(model);
   if (!std::filesystem::exists(spec))
-    throw motion::MotionError("--motion must be 'abduction', 'sweep' or a motion file; '" + spec +
+    throw motion::MotionError("--motion must be 'abduction', 'sweep', 'elbow' or a motion file; '" + spec +
                               "' is none of these (no such file)");
   return motion::readMotion(spec, model);
 }

@@ -9,6 +9,8 @@
 //              reference pose. Each pose is put on the constraints by projectPositions with
 //              the humerus rotation held (it already satisfies them to the assembly tolerance);
 //              velocities are the exact rigid-rotation rates, projected;
+//   elbow      the elbow and forearm ranges with the shoulder at the abduction's first pose
+//              (motion/elbow_range.hpp);
 //   FILE       a motion file written by `girdle motion ... --out FILE` (motion/motion_file.hpp).
 // Frames are SI; the sweep's angle is reported in degrees only in its description.
 #pragma once
@@ -21,7 +23,7 @@
 
 namespace girdle::cli {
 
-/// The motion named by `spec` (abduction, sweep or a motion file) for `model`.
+/// The motion named by `spec` (abduction, sweep, elbow or a motion file) for `model`.
 motion::Motion pathMotion(const Model& model, const std::string& spec);
 
 /// The built-in sweep described above (rate in Hz, total rotation in degrees).

@@ -1,10 +1,11 @@
-// `girdle model reference-lengths MODEL --out CSV [--motion abduction|sweep|FILE]`
+// `girdle model reference-lengths MODEL --out CSV [--motion abduction+elbow|sweep|FILE|...]`
 //
 // Stage 2 of the Quental model's regeneration (models/quental2012/README.md §6): for every
 // muscle segment, the path length at the model's reference pose (wrap included, the C++ path
 // engine), its straight-line length (origin → via points → insertion, for the generator's
-// staleness check), the obstacle statuses there, and the range of the path length over a
-// motion (default: the default abduction). The generator scripts/make_quental2012_model.py
+// staleness check), the obstacle statuses there, and the range of the path length over
+// motions (default: the default abduction and the elbow and forearm ranges, cli/path_motion.hpp:
+// the elbow muscles must work over the elbow's range, not only at the reference angle). The generator scripts/make_quental2012_model.py
 // reads the CSV to set L0 and LTs (rule 3 of reference/muscle-parameters.md, "Decided").
 // The parameters of the model do not enter this file, only its skeleton and paths; the output
 // has no time stamp, so rerunning on an unchanged model reproduces it byte for byte.
@@ -33,7 +34,7 @@ namespace {
 struct ReferenceLengthsOptions {
   std::string model = "quental2012";
   std::string out;
-  std::string motion = "abduction";
+  std::string motion = "abduction+elbow";
 };
 
 std::string number(double x) {
@@ -70,22 +71,29 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
   std::vector<PathState> reference;
   evaluateMusclePaths(mm, reference_frames, reference);
 
-  const motion::Motion m = pathMotion(model, o.motion);
+  // The range is taken over every motion of the '+'-joined list.
   const int n = mm.segmentCount();
   std::vector<double> lo(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   std::vector<double> hi(static_cast<std::size_t>(n), -std::numeric_limits<double>::infinity());
   std::vector<PathState> states;
-  int used = 0;
-  for (int k = 0; k < m.frames(); ++k) {
-    if (!motion::isConsistent(m.status[static_cast<std::size_t>(k)])) continue;
-    ++used;
-    setPositions(model, ws, m.q.col(k));
-    evaluateMusclePaths(mm, ws.frames, states);
-    for (int i = 0; i < n; ++i) {
-      lo[static_cast<std::size_t>(i)] =
-          std::min(lo[static_cast<std::size_t>(i)], states[static_cast<std::size_t>(i)].length);
-      hi[static_cast<std::size_t>(i)] =
-          std::max(hi[static_cast<std::size_t>(i)], states[static_cast<std::size_t>(i)].length);
+  int used = 0, frames = 0;
+  std::string description;
+  std::stringstream specs(o.motion);
+  std::string spec;
+  while (std::getline(specs, spec, '+')) {
+    const motion::Motion m = pathMotion(model, spec);
+    description += (description.empty() ? "" : "; plus ") + m.description;
+    frames += m.frames();
+    for (int k = 0; k < m.frames(); ++k) {
+      if (!motion::isConsistent(m.status[static_cast<std::size_t>(k)])) continue;
+      ++used;
+      setPositions(model, ws, m.q.col(k));
+      evaluateMusclePaths(mm, ws.frames, states);
+      for (int i = 0; i < n; ++i) {
+        const std::size_t u = static_cast<std::size_t>(i);
+        lo[u] = std::min(lo[u], states[u].length);
+        hi[u] = std::max(hi[u], states[u].length);
+      }
     }
   }
   if (used == 0) throw std::runtime_error("the motion has no assembled frame");
@@ -93,7 +101,7 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
   std::ostringstream out;
   out << "# girdle model reference-lengths: muscle path lengths of model " << model.name()
       << " (C++ path engine, geometry/path_evaluation.hpp)\n"
-      << "# reference = the model's reference pose; motion = " << m.description << "; " << used << " of " << m.frames()
+      << "# reference = the model's reference pose; motion = " << description << "; " << used << " of " << frames
       << " frames assembled and used\n"
       << "segment,muscle,straight_length_m,reference_length_m,reference_statuses,motion_min_length_m,"
          "motion_max_length_m,motion_frames\n";
@@ -122,7 +130,8 @@ void addReferenceLengthsCommand(CLI::App& app) {
       "reference-lengths", "muscle path lengths at the reference pose and their range over a motion (CSV)");
   cmd->add_option("MODEL", o->model, "model file, or a built-in model name (default quental2012)");
   cmd->add_option("--out", o->out, "write the CSV here (default: standard output)")->check(writableFile());
-  cmd->add_option("--motion", o->motion, "abduction (default), sweep, or a motion file");
+  cmd->add_option("--motion", o->motion,
+                  "abduction, sweep, elbow or a motion file, several joined by '+' (default abduction+elbow)");
   registerAction(cmd, [o] { return runReferenceLengths(*o); });
 }
 

@@ -92,6 +92,44 @@ motion::Motion openSimMotion(const SolveOptions& o, const std::optional<OpenSimS
   return motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), mo, o.motion);
 }
 
+struct DroppedFrame {
+  int frame;  // in the motion as read
+  double time;
+  bool outside_time_range;
+  std::string message;
+};
+
+/// Keeps the frames inside --time-range that can be solved: a frame whose pose could not be
+/// assembled (status unassembled) is left out, named with its cause, and the rest is solved.
+/// MotionError if nothing is left.
+std::vector<DroppedFrame> keepSolvableFrames(motion::Motion& mot, const std::vector<double>& time_range,
+                                             const std::string& source) {
+  std::vector<DroppedFrame> dropped;
+  std::vector<int> keep;
+  for (int k = 0; k < mot.frames(); ++k) {
+    const double t = mot.time[k];
+    if (!time_range.empty() && (t < time_range[0] || t > time_range[1])) {
+      dropped.push_back({k, t, true, ""});
+      continue;
+    }
+    if (!motion::isConsistent(mot.status[static_cast<std::size_t>(k)])) {
+      std::string cause = "its pose could not be assembled";
+      for (const motion::FrameIssue& i : mot.issues)
+        if (i.frame == k) cause = i.message;
+      std::ostringstream m;
+      m << source << " frame " << k << " (t = " << t << " s) left out: " << cause;
+      dropped.push_back({k, t, false, m.str()});
+      continue;
+    }
+    keep.push_back(k);
+  }
+  if (keep.empty())
+    throw motion::MotionError(source + ": no frame to solve (" + std::to_string(dropped.size()) + " frames " +
+                              (time_range.empty() ? "unassembled" : "outside --time-range or unassembled") + ")");
+  if (!dropped.empty()) mot = mot.selectFrames(keep);
+  return dropped;
+}
+
 std::string csvText(const Table& t) {
   std::ostringstream f;
   f << std::setprecision(10);
@@ -128,8 +166,8 @@ int runSolve(const SolveOptions& given) {
     if (!isOsimModel(o.model))
       throw std::invalid_argument("--opensim-setup needs an OpenSim model (.osim); the model is " + o.model);
   }
-  if (!isOsimModel(o.model) && (o.lowpass_given || !o.time_range.empty()))
-    throw std::invalid_argument("--lowpass-hz and --time-range apply to an OpenSim model's coordinates file only");
+  if (!isOsimModel(o.model) && o.lowpass_given)
+    throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
   if (!o.time_range.empty() && !(o.time_range[0] <= o.time_range[1]))
     throw std::invalid_argument("--time-range: the first time must not exceed the second");
   const bool osim = isOsimModel(o.model);
@@ -157,9 +195,10 @@ int runSolve(const SolveOptions& given) {
                        : o.motion == "abduction" ? motion::generateAbduction(skel, abduction)
                                                  : motion::readMotion(o.motion, skel);
   if (!osim && o.motion != "abduction") variants::applyToMotion(variant, mot);
-  if (mot.count(motion::FrameStatus::unassembled) > 0 && !spec.empty())
-    throw variants::VariantError(spec.describe(), std::to_string(mot.count(motion::FrameStatus::unassembled)) +
-                                                      " frames of the motion cannot be assembled with this variant");
+  const std::vector<DroppedFrame> dropped = keepSolvableFrames(mot, osim ? std::vector<double>{} : o.time_range, o.motion);
+  if (!o.quiet && !o.json)
+    for (const DroppedFrame& d : dropped)
+      if (!d.outside_time_range) std::cerr << "girdle solve: " << d.message << "\n";
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
   aopt.linear_solver = o.linear_solver;
@@ -307,6 +346,12 @@ int runSolve(const SolveOptions& given) {
     }
   }
   // The CLI's total includes loading the model and making the motion.
+  j["frames_left_out"] = nlohmann::json::array();
+  for (const DroppedFrame& d : dropped)
+    if (!d.outside_time_range) j["frames_left_out"].push_back({{"frame", d.frame}, {"time", d.time}, {"reason", d.message}});
+  if (!o.time_range.empty() && !osim) j["time_range"] = o.time_range;
+  j["acceptable_frames"] = a.acceptable_frames.size();
+  j["failed_frames"] = a.failed_frames.size();
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
   // The report is a view of the files just written; failing to write it does not undo the
@@ -343,6 +388,10 @@ int runSolve(const SolveOptions& given) {
       }
       std::cout << "; the other frames' results are kept\n";
     }
+    if (!a.acceptable_frames.empty())
+      std::cout << "acceptable  " << a.acceptable_frames.size() << " of " << problem.frameCount()
+                << " frames within tolerance at Ipopt's acceptable level (equations and bounds hold; optimality not "
+                   "proven to tol)\n";
     // Reserves are not muscles: say plainly when and where the model needed them.
     const Eigen::MatrixXd& u = a.reserves;
     Eigen::Index j = 0, t = 0;
@@ -401,7 +450,8 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--lowpass-hz", o->lowpass_hz,
                     ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none, the default)")
       ->each([o](const std::string&) { o->lowpass_given = true; });
-  solve->add_option("--time-range", o->time_range, ".osim models: first and last time (s), OpenSim's frame rule")
+  solve->add_option("--time-range", o->time_range,
+                    "first and last time (s) of the frames to solve (.osim models: OpenSim's frame rule)")
       ->expected(2);
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");

@@ -43,8 +43,10 @@ nlohmann::json toJson(const subject::SubjectFit& f, const std::string& out) {
   for (const auto& r : f.registered)
     j["registered_landmarks"].push_back(
         {{"body", r.body}, {"name", r.name}, {"p_B_m", vec(r.p_B)}, {"frames", r.frames}, {"replaced", r.replaced_estimate}});
+  j["muscles_adjusted"] = f.muscles_adjusted;
   j["marker_rms_mm"] = {{"base_model", f.rms_before_mm}, {"subject_model", f.rms_after_mm}};
   j["notes"] = f.notes;
+  j["marker_weights"] = f.marker_weights;
   return j;
 }
 
@@ -63,6 +65,7 @@ void print(const subject::SubjectFit& f, const std::string& out, std::ostream& o
   for (const auto& r : f.registered)
     os << "  landmark " << r.body << "/" << r.name << (r.replaced_estimate ? " replaced" : " added") << " (" << r.frames
        << " frames)\n";
+  for (const auto& m : f.muscles_adjusted) os << "  muscle " << m << "\n";
   for (const auto& n : f.notes) os << "  note: " << n << "\n";
   os << "  marker RMS (median per frame): base model " << f.rms_before_mm << " mm -> subject model " << f.rms_after_mm
      << " mm\n";

@@ -333,7 +333,7 @@ muscles:
   #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no
   #     time constants, its published model (TSM) uses these for every muscle.
   # lengths file: girdle model reference-lengths: muscle path lengths of model quental2012 (C++ path engine, geometry/path_evaluation.hpp)
-  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by the bone-pin means of Ludewig et al. 2009 (ISB angles); 141 of 141 frames assembled and used
+  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by the bone-pin means of Ludewig et al. 2009 (ISB angles); plus elbow range: elbow flexion 0 to 120 deg (forearm 143.973 deg), then forearm rotation +-50 deg about 143.973 deg (elbow 85.2473 deg), 2 deg a frame, the shoulder at the abduction's first pose; 253 of 253 frames assembled and used
 
   # ---- Table 5 segment 1: Subclavius ----
   - name: SBCL
@@ -1204,15 +1204,47 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 1580.6  # seed001 Table 1 TricepsLong
     # source L0 0.0969 m, LTs 0.241 m: r = 0.2868; reference path length 0.308082 m
-    # by rule 3 alone: L0 0.0887358 m, LTs 0.2206947 m; l~ over the abduction 1.094-1.534 (path 0.316555-0.355918 m)
-    # SHIFTED (README section 6): l~ was 1.094-1.534; LTs 0.2206947 -> 0.2595327 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.666-1.100, 0.574 at the reference pose
-    optimal_fibre_length_m: 0.0887358
-    tendon_slack_length_m: 0.2595327
+    # by rule 3 alone: L0 0.0887358 m, LTs 0.2206947 m; l~ over the abduction 0.705-1.534 (path 0.281367-0.355918 m)
+    # ADJUSTED step 1: l~ was 0.705-1.534; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 2: l~ was 0.711-1.523; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 3: l~ was 0.717-1.513; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 4: l~ was 0.722-1.503; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 5: l~ was 0.728-1.493; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 6: l~ was 0.733-1.483; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 7: l~ was 0.738-1.474; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 8: l~ was 0.743-1.464; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 9: l~ was 0.748-1.455; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 10: l~ was 0.753-1.446; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 11: l~ was 0.758-1.438; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 12: l~ was 0.763-1.429; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 13: l~ was 0.767-1.421; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 14: l~ was 0.772-1.412; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 15: l~ was 0.776-1.404; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 16: l~ was 0.781-1.396; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 17: l~ was 0.785-1.388; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 18: l~ was 0.789-1.381; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 19: l~ was 0.793-1.373; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 20: l~ was 0.797-1.366; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 21: l~ was 0.801-1.359; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 22: l~ was 0.805-1.352; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 23: l~ was 0.809-1.345; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 24: l~ was 0.813-1.338; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 25: l~ was 0.816-1.331; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 26: l~ was 0.820-1.325; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 27: l~ was 0.823-1.318; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 28: l~ was 0.827-1.312; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 29: l~ was 0.830-1.306; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 30: l~ was 0.834-1.300; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 31: l~ was 0.837-1.294; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # after 31 step(s): l~ 0.840-1.288
+    # SHIFTED (README section 6): l~ was 0.840-1.288; LTs 0.1466259 -> 0.1778375 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.655-1.100, 0.813 at the reference pose
+    optimal_fibre_length_m: 0.1639472
+    tendon_slack_length_m: 0.1778375
     pennation_deg: 10  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0047897  # F0 / 0.33 MPa
-    volume_m3: 0.000425017  # PCSA L0
+    volume_m3: 0.000785258  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.303407 m
@@ -1242,13 +1274,17 @@ muscles:
     # sources file note: L0, LTs: midpoints of the DSEM element ranges (per-element values
     # not available here); pennation 0.297 rad
     # source L0 0.07045 m, LTs 0.06145 m: r = 0.5341; reference path length 0.169785 m
-    # by rule 3 alone: L0 0.0928518 m, LTs 0.0809900 m; l~ over the abduction 1.000-1.000 (path 0.169780-0.169780 m)
-    optimal_fibre_length_m: 0.0928518
-    tendon_slack_length_m: 0.0809900
+    # by rule 3 alone: L0 0.0928518 m, LTs 0.0809900 m; l~ over the abduction 0.654-1.111 (path 0.135343-0.180498 m)
+    # ADJUSTED step 1: l~ was 0.654-1.111; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # after 1 step(s): l~ 0.661-1.109
+    # SHIFTED (README section 6): l~ was 0.661-1.109; LTs 0.0792141 -> 0.0800651 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.653-1.100, 0.991 at the reference pose
+    optimal_fibre_length_m: 0.0947088
+    tendon_slack_length_m: 0.0800651
     pennation_deg: 17  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00456909  # F0 / 0.33 MPa
-    volume_m3: 0.000424248  # PCSA L0
+    volume_m3: 0.000432733  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.165963 m
@@ -1268,13 +1304,28 @@ muscles:
     max_isometric_force_N: 1601.6  # DSEM tric_lat x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints; pennation 0.297 rad
     # source L0 0.0702 m, LTs 0.17405 m: r = 0.2874; reference path length 0.262251 m
-    # by rule 3 alone: L0 0.0763323 m, LTs 0.1892542 m; l~ over the abduction 1.000-1.000 (path 0.262245-0.262245 m)
-    optimal_fibre_length_m: 0.0763323
-    tendon_slack_length_m: 0.1892542
+    # by rule 3 alone: L0 0.0763323 m, LTs 0.1892542 m; l~ over the abduction 0.580-1.144 (path 0.227478-0.273700 m)
+    # ADJUSTED step 1: l~ was 0.580-1.144; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 2: l~ was 0.588-1.141; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 3: l~ was 0.595-1.139; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 4: l~ was 0.603-1.136; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 5: l~ was 0.610-1.133; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 6: l~ was 0.617-1.131; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 7: l~ was 0.624-1.128; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 8: l~ was 0.631-1.126; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 9: l~ was 0.638-1.123; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 10: l~ was 0.645-1.121; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 11: l~ was 0.652-1.118; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 12: l~ was 0.658-1.116; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # after 12 step(s): l~ 0.665-1.114
+    # SHIFTED (README section 6): l~ was 0.665-1.114; LTs 0.1696733 -> 0.1710416 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.986 at the reference pose
+    optimal_fibre_length_m: 0.0968079
+    tendon_slack_length_m: 0.1710416
     pennation_deg: 17  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00485333  # F0 / 0.33 MPa
-    volume_m3: 0.000370466  # PCSA L0
+    volume_m3: 0.000469841  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.259656 m
@@ -1294,15 +1345,25 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 693  # seed001 Table 1 Biceps_B
     # source L0 0.1264 m, LTs 0.212 m: r = 0.3735; reference path length 0.326026 m
-    # by rule 3 alone: L0 0.1217780 m, LTs 0.2042479 m; l~ over the abduction 1.091-1.190 (path 0.337166-0.349158 m)
-    # SHIFTED (README section 6): l~ was 1.091-1.190; LTs 0.2042479 -> 0.2152022 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 1.002-1.100, 0.910 at the reference pose
-    optimal_fibre_length_m: 0.1217780
-    tendon_slack_length_m: 0.2152022
+    # by rule 3 alone: L0 0.1217780 m, LTs 0.2042479 m; l~ over the abduction 0.870-1.407 (path 0.310186-0.375583 m)
+    # ADJUSTED step 1: l~ was 0.870-1.407; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.872-1.399; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.875-1.391; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.877-1.383; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.880-1.376; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.882-1.369; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.885-1.361; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.887-1.354; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.889-1.347; L0 +2 %, LTs down by as much
+    # after 9 step(s): l~ 0.891-1.341
+    # SHIFTED (README section 6): l~ was 0.891-1.341; LTs 0.1804899 -> 0.2154929 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.651-1.100, 0.759 at the reference pose
+    optimal_fibre_length_m: 0.1455360
+    tendon_slack_length_m: 0.2154929
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0021  # F0 / 0.33 MPa
-    volume_m3: 0.000255734  # PCSA L0
+    volume_m3: 0.000305626  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.325968 m
@@ -1334,13 +1395,23 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 485.8  # seed001 Table 1 Biceps_L
     # source L0 0.1412 m, LTs 0.257 m: r = 0.3546; reference path length 0.364836 m
-    # by rule 3 alone: L0 0.1293692 m, LTs 0.2354667 m; l~ over the abduction 0.921-0.967 (path 0.354556-0.360590 m)
-    optimal_fibre_length_m: 0.1293692
-    tendon_slack_length_m: 0.2354667
+    # by rule 3 alone: L0 0.1293692 m, LTs 0.2354667 m; l~ over the abduction 0.758-1.269 (path 0.333519-0.399632 m)
+    # ADJUSTED step 1: l~ was 0.758-1.269; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.763-1.264; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.767-1.259; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.772-1.253; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.776-1.248; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.781-1.244; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.785-1.239; L0 +2 %, LTs down by as much
+    # after 7 step(s): l~ 0.789-1.234
+    # SHIFTED (README section 6): l~ was 0.789-1.234; LTs 0.2162313 -> 0.2361671 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.655-1.100, 0.866 at the reference pose
+    optimal_fibre_length_m: 0.1486046
+    tendon_slack_length_m: 0.2361671
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00147212  # F0 / 0.33 MPa
-    volume_m3: 0.000190447  # PCSA L0
+    volume_m3: 0.000218764  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.358497 m
@@ -1362,13 +1433,45 @@ muscles:
     max_isometric_force_N: 1454.6  # DSEM brachialis x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.07125 m, LTs 0.04415 m: r = 0.6174; reference path length 0.099440 m
-    # by rule 3 alone: L0 0.0613960 m, LTs 0.0380440 m; l~ over the abduction 1.000-1.000 (path 0.099438-0.099438 m)
-    optimal_fibre_length_m: 0.0613960
-    tendon_slack_length_m: 0.0380440
+    # by rule 3 alone: L0 0.0613960 m, LTs 0.0380440 m; l~ over the abduction 0.709-1.495 (path 0.081593-0.129858 m)
+    # ADJUSTED step 1: l~ was 0.709-1.495; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.715-1.486; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.721-1.476; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.726-1.467; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.731-1.458; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.737-1.449; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.742-1.440; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.747-1.431; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.752-1.423; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 0.757-1.415; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 0.762-1.406; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 0.766-1.398; L0 +2 %, LTs down by as much
+    # ADJUSTED step 13: l~ was 0.771-1.391; L0 +2 %, LTs down by as much
+    # ADJUSTED step 14: l~ was 0.775-1.383; L0 +2 %, LTs down by as much
+    # ADJUSTED step 15: l~ was 0.780-1.375; L0 +2 %, LTs down by as much
+    # ADJUSTED step 16: l~ was 0.784-1.368; L0 +2 %, LTs down by as much
+    # ADJUSTED step 17: l~ was 0.788-1.361; L0 +2 %, LTs down by as much
+    # ADJUSTED step 18: l~ was 0.792-1.354; L0 +2 %, LTs down by as much
+    # ADJUSTED step 19: l~ was 0.796-1.347; L0 +2 %, LTs down by as much
+    # ADJUSTED step 20: l~ was 0.800-1.340; L0 +2 %, LTs down by as much
+    # ADJUSTED step 21: l~ was 0.804-1.333; L0 +2 %, LTs down by as much
+    # ADJUSTED step 22: l~ was 0.808-1.327; L0 +2 %, LTs down by as much
+    # ADJUSTED step 23: l~ was 0.812-1.320; L0 +2 %, LTs down by as much
+    # ADJUSTED step 24: l~ was 0.816-1.314; L0 +2 %, LTs down by as much
+    # ADJUSTED step 25: l~ was 0.819-1.308; L0 +2 %, LTs down by as much
+    # ADJUSTED step 26: l~ was 0.810-1.289; L0 +2 %, LTs down by as much
+    # ADJUSTED step 27: l~ was 0.794-1.264; L0 +2 %, LTs down by as much
+    # ADJUSTED step 28: l~ was 0.779-1.239; L0 +2 %, LTs down by as much
+    # ADJUSTED step 29: l~ was 0.763-1.215; L0 +2 %, LTs down by as much
+    # after 29 step(s): l~ 0.748-1.191
+    # SHIFTED (README section 6): l~ was 0.748-1.191; LTs 0.0000000 -> 0.0099253 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.821 at the reference pose
+    optimal_fibre_length_m: 0.1090298
+    tendon_slack_length_m: 0.0099253
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00440788  # F0 / 0.33 MPa
-    volume_m3: 0.000270626  # PCSA L0
+    volume_m3: 0.00048059  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.099439 m
@@ -1388,13 +1491,39 @@ muscles:
     max_isometric_force_N: 229.6  # DSEM brachiorad x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.13395 m, LTs 0.13695 m: r = 0.4945; reference path length 0.293157 m
-    # by rule 3 alone: L0 0.1449552 m, LTs 0.1482017 m; l~ over the abduction 1.000-1.000 (path 0.293149-0.293149 m)
-    optimal_fibre_length_m: 0.1449552
-    tendon_slack_length_m: 0.1482017
+    # by rule 3 alone: L0 0.1449552 m, LTs 0.1482017 m; l~ over the abduction 0.700-1.405 (path 0.249618-0.351926 m)
+    # ADJUSTED step 1: l~ was 0.700-1.405; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.706-1.397; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.711-1.390; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.717-1.382; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.723-1.375; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.728-1.367; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.733-1.360; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.739-1.353; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.744-1.346; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 0.749-1.339; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 0.754-1.333; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 0.758-1.326; L0 +2 %, LTs down by as much
+    # ADJUSTED step 13: l~ was 0.763-1.320; L0 +2 %, LTs down by as much
+    # ADJUSTED step 14: l~ was 0.768-1.313; L0 +2 %, LTs down by as much
+    # ADJUSTED step 15: l~ was 0.772-1.307; L0 +2 %, LTs down by as much
+    # ADJUSTED step 16: l~ was 0.777-1.301; L0 +2 %, LTs down by as much
+    # ADJUSTED step 17: l~ was 0.781-1.295; L0 +2 %, LTs down by as much
+    # ADJUSTED step 18: l~ was 0.785-1.290; L0 +2 %, LTs down by as much
+    # ADJUSTED step 19: l~ was 0.790-1.284; L0 +2 %, LTs down by as much
+    # ADJUSTED step 20: l~ was 0.794-1.278; L0 +2 %, LTs down by as much
+    # ADJUSTED step 21: l~ was 0.798-1.273; L0 +2 %, LTs down by as much
+    # ADJUSTED step 22: l~ was 0.802-1.267; L0 +2 %, LTs down by as much
+    # ADJUSTED step 23: l~ was 0.806-1.262; L0 +2 %, LTs down by as much
+    # after 23 step(s): l~ 0.810-1.257
+    # SHIFTED (README section 6): l~ was 0.810-1.257; LTs 0.0645771 -> 0.1004882 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.843 at the reference pose
+    optimal_fibre_length_m: 0.2285797
+    tendon_slack_length_m: 0.1004882
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000695758  # F0 / 0.33 MPa
-    volume_m3: 0.000100854  # PCSA L0
+    volume_m3: 0.000159036  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.293157 m
@@ -1421,9 +1550,11 @@ muscles:
     max_isometric_force_N: 1173.2  # DSEM supinator x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints; pennation 0.035 rad
     # source L0 0.0263 m, LTs 0.01965 m: r = 0.5724; reference path length 0.090508 m
-    # by rule 3 alone: L0 0.0518213 m, LTs 0.0387182 m; l~ over the abduction 1.000-1.000 (path 0.090507-0.090507 m)
+    # by rule 3 alone: L0 0.0518213 m, LTs 0.0387182 m; l~ over the abduction 0.772-1.203 (path 0.078668-0.101044 m)
+    # SHIFTED (README section 6): l~ was 0.772-1.203; LTs 0.0387182 -> 0.0440697 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.669-1.100, 0.897 at the reference pose
     optimal_fibre_length_m: 0.0518213
-    tendon_slack_length_m: 0.0387182
+    tendon_slack_length_m: 0.0440697
     pennation_deg: 2  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00355515  # F0 / 0.33 MPa
@@ -1447,9 +1578,11 @@ muscles:
     max_isometric_force_N: 911.4  # DSEM pron_teres x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.05005 m, LTs 0.06675 m: r = 0.4285; reference path length 0.138993 m
-    # by rule 3 alone: L0 0.0595599 m, LTs 0.0794331 m; l~ over the abduction 1.000-1.000 (path 0.138983-0.138983 m)
+    # by rule 3 alone: L0 0.0595599 m, LTs 0.0794331 m; l~ over the abduction 0.872-1.258 (path 0.131363-0.154367 m)
+    # SHIFTED (README section 6): l~ was 0.872-1.258; LTs 0.0794331 -> 0.0888515 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.714-1.100, 0.842 at the reference pose
     optimal_fibre_length_m: 0.0595599
-    tendon_slack_length_m: 0.0794331
+    tendon_slack_length_m: 0.0888515
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00276182  # F0 / 0.33 MPa

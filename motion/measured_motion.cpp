@@ -541,7 +541,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   }
   bridgeFrames(model, ws, table, fits, mo, issues);
 
-  // Residuals against the markers measured in each frame.
+  // Residuals against the markers measured in each frame; RMS and worst over the fitted ones.
   MarkerResiduals& res = out.residuals;
   for (const auto& mk : markers) res.markers.push_back(mk.name);
   res.error_mm = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
@@ -558,6 +558,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
       const Vec3 p = ws.frames[static_cast<std::size_t>(markers[m].body)].pointToGlobal(markers[m].p_B);
       const double e = 1000.0 * (p - columns[m].row(k).transpose()).norm();
       res.error_mm(static_cast<Eigen::Index>(m), k) = e;
+      if (!(markers[m].weight > 0.0)) continue;  // reported, but a marker not fitted is not in the RMS
       sum += e * e;
       ++count;
       if (res.worst_marker[static_cast<std::size_t>(k)] < 0 || e > res.worst_mm[k]) {

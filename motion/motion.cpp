@@ -49,4 +49,40 @@ std::vector<PointLoad> Motion::pointLoads(const Model& model, int k) const {
 
 int Motion::count(FrameStatus s) const { return static_cast<int>(std::count(status.begin(), status.end(), s)); }
 
+Motion Motion::selectFrames(const std::vector<int>& keep) const {
+  Motion m;
+  m.model_name = model_name;
+  m.description = description;
+  m.loads = loads;
+  const auto n = static_cast<Eigen::Index>(keep.size());
+  m.time.resize(n);
+  m.q.resize(q.rows(), n);
+  m.v.resize(v.rows(), n);
+  m.vdot.resize(vdot.rows(), n);
+  m.max_residual_m.resize(n);
+  if (angles.cols() == frames()) m.angles.resize(angles.rows(), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int k = keep[static_cast<std::size_t>(j)];
+    m.time[j] = time[k];
+    m.q.col(j) = q.col(k);
+    m.v.col(j) = v.col(k);
+    m.vdot.col(j) = vdot.col(k);
+    m.max_residual_m[j] = max_residual_m[k];
+    if (m.angles.size()) m.angles.col(j) = angles.col(k);
+    m.status.push_back(status[static_cast<std::size_t>(k)]);
+  }
+  for (const FrameIssue& i : issues) {
+    if (i.frame < 0) {
+      m.issues.push_back(i);
+      continue;
+    }
+    const auto it = std::find(keep.begin(), keep.end(), i.frame);
+    if (it == keep.end()) continue;
+    FrameIssue r = i;
+    r.frame = static_cast<int>(it - keep.begin());
+    m.issues.push_back(r);
+  }
+  return m;
+}
+
 }  // namespace girdle::motion

@@ -76,13 +76,16 @@ struct Motion {
   std::vector<PointLoad> pointLoads(const Model& model, int k) const;
   /// Number of frames with each status.
   int count(FrameStatus s) const;
+  /// The motion of the given frames (increasing indices): per-frame members copied, issues
+  /// of other frames dropped and the rest renumbered.
+  Motion selectFrames(const std::vector<int>& frames) const;
 };
 
 /// Per-frame marker residuals of a landmark-driven motion (mm).
 struct MarkerResiduals {
   std::vector<std::string> markers;
   Eigen::MatrixXd error_mm;    // markers × frames, NaN where the marker was missing
-  Eigen::VectorXd rms_mm;      // per frame, over the markers present
+  Eigen::VectorXd rms_mm;      // per frame, over the markers present with a positive weight
   Eigen::VectorXd worst_mm;    // per frame
   std::vector<int> worst_marker;  // per frame, index into markers (−1: none)
 };

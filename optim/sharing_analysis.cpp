@@ -97,9 +97,14 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   }
   for (const auto& s : model.segments()) a.segment_names.push_back(s.name), a.segment_muscles.push_back(s.muscle);
   for (const auto& r : a.problem.reserves) a.reserve_names.push_back(r.name);
-  for (int t = 0; t < a.problem.frameCount(); ++t)
-    if (a.solution.frames[t].status != SolveStatus::Optimal || !a.solution.frames[t].within_tolerance)
+  for (int t = 0; t < a.problem.frameCount(); ++t) {
+    const FrameResult& f = a.solution.frames[t];
+    if (f.status == SolveStatus::Optimal && f.within_tolerance) continue;
+    if (f.status == SolveStatus::Acceptable && f.within_tolerance)
+      a.acceptable_frames.push_back(t);
+    else
       a.failed_frames.push_back(t);
+  }
 
   // Joint reactions on each joint's body B, global frame.
   a.body_weight_N = o.body_mass_kg * skel.gravity_G().norm();

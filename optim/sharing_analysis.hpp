@@ -84,7 +84,11 @@ struct SharingAnalysis {
   Eigen::MatrixXd reaction_force_B_N;        ///< 3 per joint × frames
   Eigen::MatrixXd reaction_moment_B_Nm;      ///< 3 per joint × frames
   double body_weight_N = 0.0;
-  std::vector<int> failed_frames;            ///< not optimal or not within tolerance
+  std::vector<int> failed_frames;            ///< not within tolerance, or Ipopt found no usable point
+  /// Within tolerance (equations, bounds, inequalities, coupling) at an Ipopt point of the
+  /// acceptable level only: usable results whose optimality is proven to Ipopt's acceptable
+  /// tolerances, not to its tol. In a global solve every frame shares the NLP's status.
+  std::vector<int> acceptable_frames;
   double seconds = 0.0;                      ///< wall time of the analysis (build, solve, post-processing)
 
   int frames() const { return static_cast<int>(time.size()); }

@@ -160,6 +160,7 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
   for (std::size_t i = 0; i < a.work.size(); ++i) work.row(static_cast<Eigen::Index>(i)) << a.work[i].positive, a.work[i].negative, a.work[i].net;
   d["muscle_work_J"] = work;
   d["failed_frames"] = a.failed_frames;
+  d["acceptable_frames"] = a.acceptable_frames;
   d.attr("update")(frameDiagnostics(a));
   d["summary_json"] = analysisSummary(a).dump();
   return d;

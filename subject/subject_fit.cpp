@@ -8,7 +8,10 @@
 
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
+#include "motion/abduction.hpp"
+#include "motion/elbow_range.hpp"
 #include "multibody/workspace.hpp"
+#include "muscles/working_range.hpp"
 #include "variants/anthropometric_scaling.hpp"
 
 namespace girdle::subject {
@@ -279,7 +282,9 @@ void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, SubjectFi
     fit.gh_source = "scaled model (the GH marker is not used: " + figures + ", limits " + num(1e3 * kMaxGhShift_m) +
                     " and " + num(1e3 * kMaxGhScatter_m) + " mm)";
     fit.notes.push_back("GH: the file's GH marker is not a plausible scapula-fixed centre (" + figures +
-                        "); the scaled model's GH centre is kept");
+                        "); the scaled model's GH centre is kept and the marker is not fitted (weight 0): give "
+                        "`girdle motion markers` --weight GH=0 for this subject's trials");
+    fit.marker_weights["GH"] = 0.0;
     return;
   }
   const ModelDocument before = doc.clone();
@@ -441,6 +446,47 @@ void registerMarkers(ModelDocument& doc, const MarkerTable& table, const motion:
   }
 }
 
+/// The working-range rule (muscles/working_range.hpp) over the subject's calibration motions:
+/// the model's own (the default abduction and the elbow range, on the subject model) and the
+/// trial, fitted on it.
+void calibrateMuscles(ModelDocument& doc, const MarkerTable& trial, const motion::MarkerMotionOptions& ik, SubjectFit& fit) {
+  const MusculoskeletalModel m = doc.build();
+  const Model& sk = m.skeleton();
+  const int n = m.segmentCount();
+  std::vector<double> lo(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity()), hi(lo.size(), -lo[0]);
+  Workspace ws(sk);
+  std::vector<PathState> states;
+  const auto take = [&](const motion::Motion& mo) {
+    for (int k = 0; k < mo.frames(); ++k) {
+      if (!motion::isConsistent(mo.status[static_cast<std::size_t>(k)])) continue;
+      setPositions(sk, ws, mo.q.col(k));
+      evaluateMusclePaths(m, ws.frames, states);
+      for (std::size_t i = 0; i < lo.size(); ++i) {
+        lo[i] = std::min(lo[i], states[i].length);
+        hi[i] = std::max(hi[i], states[i].length);
+      }
+    }
+  };
+  take(motion::generateAbduction(sk, motion::AbductionOptions{}));
+  take(motion::elbowRangeMotion(sk));
+  take(motion::motionFromMarkers(sk, trial, ik).motion);
+  for (YAML::Node node : doc.root()["muscles"]) {
+    const auto i = m.findSegment(node["name"].as<std::string>());
+    if (!i || !std::isfinite(lo[static_cast<std::size_t>(*i)])) continue;
+    MuscleParameters p = m.segment(*i).parameters;
+    const WorkingRangeChange c = applyWorkingRange(p, lo[static_cast<std::size_t>(*i)], hi[static_cast<std::size_t>(*i)]);
+    if (!c.changed) continue;
+    node["optimal_fibre_length_m"] = p.optimal_fibre_length;
+    node["tendon_slack_length_m"] = p.tendon_slack_length;
+    if (node["volume_m3"]) node["volume_m3"] = p.volume;
+    std::ostringstream d;
+    d << m.segment(*i).name << " l~ " << num(c.lo_before, 3) << "-" << num(c.hi_before, 3) << " -> " << num(c.lo_after, 3)
+      << "-" << num(c.hi_after, 3) << (c.steps ? " (tendon shift and " + std::to_string(c.steps) + " steps of 2 %)" : " (tendon shift)")
+      << (c.upper_only ? ", the range is wider than the window: only its upper bound enforced" : "");
+    fit.muscles_adjusted.push_back(d.str());
+  }
+}
+
 }  // namespace
 
 SubjectFit fitSubject(const MarkerTable& trial, const MarkerTable* static_trial, const SubjectFitOptions& o) {
@@ -482,10 +528,13 @@ SubjectFit fitSubject(const MarkerTable& trial, const MarkerTable* static_trial,
   // 5. Muscles.
   writeMuscleLengths(doc, variants::rescaleMuscleLengths(base, doc.build()));
 
-  // 6-7. Markers.
-  fit.rms_before_mm = medianRms(motion::motionFromMarkers(base.skeleton(), trial, o.ik));
-  registerMarkers(doc, scaling_table, o.ik, fit);
-  fit.rms_after_mm = medianRms(motion::motionFromMarkers(doc.build().skeleton(), trial, o.ik));
+  // 6-8. Markers (with the weights the fit found, e.g. an implausible GH marker at 0) and muscles.
+  motion::MarkerMotionOptions ik = o.ik;
+  for (const auto& [name, w] : fit.marker_weights) ik.weights[name] = w;
+  fit.rms_before_mm = medianRms(motion::motionFromMarkers(base.skeleton(), trial, ik));
+  registerMarkers(doc, scaling_table, ik, fit);
+  calibrateMuscles(doc, trial, ik, fit);
+  fit.rms_after_mm = medianRms(motion::motionFromMarkers(doc.build().skeleton(), trial, ik));
   doc.root()["name"] = doc.root()["name"].as<std::string>() + "-subject";
   return fit;
 }

@@ -34,10 +34,16 @@
 //     TS, AI, GH) and whose body is known (isbMarkerBodies, and ACv, ACd on the scapula) gets
 //     its median position in that body's frame as a landmark (estimated landmarks such as AA,
 //     EL, EM are replaced by the subject's own).
-//  7. Marker RMS (median over frames of the per-frame RMS) of the base model and of the subject
-//     model on the trial.
+//  7. Muscles again: the working-range rule (muscles/working_range.hpp: l̃ within [0.65, 1.1])
+//     over the subject's calibration motions — the model's own (default abduction, elbow range,
+//     on the subject model) and the trial itself — so that no muscle the subject uses is
+//     stretched into large passive forces by the motion it is analysed in.
+//  8. Marker RMS (median over frames of the per-frame RMS of the fitted markers) of the base
+//     model and of the subject model on the trial, with `marker_weights` (a rejected GH marker
+//     is not fitted).
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,9 +90,11 @@ struct SubjectFit {
   EllipsoidFit ellipsoid;          // in the ellipsoid's frame
   Vec3 ellipsoid_centre0 = Vec3::Zero(), ellipsoid_semi_axes0 = Vec3::Zero();
   std::vector<RegisteredMarker> registered;
+  std::vector<std::string> muscles_adjusted;  // by the working-range rule, with l~ before and after
   double rms_before_mm = 0.0, rms_after_mm = 0.0;
   int frames_used = 0;
   std::vector<std::string> notes;  // every missing landmark and what was done instead
+  std::map<std::string, double> marker_weights;  // to use for this subject's trials (e.g. GH 0)
 };
 
 SubjectFit fitSubject(const motion::MarkerTable& trial, const motion::MarkerTable* static_trial,

@@ -96,7 +96,8 @@ class Results:
     muscle_lengths  (F, m)        musculotendon path length (m); muscle_velocities (m/s, lengthening +)
     muscle_work_J   (m, 3)        positive, negative and net work of each segment over the motion (J)
     summary         dict          the keys of summary.json (status, objective, peaks, ...)
-    failed_frames   list of frame indices that are not optimal or not within tolerance
+    failed_frames   list of frame indices not within tolerance (or without a usable Ipopt point)
+    acceptable_frames list of frame indices within tolerance at Ipopt's acceptable level only
     frame_status    list (F,)     solver status of each frame ("optimal", ...)
     frame_max_residual (F,)       largest equation residual per frame (N or N m)
     frame_max_reserve  (F,)       largest |reserve| per frame
