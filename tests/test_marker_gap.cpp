@@ -1,0 +1,110 @@
+// A landmark trial with a gap (motion/measured_motion.hpp): the scapula markers TS and AI
+// lost for 10 consecutive frames (0.5 s) of the default abduction. Every frame must come out
+// on the constraints (ok, interpolated or bridged, never unassembled) and the poses in the gap
+// must stay close to the motion the markers came from.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "motion/consistent_kinematics.hpp"
+#include "motion/euler_angles.hpp"
+#include "motion/measured_motion.hpp"
+
+#include "quental_fixtures.hpp"
+
+using namespace girdle;
+using namespace girdle::motion;
+
+namespace {
+
+/// Landmark positions of the model at the motion's poses (model global frame).
+MarkerTable markerTable(const Model& model, const Motion& m, const std::vector<std::pair<std::string, std::string>>& lm) {
+  MarkerTable t;
+  t.source = "gap.trc";
+  t.time = m.time;
+  t.xyz.resize(m.frames(), 3 * static_cast<Eigen::Index>(lm.size()));
+  for (std::size_t j = 0; j < lm.size(); ++j) {
+    t.markers.push_back(lm[j].second);
+    const int b = *model.findBody(lm[j].first);
+    const Vec3 s = model.landmarks()[*model.findLandmark(lm[j].first, lm[j].second)].p_BL_B;
+    for (int k = 0; k < m.frames(); ++k) {
+      const Eigen::VectorXd q = m.q.col(k);
+      t.xyz.row(k).segment<3>(3 * static_cast<Eigen::Index>(j)) =
+          (q.segment<3>(7 * b) + rotationMatrix(q.segment<4>(7 * b + 3)) * s).transpose();
+    }
+  }
+  for (int k = 0; k < m.frames(); ++k) {
+    t.data_rows.push_back(k + 1);
+    t.lines.push_back(k + 6);
+  }
+  return t;
+}
+
+double rotationError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int body) {
+  return relativeRotationVector(a.segment<4>(7 * body + 3), b.segment<4>(7 * body + 3)).norm();
+}
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+}  // namespace
+
+TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
+  const Model& model = test::quental();
+  const Motion& ref = test::defaultAbduction();  // 141 frames, 20 Hz, 13° → 109°
+  const std::vector<std::pair<std::string, std::string>> lm{
+      {"Thorax", "IJ"},  {"Thorax", "PX"},   {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
+      {"Scapula", "AC"}, {"Scapula", "TS"},  {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
+      {"Humerus", "EM"}, {"Ulna", "US"},     {"Radius", "RS"}};
+  MarkerTable t = markerTable(model, ref, lm);
+  const int ts = 6, ai = 7;
+  const int gap0 = 60, gap1 = 69;  // t = 3.0 s to 3.45 s, mid-elevation where the scapula moves fastest
+  for (int k = gap0; k <= gap1; ++k) {
+    t.xyz.row(k).segment<3>(3 * ts).setConstant(std::nan(""));
+    t.xyz.row(k).segment<3>(3 * ai).setConstant(std::nan(""));
+  }
+  const MarkerMotion r = motionFromMarkers(model, t, MarkerMotionOptions{});
+  const Motion& m = r.motion;
+  ASSERT_EQ(m.frames(), ref.frames());
+  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  Workspace ws(model);
+  const int scapula = *model.findBody("Scapula"), clavicle = *model.findBody("Clavicle"),
+            humerus = *model.findBody("Humerus");
+  double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_rms = 0.0, worst_res = 0.0;
+  for (int k = 0; k < m.frames(); ++k) {
+    const FrameStatus s = m.status[static_cast<std::size_t>(k)];
+    EXPECT_TRUE(s == FrameStatus::ok || s == FrameStatus::interpolated || s == FrameStatus::bridged)
+        << "frame " << k << ": " << toString(s);
+    const ConsistencyCheck c = checkFrame(model, ws, m, k);
+    worst_res = std::max(worst_res, c.position_m);
+    EXPECT_LT(c.position_m, 1e-10) << "frame " << k;
+    EXPECT_LT(c.velocity, 1e-9) << "frame " << k;
+    const double es = rotationError(m.q.col(k), ref.q.col(k), scapula);
+    if (k >= gap0 && k <= gap1) {
+      EXPECT_NE(s, FrameStatus::ok) << "frame " << k << " lacks TS and AI";
+      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ts, k)));
+      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ai, k)));
+      gap_scap = std::max(gap_scap, es);
+      gap_clav = std::max(gap_clav, rotationError(m.q.col(k), ref.q.col(k), clavicle));
+      gap_hum = std::max(gap_hum, rotationError(m.q.col(k), ref.q.col(k), humerus));
+      gap_rms = std::max(gap_rms, r.residuals.rms_mm[k]);
+    } else {
+      out_scap = std::max(out_scap, es);
+      out_rms = std::max(out_rms, r.residuals.rms_mm[k]);
+    }
+  }
+  std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok " << m.count(FrameStatus::ok)
+            << ", interpolated " << m.count(FrameStatus::interpolated) << ", bridged " << m.count(FrameStatus::bridged)
+            << "; in the gap: scapula " << gap_scap * kRadToDeg << " deg, clavicle " << gap_clav * kRadToDeg
+            << " deg, humerus " << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present "
+            << gap_rms << " mm; outside: scapula " << out_scap * kRadToDeg << " deg, largest RMS " << out_rms
+            << " mm; largest |Phi| " << worst_res << " m\n";
+  EXPECT_EQ(m.count(FrameStatus::ok) + m.count(FrameStatus::interpolated) + m.count(FrameStatus::bridged), m.frames());
+  // Bounds from the measured values (see the report) with margin.
+  EXPECT_LT(gap_scap * kRadToDeg, 0.5);
+  EXPECT_LT(gap_clav * kRadToDeg, 0.5);
+  EXPECT_LT(gap_hum * kRadToDeg, 0.2);
+  EXPECT_LT(gap_rms, 1.0);
+  EXPECT_LT(out_scap * kRadToDeg, 0.2);
+  EXPECT_LT(out_rms, 0.5);
+}

@@ -1,0 +1,238 @@
+// Personalisation (subject/subject_fit.hpp): a subject model from the landmarks of a trial.
+//  * A known answer: the quental2012 model scaled per segment, its own landmark trajectories
+//    along its abduction (in a laboratory frame), fitted with the unscaled model as the base:
+//    the segment factors, joint centres and scapula shape must come back.
+//  * Real data: the OrthoLoad patient S8R's trial (tests/data/orthoload-s8r/) through the whole
+//    pipeline, reader → marker map → subject fit → landmark-driven motion.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include "io/model_reader.hpp"
+#include "motion/abduction.hpp"
+#include "motion/consistent_kinematics.hpp"
+#include "motion/euler_angles.hpp"
+#include "motion/measured_motion.hpp"
+#include "multibody/workspace.hpp"
+#include "subject/subject_fit.hpp"
+#include "variants/anthropometric_scaling.hpp"
+#include "variants/model_document.hpp"
+
+using namespace girdle;
+using namespace girdle::motion;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+
+double medianRms(const MarkerMotion& m) {
+  std::vector<double> v;
+  for (Eigen::Index k = 0; k < m.residuals.rms_mm.size(); ++k)
+    if (std::isfinite(m.residuals.rms_mm[k])) v.push_back(m.residuals.rms_mm[k]);
+  return median(v);
+}
+
+std::string notes(const subject::SubjectFit& f) {
+  std::string s;
+  for (const auto& n : f.notes) s += "  note: " + n + "\n";
+  for (const auto& sc : f.scales) s += "  scale " + sc.segment + " " + std::to_string(sc.factor) + ": " + sc.from + "\n";
+  s += "  GH: " + f.gh_source + "\n";
+  return s;
+}
+
+const subject::SegmentScale& scaleOf(const subject::SubjectFit& f, const std::string& segment) {
+  for (const auto& s : f.scales)
+    if (s.segment == segment) return s;
+  throw std::runtime_error("no segment " + segment);
+}
+
+// ------------------------------------------------------------------ known scaling
+
+// Per-body length factors of the synthetic subject (the thorax and rib cage share one, the
+// ulna and radius one, as fitSubject's segments do).
+const std::map<std::string, double> kFactors{{"Thorax", 1.10},   {"RibCage", 1.10}, {"Clavicle", 1.05}, {"Scapula", 0.95},
+                                             {"Humerus", 1.08},  {"Ulna", 0.92},    {"Radius", 0.92}};
+
+/// quental2012 with the factors above (scaleDocument, bodies re-placed so that the joints meet).
+variants::ModelDocument scaledDocument() {
+  variants::ModelDocument doc = variants::ModelDocument::load("quental2012");
+  const variants::ModelDocument unscaled = doc.clone();
+  variants::BodyScaleFactors f;
+  f.per_body = kFactors;
+  variants::scaleDocument(doc, f);
+  doc.replaceBodies(unscaled, [&](const std::string& child) { return f.lengthFactor(child); });
+  return doc;
+}
+
+/// Landmarks of `model` along `m`, moved to a laboratory frame (p_lab = R p + o).
+MarkerTable labMarkers(const Model& model, const Motion& m, const std::vector<std::pair<std::string, std::string>>& lm,
+                       const Mat3& R_lab, const Vec3& o_lab) {
+  MarkerTable t;
+  t.source = "scaled-subject.trc";
+  t.time = m.time;
+  t.xyz.resize(m.frames(), 3 * static_cast<Eigen::Index>(lm.size()));
+  for (std::size_t j = 0; j < lm.size(); ++j) {
+    t.markers.push_back(lm[j].second);
+    const int b = *model.findBody(lm[j].first);
+    const Vec3 s = model.landmarks()[*model.findLandmark(lm[j].first, lm[j].second)].p_BL_B;
+    for (int k = 0; k < m.frames(); ++k) {
+      const Eigen::VectorXd q = m.q.col(k);
+      const Vec3 p = q.segment<3>(7 * b) + rotationMatrix(q.segment<4>(7 * b + 3)) * s;
+      t.xyz.row(k).segment<3>(3 * static_cast<Eigen::Index>(j)) = (R_lab * p + o_lab).transpose();
+    }
+  }
+  for (int k = 0; k < m.frames(); ++k) {
+    t.data_rows.push_back(k + 1);
+    t.lines.push_back(k + 6);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const variants::ModelDocument doc = scaledDocument();
+  const MusculoskeletalModel scaled = doc.build();  // passes the reader's checks (joints, contacts)
+  const Model& sk = scaled.skeleton();
+  AbductionOptions a;
+  a.rate_hz = 10.0;  // 71 frames over 7 s
+  const Motion abd = generateAbduction(sk, a);
+  ASSERT_EQ(abd.frames(), 71);
+  const std::vector<std::pair<std::string, std::string>> lm{
+      {"Thorax", "IJ"},  {"Thorax", "PX"},  {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
+      {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
+      {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
+  const Mat3 R_lab = rotationAbout(Vec3(0.2, 1.0, -0.4), 0.7);
+  const MarkerTable trial = labMarkers(sk, abd, lm, R_lab, Vec3(0.8, 1.1, -0.3));
+
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 62.0;
+  const subject::SubjectFit fit = subject::fitSubject(trial, nullptr, o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::map<std::string, double> expected{
+      {"thorax", 1.10}, {"clavicle", 1.05}, {"scapula", 0.95}, {"humerus", 1.08}, {"forearm", 0.92}};
+  std::cout << "[subject fit, known scaling] " << elapsed << " s; factors:";
+  double worst = 0.0;
+  for (const auto& [segment, k] : expected) {
+    const subject::SegmentScale& s = scaleOf(fit, segment);
+    EXPECT_TRUE(s.measured) << segment << "\n" << notes(fit);
+    const double rel = std::abs(s.factor / k - 1.0);
+    worst = std::max(worst, rel);
+    std::cout << " " << segment << " " << s.factor << " (" << k << ")";
+    EXPECT_LT(rel, 0.01) << segment << ": " << s.factor << " for " << k << "\n" << notes(fit);
+  }
+  std::cout << "; largest relative error " << worst << "\n";
+  EXPECT_NEAR(fit.mass_factor, 62.0 / 77.5, 1e-12);
+
+  // Joint centres and the scapula's shape are where the subject's are: no move beyond the
+  // round-off of the scale factors.
+  std::cout << "[subject fit, known scaling] SC shift " << fit.sc_shift_mm << " mm, scapula reshape "
+            << fit.scapula_reshape_mm << " mm, GH shift " << fit.gh_shift_mm << " mm (" << fit.gh_source
+            << "), ellipsoid RMS " << 1e3 * fit.ellipsoid.rms_m << " mm over " << fit.ellipsoid.points
+            << " points, semi-axes " << 1e3 * fit.ellipsoid.semi_axes.transpose() << " mm (start "
+            << 1e3 * fit.ellipsoid_semi_axes0.transpose() << ")\n";
+  EXPECT_LT(fit.sc_shift_mm, 1.0);
+  EXPECT_LT(fit.scapula_reshape_mm, 1.0);
+  EXPECT_EQ(fit.gh_source.rfind("GH marker", 0), 0u) << fit.gh_source;
+  EXPECT_LT(fit.gh_shift_mm, 1.0);
+  // The contact points ride on the scaled rib cage's ellipsoid in every frame.
+  EXPECT_EQ(fit.ellipsoid.points, 2 * abd.frames());
+  EXPECT_LT(fit.ellipsoid.rms_m, 0.5e-3);
+
+  // The subject model: the scaled model's segment lengths and masses.
+  const MusculoskeletalModel subj = fit.model.build();
+  const variants::ModelDocument base = variants::ModelDocument::load("quental2012");
+  const auto length = [](const variants::ModelDocument& d, const char* b1, const char* l1, const char* l2) {
+    return (d.landmark(b1, l1) - d.landmark(b1, l2)).norm();
+  };
+  EXPECT_NEAR(length(fit.model, "Clavicle", "SC", "AC"), 1.05 * length(base, "Clavicle", "SC", "AC"), 1e-3);
+  EXPECT_NEAR(length(fit.model, "Humerus", "GH", "HUC"), 1.08 * length(base, "Humerus", "GH", "HUC"), 1e-3);
+  EXPECT_NEAR(length(fit.model, "Scapula", "AC", "AI"), 0.95 * length(base, "Scapula", "AC", "AI"), 1e-3);
+  const MusculoskeletalModel base_model = base.build();
+  for (const char* b : {"Clavicle", "Scapula", "Humerus", "Ulna"}) {
+    const double m_subject = subj.skeleton().body(*subj.skeleton().findBody(b)).mass_kg;
+    const double m_base = base_model.skeleton().body(*base_model.skeleton().findBody(b)).mass_kg;
+    EXPECT_NEAR(m_subject, m_base * 62.0 / 77.5, 1e-9) << b;
+  }
+
+  // The subject model fits the trial far better than the base model.
+  std::cout << "[subject fit, known scaling] median marker RMS: base " << fit.rms_before_mm << " mm, subject "
+            << fit.rms_after_mm << " mm\n";
+  EXPECT_GT(fit.rms_before_mm, 5.0);
+  EXPECT_LT(fit.rms_after_mm, 0.2 * fit.rms_before_mm);
+  EXPECT_LT(fit.rms_after_mm, 1.0);
+}
+
+// ------------------------------------------------------------------ OrthoLoad S8R
+
+// The S8R trial (tests/data/orthoload-s8r/README.md): empty declared columns, US2/RS2 for the
+// styloids, AC as ACv = ACd, a GH estimate from the lab. The whole pipeline on the copy.
+TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string path = std::string(GIRDLE_TEST_DATA) + "/orthoload-s8r/transformed_MSffkg1.trc";
+  MarkerTable trial = readMarkerFile(path);
+  ASSERT_EQ(trial.frames(), 566);
+  ASSERT_EQ(trial.markers.size(), 27u);
+  int declared_empty = 0;
+  for (const FrameIssue& i : trial.issues)
+    if (i.message.find("declared but has no value in any frame") != std::string::npos) ++declared_empty;
+  // EM2, EL2, US, RS, MCP2, MCP5, SCREWAA, SCREWTS, SCREWAI, ACvloc, ACdloc.
+  EXPECT_EQ(declared_empty, 11);
+  renameMarkers(trial, parseMarkerMap("US2=US,RS2=RS"));
+  EXPECT_EQ(trial.markers.size(), 25u);  // the empty US and RS dropped
+
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 84.6;
+  const subject::SubjectFit fit = subject::fitSubject(trial, nullptr, o);
+  const double t_fit = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "[S8R] subject fit in " << t_fit << " s:\n" << notes(fit);
+  std::cout << "[S8R] SC shift " << fit.sc_shift_mm << " mm, scapula reshape " << fit.scapula_reshape_mm
+            << " mm, GH shift " << fit.gh_shift_mm << " mm, ellipsoid RMS " << 1e3 * fit.ellipsoid.rms_m
+            << " mm, registered " << fit.registered.size() << " markers; median RMS base " << fit.rms_before_mm
+            << " mm, subject " << fit.rms_after_mm << " mm\n";
+  EXPECT_NEAR(fit.mass_factor, 84.6 / 77.5, 1e-12);
+  for (const subject::SegmentScale& s : fit.scales) {
+    EXPECT_TRUE(s.measured) << s.segment;  // the file has a pair for every segment
+    EXPECT_GT(s.factor, 0.8) << s.segment;
+    EXPECT_LT(s.factor, 1.25) << s.segment;
+  }
+  EXPECT_TRUE(fit.ellipsoid.converged) << fit.ellipsoid.message;
+  EXPECT_LT(fit.rms_after_mm, 0.6 * fit.rms_before_mm);
+
+  // The model file re-reads with the ordinary reader (the subject's reference pose assembled).
+  const std::string text = subject::subjectModelText(fit, path);
+  EXPECT_EQ(text.rfind("# Subject model written by `girdle subject fit` from ", 0), 0u);
+  const Model subject_model = readModelString(text, "s8r-subject.yaml");
+  EXPECT_EQ(subject_model.bodyCount(), 7);
+  EXPECT_EQ(subject_model.name(), fit.model.root()["name"].as<std::string>());
+
+  // The trial on the subject model: every frame on the constraints.
+  const MarkerMotion mm = motionFromMarkers(subject_model, trial);
+  const Motion& m = mm.motion;
+  ASSERT_EQ(m.frames(), trial.frames());
+  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  Workspace ws(subject_model);
+  double worst_residual = 0.0;
+  for (int k = 0; k < m.frames(); ++k) worst_residual = std::max(worst_residual, checkFrame(subject_model, ws, m, k).position_m);
+  const double med = medianRms(mm);
+  std::vector<double> rms;
+  for (Eigen::Index k = 0; k < mm.residuals.rms_mm.size(); ++k) rms.push_back(mm.residuals.rms_mm[k]);
+  std::sort(rms.begin(), rms.end());
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "[S8R] motion on the subject model (" << elapsed << " s in all): ok " << m.count(FrameStatus::ok)
+            << ", interpolated " << m.count(FrameStatus::interpolated) << ", bridged " << m.count(FrameStatus::bridged)
+            << "; marker RMS median " << med << " mm, 90th percentile " << rms[rms.size() * 9 / 10] << " mm, largest "
+            << rms.back() << " mm; largest |Phi| " << worst_residual << " m\n";
+  EXPECT_LT(worst_residual, 1e-9);
+  EXPECT_NEAR(med, fit.rms_after_mm, 0.05);  // the model file is the fit's model
+  EXPECT_LT(med, 13.0);
+}
