@@ -66,8 +66,10 @@ TEST(EllipsoidFit, RadialDistanceIsExactOnASphere) {
   }
 }
 
-// A broad patch with 1 mm noise: without a prior the fit recovers the ellipsoid to a few mm
-// from a start 10–19 mm off, and its RMS distance is the noise's normal component (1 mm).
+// A broad patch with 1 mm noise (σ per coordinate): without a prior the fit recovers the
+// ellipsoid from a start 10–19 mm off (measured: centre 0.10 mm, semi-axes 0.16 mm), and its
+// RMS distance is the noise seen along the rays from the centre: 1.13 mm (the radial distance
+// exceeds the normal one where the ray is oblique to the surface of this 80/120/190 mm shape).
 TEST(EllipsoidFit, BroadPatchWithNoiseRecoversCentreAndSemiAxes) {
   const double sigma = 0.001;
   const Eigen::Matrix3Xd pts = surfacePoints(rad(-120), rad(120), rad(-65), rad(65), 41, 27, sigma, 7);
@@ -82,9 +84,10 @@ TEST(EllipsoidFit, BroadPatchWithNoiseRecoversCentreAndSemiAxes) {
             << " mm, RMS " << 1e3 * f.rms_m << " mm, largest " << 1e3 * f.max_m << " mm\n";
   EXPECT_TRUE(f.converged) << f.message;
   EXPECT_EQ(f.points, 41 * 27);
-  EXPECT_LT(dc, 0.003);
-  EXPECT_LT(da, 0.003);
-  EXPECT_NEAR(f.rms_m, sigma, 0.15 * sigma);
+  EXPECT_LT(dc, 0.001);
+  EXPECT_LT(da, 0.001);
+  EXPECT_GT(f.rms_m, 1.0 * sigma);
+  EXPECT_LT(f.rms_m, 1.25 * sigma);
   EXPECT_LT(f.max_m, 5.0 * sigma);
   // The residual it reports is the one of its solution.
   double ss = 0.0;
@@ -102,8 +105,9 @@ TEST(EllipsoidFit, BroadPatchWithNoiseRecoversCentreAndSemiAxes) {
 
 // A narrow strip (azimuth ±4° about −x, elevation ±40°), as a scapula covers only part of the
 // rib cage: the y semi-axis is hardly seen. With the prior (λ = 0.05) it stays near the prior's
-// value (10 mm off the truth here), while the observed x and z semi-axes still follow the
-// points; without the prior the y semi-axis is free to go where the noise takes it.
+// value (10 mm off the truth here), while the observed x and z semi-axes move from the prior
+// towards the truth; without the prior the same points let the fit wander off (measured: semi-axes
+// 362/284/385 mm, centre 292 mm off in x) at a lower RMS (1.03 against 1.22 mm).
 TEST(EllipsoidFit, NarrowPatchKeepsTheUnobservedSemiAxisNearThePrior) {
   const double sigma = 0.001;
   const Eigen::Matrix3Xd pts = surfacePoints(rad(176), rad(184), rad(-40), rad(40), 5, 60, sigma, 3);
@@ -127,6 +131,10 @@ TEST(EllipsoidFit, NarrowPatchKeepsTheUnobservedSemiAxisNearThePrior) {
   EXPECT_LT(f.rms_m, 1.3 * sigma);
   // The surface where the points are (x = c_x − a_x) is where the points say.
   EXPECT_NEAR(f.centre.x() - f.semi_axes.x(), kCentre.x() - kSemiAxes.x(), 0.001);
-  // The prior is what holds it: the fit without it lowers the distance RMS, never raises it.
+  // x and z: pulled from the prior towards the truth (measured 81.3 and 188.8 mm).
+  EXPECT_LT(std::abs(f.semi_axes.x() - kSemiAxes.x()), 0.5 * std::abs(a0.x() - kSemiAxes.x()));
+  EXPECT_LT(std::abs(f.semi_axes.z() - kSemiAxes.z()), 0.5 * std::abs(a0.z() - kSemiAxes.z()));
+  // The prior is what holds it: without it the y semi-axis is not determined by these points.
+  EXPECT_GT(std::abs(g.semi_axes.y() - kSemiAxes.y()), 0.05);
   EXPECT_LE(g.rms_m, f.rms_m + 1e-12);
 }

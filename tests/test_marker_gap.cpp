@@ -64,13 +64,25 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
     t.xyz.row(k).segment<3>(3 * ai).setConstant(std::nan(""));
   }
   const MarkerMotion r = motionFromMarkers(model, t, MarkerMotionOptions{});
+  const auto residualRow = [&](const std::string& name) {
+    for (std::size_t i = 0; i < r.residuals.markers.size(); ++i)
+      if (r.residuals.markers[i] == name) return static_cast<int>(i);
+    return -1;
+  };
+  const int ts_row = residualRow("TS"), ai_row = residualRow("AI");
+  ASSERT_GE(ts_row, 0);
+  ASSERT_GE(ai_row, 0);
+  EXPECT_EQ(r.residuals.markers.size(), lm.size() - 3);  // PX, C7, T8 register the thorax frame only
   const Motion& m = r.motion;
   ASSERT_EQ(m.frames(), ref.frames());
   EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
   Workspace ws(model);
   const int scapula = *model.findBody("Scapula"), clavicle = *model.findBody("Clavicle"),
             humerus = *model.findBody("Humerus");
-  double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_rms = 0.0, worst_res = 0.0;
+  const Vec3 clav_axis_B = (model.landmarks()[*model.findLandmark("Clavicle", "AC")].p_BL_B -
+                            model.landmarks()[*model.findLandmark("Clavicle", "SC")].p_BL_B).normalized();
+  double gap_clav_axis = 0.0;
+  double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_clav = 0.0, out_rms = 0.0, worst_res = 0.0;
   for (int k = 0; k < m.frames(); ++k) {
     const FrameStatus s = m.status[static_cast<std::size_t>(k)];
     EXPECT_TRUE(s == FrameStatus::ok || s == FrameStatus::interpolated || s == FrameStatus::bridged)
@@ -82,29 +94,37 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
     const double es = rotationError(m.q.col(k), ref.q.col(k), scapula);
     if (k >= gap0 && k <= gap1) {
       EXPECT_NE(s, FrameStatus::ok) << "frame " << k << " lacks TS and AI";
-      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ts, k)));
-      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ai, k)));
+      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ts_row, k)));
+      EXPECT_TRUE(std::isnan(r.residuals.error_mm(ai_row, k)));
       gap_scap = std::max(gap_scap, es);
       gap_clav = std::max(gap_clav, rotationError(m.q.col(k), ref.q.col(k), clavicle));
+      const Vec3 axis_m = rotationMatrix(m.q.col(k).segment<4>(7 * clavicle + 3)) * clav_axis_B;
+      const Vec3 axis_r = rotationMatrix(ref.q.col(k).segment<4>(7 * clavicle + 3)) * clav_axis_B;
+      gap_clav_axis = std::max(gap_clav_axis, std::atan2(axis_m.cross(axis_r).norm(), axis_m.dot(axis_r)));
       gap_hum = std::max(gap_hum, rotationError(m.q.col(k), ref.q.col(k), humerus));
       gap_rms = std::max(gap_rms, r.residuals.rms_mm[k]);
     } else {
       out_scap = std::max(out_scap, es);
+      out_clav = std::max(out_clav, rotationError(m.q.col(k), ref.q.col(k), clavicle));
       out_rms = std::max(out_rms, r.residuals.rms_mm[k]);
     }
   }
   std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok " << m.count(FrameStatus::ok)
             << ", interpolated " << m.count(FrameStatus::interpolated) << ", bridged " << m.count(FrameStatus::bridged)
             << "; in the gap: scapula " << gap_scap * kRadToDeg << " deg, clavicle " << gap_clav * kRadToDeg
-            << " deg, humerus " << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present "
+            << " deg (its SC-AC axis " << gap_clav_axis * kRadToDeg << " deg), humerus " << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present "
             << gap_rms << " mm; outside: scapula " << out_scap * kRadToDeg << " deg, largest RMS " << out_rms
-            << " mm; largest |Phi| " << worst_res << " m\n";
+            << " mm, clavicle " << out_clav * kRadToDeg << " deg; largest |Phi| " << worst_res << " m\n";
   EXPECT_EQ(m.count(FrameStatus::ok) + m.count(FrameStatus::interpolated) + m.count(FrameStatus::bridged), m.frames());
-  // Bounds from the measured values (see the report) with margin.
-  EXPECT_LT(gap_scap * kRadToDeg, 0.5);
-  EXPECT_LT(gap_clav * kRadToDeg, 0.5);
-  EXPECT_LT(gap_hum * kRadToDeg, 0.2);
-  EXPECT_LT(gap_rms, 1.0);
-  EXPECT_LT(out_scap * kRadToDeg, 0.2);
-  EXPECT_LT(out_rms, 0.5);
+  // Bounds: about 5 times the measured values (scapula 0.0076°, humerus 0.0053°, clavicle
+  // SC–AC axis 0.011°, RMS 0.015 mm in the gap; scapula 0.0011°, RMS 0.0025 mm outside it).
+  // The clavicle's spin about its SC–AC axis is not seen by any marker (marker_fit.hpp): it
+  // stays where the fit starts it and is 5° (in the gap) to 17° (elsewhere) from the
+  // generator's; only its axis is checked.
+  EXPECT_LT(gap_scap * kRadToDeg, 0.05);
+  EXPECT_LT(gap_clav_axis * kRadToDeg, 0.1);
+  EXPECT_LT(gap_hum * kRadToDeg, 0.05);
+  EXPECT_LT(gap_rms, 0.1);
+  EXPECT_LT(out_scap * kRadToDeg, 0.01);
+  EXPECT_LT(out_rms, 0.02);
 }

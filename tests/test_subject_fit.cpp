@@ -17,6 +17,8 @@
 #include "motion/consistent_kinematics.hpp"
 #include "motion/euler_angles.hpp"
 #include "motion/measured_motion.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/kinematic_analysis.hpp"
 #include "multibody/workspace.hpp"
 #include "subject/subject_fit.hpp"
 #include "variants/anthropometric_scaling.hpp"
@@ -60,7 +62,13 @@ const subject::SegmentScale& scaleOf(const subject::SubjectFit& f, const std::st
 const std::map<std::string, double> kFactors{{"Thorax", 1.10},   {"RibCage", 1.10}, {"Clavicle", 1.05}, {"Scapula", 0.95},
                                              {"Humerus", 1.08},  {"Ulna", 0.92},    {"Radius", 0.92}};
 
-/// quental2012 with the factors above (scaleDocument, bodies re-placed so that the joints meet).
+/// quental2012 with the factors above: scaleDocument, bodies re-placed so that the joints meet,
+/// then the reference pose seated on the constraints. With different trunk, clavicle and
+/// scapula factors the scaled scapula's contact points are off the scaled ellipsoid (TS_proj
+/// by 0.61 mm, the reader's tolerance is 0.05 mm), so the document is built once with a loose
+/// joint tolerance, its reference pose projected onto the constraints (the least motion) and
+/// the projected body poses written back; body-fixed points (every landmark distance the fit
+/// measures) are not touched by that.
 variants::ModelDocument scaledDocument() {
   variants::ModelDocument doc = variants::ModelDocument::load("quental2012");
   const variants::ModelDocument unscaled = doc.clone();
@@ -68,6 +76,22 @@ variants::ModelDocument scaledDocument() {
   f.per_body = kFactors;
   variants::scaleDocument(doc, f);
   doc.replaceBodies(unscaled, [&](const std::string& child) { return f.lengthFactor(child); });
+  variants::ModelDocument loose = doc.clone();
+  loose.root()["joint_tolerance_m"] = 1.0;
+  const MusculoskeletalModel m = loose.build();
+  const Model& sk = m.skeleton();
+  Workspace ws(sk);
+  const ProjectionResult p = projectPositions(sk, ws, sk.referencePositions());
+  if (!p.converged) throw std::runtime_error("scaled model: reference pose not assembled: " + p.message);
+  setPositions(sk, ws, p.q);
+  for (int i = 0; i < sk.bodyCount(); ++i) {
+    const BodyFrame& fr = ws.frames[static_cast<std::size_t>(i)];
+    doc.setPosition(sk.body(i).name, fr.r_GB_G);
+    YAML::Node axes = doc.body(sk.body(i).name)["axes"];
+    variants::writeVec3(axes["x"], fr.R_GB.col(0));
+    variants::writeVec3(axes["y"], fr.R_GB.col(1));
+    variants::writeVec3(axes["z"], fr.R_GB.col(2));
+  }
   return doc;
 }
 
@@ -102,10 +126,8 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   const variants::ModelDocument doc = scaledDocument();
   const MusculoskeletalModel scaled = doc.build();  // passes the reader's checks (joints, contacts)
   const Model& sk = scaled.skeleton();
-  AbductionOptions a;
-  a.rate_hz = 10.0;  // 71 frames over 7 s
-  const Motion abd = generateAbduction(sk, a);
-  ASSERT_EQ(abd.frames(), 71);
+  const Motion abd = generateAbduction(sk, AbductionOptions{});  // 141 frames, 20 Hz, 13° → 109°
+  ASSERT_EQ(abd.frames(), 141);
   const std::vector<std::pair<std::string, std::string>> lm{
       {"Thorax", "IJ"},  {"Thorax", "PX"},  {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
       {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
@@ -128,7 +150,7 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
     const double rel = std::abs(s.factor / k - 1.0);
     worst = std::max(worst, rel);
     std::cout << " " << segment << " " << s.factor << " (" << k << ")";
-    EXPECT_LT(rel, 0.01) << segment << ": " << s.factor << " for " << k << "\n" << notes(fit);
+    EXPECT_LT(rel, 1e-3) << segment << ": " << s.factor << " for " << k << "\n" << notes(fit);
   }
   std::cout << "; largest relative error " << worst << "\n";
   EXPECT_NEAR(fit.mass_factor, 62.0 / 77.5, 1e-12);
@@ -140,17 +162,21 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
             << "), ellipsoid RMS " << 1e3 * fit.ellipsoid.rms_m << " mm over " << fit.ellipsoid.points
             << " points, semi-axes " << 1e3 * fit.ellipsoid.semi_axes.transpose() << " mm (start "
             << 1e3 * fit.ellipsoid_semi_axes0.transpose() << ")\n";
-  EXPECT_LT(fit.sc_shift_mm, 1.0);
-  EXPECT_LT(fit.scapula_reshape_mm, 1.0);
-  EXPECT_EQ(fit.gh_source.rfind("GH marker", 0), 0u) << fit.gh_source;
-  EXPECT_LT(fit.gh_shift_mm, 1.0);
-  // The contact points ride on the scaled rib cage's ellipsoid in every frame.
+  EXPECT_LT(fit.sc_shift_mm, 0.01);
+  EXPECT_LT(fit.scapula_reshape_mm, 0.01);
+  EXPECT_EQ(fit.gh_source.rfind("GH marker", 0), 0u) << fit.gh_source;  // exact GH: plausible, used
+  EXPECT_LT(fit.gh_shift_mm, 0.01);
+  // The contact points ride on the scaled rib cage's ellipsoid (1.1 × the base's) in every frame.
   EXPECT_EQ(fit.ellipsoid.points, 2 * abd.frames());
-  EXPECT_LT(fit.ellipsoid.rms_m, 0.5e-3);
+  EXPECT_LT(fit.ellipsoid.rms_m, 1e-6);
+  const variants::ModelDocument base_doc = variants::ModelDocument::load("quental2012");
+  const Vec3 base_axes = variants::readVec3(base_doc.root()["contacts"][0]["ellipsoid"]["semi_axes_m"]);
+  EXPECT_LT((fit.ellipsoid.semi_axes - 1.10 * base_axes).cwiseAbs().maxCoeff(), 1e-4)
+      << 1e3 * fit.ellipsoid.semi_axes.transpose() << " mm vs 1.1 × " << 1e3 * base_axes.transpose() << " mm";
 
   // The subject model: the scaled model's segment lengths and masses.
   const MusculoskeletalModel subj = fit.model.build();
-  const variants::ModelDocument base = variants::ModelDocument::load("quental2012");
+  const variants::ModelDocument& base = base_doc;
   const auto length = [](const variants::ModelDocument& d, const char* b1, const char* l1, const char* l2) {
     return (d.landmark(b1, l1) - d.landmark(b1, l2)).norm();
   };
@@ -167,9 +193,9 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   // The subject model fits the trial far better than the base model.
   std::cout << "[subject fit, known scaling] median marker RMS: base " << fit.rms_before_mm << " mm, subject "
             << fit.rms_after_mm << " mm\n";
-  EXPECT_GT(fit.rms_before_mm, 5.0);
-  EXPECT_LT(fit.rms_after_mm, 0.2 * fit.rms_before_mm);
-  EXPECT_LT(fit.rms_after_mm, 1.0);
+  EXPECT_GT(fit.rms_before_mm, 10.0);  // measured 16.3 mm
+  EXPECT_LT(fit.rms_after_mm, 0.05);   // measured 0.0021 mm
+  EXPECT_LT(fit.rms_after_mm, 0.01 * fit.rms_before_mm);
 }
 
 // ------------------------------------------------------------------ OrthoLoad S8R
@@ -206,7 +232,17 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
     EXPECT_LT(s.factor, 1.25) << s.segment;
   }
   EXPECT_TRUE(fit.ellipsoid.converged) << fit.ellipsoid.message;
-  EXPECT_LT(fit.rms_after_mm, 0.6 * fit.rms_before_mm);
+  // The lab's GH estimate is 46 mm from the scaled model's GH and scatters by 10.7 mm RMS in the
+  // scapula's AC–TS–AI frame: not a scapula-fixed centre, so it is not used.
+  EXPECT_EQ(fit.gh_source.rfind("scaled model (the GH marker is not used", 0), 0u) << fit.gh_source;
+  EXPECT_EQ(fit.gh_shift_mm, 0.0);
+  // Registered: PX, C7, T8, AA, PC, ACv, ACd, EL, EM, US, RS (not IJ, SC, AC, TS, AI, GH).
+  EXPECT_EQ(fit.registered.size(), 11u);
+  for (const subject::RegisteredMarker& r : fit.registered)
+    for (const char* skeleton : {"IJ", "SC", "AC", "TS", "AI", "GH"}) EXPECT_NE(r.name, skeleton);
+  // Median per-frame marker RMS: base 26.5 mm, subject 11.4 mm (measured).
+  EXPECT_GT(fit.rms_before_mm, 20.0);
+  EXPECT_LT(fit.rms_after_mm, 0.5 * fit.rms_before_mm);
 
   // The model file re-reads with the ordinary reader (the subject's reference pose assembled).
   const std::string text = subject::subjectModelText(fit, path);
@@ -220,6 +256,7 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   const Motion& m = mm.motion;
   ASSERT_EQ(m.frames(), trial.frames());
   EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  EXPECT_EQ(m.count(FrameStatus::ok) + m.count(FrameStatus::interpolated) + m.count(FrameStatus::bridged), m.frames());
   Workspace ws(subject_model);
   double worst_residual = 0.0;
   for (int k = 0; k < m.frames(); ++k) worst_residual = std::max(worst_residual, checkFrame(subject_model, ws, m, k).position_m);
@@ -234,5 +271,5 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
             << rms.back() << " mm; largest |Phi| " << worst_residual << " m\n";
   EXPECT_LT(worst_residual, 1e-9);
   EXPECT_NEAR(med, fit.rms_after_mm, 0.05);  // the model file is the fit's model
-  EXPECT_LT(med, 13.0);
+  EXPECT_LT(med, 12.5);  // measured 11.36 mm on the full trial (566 frames)
 }
