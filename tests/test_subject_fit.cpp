@@ -119,21 +119,30 @@ MarkerTable labMarkers(const Model& model, const Motion& m, const std::vector<st
   return t;
 }
 
+/// The scaled subject's landmarks along its own default abduction (141 frames, 20 Hz,
+/// 13° → 109°), in a laboratory frame; built once.
+const MarkerTable& scaledTrial() {
+  static const MarkerTable trial = [] {
+    const variants::ModelDocument doc = scaledDocument();
+    const MusculoskeletalModel scaled = doc.build();  // passes the reader's checks (joints, contacts)
+    const Model& sk = scaled.skeleton();
+    const Motion abd = generateAbduction(sk, AbductionOptions{});
+    const std::vector<std::pair<std::string, std::string>> lm{
+        {"Thorax", "IJ"},  {"Thorax", "PX"},  {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
+        {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
+        {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
+    const Mat3 R_lab = rotationAbout(Vec3(0.2, 1.0, -0.4), 0.7);
+    return labMarkers(sk, abd, lm, R_lab, Vec3(0.8, 1.1, -0.3));
+  }();
+  return trial;
+}
+
 }  // namespace
 
 TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   const auto t0 = std::chrono::steady_clock::now();
-  const variants::ModelDocument doc = scaledDocument();
-  const MusculoskeletalModel scaled = doc.build();  // passes the reader's checks (joints, contacts)
-  const Model& sk = scaled.skeleton();
-  const Motion abd = generateAbduction(sk, AbductionOptions{});  // 141 frames, 20 Hz, 13° → 109°
-  ASSERT_EQ(abd.frames(), 141);
-  const std::vector<std::pair<std::string, std::string>> lm{
-      {"Thorax", "IJ"},  {"Thorax", "PX"},  {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
-      {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
-      {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
-  const Mat3 R_lab = rotationAbout(Vec3(0.2, 1.0, -0.4), 0.7);
-  const MarkerTable trial = labMarkers(sk, abd, lm, R_lab, Vec3(0.8, 1.1, -0.3));
+  const MarkerTable& trial = scaledTrial();
+  ASSERT_EQ(trial.frames(), 141);
 
   subject::SubjectFitOptions o;
   o.body_mass_kg = 62.0;
@@ -167,7 +176,7 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   EXPECT_EQ(fit.gh_source.rfind("GH marker", 0), 0u) << fit.gh_source;  // exact GH: plausible, used
   EXPECT_LT(fit.gh_shift_mm, 0.01);
   // The contact points ride on the scaled rib cage's ellipsoid (1.1 × the base's) in every frame.
-  EXPECT_EQ(fit.ellipsoid.points, 2 * abd.frames());
+  EXPECT_EQ(fit.ellipsoid.points, 2 * trial.frames());
   EXPECT_LT(fit.ellipsoid.rms_m, 1e-6);
   const variants::ModelDocument base_doc = variants::ModelDocument::load("quental2012");
   const Vec3 base_axes = variants::readVec3(base_doc.root()["contacts"][0]["ellipsoid"]["semi_axes_m"]);
@@ -196,6 +205,47 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   EXPECT_GT(fit.rms_before_mm, 10.0);  // measured 16.3 mm
   EXPECT_LT(fit.rms_after_mm, 0.05);   // measured 0.0021 mm
   EXPECT_LT(fit.rms_after_mm, 0.01 * fit.rms_before_mm);
+}
+
+// Without the styloids the forearm has no landmark pair: it takes the geometric mean of the
+// measured factors (and a note says so); the others are unchanged. A static trial (here the
+// first 20 frames) gives the dimensions, the whole trial the ellipsoid.
+TEST(SubjectFit, MissingSegmentTakesTheGeometricMeanAndAStaticTrialScales) {
+  MarkerTable trial = scaledTrial();
+  for (std::size_t i = 0; i < trial.markers.size(); ++i)
+    if (trial.markers[i] == "US" || trial.markers[i] == "RS")
+      trial.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).setConstant(std::nan(""));
+  MarkerTable static_trial = scaledTrial();
+  static_trial.source = "static.trc";
+  static_trial.time.conservativeResize(20);
+  static_trial.xyz.conservativeResize(20, Eigen::NoChange);
+  static_trial.data_rows.resize(20);
+  static_trial.lines.resize(20);
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 77.5;
+  const subject::SubjectFit fit = subject::fitSubject(trial, nullptr, o);
+  const double geometric = std::pow(1.10 * 1.05 * 0.95 * 1.08, 0.25);
+  const subject::SegmentScale& forearm = scaleOf(fit, "forearm");
+  std::cout << "[subject fit, no styloids] forearm " << forearm.factor << " (geometric mean of the truth " << geometric
+            << "); median RMS subject " << fit.rms_after_mm << " mm\n";
+  EXPECT_FALSE(forearm.measured);
+  EXPECT_NEAR(forearm.factor, geometric, 1e-3);
+  double log_sum = 0.0;
+  for (const char* seg : {"thorax", "clavicle", "scapula", "humerus"}) log_sum += std::log(scaleOf(fit, seg).factor);
+  EXPECT_NEAR(forearm.factor, std::exp(log_sum / 4.0), 1e-12);
+  EXPECT_NEAR(scaleOf(fit, "humerus").factor, 1.08, 1e-3);
+  bool noted = false;
+  for (const std::string& n : fit.notes) noted = noted || n.find("segment forearm: the file has none of its landmark pairs") == 0;
+  EXPECT_TRUE(noted) << notes(fit);
+
+  const subject::SubjectFit st = subject::fitSubject(scaledTrial(), &static_trial, o);
+  EXPECT_EQ(st.frames_used, 20);
+  for (const auto& [segment, k] : std::map<std::string, double>{
+           {"thorax", 1.10}, {"clavicle", 1.05}, {"scapula", 0.95}, {"humerus", 1.08}, {"forearm", 0.92}})
+    EXPECT_NEAR(scaleOf(st, segment).factor, k, 1e-3 * k) << segment;
+  EXPECT_EQ(st.ellipsoid.points, 2 * scaledTrial().frames());  // the ellipsoid from the whole trial
+  std::cout << "[subject fit, static trial of 20 frames] median RMS subject " << st.rms_after_mm << " mm\n";
+  EXPECT_LT(st.rms_after_mm, 0.05);
 }
 
 // ------------------------------------------------------------------ OrthoLoad S8R
