@@ -323,3 +323,66 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   EXPECT_NEAR(med, fit.rms_after_mm, 0.05);  // the model file is the fit's model
   EXPECT_LT(med, 12.5);  // measured 11.36 mm on the full trial (566 frames)
 }
+
+namespace {
+
+/// Every 5th frame of the S8R trial (10 Hz, 114 frames), US2/RS2 renamed.
+MarkerTable s8rAt10Hz() {
+  MarkerTable full = readMarkerFile(std::string(GIRDLE_TEST_DATA) + "/orthoload-s8r/transformed_MSffkg1.trc");
+  renameMarkers(full, parseMarkerMap("US2=US,RS2=RS"));
+  MarkerTable t = full;
+  t.source = "transformed_MSffkg1_10Hz.trc";
+  const int n = (full.frames() + 4) / 5;
+  t.time.resize(n);
+  t.xyz.resize(n, full.xyz.cols());
+  t.data_rows.clear();
+  t.lines.clear();
+  for (int k = 0; k < n; ++k) {
+    t.time[k] = full.time[5 * k];
+    t.xyz.row(k) = full.xyz.row(5 * k);
+    t.data_rows.push_back(full.data_rows[static_cast<std::size_t>(5 * k)]);
+    t.lines.push_back(full.lines[static_cast<std::size_t>(5 * k)]);
+  }
+  return t;
+}
+
+}  // namespace
+
+// The S8R trial sampled at 10 Hz, with a cut-off below its Nyquist frequency: the same subject.
+TEST(SubjectFit, OrthoLoadS8rAt10HzWithA3HzCutOff) {
+  const MarkerTable t = s8rAt10Hz();
+  ASSERT_EQ(t.frames(), 114);
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 84.6;
+  o.ik.cutoff_hz = 3.0;
+  const subject::SubjectFit fit = subject::fitSubject(t, nullptr, o);
+  std::cout << "[S8R, 10 Hz, 3 Hz cut-off] median RMS base " << fit.rms_before_mm << " mm, subject " << fit.rms_after_mm
+            << " mm; factors";
+  for (const auto& s : fit.scales) std::cout << " " << s.segment << " " << s.factor;
+  std::cout << "\n";
+  EXPECT_NEAR(scaleOf(fit, "humerus").factor, 0.9428, 0.005);  // the 50 Hz trial's 0.9428
+  EXPECT_NEAR(scaleOf(fit, "thorax").factor, 1.1381, 0.005);    // the 50 Hz trial's 1.1381
+  EXPECT_LT(fit.rms_after_mm, 12.5);
+  EXPECT_LT(fit.rms_after_mm, 0.5 * fit.rms_before_mm);
+}
+
+// LIBRARY BUG (found by this test): a uniformly sampled 10 Hz trial with the default options
+// (6 Hz low-pass, above its 5 Hz Nyquist frequency) ends in std::invalid_argument from
+// butterworthLowPass — "the cut-off 6.000000 Hz must be positive and below half the sampling
+// rate (5.000000 Hz)" — naming neither the file nor the option, and `girdle subject fit` has no
+// --cutoff-hz, so such a trial cannot be personalised from the command line at all (exit 1).
+// Expected: a fit (the filter skipped or its cut-off lowered, with an issue, as for non-uniform
+// sampling), or at least a MotionError that names the file.
+TEST(SubjectFit, TenHertzTrialWithDefaultOptionsIsFittedOrRefusedByName) {
+  const MarkerTable t = s8rAt10Hz();
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 84.6;
+  try {
+    const subject::SubjectFit fit = subject::fitSubject(t, nullptr, o);
+    EXPECT_LT(fit.rms_after_mm, 0.5 * fit.rms_before_mm);
+  } catch (const MotionError& e) {
+    EXPECT_NE(std::string(e.what()).find(t.source), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "an untyped error that names neither the file nor the option: " << e.what();
+  }
+}
