@@ -189,9 +189,9 @@ TEST(SubjectFit, RecoversAKnownPerSegmentScaling) {
   const auto length = [](const variants::ModelDocument& d, const char* b1, const char* l1, const char* l2) {
     return (d.landmark(b1, l1) - d.landmark(b1, l2)).norm();
   };
-  EXPECT_NEAR(length(fit.model, "Clavicle", "SC", "AC"), 1.05 * length(base, "Clavicle", "SC", "AC"), 1e-3);
-  EXPECT_NEAR(length(fit.model, "Humerus", "GH", "HUC"), 1.08 * length(base, "Humerus", "GH", "HUC"), 1e-3);
-  EXPECT_NEAR(length(fit.model, "Scapula", "AC", "AI"), 0.95 * length(base, "Scapula", "AC", "AI"), 1e-3);
+  EXPECT_NEAR(length(fit.model, "Clavicle", "SC", "AC"), 1.05 * length(base, "Clavicle", "SC", "AC"), 1e-4);
+  EXPECT_NEAR(length(fit.model, "Humerus", "GH", "HUC"), 1.08 * length(base, "Humerus", "GH", "HUC"), 1e-4);
+  EXPECT_NEAR(length(fit.model, "Scapula", "AC", "AI"), 0.95 * length(base, "Scapula", "AC", "AI"), 1e-4);
   const MusculoskeletalModel base_model = base.build();
   for (const char* b : {"Clavicle", "Scapula", "Humerus", "Ulna"}) {
     const double m_subject = subj.skeleton().body(*subj.skeleton().findBody(b)).mass_kg;
