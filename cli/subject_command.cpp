@@ -1,5 +1,5 @@
 // `girdle subject fit TRIAL [--static STATIC] --body-mass-kg M [--marker-map A=B,...] [--model BASE]
-//  --out subject.yaml [--json]`: a personalised model file from ISB landmarks (subject/subject_fit.hpp).
+//  [--cutoff-hz 6] --out subject.yaml [--json]`: a personalised model file from ISB landmarks (subject/subject_fit.hpp).
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -83,6 +83,8 @@ void addSubjectCommands(CLI::App& app) {
   fit->add_option("--body-mass-kg", c->o.body_mass_kg, "the subject's body mass (kg)")->required();
   fit->add_option("--marker-map", c->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");
   fit->add_option("--model", c->o.base_model, "base model (default quental2012)");
+  fit->add_option("--cutoff-hz", c->o.ik.cutoff_hz,
+                  "low-pass cut-off of the landmarks for the inverse-kinematics passes (Hz, default 6; 0 = none)");
   fit->add_option("--out", c->out, "the subject model file to write (.yaml)")->required()->check(writableFile());
   fit->add_flag("--json", c->json, "print one JSON object instead of the summary");
   registerAction(fit, [c] {

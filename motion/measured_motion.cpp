@@ -61,6 +61,26 @@ bool uniformlySampled(const Eigen::VectorXd& t, double& rate) {
   return true;
 }
 
+/// Whether the low-pass filter can run: uniform sampling and a cut-off below half the sampling
+/// rate (Nyquist). Otherwise one issue says why there is no filter.
+bool canFilter(const Eigen::VectorXd& t, double cutoff_hz, const std::string& source, double& rate,
+               std::vector<FrameIssue>& issues) {
+  if (!(cutoff_hz > 0.0) || t.size() < 3) return false;
+  if (!uniformlySampled(t, rate)) {
+    issues.push_back({-1, -1, 0.0, "time",
+                      source + ": the sampling is not uniform (time steps differ by more than 1 %): no low-pass "
+                               "filter applied"});
+    return false;
+  }
+  if (cutoff_hz >= 0.5 * rate) {
+    issues.push_back({-1, -1, 0.0, "time",
+                      source + ": the low-pass cut-off " + fmt(cutoff_hz) + " Hz is not below half the sampling rate (" +
+                          fmt(0.5 * rate) + " Hz): no low-pass filter applied (choose a lower cut-off to filter)"});
+    return false;
+  }
+  return true;
+}
+
 /// Smooths column x (NaN = missing) of time t. Throws MotionError if no sample is valid.
 Smoothed smoothColumn(const Eigen::VectorXd& t, const Eigen::VectorXd& x, double cutoff_hz, bool filter,
                       double rate, const std::string& source, const std::string& column) {
@@ -239,11 +259,7 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
 
   // 2. smoothing
   double rate = 0.0;
-  const bool uniform = uniformlySampled(table.time, rate);
-  if (o.cutoff_hz > 0.0 && !uniform && n >= 3)
-    issues.push_back({-1, -1, 0.0, "time",
-                      table.source + ": the sampling is not uniform (time steps differ by more than 1 %): no low-pass "
-                                     "filter applied, the angles are only interpolated by splines"});
+  const bool filter = canFilter(table.time, o.cutoff_hz, table.source, rate, issues);
   const double to_rad = table.in_degrees ? kPi / 180.0 : 1.0;
   std::array<Smoothed, kJointAngleCount> sm;
   std::vector<const Smoothed*> used;
@@ -251,7 +267,7 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
     if (col[a] < 0) continue;
     Eigen::VectorXd x = table.values.col(col[a]) * to_rad;
     unwrap(x);
-    sm[a] = smoothColumn(table.time, x, o.cutoff_hz, uniform, rate, table.source, table.columns[col[a]]);
+    sm[a] = smoothColumn(table.time, x, o.cutoff_hz, filter, rate, table.source, table.columns[col[a]]);
     used.push_back(&sm[a]);
     endIssues(table.source, table.columns[col[a]], sm[a], table.time, issues);
   }
@@ -312,7 +328,7 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
   issues.insert(issues.end(), m.issues.begin(), m.issues.end());
   m.issues = issues;
   std::ostringstream d;
-  d << "joint angles from " << table.source << ", low-pass " << (o.cutoff_hz > 0.0 && uniform ? fmt(o.cutoff_hz) + " Hz" : "none")
+  d << "joint angles from " << table.source << ", low-pass " << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
     << (regression ? ", girdle from de Groot & Brand 2001" : "");
   m.description = d.str();
   return m;
@@ -466,9 +482,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
 
   // Smoothing.
   double rate = 0.0;
-  const bool uniform = uniformlySampled(table.time, rate);
-  if (o.cutoff_hz > 0.0 && !uniform && n >= 3)
-    issues.push_back({-1, -1, 0.0, "time", table.source + ": the sampling is not uniform: no low-pass filter applied"});
+  const bool filter = canFilter(table.time, o.cutoff_hz, table.source, rate, issues);
   std::vector<Smoothed> sm;
   sm.reserve(3 * markers.size());
   std::vector<std::vector<bool>> measured(markers.size(), std::vector<bool>(static_cast<std::size_t>(n)));
@@ -478,7 +492,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
       Eigen::VectorXd x = columns[m].col(a);
       for (int k = 0; k < n; ++k)
         if (!measured[m][static_cast<std::size_t>(k)]) x[k] = std::numeric_limits<double>::quiet_NaN();
-      sm.push_back(smoothColumn(table.time, x, o.cutoff_hz, uniform, rate, table.source, markers[m].name + "_" + "xyz"[a]));
+      sm.push_back(smoothColumn(table.time, x, o.cutoff_hz, filter, rate, table.source, markers[m].name + "_" + "xyz"[a]));
     }
     endIssues(table.source, markers[m].name, sm.back(), table.time, issues);
   }
@@ -579,7 +593,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   mo.issues = issues;
   std::ostringstream d;
   d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
-    << (o.cutoff_hz > 0.0 && uniform ? fmt(o.cutoff_hz) + " Hz" : "none")
+    << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
     << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "");
   mo.description = d.str();
   return out;

@@ -128,3 +128,46 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
   EXPECT_LT(out_scap * kRadToDeg, 0.01);
   EXPECT_LT(out_rms, 0.02);
 }
+
+// Frames whose fit fails are bridged, not left as holes: the markers of frames 40-44 are moved
+// 0.3 m away and the iteration cap is 8 (the other frames, warm-started, converge in a few
+// steps; the displaced ones cannot). Those frames get the pose interpolated between fitted
+// neighbours, put on the constraints, status bridged and an issue each (measured: 136 ok,
+// the 5 displaced frames bridged, also with caps 6 and 12).
+TEST(MarkerGap, FramesTheFitCannotFinishAreBridged) {
+  const Model& model = test::quental();
+  const Motion& ref = test::defaultAbduction();
+  const std::vector<std::pair<std::string, std::string>> lm{
+      {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
+      {"Humerus", "GH"}, {"Humerus", "EL"}, {"Humerus", "EM"}, {"Ulna", "US"},   {"Radius", "RS"}};
+  MarkerTable t = markerTable(model, ref, lm);
+  // Markers of frames 40-44 moved 0.3 m away.
+  for (int k = 40; k <= 44; ++k)
+    for (std::size_t j = 0; j < lm.size(); ++j) t.xyz(k, 3 * static_cast<Eigen::Index>(j)) += 0.3;
+  MarkerMotionOptions o;
+  o.fit.max_iterations = 12;
+  o.cutoff_hz = 0.0;  // keep the displaced frames displaced
+  const MarkerMotion r = motionFromMarkers(model, t, o);
+  const Motion& m = r.motion;
+  const int bridged = m.count(FrameStatus::bridged);
+  std::cout << "[bridging] ok " << m.count(FrameStatus::ok) << ", bridged " << bridged << ", unassembled "
+            << m.count(FrameStatus::unassembled) << "\n";
+  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  ASSERT_EQ(bridged, 5);
+  for (int k = 40; k <= 44; ++k) EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::bridged) << k;
+  Workspace ws(model);
+  int issues = 0;
+  for (int k = 0; k < m.frames(); ++k) {
+    if (m.status[static_cast<std::size_t>(k)] != FrameStatus::bridged) continue;
+    EXPECT_LT(checkFrame(model, ws, m, k).position_m, 1e-10) << "frame " << k;
+    EXPECT_LT(checkFrame(model, ws, m, k).velocity, 1e-9) << "frame " << k;
+    for (const FrameIssue& i : m.issues)
+      if (i.frame == k && i.message.find("bridged") != std::string::npos) ++issues;
+    // A bridged frame lies between its neighbours: the humerus within their rotation of each other.
+    const int h = *model.findBody("Humerus");
+    if (k > 0 && k + 1 < m.frames())
+      EXPECT_LE(rotationError(m.q.col(k), m.q.col(k - 1), h),
+                rotationError(m.q.col(k + 1), m.q.col(k - 1), h) + 0.02) << "frame " << k;
+  }
+  EXPECT_EQ(issues, bridged);
+}

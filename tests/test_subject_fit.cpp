@@ -290,7 +290,10 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   EXPECT_EQ(fit.registered.size(), 11u);
   for (const subject::RegisteredMarker& r : fit.registered)
     for (const char* skeleton : {"IJ", "SC", "AC", "TS", "AI", "GH"}) EXPECT_NE(r.name, skeleton);
-  // Median per-frame marker RMS: base 26.5 mm, subject 11.4 mm (measured).
+  // The rejected GH marker is not fitted in this subject's trials.
+  ASSERT_EQ(fit.marker_weights.count("GH"), 1u);
+  EXPECT_EQ(fit.marker_weights.at("GH"), 0.0);
+  // Median per-frame marker RMS (fitted markers): base 26.0 mm, subject 8.3 mm (measured).
   EXPECT_GT(fit.rms_before_mm, 20.0);
   EXPECT_LT(fit.rms_after_mm, 0.5 * fit.rms_before_mm);
 
@@ -302,7 +305,9 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   EXPECT_EQ(subject_model.name(), fit.model.root()["name"].as<std::string>());
 
   // The trial on the subject model: every frame on the constraints.
-  const MarkerMotion mm = motionFromMarkers(subject_model, trial);
+  MarkerMotionOptions ik;
+  for (const auto& [name, w] : fit.marker_weights) ik.weights[name] = w;
+  const MarkerMotion mm = motionFromMarkers(subject_model, trial, ik);
   const Motion& m = mm.motion;
   ASSERT_EQ(m.frames(), trial.frames());
   EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
@@ -321,7 +326,7 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
             << rms.back() << " mm; largest |Phi| " << worst_residual << " m\n";
   EXPECT_LT(worst_residual, 1e-9);
   EXPECT_NEAR(med, fit.rms_after_mm, 0.05);  // the model file is the fit's model
-  EXPECT_LT(med, 12.5);  // measured 11.36 mm on the full trial (566 frames)
+  EXPECT_LE(med, 10.0);  // issue 16's bound; measured 8.27 mm on the full trial (566 frames)
 }
 
 namespace {

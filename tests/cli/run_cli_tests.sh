@@ -560,4 +560,50 @@ done
 "$girdle" solve --set rsa=grammont --set head_radius_mm=25 --out "$tmp/bad" --quiet 2>"$tmp/err.txt" && fail "rsa with head_radius_mm should fail"
 grep -q "variant key 'head_radius_mm, rsa'" "$tmp/err.txt" || fail "rsa with head_radius_mm: $(cat "$tmp/err.txt")"
 
+# A measured-style motion: --time-range picks frames of any motion; an unassembled frame is
+# left out and named (with its frame and time), the rest is solved and kept.
+"$girdle" motion abduction --duration 1 --rate 10 --out "$tmp/tr.sto" >/dev/null || fail "motion abduction for --time-range"
+python3 - "$tmp/tr.sto" "$tmp/tr_bad.sto" <<'PY' || fail "making a motion with an unassembled frame"
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+start = lines.index("endheader") + 1
+header = lines[start].split("\t")
+col = header.index("status")
+row = lines[start + 4].split("\t")
+row[col] = "3"  # frame 3 marked unassembled
+lines[start + 4] = "\t".join(row)
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+PY
+"$girdle" solve --motion "$tmp/tr.sto" --time-range 0.25 0.75 --out "$tmp/tr_out" --progress none --no-report >"$tmp/tr.txt" 2>&1 ||
+  fail "solve --time-range on a motion file: $(tail -3 "$tmp/tr.txt")"
+grep -q "^frames      5$" "$tmp/tr.txt" || fail "solve --time-range 0.25 0.75 should solve 5 frames: $(head -3 "$tmp/tr.txt")"
+"$girdle" solve --motion "$tmp/tr_bad.sto" --set hand_load_kg=1 --out "$tmp/tr_bad_out" --progress none --no-report >"$tmp/tr_bad.txt" 2>&1 ||
+  fail "solve with an unassembled frame should solve the others: $(tail -3 "$tmp/tr_bad.txt")"
+grep -q "frame 3 (t = 0.3 s) left out" "$tmp/tr_bad.txt" || fail "the unassembled frame should be named: $(head -3 "$tmp/tr_bad.txt")"
+grep -q "variant key" "$tmp/tr_bad.txt" && fail "an unassembled frame is not the variant's fault: $(head -3 "$tmp/tr_bad.txt")"
+python3 - "$tmp/tr_bad_out/summary.json" <<'PY' || fail "summary.json frames_left_out"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["frames"] == 10, j["frames"]
+assert [f["frame"] for f in j["frames_left_out"]] == [3], j["frames_left_out"]
+PY
+
+# subject fit on the lab's landmark file (empty declared columns, US2/RS2): a model file that
+# model check reads, and JSON with the scale factors and the ellipsoid.
+"$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US2=US,RS2=RS \
+  --out "$tmp/s8r.yaml" --json >"$tmp/s8r.json" 2>"$tmp/s8r_err.txt" || fail "subject fit S8R: $(cat "$tmp/s8r_err.txt")"
+"$girdle" model check "$tmp/s8r.yaml" >/dev/null || fail "model check of the subject model"
+python3 - "$tmp/s8r.json" <<'PY' || fail "subject fit --json values"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert set(j["scale_factors"]) == {"thorax", "clavicle", "scapula", "humerus", "forearm"}, j["scale_factors"]
+assert all(s["measured"] for s in j["scale_factors"].values())
+assert j["ellipsoid"]["points"] > 1000 and j["ellipsoid"]["rms_distance_mm"] < 10, j["ellipsoid"]
+assert j["marker_rms_mm"]["subject_model"] < 10 < j["marker_rms_mm"]["base_model"], j["marker_rms_mm"]
+assert j["marker_weights"] == {"GH": 0.0}, j["marker_weights"]
+PY
+"$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US3=US \
+  --out "$tmp/x.yaml" 2>"$tmp/map_err.txt" && fail "a marker map naming an absent marker should fail"
+grep -q "marker map US3=US: the file has no marker 'US3'" "$tmp/map_err.txt" || fail "marker map error: $(cat "$tmp/map_err.txt")"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }
