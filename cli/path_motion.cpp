@@ -100,7 +100,8 @@ std::string obstacleStatusText(const PathState& state) {
 motion::Motion pathMotion(const Model& model, const std::string& spec) {
   if (spec == "abduction") return motion::generateAbduction(model, motion::AbductionOptions{});
   if (spec == "sweep") return humeralElevationSweep(model);
-  if (spec == "elbow") return motion::elbowRangeMotion(model);
+  if (spec == "elbow")
+    return motion::elbowRangeMotion(model, motion::generateAbduction(model, motion::AbductionOptions{}).q.col(0));
   if (!std::filesystem::exists(spec))
     throw motion::MotionError("--motion must be 'abduction', 'sweep', 'elbow' or a motion file; '" + spec +
                               "' is none of these (no such file)");

@@ -9,7 +9,8 @@
 //              reference pose. Each pose is put on the constraints by projectPositions with
 //              the humerus rotation held (it already satisfies them to the assembly tolerance);
 //              velocities are the exact rigid-rotation rates, projected;
-//   elbow      the elbow and forearm ranges with the shoulder at the abduction's first pose
+//   elbow      the elbow and forearm ranges with the shoulder at the default abduction's first
+//              pose (in a '+' list of `model reference-lengths`: the previous motion's first pose)
 //              (motion/elbow_range.hpp);
 //   FILE       a motion file written by `girdle motion ... --out FILE` (motion/motion_file.hpp).
 // Frames are SI; the sweep's angle is reported in degrees only in its description.

@@ -21,6 +21,7 @@
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/path_motion.hpp"
+#include "motion/elbow_range.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
 #include "multibody/assembly.hpp"
@@ -80,8 +81,13 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
   std::string description;
   std::stringstream specs(o.motion);
   std::string spec;
+  Eigen::VectorXd previous_first_pose;
   while (std::getline(specs, spec, '+')) {
-    const motion::Motion m = pathMotion(model, spec);
+    // The elbow range after another motion keeps that motion's shoulder (its first pose).
+    const motion::Motion m = spec == "elbow" && previous_first_pose.size()
+                                 ? motion::elbowRangeMotion(model, previous_first_pose)
+                                 : pathMotion(model, spec);
+    if (m.frames() > 0) previous_first_pose = m.q.col(0);
     description += (description.empty() ? "" : "; plus ") + m.description;
     frames += m.frames();
     for (int k = 0; k < m.frames(); ++k) {

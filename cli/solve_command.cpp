@@ -346,12 +346,10 @@ int runSolve(const SolveOptions& given) {
     }
   }
   // The CLI's total includes loading the model and making the motion.
-  j["frames_left_out"] = nlohmann::json::array();
+  // Only when they apply (the Python module's summary has the keys of analysisSummary).
   for (const DroppedFrame& d : dropped)
     if (!d.outside_time_range) j["frames_left_out"].push_back({{"frame", d.frame}, {"time", d.time}, {"reason", d.message}});
   if (!o.time_range.empty() && !osim) j["time_range"] = o.time_range;
-  j["acceptable_frames"] = a.acceptable_frames.size();
-  j["failed_frames"] = a.failed_frames.size();
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
   // The report is a view of the files just written; failing to write it does not undo the

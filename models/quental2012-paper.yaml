@@ -313,7 +313,7 @@ muscles:
   #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no
   #     time constants, its published model (TSM) uses these for every muscle.
   # lengths file: girdle model reference-lengths: muscle path lengths of model quental2012-paper (C++ path engine, geometry/path_evaluation.hpp)
-  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by de Groot & Brand 2001 relative to the reference pose; 141 of 141 frames assembled and used
+  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by de Groot & Brand 2001 relative to the reference pose; plus elbow range: elbow flexion 0 to 120 deg (forearm 143.973 deg), then forearm rotation +-50 deg about 143.973 deg (elbow 85.2473 deg), 2 deg a frame, the shoulder at the calibration motion's first pose; 253 of 253 frames assembled and used
 
   # ---- Table 5 segment 1: Subclavius ----
   - name: SBCL
@@ -1149,15 +1149,42 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 1580.6  # seed001 Table 1 TricepsLong
     # source L0 0.0969 m, LTs 0.241 m: r = 0.2868; reference path length 0.310859 m
-    # by rule 3 alone: L0 0.0895356 m, LTs 0.2226841 m; l~ over the abduction 0.992-1.356 (path 0.310137-0.343138 m)
-    # SHIFTED (README section 6): l~ was 0.992-1.356; LTs 0.2226841 -> 0.2458833 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.738-1.100, 0.746 at the reference pose
-    optimal_fibre_length_m: 0.0895356
-    tendon_slack_length_m: 0.2458833
+    # by rule 3 alone: L0 0.0895356 m, LTs 0.2226841 m; l~ over the abduction 0.608-1.356 (path 0.274854-0.343138 m)
+    # ADJUSTED step 1: l~ was 0.608-1.356; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 2: l~ was 0.616-1.349; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 3: l~ was 0.623-1.343; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 4: l~ was 0.630-1.336; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 5: l~ was 0.637-1.329; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 6: l~ was 0.644-1.323; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 7: l~ was 0.651-1.316; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 8: l~ was 0.658-1.310; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 9: l~ was 0.665-1.304; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 10: l~ was 0.671-1.298; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 11: l~ was 0.678-1.292; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 12: l~ was 0.684-1.287; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 13: l~ was 0.690-1.281; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 14: l~ was 0.696-1.275; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 15: l~ was 0.702-1.270; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 16: l~ was 0.708-1.265; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 17: l~ was 0.713-1.259; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 18: l~ was 0.719-1.254; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 19: l~ was 0.724-1.249; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 20: l~ was 0.730-1.244; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 21: l~ was 0.735-1.240; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 22: l~ was 0.740-1.235; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 23: l~ was 0.745-1.230; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 24: l~ was 0.750-1.226; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 25: l~ was 0.755-1.221; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # ADJUSTED step 26: l~ was 0.760-1.217; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9848
+    # after 26 step(s): l~ 0.764-1.213
+    # SHIFTED (README section 6): l~ was 0.764-1.213; LTs 0.1633052 -> 0.1803906 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.654-1.100, 0.888 at the reference pose
+    optimal_fibre_length_m: 0.1498306
+    tendon_slack_length_m: 0.1803906
     pennation_deg: 10  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0047897  # F0 / 0.33 MPa
-    volume_m3: 0.000428849  # PCSA L0
+    volume_m3: 0.000717643  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.306678 m
@@ -1187,13 +1214,17 @@ muscles:
     # sources file note: L0, LTs: midpoints of the DSEM element ranges (per-element values
     # not available here); pennation 0.297 rad
     # source L0 0.07045 m, LTs 0.06145 m: r = 0.5341; reference path length 0.169785 m
-    # by rule 3 alone: L0 0.0928518 m, LTs 0.0809900 m; l~ over the abduction 1.000-1.000 (path 0.169780-0.169780 m)
-    optimal_fibre_length_m: 0.0928518
-    tendon_slack_length_m: 0.0809900
+    # by rule 3 alone: L0 0.0928518 m, LTs 0.0809900 m; l~ over the abduction 0.654-1.111 (path 0.135343-0.180498 m)
+    # ADJUSTED step 1: l~ was 0.654-1.111; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # after 1 step(s): l~ 0.661-1.109
+    # SHIFTED (README section 6): l~ was 0.661-1.109; LTs 0.0792141 -> 0.0800651 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.653-1.100, 0.991 at the reference pose
+    optimal_fibre_length_m: 0.0947088
+    tendon_slack_length_m: 0.0800651
     pennation_deg: 17  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00456909  # F0 / 0.33 MPa
-    volume_m3: 0.000424248  # PCSA L0
+    volume_m3: 0.000432733  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.165963 m
@@ -1213,13 +1244,28 @@ muscles:
     max_isometric_force_N: 1601.6  # DSEM tric_lat x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints; pennation 0.297 rad
     # source L0 0.0702 m, LTs 0.17405 m: r = 0.2874; reference path length 0.262251 m
-    # by rule 3 alone: L0 0.0763323 m, LTs 0.1892542 m; l~ over the abduction 1.000-1.000 (path 0.262245-0.262245 m)
-    optimal_fibre_length_m: 0.0763323
-    tendon_slack_length_m: 0.1892542
+    # by rule 3 alone: L0 0.0763323 m, LTs 0.1892542 m; l~ over the abduction 0.580-1.144 (path 0.227478-0.273700 m)
+    # ADJUSTED step 1: l~ was 0.580-1.144; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 2: l~ was 0.588-1.141; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 3: l~ was 0.595-1.139; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 4: l~ was 0.603-1.136; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 5: l~ was 0.610-1.133; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 6: l~ was 0.617-1.131; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 7: l~ was 0.624-1.128; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 8: l~ was 0.631-1.126; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 9: l~ was 0.638-1.123; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 10: l~ was 0.645-1.121; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 11: l~ was 0.652-1.118; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # ADJUSTED step 12: l~ was 0.658-1.116; L0 +2 %, LTs down by as much x cos(alpha0) = 0.9563
+    # after 12 step(s): l~ 0.665-1.114
+    # SHIFTED (README section 6): l~ was 0.665-1.114; LTs 0.1696733 -> 0.1710416 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.986 at the reference pose
+    optimal_fibre_length_m: 0.0968079
+    tendon_slack_length_m: 0.1710416
     pennation_deg: 17  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00485333  # F0 / 0.33 MPa
-    volume_m3: 0.000370466  # PCSA L0
+    volume_m3: 0.000469841  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.259656 m
@@ -1239,15 +1285,25 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 693  # seed001 Table 1 Biceps_B
     # source L0 0.1264 m, LTs 0.212 m: r = 0.3735; reference path length 0.327023 m
-    # by rule 3 alone: L0 0.1221503 m, LTs 0.2048723 m; l~ over the abduction 1.066-1.247 (path 0.335061-0.357143 m)
-    # SHIFTED (README section 6): l~ was 1.066-1.247; LTs 0.2048723 -> 0.2227772 m puts the longest path of
-    #   the abduction on the working range's bound; l~ now 0.919-1.100, 0.853 at the reference pose
-    optimal_fibre_length_m: 0.1221503
-    tendon_slack_length_m: 0.2227772
+    # by rule 3 alone: L0 0.1221503 m, LTs 0.2048723 m; l~ over the abduction 0.846-1.375 (path 0.308171-0.372793 m)
+    # ADJUSTED step 1: l~ was 0.846-1.375; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.849-1.367; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.852-1.360; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.855-1.353; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.857-1.346; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.860-1.339; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.863-1.333; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.866-1.326; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.868-1.320; L0 +2 %, LTs down by as much
+    # after 9 step(s): l~ 0.871-1.314
+    # SHIFTED (README section 6): l~ was 0.871-1.314; LTs 0.1810417 -> 0.2122139 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.786 at the reference pose
+    optimal_fibre_length_m: 0.1459809
+    tendon_slack_length_m: 0.2122139
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.0021  # F0 / 0.33 MPa
-    volume_m3: 0.000256516  # PCSA L0
+    volume_m3: 0.00030656  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.327020 m
@@ -1279,13 +1335,23 @@ muscles:
     curves: degroote2016
     max_isometric_force_N: 485.8  # seed001 Table 1 Biceps_L
     # source L0 0.1412 m, LTs 0.257 m: r = 0.3546; reference path length 0.366040 m
-    # by rule 3 alone: L0 0.1297961 m, LTs 0.2362437 m; l~ over the abduction 0.989-1.004 (path 0.364672-0.366523 m)
-    optimal_fibre_length_m: 0.1297961
-    tendon_slack_length_m: 0.2362437
+    # by rule 3 alone: L0 0.1297961 m, LTs 0.2362437 m; l~ over the abduction 0.795-1.305 (path 0.339452-0.405565 m)
+    # ADJUSTED step 1: l~ was 0.795-1.305; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.799-1.299; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.803-1.293; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.807-1.287; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.811-1.281; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.814-1.276; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.818-1.270; L0 +2 %, LTs down by as much
+    # after 7 step(s): l~ 0.822-1.265
+    # SHIFTED (README section 6): l~ was 0.822-1.265; LTs 0.2169448 -> 0.2415605 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.835 at the reference pose
+    optimal_fibre_length_m: 0.1490950
+    tendon_slack_length_m: 0.2415605
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00147212  # F0 / 0.33 MPa
-    volume_m3: 0.000191076  # PCSA L0
+    volume_m3: 0.000219486  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.359167 m
@@ -1307,13 +1373,45 @@ muscles:
     max_isometric_force_N: 1454.6  # DSEM brachialis x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.07125 m, LTs 0.04415 m: r = 0.6174; reference path length 0.099440 m
-    # by rule 3 alone: L0 0.0613960 m, LTs 0.0380440 m; l~ over the abduction 1.000-1.000 (path 0.099438-0.099438 m)
-    optimal_fibre_length_m: 0.0613960
-    tendon_slack_length_m: 0.0380440
+    # by rule 3 alone: L0 0.0613960 m, LTs 0.0380440 m; l~ over the abduction 0.709-1.495 (path 0.081593-0.129858 m)
+    # ADJUSTED step 1: l~ was 0.709-1.495; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.715-1.486; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.721-1.476; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.726-1.467; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.731-1.458; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.737-1.449; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.742-1.440; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.747-1.431; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.752-1.423; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 0.757-1.415; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 0.762-1.406; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 0.766-1.398; L0 +2 %, LTs down by as much
+    # ADJUSTED step 13: l~ was 0.771-1.391; L0 +2 %, LTs down by as much
+    # ADJUSTED step 14: l~ was 0.775-1.383; L0 +2 %, LTs down by as much
+    # ADJUSTED step 15: l~ was 0.780-1.375; L0 +2 %, LTs down by as much
+    # ADJUSTED step 16: l~ was 0.784-1.368; L0 +2 %, LTs down by as much
+    # ADJUSTED step 17: l~ was 0.788-1.361; L0 +2 %, LTs down by as much
+    # ADJUSTED step 18: l~ was 0.792-1.354; L0 +2 %, LTs down by as much
+    # ADJUSTED step 19: l~ was 0.796-1.347; L0 +2 %, LTs down by as much
+    # ADJUSTED step 20: l~ was 0.800-1.340; L0 +2 %, LTs down by as much
+    # ADJUSTED step 21: l~ was 0.804-1.333; L0 +2 %, LTs down by as much
+    # ADJUSTED step 22: l~ was 0.808-1.327; L0 +2 %, LTs down by as much
+    # ADJUSTED step 23: l~ was 0.812-1.320; L0 +2 %, LTs down by as much
+    # ADJUSTED step 24: l~ was 0.816-1.314; L0 +2 %, LTs down by as much
+    # ADJUSTED step 25: l~ was 0.819-1.308; L0 +2 %, LTs down by as much
+    # ADJUSTED step 26: l~ was 0.810-1.289; L0 +2 %, LTs down by as much
+    # ADJUSTED step 27: l~ was 0.794-1.264; L0 +2 %, LTs down by as much
+    # ADJUSTED step 28: l~ was 0.779-1.239; L0 +2 %, LTs down by as much
+    # ADJUSTED step 29: l~ was 0.763-1.215; L0 +2 %, LTs down by as much
+    # after 29 step(s): l~ 0.748-1.191
+    # SHIFTED (README section 6): l~ was 0.748-1.191; LTs 0.0000000 -> 0.0099253 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.657-1.100, 0.821 at the reference pose
+    optimal_fibre_length_m: 0.1090298
+    tendon_slack_length_m: 0.0099253
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00440788  # F0 / 0.33 MPa
-    volume_m3: 0.000270626  # PCSA L0
+    volume_m3: 0.00048059  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.099439 m
@@ -1333,13 +1431,39 @@ muscles:
     max_isometric_force_N: 229.6  # DSEM brachiorad x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.13395 m, LTs 0.13695 m: r = 0.4945; reference path length 0.293157 m
-    # by rule 3 alone: L0 0.1449552 m, LTs 0.1482017 m; l~ over the abduction 1.000-1.000 (path 0.293149-0.293149 m)
-    optimal_fibre_length_m: 0.1449552
-    tendon_slack_length_m: 0.1482017
+    # by rule 3 alone: L0 0.1449552 m, LTs 0.1482017 m; l~ over the abduction 0.700-1.405 (path 0.249618-0.351926 m)
+    # ADJUSTED step 1: l~ was 0.700-1.405; L0 +2 %, LTs down by as much
+    # ADJUSTED step 2: l~ was 0.706-1.397; L0 +2 %, LTs down by as much
+    # ADJUSTED step 3: l~ was 0.711-1.390; L0 +2 %, LTs down by as much
+    # ADJUSTED step 4: l~ was 0.717-1.382; L0 +2 %, LTs down by as much
+    # ADJUSTED step 5: l~ was 0.723-1.375; L0 +2 %, LTs down by as much
+    # ADJUSTED step 6: l~ was 0.728-1.367; L0 +2 %, LTs down by as much
+    # ADJUSTED step 7: l~ was 0.733-1.360; L0 +2 %, LTs down by as much
+    # ADJUSTED step 8: l~ was 0.739-1.353; L0 +2 %, LTs down by as much
+    # ADJUSTED step 9: l~ was 0.744-1.346; L0 +2 %, LTs down by as much
+    # ADJUSTED step 10: l~ was 0.749-1.339; L0 +2 %, LTs down by as much
+    # ADJUSTED step 11: l~ was 0.754-1.333; L0 +2 %, LTs down by as much
+    # ADJUSTED step 12: l~ was 0.758-1.326; L0 +2 %, LTs down by as much
+    # ADJUSTED step 13: l~ was 0.763-1.320; L0 +2 %, LTs down by as much
+    # ADJUSTED step 14: l~ was 0.768-1.313; L0 +2 %, LTs down by as much
+    # ADJUSTED step 15: l~ was 0.772-1.307; L0 +2 %, LTs down by as much
+    # ADJUSTED step 16: l~ was 0.777-1.301; L0 +2 %, LTs down by as much
+    # ADJUSTED step 17: l~ was 0.781-1.295; L0 +2 %, LTs down by as much
+    # ADJUSTED step 18: l~ was 0.785-1.290; L0 +2 %, LTs down by as much
+    # ADJUSTED step 19: l~ was 0.790-1.284; L0 +2 %, LTs down by as much
+    # ADJUSTED step 20: l~ was 0.794-1.278; L0 +2 %, LTs down by as much
+    # ADJUSTED step 21: l~ was 0.798-1.273; L0 +2 %, LTs down by as much
+    # ADJUSTED step 22: l~ was 0.802-1.267; L0 +2 %, LTs down by as much
+    # ADJUSTED step 23: l~ was 0.806-1.262; L0 +2 %, LTs down by as much
+    # after 23 step(s): l~ 0.810-1.257
+    # SHIFTED (README section 6): l~ was 0.810-1.257; LTs 0.0645771 -> 0.1004882 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.652-1.100, 0.843 at the reference pose
+    optimal_fibre_length_m: 0.2285797
+    tendon_slack_length_m: 0.1004882
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.000695758  # F0 / 0.33 MPa
-    volume_m3: 0.000100854  # PCSA L0
+    volume_m3: 0.000159036  # PCSA L0
     activation_time_constant_s: 0.01
     deactivation_time_constant_s: 0.04
     path:  # straight-line length at the reference pose 0.293157 m
@@ -1366,9 +1490,11 @@ muscles:
     max_isometric_force_N: 1173.2  # DSEM supinator x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints; pennation 0.035 rad
     # source L0 0.0263 m, LTs 0.01965 m: r = 0.5724; reference path length 0.090508 m
-    # by rule 3 alone: L0 0.0518213 m, LTs 0.0387182 m; l~ over the abduction 1.000-1.000 (path 0.090507-0.090507 m)
+    # by rule 3 alone: L0 0.0518213 m, LTs 0.0387182 m; l~ over the abduction 0.772-1.203 (path 0.078668-0.101044 m)
+    # SHIFTED (README section 6): l~ was 0.772-1.203; LTs 0.0387182 -> 0.0440697 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.669-1.100, 0.897 at the reference pose
     optimal_fibre_length_m: 0.0518213
-    tendon_slack_length_m: 0.0387182
+    tendon_slack_length_m: 0.0440697
     pennation_deg: 2  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00355515  # F0 / 0.33 MPa
@@ -1392,9 +1518,11 @@ muscles:
     max_isometric_force_N: 911.4  # DSEM pron_teres x1.4 (muscle-parameters.md 1.3)
     # sources file note: L0, LTs: range midpoints
     # source L0 0.05005 m, LTs 0.06675 m: r = 0.4285; reference path length 0.138993 m
-    # by rule 3 alone: L0 0.0595599 m, LTs 0.0794331 m; l~ over the abduction 1.000-1.000 (path 0.138983-0.138983 m)
+    # by rule 3 alone: L0 0.0595599 m, LTs 0.0794331 m; l~ over the abduction 0.872-1.258 (path 0.131363-0.154367 m)
+    # SHIFTED (README section 6): l~ was 0.872-1.258; LTs 0.0794331 -> 0.0888515 m puts the longest path of
+    #   the abduction on the working range's bound; l~ now 0.714-1.100, 0.842 at the reference pose
     optimal_fibre_length_m: 0.0595599
-    tendon_slack_length_m: 0.0794331
+    tendon_slack_length_m: 0.0888515
     pennation_deg: 0  # rule 4, sources file
     max_contraction_velocity_L0_per_s: 10
     pcsa_m2: 0.00276182  # F0 / 0.33 MPa

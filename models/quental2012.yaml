@@ -333,7 +333,7 @@ muscles:
   #   vmax 10 L0/s (rule 6); activation/deactivation 0.01/0.04 s: seed 001's text gives no
   #     time constants, its published model (TSM) uses these for every muscle.
   # lengths file: girdle model reference-lengths: muscle path lengths of model quental2012 (C++ path engine, geometry/path_evaluation.hpp)
-  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by the bone-pin means of Ludewig et al. 2009 (ISB angles); plus elbow range: elbow flexion 0 to 120 deg (forearm 143.973 deg), then forearm rotation +-50 deg about 143.973 deg (elbow 85.2473 deg), 2 deg a frame, the shoulder at the abduction's first pose; 253 of 253 frames assembled and used
+  # lengths file: reference = the model's reference pose; motion = girdle motion abduction: humeral elevation 13 to 109 deg (minimum jerk) in 7 s at 20 Hz, plane of elevation 0 deg, clavicle and scapula by the bone-pin means of Ludewig et al. 2009 (ISB angles); plus elbow range: elbow flexion 0 to 120 deg (forearm 143.973 deg), then forearm rotation +-50 deg about 143.973 deg (elbow 85.2473 deg), 2 deg a frame, the shoulder at the calibration motion's first pose; 253 of 253 frames assembled and used
 
   # ---- Table 5 segment 1: Subclavius ----
   - name: SBCL

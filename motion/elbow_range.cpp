@@ -4,7 +4,6 @@
 #include <sstream>
 #include <vector>
 
-#include "motion/abduction.hpp"
 #include "motion/euler_angles.hpp"
 #include "motion/shoulder_kinematics.hpp"
 #include "multibody/kinematic_analysis.hpp"
@@ -12,12 +11,12 @@
 
 namespace girdle::motion {
 
-Motion elbowRangeMotion(const Model& model) {
-  // The shoulder stays exactly at the default abduction's first pose, so that only the
-  // elbow and forearm muscles (and the biarticular ones) see new lengths.
+Motion elbowRangeMotion(const Model& model, const Eigen::VectorXd& shoulder_pose) {
+  // The shoulder stays exactly at the given pose, so that only the elbow and forearm muscles
+  // (and the biarticular ones) see new lengths.
   const ShoulderKinematics sk(model);
-  const Motion abduction = generateAbduction(model, AbductionOptions{});
-  const AngleVector start = sk.angles(abduction.q.col(0));
+  Workspace ws(model);
+  const AngleVector start = sk.angles(shoulder_pose);
   const double elbow_ref = degrees(start[kElbowFlexion]);
   const double forearm_ref = degrees(start[kForearmRotation]);
   // Elbow 0 -> 120 deg (full extension to the functional range of Morrey et al. 1981; the
@@ -29,7 +28,6 @@ Motion elbowRangeMotion(const Model& model) {
   for (double f = -50.0; f <= 50.0 + 1e-9; f += 2.0) rows.push_back({elbow_ref, forearm_ref + f});
   Motion m;
   m.resize(model, static_cast<int>(rows.size()));
-  Workspace ws(model);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const int i = static_cast<int>(k);
     AngleVector a = start;
@@ -44,8 +42,8 @@ Motion elbowRangeMotion(const Model& model) {
   }
   std::ostringstream d;
   d << "elbow range: elbow flexion 0 to 120 deg (forearm " << forearm_ref << " deg), then forearm rotation +-50 deg "
-    << "about " << forearm_ref << " deg (elbow " << elbow_ref << " deg), 2 deg a frame, the shoulder at the abduction's "
-    << "first pose";
+    << "about " << forearm_ref << " deg (elbow " << elbow_ref << " deg), 2 deg a frame, the shoulder at the calibration "
+    << "motion's first pose";
   m.description = d.str();
   return m;
 }

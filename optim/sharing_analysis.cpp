@@ -146,6 +146,8 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["mode"] = toString(a.options.mode);
   j["objective_kind"] = objectiveName(a.options.objective);
   j["frames"] = a.problem.frameCount();
+  j["failed_frames"] = a.failed_frames.size();          // not within tolerance, or no usable point
+  j["acceptable_frames"] = a.acceptable_frames.size();  // within tolerance at Ipopt's acceptable level
   j["variables"] = sol.variables;
   j["equality_constraints"] = sol.equality_constraints;
   j["inequality_constraints"] = sol.inequality_constraints;

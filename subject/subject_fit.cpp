@@ -467,8 +467,9 @@ void calibrateMuscles(ModelDocument& doc, const MarkerTable& trial, const motion
       }
     }
   };
-  take(motion::generateAbduction(sk, motion::AbductionOptions{}));
-  take(motion::elbowRangeMotion(sk));
+  const motion::Motion abduction = motion::generateAbduction(sk, motion::AbductionOptions{});
+  take(abduction);
+  take(motion::elbowRangeMotion(sk, abduction.q.col(0)));
   take(motion::motionFromMarkers(sk, trial, ik).motion);
   for (YAML::Node node : doc.root()["muscles"]) {
     const auto i = m.findSegment(node["name"].as<std::string>());

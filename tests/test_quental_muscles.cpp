@@ -21,6 +21,7 @@
 #include "io/builtin_models.hpp"
 #include "io/model_reader.hpp"
 #include "motion/abduction.hpp"
+#include "motion/elbow_range.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "muscles/muscle_state.hpp"
@@ -264,27 +265,41 @@ TEST(QuentalMuscles, ReferencePosePathsArePlausibleAndClear) {
 
 // ---- 3. the default abduction -----------------------------------------------------------------------
 
+// The calibration motions of the parameter rule: the default abduction and the elbow range.
 TEST(QuentalMuscles, NormalisedFibreLengthsStayInTheWorkingRangeOverTheAbduction) {
   const MusculoskeletalModel& mm = quental();
   const Model& model = mm.skeleton();
-  const motion::Motion& m = abduction();
-  ASSERT_EQ(m.frames(), 141);
+  ASSERT_EQ(abduction().frames(), 141);
+  const motion::Motion elbow = motion::elbowRangeMotion(model, abduction().q.col(0));
   const int n = mm.segmentCount();
   std::vector<double> lo(static_cast<std::size_t>(n), 1e9), hi(static_cast<std::size_t>(n), -1e9);
   Workspace ws(model);
   std::vector<PathState> states;
   double closest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < m.frames(); ++k) {
+  std::set<std::string> irregular_elbow;
+  for (const motion::Motion* mp : {&abduction(), &elbow})
+  for (int k = 0; k < mp->frames(); ++k) {
+    const motion::Motion& m = *mp;
     ASSERT_TRUE(motion::isConsistent(m.status[static_cast<std::size_t>(k)])) << "frame " << k;
     setPositions(model, ws, m.q.col(k));
     evaluateMusclePaths(mm, ws.frames, states);
     for (int i = 0; i < n; ++i) {
       const std::size_t u = static_cast<std::size_t>(i);
-      EXPECT_TRUE(states[u].regular()) << mm.segment(i).name << " frame " << k;
       const MuscleState ms = muscleState(mm.segment(i).parameters, states[u].length, 0.0);
       ASSERT_TRUE(ms.ok()) << mm.segment(i).name << " frame " << k;
       lo[u] = std::min(lo[u], ms.norm_fibre_length);
       hi[u] = std::max(hi[u], ms.norm_fibre_length);
+      if (mp == &elbow) {
+        // Table 5's elbow obstacles do not hold the triceps off them at full extension: its
+        // three heads cut up to 1.5 mm into their elbow cylinder below 8 deg of flexion (the
+        // elbow range's first 4 frames, 2 deg apart); nothing else is irregular.
+        if (!states[u].regular()) {
+          irregular_elbow.insert(mm.segment(i).name + " at " + std::to_string(k));
+          EXPECT_TRUE(mm.segment(i).name.rfind("TRC", 0) == 0 && k <= 3) << mm.segment(i).name << " frame " << k;
+        }
+        continue;
+      }
+      EXPECT_TRUE(states[u].regular()) << mm.segment(i).name << " frame " << k;
       const Clearance c = clearance(mm.segment(i).path, states[u], ws.frames);
       expectClear(mm.segment(i), c, "frame " + std::to_string(k));
       closest = std::min(closest, c.own);
@@ -295,7 +310,7 @@ TEST(QuentalMuscles, NormalisedFibreLengthsStayInTheWorkingRangeOverTheAbduction
   constexpr double kModelRangeMin = 0.65, kModelRangeMax = 1.1, kWritten = 1e-5;
   std::vector<PathState> reference;
   evaluateMusclePaths(mm, framesAt(model, model.referencePositions()), reference);
-  std::printf("l~ over the default abduction (141 frames), min - max:\n");
+  std::printf("l~ over the default abduction (141 frames) and the elbow range, min - max:\n");
   int shifted = 0;
   for (int i = 0; i < n; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
@@ -310,7 +325,9 @@ TEST(QuentalMuscles, NormalisedFibreLengthsStayInTheWorkingRangeOverTheAbduction
           << mm.segment(i).name << ": l~ " << at_reference << " at the reference pose, " << lo[u] << " - " << hi[u];
     }
   }
-  EXPECT_EQ(shifted, 23);  // models/quental2012/README.md §6
+  EXPECT_EQ(shifted, 30);  // models/quental2012/README.md §6
+  std::printf("\n  paths not regular over the elbow range (segment at frame; elbow flexion = 2 deg x frame):");
+  for (const std::string& s : irregular_elbow) std::printf(" %s;", s.c_str());
   std::printf("\n  closest approach of a straight piece to the obstacle acting on it: %.3g m\n", closest);
 }
 

@@ -81,7 +81,8 @@ TEST(WorkingRange, BuiltInModelElbowMusclesWorkOverTheElbowRange) {
   Workspace ws(sk);
   std::vector<PathState> states;
   std::vector<double> lo(static_cast<std::size_t>(mm.segmentCount()), 1e9), hi(lo.size(), 0.0);
-  for (const motion::Motion& m : {motion::generateAbduction(sk, motion::AbductionOptions{}), motion::elbowRangeMotion(sk)})
+  const motion::Motion abduction = motion::generateAbduction(sk, motion::AbductionOptions{});
+  for (const motion::Motion& m : {abduction, motion::elbowRangeMotion(sk, abduction.q.col(0))})
     for (int k = 0; k < m.frames(); ++k) {
       ASSERT_TRUE(motion::isConsistent(m.status[static_cast<std::size_t>(k)]));
       setPositions(sk, ws, m.q.col(k));

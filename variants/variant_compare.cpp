@@ -71,10 +71,19 @@ PathComparison comparePaths(const MusculoskeletalModel& base, const Musculoskele
                             const motion::Motion& variant_motion) {
   if (base.segmentCount() != variant.segmentCount())
     throw std::invalid_argument("variant comparison: the models have different segment counts");
-  const motion::Motion base_motion = motion_name == "abduction" ? motion::generateAbduction(base.skeleton(), abduction)
-                                                                : motion::readMotion(motion_name, base.skeleton());
-  if (base_motion.frames() != variant_motion.frames())
-    throw std::invalid_argument("variant comparison: the base and variant motions have different frame counts");
+  motion::Motion base_motion = motion_name == "abduction" ? motion::generateAbduction(base.skeleton(), abduction)
+                                                          : motion::readMotion(motion_name, base.skeleton());
+  // The solve may have left frames out (a time range, unassembled frames): the same times.
+  if (base_motion.frames() != variant_motion.frames()) {
+    std::vector<int> keep;
+    for (int k = 0, j = 0; k < variant_motion.frames(); ++k) {
+      while (j < base_motion.frames() && base_motion.time[j] < variant_motion.time[k] - 1e-12) ++j;
+      if (j < base_motion.frames() && std::abs(base_motion.time[j] - variant_motion.time[k]) <= 1e-12) keep.push_back(j);
+    }
+    if (static_cast<int>(keep.size()) != variant_motion.frames())
+      throw std::invalid_argument("variant comparison: the base motion lacks some of the variant motion's frame times");
+    base_motion = base_motion.selectFrames(keep);
+  }
   PathComparison c;
   for (const MuscleSegment& s : variant.segments()) c.segments.push_back(s.name), c.muscles.push_back(s.muscle);
   c.length_base = lengthsAlong(base, base_motion);

@@ -44,10 +44,17 @@ def test_read_motion_recomputes_them(model, cli, tmp_path):
         np.testing.assert_array_equal(data[:, labels.index(name)], m.isb_angles[:, j], err_msg=name)
 
 
-def test_aa_frame_needs_the_landmark(model):
-    m = girdle.abduction(model, start_deg=20, end_deg=30, duration_s=0.2, rate_hz=10)
+def test_aa_frame_needs_the_landmark(model, tmp_path, source_dir):
+    # The built-in model carries an (estimated) AA; the same model without it cannot give the
+    # ISB scapula frame.
+    text = (source_dir / "models" / "quental2012.yaml").read_text().splitlines(keepends=True)
+    no_aa = tmp_path / "no_aa.yaml"
+    no_aa.write_text("".join(t for t in text if not t.startswith("      AA: [")))
+    bare = girdle.load_model(str(no_aa))
+    m = girdle.abduction(bare, start_deg=20, end_deg=30, duration_s=0.2, rate_hz=10)
     with pytest.raises(girdle.MotionError, match="Scapula/AA"):
-        girdle.isb_angles(model, m, scapula_frame="AA")
+        girdle.isb_angles(bare, m, scapula_frame="AA")
+    assert girdle.isb_angles(model, m, scapula_frame="AA").shape == (len(m.time), 15)
     with pytest.raises(girdle.MotionError, match="'AC'"):
         girdle.isb_angles(model, m, scapula_frame="XY")
 
