@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "io/measured_load_reader.hpp"
 #include "io/output_file.hpp"
 #include "report/load_comparison.hpp"
@@ -31,16 +32,9 @@ struct CompareLoadsOptions {
 CLI::Validator offsetValue() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        if (text == "auto") return {};
-        std::size_t used = 0;
         double v = 0.0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || !std::isfinite(v)) return "must be a number of seconds or 'auto', got '" + text + "'";
-        return {};
+        if (text == "auto" || parseFiniteNumber(text, v)) return {};
+        return "must be a number of seconds or 'auto', got '" + text + "'";
       },
       "S|auto", "TimeOffset");
 }

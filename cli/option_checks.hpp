@@ -23,18 +23,23 @@ inline CLI::Validator writableFile() {
       "FILE (writable)", "WritableFile");
 }
 
+/// True if all of `text` is a finite number (then in `v`).
+inline bool parseFiniteNumber(const std::string& text, double& v) {
+  std::size_t used = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == text.size() && std::isfinite(v);
+}
+
 /// A finite number > 0 (CLI11's PositiveNumber prints its whole double range in the message).
 inline CLI::Validator positiveNumber() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        std::size_t used = 0;
         double v = 0.0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || !std::isfinite(v) || !(v > 0.0)) return "must be a positive number, got '" + text + "'";
+        if (!parseFiniteNumber(text, v) || !(v > 0.0)) return "must be a positive number, got '" + text + "'";
         return {};
       },
       "POSITIVE", "PositiveNumber");

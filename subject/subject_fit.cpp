@@ -6,10 +6,10 @@
 #include <limits>
 #include <sstream>
 
-#include "multibody/assembly.hpp"
-#include "multibody/kinematic_analysis.hpp"
 #include "motion/abduction.hpp"
 #include "motion/elbow_range.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/kinematic_analysis.hpp"
 #include "multibody/workspace.hpp"
 #include "muscles/working_range.hpp"
 #include "variants/anthropometric_scaling.hpp"

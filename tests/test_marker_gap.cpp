@@ -11,6 +11,7 @@
 #include "motion/euler_angles.hpp"
 #include "motion/measured_motion.hpp"
 
+#include "marker_fixtures.hpp"
 #include "quental_fixtures.hpp"
 
 using namespace girdle;
@@ -18,28 +19,6 @@ using namespace girdle::motion;
 
 namespace {
 
-/// Landmark positions of the model at the motion's poses (model global frame).
-MarkerTable markerTable(const Model& model, const Motion& m, const std::vector<std::pair<std::string, std::string>>& lm) {
-  MarkerTable t;
-  t.source = "gap.trc";
-  t.time = m.time;
-  t.xyz.resize(m.frames(), 3 * static_cast<Eigen::Index>(lm.size()));
-  for (std::size_t j = 0; j < lm.size(); ++j) {
-    t.markers.push_back(lm[j].second);
-    const int b = *model.findBody(lm[j].first);
-    const Vec3 s = model.landmarks()[*model.findLandmark(lm[j].first, lm[j].second)].p_BL_B;
-    for (int k = 0; k < m.frames(); ++k) {
-      const Eigen::VectorXd q = m.q.col(k);
-      t.xyz.row(k).segment<3>(3 * static_cast<Eigen::Index>(j)) =
-          (q.segment<3>(7 * b) + rotationMatrix(q.segment<4>(7 * b + 3)) * s).transpose();
-    }
-  }
-  for (int k = 0; k < m.frames(); ++k) {
-    t.data_rows.push_back(k + 1);
-    t.lines.push_back(k + 6);
-  }
-  return t;
-}
 
 double rotationError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int body) {
   return relativeRotationVector(a.segment<4>(7 * body + 3), b.segment<4>(7 * body + 3)).norm();
@@ -56,7 +35,7 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
       {"Thorax", "IJ"},  {"Thorax", "PX"},   {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
       {"Scapula", "AC"}, {"Scapula", "TS"},  {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
       {"Humerus", "EM"}, {"Ulna", "US"},     {"Radius", "RS"}};
-  MarkerTable t = markerTable(model, ref, lm);
+  MarkerTable t = test::landmarkTable(model, ref, lm, "gap.trc");
   const int ts = 6, ai = 7;
   const int gap0 = 60, gap1 = 69;  // t = 3.0 s to 3.45 s, mid-elevation where the scapula moves fastest
   for (int k = gap0; k <= gap1; ++k) {
@@ -140,7 +119,7 @@ TEST(MarkerGap, FramesTheFitCannotFinishAreBridged) {
   const std::vector<std::pair<std::string, std::string>> lm{
       {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
       {"Humerus", "GH"}, {"Humerus", "EL"}, {"Humerus", "EM"}, {"Ulna", "US"},   {"Radius", "RS"}};
-  MarkerTable t = markerTable(model, ref, lm);
+  MarkerTable t = test::landmarkTable(model, ref, lm, "gap.trc");
   // Markers of frames 40-44 moved 0.3 m away.
   for (int k = 40; k <= 44; ++k)
     for (std::size_t j = 0; j < lm.size(); ++j) t.xyz(k, 3 * static_cast<Eigen::Index>(j)) += 0.3;

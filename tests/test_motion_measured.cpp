@@ -13,6 +13,7 @@
 #include "motion/euler_angles.hpp"
 #include "motion/measured_motion.hpp"
 
+#include "marker_fixtures.hpp"
 #include "quental_fixtures.hpp"
 
 using namespace girdle;
@@ -48,28 +49,6 @@ std::vector<int> allAngles() {
   return a;
 }
 
-/// Landmark positions of the model at the motion's poses (model global frame).
-MarkerTable markerTable(const Model& model, const Motion& m, const std::vector<std::pair<std::string, std::string>>& lm) {
-  MarkerTable t;
-  t.source = "synthetic.trc";
-  t.time = m.time;
-  t.xyz.resize(m.frames(), 3 * static_cast<Eigen::Index>(lm.size()));
-  for (std::size_t j = 0; j < lm.size(); ++j) {
-    t.markers.push_back(lm[j].second == "HUC" ? "EJC" : lm[j].second);
-    const int b = *model.findBody(lm[j].first);
-    const Vec3 s = model.landmarks()[*model.findLandmark(lm[j].first, lm[j].second)].p_BL_B;
-    for (int k = 0; k < m.frames(); ++k) {
-      const Eigen::VectorXd q = m.q.col(k);
-      t.xyz.row(k).segment<3>(3 * static_cast<Eigen::Index>(j)) =
-          (q.segment<3>(7 * b) + rotationMatrix(q.segment<4>(7 * b + 3)) * s).transpose();
-    }
-  }
-  for (int k = 0; k < m.frames(); ++k) {
-    t.data_rows.push_back(k + 1);
-    t.lines.push_back(k + 6);
-  }
-  return t;
-}
 
 const std::vector<std::pair<std::string, std::string>> kLandmarks{
     {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
@@ -187,7 +166,7 @@ TEST(MeasuredMarkers, ExactLandmarksGiveThePosesBack) {
   const Motion& ref = defaultAbduction();
   MarkerMotionOptions o;
   o.cutoff_hz = 0.0;
-  const MarkerMotion r = motionFromMarkers(model, markerTable(model, ref, kLandmarks), o);
+  const MarkerMotion r = motionFromMarkers(model, test::landmarkTable(model, ref, kLandmarks), o);
   const Motion& m = r.motion;
   ASSERT_EQ(m.frames(), ref.frames());
   EXPECT_EQ(m.count(FrameStatus::ok), m.frames()) << dump(m.issues);
@@ -229,7 +208,7 @@ TEST(MeasuredMarkers, ExactLandmarksGiveThePosesBack) {
 TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
   const Model& model = quental();
   const Motion& ref = defaultAbduction();
-  MarkerTable t = markerTable(model, ref, kLandmarks);
+  MarkerTable t = test::landmarkTable(model, ref, kLandmarks);
   // Thorax markers in the thorax frame (their ISB frame is the identity), then everything to a lab frame.
   const Vec3 px(0.02, -0.18, 0.0), c7(-0.12, 0.03, 0.0), t8(-0.14, -0.18, 0.0);
   const Mat3 R_lab = rotationAbout(Vec3(0.3, 1.0, -0.2), 1.1);
@@ -289,7 +268,7 @@ TEST(MeasuredMarkers, PerMarkerWeights) {
   AbductionOptions a;
   a.duration_s = 1.0;
   const Motion ref = generateAbduction(model, a);
-  MarkerTable t = markerTable(model, ref, kLandmarks);
+  MarkerTable t = test::landmarkTable(model, ref, kLandmarks);
   const int ts = 3;
   for (int k = 0; k < t.frames(); ++k) t.xyz(k, 3 * ts + 1) += 0.02;  // TS 20 mm too high
   MarkerMotionOptions o;

@@ -22,6 +22,8 @@
 #include "multibody/workspace.hpp"
 #include "subject/subject_fit.hpp"
 #include "variants/anthropometric_scaling.hpp"
+
+#include "marker_fixtures.hpp"
 #include "variants/model_document.hpp"
 
 using namespace girdle;
@@ -95,29 +97,6 @@ variants::ModelDocument scaledDocument() {
   return doc;
 }
 
-/// Landmarks of `model` along `m`, moved to a laboratory frame (p_lab = R p + o).
-MarkerTable labMarkers(const Model& model, const Motion& m, const std::vector<std::pair<std::string, std::string>>& lm,
-                       const Mat3& R_lab, const Vec3& o_lab) {
-  MarkerTable t;
-  t.source = "scaled-subject.trc";
-  t.time = m.time;
-  t.xyz.resize(m.frames(), 3 * static_cast<Eigen::Index>(lm.size()));
-  for (std::size_t j = 0; j < lm.size(); ++j) {
-    t.markers.push_back(lm[j].second);
-    const int b = *model.findBody(lm[j].first);
-    const Vec3 s = model.landmarks()[*model.findLandmark(lm[j].first, lm[j].second)].p_BL_B;
-    for (int k = 0; k < m.frames(); ++k) {
-      const Eigen::VectorXd q = m.q.col(k);
-      const Vec3 p = q.segment<3>(7 * b) + rotationMatrix(q.segment<4>(7 * b + 3)) * s;
-      t.xyz.row(k).segment<3>(3 * static_cast<Eigen::Index>(j)) = (R_lab * p + o_lab).transpose();
-    }
-  }
-  for (int k = 0; k < m.frames(); ++k) {
-    t.data_rows.push_back(k + 1);
-    t.lines.push_back(k + 6);
-  }
-  return t;
-}
 
 /// The scaled subject's landmarks along its own default abduction (141 frames, 20 Hz,
 /// 13° → 109°), in a laboratory frame; built once.
@@ -132,7 +111,7 @@ const MarkerTable& scaledTrial() {
         {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
         {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
     const Mat3 R_lab = rotationAbout(Vec3(0.2, 1.0, -0.4), 0.7);
-    return labMarkers(sk, abd, lm, R_lab, Vec3(0.8, 1.1, -0.3));
+    return test::landmarkTable(sk, abd, lm, "scaled-subject.trc", R_lab, Vec3(0.8, 1.1, -0.3));
   }();
   return trial;
 }
