@@ -43,7 +43,7 @@ struct SolveOptions {
   std::string linear_solver = "auto";
   std::string objective = "energy";
   bool no_coupling = false;
-  bool no_stability = false;
+  bool no_stability = false, no_gh_stability = false, no_st_compression = false;
   bool no_reserves = false;
   bool no_passive = false;
   double reserve_weight = AnalysisOptions{}.reserve_weight;
@@ -209,6 +209,8 @@ int runSolve(const SolveOptions& given) {
   }
   aopt.coupling = !o.no_coupling;
   aopt.stability = !o.no_stability;
+  aopt.gh_stability = !o.no_gh_stability;
+  aopt.st_compression = !o.no_st_compression;
   aopt.reserves = !o.no_reserves;
   aopt.reserve_weight = o.reserve_weight;
   aopt.passive = !o.no_passive;
@@ -453,6 +455,8 @@ void addSolveCommands(CLI::App& app) {
       ->expected(2);
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");
+  solve->add_flag("--no-gh-stability", o->no_gh_stability, "drop the GH stability constraints only");
+  solve->add_flag("--no-st-compression", o->no_st_compression, "drop the ST compression constraints only");
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");
   solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e8)")
       ->check(positiveNumber());

@@ -59,7 +59,8 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   ModelProblemOptions popt;
   popt.objective.kind = o.objective;
   popt.objective.exponent = o.objective_exponent;
-  popt.glenohumeral_stability = popt.scapulothoracic_compression = o.stability;
+  popt.glenohumeral_stability = o.stability && o.gh_stability;
+  popt.scapulothoracic_compression = o.stability && o.st_compression;
   if (!o.coupling) popt.coupling.activation_dynamics = false;
   popt.reserves = o.reserves;
   popt.reserve_weight = o.reserve_weight;

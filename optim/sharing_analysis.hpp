@@ -30,7 +30,9 @@ struct AnalysisOptions {
   /// OpenSim's activation_exponent with --opensim-setup.
   double objective_exponent = 2.0;
   bool coupling = true;       ///< activation dynamics between frames
-  bool stability = true;      ///< GH stability polygon and ST compression
+  bool stability = true;      ///< GH stability polygon and ST compression (false: neither)
+  bool gh_stability = true;   ///< with `stability`: the GH stability rows
+  bool st_compression = true; ///< with `stability`: the ST compression rows
   bool reserves = true;
   double reserve_weight = ModelProblemOptions{}.reserve_weight;
   bool passive = true;        ///< the passive muscle force

@@ -84,10 +84,11 @@ def main():
                   "--json"], log)
     cmp = json.loads(out)
 
-    # Sensitivity: the same solve without the GH stability constraint, and with the muscles
-    # that saturate where reserves appear made 30 % stronger.
+    # Sensitivity: the same solve without each of the paper's two inequality sets, and with the
+    # muscles that saturate where reserves appear made 30 % stronger.
     variants = {}
-    for label, extra in (("without GH stability", ["--no-stability"]),
+    for label, extra in (("without GH stability", ["--no-gh-stability"]),
+                         ("without ST compression", ["--no-st-compression"]),
                          ("SRAi, PMN, DLTc, TRPc, SBCL x 1.3", [x for seg in ("SRAi", "PMN", "DLTc", "TRPc", "SBCL")
                                                                    for x in ("--set", f"weaken.{seg}=1.3")])):
         d = work / ("solve_" + str(len(variants)))
@@ -219,12 +220,13 @@ DISCUSSION = """\
   say so; the data's description speaks of about 150 deg).
 - **Reserves.** Reserves above 1 N m (checks) appear at the top of each flexion and at the
   fastest rise, where the scapular protractors (serratus anterior, pectoralis minor) and the
-  clavicular deltoid are at full activation. The sensitivity table says what they come from:
-  without the GH stability constraint the same motion needs no reserve (but the resultant is
-  further from the measurement), and stronger saturating muscles do not remove them. With the
-  2.4 kg load at those poses, the model's muscles cannot keep the GH force inside the stability
-  cone everywhere; the reserves carry the rest. The real joint is not bound by that cone (see
-  the components below).
+  clavicular deltoid are at full activation. The sensitivity table says where they come from:
+  the scapulothoracic compression constraint (the rib cage may only push the scapula), not the
+  GH stability constraint, and not strength alone. With the 2.4 kg load at those poses the
+  model's muscles cannot hold the scapula on the rib cage everywhere without the rib cage
+  pulling on it; the reserves carry the rest. Without that constraint no reserve is needed, but
+  the resultant is further from the measurement: the compression the constraint forces is part
+  of what the implant measures.
 - **Components.** The force's direction in the glenoid frame (comparison output, `components`)
   is not part of the checks: the lateral (compressive) component agrees in sign and level, the
   anterior and superior ones do not, which can be the glenoid frame of the implant (defined by

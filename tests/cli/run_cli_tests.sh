@@ -588,6 +588,20 @@ assert j["frames"] == 10, j["frames"]
 assert [f["frame"] for f in j["frames_left_out"]] == [3], j["frames_left_out"]
 PY
 
+# The paper's two inequality sets one at a time: --no-gh-stability keeps the ST compression
+# rows (a minimum compression is reported, no GH margin), --no-st-compression the GH rows.
+"$girdle" solve --no-gh-stability --out "$tmp/ngh" --progress none --no-report --json >"$tmp/ngh.json" 2>/dev/null ||
+  fail "solve --no-gh-stability"
+"$girdle" solve --no-st-compression --out "$tmp/nst" --progress none --no-report --json >"$tmp/nst.json" 2>/dev/null ||
+  fail "solve --no-st-compression"
+python3 - "$tmp/ngh.json" "$tmp/nst.json" <<'PY' || fail "--no-gh-stability / --no-st-compression summaries"
+import json, sys
+ngh, nst = (json.load(open(p)) for p in sys.argv[1:3])
+assert ngh["min_gh_stability_margin"] is None and ngh["min_st_compression_N"] is not None, ngh
+assert nst["min_st_compression_N"] is None and nst["min_gh_stability_margin"] is not None, nst
+assert nst["max_gh_utilisation"] > 0.99 and ngh["max_gh_utilisation"] == 0.0
+PY
+
 # subject fit on the lab's landmark file (empty declared columns, US2/RS2): a model file that
 # model check reads, and JSON with the scale factors and the ellipsoid.
 "$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US2=US,RS2=RS \
