@@ -119,6 +119,18 @@ def main():
     reserves = read_csv(work / "solve" / "reserves.csv")
     worst_reserve = [max(abs(float(v)) for k, v in r.items() if k != "time") for r in reserves]
     over_1 = sum(1 for v in worst_reserve if v > 1.0)
+    rn = read_csv(work / "solve" / "reactions_N.csv")
+    act = read_csv(work / "solve" / "activations.csv")
+    reserve_frames = [k for k, v in enumerate(worst_reserve) if v > 1.0]
+    at_reserves = {}
+    if reserve_frames:
+        col = lambda name: [float(rn[k][name]) for k in reserve_frames]
+        at_reserves = {
+            "TS and AI contact force (N)": max(col("TS_proj_f") + col("AI_proj_f")),
+            "conoid tension (N)": (min(col("CONOID_f")), max(col("CONOID_f"))),
+            "muscles at full activation": sorted({n for k in reserve_frames for n, v in act[k].items()
+                                                  if n != "time" and float(v) > 0.99}),
+        }
     bw = read_csv(work / "solve" / "reactions_BW.csv")
     joints = [c[:-2] for c in bw[0] if c.endswith("_f") and not c.endswith("Fixed_f")]
     rest = [k for k, f in enumerate(frames) if float(f["humerus_elevation_deg"]) < 20.0]
@@ -140,14 +152,14 @@ def main():
         ("pipeline faster than the motion lasts", pipeline_s < duration_s,
          f"{pipeline_s:.1f} s for {duration_s:.1f} s (ratio {pipeline_s / duration_s:.2f})"),
     ]
-    write_report(a.out, fit, cmp, checks, per_marker, log, summary, variants)
+    write_report(a.out, fit, cmp, checks, per_marker, log, summary, variants, at_reserves)
     passed = sum(1 for _, ok, _ in checks if ok)
     print(f"{passed} of {len(checks)} checks hold; report {a.out}")
     for name, ok, figure in checks:
         print(f"  {'ok  ' if ok else 'FAIL'} {name}: {figure}")
 
 
-def write_report(path, fit, cmp, checks, per_marker, log, summary, variants):
+def write_report(path, fit, cmp, checks, per_marker, log, summary, variants, at_reserves):
     r = cmp["resultant"]
     w = []
     w.append("# Predicted against measured GH contact force: OrthoLoad patient S8R\n")
@@ -203,6 +215,12 @@ def write_report(path, fit, cmp, checks, per_marker, log, summary, variants):
     for label, sm, c in rows:
         w.append(f"| {label} | {sm['status']} | {sm['reserves_max']:.2f} | {c['resultant']['rmse_percent_of_measured_peak']:.1f} | "
                  f"{c['resultant']['bias_N']:.0f} | {c['resultant']['correlation']:.3f} |")
+    if at_reserves:
+        lo, hi = at_reserves["conoid tension (N)"]
+        w.append(f"\nAt the frames with a reserve above 1 N m: the largest TS or AI contact force is "
+                 f"{at_reserves['TS and AI contact force (N)']:.1f} N (the scapula presses nowhere on the rib cage), "
+                 f"the conoid ligament carries {lo:.0f}-{hi:.0f} N, and at full activation are: "
+                 + ", ".join(at_reserves["muscles at full activation"]) + ".")
     w.append("\n## Where and why girdle differs\n")
     w.append(DISCUSSION)
     pathlib.Path(path).write_text("\n".join(w) + "\n")
@@ -222,11 +240,15 @@ DISCUSSION = """\
   fastest rise, where the scapular protractors (serratus anterior, pectoralis minor) and the
   clavicular deltoid are at full activation. The sensitivity table says where they come from:
   the scapulothoracic compression constraint (the rib cage may only push the scapula), not the
-  GH stability constraint, and not strength alone. With the 2.4 kg load at those poses the
-  model's muscles cannot hold the scapula on the rib cage everywhere without the rib cage
-  pulling on it; the reserves carry the rest. Without that constraint no reserve is needed, but
-  the resultant is further from the measurement: the compression the constraint forces is part
-  of what the implant measures.
+  GH stability constraint, and not strength alone. At those frames the scapula touches the rib
+  cage with no force at either contact point and hangs from the clavicle by the conoid ligament
+  (the figures under the table): with the 2.4 kg load the model's muscles cannot hold the
+  scapula on the rib cage there, and the reserves carry the rest. Without that constraint no
+  reserve is needed, but the resultant is further from the measurement. The conoid is a
+  tension-only force element with no stiffness and no cost (models/quental2012/README.md §9),
+  so the solver may load it as it pleases; removing it (tried on this trial) raises the
+  reserves to 4.9 N m and the RMSE to 30 %. A ligament with a slack length and a stiffness, or a
+  cost, is the next thing to try.
 - **Components.** The force's direction in the glenoid frame (comparison output, `components`)
   is not part of the checks: the lateral (compressive) component agrees in sign and level, the
   anterior and superior ones do not, which can be the glenoid frame of the implant (defined by
