@@ -417,7 +417,9 @@ int runSolve(const SolveOptions& given) {
     std::cout << "written to  " << dir.string() << "\n";
     if (!report_path.empty()) std::cout << "report      " << report_path << "\n";
   }
-  return sol.success() ? 0 : 3;
+  // 0: a result on every frame (optimal, or within tolerance at Ipopt's acceptable level;
+  // summary.json's status says which); 3: some frame failed.
+  return a.failed_frames.empty() ? 0 : 3;
 }
 
 }  // namespace

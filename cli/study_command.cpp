@@ -85,7 +85,8 @@ void addStudyCommands(CLI::App& app) {
   m->add_option("RUN", *merge, "run folder")->required();
   registerAction(m, [merge] {
     const study::MergeCounts c = study::mergeStudy(*merge);
-    std::cout << "merged " << c.subjects << " subjects: ok " << c.ok << ", infeasible " << c.infeasible << ", failed "
+    std::cout << "merged " << c.subjects << " subjects: ok " << c.ok << ", acceptable " << c.acceptable << ", infeasible "
+              << c.infeasible << ", failed "
               << c.failed << ", timeout " << c.timeout << ", missing " << c.missing << " -> "
               << (std::filesystem::path(*merge) / "merged").string() << "\n";
     return 0;

@@ -63,7 +63,7 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
     std::vector<std::vector<double>> xs;
     std::vector<double> ys;
     for (const auto& row : t.rows) {
-      if (row[status_col] != "ok") continue;
+      if (row[status_col] != "ok" && row[status_col] != "acceptable") continue;  // the subjects with a result
       double y = 0.0;
       std::vector<double> x(in_cols.size());
       bool ok = parseNumber(row[col], y);

@@ -53,8 +53,12 @@ MergeCounts mergeStudy(const std::string& run_dir) {
     }
     const std::string st = results[i].value("status", "missing");
     ++counts.subjects;
-    (st == "ok" ? counts.ok : st == "infeasible" ? counts.infeasible : st == "timeout" ? counts.timeout
-                            : st == "missing"    ? counts.missing : counts.failed)++;
+    (st == "ok"           ? counts.ok
+     : st == "acceptable" ? counts.acceptable
+     : st == "infeasible" ? counts.infeasible
+     : st == "timeout"    ? counts.timeout
+     : st == "missing"    ? counts.missing
+                          : counts.failed)++;
     if (results[i].contains("outputs"))
       for (const auto& [k, v] : results[i]["outputs"].items()) outputs.insert(k);
     if (results[i].contains("curves"))

@@ -12,7 +12,7 @@
 namespace girdle::study {
 
 struct MergeCounts {
-  int subjects = 0, ok = 0, infeasible = 0, failed = 0, timeout = 0, missing = 0;
+  int subjects = 0, ok = 0, acceptable = 0, infeasible = 0, failed = 0, timeout = 0, missing = 0;
 };
 
 MergeCounts mergeStudy(const std::string& run_dir);

@@ -109,7 +109,7 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
         std::ifstream f(result);
         const nlohmann::json r = nlohmann::json::parse(f);
         const std::string st = r.at("status").get<std::string>();
-        if (st == "ok" || st == "infeasible") {
+        if (st == "ok" || st == "acceptable" || st == "infeasible") {
           rows[s.id] = {st, r.value("message", ""), r.value("seconds", 0.0), r.value("exit_code", 0)};
           ++counts.skipped;
           continue;
@@ -148,7 +148,8 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
     const double eta = done > 0 ? elapsed / done * left : NAN;
     char head[96];
     std::snprintf(head, sizeof head, "study: %d/%zu solved", done, jobs.size());
-    log << (terminal ? "\r" : "") << head << " (ok " << counts.ok << ", infeasible " << counts.infeasible << ", failed "
+    log << (terminal ? "\r" : "") << head << " (ok " << counts.ok << ", acceptable " << counts.acceptable << ", infeasible "
+        << counts.infeasible << ", failed "
         << counts.failed << ", timeout " << counts.timeout << "; " << counts.skipped << " done before), elapsed "
         << duration(elapsed);
     if (left > 0) log << ", about " << duration(eta) << " left";
@@ -165,7 +166,7 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
     SubjectOutcome outcome = classifySolve(end.exit_code, end.timed_out, timeout, out / "solve", job.log_path);
     outcome.seconds = end.seconds;
     nlohmann::json r;
-    if (outcome.status == "ok" || outcome.status == "infeasible") {
+    if (outcome.status == "ok" || outcome.status == "acceptable" || outcome.status == "infeasible") {
       try {
         const auto e = elevation.find(s.motion);
         r = reduceSolveOutput(out / "solve", curves, e == elevation.end() ? nullptr : &e->second, at_deg);
@@ -191,9 +192,11 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
     fs::remove_all(out);
     rows[s.id] = {outcome.status, outcome.message, outcome.seconds, outcome.exit_code};
     ++done;
-    (outcome.status == "ok" ? counts.ok : outcome.status == "infeasible" ? counts.infeasible
-                                        : outcome.status == "timeout"    ? counts.timeout
-                                                                         : counts.failed)++;
+    (outcome.status == "ok"           ? counts.ok
+     : outcome.status == "acceptable" ? counts.acceptable
+     : outcome.status == "infeasible" ? counts.infeasible
+     : outcome.status == "timeout"    ? counts.timeout
+                                      : counts.failed)++;
     if (std::chrono::steady_clock::now() - last_status > std::chrono::seconds(2)) {
       writeStatus(status_path, subjects, first, last, rows);
       last_status = std::chrono::steady_clock::now();

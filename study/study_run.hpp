@@ -29,7 +29,7 @@ struct RunOptions {
 struct RunCounts {
   int subjects = 0;  ///< in this shard
   int skipped = 0;   ///< already done
-  int ok = 0, infeasible = 0, failed = 0, timeout = 0;
+  int ok = 0, acceptable = 0, infeasible = 0, failed = 0, timeout = 0;
 };
 
 /// Indices [first, last) of shard `k` of `shards` over n subjects (contiguous, sizes differ by at most 1).

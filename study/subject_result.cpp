@@ -142,7 +142,13 @@ SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, co
     return o;
   }
   if (exit_code == 0) {
+    // A result on every frame; "acceptable" when Ipopt stopped at its acceptable level and
+    // girdle's own checks (equations, bounds, rows, coupling) pass on every frame.
     o.status = "ok";
+    if (fs::exists(dir / "summary.json") && readJson(dir / "summary.json").value("status", "") == "acceptable") {
+      o.status = "acceptable";
+      o.message = "within tolerance at Ipopt's acceptable level (girdle's checks pass on every frame)";
+    }
     return o;
   }
   // Exit code 3: the solve ran but did not succeed; summary.json says how.

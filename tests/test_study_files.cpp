@@ -1,7 +1,11 @@
 // The plumbing of a study run: SHA-256, CSV quoting, shards and the solve arguments of a subject.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "study/sha256.hpp"
+#include "study/subject_result.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_run.hpp"
 #include "study/text_table.hpp"
@@ -75,4 +79,27 @@ TEST(StudyFiles, SubjectTableRoundTrips) {
     EXPECT_EQ(back[i].motion, subjects[i].motion);
     EXPECT_EQ(back[i].settings, subjects[i].settings);
   }
+}
+
+// A subject's status follows what girdle verifies (study/subject_result.hpp): exit 0 with a
+// summary saying "acceptable" is a result with a note; exit 3 reads the summary's status.
+TEST(StudyFiles, SolveOutcomesAreClassifiedByWhatGirdleChecks) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "girdle_classify_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto withStatus = [&](const std::string& status) {
+    std::ofstream(dir / "summary.json") << "{\"status\": \"" << status << "\"}\n";
+  };
+  withStatus("optimal");
+  EXPECT_EQ(girdle::study::classifySolve(0, false, 60.0, dir, dir / "log").status, "ok");
+  withStatus("acceptable");
+  const girdle::study::SubjectOutcome a = girdle::study::classifySolve(0, false, 60.0, dir, dir / "log");
+  EXPECT_EQ(a.status, "acceptable");
+  EXPECT_NE(a.message.find("girdle's checks pass"), std::string::npos) << a.message;
+  EXPECT_EQ(girdle::study::classifySolve(3, false, 60.0, dir, dir / "log").status, "failed");  // a failed frame
+  withStatus("infeasible");
+  EXPECT_EQ(girdle::study::classifySolve(3, false, 60.0, dir, dir / "log").status, "infeasible");
+  EXPECT_EQ(girdle::study::classifySolve(0, true, 60.0, dir, dir / "log").status, "timeout");
+  fs::remove_all(dir);
 }

@@ -602,6 +602,19 @@ assert nst["min_st_compression_N"] is None and nst["min_gh_stability_margin"] is
 assert nst["max_gh_utilisation"] > 0.99 and ngh["max_gh_utilisation"] == 0.0
 PY
 
+# A solve that ends at Ipopt's acceptable level with every frame within tolerance is a result:
+# exit 0, status "acceptable", acceptable_frames counted, no failed frame (a population subject
+# with a 0.6 mm acromiohumeral interval).
+"$girdle" solve --set body_mass_kg=79 --set height_m=1.5726 --set rhythm_scale=0.1428 --set head_radius_mm=24.99 \
+  --set ahi_mm=0.6024 --out "$tmp/acc" --progress none --no-report >"$tmp/acc.txt" 2>&1 ||
+  fail "an acceptable solve should exit 0: $(tail -3 "$tmp/acc.txt")"
+python3 - "$tmp/acc/summary.json" <<'PY' || fail "acceptable solve summary"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["status"] == "acceptable" and j["failed_frames"] == 0 and j["acceptable_frames"] == j["frames"], j["status"]
+PY
+grep -q "^acceptable  141 of 141 frames" "$tmp/acc.txt" || fail "acceptable frames line: $(head -8 "$tmp/acc.txt")"
+
 # subject fit on the lab's landmark file (empty declared columns, US2/RS2): a model file that
 # model check reads, and JSON with the scale factors and the ellipsoid.
 "$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US2=US,RS2=RS \

@@ -60,7 +60,7 @@ grep -q "bad.yaml line 3: key 'inputs.height_m.uniform'" "$tmp/err.txt" || fail 
 
 # run: two workers, all ok; status table and result files.
 "$girdle" study run "$tmp/A" --workers 2 2>"$tmp/runA.txt" || fail "study run A exited non-zero: $(cat "$tmp/runA.txt")"
-grep -q "study: 6/6 solved (ok 6, infeasible 0, failed 0, timeout 0; 0 done before)" "$tmp/runA.txt" || fail "run A progress: $(cat "$tmp/runA.txt")"
+grep -q "study: 6/6 solved (ok 6, acceptable 0, infeasible 0, failed 0, timeout 0; 0 done before)" "$tmp/runA.txt" || fail "run A progress: $(cat "$tmp/runA.txt")"
 [ "$(grep -c ',ok,' "$tmp/A/status.csv")" -eq 6 ] || fail "status.csv: $(cat "$tmp/A/status.csv")"
 [ "$(ls "$tmp/A/results" | grep -c '\.json$')" -eq 6 ] || fail "results: $(ls "$tmp/A/results")"
 [ -z "$(ls "$tmp/A/work")" ] || fail "work/ not emptied: $(ls "$tmp/A/work")"
