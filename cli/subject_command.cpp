@@ -26,6 +26,7 @@ nlohmann::json toJson(const subject::SubjectFit& f, const std::string& out) {
   nlohmann::json j;
   j["model_file"] = out;
   j["mass_factor"] = f.mass_factor;
+  j["frames_used"] = f.frames_used;
   for (const auto& s : f.scales)
     j["scale_factors"][s.segment] = {{"factor", s.factor}, {"bodies", s.bodies}, {"measured", s.measured}, {"from", s.from}};
   j["gh_centre"] = {{"source", f.gh_source}, {"shift_mm", f.gh_shift_mm}};
