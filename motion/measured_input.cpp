@@ -15,6 +15,13 @@
 namespace girdle::motion {
 
 namespace {
+// Beyond these a value is not a measurement (no laboratory is a kilometre wide, no joint turns
+// through 10^5 degrees): it is treated as missing, with an issue.
+constexpr double kMaxCoordinate_m = 1e3;
+constexpr double kMaxAngleValue = 1e5;
+}  // namespace
+
+namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -115,8 +122,10 @@ const char* describe(Token t) {
 /// Collects rows by the rules of the header comment.
 class Collector {
  public:
-  Collector(std::string source, std::vector<std::string> columns)
-      : source_(std::move(source)), columns_(std::move(columns)) {}
+  /// `limit`: a value of larger magnitude (in the file's units) is not plausible and is
+  /// treated as missing, so that one absurd sample cannot pass the filter into every frame.
+  Collector(std::string source, std::vector<std::string> columns, double limit, std::string unit)
+      : source_(std::move(source)), columns_(std::move(columns)), limit_(limit), unit_(std::move(unit)) {}
 
   /// One data row: its time token and its value tokens (one per column); `count_problem`
   /// non-empty means the row's value count is wrong.
@@ -147,6 +156,13 @@ class Collector {
     } else {
       for (std::size_t c = 0; c < columns_.size(); ++c) {
         const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
+        if (k == Token::ok && std::abs(v[c]) > limit_) {
+          issues_.push_back({frame, data_row, t, columns_[c],
+                             where + ", column '" + columns_[c] + "': " + fmt(v[c]) + " is not plausible (beyond ±" +
+                                 fmt(limit_) + " " + unit_ + "): treated as missing"});
+          v[c] = kNaN;
+          continue;
+        }
         if (k != Token::ok) {
           v[c] = kNaN;
           const std::string shown = c < values.size() ? unquote(values[c]) : std::string();
@@ -179,6 +195,8 @@ class Collector {
  private:
   std::string source_;
   std::vector<std::string> columns_;
+  double limit_;
+  std::string unit_;
   int rows_seen_ = 0;
   std::vector<double> time_;
   std::vector<std::vector<double>> rows_;
@@ -245,7 +263,7 @@ SampledTable readStorageLike(const std::vector<std::string>& lines, const std::s
                                     [](const std::string& w) { return w.find(" rows, the file has ") != std::string::npos; }),
                      out.warnings.end());
   out.columns.assign(t.labels.begin() + 1, t.labels.end());
-  Collector rows(source, out.columns);
+  Collector rows(source, out.columns, kMaxAngleValue, "in the file's units");
   const std::size_t expected = t.labels.size();
   for (int i = label_line + 1; i < static_cast<int>(lines.size()); ++i) {
     const auto tok = splitWhitespace(lines[i]);
@@ -291,7 +309,7 @@ SampledTable readCsvTable(const std::vector<std::string>& lines, const std::stri
   SampledTable out;
   out.source = source;
   out.columns.assign(labels.begin() + 1, labels.end());
-  Collector rows(source, out.columns);
+  Collector rows(source, out.columns, kMaxAngleValue, "in the file's units");
   collectCsvRows(lines, li, sep, labels.size(), rows);
   rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
   return out;
@@ -368,7 +386,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   std::vector<std::string> columns;
   for (const auto& m : out.markers)
     for (const char* a : {"_x", "_y", "_z"}) columns.push_back(m + a);
-  Collector rows(source, columns);
+  Collector rows(source, columns, kMaxCoordinate_m / scale, trim(units->second));
   for (int i = 5; i < static_cast<int>(lines.size()); ++i) {
     if (trim(lines[i]).empty()) continue;
     std::vector<std::string> f =
@@ -422,7 +440,7 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
     out.markers.push_back(name);
   }
   std::vector<std::string> columns(labels.begin() + 1, labels.end());
-  Collector rows(source, columns);
+  Collector rows(source, columns, kMaxCoordinate_m / scale, "in the file's units");
   collectCsvRows(lines, li, sep, labels.size(), rows);
   scaleAndFinish(out, rows, scale);
   return out;

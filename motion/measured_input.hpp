@@ -5,7 +5,9 @@
 // the frame. Nothing is dropped silently.
 //
 // Rules, for every format:
-//   * a value that is NaN, infinite, empty or not a number → missing, one issue;
+//   * a value that is NaN, infinite, empty or not a number → missing, one issue; so is a value
+//     that cannot be a measurement (a marker coordinate beyond ±1 km, an angle-table value
+//     beyond ±10⁵), which the low-pass filter would otherwise spread into every frame;
 //   * a row with too few or too many values → all its values missing, one issue;
 //   * a row whose time is not a finite number, or is not larger than the time of the last
 //     kept row (non-monotonic or repeated) → the row cannot be placed in time: it is not

@@ -132,3 +132,35 @@ TEST(MarkerInputLab, MarkerMapErrorsNameTheEntry) {
   EXPECT_EQ(map[1].first, "RS2");
   EXPECT_EQ(map[1].second, "RS");
 }
+
+// An absurd value (a hostile or corrupted file: 1e300 mm, a 1e308 deg angle) is not a sample:
+// it is missing, with an issue naming the line, frame and column, so that the low-pass filter
+// cannot spread it into every frame (issue 18).
+TEST(MarkerInputLab, ImplausibleValuesAreMissingNotFiltered) {
+  std::string trc = labTrc();
+  const std::string good = "2\t0.02\t1.5\t2.5\t3.5";
+  const auto at = trc.find(good);
+  ASSERT_NE(at, std::string::npos);
+  trc.replace(at, good.size(), "2\t0.02\t1e300\t2.5\t3.5");
+  const MarkerTable t = readMarkerText(trc, "lab.trc");
+  const int ij = markerIndex(t, "IJ");
+  ASSERT_GE(ij, 0);
+  EXPECT_TRUE(std::isnan(t.xyz(1, 3 * ij)));
+  EXPECT_DOUBLE_EQ(t.xyz(1, 3 * ij + 1), 2.5e-3);
+  bool named = false;
+  for (const FrameIssue& i : t.issues)
+    named = named || (i.frame == 1 && i.column == "IJ_x" && i.message.find("line 7") != std::string::npos &&
+                      i.message.find("is not plausible") != std::string::npos);
+  EXPECT_TRUE(named);
+
+  const std::string mot = "time,humerus_plane,humerus_elevation\n0,0,20\n0.1,0,1e308\n0.2,0,40\n";
+  const SampledTable a = readAngleText(mot, "a.csv");
+  ASSERT_EQ(a.time.size(), 3);
+  EXPECT_TRUE(std::isnan(a.values(1, 1)));
+  EXPECT_EQ(a.values(2, 1), 40.0);
+  bool angle_named = false;
+  for (const FrameIssue& i : a.issues)
+    angle_named = angle_named || (i.frame == 1 && i.column == "humerus_elevation" &&
+                                  i.message.find("is not plausible") != std::string::npos);
+  EXPECT_TRUE(angle_named);
+}
