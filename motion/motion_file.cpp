@@ -134,6 +134,12 @@ Table motionToTable(const Model& model, const Motion& m) {
 }
 
 Motion motionFromTable(const Model& model, const Table& t, const std::string& source) {
+  // io/storage numbers the rows when a file has no time column; a motion without its times is
+  // not a motion (its rates would be per row), so say so instead.
+  for (const std::string& w : t.warnings)
+    if (w.find("no time column") != std::string::npos)
+      throw MotionError(source + ": no time column (the first column must be 'time'); a motion file needs the time of "
+                                 "every frame");
   Motion m;
   const int n = t.rows();
   m.resize(model, n);

@@ -588,6 +588,18 @@ assert j["frames"] == 10, j["frames"]
 assert [f["frame"] for f in j["frames_left_out"]] == [3], j["frames_left_out"]
 PY
 
+# A motion file without its time column is refused, naming the file (it used to be read with
+# the row numbers as times: a 1 s motion became 10 s; issue 18).
+python3 - "$tmp/tr.sto" "$tmp/notime.sto" <<'PY' || fail "making a motion without a time column"
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+start = lines.index("endheader") + 1
+out = lines[:start] + ["\t".join(l.split("\t")[1:]) for l in lines[start:]]
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+"$girdle" motion check "$tmp/notime.sto" >/dev/null 2>"$tmp/notime_err.txt" && fail "a motion without time should be refused"
+grep -q "notime.sto: no time column" "$tmp/notime_err.txt" || fail "no-time motion error: $(cat "$tmp/notime_err.txt")"
+
 # The paper's two inequality sets one at a time: --no-gh-stability keeps the ST compression
 # rows (a minimum compression is reported, no GH margin), --no-st-compression the GH rows.
 "$girdle" solve --no-gh-stability --out "$tmp/ngh" --progress none --no-report --json >"$tmp/ngh.json" 2>/dev/null ||
