@@ -12,8 +12,20 @@ EmgTable readEmgTable(const std::string& path) {
   } catch (const std::exception& e) {
     throw EmgError(e.what());
   }
-  // The reader keeps bad rows as issues (measured motions may be interpolated); EMG may not.
-  if (!t.issues.empty()) throw EmgError(t.issues.front().message);
+  // The reader keeps bad rows as issues (measured motions may be interpolated); EMG may not,
+  // so the issue's "treated as missing" is replaced by what happens here: the command stops.
+  if (!t.issues.empty()) {
+    std::string m = t.issues.front().message;
+    for (const char* tail : {": all its values are treated as missing", ": treated as missing", ": the row is not used as a frame"})
+      if (const auto at = m.rfind(tail); at != std::string::npos && at + std::string(tail).size() == m.size()) m.erase(at);
+    throw EmgError(m + " (an EMG file may have no missing or bad value)");
+  }
+  if (t.columns.empty()) throw EmgError(path + ": no channel (the file has only its time column)");
+  for (std::size_t i = 0; i < t.columns.size(); ++i)
+    for (std::size_t j = i + 1; j < t.columns.size(); ++j)
+      if (t.columns[i] == t.columns[j])
+        throw EmgError(path + ": two channels are named '" + t.columns[i] + "' (columns " + std::to_string(i + 2) + " and " +
+                       std::to_string(j + 2) + ")");
   if (!t.values.allFinite()) throw EmgError(path + ": missing or non-finite values");
   if (t.time.size() < 3) throw EmgError(path + ": fewer than 3 samples");
   return {path, t.time, t.columns, t.values};

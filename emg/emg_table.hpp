@@ -15,8 +15,8 @@ struct EmgTable {
   Eigen::MatrixXd data;  ///< samples × channels
 };
 
-/// Throws EmgError for an unreadable file or a missing or non-finite value (naming the line
-/// and column), or a time that does not increase.
+/// Throws EmgError for an unreadable file, a missing or non-finite value (naming the line and
+/// column), a time that does not increase, no channel, or two channels of one name.
 EmgTable readEmgTable(const std::string& path);
 
 }  // namespace girdle::emg

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <random>
 
+#include <filesystem>
+#include <fstream>
+
 #include "emg/emg_compare.hpp"
+#include "emg/emg_table.hpp"
 #include "emg/emg_onoff.hpp"
 
 using namespace girdle::emg;
@@ -134,4 +138,35 @@ TEST(EmgCompare, MapErrorsNameTheLine) {
   EXPECT_THROW(compareWithEmg(t, Eigen::MatrixXd::Zero(3, 1), {"SRAs"}, map, t, {c}), EmgError);
   const auto map2 = parseChannelMap("B: SRAs\n", "m.txt");
   EXPECT_THROW(compareWithEmg(t, Eigen::MatrixXd::Zero(3, 1), {"SRAs"}, map2, t, {c}), EmgError);
+}
+
+// EMG files are read strictly (emg/emg_table.hpp): no channel, two channels of one name and a
+// bad value each stop the read with one line naming the file (issue 18: the first of two
+// same-named channels was lost, a file without channels gave an empty result, and a bad value's
+// error said "treated as missing" while the command stopped).
+TEST(EmgTable, BadFilesAreRefusedByName) {
+  const auto dir = std::filesystem::temp_directory_path() / "girdle_emg_table_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  };
+  const auto message = [](const std::string& path) {
+    try {
+      girdle::emg::readEmgTable(path);
+    } catch (const girdle::emg::EmgError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string none = write("none.csv", "time\n0\n0.001\n0.002\n0.003\n");
+  EXPECT_NE(message(none).find("none.csv: no channel"), std::string::npos) << message(none);
+  const std::string twice = write("twice.csv", "time,DLT,DLT\n0,1,2\n0.001,1,2\n0.002,1,2\n");
+  EXPECT_NE(message(twice).find("two channels are named 'DLT' (columns 2 and 3)"), std::string::npos) << message(twice);
+  const std::string bad = write("bad.csv", "time,DLT\n0,1\n0.001,x\n0.002,1\n0.003,1\n");
+  const std::string m = message(bad);
+  EXPECT_NE(m.find("bad.csv line 3"), std::string::npos) << m;
+  EXPECT_EQ(m.find("treated as missing"), std::string::npos) << m;
+  EXPECT_NE(m.find("an EMG file may have no missing or bad value"), std::string::npos) << m;
+  std::filesystem::remove_all(dir);
 }
