@@ -9,6 +9,7 @@
 #include "study/motion_elevation.hpp"
 #include "study/sampling.hpp"
 #include "study/sha256.hpp"
+#include "variants/variant_spec.hpp"
 
 namespace girdle::study {
 
@@ -103,8 +104,21 @@ void writePlan(const StudySpec& spec, const std::string& run_dir, const std::str
   const fs::path dir(run_dir);
   if (fs::exists(dir / "manifest.json"))
     throw StudyError(run_dir + " already holds a plan (manifest.json); plan into a new folder");
-  // Everything that can fail is checked before the folder is written.
+  // Everything that can fail is checked before the folder is written, including every
+  // subject's variant keys and values (a misspelt key or an out-of-range value would otherwise
+  // fail every subject at `study run`).
   const std::vector<Subject> subjects = planSubjects(spec);
+  for (const Subject& s : subjects) {
+    variants::VariantSpec v;
+    for (const auto& [key, value] : s.settings) {
+      if (key.rfind("--", 0) == 0) continue;  // an option of girdle solve
+      try {
+        variants::setVariantAssignment(v, key + "=" + value);
+      } catch (const variants::VariantError& e) {
+        throw StudyError(spec.source + ": subject " + s.id + ": " + e.what());
+      }
+    }
+  }
   nlohmann::json motions = nlohmann::json::object();
   for (const auto& m : spec.motions) {
     const auto curve = humeralElevation(spec.model, m);

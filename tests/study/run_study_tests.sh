@@ -58,6 +58,16 @@ printf 'sampling: {count: 3, seed: 1}\ninputs:\n  height_m: {uniform: [2.0, 1.4]
 [ $? -eq 2 ] || fail "bad study file: exit code"
 grep -q "bad.yaml line 3: key 'inputs.height_m.uniform'" "$tmp/err.txt" || fail "bad study file: $(cat "$tmp/err.txt")"
 
+# A misspelt variant key or an out-of-range value is refused at plan time, naming the subject
+# and the key (it used to plan, then fail every subject at run; issue 18).
+printf 'model: quental2012\nmotion: abduction\nsubjects:\n  - {id: a, hand_lod_kg: 2}\n' >"$tmp/misspelt.yaml"
+"$girdle" study plan "$tmp/misspelt.yaml" -o "$tmp/misspelt" 2>"$tmp/err.txt" && fail "a misspelt variant key should fail the plan"
+grep -q "subject a: .*hand_lod_kg" "$tmp/err.txt" || fail "misspelt key: $(cat "$tmp/err.txt")"
+[ ! -e "$tmp/misspelt" ] || fail "a refused plan should write nothing"
+printf 'model: quental2012\nmotion: abduction\nsubjects:\n  - {id: b, rhythm_scale: -3}\n' >"$tmp/range.yaml"
+"$girdle" study plan "$tmp/range.yaml" -o "$tmp/range" 2>"$tmp/err.txt" && fail "an out-of-range value should fail the plan"
+grep -q "subject b: .*rhythm_scale" "$tmp/err.txt" || fail "out-of-range value: $(cat "$tmp/err.txt")"
+
 # run: two workers, all ok; status table and result files.
 "$girdle" study run "$tmp/A" --workers 2 2>"$tmp/runA.txt" || fail "study run A exited non-zero: $(cat "$tmp/runA.txt")"
 grep -q "study: 6/6 solved (ok 6, acceptable 0, infeasible 0, failed 0, timeout 0; 0 done before)" "$tmp/runA.txt" || fail "run A progress: $(cat "$tmp/runA.txt")"
@@ -133,7 +143,8 @@ html="$tmp/A/sensitivity/reactions_N.GH_f.html"
 "$girdle" study sensitivity "$tmp/A" --output nonsense 2>"$tmp/err.txt" && fail "unknown sensitivity output should fail"
 grep -q "no output 'nonsense'" "$tmp/err.txt" || fail "sensitivity error: $(cat "$tmp/err.txt")"
 
-# Statuses: a subject whose solve errors is 'failed' with the solver's message; a timeout is
+# Statuses: a subject whose solve errors is 'failed' with the solver's message (a bad variant
+# key no longer gets that far: the plan refuses it, above); a timeout is
 # 'timeout'; both are solved again by a rerun; the run's exit code is 4.
 cat >"$tmp/list.yaml" <<YAML
 motion: abd.sto
@@ -141,7 +152,6 @@ subjects:
   - {id: good}
   - {id: bad_mode, --mode: sideways}
   - {id: tall, height_m: 1.9}          # a model variant: passed as --set height_m=1.9
-  - {id: bad_key, no_such_key: 1}
 YAML
 "$girdle" study plan "$tmp/list.yaml" -o "$tmp/L" >/dev/null || fail "plan list"
 "$girdle" study run "$tmp/L" --workers 2 2>"$tmp/runL.txt"
@@ -149,7 +159,6 @@ YAML
 grep -q '^good,ok,' "$tmp/L/status.csv" || fail "status good: $(cat "$tmp/L/status.csv")"
 grep -q '^bad_mode,failed,.*sideways' "$tmp/L/status.csv" || fail "status bad_mode: $(cat "$tmp/L/status.csv")"
 grep -q '^tall,ok,' "$tmp/L/status.csv" || fail "status tall: $(cat "$tmp/L/status.csv")"
-grep -q '^bad_key,failed,.*no_such_key' "$tmp/L/status.csv" || fail "status bad_key: $(cat "$tmp/L/status.csv")"
 [ -s "$tmp/L/results/bad_mode.log" ] || fail "the failed subject's log is not kept"
 "$girdle" study merge "$tmp/L" >/dev/null || fail "merge L"
 python3 - "$tmp/L/merged/subjects.csv" <<'PY' || fail "the height variant changes the GH force"
@@ -159,7 +168,7 @@ assert rows["tall"]["height_m"] == "1.9" and rows["good"]["height_m"] == "", row
 assert float(rows["tall"]["peak_reaction_N.GH"]) != float(rows["good"]["peak_reaction_N.GH"])
 PY
 "$girdle" study run "$tmp/L" --workers 1 2>"$tmp/runL2.txt"
-grep -q "2 already done, 2 to solve" "$tmp/runL2.txt" || fail "rerun of failed: $(cat "$tmp/runL2.txt")"
+grep -q "2 already done, 1 to solve" "$tmp/runL2.txt" || fail "rerun of failed: $(cat "$tmp/runL2.txt")"
 printf 'motion: abd.sto\nsubjects:\n  - {id: one}\n  - {id: two, --body-mass-kg: 60}\n' >"$tmp/two.yaml"
 "$girdle" study plan "$tmp/two.yaml" -o "$tmp/T" >/dev/null
 "$girdle" study run "$tmp/T" --workers 2 --timeout-s 0.05 2>/dev/null
