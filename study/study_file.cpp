@@ -227,6 +227,17 @@ class Reader {
           const auto dot = name.find('.');
           if (dot == std::string::npos || dot == 0 || dot + 1 == name.size())
             fail(lineOf(item), "outputs.curves", "'" + name + "': expected TABLE.COLUMN, e.g. reactions_N.GH_f");
+          // The per-frame tables `girdle solve` writes (cli/solve_command.cpp): a misspelt table
+          // would otherwise give every subject an empty curve.
+          static const std::vector<std::string> kTables = {
+              "activations",  "forces",       "forces_active", "forces_passive", "frames",   "gh_stability",
+              "muscle_lengths", "muscle_velocities", "reactions_BW", "reactions_N", "reactions_body_frame", "reserves"};
+          const std::string table = name.substr(0, dot);
+          if (std::find(kTables.begin(), kTables.end(), table) == kTables.end()) {
+            std::string known;
+            for (const auto& t : kTables) known += (known.empty() ? "" : ", ") + t;
+            fail(lineOf(item), "outputs.curves", "'" + name + "': no table '" + table + "' (girdle solve writes " + known + ")");
+          }
           s.curves.push_back(name);
         }
       }

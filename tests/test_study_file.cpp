@@ -92,6 +92,11 @@ TEST(StudyFile, ErrorsNameKeyAndLine) {
   EXPECT_NE(errorOf("name: x\n").find("has no subjects"), std::string::npos);
   EXPECT_NE(errorOf("subjects: [{}]\noutputs: {curves: [GH]}\n").find("key 'outputs.curves': 'GH': expected TABLE.COLUMN"),
             std::string::npos);
+  // A misspelt table (issue 18: its curve was silently empty for every subject).
+  EXPECT_NE(errorOf("subjects: [{}]\noutputs:\n  curves: [reaction_N.GH_f]\n")
+                .find("line 3: key 'outputs.curves': 'reaction_N.GH_f': no table 'reaction_N'"),
+            std::string::npos)
+      << errorOf("subjects: [{}]\noutputs:\n  curves: [reaction_N.GH_f]\n");
   EXPECT_NE(errorOf("subjects: [{}]\nname: [a\n").find("not valid YAML"), std::string::npos);
   EXPECT_NE(errorOf("subjects:\n  - {\"bad key\": 1}\n").find("line 2: key 'bad key'"), std::string::npos);
 }
