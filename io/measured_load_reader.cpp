@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/text_trim.hpp"
+#include "io/text_file.hpp"
 
 namespace girdle {
 
@@ -182,11 +183,10 @@ MeasuredLoad parseMeasuredLoad(const std::string& text, const std::string& sourc
 }
 
 MeasuredLoad readMeasuredLoad(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw MeasuredLoadError("cannot read " + path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parseMeasuredLoad(s.str(), path);
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw MeasuredLoadError(path + ": " + problem);
+  return parseMeasuredLoad(*text, path);
 }
 
 }  // namespace girdle

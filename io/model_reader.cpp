@@ -22,6 +22,7 @@
 
 #include "geometry/path_definition.hpp"
 #include "muscles/muscle_curves.hpp"
+#include "io/text_file.hpp"
 
 namespace girdle {
 
@@ -1082,12 +1083,10 @@ auto withReadErrors(const std::string& source_name, F&& step) -> decltype(step()
 }
 
 std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError("model file", "", "cannot open the file").at(path, 0);
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw ModelError("model file", "", "cannot read the file").at(path, 0);
-  return contents.str();
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw ModelError("model file", "", problem).at(path, 0);
+  return *text;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/text_trim.hpp"
+#include "io/text_file.hpp"
 
 namespace girdle {
 
@@ -498,11 +499,10 @@ OsimModel readOsimString(const std::string& xml, const std::string& source_name)
 }
 
 OsimModel readOsimFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError("file", "path", "cannot open " + path, path, 0);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return readOsimString(s.str(), path);
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw ModelError("file", "path", path + ": " + problem, path, 0);
+  return readOsimString(*text, path);
 }
 
 Mat3 osimBodyFixedXYZ(const Vec3& a) {

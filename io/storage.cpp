@@ -10,6 +10,7 @@
 
 #include "io/output_file.hpp"
 #include "io/text_trim.hpp"
+#include "io/text_file.hpp"
 
 namespace girdle {
 
@@ -314,12 +315,10 @@ Table readStorageString(const std::string& text, const std::string& source, cons
 }
 
 Table readStorage(const std::string& path, const StorageReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw StorageError(path, 0, 0, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw StorageError(path, 0, 0, "", "read error");
-  return readStorageString(text.str(), path, options);
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw StorageError(path, 0, 0, "", problem);
+  return readStorageString(*text, path, options);
 }
 
 std::string formatStorage(const Table& table, const std::string& name) {

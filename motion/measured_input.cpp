@@ -11,6 +11,7 @@
 
 #include "io/storage.hpp"
 #include "io/text_trim.hpp"
+#include "io/text_file.hpp"
 
 namespace girdle::motion {
 
@@ -205,11 +206,10 @@ class Collector {
 };
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MotionError(path + ": cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw MotionError(path + ": " + problem);
+  return *text;
 }
 
 bool isTimeLabel(const std::string& label) {

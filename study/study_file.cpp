@@ -1,4 +1,5 @@
 #include "study/study_file.hpp"
+#include "io/text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -266,12 +267,11 @@ StudySpec parseStudy(const std::string& text, const std::string& source, const s
 }
 
 StudySpec readStudyFile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw StudyError("cannot read the study file " + path);
-  std::ostringstream text;
-  text << f.rdbuf();
+  std::string problem;
+  const auto text = readTextFile(path, problem);
+  if (!text) throw StudyError("the study file " + path + ": " + problem);
   const std::filesystem::path p(path);
-  return parseStudy(text.str(), path, p.has_parent_path() ? p.parent_path().string() : ".");
+  return parseStudy(*text, path, p.has_parent_path() ? p.parent_path().string() : ".");
 }
 
 }  // namespace girdle::study

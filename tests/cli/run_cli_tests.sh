@@ -600,6 +600,13 @@ PY
 "$girdle" motion check "$tmp/notime.sto" >/dev/null 2>"$tmp/notime_err.txt" && fail "a motion without time should be refused"
 grep -q "notime.sto: no time column" "$tmp/notime_err.txt" || fail "no-time motion error: $(cat "$tmp/notime_err.txt")"
 
+# A folder given where a file is expected is named as a folder (it was read as an empty file).
+mkdir -p "$tmp/a_folder"
+for cmd in "motion check" "model check" "motion markers" "motion angles"; do
+  "$girdle" $cmd "$tmp/a_folder" >/dev/null 2>"$tmp/folder_err.txt" && fail "$cmd on a folder should fail"
+  grep -q "is a folder, not a file" "$tmp/folder_err.txt" || fail "$cmd on a folder: $(cat "$tmp/folder_err.txt")"
+done
+
 # The paper's two inequality sets one at a time: --no-gh-stability keeps the ST compression
 # rows (a minimum compression is reported, no GH margin), --no-st-compression the GH rows.
 "$girdle" solve --no-gh-stability --out "$tmp/ngh" --progress none --no-report --json >"$tmp/ngh.json" 2>/dev/null ||
