@@ -127,7 +127,7 @@ TEST(MeasuredLoadReader, MalformedFilesNameFileLineAndColumn) {
     readMeasuredLoad("/nonexistent/m.txt");
     ADD_FAILURE();
   } catch (const MeasuredLoadError& e) {
-    EXPECT_TRUE(contains(e.what(), "cannot read /nonexistent/m.txt"));
+    EXPECT_TRUE(contains(e.what(), "/nonexistent/m.txt: cannot open the file")) << e.what();
   }
 }
 
