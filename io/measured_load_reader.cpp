@@ -101,7 +101,7 @@ void readRows(const std::vector<std::string>& lines, std::size_t first, const st
     bool gap = false;
     for (std::size_t k : used) {
       const Field f = parseField(fields[k], v[k]);
-      if (f == Field::Bad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + fields[k] + "' is not a number");
+      if (f == Field::Bad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) + "' is not a number");
       if (f == Field::Gap || !std::isfinite(v[k])) gap = true;
     }
     if (gap) {

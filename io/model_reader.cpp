@@ -23,6 +23,7 @@
 #include "geometry/path_definition.hpp"
 #include "muscles/muscle_curves.hpp"
 #include "io/text_file.hpp"
+#include "io/text_trim.hpp"
 
 namespace girdle {
 
@@ -312,7 +313,7 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (digits.empty() || (ec != std::errc() && ec != std::errc::result_out_of_range) ||
       end != digits.data() + digits.size())
-    fail(e, field, line, prefix + "expected a number, got '" + s + "'");
+    fail(e, field, line, prefix + "expected a number, got '" + clipForMessage(s) + "'");
   if (ec == std::errc::result_out_of_range || !std::isfinite(value))
     fail(e, field, line, prefix + "must be a finite number, got " + s);
   return value;

@@ -272,7 +272,7 @@ Table readStorageString(const std::string& text, const std::string& source, cons
         case Parsed::ok:
           break;
         case Parsed::not_a_number:
-          throw StorageError(source, line_no, data_row, labels[c], "'" + tokens[c] + "' is not a number");
+          throw StorageError(source, line_no, data_row, labels[c], "'" + clipForMessage(tokens[c]) + "' is not a number");
         case Parsed::non_finite:
           throw StorageError(source, line_no, data_row, labels[c],
                              std::string("value is ") + (std::isnan(row[c]) ? "NaN" : "infinite") + " ('" + tokens[c] +

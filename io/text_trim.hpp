@@ -15,4 +15,11 @@ inline std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(kWhitespace) - b + 1);
 }
 
+/// `s` as an error message shows a value from a file: whole up to 60 characters, else its
+/// first 40 and its length (a 10 MB token must not make a 10 MB error line).
+inline std::string clipForMessage(const std::string& s) {
+  if (s.size() <= 60) return s;
+  return s.substr(0, 40) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 }  // namespace girdle

@@ -166,7 +166,7 @@ class Collector {
         }
         if (k != Token::ok) {
           v[c] = kNaN;
-          const std::string shown = c < values.size() ? unquote(values[c]) : std::string();
+          const std::string shown = c < values.size() ? clipForMessage(unquote(values[c])) : std::string();
           issues_.push_back({frame, data_row, t, columns_[c],
                              where + ", column '" + columns_[c] + "': " +
                                  (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)

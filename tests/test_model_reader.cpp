@@ -579,3 +579,19 @@ TEST(ModelReader, DamagedFilesOnlyEverGiveModelError) {
 
 }  // namespace
 }  // namespace girdle
+
+// A value of a million characters is shown clipped in the error (issue 18: a 10 MB number made
+// a 10 MB error line); the message still names the field and the line.
+TEST(ModelReader, HugeValuesAreClippedInMessages) {
+  const std::string big(1000000, '7');
+  try {
+    girdle::readModelString("format_version: 1\nname: x\ngravity: [0, -9.8, " + big + "x]\nbodies: []\n", "big.yaml");
+    FAIL() << "expected a ModelError";
+  } catch (const girdle::ModelError& e) {
+    const std::string m = e.what();
+    EXPECT_LT(m.size(), 300u) << m.substr(0, 300);
+    EXPECT_NE(m.find("gravity"), std::string::npos) << m;
+    EXPECT_NE(m.find("(1000001 characters)"), std::string::npos) << m;
+    EXPECT_NE(m.find("line 3"), std::string::npos) << m;
+  }
+}
