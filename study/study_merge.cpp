@@ -73,7 +73,9 @@ MergeCounts mergeStudy(const std::string& run_dir) {
   table.header.insert(table.header.end(), outputs.begin(), outputs.end());
   curve_table.header = {"subject", "time", "elevation_deg"};
   curve_table.header.insert(curve_table.header.end(), curves.begin(), curves.end());
-  status.header = {"subject", "status", "seconds", "exit_code", "message"};
+  // No timings in the merged tables (RUN/status.csv has them): a killed and resumed run merges
+  // to the same bytes as an uninterrupted one.
+  status.header = {"subject", "status", "exit_code", "message"};
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const nlohmann::json& r = results[i];
     std::vector<std::string> row = plan.rows[i];
@@ -81,8 +83,8 @@ MergeCounts mergeStudy(const std::string& run_dir) {
     row.push_back(r.value("message", ""));
     for (const auto& k : outputs) row.push_back(r.contains("outputs") && r["outputs"].contains(k) ? cell(r["outputs"][k]) : "");
     table.rows.push_back(std::move(row));
-    status.rows.push_back({subjects[i].id, r.value("status", "missing"), r.contains("seconds") ? cell(r["seconds"]) : "",
-                           r.contains("exit_code") ? cell(r["exit_code"]) : "", r.value("message", "")});
+    status.rows.push_back({subjects[i].id, r.value("status", "missing"), r.contains("exit_code") ? cell(r["exit_code"]) : "",
+                           r.value("message", "")});
     if (!r.contains("curves") || !r["curves"].contains("time")) continue;
     const nlohmann::json& c = r["curves"];
     const auto e = elevation.find(subjects[i].motion);

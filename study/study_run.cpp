@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "study/process_pool.hpp"
 #include "study/subject_result.hpp"
@@ -80,6 +81,19 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
   const fs::path dir(run_dir), results = dir / "results", work = dir / "work";
   fs::create_directories(results);
   fs::create_directories(work);
+  // A killed run leaves the work folders of the subjects it was solving (ID.PID); they are this
+  // shard's alone (a subject is in one shard), so the resume removes them.
+  {
+    std::set<std::string> mine;
+    for (int i = first; i < last; ++i) mine.insert(subjects[static_cast<std::size_t>(i)].id);
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(work)) {
+      const std::string name = entry.path().filename().string();
+      const auto dot = name.rfind('.');
+      if (dot != std::string::npos && mine.count(name.substr(0, dot))) stale.push_back(entry.path());
+    }
+    for (const fs::path& p : stale) fs::remove_all(p);
+  }
   const double timeout = o.timeout_s > 0.0 ? o.timeout_s : manifest.value("timeout_s", 600.0);
   const std::vector<std::string> curves = manifest.at("curves").get<std::vector<std::string>>();
   const std::vector<double> at_deg = manifest.at("at_elevation_deg").get<std::vector<double>>();

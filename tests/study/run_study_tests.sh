@@ -94,10 +94,12 @@ done_before=$(ls "$tmp/B/results" | grep -c '\.json$')
 [ "$done_before" -ge 2 ] && [ "$done_before" -lt 6 ] || fail "kill midway: $done_before results before the kill (want 2..5)"
 sleep 0.5
 pgrep -f -- "--out $tmp/B/work" >/dev/null && fail "solves of the killed run are still running"
+mkdir -p "$tmp/B/work/s0001.999999"  # a work folder the killed run left (issue 18: they piled up)
 "$girdle" study run "$tmp/B" --workers 2 2>"$tmp/runB.txt" || fail "resumed run exited non-zero"
 grep -q "$done_before already done, $((6 - done_before)) to solve" "$tmp/runB.txt" || fail "resume: $(cat "$tmp/runB.txt")"
+[ -z "$(ls "$tmp/B/work")" ] || fail "the resume should remove the killed run's work folders: $(ls "$tmp/B/work")"
 "$girdle" study merge "$tmp/B" >/dev/null || fail "merge B"
-for f in subjects.csv curves.csv; do
+for f in subjects.csv curves.csv status.csv; do
   cmp -s "$tmp/A/merged/$f" "$tmp/B/merged/$f" || fail "merged/$f of the resumed run differs from the uninterrupted run"
 done
 
