@@ -1,6 +1,8 @@
 #include "multibody/kinematic_analysis.hpp"
 
 #include <Eigen/QR>
+#include <Eigen/SparseQR>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -110,8 +112,22 @@ Eigen::VectorXd projectAccelerations(const Model& model, Workspace& ws, const Ei
 
 int constraintJacobianRank(const Model& model, Workspace& ws, double relative_tolerance) {
   constraintJacobian(model, ws);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Eigen::MatrixXd(kinematicJacobian(model, ws)));
-  qr.setThreshold(relative_tolerance);
+  const Eigen::SparseMatrix<double> J = kinematicJacobian(model, ws);
+  // Dense column-pivoting QR up to a few hundred columns (the Quental model has 42); beyond,
+  // its memory grows as rows × columns (4 GB for a 3000-body chain), so a sparse QR with
+  // COLAMD ordering decides instead, with the same relative threshold on the column norms.
+  if (J.cols() <= kDenseRankColumns) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr{Eigen::MatrixXd(J)};
+    qr.setThreshold(relative_tolerance);
+    return static_cast<int>(qr.rank());
+  }
+  double largest = 0.0;
+  for (int k = 0; k < J.outerSize(); ++k) largest = std::max(largest, J.col(k).norm());
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
+  qr.setPivotThreshold(relative_tolerance * std::max(largest, 1.0));
+  Eigen::SparseMatrix<double> Jc = J;
+  Jc.makeCompressed();
+  qr.compute(Jc);
   return static_cast<int>(qr.rank());
 }
 

@@ -2,6 +2,10 @@
 // finite differences, projection onto Φ = 0, consistent velocities and accelerations, rank.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <iostream>
+#include <string>
+
 #include "chain_model.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
@@ -153,4 +157,35 @@ TEST(KinematicAnalysis, RedundantConstraintIsDetected) {
   q0[0] += 1e-3;
   const ProjectionResult r = projectPositions(m, ws, q0);
   EXPECT_TRUE(r.rank_deficient);
+}
+
+// The rank of a long chain (a thousand bodies, 6000 velocity coordinates) comes from the sparse
+// QR (issue 18: the dense QR of a 3000-body chain took 4.3 GB and 30 s), a short one from the
+// dense QR; both see the redundant rows. The time is printed, not asserted (bench/ measures).
+TEST(Assembly, RankOfLongChainsIsSparse) {
+  const auto chain = [](int n, bool redundant) {
+    ModelBuilder b("long chain");
+    for (int i = 0; i < n; ++i)
+      b.addBody("b" + std::to_string(i), 1.0, Mat3(Vec3(0.01, 0.01, 0.01).asDiagonal()), Vec3(0.1 * i, 0, 0),
+                Mat3::Identity());
+    b.addWeldJoint("fix", "ground", "b0");
+    for (int i = 1; i < n; ++i)
+      b.addSphericalJoint("j" + std::to_string(i), "b" + std::to_string(i - 1), Vec3(0.05, 0, 0), "b" + std::to_string(i),
+                          Vec3(-0.05, 0, 0));
+    // A second weld of the last body to the one before it: 3 of its 6 rows repeat the
+    // spherical joint's (redundant constraints must not count).
+    if (redundant) b.addWeldJoint("extra", "b" + std::to_string(n - 2), "b" + std::to_string(n - 1));
+    return std::move(b).build();
+  };
+  for (const int n : {60, 1000}) {
+    const Model m = chain(n, true);
+    Workspace ws(m);
+    setPositions(m, ws, m.referencePositions());
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rank = constraintJacobianRank(m, ws);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "[rank] " << n << " bodies, " << m.velocityCoordinateCount() << " columns: rank " << rank << " in " << s
+              << " s\n";
+    EXPECT_EQ(rank, 6 + 3 * (n - 1) + 3) << n;  // weld, spherical joints, the extra weld's 3 new rows
+  }
 }
