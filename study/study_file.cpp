@@ -200,8 +200,11 @@ class Reader {
         else fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
       }
       const double count = number(sm["count"], "sampling.count");
-      if (count < 1 || count > 1e7 || count != std::floor(count))
-        fail(lineOf(sm["count"]), "sampling.count", "must be a whole number from 1 to 10^7");
+      // 10^6 subjects plan in about 1 GB and 9 s; 10^7 took 10 GB (issue 18). A larger
+      // population is several studies with different seeds.
+      if (count < 1 || count > 1e6 || count != std::floor(count))
+        fail(lineOf(sm["count"]), "sampling.count",
+             "must be a whole number from 1 to 10^6 (for more subjects, plan several studies with different seeds)");
       s.count = static_cast<int>(count);
       const std::string seed = scalar(sm["seed"], "sampling.seed");
       const auto [end, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), s.seed);

@@ -83,6 +83,8 @@ TEST(StudyFile, ErrorsNameKeyAndLine) {
             std::string::npos);
   EXPECT_NE(errorOf("sampling: {count: 2.5, seed: 1}\ninputs: {h: {uniform: [0, 1]}}\n").find("line 1: key 'sampling.count'"),
             std::string::npos);
+  EXPECT_NE(errorOf("sampling: {count: 2000000, seed: 1}\ninputs: {h: {uniform: [0, 1]}}\n").find("from 1 to 10^6"),
+            std::string::npos);
   EXPECT_NE(errorOf("sampling:\n  count: 3\n  seed: x\ninputs: {h: {uniform: [0, 1]}}\n").find("line 3: key 'sampling.seed'"),
             std::string::npos);
   EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {normal: {mean: 1, sd: -2}}\n").find("line 3: key 'inputs.h.normal.sd': must be > 0"),
