@@ -380,8 +380,8 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   for (std::size_t i = 2; i < names_line.size(); ++i)
     if (!names_line[i].empty()) out.markers.push_back(names_line[i]);
   if (out.markers.empty()) throw MotionError(source + " line 4: no marker names");
-  if (const auto nm = header.find("nummarkers"); nm != header.end() && nm->second != std::to_string(out.markers.size()))
-    out.warnings.push_back(source + ": the header says NumMarkers " + nm->second + ", line 4 names " +
+  if (const auto nm = header.find("nummarkers"); nm != header.end() && trim(nm->second) != std::to_string(out.markers.size()))
+    out.warnings.push_back(source + ": the header says NumMarkers " + trim(nm->second) + ", line 4 names " +
                            std::to_string(out.markers.size()));
   std::vector<std::string> columns;
   for (const auto& m : out.markers)
@@ -404,6 +404,9 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
     rows.row(i + 1, time_token, values, problem);
   }
   scaleAndFinish(out, rows, scale);
+  if (const auto nf = header.find("numframes"); nf != header.end() && trim(nf->second) != std::to_string(out.frames()))
+    out.warnings.push_back(source + ": the header says NumFrames " + trim(nf->second) + ", the file has " +
+                           std::to_string(out.frames()) + " frames with a time");
   return out;
 }
 

@@ -226,7 +226,10 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
   const ShoulderKinematics sk(model);
   const int n = static_cast<int>(table.time.size());
   if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
-  std::vector<FrameIssue> issues = table.issues;
+  // The file's header notes first, then its per-value issues.
+  std::vector<FrameIssue> issues;
+  for (const std::string& w : table.warnings) issues.push_back({-1, -1, 0.0, "", w});
+  issues.insert(issues.end(), table.issues.begin(), table.issues.end());
 
   // 1. columns
   std::array<int, kJointAngleCount> col;
@@ -384,7 +387,10 @@ MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered) {
 MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& o) {
   const int n = table.frames();
   if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
-  std::vector<FrameIssue> issues = table.issues;
+  // The file's header notes first, then its per-value issues.
+  std::vector<FrameIssue> issues;
+  for (const std::string& w : table.warnings) issues.push_back({-1, -1, 0.0, "", w});
+  issues.insert(issues.end(), table.issues.begin(), table.issues.end());
   // A marker without a value in any frame is ignored as if it were not declared (the reader
   // reported it).
   std::vector<bool> empty(table.markers.size());

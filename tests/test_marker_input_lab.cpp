@@ -1,5 +1,6 @@
 // Landmark files as labs write them (motion/measured_input.hpp): declared but empty marker
 // columns, lab-specific names (US2, RS2), and the marker map that renames them.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -163,4 +164,21 @@ TEST(MarkerInputLab, ImplausibleValuesAreMissingNotFiltered) {
     angle_named = angle_named || (i.frame == 1 && i.column == "humerus_elevation" &&
                                   i.message.find("is not plausible") != std::string::npos);
   EXPECT_TRUE(angle_named);
+}
+
+// Header counts that contradict the data are noted (issue 18: they passed unnoted), and the
+// motion built from the file carries the note among its issues.
+TEST(MarkerInputLab, HeaderCountsThatContradictTheDataAreNoted) {
+  std::string trc = labTrc();
+  const std::string counts = "50.0\t50.0\t3\t6\tmm";
+  const auto at = trc.find(counts);
+  ASSERT_NE(at, std::string::npos);
+  trc.replace(at, counts.size(), "50.0\t50.0\t30\t7\tmm");
+  const MarkerTable t = readMarkerText(trc, "lab.trc");
+  const auto noted = [&](const std::string& text) {
+    return std::any_of(t.warnings.begin(), t.warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(noted("the header says NumFrames 30, the file has 3 frames")) << ::testing::PrintToString(t.warnings);
+  EXPECT_TRUE(noted("the header says NumMarkers 7, line 4 names 6")) << ::testing::PrintToString(t.warnings);
+  EXPECT_TRUE(readMarkerText(labTrc(), "lab.trc").warnings.empty());
 }
