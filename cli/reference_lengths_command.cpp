@@ -27,6 +27,7 @@
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "muscles/musculoskeletal_model.hpp"
+#include "muscles/path_length_range.hpp"
 
 namespace girdle::cli {
 
@@ -74,10 +75,8 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
 
   // The range is taken over every motion of the '+'-joined list.
   const int n = mm.segmentCount();
-  std::vector<double> lo(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
-  std::vector<double> hi(static_cast<std::size_t>(n), -std::numeric_limits<double>::infinity());
-  std::vector<PathState> states;
-  int used = 0, frames = 0;
+  PathLengthRange range(mm);
+  int frames = 0;
   std::string description;
   std::stringstream specs(o.motion);
   std::string spec;
@@ -90,18 +89,10 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
     if (m.frames() > 0) previous_first_pose = m.q.col(0);
     description += (description.empty() ? "" : "; plus ") + m.description;
     frames += m.frames();
-    for (int k = 0; k < m.frames(); ++k) {
-      if (!motion::isConsistent(m.status[static_cast<std::size_t>(k)])) continue;
-      ++used;
-      setPositions(model, ws, m.q.col(k));
-      evaluateMusclePaths(mm, ws.frames, states);
-      for (int i = 0; i < n; ++i) {
-        const std::size_t u = static_cast<std::size_t>(i);
-        lo[u] = std::min(lo[u], states[u].length);
-        hi[u] = std::max(hi[u], states[u].length);
-      }
-    }
+    for (int k = 0; k < m.frames(); ++k)
+      if (motion::isConsistent(m.status[static_cast<std::size_t>(k)])) range.add(m.q.col(k));
   }
+  const int used = range.poses();
   if (used == 0) throw std::runtime_error("the motion has no assembled frame");
 
   std::ostringstream out;
@@ -115,8 +106,8 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
     const MuscleSegment& s = mm.segment(i);
     const std::size_t u = static_cast<std::size_t>(i);
     out << s.name << "," << s.muscle << "," << number(straightLength(s.path, reference_frames)) << ","
-        << number(reference[u].length) << "," << obstacleStatusText(reference[u]) << "," << number(lo[u]) << ","
-        << number(hi[u]) << "," << used << "\n";
+        << number(reference[u].length) << "," << obstacleStatusText(reference[u]) << "," << number(range.min(i)) << ","
+        << number(range.max(i)) << "," << used << "\n";
   }
   if (o.out.empty()) {
     std::cout << out.str();

@@ -15,11 +15,6 @@ namespace girdle {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 std::vector<std::string> splitOn(const std::string& line, char sep) {
   std::vector<std::string> out;
   std::string field;

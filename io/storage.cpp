@@ -34,11 +34,6 @@ std::string cleanHeaderLine(const std::string& raw) {
   return s;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 bool endsWithMot(const std::string& path) {
   return path.size() >= 4 && lower(path.substr(path.size() - 4)) == ".mot";
 }

@@ -1,7 +1,8 @@
-// Whitespace trimming shared by the text readers (model, motion, storage, OpenSim XML, EMG,
+// Whitespace trimming, case folding and value clipping shared by the text readers (model, motion, storage, OpenSim XML, EMG,
 // variant and study files).
 #pragma once
 
+#include <cctype>
 #include <string>
 
 namespace girdle {
@@ -13,6 +14,12 @@ inline std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(kWhitespace);
   if (b == std::string::npos) return {};
   return s.substr(b, s.find_last_not_of(kWhitespace) - b + 1);
+}
+
+/// `s` in lower case (ASCII), for names matched without regard to case.
+inline std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 /// `s` as an error message shows a value from a file: whole up to 60 characters, else its

@@ -32,11 +32,6 @@ std::string unquote(std::string s) {
   return s;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 std::string extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");
   const auto dot = path.find_last_of('.');
@@ -350,7 +345,7 @@ void scaleAndFinish(MarkerTable& out, Collector& rows, double scale) {
   // Labs declare more markers than they fill: a marker without a value in any frame gets one
   // issue instead of one per value.
   for (std::size_t i = 0; i < out.markers.size(); ++i) {
-    if (out.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().any()) continue;
+    if (out.hasValues(static_cast<int>(i))) continue;
     const std::string& m = out.markers[i];
     out.issues.erase(std::remove_if(out.issues.begin(), out.issues.end(),
                                     [&](const FrameIssue& f) {
@@ -462,19 +457,19 @@ MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& opt
   return readMarkerText(readText(path), path, options);
 }
 
+int MarkerTable::find(const std::string& name, bool with_values) const {
+  for (std::size_t i = 0; i < markers.size(); ++i)
+    if (lower(markers[i]) == lower(name) && (!with_values || hasValues(static_cast<int>(i)))) return static_cast<int>(i);
+  return -1;
+}
+
 void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, std::string>>& renames) {
-  const auto find = [&](const std::string& name) {
-    for (std::size_t i = 0; i < table.markers.size(); ++i)
-      if (lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
-    return -1;
-  };
-  const auto hasValues = [&](int i) { return table.xyz.middleCols(3 * i, 3).array().isFinite().any(); };
   for (const auto& [from, to] : renames) {
-    const int i = find(from);
+    const int i = table.find(from);
     if (i < 0) throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file has no marker '" + from + "'");
-    const int j = find(to);
+    const int j = table.find(to);
     if (j >= 0 && j != i) {
-      if (hasValues(j))
+      if (table.hasValues(j))
         throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file already has a marker '" +
                           table.markers[static_cast<std::size_t>(j)] + "' with values");
       // Drop the empty declared column of the new name.
@@ -483,7 +478,7 @@ void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, 
       kept << table.xyz.leftCols(3 * j), table.xyz.rightCols(cols - 3 * j - 3);
       table.xyz = kept;
       table.markers.erase(table.markers.begin() + j);
-      table.markers[static_cast<std::size_t>(find(from))] = to;
+      table.markers[static_cast<std::size_t>(table.find(from))] = to;
       continue;
     }
     table.markers[static_cast<std::size_t>(i)] = to;

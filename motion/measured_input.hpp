@@ -75,6 +75,11 @@ struct MarkerTable {
   int frames() const { return static_cast<int>(time.size()); }
   Vec3 position(int frame, int marker) const { return xyz.row(frame).segment<3>(3 * marker).transpose(); }
   bool present(int frame, int marker) const { return position(frame, marker).allFinite(); }
+  /// A value in some frame.
+  bool hasValues(int marker) const { return xyz.middleCols(3 * marker, 3).array().isFinite().any(); }
+  /// Index of the first marker named `name` (without regard to case; with `with_values`, the
+  /// first such marker that has a value), −1 if there is none.
+  int find(const std::string& name, bool with_values = false) const;
 };
 
 struct MarkerReadOptions {

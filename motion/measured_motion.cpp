@@ -10,17 +10,13 @@
 #include "motion/signal.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
+#include "io/text_trim.hpp"
 
 namespace girdle::motion {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::string fmt(double x) {
   std::ostringstream s;
@@ -353,13 +349,8 @@ Mat3 isbThoraxFrame(const Vec3& IJ, const Vec3& PX, const Vec3& C7, const Vec3& 
 
 MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered) {
   MarkerTable out = table;
-  const auto find = [&](const char* name) {
-    for (std::size_t i = 0; i < table.markers.size(); ++i)
-      if (lower(table.markers[i]) == lower(name) && table.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().any())
-        return static_cast<int>(i);
-    return -1;
-  };
-  const int iIJ = find("IJ"), iPX = find("PX"), iC7 = find("C7"), iT8 = find("T8");
+  const int iIJ = table.find("IJ", true), iPX = table.find("PX", true), iC7 = table.find("C7", true),
+            iT8 = table.find("T8", true);
   registered = iIJ >= 0 && iPX >= 0 && iC7 >= 0 && iT8 >= 0;
   if (!registered) {
     out.issues.push_back({-1, -1, 0.0, "",

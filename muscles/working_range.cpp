@@ -24,6 +24,11 @@ WorkingRangeChange applyWorkingRange(MuscleParameters& p, double L_min, double L
     return std::pair<double, double>(std::min(a, b), std::max(a, b));
   };
   const auto inside = [&](const std::pair<double, double>& r) { return r.first >= w.low - kSlack && r.second <= w.high + kSlack; };
+  // The tendon length that puts l̃ = bound at the path length L (−1: none does).
+  const auto tendonFor = [&](double bound, double L, double L0) {
+    const double along = (bound * L0) * (bound * L0) - std::pow(L0 * std::sin(alpha), 2);
+    return along > 0.0 ? L - std::sqrt(along) : -1.0;
+  };
   WorkingRangeChange out;
   double L0 = p.optimal_fibre_length, LTs = p.tendon_slack_length;
   auto r = range(L0, LTs);
@@ -33,8 +38,7 @@ WorkingRangeChange applyWorkingRange(MuscleParameters& p, double L_min, double L
     // The tendon shift that puts the violated end on its bound.
     const bool too_long = r.second > w.high;
     const double bound = too_long ? w.high : w.low, L = too_long ? L_max : L_min;
-    const double fibre = (bound * L0) * (bound * L0) - std::pow(L0 * std::sin(alpha), 2);
-    const double shifted = fibre > 0.0 ? L - std::sqrt(fibre) : -1.0;
+    const double shifted = tendonFor(bound, L, L0);
     if (shifted >= 0.0 && inside(range(L0, shifted))) {
       LTs = shifted;
       r = range(L0, LTs);
@@ -59,8 +63,7 @@ WorkingRangeChange applyWorkingRange(MuscleParameters& p, double L_min, double L
     out.steps = 0;
     const auto upper = [&] { return range(L0, LTs).second; };
     if (upper() > w.high) {
-      const double fibre = (w.high * L0) * (w.high * L0) - std::pow(L0 * std::sin(alpha), 2);
-      LTs = std::max(0.0, L_max - std::sqrt(std::max(fibre, 0.0)));
+      LTs = std::max(0.0, tendonFor(w.high, L_max, L0));  // l̃ = 1.1 > sin α0: always a length
       while (upper() > w.high + kSlack && out.steps < kMaxSteps) {
         L0 += kStep * L0;
         ++out.steps;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "motion/abduction.hpp"
@@ -11,8 +12,10 @@
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "multibody/workspace.hpp"
+#include "muscles/path_length_range.hpp"
 #include "muscles/working_range.hpp"
 #include "variants/anthropometric_scaling.hpp"
+#include "io/text_trim.hpp"
 
 namespace girdle::subject {
 
@@ -26,11 +29,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Plausibility of a measured GH centre in the scapula frame (a glenohumeral translation of a
 // few millimetres is physiological; more is a marker that does not follow the scapula).
 constexpr double kMaxGhShift_m = 0.020, kMaxGhScatter_m = 0.005;
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string num(double x, int precision = 4) {
   std::ostringstream s;
@@ -53,7 +51,7 @@ class Tracks {
   explicit Tracks(const MarkerTable& t) : t_(t) {}
 
   Eigen::MatrixX3d get(const std::string& name) const {
-    if (const int i = find(name); i >= 0) return t_.xyz.middleCols(3 * i, 3);
+    if (const int i = t_.find(name, true); i >= 0) return t_.xyz.middleCols(3 * i, 3);
     if (name == "AC") return mid("ACv", "ACd");
     if (name == "EJC") return mid("EL", "EM");
     if (name == "SJC") return mid("US", "RS");
@@ -61,7 +59,7 @@ class Tracks {
   }
   bool has(const std::string& name) const { return get(name).array().isFinite().rowwise().all().any(); }
   std::string describe(const std::string& name) const {
-    if (find(name) >= 0) return name;
+    if (t_.find(name, true) >= 0) return name;
     if (name == "AC") return "AC (midpoint of ACv, ACd)";
     if (name == "EJC") return "EJC (midpoint of EL, EM)";
     if (name == "SJC") return "SJC (midpoint of US, RS)";
@@ -69,15 +67,8 @@ class Tracks {
   }
 
  private:
-  int find(const std::string& name) const {
-    for (std::size_t i = 0; i < t_.markers.size(); ++i)
-      if (lower(t_.markers[i]) == lower(name) &&
-          t_.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().any())
-        return static_cast<int>(i);
-    return -1;
-  }
   Eigen::MatrixX3d mid(const std::string& a, const std::string& b) const {
-    const int i = find(a), j = find(b);
+    const int i = t_.find(a, true), j = t_.find(b, true);
     if (i < 0 || j < 0) return Eigen::MatrixX3d::Constant(t_.frames(), 3, kNaN);
     return 0.5 * (t_.xyz.middleCols(3 * i, 3) + t_.xyz.middleCols(3 * j, 3));
   }
@@ -203,12 +194,19 @@ Mat3 modelTriangle(const ModelDocument& doc) {
   return triangleFrame(doc.landmark("Scapula", "AC"), doc.landmark("Scapula", "TS"), doc.landmark("Scapula", "AI"));
 }
 
-Vec3 medianPoint(const Eigen::MatrixX3d& track) {
+/// The median of each coordinate.
+Vec3 medianPoint(const std::vector<Vec3>& points) {
   std::vector<double> c[3];
-  for (Eigen::Index k = 0; k < track.rows(); ++k)
-    if (track.row(k).allFinite())
-      for (int a = 0; a < 3; ++a) c[a].push_back(track(k, a));
+  for (const Vec3& p : points)
+    for (int a = 0; a < 3; ++a) c[a].push_back(p[a]);
   return Vec3(median(c[0]), median(c[1]), median(c[2]));
+}
+
+std::vector<Vec3> finiteRows(const Eigen::MatrixX3d& track) {
+  std::vector<Vec3> out;
+  for (Eigen::Index k = 0; k < track.rows(); ++k)
+    if (track.row(k).allFinite()) out.push_back(track.row(k).transpose());
+  return out;
 }
 
 /// The SC joint's thorax point at the measured SC (in the thorax frame the markers define).
@@ -218,7 +216,7 @@ void placeSternoclavicularJoint(ModelDocument& doc, const Tracks& tracks, Subjec
     return;
   }
   const ModelDocument before = doc.clone();
-  const Vec3 sc = medianPoint(tracks.get("SC"));
+  const Vec3 sc = medianPoint(finiteRows(tracks.get("SC")));
   fit.sc_shift_mm = 1e3 * (sc - doc.landmark("Thorax", "SC")).norm();
   doc.setLandmark("Thorax", "SC", sc);
   doc.replaceBodies(before, [](const std::string&) { return 1.0; });
@@ -255,26 +253,21 @@ void reshapeScapula(ModelDocument& doc, const Tracks& tracks, SubjectFit& fit) {
 
 void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, SubjectFit& fit) {
   const Eigen::MatrixX3d gh = tracks.get("GH");
-  std::vector<double> lx, ly, lz;
-  for (const Triangle& tri : triangles(tracks)) {
-    if (!gh.row(tri.frame).allFinite()) continue;
-    const Vec3 local = tri.R.transpose() * (gh.row(tri.frame).transpose() - tri.ac);
-    lx.push_back(local.x());
-    ly.push_back(local.y());
-    lz.push_back(local.z());
-  }
-  if (lx.empty() || !doc.hasLandmark("Scapula", "GH")) {
+  std::vector<Vec3> locals;  // GH in the measured triangle frame, per frame
+  for (const Triangle& tri : triangles(tracks))
+    if (gh.row(tri.frame).allFinite()) locals.push_back(tri.R.transpose() * (gh.row(tri.frame).transpose() - tri.ac));
+  if (locals.empty() || !doc.hasLandmark("Scapula", "GH")) {
     fit.gh_source = "scaled model (the file has no GH marker with AC, TS and AI in one frame; no regression applied)";
     fit.notes.push_back("GH: no GH marker; the scaled model's GH centre is kept");
     return;
   }
-  const Vec3 local(median(lx), median(ly), median(lz));
+  const Vec3 local = medianPoint(locals);
   double scatter = 0.0;
-  for (std::size_t k = 0; k < lx.size(); ++k) scatter += (Vec3(lx[k], ly[k], lz[k]) - local).squaredNorm();
-  scatter = std::sqrt(scatter / static_cast<double>(lx.size()));
+  for (const Vec3& l : locals) scatter += (l - local).squaredNorm();
+  scatter = std::sqrt(scatter / static_cast<double>(locals.size()));
   const Vec3 gh_B = doc.landmark("Scapula", "AC") + modelTriangle(doc) * local;
   const double shift = (gh_B - doc.landmark("Scapula", "GH")).norm();
-  const std::string figures = "median over " + std::to_string(lx.size()) + " frames, in the scapula's AC-TS-AI frame: " +
+  const std::string figures = "median over " + std::to_string(locals.size()) + " frames, in the scapula's AC-TS-AI frame: " +
                               num(1e3 * shift) + " mm from the scaled model's GH, scatter " + num(1e3 * scatter) + " mm RMS";
   // A GH marker is an estimate itself (a regression or a functional fit in the lab's software):
   // it moves the joint only if it is fixed in the scapula and near where anatomy puts it.
@@ -397,85 +390,70 @@ double medianRms(const motion::MarkerMotion& m) {
   return median(v);
 }
 
-/// The body a measured marker belongs to, for registration; empty if unknown or if it is one
-/// of the landmarks that define the skeleton.
-std::string registrationBody(const std::string& marker) {
+/// Where a measured marker is registered: its body and landmark name (an ISB marker under its
+/// table name; ACv and ACd on the scapula as the file names them); nothing for a marker of
+/// unknown body or one of the landmarks that define the skeleton.
+struct RegistrationTarget {
+  std::string body, landmark;
+};
+std::optional<RegistrationTarget> registrationTarget(const std::string& marker) {
   static const std::vector<std::string> skeleton = {"ij", "sc", "ac", "ts", "ai", "gh", "ejc", "huc", "el_em"};
   const std::string l = lower(marker);
-  if (std::find(skeleton.begin(), skeleton.end(), l) != skeleton.end()) return "";
+  if (std::find(skeleton.begin(), skeleton.end(), l) != skeleton.end()) return std::nullopt;
   for (const motion::IsbMarkerBody& e : motion::isbMarkerBodies())
-    if (lower(e.marker) == l) return e.body;
-  if (l == "acv" || l == "acd") return "Scapula";
-  return "";
+    if (lower(e.marker) == l) return RegistrationTarget{e.body, e.landmark};
+  if (l == "acv" || l == "acd") return RegistrationTarget{"Scapula", marker};
+  return std::nullopt;
 }
 
-void registerMarkers(ModelDocument& doc, const MarkerTable& table, const motion::MarkerMotionOptions& ik, SubjectFit& fit) {
+/// `table` as read, `local` the same in the thorax frame (positions to register).
+void registerMarkers(ModelDocument& doc, const MarkerTable& table, const MarkerTable& local,
+                     const motion::MarkerMotionOptions& ik, SubjectFit& fit) {
   const MusculoskeletalModel model = doc.build();
   const Model& sk = model.skeleton();
   const motion::MarkerMotion mm = motion::motionFromMarkers(sk, table, ik);
-  bool registered_frame = false;
-  const MarkerTable local = motion::inThoraxFrame(table, registered_frame);
   Workspace ws(sk);
   for (std::size_t i = 0; i < local.markers.size(); ++i) {
-    const std::string& name = local.markers[i];
-    const std::string body = registrationBody(name);
-    if (body.empty()) continue;
-    const auto b = sk.findBody(body);
+    const auto target = registrationTarget(local.markers[i]);
+    if (!target) continue;
+    const auto b = sk.findBody(target->body);
     if (!b) continue;
-    std::vector<double> px, py, pz;
+    std::vector<Vec3> in_body;
     for (int k = 0; k < local.frames(); ++k) {
       if (!motion::isConsistent(mm.motion.status[static_cast<std::size_t>(k)]) || !local.present(k, static_cast<int>(i)))
         continue;
       setPositions(sk, ws, mm.motion.q.col(k));
       const BodyFrame& f = ws.frames[static_cast<std::size_t>(*b)];
-      const Vec3 p = f.R_GB.transpose() * (local.position(k, static_cast<int>(i)) - f.r_GB_G);
-      px.push_back(p.x());
-      py.push_back(p.y());
-      pz.push_back(p.z());
+      in_body.push_back(f.R_GB.transpose() * (local.position(k, static_cast<int>(i)) - f.r_GB_G));
     }
-    if (px.empty()) continue;
-    const std::string lm = (lower(name) == "acv" || lower(name) == "acd") ? name : [&] {
-      for (const motion::IsbMarkerBody& e : motion::isbMarkerBodies())
-        if (lower(e.marker) == lower(name)) return std::string(e.landmark);
-      return name;
-    }();
-    RegisteredMarker r{lm, body, Vec3(median(px), median(py), median(pz)), static_cast<int>(px.size()),
-                       doc.hasLandmark(body, lm)};
-    doc.setLandmark(body, lm, r.p_B);
+    if (in_body.empty()) continue;
+    RegisteredMarker r{target->landmark, target->body, medianPoint(in_body), static_cast<int>(in_body.size()),
+                       doc.hasLandmark(target->body, target->landmark)};
+    doc.setLandmark(r.body, r.name, r.p_B);
     fit.registered.push_back(r);
   }
 }
 
 /// The working-range rule (muscles/working_range.hpp) over the subject's calibration motions:
 /// the model's own (the default abduction and the elbow range, on the subject model) and the
-/// trial, fitted on it.
-void calibrateMuscles(ModelDocument& doc, const MarkerTable& trial, const motion::MarkerMotionOptions& ik, SubjectFit& fit) {
+/// trial, fitted on it (`trial_motion`).
+void calibrateMuscles(ModelDocument& doc, const motion::Motion& trial_motion, SubjectFit& fit) {
   const MusculoskeletalModel m = doc.build();
   const Model& sk = m.skeleton();
-  const int n = m.segmentCount();
-  std::vector<double> lo(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity()), hi(lo.size(), -lo[0]);
-  Workspace ws(sk);
-  std::vector<PathState> states;
+  PathLengthRange range(m);
   const auto take = [&](const motion::Motion& mo) {
-    for (int k = 0; k < mo.frames(); ++k) {
-      if (!motion::isConsistent(mo.status[static_cast<std::size_t>(k)])) continue;
-      setPositions(sk, ws, mo.q.col(k));
-      evaluateMusclePaths(m, ws.frames, states);
-      for (std::size_t i = 0; i < lo.size(); ++i) {
-        lo[i] = std::min(lo[i], states[i].length);
-        hi[i] = std::max(hi[i], states[i].length);
-      }
-    }
+    for (int k = 0; k < mo.frames(); ++k)
+      if (motion::isConsistent(mo.status[static_cast<std::size_t>(k)])) range.add(mo.q.col(k));
   };
   const motion::Motion abduction = motion::generateAbduction(sk, motion::AbductionOptions{});
   take(abduction);
   take(motion::elbowRangeMotion(sk, abduction.q.col(0)));
-  take(motion::motionFromMarkers(sk, trial, ik).motion);
+  take(trial_motion);
   for (YAML::Node node : doc.root()["muscles"]) {
     const auto i = m.findSegment(node["name"].as<std::string>());
-    if (!i || !std::isfinite(lo[static_cast<std::size_t>(*i)])) continue;
+    if (!i || !std::isfinite(range.min(*i))) continue;
     MuscleParameters p = m.segment(*i).parameters;
-    const WorkingRangeChange c = applyWorkingRange(p, lo[static_cast<std::size_t>(*i)], hi[static_cast<std::size_t>(*i)]);
+    const WorkingRangeChange c = applyWorkingRange(p, range.min(*i), range.max(*i));
     if (!c.changed) continue;
     node["optimal_fibre_length_m"] = p.optimal_fibre_length;
     node["tendon_slack_length_m"] = p.tendon_slack_length;
@@ -533,9 +511,12 @@ SubjectFit fitSubject(const MarkerTable& trial, const MarkerTable* static_trial,
   motion::MarkerMotionOptions ik = o.ik;
   for (const auto& [name, w] : fit.marker_weights) ik.weights[name] = w;
   fit.rms_before_mm = medianRms(motion::motionFromMarkers(base.skeleton(), trial, ik));
-  registerMarkers(doc, scaling_table, ik, fit);
-  calibrateMuscles(doc, trial, ik, fit);
-  fit.rms_after_mm = medianRms(motion::motionFromMarkers(doc.build().skeleton(), trial, ik));
+  registerMarkers(doc, scaling_table, scaling_T, ik, fit);
+  // The trial on the final skeleton (muscle parameters do not enter the fit): once, for both
+  // the muscle calibration and the RMS.
+  const motion::MarkerMotion trial_fit = motion::motionFromMarkers(doc.build().skeleton(), trial, ik);
+  calibrateMuscles(doc, trial_fit.motion, fit);
+  fit.rms_after_mm = medianRms(trial_fit);
   doc.root()["name"] = doc.root()["name"].as<std::string>() + "-subject";
   return fit;
 }
