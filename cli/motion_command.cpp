@@ -5,7 +5,7 @@
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
 //   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
-//                           --no-thorax]
+//                           --no-thorax --clavicle-rotation ludewig2009|hold]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE: reads a motion file back and reports it.
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, the ranges
@@ -150,6 +150,7 @@ struct MarkersCli {
   std::vector<std::string> weights;
   std::string marker_map;
   bool no_thorax = false;
+  std::string clavicle_rotation = "ludewig2009";
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
@@ -254,6 +255,9 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--weight", mk->weights, "marker weight NAME=W (repeatable; default 1)");
   mar->add_option("--marker-map", mk->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");
   mar->add_flag("--no-thorax", mk->no_thorax, "do not build the thorax frame from IJ, PX, C7, T8");
+  mar->add_option("--clavicle-rotation", mk->clavicle_rotation,
+                  "the clavicle's axial rotation, which SC and AC cannot see: ludewig2009 (default: the bone-pin mean "
+                  "at the frame's elevation) or hold (kept from frame to frame)");
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
@@ -263,6 +267,7 @@ void addMotionCommands(CLI::App& app) {
     if (ro.csv_units_to_m < 0) throw MotionError("--csv-units must be m, cm or mm");
     MarkerMotionOptions o = mk->o;
     o.thorax_from_markers = !mk->no_thorax;
+    o.clavicle_rotation = parseClavicleRotation(mk->clavicle_rotation);
     for (const auto& w : mk->weights) {
       const auto eq = w.find('=');
       if (eq == std::string::npos) throw MotionError("--weight expects NAME=W, got '" + w + "'");

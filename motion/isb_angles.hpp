@@ -88,6 +88,8 @@ class IsbKinematics {
   const Mat3& frameInBody(IsbBone bone) const { return R_BF_[static_cast<int>(bone)]; }
   /// R_GF of a bone's ISB frame at pose q.
   Mat3 frame(const Eigen::VectorXd& q, IsbBone bone) const;
+  /// The model body that carries a bone's frame.
+  int body(IsbBone bone) const { return body_[static_cast<std::size_t>(bone)]; }
 
   IsbAngles angles(const Eigen::VectorXd& q) const;
 

@@ -62,7 +62,7 @@ MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<
   normaliseEulerParameters(model, out.q);
   const Eigen::VectorXd D = defaultKinematicWeights(model);
   Eigen::MatrixXd K(nv + nc, nv + nc);
-  Eigen::VectorXd rhs(nv + nc), phi;
+  Eigen::VectorXd rhs(nv + nc), phi, gradient(nv);
   int present = 0;
   for (int m = 0; m < nm; ++m)
     if (targets.segment<3>(3 * m).allFinite() && markers[m].weight > 0.0) ++present;
@@ -98,6 +98,12 @@ MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<
       const int c = 6 * markers[m].body;
       K.block<6, 6>(c, c) += markers[m].weight * J.transpose() * J;
       rhs.segment<6>(c) -= markers[m].weight * J.transpose() * e;
+    }
+    for (const auto& target : o.pose_targets) {
+      const double r = target->residual(ws, out.q, gradient);
+      out.objective_m2 += target->weight() * r * r;
+      K.topLeftCorner(nv, nv).noalias() += target->weight() * gradient * gradient.transpose();
+      rhs.head(nv) -= target->weight() * r * gradient;
     }
     for (int j = 0; j < nv; ++j) K(j, j) += o.damping * D[j];
     // A force element's row (zero in the kinematic Jacobian) gets a unit diagonal: its

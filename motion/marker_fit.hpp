@@ -29,6 +29,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,20 @@ const std::vector<CompositeMarker>& compositeMarkers();
 /// The default markers above (those the model has landmarks for).
 std::vector<ModelMarker> defaultModelMarkers(const Model& model);
 
+/// A soft target on one scalar function r(q) of the pose, for a direction the markers cannot
+/// see (motion/clavicle_rotation_prior.hpp): adds weight · r² to the objective, r linearised by
+/// its gradient in the velocity coordinates with the target held during the step.
+class PoseTarget {
+ public:
+  virtual ~PoseTarget() = default;
+  /// r at the pose `ws` holds (q), and dr/dv (velocityCoordinateCount() entries) in `gradient`.
+  virtual double residual(const Workspace& ws, const Eigen::VectorXd& q, Eigen::VectorXd& gradient) const = 0;
+  /// m² per unit² of r: the marker error (m, weight 1) that costs as much as r = 1.
+  virtual double weight() const = 0;
+};
+
 struct MarkerFitOptions {
+  std::vector<std::shared_ptr<const PoseTarget>> pose_targets;
   double damping = 1e-6;
   double step_tolerance = 1e-13;        // |δ|∞
   double decrement_tolerance = 1e-26;   // δᵀ(H + μD)δ (m², weighted): ~1e-13 m of marker motion

@@ -1,5 +1,7 @@
 #include "motion/measured_motion.hpp"
 
+#include "motion/clavicle_rotation_prior.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -514,9 +516,13 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   mo.time = table.time;
   Workspace ws(model);
   const Eigen::VectorXd W = defaultKinematicWeights(model);
+  MarkerFitOptions fit = o.fit;
+  const auto prior = o.clavicle_rotation == ClavicleRotation::ludewig2009 ? clavicleRotationPrior(model) : nullptr;
+  const bool clavicle_prior = prior != nullptr;
+  if (prior) fit.pose_targets.push_back(prior);
   std::vector<MarkerFitResult> fits(static_cast<std::size_t>(n));
   const auto fitAt = [&](int k, const Eigen::VectorXd& start) {
-    fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(table.time[k]), start, o.fit);
+    fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(table.time[k]), start, fit);
     return fits[static_cast<std::size_t>(k)].converged;
   };
   const auto fitted = [&](int k) { return fits[static_cast<std::size_t>(k)].converged; };
@@ -535,8 +541,8 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
     mo.q.col(k) = f.q;
     mo.max_residual_m[k] = f.max_residual_m;
     if (!f.converged) continue;
-    const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, o.fit);
-    const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, o.fit);
+    const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, fit);
+    const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, fit);
     Eigen::VectorXd v, vd;
     if (plus.converged && minus.converged) {
       consistentRates(model, ws, f.q, minus.q, plus.q, o.step_s, W, zero, zero, v, vd);
@@ -591,7 +597,8 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   std::ostringstream d;
   d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
     << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
-    << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "");
+    << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "")
+    << (clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "");
   mo.description = d.str();
   return out;
 }

@@ -34,6 +34,7 @@
 #include <string>
 
 #include "motion/abduction.hpp"
+#include "motion/clavicle_rotation_prior.hpp"
 #include "motion/marker_fit.hpp"
 #include "motion/measured_input.hpp"
 #include "motion/motion.hpp"
@@ -55,6 +56,9 @@ struct MarkerMotionOptions {
   std::vector<ModelMarker> extra_markers;  // added to (or replacing, by name) the default markers
   bool thorax_from_markers = true;
   MarkerFitOptions fit;
+  // The clavicle's axial rotation, which SC and AC cannot see (motion/clavicle_rotation_prior.hpp);
+  // used when the model has the Quental shoulder's bodies and landmarks.
+  ClavicleRotation clavicle_rotation = ClavicleRotation::ludewig2009;
   double step_s = 1e-3;  // δ of the derivatives
 };
 
