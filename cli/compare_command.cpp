@@ -101,7 +101,7 @@ int runCompareLoads(const CompareLoadsOptions& o) {
   const report::PredictedJointLoad predicted = report::readPredictedJointLoad(o.results, o.joint);
   const MeasuredLoad measured = readMeasuredLoad(o.measured);
   if (!measured.skipped_lines.empty()) {
-    std::cerr << "girdle compare loads: warning: " << measured.skipped_lines.size() << " row(s) of " << o.measured
+    std::cerr << "girdle: warning: " << measured.skipped_lines.size() << " row(s) of " << o.measured
               << " with an empty or nan value skipped as gaps (line";
     for (std::size_t k = 0; k < measured.skipped_lines.size() && k < 10; ++k) std::cerr << ' ' << measured.skipped_lines[k];
     std::cerr << (measured.skipped_lines.size() > 10 ? " ...)\n" : ")\n");
@@ -157,20 +157,7 @@ void addCompareCommands(CLI::App& app) {
       ->check(offsetValue());
   loads->add_option("--out", o->out, "folder for load_comparison.{json,csv,html} (default RESULT_DIR/compare_<joint>)");
   loads->add_flag("--json", o->json, "print the JSON instead of the summary");
-  registerAction(loads, [o] {
-    try {
-      return runCompareLoads(*o);
-    } catch (const report::ReportError& e) {
-      std::cerr << "girdle compare loads: " << e.what() << "\n";
-      return 1;
-    } catch (const MeasuredLoadError& e) {
-      std::cerr << "girdle compare loads: " << e.what() << "\n";
-      return 1;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "girdle compare loads: " << e.what() << "\n";
-      return 1;
-    }
-  });
+  registerAction(loads, [o] { return runCompareLoads(*o); });
 }
 
 }  // namespace girdle::cli

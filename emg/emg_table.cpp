@@ -1,5 +1,7 @@
 #include "emg/emg_table.hpp"
 
+#include <unordered_map>
+
 #include "emg/emg_onoff.hpp"
 #include "motion/measured_input.hpp"
 
@@ -21,11 +23,11 @@ EmgTable readEmgTable(const std::string& path) {
     throw EmgError(m + " (an EMG file may have no missing or bad value)");
   }
   if (t.columns.empty()) throw EmgError(path + ": no channel (the file has only its time column)");
-  for (std::size_t i = 0; i < t.columns.size(); ++i)
-    for (std::size_t j = i + 1; j < t.columns.size(); ++j)
-      if (t.columns[i] == t.columns[j])
-        throw EmgError(path + ": two channels are named '" + t.columns[i] + "' (columns " + std::to_string(i + 2) + " and " +
-                       std::to_string(j + 2) + ")");
+  std::unordered_map<std::string, std::size_t> first;  // (a pairwise check took minutes for 10^5 channels)
+  for (std::size_t j = 0; j < t.columns.size(); ++j)
+    if (const auto [at, fresh] = first.emplace(t.columns[j], j); !fresh)
+      throw EmgError(path + ": two channels are named '" + t.columns[j] + "' (columns " + std::to_string(at->second + 2) +
+                     " and " + std::to_string(j + 2) + ")");
   if (!t.values.allFinite()) throw EmgError(path + ": missing or non-finite values");
   if (t.time.size() < 3) throw EmgError(path + ": fewer than 3 samples");
   return {path, t.time, t.columns, t.values};

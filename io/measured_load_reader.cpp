@@ -68,8 +68,12 @@ Columns findForceColumns(const std::vector<std::string>& labels, const std::stri
 
 enum class Field { Number, Gap, Bad };
 
+constexpr double kLargestValue = 1e7;
+
 Field parseField(const std::string& text, double& value) {
   if (text.empty()) return Field::Gap;
+  // strtod also reads hexadecimal ("0x1p3" = 8), which no lab writes: a damaged field.
+  if (text.find_first_of("xX") != std::string::npos) return Field::Bad;
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   if (*end != '\0') return Field::Bad;
@@ -98,6 +102,9 @@ void readRows(const std::vector<std::string>& lines, std::size_t first, const st
       const Field f = parseField(fields[k], v[k]);
       if (f == Field::Bad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) + "' is not a number");
       if (f == Field::Gap || !std::isfinite(v[k])) gap = true;
+      // No joint load (N) or trial time (s) comes near 1e7: a damaged value, not a gap.
+      else if (std::abs(v[k]) > kLargestValue)
+        throw MeasuredLoadError(at + ", column '" + labels[k] + "': " + clipForMessage(fields[k]) + " is implausibly large");
     }
     if (gap) {
       out.skipped_lines.push_back(line_no);

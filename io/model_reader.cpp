@@ -292,6 +292,9 @@ class Reader::MapView {
 
 // ---- scalars and vectors ------------------------------------------------------------------
 
+constexpr double kLargestModelValue = 1e9;
+constexpr std::size_t kLongestText = 1000;
+
 double Reader::numberAt(const Element& e, const std::string& field, const YAML::Node& node, int line,
                         const std::string& what) const {
   const std::string prefix = what.empty() ? std::string() : what + ": ";
@@ -306,7 +309,7 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
   std::string lower = s;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf")
-    fail(e, field, line, prefix + "must be a finite number, got " + s);
+    fail(e, field, line, prefix + "must be a finite number, got " + clipForMessage(s));
   std::string_view digits = s;
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   double value = 0.0;
@@ -315,7 +318,11 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
       end != digits.data() + digits.size())
     fail(e, field, line, prefix + "expected a number, got '" + clipForMessage(s) + "'");
   if (ec == std::errc::result_out_of_range || !std::isfinite(value))
-    fail(e, field, line, prefix + "must be a finite number, got " + s);
+    fail(e, field, line, prefix + "must be a finite number, got " + clipForMessage(s));
+  // No quantity of a musculoskeletal model in SI units comes near 1e9 (a typo or a damaged
+  // file does, and would pass as a model that assembles and solves).
+  if (std::abs(value) > kLargestModelValue)
+    fail(e, field, line, prefix + "implausibly large: " + clipForMessage(s) + " (no model value in SI units exceeds 1e9)");
   return value;
 }
 
@@ -340,6 +347,10 @@ Vec3 Reader::vec3(const Element& e, const std::string& field, const Item& item) 
 std::string Reader::text(const Element& e, const std::string& field, const Item& item) const {
   if (item.node.IsNull()) fail(e, field, item.line, "has no value");
   if (!item.node.IsScalar()) fail(e, field, item.line, "expected a name, got " + kindOf(item.node));
+  // Names and texts end up in every message, table header and file name.
+  if (item.node.Scalar().size() > kLongestText)
+    fail(e, field, item.line, "a text of " + std::to_string(item.node.Scalar().size()) + " characters (at most " +
+                                  std::to_string(kLongestText) + ")");
   return item.node.Scalar();
 }
 

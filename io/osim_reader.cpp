@@ -493,7 +493,11 @@ OsimModel readOsimString(const std::string& xml, const std::string& source_name)
     if (c.default_value < c.range_min || c.default_value > c.range_max)
       out.warnings.push_back("coordinate " + c.name + ": default value outside its range");
   for (const std::string& w : out.warnings) builder.addWarning(w);
-  out.model = std::move(builder).build();
+  try {
+    out.model = std::move(builder).build();
+  } catch (const ModelError& e) {
+    throw e.file().empty() ? e.at(source_name, src.line(m)) : e;
+  }
   for (TreeJoint& t : out.joints.joints) t.constraint = *out.model.findConstraint(t.name);
   return out;
 }

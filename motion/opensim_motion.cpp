@@ -1,6 +1,7 @@
 #include "motion/opensim_motion.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <numbers>
 
 #include "motion/opensim_filter.hpp"
@@ -27,6 +28,15 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
                         "' of the model; add it (OpenSim's tools need every unlocked coordinate)");
     } else {
       raw.col(c) = coordinates.data.col(*col);
+      // A coordinate beyond 1000 rad (57 000°) is damage, not motion; splines would spread it.
+      for (Eigen::Index r = 0; r < raw.rows(); ++r)
+        if (std::abs(raw(r, c) * to_rad) > 1e3) {
+          std::ostringstream m;
+          m << source_name << ", column '" << coords[static_cast<std::size_t>(c)].name << "' at t = "
+            << coordinates.time()[r] << " s: " << raw(r, c) << (coordinates.in_degrees ? " deg" : " rad")
+            << " is not a joint angle";
+          throw MotionError(m.str());
+        }
     }
   }
   const Eigen::VectorXd file_time = coordinates.time();

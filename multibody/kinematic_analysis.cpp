@@ -1,7 +1,7 @@
 #include "multibody/kinematic_analysis.hpp"
 
 #include <Eigen/QR>
-#include <Eigen/SparseQR>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -110,6 +110,11 @@ Eigen::VectorXd projectAccelerations(const Model& model, Workspace& ws, const Ei
   return a_desired + dx;
 }
 
+namespace {
+constexpr double kGramShift = 1e-15;
+constexpr double kGramPivotTolerance = 1e-12;
+}  // namespace
+
 int constraintJacobianRank(const Model& model, Workspace& ws, double relative_tolerance) {
   constraintJacobian(model, ws);
   const Eigen::SparseMatrix<double> J = kinematicJacobian(model, ws);
@@ -121,14 +126,26 @@ int constraintJacobianRank(const Model& model, Workspace& ws, double relative_to
     qr.setThreshold(relative_tolerance);
     return static_cast<int>(qr.rank());
   }
-  double largest = 0.0;
-  for (int k = 0; k < J.outerSize(); ++k) largest = std::max(largest, J.col(k).norm());
-  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
-  qr.setPivotThreshold(relative_tolerance * std::max(largest, 1.0));
-  Eigen::SparseMatrix<double> Jc = J;
-  Jc.makeCompressed();
-  qr.compute(Jc);
-  return static_cast<int>(qr.rank());
+  // Sparse QR (Eigen's) costs rows × columns per column here: 10 s for a 1000-body chain. The
+  // Gram matrix of the rows scaled to unit norm, G = D J Jᵀ D (unit diagonal, as sparse as the
+  // joint graph), factorised as LDLᵀ with AMD ordering and a shift of 1e-15 instead: a row that
+  // depends on the others leaves a pivot of the shift plus round-off (~1e-15), an independent
+  // one a pivot of at least its smallest singular value squared relative to the rows. Pivots
+  // below kGramPivotTolerance = 1e-12 count as dependent: rows within a singular-value ratio of
+  // 1e-6 of dependence (coarser than the dense 1e-10, which squaring would push below round-off).
+  Eigen::SparseMatrix<double> Jr = J;
+  Eigen::VectorXd norm = Eigen::VectorXd::Zero(J.rows());
+  for (int k = 0; k < Jr.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Jr, k); it; ++it) norm[it.row()] += it.value() * it.value();
+  for (Eigen::Index i = 0; i < norm.size(); ++i) norm[i] = norm[i] > 0.0 ? 1.0 / std::sqrt(norm[i]) : 0.0;  // a zero row: rank 0
+  Jr = norm.asDiagonal() * Jr;
+  Eigen::SparseMatrix<double> G = Jr * Jr.transpose();
+  for (Eigen::Index i = 0; i < G.rows(); ++i) G.coeffRef(i, i) += kGramShift;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(G);
+  if (ldlt.info() != Eigen::Success) throw std::runtime_error("constraint Jacobian rank: the Gram factorisation failed");
+  int rank = 0;
+  for (Eigen::Index i = 0; i < ldlt.vectorD().size(); ++i) rank += ldlt.vectorD()[i] > kGramPivotTolerance;
+  return rank;
 }
 
 }  // namespace girdle

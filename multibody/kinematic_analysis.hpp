@@ -49,10 +49,10 @@ Eigen::VectorXd projectVelocities(const Model& model, Workspace& ws, const Eigen
 Eigen::VectorXd projectAccelerations(const Model& model, Workspace& ws, const Eigen::VectorXd& a_desired,
                                      const Eigen::VectorXd& weights);
 
-/// Numerical rank of Φ_v at the cached positions (a rank decision needs a rank-revealing
-/// factorisation, which simplicial Cholesky is not): dense column-pivoting QR up to
-/// kDenseRankColumns velocity coordinates, sparse QR (COLAMD) beyond, so that large models
-/// stay within memory.
+/// Numerical rank of Φ_v at the cached positions: dense column-pivoting QR (threshold
+/// relative_tolerance) up to kDenseRankColumns velocity coordinates; beyond, so that large
+/// models stay within memory and seconds, the pivots of a shifted LDLᵀ of the row-normalised
+/// Gram matrix, which tell a dependent row at a singular-value ratio of 1e-6 (the cpp says why).
 inline constexpr int kDenseRankColumns = 600;
 int constraintJacobianRank(const Model& model, Workspace& ws, double relative_tolerance = 1e-10);
 

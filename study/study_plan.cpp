@@ -1,5 +1,7 @@
 #include "study/study_plan.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -98,6 +100,43 @@ std::string utcNow() {
   return buf;
 }
 
+/// f(), with an error about the model or a motion the study names located in the study file.
+template <class F>
+auto inStudy(const StudySpec& spec, const std::string& what, F&& f) {
+  try {
+    return f();
+  } catch (const StudyError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw StudyError(spec.source + ": " + what + ": " + e.what());
+  }
+}
+
+/// The columns of the curves whose names come from the model: segments in the muscle tables,
+/// joints in the reaction tables (a misspelt one would give every subject an empty curve).
+void checkCurveColumns(const StudySpec& spec) {
+  const MusculoskeletalModel model = inStudy(spec, "model " + spec.model, [&] { return loadMusculoskeletalModel(spec.model); });
+  static const std::vector<std::string> kMuscleTables = {"activations", "forces", "forces_active", "forces_passive",
+                                                         "muscle_lengths", "muscle_velocities"};
+  static const std::vector<std::string> kReactionSuffixes = {"_fx", "_fy", "_fz", "_f"};
+  for (const std::string& curve : spec.curves) {
+    const std::string table = curve.substr(0, curve.find('.')), column = curve.substr(curve.find('.') + 1);
+    std::vector<std::string> known;
+    if (std::find(kMuscleTables.begin(), kMuscleTables.end(), table) != kMuscleTables.end()) {
+      for (const MuscleSegment& m : model.segments()) known.push_back(m.name);
+    } else if (table == "reactions_N" || table == "reactions_BW") {
+      for (const auto& c : model.skeleton().constraints())
+        for (const std::string& suffix : kReactionSuffixes) known.push_back(c->name() + suffix);
+    } else {
+      continue;  // columns fixed by girdle itself
+    }
+    if (std::find(known.begin(), known.end(), column) == known.end())
+      throw StudyError(spec.source + ": outputs.curves: '" + curve + "': the model " + spec.model + " gives table " + table +
+                       " no column '" + column + "' (" + std::to_string(known.size()) + " columns, e.g. " +
+                       (known.empty() ? std::string("none") : known.front()) + ")");
+  }
+}
+
 }  // namespace
 
 void writePlan(const StudySpec& spec, const std::string& run_dir, const std::string& girdle_version) {
@@ -119,9 +158,10 @@ void writePlan(const StudySpec& spec, const std::string& run_dir, const std::str
       }
     }
   }
+  checkCurveColumns(spec);
   nlohmann::json motions = nlohmann::json::object();
   for (const auto& m : spec.motions) {
-    const auto curve = humeralElevation(spec.model, m);
+    const auto curve = inStudy(spec, "motion " + m, [&] { return humeralElevation(spec.model, m); });
     if (!curve) {
       if (!spec.at_elevation_deg.empty())
         throw StudyError(spec.source + ": outputs.at_elevation_deg: the model " + spec.model +

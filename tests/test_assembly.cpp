@@ -159,9 +159,9 @@ TEST(KinematicAnalysis, RedundantConstraintIsDetected) {
   EXPECT_TRUE(r.rank_deficient);
 }
 
-// The rank of a long chain (a thousand bodies, 6000 velocity coordinates) comes from the sparse
-// QR (issue 18: the dense QR of a 3000-body chain took 4.3 GB and 30 s), a short one from the
-// dense QR; both see the redundant rows. The time is printed, not asserted (bench/ measures).
+// The rank of a long chain (a thousand bodies, 6000 velocity coordinates) comes from the
+// shifted Gram LDLᵀ (issue 18: the dense QR of a 3000-body chain took 4.3 GB and 30 s, Eigen's
+// sparse QR 14 s for 1000 bodies), a short one from the dense QR; both see the redundant rows. The time is printed, not asserted (bench/ measures).
 TEST(Assembly, RankOfLongChainsIsSparse) {
   const auto chain = [](int n, bool redundant) {
     ModelBuilder b("long chain");

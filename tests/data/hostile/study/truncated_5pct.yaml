@@ -1,0 +1,1 @@
+# Seed 002 (scapulothoracic rhythm and glenohumeral joint force): 
