@@ -36,12 +36,18 @@ set_tests_properties(study_cli PROPERTIES TIMEOUT 600)
 # Slurm cannot start here.
 add_test(NAME study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_slurm_test.sh $<TARGET_FILE:girdle>)
 set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The stdlib-only test scripts run under the Python the module uses, or any python3.
+if(Python3_EXECUTABLE)
+  set(script_python ${Python3_EXECUTABLE})
+else()
+  set(script_python python3)
+endif()
 # Hostile inputs (issue 18): every file of tests/data/hostile/ through its command: no crash,
 # bounded, a clear error naming the file, nothing left behind, no silent acceptance.
-add_test(NAME hostile_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py
+add_test(NAME hostile_corpus COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 900)
 # Determinism (issue 18): repeated solves and worker counts give byte-identical results.
-add_test(NAME determinism COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_determinism.py
+add_test(NAME determinism COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_determinism.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 set_tests_properties(determinism PROPERTIES TIMEOUT 600)
