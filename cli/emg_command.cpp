@@ -1,6 +1,10 @@
 // `girdle emg onoff` and `girdle emg compare`: EMG on/off detection, and the model's
 // activations against it (emg/emg_onoff.hpp, emg/emg_compare.hpp).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -8,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/new_folder_guard.hpp"
 #include "emg/emg_compare.hpp"
 #include "emg/emg_onoff.hpp"
 #include "emg/emg_table.hpp"
@@ -51,9 +56,20 @@ nlohmann::json intervalsJson(const std::vector<emg::Interval>& v) {
   return j;
 }
 
+/// A channel's column label in envelopes.sto: .sto labels are whitespace-separated, so a
+/// channel named "Deltoid acromial" (as EMG systems and docs/emg.md name them) becomes
+/// "Deltoid_acromial" there; onoff.json and envelopes.csv keep the name as given.
+std::string storageLabel(const std::string& channel) {
+  std::string label = channel;
+  for (char& c : label)
+    if (std::isspace(static_cast<unsigned char>(c))) c = '_';
+  return label;
+}
+
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 int runOnOff(EmgOptions& o) {
+  NewFolderGuard new_folder(o.out);  // an --out folder made here goes again if the command fails
   if (!o.out.empty()) requireWritableFolder(o.out);
   const emg::EmgTable t = emg::readEmgTable(o.file);
   const std::vector<emg::ChannelOnOff> channels = detectAll(t, o);
@@ -66,16 +82,37 @@ int runOnOff(EmgOptions& o) {
     env.data.resize(t.time.size(), static_cast<Eigen::Index>(channels.size()) + 1);
     env.data.col(0) = t.time;
     nlohmann::json detail = nlohmann::json::object();
+    std::ostringstream csv;
+    csv << std::setprecision(10) << "time";
     for (std::size_t c = 0; c < channels.size(); ++c) {
-      env.labels.push_back(channels[c].channel);
+      const std::string label = storageLabel(channels[c].channel);
+      if (std::find(env.labels.begin(), env.labels.end(), label) != env.labels.end())
+        throw std::invalid_argument("emg onoff --out: channels '" + channels[c].channel + "' and another one both read '" +
+                                    label + "' in envelopes.sto; rename one");
+      env.labels.push_back(label);
       env.data.col(static_cast<Eigen::Index>(c) + 1) = channels[c].envelope;
+      // A channel name with a comma or quote is quoted as CSV quotes it.
+      std::string name = channels[c].channel;
+      if (name.find_first_of(",\"") != std::string::npos) {
+        for (std::size_t q = name.find('"'); q != std::string::npos; q = name.find('"', q + 2)) name.insert(q, "\"");
+        name = "\"" + name + "\"";
+      }
+      csv << "," << name;
       detail[channels[c].channel] = {{"intervals", intervalsJson(channels[c].intervals)},
                                      {"baseline_mean", channels[c].baseline_mean},
                                      {"baseline_sd", channels[c].baseline_sd},
-                                     {"threshold", channels[c].threshold}};
+                                     {"threshold", channels[c].threshold},
+                                     {"envelopes_sto_column", label}};
+    }
+    csv << "\n";
+    for (Eigen::Index r = 0; r < env.data.rows(); ++r) {
+      for (Eigen::Index c = 0; c < env.data.cols(); ++c) csv << (c ? "," : "") << env.data(r, c);
+      csv << "\n";
     }
     writeStorage((dir / "envelopes.sto").string(), env, "envelopes");
+    writeFileAtomically(dir / "envelopes.csv", csv.str());
     writeFileAtomically(dir / "onoff.json", detail.dump(2) + "\n");
+    new_folder.keep();
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";

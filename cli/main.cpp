@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/unknown_argument.hpp"
 #include "multibody/model_error.hpp"
 #include "study/study_file.hpp"
 
@@ -24,6 +25,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // A misspelt command or option: name it and its nearest spelling; CLI11's exit code stays.
+    if (dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e))
+      if (const auto m = girdle::cli::describeUnknownArgument(app, std::vector<std::string>(argv + 1, argv + argc))) {
+        std::cerr << *m << "\n";
+        return e.get_exit_code();
+      }
     return app.exit(e);
   }
   try {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
 #include "io/builtin_models.hpp"
 #include "multibody/model_summary.hpp"
 
@@ -18,6 +19,7 @@ struct CheckOptions {
 };
 
 int runCheck(const CheckOptions& o) {
+  requireKnownModel(o.model);
   const Model model = loadModel(o.model);
   const ModelSummary s = summariseModel(model);
   if (o.json) {

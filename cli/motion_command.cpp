@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
@@ -195,6 +196,7 @@ void addMotionCommands(CLI::App& app) {
   abd->add_option("--hand-mass-kg", ab->hand_mass_kg, "mass held in the hand (kg, default 0)");
   abd->add_option("--derivatives", ab->derivatives, "fitted (default: derivatives of the delivered poses) or projected");
   registerAction(abd, [ab] {
+    requireKnownModel(ab->c.model);
     const Model model = loadModel(ab->c.model);
     AbductionOptions o = ab->o;
     o.plane = parseElevationPlane(ab->plane);
@@ -221,6 +223,7 @@ void addMotionCommands(CLI::App& app) {
   shr->add_option("--forearm-deg", sh->forearm_deg, "forearm rotation in deg");
   shr->add_option("--hand-mass-kg", sh->hand_mass_kg, "mass held in the hand (kg, default 0)");
   registerAction(shr, [sh] {
+    requireKnownModel(sh->c.model);
     const Model model = loadModel(sh->c.model);
     ShrugOptions o = sh->o;
     o.arm_elevation_deg = sh->arm_deg;
@@ -238,6 +241,7 @@ void addMotionCommands(CLI::App& app) {
   ang->add_option("--cutoff-hz", an->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
   ang->add_flag("--csv-radians", an->csv_radians, "CSV angles are in radians (default degrees)");
   registerAction(ang, [an] {
+    requireKnownModel(an->c.model);
     const Model model = loadModel(an->c.model);
     AngleReadOptions ro;
     ro.csv_in_degrees = !an->csv_radians;
@@ -257,6 +261,7 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
+    requireKnownModel(mk->c.model);
     const Model model = loadModel(mk->c.model);
     MarkerReadOptions ro;
     ro.csv_units_to_m = mk->csv_units == "mm" ? 1e-3 : mk->csv_units == "cm" ? 1e-2 : mk->csv_units == "m" ? 1.0 : -1.0;
@@ -294,6 +299,7 @@ void addMotionCommands(CLI::App& app) {
   chk->add_option("FILE", ck->second, "motion file (.sto)")->required();
   chk->add_option("--model", ck->first.model, "model (default quental2012)");
   registerAction(chk, [ck] {
+    requireKnownModel(ck->first.model);
     const Model model = loadModel(ck->first.model);
     Common c = ck->first;
     c.out.clear();

@@ -1,12 +1,14 @@
 #include "cli/path_motion.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
+#include "cli/named_inputs.hpp"
 #include "motion/abduction.hpp"
 #include "motion/elbow_range.hpp"
 #include "motion/motion_file.hpp"
@@ -97,14 +99,23 @@ std::string obstacleStatusText(const PathState& state) {
   return out;
 }
 
+const std::vector<std::string>& builtinMotionNames() {
+  static const std::vector<std::string> names = {"abduction", "shrug", "sweep", "elbow"};
+  return names;
+}
+
+bool isBuiltinMotion(const std::string& spec) {
+  const auto& n = builtinMotionNames();
+  return std::find(n.begin(), n.end(), spec) != n.end();
+}
+
 motion::Motion pathMotion(const Model& model, const std::string& spec) {
   if (spec == "abduction") return motion::generateAbduction(model, motion::AbductionOptions{});
+  if (spec == "shrug") return motion::generateShrug(model, motion::ShrugOptions{});
   if (spec == "sweep") return humeralElevationSweep(model);
   if (spec == "elbow")
     return motion::elbowRangeMotion(model, motion::generateAbduction(model, motion::AbductionOptions{}).q.col(0));
-  if (!std::filesystem::exists(spec))
-    throw motion::MotionError("--motion must be 'abduction', 'sweep', 'elbow' or a motion file; '" + spec +
-                              "' is none of these (no such file)");
+  requireKnownMotion(spec, builtinMotionNames());
   return motion::readMotion(spec, model);
 }
 

@@ -12,11 +12,13 @@
 //   elbow      the elbow and forearm ranges with the shoulder at the default abduction's first
 //              pose (in a '+' list of `model reference-lengths`: the previous motion's first pose)
 //              (motion/elbow_range.hpp);
+//   shrug      the built-in shrug with its default options (motion/abduction.hpp);
 //   FILE       a motion file written by `girdle motion ... --out FILE` (motion/motion_file.hpp).
 // Frames are SI; the sweep's angle is reported in degrees only in its description.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "geometry/path_state.hpp"
 #include "motion/motion.hpp"
@@ -24,7 +26,12 @@
 
 namespace girdle::cli {
 
-/// The motion named by `spec` (abduction, sweep, elbow or a motion file) for `model`.
+/// The names of the built-in motions above, for every command that takes --motion.
+const std::vector<std::string>& builtinMotionNames();
+bool isBuiltinMotion(const std::string& spec);
+
+/// The motion named by `spec` (a built-in name or a motion file) for `model`; a misspelt name
+/// is a MotionError listing the built-in ones (cli/named_inputs.hpp).
 motion::Motion pathMotion(const Model& model, const std::string& spec);
 
 /// The built-in sweep described above (rate in Hz, total rotation in degrees).

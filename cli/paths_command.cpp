@@ -24,6 +24,7 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/path_motion.hpp"
 #include "geometry/path_evaluation.hpp"
@@ -55,6 +56,8 @@ int runPaths(const PathsOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out FILE is required");
   if (o.format != "both" && o.format != "sto" && o.format != "csv")
     throw std::runtime_error("--format must be both, sto or csv, got '" + o.format + "'");
+  requireKnownModel(o.model);
+  requireKnownMotion(o.motion, builtinMotionNames());
   const MusculoskeletalModel mm = loadMusculoskeletalModel(o.model);
   const Model& model = mm.skeleton();
   const int n = mm.segmentCount();

@@ -3,9 +3,17 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace girdle::cli {
+
+namespace {
+void printRecord(const nlohmann::json& j) {
+  std::fputs((j.dump() + "\n").c_str(), stderr);
+  std::fflush(stderr);
+}
+}  // namespace
 
 ProgressReporter::ProgressReporter(const std::string& style) {
   if (style == "jsonl") jsonl_ = true;
@@ -13,8 +21,11 @@ ProgressReporter::ProgressReporter(const std::string& style) {
   else if (style != "none") throw std::invalid_argument("--progress must be auto, jsonl or none, got '" + style + "'");
 }
 
-ProgressReporter::~ProgressReporter() {
+ProgressReporter::~ProgressReporter() { endLine(); }
+
+void ProgressReporter::endLine() {
   if (drew_) std::fputs("\n", stderr);
+  drew_ = false;
 }
 
 std::function<void(const SolveProgress&)> ProgressReporter::callback() {
@@ -22,11 +33,38 @@ std::function<void(const SolveProgress&)> ProgressReporter::callback() {
   return [this](const SolveProgress& p) { report(p); };
 }
 
+void ProgressReporter::note(const std::string& text, bool quiet) {
+  if (jsonl_) return printRecord({{"event", "note"}, {"message", text}});
+  if (quiet) return;
+  endLine();
+  std::fprintf(stderr, "girdle solve: %s\n", text.c_str());
+}
+
+void ProgressReporter::start(int frames, const std::string& mode) {
+  if (jsonl_) printRecord({{"event", "start"}, {"mode", mode}, {"frames", frames}});
+}
+
+void ProgressReporter::finish(const std::string& status, int frames, int failed_frames, int acceptable_frames,
+                              double seconds, int exit_code) {
+  if (!jsonl_) return;
+  printRecord({{"event", "end"},
+               {"status", status},
+               {"frames", frames},
+               {"failed_frames", failed_frames},
+               {"acceptable_frames", acceptable_frames},
+               {"total_seconds", seconds},
+               {"exit_code", exit_code}});
+}
+
 void ProgressReporter::report(const SolveProgress& p) {
   const bool per_frame = p.mode == SharingMode::PerFrame;
   if (jsonl_) {
-    std::fprintf(stderr, "{\"mode\": \"%s\", \"frames_done\": %d, \"frames\": %d, \"iteration\": %d, \"elapsed_s\": %.3f}\n",
-                 per_frame ? "per-frame" : "global", p.frames_done, p.frames, p.iteration, p.elapsed_s);
+    printRecord({{"event", "progress"},
+                 {"mode", per_frame ? "per-frame" : "global"},
+                 {"frames_done", p.frames_done},
+                 {"frames", p.frames},
+                 {"iteration", p.iteration},
+                 {"elapsed_s", p.elapsed_s}});
     return;
   }
   // A terminal: redraw at most ten times a second, and always for the last frame.

@@ -19,6 +19,7 @@
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/path_motion.hpp"
 #include "motion/elbow_range.hpp"
@@ -62,6 +63,7 @@ double straightLength(const PathDefinition& path, const std::vector<BodyFrame>& 
 }
 
 int runReferenceLengths(const ReferenceLengthsOptions& o) {
+  requireKnownModel(o.model);
   const MusculoskeletalModel mm = loadMusculoskeletalModel(o.model);
   const Model& model = mm.skeleton();
   if (mm.segmentCount() == 0) throw std::runtime_error("model " + model.name() + " has no muscles");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -12,7 +13,11 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
+#include "cli/new_folder_guard.hpp"
+#include "cli/nearest_name.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/path_motion.hpp"
 #include "cli/progress_reporter.hpp"
 #include "io/builtin_models.hpp"
 #include "io/opensim_setup.hpp"
@@ -38,7 +43,8 @@ struct SolveOptions {
   std::string model = "quental2012";
   std::string motion = "abduction";
   std::string rhythm = "ludewig2009";
-  std::string out = "results/abduction";
+  std::string out;  // default: results/<motion>-<model> (defaultOutputFolder)
+  bool force = false;
   std::string mode = "global";
   std::string linear_solver = "auto";
   std::string objective = "energy";
@@ -61,7 +67,8 @@ struct SolveOptions {
   std::string opensim_setup;
   double lowpass_hz = -1.0;
   std::vector<double> time_range;
-  bool model_given = false, motion_given = false, objective_given = false, lowpass_given = false, rhythm_given = false;
+  bool model_given = false, motion_given = false, objective_given = false, lowpass_given = false, rhythm_given = false,
+       body_mass_given = false;
 };
 
 /// "a, b" from a JSON array of strings.
@@ -72,6 +79,18 @@ std::string joined(const nlohmann::json& names) {
 }
 
 bool isOsimModel(const std::string& model) { return std::filesystem::path(model).extension() == ".osim"; }
+
+/// The built-in motions a solve accepts: those whose accelerations are computed (the sweep
+/// and the elbow range of `girdle paths` carry none).
+const std::vector<std::string>& solvableBuiltinMotions() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const std::string& m : builtinMotionNames())
+      if (m != "sweep" && m != "elbow") n.push_back(m);
+    return n;
+  }();
+  return names;
+}
 
 /// An .osim model's motion: the OpenSim coordinates file prepared as OpenSim's tools do.
 motion::Motion openSimMotion(const SolveOptions& o, const std::optional<OpenSimSetup>& setup) {
@@ -155,6 +174,68 @@ void writeTable(const std::filesystem::path& dir, const std::string& name, const
   writeFileAtomically(dir / (name + ".csv"), csvText(t));
 }
 
+/// What a result folder was a solve of: recorded in summary.json as "run", compared before a
+/// later solve writes into the same folder.
+nlohmann::json runRecord(const SolveOptions& o, const variants::VariantSpec& spec) {
+  return {{"model", o.model}, {"motion", o.motion}, {"variant", spec.describe()}};
+}
+
+/// "model M, motion X (variant V)" for messages.
+std::string describeRun(const nlohmann::json& run) {
+  std::string d = "model " + run.value("model", std::string("?")) + ", motion " + run.value("motion", std::string("?"));
+  const std::string v = run.value("variant", std::string());
+  return v.empty() ? d : d + ", variant " + v;
+}
+
+/// Refuses to write into a folder whose summary.json records another run (without --force):
+/// a default --out is shared by every solve of the same motion and model, and a forgotten
+/// --out must not silently replace a different analysis. A folder without that record (an
+/// older girdle) cannot be told apart and is written.
+void requireSameRunOrForce(const std::filesystem::path& dir, const nlohmann::json& run, bool force) {
+  const std::filesystem::path summary = dir / "summary.json";
+  if (force || !std::filesystem::exists(summary)) return;
+  nlohmann::json old;
+  try {
+    std::ifstream f(summary);
+    old = nlohmann::json::parse(f);
+  } catch (const std::exception&) {
+    return;  // unreadable: not a record of anything
+  }
+  if (!old.contains("run") || !old["run"].is_object() || old["run"] == run) return;
+  throw std::invalid_argument("--out " + dir.string() + " holds another solve (" + describeRun(old["run"]) +
+                              "); give another --out, or --force to overwrite it");
+}
+
+/// A reverse prosthesis' impingement (summary.json's variant.impingement): how many frames
+/// the implant touches the scapula (0 mm clearance) and when, or its smallest clearance.
+void printImpingement(const nlohmann::json& summary, std::ostream& os) {
+  if (!summary.contains("variant") || !summary["variant"].contains("impingement")) return;
+  const nlohmann::json& imp = summary["variant"]["impingement"];
+  const auto times = imp.value("impinged_times_s", std::vector<double>{});
+  os << std::fixed << std::setprecision(2) << "impingement ";
+  if (times.empty())
+    os << "none: smallest implant-scapula clearance " << imp.value("min_distance_mm", 0.0) << " mm at t = "
+       << imp.value("min_distance_time_s", 0.0) << " s";
+  else
+    os << times.size() << " of " << summary.value("frames", 0) << " frames at 0 mm clearance (humeral component on the "
+       << "scapular neck or pillar), t = " << *std::min_element(times.begin(), times.end()) << " to "
+       << *std::max_element(times.begin(), times.end()) << " s";
+  os << "; see impingement.csv\n";
+}
+
+/// The folder's name part of a model or motion: a built-in name, or a file's name without
+/// its extension.
+std::string runName(const std::string& spec) { return std::filesystem::path(spec).stem().string(); }
+
+/// A --help text's list, one "name  what it is" line each, indented under CLI11's option column.
+std::string choiceLines(const std::vector<std::pair<std::string, std::string>>& choices) {
+  std::size_t width = 0;
+  for (const auto& [name, text] : choices) width = std::max(width, name.size());
+  std::string out;
+  for (const auto& [name, text] : choices) out += "\n      " + name + std::string(width - name.size() + 2, ' ') + text;
+  return out;
+}
+
 int runSolve(const SolveOptions& given) {
   const auto start = std::chrono::steady_clock::now();
   SolveOptions o = given;
@@ -172,12 +253,20 @@ int runSolve(const SolveOptions& given) {
     throw std::invalid_argument("--time-range: the first time must not exceed the second");
   const bool osim = isOsimModel(o.model);
   // Everything that can be checked is checked before the motion is made and the NLP solved.
-  const std::filesystem::path dir(o.out);
-  requireWritableFolder(dir);
+  requireKnownModel(o.model);
+  if (!osim) requireKnownMotion(o.motion, solvableBuiltinMotions());
   // The variant: the file's keys first, then --set in order (a later key overrides).
   variants::VariantSpec spec;
   if (!o.variant_file.empty()) variants::readVariantFile(spec, o.variant_file);
   for (const std::string& kv : o.set) variants::setVariantAssignment(spec, kv);
+  if (o.out.empty()) o.out = "results/" + runName(o.motion) + "-" + runName(o.model);
+  const std::filesystem::path dir(o.out);
+  NewFolderGuard new_folder(dir);  // removed again if the solve fails before writing a result
+  requireWritableFolder(dir);
+  const nlohmann::json run = runRecord(o, spec);
+  requireSameRunOrForce(dir, run, o.force);
+  auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
+  const bool quiet_text = o.quiet || o.json;  // plain-text remarks on stderr are off
   if (osim && !spec.empty())
     throw std::invalid_argument("--set and --variant edit girdle models; " + o.model + " is an OpenSim model");
   const variants::VariantModel variant = variants::applyVariant(o.model, spec, o.body_mass_kg);
@@ -191,14 +280,19 @@ int runSolve(const SolveOptions& given) {
   if (o.rhythm_given && (osim || o.motion != "abduction"))
     throw std::invalid_argument("--rhythm: applies to the built-in abduction only (--motion abduction), not to " + o.motion);
   variants::applyToAbduction(spec, abduction);
-  motion::Motion mot = osim ? openSimMotion(o, setup)
-                       : o.motion == "abduction" ? motion::generateAbduction(skel, abduction)
-                                                 : motion::readMotion(o.motion, skel);
+  // A girdle model's motion on a skeleton (the variant's, and the base model's for
+  // variant_paths.csv): the built-in abduction with this solve's options, another built-in
+  // motion (cli/path_motion.hpp), or a motion file.
+  const auto makeMotion = [&](const Model& s) {
+    if (o.motion == "abduction") return motion::generateAbduction(s, abduction);
+    if (isBuiltinMotion(o.motion)) return pathMotion(s, o.motion);
+    return motion::readMotion(o.motion, s);
+  };
+  motion::Motion mot = osim ? openSimMotion(o, setup) : makeMotion(skel);
   if (!osim && o.motion != "abduction") variants::applyToMotion(variant, mot);
   const std::vector<DroppedFrame> dropped = keepSolvableFrames(mot, osim ? std::vector<double>{} : o.time_range, o.motion);
-  if (!o.quiet && !o.json)
-    for (const DroppedFrame& d : dropped)
-      if (!d.outside_time_range) std::cerr << "girdle solve: " << d.message << "\n";
+  for (const DroppedFrame& d : dropped)
+    if (!d.outside_time_range) reporter->note(d.message, quiet_text);
   AnalysisOptions aopt;
   aopt.mode = parseSharingMode(o.mode);
   aopt.linear_solver = o.linear_solver;
@@ -218,20 +312,20 @@ int runSolve(const SolveOptions& given) {
     // OpenSim's static optimisation: frames independent, no stability rows (there is no GH
     // joint), no reserves (the model's force set only), the passive fibre force left out.
     aopt.coupling = aopt.stability = aopt.reserves = aopt.passive = false;
-    if (!o.quiet && !o.json)
-      std::cerr << "OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, reserves or "
-                   "passive force)\n";
+    reporter->note("OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, reserves or "
+                   "passive force)",
+                   quiet_text);
   }
   aopt.body_mass_kg = o.body_mass_kg;
   aopt.glenoid.version_deg = o.glenoid_version_deg;
   aopt.glenoid.inclination_deg = o.glenoid_inclination_deg;
   aopt.disabled_segments = o.disable;
   variants::applyToAnalysis(variant, aopt);
-  if (!o.quiet && !o.json) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
-  auto reporter = std::make_unique<ProgressReporter>(o.quiet && o.progress == "auto" ? "none" : o.progress);
+  if (reporter->jsonl()) reporter->start(mot.frames(), o.mode);
+  else if (!quiet_text) std::cerr << "solving " << mot.frames() << " frames (" << o.mode << ") ...\n";
   aopt.progress = reporter->callback();
   const SharingAnalysis a = analyseSharing(model, mot, aopt);
-  reporter.reset();  // ends the progress line before the results are printed
+  reporter->endLine();  // before the results are printed
   const SharingProblem& problem = a.problem;
   const SharingSolution& sol = a.solution;
   const SharingSummary& summary = a.summary;
@@ -248,6 +342,7 @@ int runSolve(const SolveOptions& given) {
     reactions.row(4 * k + 3) = a.reactionMagnitude(k).transpose();
   }
 
+  new_folder.keep();
   writeTable(dir, "activations", mot.time, names, sol.activations);
   writeTable(dir, "forces", mot.time, names, a.forces.tendon);
   writeTable(dir, "forces_active", mot.time, names, a.forces.active_tendon);
@@ -281,7 +376,10 @@ int runSolve(const SolveOptions& given) {
   }
   if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
-  writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
+  // % body weight needs a body mass: the Quental model's subject (77.5 kg), a variant's or
+  // --body-mass-kg. An OpenSim arm model names none, and 77.5 kg would be an invented number.
+  const bool body_mass_known = !osim || o.body_mass_given;
+  if (body_mass_known) writeTable(dir, "reactions_BW", mot.time, reaction_labels, reactions / bw * 100.0);
   // Force and moment of each joint in the axes of its body B (the child: Clavicle for SC, ...).
   std::vector<std::string> local_labels;
   Eigen::MatrixXd local(6 * nc, a.frames());
@@ -325,19 +423,27 @@ int runSolve(const SolveOptions& given) {
       t.data.col(0) = mot.time;
       t.data.rightCols(g.rows()) = g.transpose();
       writeFileAtomically(dir / "gh_stability.csv", csvText(t));
-      std::cerr << "girdle solve: note: some frames have no GH compression; gh_stability.csv has nan/inf there "
-                   "and gh_stability.sto is not written\n";
+      reporter->note("note: some frames have no GH compression; gh_stability.csv has nan/inf there and "
+                     "gh_stability.sto is not written",
+                     false);
     }
   }
 
   nlohmann::json j = analysisSummary(a);
+  for (int k = 0; k < nc; ++k) j["peak_reaction_N"][a.joint_names[k]] = reactions.row(4 * k + 3).maxCoeff();
+  if (body_mass_known) {
+    j["body_mass_kg"] = a.options.body_mass_kg;
+  } else {
+    j["body_mass_kg"] = j["body_weight_N"] = nullptr;
+    j.erase("peak_reaction_BW");
+  }
   if (!spec.empty()) {
     j["variant"] = variants::variantSummary(variant);
     // How each segment's length and moment arms changed against the base model on the same
     // prescribed motion (variant_paths.csv), and the implant's impingement (impingement.csv).
     if (!o.no_variant_paths) {
-      const variants::PathComparison cmp =
-          variants::comparePaths(loadMusculoskeletalModel(o.model), model, o.motion, abduction, mot);
+      const MusculoskeletalModel base = loadMusculoskeletalModel(o.model);
+      const variants::PathComparison cmp = variants::comparePaths(base, model, makeMotion(base.skeleton()), mot);
       variants::writePathComparison(cmp, dir / "variant_paths.csv");
       j["variant"]["paths"] = variants::pathComparisonSummary(cmp);
     }
@@ -352,6 +458,7 @@ int runSolve(const SolveOptions& given) {
   for (const DroppedFrame& d : dropped)
     if (!d.outside_time_range) j["frames_left_out"].push_back({{"frame", d.frame}, {"time", d.time}, {"reason", d.message}});
   if (!o.time_range.empty() && !osim) j["time_range"] = o.time_range;
+  j["run"] = run;
   j["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
   // The report is a view of the files just written; failing to write it does not undo the
@@ -361,14 +468,19 @@ int runSolve(const SolveOptions& given) {
     try {
       report_path = report::writeReport(dir).string();
     } catch (const std::exception& e) {
-      std::cerr << "girdle solve: warning: report.html not written: " << e.what() << "\n";
+      reporter->note(std::string("warning: report.html not written: ") + e.what(), false);
     }
   }
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else if (!o.quiet) {
-    std::cout << std::fixed << std::setprecision(2) << "status      " << j["status"].get<std::string>() << "\n"
+    const std::string status = j["status"].get<std::string>();
+    std::cout << std::fixed << std::setprecision(2) << "status      " << status
+              << (status == "acceptable" ? " (every frame holds its equations and bounds to tolerance; Ipopt stopped "
+                                           "at its acceptable level, optimality to its looser tolerance only)"
+                                         : "")
+              << "\n"
               << "frames      " << problem.frameCount() << "\n"
               << "solve time  " << sol.seconds() << " s (" << sol.iterations() << " Ipopt iterations, linear solver "
               << joined(j["linear_solver"]) << ")\n"
@@ -388,19 +500,25 @@ int runSolve(const SolveOptions& given) {
       }
       std::cout << "; the other frames' results are kept\n";
     }
+    // Reserves are not muscles: say plainly when and where the model needed them.
+    const Eigen::MatrixXd& u = a.reserves;
+    Eigen::Index ju = 0, tu = 0;
+    const double peak = u.size() ? u.cwiseAbs().maxCoeff(&ju, &tu) : 0.0;
+    std::ostringstream reserves;
+    if (peak > 1e-6)
+      reserves << std::fixed << std::setprecision(4) << peak << " N m at most (" << problem.reserves[ju].name
+               << ", t = " << std::setprecision(2) << mot.time[tu] << " s); see reserves.csv";
+    else
+      reserves << (a.reserve_names.empty() ? "none in the problem" : "none used");
+    // A frame at Ipopt's acceptable level is a result, not a failure: its reserves belong
+    // beside it, since a reserve is what would make a within-tolerance frame suspect.
     if (!a.acceptable_frames.empty())
       std::cout << "acceptable  " << a.acceptable_frames.size() << " of " << problem.frameCount()
                 << " frames within tolerance at Ipopt's acceptable level (equations and bounds hold; optimality not "
-                   "proven to tol)\n";
-    // Reserves are not muscles: say plainly when and where the model needed them.
-    const Eigen::MatrixXd& u = a.reserves;
-    Eigen::Index j = 0, t = 0;
-    const double peak = u.size() ? u.cwiseAbs().maxCoeff(&j, &t) : 0.0;
-    if (peak > 1e-6)
-      std::cout << "reserves    " << std::setprecision(4) << peak << " N m at most (" << problem.reserves[j].name
-                << ", t = " << std::setprecision(2) << mot.time[t] << " s); see reserves.csv\n";
-    else
-      std::cout << "reserves    none used\n";
+                   "proven to tol); reserves "
+                << reserves.str() << "\n";
+    std::cout << "reserves    " << reserves.str() << "\n";
+    printImpingement(j, std::cout);
     std::vector<int> order(model.segmentCount());
     for (int i = 0; i < model.segmentCount(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),
@@ -409,17 +527,21 @@ int runSolve(const SolveOptions& given) {
     for (int r = 0; r < std::min(5, model.segmentCount()); ++r)
       std::cout << "  " << std::left << std::setw(8) << names[order[r]] << std::right << std::setw(9)
                 << summary.peak_tendon_force_N[order[r]] << "\n";
-    std::cout << "peak joint reactions (% body weight):\n";
+    std::cout << "peak joint reactions (" << (body_mass_known ? "% body weight" : "N; no body mass given") << "):\n";
     for (int k = 0; k < nc; ++k)
       if (a.joint_kinds[k] != "weld")
         std::cout << "  " << std::left << std::setw(8) << a.joint_names[k] << std::right << std::setw(9)
-                  << reactions.row(4 * k + 3).maxCoeff() / bw * 100.0 << "\n";
+                  << reactions.row(4 * k + 3).maxCoeff() / (body_mass_known ? bw / 100.0 : 1.0) << "\n";
     std::cout << "written to  " << dir.string() << "\n";
     if (!report_path.empty()) std::cout << "report      " << report_path << "\n";
   }
   // 0: a result on every frame (optimal, or within tolerance at Ipopt's acceptable level;
   // summary.json's status says which); 3: some frame failed.
-  return a.failed_frames.empty() ? 0 : 3;
+  const int exit_code = a.failed_frames.empty() ? 0 : 3;
+  reporter->finish(j["status"].get<std::string>(), problem.frameCount(), static_cast<int>(a.failed_frames.size()),
+                   static_cast<int>(a.acceptable_frames.size()),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), exit_code);
+  return exit_code;
 }
 
 }  // namespace
@@ -430,21 +552,28 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--model", o->model, "model file or built-in model (default quental2012)")
       ->each([o](const std::string&) { o->model_given = true; });
   solve->add_option("--motion", o->motion,
-                    "'abduction' (built-in) or a motion file from `girdle motion`; with an .osim model, an OpenSim "
-                    "coordinates file (.mot/.sto)")
+                    "a built-in motion (" + joinNames(solvableBuiltinMotions()) + ", default abduction) or a motion file from "
+                    "`girdle motion`; with an .osim model, an OpenSim coordinates file (.mot/.sto)")
       ->each([o](const std::string&) { o->motion_given = true; });
   solve->add_option("--rhythm", o->rhythm,
                     "shoulder rhythm of the built-in abduction: ludewig2009 (default, bone pins) or degroot2001")
       ->each([o](const std::string&) { o->rhythm_given = true; });
-  solve->add_option("--out", o->out, "output folder (default results/abduction)");
+  solve->add_option("--out", o->out,
+                    "output folder (default results/MOTION-MODEL, e.g. results/abduction-quental2012; a folder "
+                    "holding another model's or motion's solve is refused without --force)");
+  solve->add_flag("--force,--overwrite", o->force, "write into --out even if it holds another run's solve");
   solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame")
       ->check(CLI::IsMember({"global", "per-frame"}));
   solve->add_option("--linear-solver", o->linear_solver,
                     "Ipopt's KKT solver: auto (the structured band solver where it applies, else MUMPS; default), "
                     "schur or mumps")
       ->check(CLI::IsMember({"auto", "schur", "mumps"}));
-  solve->add_option("--objective", o->objective, "energy (default), activation2, stress2, minmax")
-      ->check(CLI::IsMember({"energy", "activation2", "stress2", "minmax"}))
+  std::vector<std::pair<std::string, std::string>> objectives;
+  for (const ObjectiveChoice& c : objectiveChoices()) objectives.emplace_back(c.name, c.summary);
+  std::vector<std::string> objective_names;
+  for (const auto& [name, text] : objectives) objective_names.push_back(name);
+  solve->add_option("--objective", o->objective, "what the solve minimises, one of:" + choiceLines(objectives))
+      ->check(CLI::IsMember(objective_names))
       ->each([o](const std::string&) { o->objective_given = true; });
   solve->add_option("--opensim-setup", o->opensim_setup,
                     "an OpenSim AnalyzeTool (StaticOptimization) or InverseDynamicsTool setup XML: model, coordinates, "
@@ -463,8 +592,11 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e8)")
       ->check(positiveNumber());
   solve->add_flag("--no-passive", o->no_passive, "leave out the passive muscle force (as OpenSim's static optimisation)");
-  solve->add_option("--body-mass-kg", o->body_mass_kg, "subject mass for % body weight (default 77.5)")
-      ->check(positiveNumber());
+  solve->add_option("--body-mass-kg", o->body_mass_kg,
+                    "subject mass for % body weight (default 77.5, the Quental 2012 subject; an .osim model has no "
+                    "default, and without this option its reactions are in N only)")
+      ->check(positiveNumber())
+      ->each([o](const std::string&) { o->body_mass_given = true; });
   solve->add_option("--glenoid-version-deg", o->glenoid_version_deg,
                     "glenoid version in the scapula, deg, > 0 retroversion (default 1.23, Churchill et al. 2001; "
                     "docs/sharing-problem.md section 4)")
@@ -475,7 +607,9 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
       ->delimiter(',');
   solve->add_option("--variant", o->variant_file, "YAML variant file (KEY: VALUE, comments allowed; docs/variants.md)");
-  solve->add_option("--set", o->set, "a variant key, KEY=VALUE (repeatable, after --variant's keys), e.g. rsa=grammont");
+  solve->add_option("--set", o->set,
+                    "a variant key, KEY=VALUE (repeatable, after --variant's keys; docs/variants.md), e.g. "
+                    "rsa=grammont; keys:" + choiceLines(variants::variantKeyHelp()));
   solve->add_flag("--no-variant-paths", o->no_variant_paths,
                   "with a variant, skip variant_paths.csv (the base model's path lengths along the same motion)");
   solve->add_flag("--json", o->json, "print the summary as JSON");

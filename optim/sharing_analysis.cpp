@@ -12,21 +12,27 @@
 
 namespace girdle {
 
+const std::vector<ObjectiveChoice>& objectiveChoices() {
+  static const std::vector<ObjectiveChoice> choices = {
+      {ObjectiveKind::Energy, "energy", "metabolic energy, Praagman 2006 as Quental writes it (J; the default)"},
+      {ObjectiveKind::ActivationPower, "activation2", "sum of squared activations (OpenSim's static optimisation)"},
+      {ObjectiveKind::StressPower, "stress2", "sum of squared muscle stresses, force over PCSA"},
+      {ObjectiveKind::MinMaxActivation, "minmax", "the largest activation of each frame (min-max fatigue)"}};
+  return choices;
+}
+
 ObjectiveKind parseObjectiveKind(const std::string& s) {
-  if (s == "energy") return ObjectiveKind::Energy;
-  if (s == "activation2") return ObjectiveKind::ActivationPower;
-  if (s == "stress2") return ObjectiveKind::StressPower;
-  if (s == "minmax") return ObjectiveKind::MinMaxActivation;
-  throw std::invalid_argument("unknown objective '" + s + "' (energy, activation2, stress2, minmax)");
+  std::string names;
+  for (const ObjectiveChoice& c : objectiveChoices()) {
+    if (s == c.name) return c.kind;
+    names += (names.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw std::invalid_argument("unknown objective '" + s + "' (" + names + ")");
 }
 
 const char* objectiveName(ObjectiveKind kind) {
-  switch (kind) {
-    case ObjectiveKind::Energy: return "energy";
-    case ObjectiveKind::ActivationPower: return "activation2";
-    case ObjectiveKind::StressPower: return "stress2";
-    case ObjectiveKind::MinMaxActivation: return "minmax";
-  }
+  for (const ObjectiveChoice& c : objectiveChoices())
+    if (c.kind == kind) return c.name;
   return "?";
 }
 

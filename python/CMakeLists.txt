@@ -11,6 +11,11 @@ target_link_libraries(girdle_python PRIVATE girdle_lib)
 target_compile_options(girdle_python PRIVATE -Wall -Wextra)
 # Copied at configure time; CMake re-configures when the file changes.
 configure_file(girdle/__init__.py ${GIRDLE_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+# What the package was built for, readable before the compiled part is imported: the
+# version, and the interpreter to name when another one (without numpy, or of another
+# Python version) tries to import it.
+file(GENERATE OUTPUT ${GIRDLE_PYTHON_PACKAGE_DIR}/_build_info.py CONTENT
+     "# Written by the build (python/CMakeLists.txt).\nVERSION = \"${PROJECT_VERSION}\"\nPYTHON = \"${Python3_EXECUTABLE}\"\nPYTHON_VERSION = \"${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}\"\n")
 
 # Debian's python3 searches /usr/lib/python3/dist-packages (Debian's own packages) and
 # /usr/local/lib/python3.X/dist-packages (local installs); lib/python3/dist-packages under
@@ -22,4 +27,5 @@ else()
 endif()
 set(GIRDLE_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING "where `cmake --install` puts the girdle package (relative to the prefix)")
 install(TARGETS girdle_python LIBRARY DESTINATION ${GIRDLE_PYTHON_INSTALL_DIR}/girdle COMPONENT python)
-install(FILES girdle/__init__.py DESTINATION ${GIRDLE_PYTHON_INSTALL_DIR}/girdle COMPONENT python)
+install(FILES girdle/__init__.py ${GIRDLE_PYTHON_PACKAGE_DIR}/_build_info.py DESTINATION ${GIRDLE_PYTHON_INSTALL_DIR}/girdle
+        COMPONENT python)

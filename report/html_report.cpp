@@ -151,16 +151,20 @@ std::string summarySection(const nlohmann::json& s) {
       for (const auto& n : v["notes"]) h << "<li>" << escapeXml(n.get<std::string>()) << "</li>\n";
     h << "</ul>\n";
   }
-  if (s.contains("peak_reaction_BW") && s["peak_reaction_BW"].is_object()) {
-    // The shoulder's joints in anatomical order (the welds that fix thorax and rib cage are
-    // not joints a reader asks about); another model: every entry.
-    const nlohmann::json& peaks = s["peak_reaction_BW"];
+  // % body weight only when the solve knew the body mass (an OpenSim arm model gives none:
+  // summary.json then has peak_reaction_N only).
+  const bool per_bw = s.contains("peak_reaction_BW") && s["peak_reaction_BW"].is_object();
+  const char* peak_key = per_bw ? "peak_reaction_BW" : "peak_reaction_N";
+  if (s.contains(peak_key) && s[peak_key].is_object()) {
+    // The shoulder's joints in anatomical order and the conoid ligament's force (the welds
+    // that fix thorax and rib cage are not joints a reader asks about); another model: every entry.
+    const nlohmann::json& peaks = s[peak_key];
     std::vector<std::string> keys;
-    for (const char* k : {"SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj"})
+    for (const char* k : {"SC", "AC", "GH", "HU", "RU", "TS_proj", "AI_proj", "CONOID"})
       if (peaks.contains(k)) keys.push_back(k);
     if (keys.empty())
       for (const auto& [k, v] : peaks.items()) keys.push_back(k);
-    h << "<p class=\"note\">Peak joint reactions (% body weight):</p><table class=\"kv\"><tr>";
+    h << "<p class=\"note\">Peak joint reactions (" << (per_bw ? "% body weight" : "N") << "):</p><table class=\"kv\"><tr>";
     for (const auto& k : keys) h << "<th>" << escapeXml(k) << "</th>";
     h << "</tr><tr>";
     for (const auto& k : keys) h << "<td class=\"num\">" << numberCell(peaks[k]) << "</td>";
@@ -182,18 +186,22 @@ std::vector<std::string> reactionJoints(const ResultTable& bw) {
   return out;
 }
 
-std::string reactionsSection(const ResultTable& bw) {
-  std::string h = "<section id=\"reactions\"><h2>Joint reaction magnitudes</h2>\n"
-                  "<p class=\"note\">Magnitude of each joint's reaction force on its child body, in % of body weight. "
-                  "TS_proj and AI_proj are the scapulothoracic contacts (trigonum spinae, angulus inferior).</p>\n"
-                  "<div class=\"grid-plots\">\n";
+/// `bw`: reactions_BW.csv (per_bw) or, without a body mass, reactions_N.csv.
+std::string reactionsSection(const ResultTable& bw, bool per_bw) {
+  std::string h = std::string("<section id=\"reactions\"><h2>Joint reaction magnitudes</h2>\n"
+                              "<p class=\"note\">Magnitude of each joint's reaction force on its child body, ") +
+                  (per_bw ? "in % of body weight." : "in N (the model gives no body mass, so no % of body weight).") +
+                  (bw.find("TS_proj_f") ? " TS_proj and AI_proj are the scapulothoracic contacts (trigonum spinae, "
+                                          "angulus inferior)."
+                                        : "") +
+                  "</p>\n<div class=\"grid-plots\">\n";
   for (const std::string& j : reactionJoints(bw)) {
     PlotOptions o;
     o.title = j + " reaction";
     o.x_label = "time (s)";
-    o.y_label = "|force| (% body weight)";
+    o.y_label = per_bw ? "|force| (% body weight)" : "|force| (N)";
     o.y_from_zero = true;
-    o.min_y_span = 1.0;  // % BW
+    o.min_y_span = 1.0;  // % BW or N
     h += figure(linePlot(o, {{j, bw.time, column(bw, *bw.find(j + "_f")), "", false}}));
   }
   return h + "</div></section>\n";
@@ -406,6 +414,37 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
          figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
 }
 
+/// A reverse prosthesis' impingement (summary.json's variant.impingement, from impingement.csv):
+/// frames at 0 mm clearance are frames where the humeral component touches the scapula.
+std::string impingementSection(const nlohmann::json& summary) {
+  if (!summary.contains("variant") || !summary["variant"].is_object() || !summary["variant"].contains("impingement"))
+    return "";
+  const nlohmann::json& imp = summary["variant"]["impingement"];
+  const auto times = imp.value("impinged_times_s", std::vector<double>{});
+  std::string h = "<section id=\"impingement\"><h2>Implant impingement</h2>\n<p class=\"note\">";
+  if (times.empty()) {
+    h += "The humeral component does not touch the scapula in any frame; smallest clearance " +
+         formatNumber(imp.value("min_distance_mm", 0.0), 3) + " mm at t = " +
+         formatNumber(imp.value("min_distance_time_s", 0.0), 3) + " s.";
+  } else {
+    h += "<span class=\"bad\">" + std::to_string(times.size()) + " of " + std::to_string(summary.value("frames", 0)) +
+         " frames at 0 mm clearance</span>: the humeral cup or stem touches the scapular neck or the inferior glenoid "
+         "pillar (the contact behind scapular notching), t = " +
+         formatNumber(*std::min_element(times.begin(), times.end()), 3) + " to " +
+         formatNumber(*std::max_element(times.begin(), times.end()), 3) + " s.";
+  }
+  return h + " Distances per frame and solid pair in impingement.csv (docs/variants.md).</p></section>\n";
+}
+
+/// "model quental2012, motion abduction" from summary.json's run record (older folders: none).
+std::string runDescription(const nlohmann::json& summary) {
+  if (!summary.contains("run") || !summary["run"].is_object()) return "";
+  const nlohmann::json& r = summary["run"];
+  std::string d = "model " + r.value("model", std::string("?")) + ", motion " + r.value("motion", std::string("?"));
+  const std::string v = r.value("variant", std::string());
+  return v.empty() ? d : d + ", variant " + v;
+}
+
 nlohmann::json readSummary(const fs::path& dir) {
   const fs::path p = need(dir, "summary.json");
   try {
@@ -424,45 +463,67 @@ std::string buildReport(const fs::path& dir) {
   const ResultTable act = readResultTable(need(dir, "activations.csv").string());
   const ResultTable force = readResultTable(need(dir, "forces.csv").string());
   const ResultTable rn = readResultTable(need(dir, "reactions_N.csv").string());
-  const ResultTable rbw = readResultTable(need(dir, "reactions_BW.csv").string());
+  // reactions_BW.csv only when the solve knew the body mass (summary.json's body_weight_N).
+  std::optional<ResultTable> rbw;
+  if (!summary.contains("body_weight_N") || !summary["body_weight_N"].is_null())
+    rbw = readResultTable(need(dir, "reactions_BW.csv").string());
   std::optional<ResultTable> frames;  // per-frame solver state and humeral elevation
   if (fs::exists(dir / "frames.csv")) frames = readResultTable((dir / "frames.csv").string());
   const double t0 = act.time.empty() ? 0.0 : act.time.front(), t1 = act.time.empty() ? 1.0 : act.time.back();
 
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>girdle report: "
-    << escapeXml(dir.filename().string()) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
-    << "<h1>girdle solve report</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string())
-    << "</code>; " << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. "
-    << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#activations\">activations</a> · "
-    << "<a href=\"#forces\">muscle forces</a> · <a href=\"#elevation\">against elevation</a> · <a href=\"#work\">muscle work</a> · "
-    << "<a href=\"#reactions\">joint reactions</a> · "
-    << "<a href=\"#glenoid\">GH stability</a> · <a href=\"#scapulothoracic\">scapulothoracic contact</a> · "
-    << "<a href=\"#reserves\">reserves</a> · <a href=\"#diagnostics\">solver diagnostics</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
-    << "</p>\n";
-  h << summarySection(summary);
+  // The sections this folder has, in page order; the contents links are made from the same
+  // list, so none points at a section that is not there. The shoulder's own sections (GH
+  // stability, scapulothoracic contact, reserves) are left out for a model without a
+  // shoulder (an OpenSim arm) instead of standing there empty.
+  const bool shoulder = rn.find("GH_f").has_value();
+  std::vector<std::pair<std::string, std::string>> sections;  // link text, HTML
+  sections.push_back({"summary", summarySection(summary)});
+  const std::string impingement = impingementSection(summary);
+  if (!impingement.empty()) sections.push_back({"impingement", impingement});
   const Abscissa by_time{&act.time, "time (s)"};
-  h << "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">Activation of each segment "
-       "(0 = none, 1 = maximal), one plot per muscle.</p>\n"
-    << smallMultiples(act, summary, "activation (–)", true, by_time) << "</section>\n";
-  h << "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon force of each segment "
-       "(active + passive), one plot per muscle; scales differ between plots.</p>\n"
-    << smallMultiples(force, summary, "force (N)", false, by_time) << "</section>\n";
+  sections.push_back({"activations", "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">"
+                                     "Activation of each segment (0 = none, 1 = maximal), one plot per muscle.</p>\n" +
+                                         smallMultiples(act, summary, "activation (–)", true, by_time) + "</section>\n"});
+  sections.push_back({"muscle forces", "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon "
+                                       "force of each segment (active + passive), one plot per muscle; scales differ "
+                                       "between plots.</p>\n" +
+                                           smallMultiples(force, summary, "force (N)", false, by_time) + "</section>\n"});
   // Against humeral elevation, when the motion has it (frames.csv of a shoulder model).
   if (frames && frames->find("humerus_elevation_deg") && frames->time.size() == act.time.size()) {
     const Abscissa by_elevation{&frames->columns[*frames->find("humerus_elevation_deg")], "humeral elevation (°)"};
-    h << "<section id=\"elevation\"><h2>Activations and forces against humeral elevation</h2>\n<p class=\"note\">"
-         "The same curves over the thoracohumeral elevation angle of each frame, as the paper plots them.</p>\n"
-      << smallMultiples(act, summary, "activation (–)", true, by_elevation)
-      << smallMultiples(force, summary, "force (N)", false, by_elevation) << "</section>\n";
+    sections.push_back({"against elevation",
+                        "<section id=\"elevation\"><h2>Activations and forces against humeral elevation</h2>\n<p "
+                        "class=\"note\">The same curves over the thoracohumeral elevation angle of each frame, as the "
+                        "paper plots them.</p>\n" +
+                            smallMultiples(act, summary, "activation (–)", true, by_elevation) +
+                            smallMultiples(force, summary, "force (N)", false, by_elevation) + "</section>\n"});
   }
-  h << workSection(summary);
-  h << reactionsSection(rbw);
-  h << glenoidSection(dir, summary);
-  h << scapulothoracicSection(rn);
-  h << reservesSection(dir, summary);
-  h << diagnosticsSection(frames);
-  h << emgSection(dir, t0, t1);
+  sections.push_back({"muscle work", workSection(summary)});
+  sections.push_back({"joint reactions", reactionsSection(rbw ? *rbw : rn, rbw.has_value())});
+  if (shoulder) {
+    sections.push_back({"GH stability", glenoidSection(dir, summary)});
+    sections.push_back({"scapulothoracic contact", scapulothoracicSection(rn)});
+  }
+  if (shoulder || fs::exists(dir / "reserves.csv")) sections.push_back({"reserves", reservesSection(dir, summary)});
+  sections.push_back({"solver diagnostics", diagnosticsSection(frames)});
+  const std::string emg = emgSection(dir, t0, t1);
+  if (!emg.empty()) sections.push_back({"EMG", emg});
+
+  const std::string run = runDescription(summary);
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>girdle report: "
+    << escapeXml(run.empty() ? dir.filename().string() : run) << "</title>\n<style>" << kStyle
+    << "</style>\n</head>\n<body>\n<h1>girdle solve report" << (run.empty() ? "" : ": " + escapeXml(run))
+    << "</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string()) << "</code>; "
+    << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. Contents: ";
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    const std::string& html = sections[i].second;
+    const auto id_at = html.find("id=\"") + 4;
+    h << (i ? " · " : "") << "<a href=\"#" << html.substr(id_at, html.find('"', id_at) - id_at) << "\">"
+      << sections[i].first << "</a>";
+  }
+  h << "</p>\n";
+  for (const auto& [name, html] : sections) h << html;
   h << "</body>\n</html>\n";
   return h.str();
 }

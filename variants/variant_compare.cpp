@@ -69,10 +69,16 @@ Eigen::MatrixXd elevationMomentArms(const Eigen::MatrixXd& L, const Eigen::Vecto
 PathComparison comparePaths(const MusculoskeletalModel& base, const MusculoskeletalModel& variant,
                             const std::string& motion_name, const motion::AbductionOptions& abduction,
                             const motion::Motion& variant_motion) {
+  return comparePaths(base, variant,
+                      motion_name == "abduction" ? motion::generateAbduction(base.skeleton(), abduction)
+                                                 : motion::readMotion(motion_name, base.skeleton()),
+                      variant_motion);
+}
+
+PathComparison comparePaths(const MusculoskeletalModel& base, const MusculoskeletalModel& variant,
+                            motion::Motion base_motion, const motion::Motion& variant_motion) {
   if (base.segmentCount() != variant.segmentCount())
     throw std::invalid_argument("variant comparison: the models have different segment counts");
-  motion::Motion base_motion = motion_name == "abduction" ? motion::generateAbduction(base.skeleton(), abduction)
-                                                          : motion::readMotion(motion_name, base.skeleton());
   // The solve may have left frames out (a time range, unassembled frames): the same times.
   if (base_motion.frames() != variant_motion.frames()) {
     std::vector<int> keep;

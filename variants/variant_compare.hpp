@@ -34,6 +34,9 @@ struct PathComparison {
 
 /// Lengths along `variant_motion` (variant model) and along the base model's motion made the
 /// same way (`motion` = "abduction" with `abduction`, else the motion file).
+/// The same with the base model's motion given (any built-in motion made on its skeleton).
+PathComparison comparePaths(const MusculoskeletalModel& base, const MusculoskeletalModel& variant,
+                            motion::Motion base_motion, const motion::Motion& variant_motion);
 PathComparison comparePaths(const MusculoskeletalModel& base, const MusculoskeletalModel& variant,
                             const std::string& motion, const motion::AbductionOptions& abduction,
                             const motion::Motion& variant_motion);

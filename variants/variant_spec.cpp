@@ -94,12 +94,46 @@ ReverseArthroplastySpec& rsaOf(VariantSpec& spec) {
 
 }  // namespace
 
+const std::vector<std::pair<std::string, std::string>>& variantKeyHelp() {
+  // What each key means; a numeric key's range is appended from scalarRanges(), so the help
+  // and the check cannot disagree.
+  static const std::vector<std::pair<std::string, std::string>> help = [] {
+    const std::vector<std::pair<std::string, std::string>> meaning = {
+        {"weaken.SEG", "F0 of segment SEG times a factor in [0, 5] (0 removes it)"},
+        {"remove", "segments that carry no force, SEG1,SEG2 (as --disable)"},
+        {"hand_load_kg", "mass held in the hand"},
+        {"height_m", "subject height (anthropometric scaling, seed 002)"},
+        {"body_mass_kg", "subject mass (scaling and % body weight)"},
+        {"rhythm_scale", "scapular share of the built-in motion's elevation, times k"},
+        {"ahi_mm", "acromiohumeral interval"},
+        {"head_radius_mm", "anatomical prosthesis: humeral head radius"},
+        {"head_offset_mm", "anatomical prosthesis: medial offset of the head"},
+        {"rsa", "reverse shoulder arthroplasty: grammont (the preset) or none"},
+        {"rsa.medialise_mm", "reverse prosthesis: centre of rotation moved medially"},
+        {"rsa.distalise_mm", "reverse prosthesis: centre of rotation moved inferiorly"},
+        {"rsa.glenosphere_radius_mm", "reverse prosthesis: glenosphere radius"},
+        {"rsa.cup_radius_mm", "reverse prosthesis: humeral cup radius"},
+        {"rsa.cup_depth_mm", "reverse prosthesis: cup depth from its rim plane"},
+        {"rsa.neck_shaft_deg", "reverse prosthesis: neck-shaft angle"}};
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [key, text] : meaning) {
+      std::string line = text;
+      if (const auto r = scalarRanges().find(key); r != scalarRanges().end())
+        line += std::string(", ") + (r->second.lo_open ? "(" : "[") + fmt(r->second.lo) + ", " + fmt(r->second.hi) +
+                "]" + (*r->second.unit ? std::string(" ") + r->second.unit : "");
+      out.emplace_back(key, line);
+    }
+    return out;
+  }();
+  return help;
+}
+
 const std::vector<std::string>& variantKeys() {
-  static const std::vector<std::string> keys = {
-      "weaken.SEG",        "remove",           "hand_load_kg",          "height_m",
-      "body_mass_kg",      "rhythm_scale",     "ahi_mm",                "head_radius_mm",
-      "head_offset_mm",    "rsa",              "rsa.medialise_mm",      "rsa.distalise_mm",
-      "rsa.glenosphere_radius_mm", "rsa.cup_radius_mm", "rsa.cup_depth_mm", "rsa.neck_shaft_deg"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& [key, text] : variantKeyHelp()) k.push_back(key);
+    return k;
+  }();
   return keys;
 }
 

@@ -88,5 +88,8 @@ void check(const VariantSpec& spec);
 
 /// The documented keys, for messages and docs ("weaken.SEG" stands for the family).
 const std::vector<std::string>& variantKeys();
+/// Each key with one line on what it sets and its accepted range (for `--help`), in the
+/// order of variantKeys().
+const std::vector<std::pair<std::string, std::string>>& variantKeyHelp();
 
 }  // namespace girdle::variants

@@ -22,12 +22,35 @@ ValueError for a bad option, RuntimeError for a motion frame that is not assembl
 """
 
 import json
+import sys
 
-from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError, VariantError,
-                          builtin_models, load_model)
-from girdle import _core
+from girdle import _build_info
 
-__all__ = ["Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
+__version__ = _build_info.VERSION
+
+
+def _wrong_interpreter(problem):
+    """ImportError naming this interpreter and the one girdle was built for (the README's
+    `python3` is often a pyenv or venv Python without Debian's numpy)."""
+    return ImportError(f"girdle: {problem} under {sys.executable} (Python {sys.version_info[0]}.{sys.version_info[1]}); "
+                       f"girdle was built for {_build_info.PYTHON} (Python {_build_info.PYTHON_VERSION}, with Debian's "
+                       f"python3-numpy): run {_build_info.PYTHON} instead")
+
+
+# numpy is imported by the compiled part only when a solve returns arrays; without this check
+# `import girdle` succeeds and the first solve fails with "No module named numpy".
+try:
+    import numpy  # noqa: F401
+except ImportError as e:
+    raise _wrong_interpreter("numpy cannot be imported") from e
+try:
+    from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError, VariantError,
+                              builtin_models, load_model)
+    from girdle import _core
+except ImportError as e:
+    raise _wrong_interpreter(f"the compiled module cannot be loaded ({e})") from e
+
+__all__ = ["__version__", "Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
            "VariantError", "builtin_models", "load_model", "read_motion", "opensim_motion", "abduction", "variant_model",
            "isb_angles", "solve", "ANGLE_NAMES", "ISB_ANGLE_NAMES"]
 
@@ -106,7 +129,16 @@ class Results:
                                   muscles_at_lower/upper, violated_inequalities, violated_coupling,
                                   active_reserves, from_fallback
     solves          list of dict  one per Ipopt solve: status, ipopt_message, iterations, seconds, ...
+
+    to_dataframe(table) gives one of the tables (TABLES) as a pandas DataFrame indexed by time.
     """
+
+    # The per-frame tables and how their columns are named: per segment, per reserve, or per
+    # joint and component (as the CLI's CSV columns, e.g. GH_fx).
+    TABLES = {"activations": "segments", "forces": "segments", "forces_active": "segments",
+              "forces_passive": "segments", "muscle_lengths": "segments", "muscle_velocities": "segments",
+              "reserves": "reserves", "reactions_N": "joints", "reactions_BW": "joints",
+              "reactions_body_frame": "joints"}
 
     def __init__(self, raw):
         summary_json = raw.pop("summary_json")
@@ -121,13 +153,43 @@ class Results:
     def status(self):
         return self.summary["status"]
 
+    @staticmethod
+    def _index(names, name, what):
+        """Position of `name` in `names`; KeyError listing the valid names otherwise."""
+        try:
+            return list(names).index(name)
+        except ValueError:
+            raise KeyError(f"no {what} named {name!r}; the {what}s are: {', '.join(names)}") from None
+
     def segment(self, name):
-        """Column of segment `name` in the (F, m) arrays."""
-        return self.segment_names.index(name)
+        """Column of segment `name` in the (F, m) arrays (KeyError listing the segments if none)."""
+        return self._index(self.segment_names, name, "segment")
 
     def joint(self, name):
-        """Index of joint `name` in the reaction arrays."""
-        return self.joint_names.index(name)
+        """Index of joint `name` in the reaction arrays (KeyError listing the joints if none)."""
+        return self._index(self.joint_names, name, "joint")
+
+    def to_dataframe(self, table):
+        """The per-frame table `table` (one of TABLES, e.g. "forces" or "reactions_N") as a pandas
+        DataFrame indexed by time, columns named as in the CLI's CSV files. pandas is optional:
+        ImportError if it is not installed; the numpy arrays need nothing."""
+        if table not in self.TABLES:
+            raise KeyError(f"no table named {table!r}; the tables are: {', '.join(self.TABLES)}")
+        try:
+            import pandas
+        except ImportError as e:
+            raise ImportError(f"Results.to_dataframe needs pandas, which {sys.executable} cannot import "
+                              f"(Debian: apt-get install python3-pandas); Results.{table} is the same data as a "
+                              "numpy array") from e
+        values = getattr(self, table)
+        kind = self.TABLES[table]
+        if kind == "joints":
+            components = REACTION_COMPONENTS[:values.shape[2]]
+            columns = [f"{j}_{c}" for j in self.joint_names for c in components]
+            values = values.reshape(values.shape[0], -1)
+        else:
+            columns = list(self.segment_names if kind == "segments" else self.reserve_names)
+        return pandas.DataFrame(values, index=pandas.Index(self.time, name="time"), columns=columns)
 
     def joint_force_BW(self, name):
         """|reaction force| of joint `name` per frame, % body weight."""
