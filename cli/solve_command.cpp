@@ -232,7 +232,7 @@ std::string choiceLines(const std::vector<std::pair<std::string, std::string>>& 
   std::size_t width = 0;
   for (const auto& [name, text] : choices) width = std::max(width, name.size());
   std::string out;
-  for (const auto& [name, text] : choices) out += "\n      " + name + std::string(width - name.size() + 2, ' ') + text;
+  for (const auto& [name, text] : choices) out += "\n  " + name + std::string(width - name.size() + 2, ' ') + text;
   return out;
 }
 
@@ -254,7 +254,11 @@ int runSolve(const SolveOptions& given) {
   const bool osim = isOsimModel(o.model);
   // Everything that can be checked is checked before the motion is made and the NLP solved.
   requireKnownModel(o.model);
-  if (!osim) requireKnownMotion(o.motion, solvableBuiltinMotions());
+  const auto& solvable = solvableBuiltinMotions();
+  if (!osim && isBuiltinMotion(o.motion) && std::find(solvable.begin(), solvable.end(), o.motion) == solvable.end())
+    throw std::invalid_argument("--motion: '" + o.motion + "' is a motion of `girdle paths` only (it has no accelerations); "
+                                "solve's built-in motions: " + joinNames(solvable));
+  if (!osim) requireKnownMotion(o.motion, solvable);
   // The variant: the file's keys first, then --set in order (a later key overrides).
   variants::VariantSpec spec;
   if (!o.variant_file.empty()) variants::readVariantFile(spec, o.variant_file);

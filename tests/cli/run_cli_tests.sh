@@ -368,11 +368,12 @@ PY
 grep -q "glenoid-inclination-deg" "$tmp/err.txt" || fail "the glenoid inclination error should name the option: $(cat "$tmp/err.txt")"
 "$girdle" solve --disable SUPR,NOPE --out "$tmp/nope" 2>"$tmp/err.txt" && fail "solve --disable NOPE should fail"
 grep -q "no muscle segment named 'NOPE'" "$tmp/err.txt" || fail "solve --disable NOPE message: $(cat "$tmp/err.txt")"
-# --progress jsonl: one JSON object per frame on stderr, the last one with every frame done.
+# --progress jsonl: one JSON object per frame on stderr (between a start and an end record), the
+# last with every frame done.
 "$girdle" solve --mode per-frame --no-stability --quiet --progress jsonl --out "$tmp/prog" 2>"$tmp/prog.jsonl" || fail "solve --progress jsonl"
 python3 - "$tmp/prog.jsonl" <<'PY' || fail "solve --progress jsonl lines"
 import json, sys
-lines = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+lines = [r for r in (json.loads(l) for l in open(sys.argv[1]) if l.strip()) if r["event"] == "progress"]
 assert len(lines) == 141 and lines[-1]["frames_done"] == 141 and lines[-1]["mode"] == "per-frame", lines[-1:]
 PY
 # An output folder that cannot be written is refused before the solve, in one line.
@@ -441,7 +442,7 @@ bad_args "loud not in" solve --progress loud --out "$tmp/bad1"
 bad_args "--linear-solver: ma57 not in" solve --linear-solver ma57 --out "$tmp/bad1"
 bad_args "no muscle segment named 'NOPE'" solve --disable NOPE --out "$tmp/bad1"
 bad_args "cannot write to the output folder $tmp/a_file/sub" solve --out "$tmp/a_file/sub"
-bad_args "not expected: --bogus" solve --bogus
+bad_args "unknown option '--bogus'" solve --bogus
 bad_args "no folder $tmp/a_file (it is a file)" motion abduction --out "$tmp/a_file/m.sto"
 bad_args "no folder $tmp/missing" motion abduction --out "$tmp/missing/m.sto"
 bad_args "it is a folder" motion shrug --out "$tmp"
@@ -633,6 +634,13 @@ j = json.load(open(sys.argv[1]))
 assert j["status"] == "acceptable" and j["failed_frames"] == 0 and j["acceptable_frames"] == j["frames"], j["status"]
 PY
 grep -q "^acceptable  141 of 141 frames" "$tmp/acc.txt" || fail "acceptable frames line: $(head -8 "$tmp/acc.txt")"
+# What "acceptable" means is said where it is printed; its frames are not failures; the
+# reserves stand in the same line.
+grep -q "^status      acceptable (every frame holds its equations and bounds to tolerance" "$tmp/acc.txt" ||
+  fail "acceptable status line should say what it means: $(head -3 "$tmp/acc.txt")"
+grep -q "^FAILED" "$tmp/acc.txt" && fail "acceptable frames printed as FAILED: $(head -8 "$tmp/acc.txt")"
+grep -Eq "^acceptable  141 of 141 frames .*; reserves (none used|[0-9.]+ N m at most)" "$tmp/acc.txt" ||
+  fail "acceptable line without its reserves: $(grep ^acceptable "$tmp/acc.txt")"
 
 # subject fit on the lab's landmark file (empty declared columns, US2/RS2): a model file that
 # model check reads, and JSON with the scale factors and the ellipsoid.
@@ -651,5 +659,157 @@ PY
 "$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US3=US \
   --out "$tmp/x.yaml" 2>"$tmp/map_err.txt" && fail "a marker map naming an absent marker should fail"
 grep -q "marker map US3=US: the file has no marker 'US3'" "$tmp/map_err.txt" || fail "marker map error: $(cat "$tmp/map_err.txt")"
+
+# A new user's rough edges (issue 19): each answered in words, each with its own check.
+# A misspelt command or option names what was given and the nearest spelling; CLI11's exit code stays.
+did_you_mean() {  # EXPECTED_CODE EXPECTED_TEXT CMD...
+  local code=$1 want=$2 out rc
+  shift 2
+  out=$("$girdle" "$@" 2>&1 >/dev/null)
+  rc=$?
+  [ "$rc" -eq "$code" ] || fail "girdle $*: exit code $rc, expected $code"
+  grep -qF -- "$want" <<<"$out" || fail "girdle $*: message '$out' lacks \"$want\""
+}
+did_you_mean 106 "unknown command 'slove' (did you mean 'solve'?)" slove
+did_you_mean 106 "girdle model: unknown command 'chek' (did you mean 'check'?)" model chek
+did_you_mean 109 "girdle solve: unknown option '--outt' (did you mean '--out'?)" solve --outt "$tmp/x"
+did_you_mean 109 "girdle motion abduction: unknown option '--end-dge' (did you mean '--end-deg'?)" motion abduction --end-dge 90
+did_you_mean 106 "A subcommand is required: one of abduction, shrug" motion
+# A name that is neither a file nor built-in lists the built-in names, the nearest first.
+did_you_mean 1 "no motion file or built-in motion named 'abductoin' (did you mean 'abduction'?); built-in motions: abduction, shrug" \
+  solve --motion abductoin --out "$tmp/typo"
+did_you_mean 2 "model 'quental2013': neither a model file nor a built-in model (did you mean 'quental2012'?); built-in models:" \
+  solve --model quental2013 --out "$tmp/typo"
+did_you_mean 2 "(did you mean 'quental2012'?)" motion abduction --model quental2013
+did_you_mean 1 "(did you mean 'sweep'?); built-in motions: abduction, shrug, sweep, elbow" paths --motion sweeep --out "$tmp/typo.sto"
+[ -e "$tmp/typo" ] && fail "a refused solve left its --out folder behind"
+# The sweep has no accelerations: a solve does not offer it.
+did_you_mean 1 "'sweep' is a motion of \`girdle paths\` only (it has no accelerations); solve's built-in motions: abduction, shrug" \
+  solve --motion sweep --out "$tmp/typo"
+
+# solve without --out: results/MOTION-MODEL in the working folder, the run recorded in summary.json;
+# the same run may overwrite it, another run may not without --force. The built-in shrug solves.
+mkdir -p "$tmp/cwd"
+(cd "$tmp/cwd" && "$girdle" solve --no-report --quiet && "$girdle" solve --no-report --quiet) ||
+  fail "solve without --out (twice, the same run)"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['run']; assert r == {'model': 'quental2012', 'motion': 'abduction', 'variant': ''}, r" \
+  "$tmp/cwd/results/abduction-quental2012/summary.json" || fail "the default --out folder and its run record"
+(cd "$tmp/cwd" && "$girdle" solve --motion shrug --no-report --quiet --progress none) || fail "solve --motion shrug"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['frames'] == 81 and j['run']['motion'] == 'shrug', j['frames']" \
+  "$tmp/cwd/results/shrug-quental2012/summary.json" || fail "solve --motion shrug: 81 frames in results/shrug-quental2012"
+(cd "$tmp/cwd" && "$girdle" solve --motion shrug --out results/abduction-quental2012 --quiet 2>"$tmp/err.txt") &&
+  fail "solve into another run's folder should be refused"
+grep -q "holds another solve (model quental2012, motion abduction); give another --out, or --force" "$tmp/err.txt" ||
+  fail "refused overwrite message: $(cat "$tmp/err.txt")"
+python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['run']['motion'] == 'abduction'" \
+  "$tmp/cwd/results/abduction-quental2012/summary.json" || fail "a refused solve changed the other run's folder"
+(cd "$tmp/cwd" && "$girdle" solve --motion shrug --out results/abduction-quental2012 --force --no-report --quiet --progress none) ||
+  fail "solve --force into another run's folder"
+python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['run']['motion'] == 'shrug'" \
+  "$tmp/cwd/results/abduction-quental2012/summary.json" || fail "solve --force did not overwrite"
+
+# --disable SUPR,INFR: every frame within tolerance, exit 0, no FAILED line, reserves reported.
+"$girdle" solve --disable SUPR,INFR --no-report --progress none --out "$tmp/supr_infr" >"$tmp/supr_infr.txt" 2>&1 ||
+  fail "solve --disable SUPR,INFR should exit 0: $(head -8 "$tmp/supr_infr.txt")"
+grep -q "^FAILED" "$tmp/supr_infr.txt" && fail "solve --disable SUPR,INFR prints FAILED: $(head -8 "$tmp/supr_infr.txt")"
+grep -q "^reserves    " "$tmp/supr_infr.txt" || fail "solve --disable SUPR,INFR: no reserves line"
+
+# A reverse prosthesis with the centre of rotation not lowered impinges on the scapula: the
+# console and the report say on how many frames (summary.json's count).
+"$girdle" solve --set rsa=grammont --set rsa.distalise_mm=0 --no-variant-paths --progress none --out "$tmp/rsa0" \
+  >"$tmp/rsa0.txt" 2>&1 || fail "solve rsa.distalise_mm=0: $(tail -3 "$tmp/rsa0.txt")"
+python3 - "$tmp/rsa0" "$tmp/rsa0.txt" <<'PY' || fail "impingement on the console and in report.html"
+import json, re, sys
+n = json.load(open(sys.argv[1] + "/summary.json"))["variant"]["impingement"]["impinged_frames"]
+assert n > 0, n
+console = open(sys.argv[2]).read()
+assert re.search(rf"^impingement {n} of 141 frames at 0 mm clearance", console, re.M), console
+html = open(sys.argv[1] + "/report.html", encoding="utf-8").read()
+section = re.search(r'<section id="impingement">(.*?)</section>', html, re.S)
+assert section and f"{n} of 141 frames at 0 mm clearance" in section.group(1), "no impingement section"
+assert 'href="#impingement"' in html
+assert "<h1>girdle solve report: model quental2012, motion abduction, variant rsa=grammont rsa.distalise_mm=0</h1>" in html
+PY
+
+# --progress jsonl in global mode: every stderr line JSON, the iteration counting up, a last
+# record with the status and exit code.
+"$girdle" solve --progress jsonl --no-report --out "$tmp/jsonl" >/dev/null 2>"$tmp/jsonl.err" || fail "solve --progress jsonl (global)"
+python3 - "$tmp/jsonl.err" <<'PY' || fail "solve --progress jsonl (global) lines: $(head -2 "$tmp/jsonl.err")"
+import json, sys
+records = [json.loads(line) for line in open(sys.argv[1])]  # raises on any line that is not JSON
+assert records[0]["event"] == "start" and records[0]["frames"] == 141, records[0]
+iterations = [r["iteration"] for r in records if r["event"] == "progress"]
+assert len(iterations) > 5 and iterations == sorted(iterations) and iterations[-1] > iterations[0], iterations
+end = records[-1]
+assert end["event"] == "end" and end["status"] == "optimal" and end["exit_code"] == 0 and end["frames"] == 141, end
+PY
+
+# The report names model and motion and lists the conoid ligament's peak; arm26's has no dead
+# link, no empty shoulder section and no % body weight of a mass the model does not give.
+"$girdle" report "$tmp/jsonl" --quiet || fail "girdle report (jsonl run)"
+python3 - "$tmp/jsonl/report.html" <<'PY' || fail "report header and CONOID"
+import re, sys
+html = open(sys.argv[1], encoding="utf-8").read()
+assert "<h1>girdle solve report: model quental2012, motion abduction</h1>" in html
+peaks = re.search(r"Peak joint reactions \(% body weight\):</p><table.*?</table>", html, re.S).group(0)
+assert "<th>CONOID</th>" in peaks and "<th>GH</th>" in peaks, peaks
+PY
+"$girdle" solve --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" --objective activation2 \
+  --mode per-frame --progress none --out "$tmp/arm26rep" >"$tmp/arm26rep.txt" 2>&1 || fail "solve arm26 with its report"
+grep -q "peak joint reactions (N; no body mass given)" "$tmp/arm26rep.txt" || fail "arm26 console: $(tail -4 "$tmp/arm26rep.txt")"
+python3 - "$tmp/arm26rep" <<'PY' || fail "arm26 report"
+import json, os, re, sys
+html = open(sys.argv[1] + "/report.html", encoding="utf-8").read()
+ids = set(re.findall(r'<section id="([a-z]+)">', html))
+links = set(re.findall(r'href="#([a-z]+)"', html))
+assert links and links <= ids, ("dead links", links - ids)
+assert not ids & {"glenoid", "scapulothoracic", "reserves", "elevation"}, ids
+assert "% body weight" not in html and "77.5" not in html
+j = json.load(open(sys.argv[1] + "/summary.json"))
+assert j["body_weight_N"] is None and "peak_reaction_BW" not in j and set(j["peak_reaction_N"]) == {"r_shoulder", "r_elbow"}, j
+assert not os.path.exists(sys.argv[1] + "/reactions_BW.csv")
+PY
+# With a body mass given, % BW is back.
+"$girdle" solve --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" --objective activation2 \
+  --mode per-frame --body-mass-kg 70 --quiet --no-report --out "$tmp/arm26bw" || fail "solve arm26 --body-mass-kg"
+[ -s "$tmp/arm26bw/reactions_BW.csv" ] || fail "arm26 --body-mass-kg 70: no reactions_BW.csv"
+
+# EMG channel names with spaces (docs/emg.md's map uses them): onoff --out, --json and compare
+# read the same file; envelopes.sto has the names with '_', envelopes.csv and onoff.json as given.
+python3 - "$tmp/emg_spaces.csv" <<'PY'
+import random, sys
+random.seed(7)
+with open(sys.argv[1], "w") as f:
+    f.write("time,Deltoid acromial,Serratus anterior\n")
+    for i in range(3001):
+        t = i / 1000
+        f.write(f"{t:.3f},{0.05 + random.gauss(0, 0.3 if 1 <= t <= 2.5 else 0.01):.6f},{0.05 + random.gauss(0, 0.01):.6f}\n")
+PY
+"$girdle" emg onoff "$tmp/emg_spaces.csv" --out "$tmp/emg_spaces" --json >"$tmp/emg_spaces.json" 2>"$tmp/err.txt" ||
+  fail "emg onoff --out with spaced channel names: $(cat "$tmp/err.txt")"
+python3 - "$tmp/emg_spaces" "$tmp/emg_spaces.json" <<'PY' || fail "emg onoff with spaced channel names: files"
+import csv, json, sys
+printed = json.load(open(sys.argv[2]))
+detail = json.load(open(sys.argv[1] + "/onoff.json"))
+assert set(printed) == set(detail) == {"Deltoid acromial", "Serratus anterior"}, printed
+(on, off), = printed["Deltoid acromial"]
+assert abs(on - 1.0) < 0.1 and abs(off - 2.5) < 0.1, (on, off)
+assert detail["Deltoid acromial"]["envelopes_sto_column"] == "Deltoid_acromial"
+assert next(csv.reader(open(sys.argv[1] + "/envelopes.csv"))) == ["time", "Deltoid acromial", "Serratus anterior"]
+assert "Deltoid_acromial" in open(sys.argv[1] + "/envelopes.sto").read()
+PY
+printf 'Deltoid acromial: DLTa\nSerratus anterior: SRAs, SRAm, SRAi\n' >"$tmp/map_spaces.txt"
+"$girdle" emg compare "$tmp/jsonl" "$tmp/emg_spaces.csv" --map "$tmp/map_spaces.txt" --json >"$tmp/cmp_spaces.json" ||
+  fail "emg compare with spaced channel names"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['Deltoid acromial']['segments'] == ['DLTa'], j" \
+  "$tmp/cmp_spaces.json" || fail "emg compare with spaced channel names: values"
+"$girdle" emg onoff "$tmp/nope.csv" --out "$tmp/emg_new/sub" 2>/dev/null && fail "emg onoff of a missing file should fail"
+[ -e "$tmp/emg_new" ] && fail "a failed emg onoff left its --out folder behind"
+
+# --help of --objective and --set: one line per objective and per variant key.
+"$girdle" solve --help >"$tmp/help.txt"
+for word in "energy  " "activation2  " "stress2  " "minmax  " "weaken.SEG  " "rsa.neck_shaft_deg  " "hand_load_kg  "; do
+  [ "$(grep -c -- "^ *$word" "$tmp/help.txt")" -eq 1 ] || fail "solve --help: no single line for '$word'"
+done
 
 [ "$failures" -eq 0 ] && echo "cli tests passed" || { echo "$failures cli test(s) failed"; exit 1; }
