@@ -434,10 +434,7 @@ int runSolve(const SolveOptions& given) {
   }
 
   nlohmann::json j = analysisSummary(a);
-  for (int k = 0; k < nc; ++k) j["peak_reaction_N"][a.joint_names[k]] = reactions.row(4 * k + 3).maxCoeff();
-  if (body_mass_known) {
-    j["body_mass_kg"] = a.options.body_mass_kg;
-  } else {
+  if (!body_mass_known) {
     j["body_mass_kg"] = j["body_weight_N"] = nullptr;
     j.erase("peak_reaction_BW");
   }

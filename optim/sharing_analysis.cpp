@@ -198,8 +198,12 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
     j["muscle_work_J"][a.segment_names[i]] = {
         {"positive", a.work[i].positive}, {"negative", a.work[i].negative}, {"net", a.work[i].net}};
   for (std::size_t i = 0; i < a.segment_muscles.size(); ++i) j["segment_muscle"][a.segment_names[i]] = a.segment_muscles[i];
-  for (std::size_t k = 0; k < a.joint_names.size(); ++k)
-    j["peak_reaction_BW"][a.joint_names[k]] = a.reactionMagnitude(static_cast<int>(k)).maxCoeff() / a.body_weight_N * 100.0;
+  j["body_mass_kg"] = a.options.body_mass_kg;
+  for (std::size_t k = 0; k < a.joint_names.size(); ++k) {
+    const double peak_N = a.reactionMagnitude(static_cast<int>(k)).maxCoeff();
+    j["peak_reaction_N"][a.joint_names[k]] = peak_N;
+    j["peak_reaction_BW"][a.joint_names[k]] = peak_N / a.body_weight_N * 100.0;
+  }
   return j;
 }
 

@@ -25,8 +25,10 @@ def read_csv(path):
 def test_summary_matches_cli(default_results, cli_run):
     cli_summary = json.loads((cli_run / "summary.json").read_text())
     py_summary = default_results.summary
-    assert set(cli_summary) == set(py_summary)
-    for key in set(cli_summary) - TIMINGS:
+    # "run" records the model and motion as the CLI was given them (names or files), which a
+    # Python solve of Model and Motion objects does not have.
+    assert set(cli_summary) - {"run"} == set(py_summary)
+    for key in set(cli_summary) - TIMINGS - {"run"}:
         c, p = cli_summary[key], py_summary[key]
         if isinstance(c, dict):
             assert c.keys() == p.keys(), key
