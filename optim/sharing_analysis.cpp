@@ -12,21 +12,27 @@
 
 namespace girdle {
 
+const std::vector<ObjectiveChoice>& objectiveChoices() {
+  static const std::vector<ObjectiveChoice> choices = {
+      {ObjectiveKind::Energy, "energy", "metabolic energy, Praagman 2006 as Quental writes it (J; the default)"},
+      {ObjectiveKind::ActivationPower, "activation2", "sum of squared activations (OpenSim's static optimisation)"},
+      {ObjectiveKind::StressPower, "stress2", "sum of squared muscle stresses, force over PCSA"},
+      {ObjectiveKind::MinMaxActivation, "minmax", "the largest activation of each frame (min-max fatigue)"}};
+  return choices;
+}
+
 ObjectiveKind parseObjectiveKind(const std::string& s) {
-  if (s == "energy") return ObjectiveKind::Energy;
-  if (s == "activation2") return ObjectiveKind::ActivationPower;
-  if (s == "stress2") return ObjectiveKind::StressPower;
-  if (s == "minmax") return ObjectiveKind::MinMaxActivation;
-  throw std::invalid_argument("unknown objective '" + s + "' (energy, activation2, stress2, minmax)");
+  std::string names;
+  for (const ObjectiveChoice& c : objectiveChoices()) {
+    if (s == c.name) return c.kind;
+    names += (names.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw std::invalid_argument("unknown objective '" + s + "' (" + names + ")");
 }
 
 const char* objectiveName(ObjectiveKind kind) {
-  switch (kind) {
-    case ObjectiveKind::Energy: return "energy";
-    case ObjectiveKind::ActivationPower: return "activation2";
-    case ObjectiveKind::StressPower: return "stress2";
-    case ObjectiveKind::MinMaxActivation: return "minmax";
-  }
+  for (const ObjectiveChoice& c : objectiveChoices())
+    if (c.kind == kind) return c.name;
   return "?";
 }
 
@@ -192,8 +198,12 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
     j["muscle_work_J"][a.segment_names[i]] = {
         {"positive", a.work[i].positive}, {"negative", a.work[i].negative}, {"net", a.work[i].net}};
   for (std::size_t i = 0; i < a.segment_muscles.size(); ++i) j["segment_muscle"][a.segment_names[i]] = a.segment_muscles[i];
-  for (std::size_t k = 0; k < a.joint_names.size(); ++k)
-    j["peak_reaction_BW"][a.joint_names[k]] = a.reactionMagnitude(static_cast<int>(k)).maxCoeff() / a.body_weight_N * 100.0;
+  j["body_mass_kg"] = a.options.body_mass_kg;
+  for (std::size_t k = 0; k < a.joint_names.size(); ++k) {
+    const double peak_N = a.reactionMagnitude(static_cast<int>(k)).maxCoeff();
+    j["peak_reaction_N"][a.joint_names[k]] = peak_N;
+    j["peak_reaction_BW"][a.joint_names[k]] = peak_N / a.body_weight_N * 100.0;
+  }
   return j;
 }
 
