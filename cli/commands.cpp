@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 
-#include <filesystem>
+#include "cli/new_folder_guard.hpp"
+
 #include <map>
 #include <stdexcept>
 
@@ -22,17 +23,12 @@ int runDeepest(const CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands()) return runDeepest(*sub);
   const auto it = actions().find(&app);
   if (it == actions().end()) throw std::runtime_error("no action for '" + app.get_name() + "'; see --help");
-  // A command that stops with an error leaves nothing behind: an output it created (its --out
-  // did not exist before) is removed. A result with failed frames returns, and is kept.
-  const std::string out = outPath(app);
-  std::error_code ec;
-  const bool existed = out.empty() || std::filesystem::exists(out, ec);
-  try {
-    return it->second();
-  } catch (...) {
-    if (!existed) std::filesystem::remove_all(out, ec);
-    throw;
-  }
+  // A command that stops with an error leaves no folder behind that it created for its --out
+  // (solve guards its default folder itself).
+  NewFolderGuard guard(outPath(app));
+  const int code = it->second();
+  guard.keep();
+  return code;
 }
 }  // namespace
 

@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/new_folder_guard.hpp"
 #include "emg/emg_compare.hpp"
 #include "emg/emg_onoff.hpp"
 #include "emg/emg_table.hpp"
@@ -69,7 +68,6 @@ std::string storageLabel(const std::string& channel) {
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 int runOnOff(EmgOptions& o) {
-  NewFolderGuard new_folder(o.out);  // an --out folder made here goes again if the command fails
   if (!o.out.empty()) requireWritableFolder(o.out);
   const emg::EmgTable t = emg::readEmgTable(o.file);
   const std::vector<emg::ChannelOnOff> channels = detectAll(t, o);
@@ -112,7 +110,6 @@ int runOnOff(EmgOptions& o) {
     writeStorage((dir / "envelopes.sto").string(), env, "envelopes");
     writeFileAtomically(dir / "envelopes.csv", csv.str());
     writeFileAtomically(dir / "onoff.json", detail.dump(2) + "\n");
-    new_folder.keep();
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";

@@ -265,7 +265,7 @@ int runSolve(const SolveOptions& given) {
   for (const std::string& kv : o.set) variants::setVariantAssignment(spec, kv);
   if (o.out.empty()) o.out = "results/" + runName(o.motion) + "-" + runName(o.model);
   const std::filesystem::path dir(o.out);
-  NewFolderGuard new_folder(dir);  // removed again if the solve fails before writing a result
+  NewFolderGuard new_folder(dir);  // the default folder (runSelected guards a given --out): gone if the solve fails
   requireWritableFolder(dir);
   const nlohmann::json run = runRecord(o, spec);
   requireSameRunOrForce(dir, run, o.force);
