@@ -17,6 +17,8 @@ void addMotionCommands(CLI::App&);
 void addReferenceLengthsCommand(CLI::App& app);
 void addPathsCommand(CLI::App& app);
 void addSolveCommands(CLI::App& app);
+/// `girdle id` (motion/inverse_dynamics_run.hpp).
+void addInverseDynamicsCommand(CLI::App& app);
 void addEmgCommands(CLI::App& app);
 /// `girdle report DIR` (report/html_report.hpp).
 void addReportCommand(CLI::App& app);

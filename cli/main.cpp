@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   girdle::cli::addReferenceLengthsCommand(app);
   girdle::cli::addPathsCommand(app);
   girdle::cli::addSolveCommands(app);
+  girdle::cli::addInverseDynamicsCommand(app);
   girdle::cli::addEmgCommands(app);
   girdle::cli::addReportCommand(app);
   girdle::cli::addStudyCommands(app);

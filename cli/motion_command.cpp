@@ -84,9 +84,7 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
   // along the frames (±360° steps removed) so that its range is that of the continuous path.
   Eigen::MatrixXd isb = isbAngleMatrixIfShoulder(model, m.q);
   if (isb.rows() == kIsbAngleCount && m.frames() > 0) {
-    for (Eigen::Index i = 0; i < isb.rows(); ++i)
-      for (Eigen::Index k = 1; k < isb.cols(); ++k)
-        isb(i, k) -= 2.0 * std::numbers::pi * std::round((isb(i, k) - isb(i, k - 1)) / (2.0 * std::numbers::pi));
+    unwrapAlongFrames(isb);
     os << "  ISB angles (Wu 2005; SC, AC, ST Y-X-Z, HT, GH Y-X-Y; scapula frame AC, Ludewig 2009; unwrapped), deg:\n";
     for (int i = 0; i < kIsbAngleCount; ++i)
       os << "    " << std::left << std::setw(20) << isbAngleNames()[static_cast<std::size_t>(i)] << std::right

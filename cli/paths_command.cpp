@@ -14,6 +14,11 @@
 // The CSV's second column is the frame status of the motion (ok, interpolated, …, unassembled).
 // The summary on standard output gives each segment's length and l̃ range and every change of
 // status between consecutive frames.
+//
+// --moment-arms: also FILE_moment_arm_<coordinate>.sto/.csv, one table per coordinate (columns
+// time and one per segment, m), as OpenSim's MuscleAnalysis writes them: r = −dL/dx about the
+// model's coordinates (motion/model_coordinates.hpp; muscles/moment_arms.hpp). An .osim model
+// takes an OpenSim coordinates file as its motion (motion/opensim_motion.hpp, no filtering).
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -28,8 +33,13 @@
 #include "cli/path_motion.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_files.hpp"
 #include "io/storage.hpp"
 #include "multibody/assembly.hpp"
+#include "motion/model_coordinates.hpp"
+#include "motion/opensim_motion.hpp"
+#include "muscles/moment_arms.hpp"
 #include "muscles/muscle_state.hpp"
 #include "muscles/musculoskeletal_model.hpp"
 
@@ -43,6 +53,7 @@ struct PathsOptions {
   std::string out;
   std::string format = "both";
   int max_changes = 40;
+  bool moment_arms = false;
 };
 
 std::string csvNumber(double x) {
@@ -59,7 +70,17 @@ int runPaths(const PathsOptions& o) {
   const Model& model = mm.skeleton();
   const int n = mm.segmentCount();
   if (n == 0) throw std::runtime_error("model " + model.name() + " has no muscles");
-  const motion::Motion m = pathMotion(model, o.motion);
+  const bool osim = std::filesystem::path(o.model).extension() == ".osim";
+  if (osim && (o.motion == "abduction" || o.motion == "sweep" || o.motion == "elbow"))
+    throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto)");
+  const motion::Motion m = osim ? motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), {}, o.motion)
+                                : pathMotion(model, o.motion);
+  std::unique_ptr<GeneralisedCoordinates> coordinates;
+  if (o.moment_arms) {
+    std::string why;
+    coordinates = motion::modelCoordinates(o.model, model, &why);
+    if (!coordinates) throw std::invalid_argument("--moment-arms: model " + model.name() + " has no coordinates to take them about: " + why);
+  }
   const int frames = m.frames();
 
   Table table;
@@ -149,6 +170,21 @@ int runPaths(const PathsOptions& o) {
     written.push_back(csv);
   }
 
+  if (coordinates) {
+    const std::vector<Eigen::MatrixXd> arms = momentArmsAlong(mm, *coordinates, m.q);
+    std::vector<std::string> segment_names;
+    for (const MuscleSegment& s : mm.segments()) segment_names.push_back(s.name);
+    for (int c = 0; c < coordinates->count(); ++c) {
+      const std::string& cn = coordinates->names()[static_cast<std::size_t>(c)];
+      Table t = tableOfFrames(m.time, segment_names, arms[static_cast<std::size_t>(c)]);
+      t.header["model"] = model.name();
+      t.header["moment_arm"] = "r = -dL/d(" + cn + "), m";
+      const std::string file = base.string() + "_moment_arm_" + cn;
+      writeTableFiles(file, t, "moment arms about " + cn, o.format != "csv", o.format != "sto");
+      written.push_back(file + (o.format == "both" ? ".sto, .csv" : "." + o.format));
+    }
+  }
+
   std::cout << "model " << model.name() << ": " << n << " segments of " << mm.muscleCount() << " muscles\n"
             << "motion: " << m.description << "\n"
             << "  frames " << frames << " (unassembled " << m.count(motion::FrameStatus::unassembled)
@@ -187,6 +223,9 @@ void addPathsCommand(CLI::App& app) {
       ->required()
       ->check(writableFile());
   cmd->add_option("--format", o->format, "both (default), sto or csv")->check(CLI::IsMember({"both", "sto", "csv"}));
+  cmd->add_flag("--moment-arms", o->moment_arms,
+                "also write FILE_moment_arm_<coordinate>.sto/.csv: r = -dL/dq of every segment about the model's "
+                "coordinates (Quental: GH plane, elevation, axial rotation, elbow flexion, forearm rotation)");
   cmd->add_option("--max-changes", o->max_changes, "print at most this many status changes (default 40)");
   registerAction(cmd, [o] { return runPaths(*o); });
 }

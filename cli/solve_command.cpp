@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,10 +20,14 @@
 #include "io/osim_reader.hpp"
 #include "io/output_file.hpp"
 #include "io/storage.hpp"
+#include "io/table_files.hpp"
 #include "motion/abduction.hpp"
 #include "motion/euler_angles.hpp"
+#include "motion/isb_angles.hpp"
+#include "motion/model_coordinates.hpp"
 #include "motion/motion_file.hpp"
 #include "motion/opensim_motion.hpp"
+#include "muscles/moment_arms.hpp"
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
 #include "report/html_report.hpp"
@@ -130,29 +135,10 @@ std::vector<DroppedFrame> keepSolvableFrames(motion::Motion& mot, const std::vec
   return dropped;
 }
 
-std::string csvText(const Table& t) {
-  std::ostringstream f;
-  f << std::setprecision(10);
-  for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.labels[c];
-  f << "\n";
-  for (int r = 0; r < t.rows(); ++r) {
-    for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.data(r, c);
-    f << "\n";
-  }
-  return f.str();
-}
-
-/// Writes `name`.sto and `name`.csv in `dir` (each under *.partial first, io/output_file.hpp).
+/// Writes `name`.sto and `name`.csv in `dir` (io/table_files.hpp).
 void writeTable(const std::filesystem::path& dir, const std::string& name, const Eigen::VectorXd& time,
                 const std::vector<std::string>& labels, const Eigen::MatrixXd& columns_by_frame) {
-  Table t;
-  t.labels.push_back("time");
-  t.labels.insert(t.labels.end(), labels.begin(), labels.end());
-  t.data.resize(time.size(), static_cast<Eigen::Index>(labels.size()) + 1);
-  t.data.col(0) = time;
-  t.data.rightCols(static_cast<Eigen::Index>(labels.size())) = columns_by_frame.transpose();
-  writeStorage((dir / (name + ".sto")).string(), t, name);
-  writeFileAtomically(dir / (name + ".csv"), csvText(t));
+  writeTableFiles(dir / name, tableOfFrames(time, labels, columns_by_frame), name);
 }
 
 int runSolve(const SolveOptions& given) {
@@ -271,6 +257,19 @@ int runSolve(const SolveOptions& given) {
   }
   writeTable(dir, "muscle_lengths", mot.time, names, a.musculotendon_length_m);
   writeTable(dir, "muscle_velocities", mot.time, names, a.musculotendon_velocity_m_s);
+  // Moment arms r = -dL/dx (m) about the model's coordinates (motion/model_coordinates.hpp:
+  // an .osim model's own, the arm's GH, elbow and forearm angles of a shoulder model).
+  if (const auto coordinates = motion::modelCoordinates(o.model, skel)) {
+    const MomentArmTable arms = momentArmTable(model, *coordinates, momentArmsAlong(model, *coordinates, mot.q));
+    writeTable(dir, "moment_arms", mot.time, arms.labels, arms.values);
+  }
+  // ISB joint angles (deg, unwrapped along the frames) of a shoulder model's poses.
+  if (Eigen::MatrixXd isb = motion::isbAngleMatrixIfShoulder(skel, mot.q); isb.rows() == motion::kIsbAngleCount) {
+    motion::unwrapAlongFrames(isb);
+    std::vector<std::string> labels;
+    for (const std::string& n : motion::isbAngleNames()) labels.push_back(n + "_deg");
+    writeTable(dir, "isb_angles", mot.time, labels, isb * (180.0 / std::numbers::pi));
+  }
   {
     std::ostringstream f;
     f << std::setprecision(10) << "segment,muscle,positive_J,negative_J,net_J\n";

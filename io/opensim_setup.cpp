@@ -55,13 +55,13 @@ bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
 
 }  // namespace
 
-OpenSimSetup readOpenSimSetup(const std::string& path) {
+OpenSimSetup readOpenSimSetup(const std::string& path, OpenSimJob job) {
   const Setup s(path);
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
   if (!parsed) throw std::runtime_error(path + ": cannot be read as XML (" + std::string(parsed.description()) + ")");
-  const pugi::xml_node root = doc.child("OpenSimDocument");
-  if (!root) throw std::runtime_error(path + ": not an OpenSim document (no <OpenSimDocument>)");
+  // The tool: under <OpenSimDocument>, or the root element itself (older files).
+  const pugi::xml_node root = doc.child("OpenSimDocument") ? doc.child("OpenSimDocument") : doc;
   OpenSimSetup out;
   pugi::xml_node tool = root.child("AnalyzeTool");
   if (tool) {
@@ -71,22 +71,27 @@ OpenSimSetup readOpenSimSetup(const std::string& path) {
   } else {
     const pugi::xml_node first = root.first_child();
     throw std::runtime_error(path + ": <" + std::string(first ? first.name() : "") +
-                             "> is not a tool girdle reads; give an AnalyzeTool (StaticOptimization) or an "
-                             "InverseDynamicsTool setup");
+                             "> is not a tool girdle reads; give an AnalyzeTool (StaticOptimization or "
+                             "InverseDynamics) or an InverseDynamicsTool setup");
   }
   out.name = tool.attribute("name").value();
   out.model_file = s.file(tool, "model_file");
   out.coordinates_file = s.file(tool, "coordinates_file");
+  out.results_directory = s.file(tool, "results_directory");
   if (const auto f = s.number(tool, "lowpass_cutoff_frequency_for_coordinates")) out.lowpass_hz = *f;
   s.refuseNonEmpty(tool, "external_loads_file", "external loads");
   if (out.tool == "InverseDynamicsTool") {
+    out.inverse_dynamics = true;
     if (tool.child("time_range")) {
       const std::vector<double> r = s.numbers(tool, "time_range");
       if (r.size() != 2 || !(r[0] <= r[1])) s.fail("time_range", "needs two increasing times");
       out.initial_time = r[0];
       out.final_time = r[1];
     }
-    return out;
+    std::istringstream excluded(tool.child("forces_to_exclude").text().get());
+    for (std::string w; excluded >> w;) out.excludes_muscles = out.excludes_muscles || lower(w) == "muscles";
+    out.output_file = trim(tool.child("output_gen_force_file").text().get());
+    return out;  // for girdle solve too: its model, motion and times
   }
   out.initial_time = s.number(tool, "initial_time");
   out.final_time = s.number(tool, "final_time");
@@ -94,8 +99,20 @@ OpenSimSetup readOpenSimSetup(const std::string& path) {
   s.refuseNonEmpty(tool, "speeds_file", "a speeds file (speeds come from the coordinates)");
   s.refuseNonEmpty(tool, "force_set_files", "force-set (reserve actuator) files");
   for (const pugi::xml_node& a : tool.child("AnalysisSet").child("objects").children()) {
-    if (std::string(a.name()) != "StaticOptimization") continue;
+    const std::string kind = a.name();
+    if (kind != "StaticOptimization" && kind != "InverseDynamics") continue;
     if (a.child("on") && !isTrue(a.child("on"))) continue;
+    if (kind == "InverseDynamics") {
+      if (isTrue(a.child("use_model_force_set")))
+        s.fail("use_model_force_set",
+               "is true (the InverseDynamics analysis would solve for the model's actuators); girdle's inverse "
+               "dynamics gives the generalised force of every coordinate: set it to false");
+      // With use_model_force_set false OpenSim's analysis disables the model's actuators,
+      // muscles among them.
+      out.inverse_dynamics = true;
+      out.excludes_muscles = true;
+      continue;
+    }
     out.static_optimization = true;
     if (const auto p = s.number(a, "activation_exponent")) {
       if (!(*p >= 1.0)) s.fail("activation_exponent", "must be at least 1");
@@ -105,9 +122,13 @@ OpenSimSetup readOpenSimSetup(const std::string& path) {
       s.fail("use_muscle_physiology",
              "is false; girdle's muscles always use their force-length-velocity physiology: set it to true");
   }
-  if (!out.static_optimization)
+  if (job == OpenSimJob::kStaticOptimization && !out.static_optimization)
     throw std::runtime_error(path + ": the AnalyzeTool has no active <StaticOptimization> analysis, the only one "
-                                    "girdle runs");
+                                    "girdle solve runs" +
+                             std::string(out.inverse_dynamics ? " (it has an InverseDynamics analysis: run girdle id --setup)" : ""));
+  if (job == OpenSimJob::kInverseDynamics && !out.inverse_dynamics)
+    throw std::runtime_error(path + ": the AnalyzeTool has no active <InverseDynamics> analysis for girdle id" +
+                             std::string(out.static_optimization ? " (it has a StaticOptimization: run girdle solve --opensim-setup)" : ""));
   return out;
 }
 

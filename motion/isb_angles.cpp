@@ -1,5 +1,8 @@
 #include "motion/isb_angles.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include <cctype>
 
 #include "motion/euler_angles.hpp"
@@ -131,6 +134,12 @@ Eigen::MatrixXd isbAngleMatrixIfShoulder(const Model& model, const Eigen::Matrix
   } catch (const MotionError&) {
     return {};
   }
+}
+
+void unwrapAlongFrames(Eigen::MatrixXd& a) {
+  const double turn = 2.0 * std::numbers::pi;
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index k = 1; k < a.cols(); ++k) a(i, k) -= turn * std::round((a(i, k) - a(i, k - 1)) / turn);
 }
 
 }  // namespace girdle::motion

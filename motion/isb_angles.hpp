@@ -106,4 +106,8 @@ Eigen::MatrixXd isbAngleMatrix(const IsbKinematics& isb, const Eigen::MatrixXd& 
 Eigen::MatrixXd isbAngleMatrixIfShoulder(const Model& model, const Eigen::MatrixXd& q,
                                          ScapulaFrame scapula = ScapulaFrame::ac);
 
+/// Removes the ±360° steps between consecutive frames (columns) of each row, so that each
+/// angle's range is that of its continuous path.
+void unwrapAlongFrames(Eigen::MatrixXd& angles);
+
 }  // namespace girdle::motion
