@@ -20,6 +20,7 @@
 #include "io/storage.hpp"
 #include "motion/abduction.hpp"
 #include "motion/arm_coordinates.hpp"
+#include "motion/inverse_dynamics_run.hpp"
 #include "motion/opensim_motion.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/joint_coordinate_set.hpp"
@@ -180,4 +181,48 @@ TEST(MomentArms, Arm26HasOpenSimsSignsAndMatchesCentralDifferences) {
   EXPECT_LT(r[shoulder].row(*mm.findSegment("TRIlong")).maxCoeff(), 0.0);
   // One-joint muscles have no moment arm about the joint they do not cross.
   EXPECT_LT(r[shoulder].row(*mm.findSegment("BRA")).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(MomentArms, Arm26MomentArmsCarryOpenSimsStaticOptimisationForcesOntoTheInverseDynamics) {
+  // OpenSim's static optimisation balances its inverse dynamics with its own moment arms,
+  // Σ_i r_ic F_i = τ_c (no reserves in arm26's setup). With OpenSim's forces (std file) and
+  // girdle's moment arms and τ at the same frames the balance tests girdle's moment arms
+  // against OpenSim's numbers, two combinations per frame. No MuscleAnalysis output is among
+  // the peer data to compare with directly.
+  const std::string dir = std::string(GIRDLE_TEST_DATA) + "/opensim-arm26/";
+  const MusculoskeletalModel mm = loadMusculoskeletalModel(dir + "arm26.osim");
+  const OsimModel osim = readOsimFile(dir + "arm26.osim");
+  const JointCoordinateSet coords(mm.skeleton(), osim.joints);
+  motion::OpenSimMotionOptions mo;
+  mo.lowpass_hz = 6.0;  // the SO setup's
+  mo.initial_time = 0.25;
+  mo.final_time = 0.75;
+  const motion::Motion m = motion::openSimCoordinateMotion(osim, readStorage(dir + "arm26_InverseKinematics.mot"), mo);
+  const std::vector<Eigen::MatrixXd> r = momentArmsAlong(mm, coords, m.q);
+  motion::InverseDynamicsRequest request;
+  request.model = dir + "arm26.osim";
+  request.motion = dir + "arm26_InverseKinematics.mot";
+  request.lowpass_hz = 6.0;
+  request.time_range = {0.25, 0.75};
+  const Table tau = motion::runInverseDynamics(request).forces;
+  const Table forces = readStorage(dir + "std_Thelen2003Muscle_arm26_StaticOptimization_force.sto");
+  ASSERT_EQ(tau.rows(), m.frames());
+  for (int c = 0; c < 2; ++c) {
+    double sum = 0.0;
+    for (int k = 0; k < m.frames(); ++k) {
+      const int row = forces.nearestRow(m.time[k]);
+      ASSERT_LT(std::abs(forces.data(row, 0) - m.time[k]), 1e-6);
+      double moment = 0.0;
+      for (int i = 0; i < mm.segmentCount(); ++i)
+        moment += r[static_cast<std::size_t>(c)](i, k) * forces.data(row, forces.column(mm.segment(i).name));
+      sum += std::pow(moment - tau.data(k, 1 + c), 2);
+    }
+    const double rms = std::sqrt(sum / (m.frames() - 1));
+    std::printf("  arm26 %s: RMS of sum(r_girdle F_OpenSim) - tau = %.2e N m over %d frames\n",
+                coords.names()[static_cast<std::size_t>(c)].c_str(), rms, m.frames());
+    // Elbow: to OpenSim's ID precision. Shoulder: 1.8e-2 N m measured (0.6 % of its 2.8 N m
+    // peak), not explained; the two muscles wrapping OpenSim ellipsoids at the shoulder
+    // (BIClong, TRIlong) are the suspects. The bound keeps it from growing unseen.
+    EXPECT_LT(rms, c == 1 ? 1e-3 : 3e-2) << coords.names()[static_cast<std::size_t>(c)];
+  }
 }

@@ -2,8 +2,8 @@
 # `girdle id`, `girdle paths --moment-arms` and the moment_arms and isb_angles tables of a
 # solve, through the real binary: usage: run_outputs_tests.sh GIRDLE SRC_DIR
 set -uo pipefail
-girdle=$1
-src=$2
+girdle=$(realpath "$1")
+src=$(realpath "$2")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
