@@ -31,7 +31,7 @@ int runId(IdOptions o) {
   const motion::InverseDynamicsRun run = motion::runInverseDynamics(o.request);
   const std::filesystem::path dir = !o.out.empty() ? std::filesystem::path(o.out) : std::filesystem::path(run.results_directory);
   if (dir.empty()) throw std::invalid_argument("--out DIR is required: the setup has no results_directory");
-  requireWritableFolder(dir);
+  if (o.out.empty()) requireWritableFolder(dir);  // the setup's folder, known only now
   const std::string name = run.output_name.empty() ? "inverse_dynamics" : run.output_name;
   Table t = run.forces;
   t.header["model"] = run.model_name;
