@@ -62,7 +62,8 @@ void addInverseDynamicsCommand(CLI::App& app) {
                   "coordinates file (.mot/.sto)");
   cmd->add_option("--setup", o->request.setup,
                   "an OpenSim InverseDynamicsTool setup, or an AnalyzeTool with an InverseDynamics analysis: model, "
-                  "coordinates, time range and cut-off, paths relative to the setup file (explicit options win)");
+                  "coordinates, time range and cut-off, paths relative to the setup file (explicit options win)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "output folder (default: the setup's results_directory)");
   cmd->add_option("--format", o->format, "both (default), sto or csv")->check(CLI::IsMember({"both", "sto", "csv"}));
   cmd->add_option("--lowpass-hz", o->lowpass_hz, ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none)")
