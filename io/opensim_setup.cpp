@@ -36,11 +36,19 @@ class Setup {
     if (v.size() != 1) fail(field, "needs one number");
     return v[0];
   }
+  /// A path of the setup, relative to the setup file.
   std::string file(const pugi::xml_node& owner, const char* field) const {
     const std::string f = trim(owner.child(field).text().get());
     if (f.empty()) return {};
     const std::filesystem::path p(f);
     return p.is_absolute() ? f : (std::filesystem::path(path_).parent_path() / p).string();
+  }
+  /// An input file the setup names must exist: checked here, so that a wrong path names the
+  /// setup file and its element.
+  void requireFile(const char* field, const std::string& resolved) const {
+    std::error_code ec;
+    if (!resolved.empty() && !std::filesystem::is_regular_file(resolved, ec))
+      fail(field, "names " + resolved + ", which is not a file (paths are relative to the setup file)");
   }
   void refuseNonEmpty(const pugi::xml_node& owner, const char* field, const std::string& what) const {
     if (!trim(owner.child(field).text().get()).empty())
@@ -55,8 +63,22 @@ bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
 
 }  // namespace
 
+namespace {
+OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob job);
+}  // namespace
+
 OpenSimSetup readOpenSimSetup(const std::string& path, OpenSimJob job) {
   const Setup s(path);
+  OpenSimSetup out = readSetupFields(s, path, job);
+  s.requireFile("model_file", out.model_file);
+  s.requireFile("coordinates_file", out.coordinates_file);
+  return out;
+}
+
+namespace {
+
+/// Every field of the setup, checked.
+OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob job) {
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
   if (!parsed) throw std::runtime_error(path + ": cannot be read as XML (" + std::string(parsed.description()) + ")");
@@ -131,5 +153,7 @@ OpenSimSetup readOpenSimSetup(const std::string& path, OpenSimJob job) {
                              std::string(out.static_optimization ? " (it has a StaticOptimization: run girdle solve --opensim-setup)" : ""));
   return out;
 }
+
+}  // namespace
 
 }  // namespace girdle
