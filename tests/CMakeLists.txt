@@ -52,3 +52,8 @@ set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 900)
 add_test(NAME determinism COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_determinism.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 set_tests_properties(determinism PROPERTIES TIMEOUT 600)
+# Population regression (issue 18): 100 subjects of seed 002 on 2 workers, none failed, peaks
+# as stored (tests/data/population/seed002_100.csv; --update regenerates it).
+add_test(NAME population_regression COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/study/run_population_regression.py
+         $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
+set_tests_properties(population_regression PROPERTIES TIMEOUT 900)
