@@ -247,8 +247,15 @@ DISCUSSION = """\
   reserve is needed, but the resultant is further from the measurement. The conoid is a
   tension-only force element with no stiffness and no cost (models/quental2012/README.md §9),
   so the solver may load it as it pleases; removing it (tried on this trial) raises the
-  reserves to 4.9 N m and the RMSE to 30 %. A ligament with a slack length and a stiffness, or a
-  cost, is the next thing to try.
+  reserves to 4.9 N m and the RMSE to 30 %. Tried by hand and not adopted (issue 16 notes):
+  every muscle twice as strong still needs 2.44 N m (so it is the direction of the forces, not
+  their size); the motion without its velocities and accelerations needs 1.6 N m over 100 frames
+  of the loaded plateau (statics alone); a trapezoid ligament beside the conoid (tension-only,
+  estimated attachments) lowers the reserves to 2.25 N m on 10 frames, but by carrying 2.2 kN, far
+  above what a coracoclavicular ligament holds. The clavicle's axial rotation, which no landmark
+  sees, follows the bone-pin curve (docs/motions.md); held at the warm start instead (the old
+  behaviour) the reserves are a little lower (3.1 N m) for a clavicle that drifts 5 deg over
+  the trial and stays 15 deg short of the bone pins at the top.
 - **Components.** The force's direction in the glenoid frame (comparison output, `components`)
   is not part of the checks: the lateral (compressive) component agrees in sign and level, the
   anterior and superior ones do not, which can be the glenoid frame of the implant (defined by
