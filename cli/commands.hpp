@@ -24,6 +24,8 @@ void addReportCommand(CLI::App& app);
 void addStudyCommands(CLI::App& app);
 /// `girdle subject fit` (subject/subject_fit.hpp).
 void addSubjectCommands(CLI::App& app);
+/// `girdle view INPUT --out FILE` (report/view_page.hpp).
+void addViewCommand(CLI::App& app);
 /// `girdle compare loads` (report/load_comparison.hpp).
 void addCompareCommands(CLI::App& app);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   girdle::cli::addStudyCommands(app);
   girdle::cli::addSubjectCommands(app);
   girdle::cli::addCompareCommands(app);
+  girdle::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

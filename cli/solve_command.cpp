@@ -26,6 +26,7 @@
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
 #include "report/html_report.hpp"
+#include "report/view_geometry.hpp"
 #include "variants/apply_variant.hpp"
 #include "variants/impingement.hpp"
 #include "variants/variant_compare.hpp"
@@ -359,6 +360,9 @@ int runSolve(const SolveOptions& given) {
   std::string report_path;
   if (!o.no_report) {
     try {
+      // The 3-D view's geometry, beside the tables, so that `girdle report` can redraw it.
+      const auto values = report::solvedViewValues(model, a, "model " + model.name() + ", motion " + o.motion);
+      writeFileAtomically(dir / "view.json", report::viewGeometry(model, mot, values).dump() + "\n");
       report_path = report::writeReport(dir).string();
     } catch (const std::exception& e) {
       std::cerr << "girdle solve: warning: report.html not written: " << e.what() << "\n";

@@ -15,6 +15,7 @@
 #include "report/interval_chart.hpp"
 #include "report/result_tables.hpp"
 #include "report/svg_plot.hpp"
+#include "report/view_page.hpp"
 #include "report/work_chart.hpp"
 
 namespace girdle::report {
@@ -406,6 +407,21 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
          figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
 }
 
+// The 3-D view from view.json (written by `girdle solve` beside the tables), or a note.
+std::string viewSection3d(const fs::path& dir) {
+  const fs::path p = dir / "view.json";
+  if (!fs::exists(p))
+    return "<section id=\"view3d\"><h2>3-D view of the motion</h2>\n<p class=\"note\">No view.json in this folder (a "
+           "solve with --no-report or of an older girdle): no 3-D view. <code>girdle view MOTION --results DIR --out "
+           "view.html</code> draws one from the motion file and these tables.</p></section>\n";
+  try {
+    std::ifstream f(p);
+    return viewSection(nlohmann::json::parse(f));
+  } catch (const std::exception& e) {
+    throw ReportError(p.string() + ": " + e.what());
+  }
+}
+
 nlohmann::json readSummary(const fs::path& dir) {
   const fs::path p = need(dir, "summary.json");
   try {
@@ -434,12 +450,13 @@ std::string buildReport(const fs::path& dir) {
     << escapeXml(dir.filename().string()) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n"
     << "<h1>girdle solve report</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string())
     << "</code>; " << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. "
-    << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#activations\">activations</a> · "
+    << "Contents: <a href=\"#summary\">summary</a> · <a href=\"#view3d\">3-D view</a> · <a href=\"#activations\">activations</a> · "
     << "<a href=\"#forces\">muscle forces</a> · <a href=\"#elevation\">against elevation</a> · <a href=\"#work\">muscle work</a> · "
     << "<a href=\"#reactions\">joint reactions</a> · "
     << "<a href=\"#glenoid\">GH stability</a> · <a href=\"#scapulothoracic\">scapulothoracic contact</a> · "
     << "<a href=\"#reserves\">reserves</a> · <a href=\"#diagnostics\">solver diagnostics</a>" << (fs::exists(dir / "emg_compare.json") ? " · <a href=\"#emg\">EMG</a>" : "")
     << "</p>\n";
+  h << viewSection3d(dir);
   h << summarySection(summary);
   const Abscissa by_time{&act.time, "time (s)"};
   h << "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">Activation of each segment "

@@ -1,5 +1,6 @@
-// The report of a solve: one self-contained HTML page (inline SVG and CSS, no scripts, no
-// network) assembled from the files `girdle solve` wrote in a folder.
+// The report of a solve: one self-contained HTML page (inline SVG and CSS, no network)
+// assembled from the files `girdle solve` wrote in a folder. Its only script is the 3-D view
+// (report/view_page.hpp), drawn from view.json when the folder has it.
 //
 // Needs summary.json, activations.csv, forces.csv, reactions_N.csv, reactions_BW.csv; uses
 // reserves.csv, gh_stability.csv and emg_compare.json (from `girdle emg compare`) when present.

@@ -1,0 +1,189 @@
+#include "report/view_geometry.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "geometry/path_polyline.hpp"
+#include "geometry/path_state.hpp"
+#include "motion/shoulder_kinematics.hpp"
+#include "multibody/assembly.hpp"
+#include "multibody/point_on_ellipsoid.hpp"
+#include "multibody/workspace.hpp"
+#include "optim/joint_stability.hpp"
+
+namespace girdle::report {
+
+namespace {
+
+// 0.1 mm: finer than any landmark is known, coarse enough to keep a 566-frame page small.
+long long tenthMm(double metres) { return std::llround(metres * 1e4); }
+long long scaled(double x, double unit) { return std::llround(x / unit); }
+
+nlohmann::json point(const Vec3& p) { return {tenthMm(p.x()), tenthMm(p.y()), tenthMm(p.z())}; }
+nlohmann::json unitVector(const Vec3& v) { return {scaled(v.x(), 1e-4), scaled(v.y(), 1e-4), scaled(v.z(), 1e-4)}; }
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+nlohmann::json boneOutlines(const Model& skel) {
+  nlohmann::json bones = nlohmann::json::array();
+  for (int b = 0; b < skel.bodyCount(); ++b) {
+    std::set<std::string> names;
+    for (const Landmark& l : skel.landmarks())
+      if (l.body == b) names.insert(l.name);
+    nlohmann::json pts = nlohmann::json::array();
+    int count = 0;
+    for (const Landmark& l : skel.landmarks()) {
+      if (l.body != b || endsWith(l.name, "_proj")) continue;
+      if (l.name.size() > 1 && l.name[0] == 'P' && names.count(l.name.substr(1))) continue;  // an axis point
+      for (const auto& c : point(l.p_BL_B)) pts.push_back(c);
+      ++count;
+    }
+    if (count < 2) continue;
+    bones.push_back({{"body", b}, {"name", skel.bodies()[b].name}, {"points", pts}, {"closed", count > 2}});
+  }
+  return bones;
+}
+
+nlohmann::json ellipsoids(const Model& skel) {
+  nlohmann::json out = nlohmann::json::array();
+  std::set<std::pair<int, std::vector<long long>>> seen;  // two contact points share one rib cage
+  for (const auto& c : skel.constraints()) {
+    const auto* e = dynamic_cast<const PointOnEllipsoid*>(c.get());
+    if (!e) continue;
+    const Ellipsoid& el = e->ellipsoid();
+    const std::vector<long long> key = {tenthMm(el.centre_A.x()), tenthMm(el.centre_A.y()), tenthMm(el.centre_A.z()),
+                                        tenthMm(el.semi_axes.x()), tenthMm(el.semi_axes.y()), tenthMm(el.semi_axes.z())};
+    if (!seen.insert({e->bodyA(), key}).second) continue;
+    nlohmann::json axes = nlohmann::json::array();
+    for (int col = 0; col < 3; ++col)
+      for (const auto& v : unitVector(el.axes_A.col(col))) axes.push_back(v);
+    out.push_back({{"body", e->bodyA()}, {"centre", point(el.centre_A)}, {"axes", axes}, {"semi_axes", point(el.semi_axes)}});
+  }
+  return out;
+}
+
+std::optional<ScapularGlenoidFrame> defaultGlenoid(const MusculoskeletalModel& model) {
+  try {
+    return scapularGlenoidFrame(model, "Scapula", "GH");
+  } catch (const std::exception&) {
+    return std::nullopt;  // not a shoulder model (e.g. arm26): no glenoid to draw
+  }
+}
+
+void checkShape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* what) {
+  if (m.size() != 0 && (m.rows() != rows || m.cols() != cols))
+    throw std::invalid_argument(std::string("view: ") + what + " is " + std::to_string(m.rows()) + " x " +
+                                std::to_string(m.cols()) + ", expected " + std::to_string(rows) + " x " +
+                                std::to_string(cols));
+}
+
+}  // namespace
+
+nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Motion& motion, const ViewValues& values) {
+  const Model& skel = model.skeleton();
+  const int n = motion.frames(), m = model.segmentCount(), nb = skel.bodyCount();
+  checkShape(values.activations, m, n, "the activation table");
+  checkShape(values.forces_N, m, n, "the force table");
+  checkShape(values.gh_on_glenoid_N, 3, n, "the GH force");
+
+  nlohmann::json j;
+  j["format"] = "girdle-view";
+  j["version"] = 1;
+  j["title"] = values.title;
+  j["model"] = model.name();
+  nlohmann::json time = nlohmann::json::array(), bodies = nlohmann::json::array();
+  for (int k = 0; k < n; ++k) time.push_back(std::round(motion.time[k] * 1e4) / 1e4);
+  j["time"] = time;
+  if (motion.angles.rows() == motion::kJointAngleCount && motion.angles.cols() == n) {
+    nlohmann::json e = nlohmann::json::array();
+    for (int k = 0; k < n; ++k) e.push_back(std::round(motion.angles(motion::kHumerusElevation, k) * 1800.0 / M_PI) / 10.0);
+    j["elevation_deg"] = e;
+  }
+  for (const Body& b : skel.bodies()) bodies.push_back(b.name);
+  j["bodies"] = bodies;
+  j["bones"] = boneOutlines(skel);
+  j["ellipsoids"] = ellipsoids(skel);
+  const std::optional<ScapularGlenoidFrame> g = values.glenoid ? values.glenoid : defaultGlenoid(model);
+  const std::optional<int> scapula = skel.findBody("Scapula");
+  if (g && scapula) {
+    nlohmann::json ratios = nlohmann::json::array();
+    for (double r : kLippittMatsenRatios) ratios.push_back(r);
+    j["glenoid"] = {{"body", *scapula},       {"head", point(g->head_centre_B)}, {"centre", point(g->centre_B)},
+                    {"normal", unitVector(g->normal_B)}, {"e0", unitVector(g->superior_B)},
+                    {"e90", unitVector(g->anterior_B)},  {"radius", tenthMm(g->head_radius_m)}, {"ratios", ratios}};
+  }
+  nlohmann::json segments = nlohmann::json::array(), muscles = nlohmann::json::array();
+  for (int s = 0; s < m; ++s) {
+    segments.push_back(model.segment(s).name);
+    muscles.push_back(model.segment(s).muscle);
+  }
+  j["segments"] = segments;
+  j["muscles"] = muscles;
+
+  Workspace ws(skel);
+  std::vector<PathState> states;
+  nlohmann::json poses = nlohmann::json::array(), paths = nlohmann::json::array();
+  for (int k = 0; k < n; ++k) {
+    setPositions(skel, ws, motion.q.col(k));
+    nlohmann::json pose = nlohmann::json::array();
+    for (int b = 0; b < nb; ++b) {
+      const BodyFrame& f = ws.frames[b];
+      for (const auto& c : point(f.r_GB_G)) pose.push_back(c);
+      const Mat3 R = f.R_GB / f.p_GB.squaredNorm();  // as the paths see it (geometry/body_poses.hpp)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) pose.push_back(scaled(R(r, c), 1e-4));
+    }
+    poses.push_back(std::move(pose));
+    evaluateMusclePaths(model, ws.frames, states);
+    nlohmann::json frame_paths = nlohmann::json::array();
+    for (int s = 0; s < m; ++s) {
+      nlohmann::json line = nlohmann::json::array();
+      for (const Vec3& p : pathPolyline(model.segment(s).path, states[s], ws.frames))
+        for (const auto& c : point(p)) line.push_back(c);
+      frame_paths.push_back(std::move(line));
+    }
+    paths.push_back(std::move(frame_paths));
+  }
+  j["pose"] = std::move(poses);
+  j["paths"] = std::move(paths);
+  auto perFrame = [n](const Eigen::MatrixXd& v, double unit) {
+    nlohmann::json out = nlohmann::json::array();
+    for (int k = 0; k < n; ++k) {
+      nlohmann::json row = nlohmann::json::array();
+      for (Eigen::Index r = 0; r < v.rows(); ++r) row.push_back(std::isfinite(v(r, k)) ? scaled(v(r, k), unit) : 0);
+      out.push_back(std::move(row));
+    }
+    return out;
+  };
+  if (values.activations.size()) j["activation"] = perFrame(values.activations, 1e-3);
+  if (values.forces_N.size()) j["force"] = perFrame(values.forces_N, 1.0);
+  if (values.gh_on_glenoid_N.size()) j["gh"] = perFrame(values.gh_on_glenoid_N, 1.0);
+  return j;
+}
+
+Eigen::MatrixXd ghLoadOnGlenoid(const Model& skel, const Eigen::MatrixXd& on_b) {
+  const std::optional<int> scapula = skel.findBody("Scapula");
+  for (const auto& c : skel.constraints()) {
+    if (c->name() != "GH" || !scapula || (c->bodyA() != *scapula && c->bodyB() != *scapula)) continue;
+    // On B = the humerus: the glenoid gets the opposite; on B = the scapula: the force itself.
+    return c->bodyB() == *scapula ? on_b : Eigen::MatrixXd(-on_b);
+  }
+  return {};
+}
+
+ViewValues solvedViewValues(const MusculoskeletalModel& model, const SharingAnalysis& a, std::string title) {
+  ViewValues v;
+  v.activations = a.solution.activations;
+  v.forces_N = a.forces.tendon;
+  v.glenoid = a.glenoid;
+  v.title = std::move(title);
+  for (std::size_t k = 0; k < a.joint_names.size(); ++k)
+    if (a.joint_names[k] == "GH")
+      v.gh_on_glenoid_N = ghLoadOnGlenoid(model.skeleton(), a.reaction_force_N.middleRows(3 * static_cast<Eigen::Index>(k), 3));
+  return v;
+}
+
+}  // namespace girdle::report
