@@ -27,22 +27,62 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// Drawing chains of ISB-named landmarks per body (a name starting with '*' closes the chain):
+// thorax outline IJ–PX–T8–C7 and IJ–SC; clavicle SC–CT–AC; scapula AC–TS–AI–GH triangle with
+// the acromion (AC–AA) and coracoid base (GH–CB); humerus GH–HUC and the epicondyles; ulna
+// EJC–US, radius RUC–RS. A chain is drawn through the landmarks of it that the body has
+// (at least two).
+struct Chain {
+  const char* body;
+  std::vector<std::string> names;
+  bool closed;
+};
+const std::vector<Chain>& knownChains() {
+  static const std::vector<Chain> chains = {
+      {"Thorax", {"IJ", "PX", "T8", "C7"}, true}, {"Thorax", {"IJ", "SC"}, false},
+      {"Clavicle", {"SC", "CT", "AC"}, false},    {"Scapula", {"AC", "TS", "AI", "GH"}, true},
+      {"Scapula", {"AC", "AA"}, false},           {"Scapula", {"GH", "CB"}, false},
+      {"Humerus", {"GH", "HUC"}, false},          {"Humerus", {"EL", "HUC", "EM"}, false},
+      {"Ulna", {"EJC", "US"}, false},             {"Radius", {"RUC", "RS"}, false},
+  };
+  return chains;
+}
+
+nlohmann::json boneOutline(int body, const std::string& name, const std::vector<Vec3>& pts, bool closed) {
+  nlohmann::json flat = nlohmann::json::array();
+  for (const Vec3& p : pts)
+    for (const auto& c : point(p)) flat.push_back(c);
+  return {{"body", body}, {"name", name}, {"points", flat}, {"closed", closed && pts.size() > 2}};
+}
+
 nlohmann::json boneOutlines(const Model& skel) {
   nlohmann::json bones = nlohmann::json::array();
   for (int b = 0; b < skel.bodyCount(); ++b) {
-    std::set<std::string> names;
-    for (const Landmark& l : skel.landmarks())
-      if (l.body == b) names.insert(l.name);
-    nlohmann::json pts = nlohmann::json::array();
-    int count = 0;
+    const std::string& body = skel.bodies()[b].name;
+    auto at = [&](const std::string& n) -> const Landmark* {
+      for (const Landmark& l : skel.landmarks())
+        if (l.body == b && l.name == n) return &l;
+      return nullptr;
+    };
+    bool known = false;
+    for (const Chain& c : knownChains()) {
+      if (body != c.body) continue;
+      std::vector<Vec3> pts;
+      for (const std::string& n : c.names)
+        if (const Landmark* l = at(n)) pts.push_back(l->p_BL_B);
+      if (pts.size() < 2) continue;
+      bones.push_back(boneOutline(b, body, pts, c.closed));
+      known = true;
+    }
+    if (known) continue;
+    // Another model's body: its landmarks in order, without contact and axis points.
+    std::vector<Vec3> pts;
     for (const Landmark& l : skel.landmarks()) {
       if (l.body != b || endsWith(l.name, "_proj")) continue;
-      if (l.name.size() > 1 && l.name[0] == 'P' && names.count(l.name.substr(1))) continue;  // an axis point
-      for (const auto& c : point(l.p_BL_B)) pts.push_back(c);
-      ++count;
+      if (l.name.size() > 1 && l.name[0] == 'P' && at(l.name.substr(1))) continue;
+      pts.push_back(l.p_BL_B);
     }
-    if (count < 2) continue;
-    bones.push_back({{"body", b}, {"name", skel.bodies()[b].name}, {"points", pts}, {"closed", count > 2}});
+    if (pts.size() >= 2) bones.push_back(boneOutline(b, body, pts, pts.size() > 2));
   }
   return bones;
 }
@@ -125,6 +165,7 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
 
   Workspace ws(skel);
   std::vector<PathState> states;
+  std::vector<std::vector<long long>> previous(static_cast<std::size_t>(m));  // each segment's last frame
   nlohmann::json poses = nlohmann::json::array(), paths = nlohmann::json::array();
   for (int k = 0; k < n; ++k) {
     setPositions(skel, ws, motion.q.col(k));
@@ -140,9 +181,16 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
     evaluateMusclePaths(model, ws.frames, states);
     nlohmann::json frame_paths = nlohmann::json::array();
     for (int s = 0; s < m; ++s) {
-      nlohmann::json line = nlohmann::json::array();
+      std::vector<long long> coords;
       for (const Vec3& p : pathPolyline(model.segment(s).path, states[s], ws.frames))
-        for (const auto& c : point(p)) line.push_back(c);
+        for (double x : {p.x(), p.y(), p.z()}) coords.push_back(tenthMm(x));
+      // From one frame to the next a path moves by a few 0.1 mm: with the same number of points
+      // its differences take about half the characters of the coordinates.
+      std::vector<long long>& last = previous[static_cast<std::size_t>(s)];
+      const bool delta = k > 0 && last.size() == coords.size();
+      nlohmann::json line = nlohmann::json::array({delta ? 1 : 0});
+      for (std::size_t i = 0; i < coords.size(); ++i) line.push_back(delta ? coords[i] - last[i] : coords[i]);
+      last = std::move(coords);
       frame_paths.push_back(std::move(line));
     }
     paths.push_back(std::move(frame_paths));

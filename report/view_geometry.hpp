@@ -12,11 +12,13 @@
 //   glenoid {body, head, centre, normal, e0, e90 (body frame), radius, ratios[8]} (shoulder models),
 //   segments[j], muscles[j] (the muscle of segment j),
 //   pose[k] = per body r (3, ground) then R_GB row by row (9),
-//   paths[k][j] = x,y,z,... of segment j's polyline (ground),
+//   paths[k][j] = [mode, x,y,z,...] of segment j's polyline (ground): mode 0, the coordinates;
+//     mode 1, their differences from frame k−1 (which then has as many points),
 //   activation[k][j], force[k][j] (when given), gh[k] = the humerus's load on the glenoid (N,
 //   ground; when given).
-// Bone outlines: a body's landmarks in model order, without contact points (names ending in
-// "_proj") and axis points (PX when the body also has X); two make a line, more a closed loop.
+// Bone outlines: chains of ISB-named landmarks for the bodies of the Quental model (listed in
+// view_geometry.cpp); another body's landmarks in model order, without contact points (names
+// ending in "_proj") and axis points (PX when the body also has X): two make a line, more a loop.
 #pragma once
 
 #include <Eigen/Core>

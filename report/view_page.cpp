@@ -16,7 +16,7 @@ const char* kViewStyle = R"(
 #view3d .view-frame { min-width: 330px; font-variant-numeric: tabular-nums; }
 #view3d .view-legend { font-size: 12px; color: #444; max-width: 1100px; }
 #view3d .view-ramp { display: inline-block; width: 140px; height: 10px; vertical-align: middle; border: 1px solid #999;
-  background: linear-gradient(to right, #b4bfcc 0%, #e9b44c 35%, #e0592a 70%, #9e0f0f 100%); }
+  background: linear-gradient(to right, #d8b4ae 0%, #e9b44c 35%, #e0592a 70%, #9e0f0f 100%); }
 )";
 
 }  // namespace
@@ -52,8 +52,7 @@ std::string viewSection(const nlohmann::json& g) {
     << "Bones (brown) join the model's landmarks; the rib-cage ellipsoid is the grey wireframe; every muscle segment is "
     << "drawn through its via points and over its wrapping surfaces. ";
   if (activation || force)
-    h << "Muscle colour: <span class=\"view-ramp\"></span> 0 → 1 of the activation (or of the largest force of the "
-         "motion). ";
+    h << "Muscle colour: <span class=\"view-ramp\"></span> <span class=\"view-ramp-max\"></span>. ";
   else
     h << "Muscles are drawn in one colour (a motion without a solve). ";
   if (g.contains("glenoid"))

@@ -17,6 +17,15 @@ var BG = [0.97, 0.97, 0.965];
 var MM = 0.1;  // data lengths are integers in 0.1 mm; the scene is in mm
 var ROT = 1e-4;
 
+// Paths: mode 0 = coordinates, mode 1 = differences from the previous frame (view_geometry.hpp).
+data.paths.forEach(function (frame, k) {
+  frame.forEach(function (line, j) {
+    var abs = line.slice(1);
+    if (line[0] === 1) { var prev = data.paths[k - 1][j]; for (var i = 0; i < abs.length; ++i) abs[i] += prev[i]; }
+    frame[j] = abs;
+  });
+});
+
 var gl = canvas.getContext('webgl', {antialias: true, preserveDrawingBuffer: true});
 if (!gl) {
   root.querySelector('.view-note').textContent = 'This browser has no WebGL: the 3-D view cannot be drawn.';
@@ -108,7 +117,7 @@ var ellipsoidLines = (data.ellipsoids || []).map(function (e) {
 });
 
 // ---- colours ----
-var RAMP = [[0.0, hex('#b4bfcc')], [0.35, hex('#e9b44c')], [0.7, hex('#e0592a')], [1.0, hex('#9e0f0f')]];
+var RAMP = [[0.0, hex('#d8b4ae')], [0.35, hex('#e9b44c')], [0.7, hex('#e0592a')], [1.0, hex('#9e0f0f')]];
 function ramp(x) {
   x = Math.max(0, Math.min(1, x));
   for (var i = 1; i < RAMP.length; ++i) {
@@ -119,22 +128,29 @@ function ramp(x) {
   }
   return RAMP[RAMP.length - 1][1];
 }
-var NEUTRAL = hex('#b5574b'), BONE = hex('#7d705a'), JOINT = hex('#4a4232'), RIB = hex('#a9b7c6');
+var NEUTRAL = hex('#b5574b'), BONE = hex('#7d705a'), JOINT = hex('#4a4232'), RIB = hex('#b9c4d0');
 var POLY = hex('#1f8a3b'), ARROW = hex('#3b1f7a'), OUTSIDE = hex('#d40000');
 var maxForce = 0;
 (data.force || []).forEach(function (row) { row.forEach(function (f) { maxForce = Math.max(maxForce, f); }); });
 var maxGh = 0;
 (data.gh || []).forEach(function (f) { maxGh = Math.max(maxGh, norm(f)); });
+// Colours span 0 to the largest value of the motion (activations of a submaximal task would
+// otherwise all look alike); the legend says where the top is.
+var maxActivation = 0;
+(data.activation || []).forEach(function (row) { row.forEach(function (a) { maxActivation = Math.max(maxActivation, a / 1000); }); });
+var rampTop = root.querySelector('.view-ramp-max');
 function colourBy() { return colourChoice ? colourChoice.value : (data.activation ? 'activation' : 'none'); }
 function muscleColour(k, j) {
   var by = colourBy();
-  if (by === 'activation' && data.activation) return ramp(data.activation[k][j] / 1000);
+  if (by === 'activation' && data.activation && maxActivation > 0) return ramp(data.activation[k][j] / 1000 / maxActivation);
   if (by === 'force' && data.force && maxForce > 0) return ramp(data.force[k][j] / maxForce);
   return NEUTRAL;
 }
 
 // ---- the scene of one frame: lists of lines and points ----
-var lines = [], points = [];
+// Overlays (stability polygon, GH arrow) are drawn last without the depth test: the force line
+// runs through the humeral head and along the shaft, which would hide it.
+var lines = [], points = [], overlayLines = [], overlayPoints = [];
 function line(a, b, col, w) { lines.push([a, b, col, w]); }
 function polyline(pts, col, w, closed, dots) {
   for (var i = 0; i + 1 < pts.length; ++i) line(pts[i], pts[i + 1], col, w);
@@ -142,7 +158,11 @@ function polyline(pts, col, w, closed, dots) {
   pts.forEach(function (p) { points.push([p, col, dots || w]); });
 }
 function insidePolygon(x, y, ratios) {
-  // The stability polygon: vertex d at 45° d, radius ratios[d]; convex, origin inside.
+  // The stability polygon: vertex d at 45° d, radius ratios[d]; convex, origin inside. A solve
+  // keeps the ratio on or inside it; 1 % of slack keeps a point on an edge inside after the
+  // data's rounding (0.1 mm, 1e-4).
+  x /= 1.01;
+  y /= 1.01;
   for (var d = 0; d < 8; ++d) {
     var t0 = Math.PI / 4 * d, t1 = Math.PI / 4 * (d + 1);
     var ax = ratios[d] * Math.cos(t0), ay = ratios[d] * Math.sin(t0);
@@ -154,6 +174,8 @@ function insidePolygon(x, y, ratios) {
 function buildScene(k) {
   lines = [];
   points = [];
+  overlayLines = [];
+  overlayPoints = [];
   ellipsoidLines.forEach(function (e) {
     var ps = pose(k, e.body);
     e.loops.forEach(function (l) { polyline(l.map(function (p) { return toGround(ps, p); }), RIB, 1.2, false, 1.2); });
@@ -165,6 +187,9 @@ function buildScene(k) {
   data.paths[k].forEach(function (flat, j) { polyline(triples(flat, MM), muscleColour(k, j), 3, false, 3); });
   var g = data.glenoid;
   if (g) {
+    var mainLines = lines, mainPoints = points;
+    lines = overlayLines;
+    points = overlayPoints;
     var ps = pose(k, g.body);
     var c = toGround(ps, triples(g.centre, MM)[0]), head = toGround(ps, triples(g.head, MM)[0]);
     var n = rotate(ps, triples(g.normal, ROT)[0]), e0 = rotate(ps, triples(g.e0, ROT)[0]);
@@ -174,7 +199,7 @@ function buildScene(k) {
       var t = Math.PI / 4 * d;
       return add(c, mul(add(mul(e0, Math.cos(t)), mul(e90, Math.sin(t))), r * ratio));
     });
-    polyline(poly, POLY, 2.5, true, 2.5);
+    polyline(poly, POLY, 3, true, 3);
     points.push([c, POLY, 5]);
     if (data.gh && maxGh > 0) {
       var F = data.gh[k], Fn = norm(F);
@@ -185,7 +210,7 @@ function buildScene(k) {
         var tip = along < -0.05 ? add(head, mul(u, -r / along)) : head;
         var len = 90 * Fn / maxGh, tail = sub(tip, mul(u, len));
         var side = unit(cross(u, Math.abs(dot(u, e0)) < 0.9 ? e0 : e90));
-        line(tail, tip, ARROW, 4.5);
+        line(tail, tip, ARROW, 5);
         line(tip, add(sub(tip, mul(u, 10)), mul(side, 5)), ARROW, 4.5);
         line(tip, sub(sub(tip, mul(u, 10)), mul(side, 5)), ARROW, 4.5);
         var x = sub(tip, c), inside = along < -0.05 && insidePolygon(dot(x, e0) / r, dot(x, e90) / r, g.ratios);
@@ -193,6 +218,8 @@ function buildScene(k) {
         root.dataset.ghInside = inside ? '1' : '0';
       }
     }
+    lines = mainLines;
+    points = mainPoints;
   }
 }
 
@@ -206,7 +233,7 @@ for (var k0 = 0; k0 < nFrames; k0 += Math.max(1, Math.floor(nFrames / 20))) {
 var target = mul(add(lo, hi), 0.5), radius = 0.5 * norm(sub(hi, lo));
 var FOV = 30 * Math.PI / 180;
 // Seen from the front and a little from the right and above (global X anterior, Y up, Z right).
-var cam = {az: 0.55, el: 0.22, dist: 1.15 * radius / Math.sin(FOV / 2)};
+var cam = {az: 0.6, el: 0.3, dist: 0.7 * radius / Math.sin(FOV / 2)};
 
 function perspective(aspect, near, far) {
   var f = 1 / Math.tan(FOV / 2), nf = 1 / (near - far);
@@ -249,6 +276,11 @@ function draw() {
   var dir = [Math.cos(cam.el) * Math.cos(cam.az), Math.sin(cam.el), Math.cos(cam.el) * Math.sin(cam.az)];
   var eye = add(target, mul(dir, cam.dist));
   var mvp = mat4mul(perspective(W / H, cam.dist / 20, cam.dist * 4), lookAt(eye, target, [0, 1, 0]));
+  drawLists(lines, points, mvp, W, H);
+  gl.disable(gl.DEPTH_TEST);
+  drawLists(overlayLines, overlayPoints, mvp, W, H);
+}
+function drawLists(lines, points, mvp, W, H) {
   // 6 vertices per line: p, q, side, colour, width (11 floats).
   var v = new Float32Array(lines.length * 66), o = 0;
   function vert(p, q, s, c, w) {
@@ -265,10 +297,11 @@ function draw() {
   gl.uniform2f(lineProg.view, W, H);
   gl.bindBuffer(gl.ARRAY_BUFFER, lineBuf);
   gl.bufferData(gl.ARRAY_BUFFER, v, gl.DYNAMIC_DRAW);
+  var lineAttribs = ['p', 'q', 'side', 'col', 'w'];
   bind(lineProg, 'p', 3, 11, 0); bind(lineProg, 'q', 3, 11, 3); bind(lineProg, 'side', 1, 11, 6);
   bind(lineProg, 'col', 3, 11, 7); bind(lineProg, 'w', 1, 11, 10);
-  gl.drawArrays(gl.TRIANGLES, 0, lines.length * 6);
-  for (var i = 0; i < 5; ++i) if (lineProg.loc[['p', 'q', 'side', 'col', 'w'][i]] >= 0) gl.disableVertexAttribArray(lineProg.loc[['p', 'q', 'side', 'col', 'w'][i]]);
+  if (lines.length) gl.drawArrays(gl.TRIANGLES, 0, lines.length * 6);
+  lineAttribs.forEach(function (a) { gl.disableVertexAttribArray(lineProg.loc[a]); });
   var pv = new Float32Array(points.length * 7);
   o = 0;
   points.forEach(function (p) {
@@ -279,10 +312,17 @@ function draw() {
   gl.bindBuffer(gl.ARRAY_BUFFER, pointBuf);
   gl.bufferData(gl.ARRAY_BUFFER, pv, gl.DYNAMIC_DRAW);
   bind(pointProg, 'p', 3, 7, 0); bind(pointProg, 'col', 3, 7, 3); bind(pointProg, 'w', 1, 7, 6);
-  gl.drawArrays(gl.POINTS, 0, points.length);
+  if (points.length) gl.drawArrays(gl.POINTS, 0, points.length);
   ['p', 'col', 'w'].forEach(function (a) { gl.disableVertexAttribArray(pointProg.loc[a]); });
 }
 
+function legend() {
+  if (!rampTop) return;
+  var by = colourBy();
+  rampTop.textContent = by === 'activation' ? 'activation 0 → ' + maxActivation.toFixed(2) + ' (the largest of the motion)'
+    : by === 'force' ? 'force 0 → ' + Math.round(maxForce) + ' N (the largest of the motion)' : 'one colour';
+}
+legend();
 function setFrame(k) {
   frame = Math.max(0, Math.min(nFrames - 1, k | 0));
   slider.value = frame;
@@ -296,7 +336,7 @@ function setFrame(k) {
 // ---- controls ----
 slider.max = nFrames - 1;
 slider.addEventListener('input', function () { stop(); setFrame(+slider.value); });
-if (colourChoice) colourChoice.addEventListener('change', draw);
+if (colourChoice) colourChoice.addEventListener('change', function () { legend(); draw(); });
 var playing = false, lastStamp = 0, clock = 0;
 function stop() { playing = false; playButton.textContent = 'Play'; }
 function tick(stamp) {
@@ -338,7 +378,13 @@ canvas.addEventListener('wheel', function (e) {
 }, {passive: false});
 window.addEventListener('resize', draw);
 
+// #view=AZ,EL,ZOOM (radians, radians, factor) sets the camera, e.g. for a close screenshot.
+var hashView = /view=(-?[\d.]+),(-?[\d.]+),([\d.]+)/.exec(location.hash);
+if (hashView) { cam.az = +hashView[1]; cam.el = +hashView[2]; cam.dist /= Math.max(0.05, +hashView[3]); }
 var hashFrame = /frame=(\d+)/.exec(location.hash);
+if (/focus=gh/.test(location.hash) && data.glenoid) {  // centre the camera on the glenoid of that frame
+  target = toGround(pose(hashFrame ? Math.min(nFrames - 1, +hashFrame[1]) : 0, data.glenoid.body), triples(data.glenoid.centre, MM)[0]);
+}
 setFrame(hashFrame ? +hashFrame[1] : 0);
 
 // ---- self-test (#selftest): pixels drawn, and pixels changed by the slider ----
