@@ -7,10 +7,10 @@ include(GoogleTest)
 gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
 # The command-line tool is tested through its real binary.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
-# The report in a real browser (Debian's chromium, headless); skipped (77) only when chromium
-# cannot run at all. The screenshot stays in the build folder for a look.
+# The report and the 3-D view in a real browser (Debian's chromium, headless); skipped (77) only
+# when chromium cannot run at all. The screenshots stay in the build folder for a look.
 add_test(NAME report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.sh $<TARGET_FILE:girdle>
-         ${CMAKE_BINARY_DIR}/report-screenshot.png)
+         ${CMAKE_BINARY_DIR}/report-screenshot.png ${CMAKE_BINARY_DIR}/view-shots)
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The Python module: one ctest per pytest file (they run in parallel), against the build tree.
 if(GIRDLE_BUILD_PYTHON)
