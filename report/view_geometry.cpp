@@ -9,6 +9,7 @@
 #include "motion/shoulder_kinematics.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/point_on_ellipsoid.hpp"
+#include "multibody/model.hpp"
 #include "multibody/workspace.hpp"
 #include "optim/joint_stability.hpp"
 
@@ -48,6 +49,28 @@ const std::vector<Chain>& knownChains() {
   return chains;
 }
 
+// A body without landmarks (an OpenSim model's): a stick through its joint centres at the
+// reference pose, in its frame; with one joint, from it through the centre of mass (the body
+// origin) to as far again, a segment whose centre of mass is about halfway.
+std::vector<Vec3> jointStick(const Model& skel, int b) {
+  Workspace ws(skel);
+  setPositions(skel, ws, skel.referencePositions());
+  const BodyFrame ground;
+  auto frame = [&](int i) -> const BodyFrame& { return i < 0 ? ground : ws.frames[i]; };
+  std::vector<Vec3> pts;
+  for (const auto& c : skel.constraints()) {
+    if (c->bodyA() == c->bodyB() || (c->bodyA() != b && c->bodyB() != b)) continue;
+    if (c->kind() != "spherical" && c->kind() != "revolute" && c->kind() != "weld") continue;
+    const Vec3 p_G = c->reactionPoint_G(frame(c->bodyA()), frame(c->bodyB()));
+    const Vec3 p_B = ws.frames[b].R_GB.transpose() * (p_G - ws.frames[b].r_GB_G);
+    bool fresh = true;
+    for (const Vec3& q : pts) fresh = fresh && (q - p_B).norm() > 1e-4;
+    if (fresh) pts.push_back(p_B);
+  }
+  if (pts.size() == 1 && pts[0].norm() > 1e-4) pts.push_back(-pts[0]);
+  return pts;
+}
+
 nlohmann::json boneOutline(int body, const std::string& name, const std::vector<Vec3>& pts, bool closed) {
   nlohmann::json flat = nlohmann::json::array();
   for (const Vec3& p : pts)
@@ -82,6 +105,7 @@ nlohmann::json boneOutlines(const Model& skel) {
       if (l.name.size() > 1 && l.name[0] == 'P' && at(l.name.substr(1))) continue;
       pts.push_back(l.p_BL_B);
     }
+    if (pts.size() < 2) pts = jointStick(skel, b);
     if (pts.size() >= 2) bones.push_back(boneOutline(b, body, pts, pts.size() > 2));
   }
   return bones;

@@ -49,8 +49,9 @@ std::string viewSection(const nlohmann::json& g) {
     h << "<option value=\"none\">nothing</option></select></label>";
   }
   h << "</div>\n<p class=\"view-legend view-note\">Drag to rotate, wheel to zoom, slider or Play to move in time. "
-    << "Bones (brown) join the model's landmarks; the rib-cage ellipsoid is the grey wireframe; every muscle segment is "
-    << "drawn through its via points and over its wrapping surfaces. ";
+    << "Bones (brown) join the model's landmarks (or, without landmarks, its joint centres); "
+    << (g.contains("ellipsoids") && !g["ellipsoids"].empty() ? "the rib-cage ellipsoid is the grey wireframe; " : "")
+    << "every muscle segment is drawn through its via points and over its wrapping surfaces. ";
   if (activation || force)
     h << "Muscle colour: <span class=\"view-ramp\"></span> <span class=\"view-ramp-max\"></span>. ";
   else

@@ -233,7 +233,14 @@ for (var k0 = 0; k0 < nFrames; k0 += Math.max(1, Math.floor(nFrames / 20))) {
 var target = mul(add(lo, hi), 0.5), radius = 0.5 * norm(sub(hi, lo));
 var FOV = 30 * Math.PI / 180;
 // Seen from the front and a little from the right and above (global X anterior, Y up, Z right).
-var cam = {az: 0.6, el: 0.3, dist: 0.7 * radius / Math.sin(FOV / 2)};
+// The distance that fits the motion's vertical extent and its horizontal one (any azimuth) in
+// the canvas, with 10 % to spare.
+function fitDistance() {
+  var t = Math.tan(FOV / 2), aspect = canvas.clientWidth > 0 ? canvas.clientWidth / Math.max(1, canvas.clientHeight) : 1.7;
+  var halfY = 0.5 * (hi[1] - lo[1]), halfXZ = 0.5 * Math.hypot(hi[0] - lo[0], hi[2] - lo[2]);
+  return 1.1 * Math.max(halfY / t, halfXZ / (t * aspect)) + 0.3 * halfXZ;  // + the depth in front of the centre
+}
+var cam = {az: 0.6, el: 0.3, dist: fitDistance()};
 
 function perspective(aspect, near, far) {
   var f = 1 / Math.tan(FOV / 2), nf = 1 / (near - far);
