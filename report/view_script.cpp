@@ -407,7 +407,15 @@ if (/selftest/.test(location.hash)) {
   var second = read();
   for (i = 0; i < first.length; i += 4)
     if (first[i] !== second[i] || first[i + 1] !== second[i + 1] || first[i + 2] !== second[i + 2]) ++changed;
-  var result = JSON.stringify({rendered: rendered, changed: changed, frame: frame, pixels: W * H});
+  // Play, with the animation clock driven by hand (headless browsers may not run
+  // requestAnimationFrame): one second of motion time must advance the frame.
+  var slid = frame;
+  playButton.click();
+  tick(1000);
+  tick(2000);
+  var played = frame - slid;
+  stop();
+  var result = JSON.stringify({rendered: rendered, changed: changed, frame: slid, played: played, pixels: W * H});
   root.dataset.selftest = result;
   console.log('girdle-view-selftest ' + result);
 }
