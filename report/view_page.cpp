@@ -15,6 +15,7 @@ const char* kViewStyle = R"(
 #view3d .view-slider { flex: 1; }
 #view3d .view-frame { min-width: 330px; font-variant-numeric: tabular-nums; }
 #view3d .view-legend { font-size: 12px; color: #444; max-width: 1100px; }
+#view3d .view-hover { min-height: 16px; font-size: 13px; color: #222; }
 #view3d .view-ramp { display: inline-block; width: 140px; height: 10px; vertical-align: middle; border: 1px solid #999;
   background: linear-gradient(to right, #d8b4ae 0%, #e9b44c 35%, #e0592a 70%, #9e0f0f 100%); }
 )";
@@ -48,7 +49,9 @@ std::string viewSection(const nlohmann::json& g) {
     if (force) h << "<option value=\"force\">force</option>";
     h << "<option value=\"none\">nothing</option></select></label>";
   }
-  h << "</div>\n<p class=\"view-legend view-note\">Drag to rotate, wheel to zoom, slider or Play to move in time. "
+  h << "</div>\n<div class=\"view-legend view-hover\" aria-live=\"polite\"></div>\n"
+    << "<p class=\"view-legend view-note\">Drag to rotate, wheel to zoom, slider or Play to move in time; the pointer "
+    << "over a muscle names it. "
     << "Bones (brown) join the model's landmarks (or, without landmarks, its joint centres); "
     << (g.contains("ellipsoids") && !g["ellipsoids"].empty() ? "the rib-cage ellipsoid is the grey wireframe; " : "")
     << "every muscle segment is drawn through its via points and over its wrapping surfaces. ";

@@ -283,6 +283,7 @@ function draw() {
   var dir = [Math.cos(cam.el) * Math.cos(cam.az), Math.sin(cam.el), Math.cos(cam.el) * Math.sin(cam.az)];
   var eye = add(target, mul(dir, cam.dist));
   var mvp = mat4mul(perspective(W / H, cam.dist / 20, cam.dist * 4), lookAt(eye, target, [0, 1, 0]));
+  lastMvp = mvp;
   drawLists(lines, points, mvp, W, H);
   gl.disable(gl.DEPTH_TEST);
   drawLists(overlayLines, overlayPoints, mvp, W, H);
@@ -368,11 +369,41 @@ playButton.addEventListener('click', function () {
   lastStamp = 0;
   requestAnimationFrame(tick);
 });
+// Hover: the muscle segment nearest the pointer (within 6 px on the screen) is named with its
+// values at the frame shown.
+var lastMvp = null, hover = root.querySelector('.view-hover');
+function screen(p) {
+  var m = lastMvp, x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12], y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+  var w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+  return [(x / w + 1) / 2 * canvas.width, (1 - y / w) / 2 * canvas.height];
+}
+function segmentDistance(q, a, b) {
+  var dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+  var t = l2 > 0 ? Math.max(0, Math.min(1, ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2)) : 0;
+  return Math.hypot(q[0] - a[0] - t * dx, q[1] - a[1] - t * dy);
+}
+function showHover(e) {
+  if (!hover || !lastMvp) return;
+  var r = canvas.getBoundingClientRect(), dpr = canvas.width / Math.max(1, r.width);
+  var q = [(e.clientX - r.left) * dpr, (e.clientY - r.top) * dpr], best = -1, bestD = 6 * dpr;
+  data.paths[frame].forEach(function (flat, j) {
+    var pts = triples(flat, MM).map(screen);
+    for (var i = 0; i + 1 < pts.length; ++i) {
+      var d = segmentDistance(q, pts[i], pts[i + 1]);
+      if (d < bestD) { bestD = d; best = j; }
+    }
+  });
+  if (best < 0) { hover.textContent = ''; return; }
+  var text = data.segments[best] + ' (' + data.muscles[best].replace(/_/g, ' ') + ')';
+  if (data.activation) text += ', activation ' + (data.activation[frame][best] / 1000).toFixed(3);
+  if (data.force) text += ', force ' + data.force[frame][best] + ' N';
+  hover.textContent = text;
+}
 var drag = null;
 canvas.addEventListener('pointerdown', function (e) { drag = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
 canvas.addEventListener('pointerup', function () { drag = null; });
 canvas.addEventListener('pointermove', function (e) {
-  if (!drag) return;
+  if (!drag) { showHover(e); return; }
   cam.az += (e.clientX - drag[0]) * 0.01;
   cam.el = Math.max(-1.5, Math.min(1.5, cam.el + (e.clientY - drag[1]) * 0.01));
   drag = [e.clientX, e.clientY];
@@ -415,7 +446,12 @@ if (/selftest/.test(location.hash)) {
   tick(2000);
   var played = frame - slid;
   stop();
-  var result = JSON.stringify({rendered: rendered, changed: changed, frame: slid, played: played, pixels: W * H});
+  // Hover: the pointer on the middle of segment 0's path names a segment.
+  var p0 = triples(data.paths[frame][0], MM), mid = screen(mul(add(p0[0], p0[p0.length - 1]), 0.5));
+  var box = canvas.getBoundingClientRect(), scale = box.width / Math.max(1, canvas.width);
+  canvas.dispatchEvent(new PointerEvent('pointermove', {clientX: box.left + mid[0] * scale, clientY: box.top + mid[1] * scale}));
+  var named = hover ? hover.textContent.split(' ')[0] : '';
+  var result = JSON.stringify({rendered: rendered, changed: changed, frame: slid, played: played, hover: named, pixels: W * H});
   root.dataset.selftest = result;
   console.log('girdle-view-selftest ' + result);
 }

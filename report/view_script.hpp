@@ -10,7 +10,8 @@
 // camera; #selftest renders frame 0, moves the slider to the middle frame, presses Play and
 // advances its clock by 1 s, and writes {"rendered": non-background pixels, "changed": pixels
 // that differ between the two frames, "frame": the frame the slider showed, "played": frames
-// advanced by Play} to data-selftest of the section and to the console
+// advanced by Play, "hover": the segment named with the pointer on the middle of segment 0's
+// path} to data-selftest of the section and to the console
 // (tests/report/run_browser_test.sh reads it).
 #pragma once
 

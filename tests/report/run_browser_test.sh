@@ -102,6 +102,7 @@ selftest() {
     pixels=$(echo "$result" | sed 's/.*"pixels":\([0-9]*\).*/\1/')
     played=$(echo "$result" | sed 's/.*"played":\([0-9-]*\).*/\1/')
     [ "$played" -gt 0 ] 2>/dev/null || fail "$2: Play did not advance the frame (played $played)"
+    echo "$result" | grep -qE '"hover":"[A-Za-z]' || fail "$2: the pointer over a muscle named none"
     # Drawn: over 1 % of the canvas differs from the background; the slider: over 0.2 % of it
     # changed between frame 0 and the middle frame, which the page then shows.
     [ "$rendered" -gt $((pixels / 100)) ] || fail "$2: only $rendered of $pixels pixels drawn"
