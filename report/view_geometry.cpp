@@ -170,7 +170,8 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
   j["bodies"] = bodies;
   j["bones"] = boneOutlines(skel);
   j["ellipsoids"] = ellipsoids(skel);
-  const std::optional<ScapularGlenoidFrame> g = values.glenoid ? values.glenoid : defaultGlenoid(model);
+  const std::optional<ScapularGlenoidFrame> g =
+      values.glenoid ? values.glenoid : values.default_glenoid ? defaultGlenoid(model) : std::nullopt;
   const std::optional<int> scapula = skel.findBody("Scapula");
   if (g && scapula) {
     nlohmann::json ratios = nlohmann::json::array();
@@ -187,6 +188,13 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
   j["segments"] = segments;
   j["muscles"] = muscles;
 
+  // The GH joint centre per frame, where the arrow ends when there is no glenoid polygon.
+  const Constraint* gh_joint = nullptr;
+  for (const auto& c : skel.constraints())
+    if (c->name() == "GH") gh_joint = c.get();
+  const bool gh_centre = values.gh_on_glenoid_N.size() && gh_joint;
+  nlohmann::json gh_at = nlohmann::json::array();
+  const BodyFrame ground;
   Workspace ws(skel);
   std::vector<PathState> states;
   std::vector<std::vector<long long>> previous(static_cast<std::size_t>(m));  // each segment's last frame
@@ -202,6 +210,10 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
         for (int c = 0; c < 3; ++c) pose.push_back(scaled(R(r, c), 1e-4));
     }
     poses.push_back(std::move(pose));
+    if (gh_centre) {
+      auto frame = [&](int i) -> const BodyFrame& { return i < 0 ? ground : ws.frames[i]; };
+      gh_at.push_back(point(gh_joint->reactionPoint_G(frame(gh_joint->bodyA()), frame(gh_joint->bodyB()))));
+    }
     evaluateMusclePaths(model, ws.frames, states);
     nlohmann::json frame_paths = nlohmann::json::array();
     for (int s = 0; s < m; ++s) {
@@ -233,6 +245,7 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
   if (values.activations.size()) j["activation"] = perFrame(values.activations, 1e-3);
   if (values.forces_N.size()) j["force"] = perFrame(values.forces_N, 1.0);
   if (values.gh_on_glenoid_N.size()) j["gh"] = perFrame(values.gh_on_glenoid_N, 1.0);
+  if (gh_centre) j["gh_at"] = std::move(gh_at);
   return j;
 }
 
@@ -250,7 +263,10 @@ ViewValues solvedViewValues(const MusculoskeletalModel& model, const SharingAnal
   ViewValues v;
   v.activations = a.solution.activations;
   v.forces_N = a.forces.tendon;
-  v.glenoid = a.glenoid;
+  // A solve without the polygon (--no-stability, or a reverse arthroplasty, whose limit is a
+  // cone about the cup) draws none.
+  if (!a.options.reverse_stability) v.glenoid = a.glenoid;
+  v.default_glenoid = false;
   v.title = std::move(title);
   for (std::size_t k = 0; k < a.joint_names.size(); ++k)
     if (a.joint_names[k] == "GH")

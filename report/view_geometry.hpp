@@ -15,7 +15,8 @@
 //   paths[k][j] = [mode, x,y,z,...] of segment j's polyline (ground): mode 0, the coordinates;
 //     mode 1, their differences from frame k−1 (which then has as many points),
 //   activation[k][j], force[k][j] (when given), gh[k] = the humerus's load on the glenoid (N,
-//   ground; when given).
+//   ground; when given), gh_at[k] = the GH joint centre (ground; with gh, when the model has a
+//   joint "GH").
 // Bone outlines: chains of ISB-named landmarks for the bodies of the Quental model (listed in
 // view_geometry.cpp); another body's landmarks in model order, without contact points (names
 // ending in "_proj") and axis points (PX when the body also has X): two make a line, more a loop.
@@ -38,8 +39,10 @@ struct ViewValues {
   Eigen::MatrixXd activations;       ///< segments × frames, 0…1
   Eigen::MatrixXd forces_N;          ///< segments × frames (musculotendon force)
   Eigen::MatrixXd gh_on_glenoid_N;   ///< 3 × frames: the force of the humerus on the scapula, ground axes
-  /// The glenoid frame of the solve; when absent the model's default frame is used if it has one.
+  /// The glenoid frame of the solve; when absent and default_glenoid is set, the model's default
+  /// frame is used if it has one.
   std::optional<ScapularGlenoidFrame> glenoid;
+  bool default_glenoid = true;
   std::string title;                 ///< shown above the view (model, motion)
 };
 

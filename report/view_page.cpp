@@ -63,7 +63,10 @@ std::string viewSection(const nlohmann::json& g) {
     h << "Green polygon on the glenoid: the directional limits of the GH shear/compression ratio (Lippitt &amp; Matsen), "
          "drawn one humeral-head radius from the head centre, so that a force line through the head centre that "
          "meets the glenoid inside it is stable. ";
-  if (gh)
+  if (gh && !g.contains("glenoid"))
+    h << "Purple arrow: the humerus's force on the scapula, ending at the GH joint centre, its length proportional "
+         "to the force (the longest arrow is the largest GH force of the motion).";
+  else if (gh)
     h << "Purple arrow: the humerus's force on the glenoid, along its line through the head centre, ending where "
          "it meets the glenoid plane (green dot inside the polygon, red outside); its length is proportional to the "
          "force (the longest arrow is the largest GH force of the motion).";

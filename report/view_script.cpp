@@ -201,8 +201,23 @@ function buildScene(k) {
     });
     polyline(poly, POLY, 3, true, 3);
     points.push([c, POLY, 5]);
-    if (data.gh && maxGh > 0) {
-      var F = data.gh[k], Fn = norm(F);
+    lines = mainLines;
+    points = mainPoints;
+  }
+  if (data.gh && maxGh > 0) {
+    var mainLines = lines, mainPoints = points;
+    lines = overlayLines;
+    points = overlayPoints;
+    var F = data.gh[k], Fn = norm(F);
+    if (!g && data.gh_at && Fn > 0) {
+      // No glenoid polygon (a solve without it): the arrow ends at the joint centre.
+      var at = triples(data.gh_at[k], MM)[0], uu = unit(F), tl = sub(at, mul(uu, 90 * Fn / maxGh));
+      var sd = unit(cross(uu, Math.abs(uu[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0]));
+      line(tl, at, ARROW, 5);
+      line(at, add(sub(at, mul(uu, 10)), mul(sd, 5)), ARROW, 5);
+      line(at, sub(sub(at, mul(uu, 10)), mul(sd, 5)), ARROW, 5);
+    }
+    if (g) {
       if (Fn > 0) {
         var u = unit(F), along = dot(u, n);
         // Where the line of the force through the head centre meets the glenoid plane; the
