@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include "cli/new_folder_guard.hpp"
+
 #include <map>
 #include <stdexcept>
 
@@ -11,11 +13,22 @@ std::map<const CLI::App*, std::function<int()>>& actions() {
   return table;
 }
 
+/// The --out path a command was given, if any.
+std::string outPath(const CLI::App& app) {
+  const CLI::Option* out = app.get_option_no_throw("--out");
+  return out && out->count() > 0 ? out->as<std::string>() : std::string();
+}
+
 int runDeepest(const CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands()) return runDeepest(*sub);
   const auto it = actions().find(&app);
   if (it == actions().end()) throw std::runtime_error("no action for '" + app.get_name() + "'; see --help");
-  return it->second();
+  // A command that stops with an error leaves no folder behind that it created for its --out
+  // (solve guards its default folder itself).
+  NewFolderGuard guard(outPath(app));
+  const int code = it->second();
+  guard.keep();
+  return code;
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/unknown_argument.hpp"
 #include "multibody/model_error.hpp"
 #include "study/study_file.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   girdle::cli::addReferenceLengthsCommand(app);
   girdle::cli::addPathsCommand(app);
   girdle::cli::addSolveCommands(app);
+  girdle::cli::addInverseDynamicsCommand(app);
   girdle::cli::addEmgCommands(app);
   girdle::cli::addReportCommand(app);
   girdle::cli::addStudyCommands(app);
@@ -25,6 +27,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // A misspelt command or option: name it and its nearest spelling; CLI11's exit code stays.
+    if (dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e))
+      if (const auto m = girdle::cli::describeUnknownArgument(app, std::vector<std::string>(argv + 1, argv + argc))) {
+        std::cerr << *m << "\n";
+        return e.get_exit_code();
+      }
     return app.exit(e);
   }
   try {

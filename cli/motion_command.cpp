@@ -5,7 +5,7 @@
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
 //   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
-//                           --no-thorax]
+//                           --no-thorax --clavicle-rotation ludewig2009|hold]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE: reads a motion file back and reports it.
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, the ranges
@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
@@ -84,9 +85,7 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
   // along the frames (±360° steps removed) so that its range is that of the continuous path.
   Eigen::MatrixXd isb = isbAngleMatrixIfShoulder(model, m.q);
   if (isb.rows() == kIsbAngleCount && m.frames() > 0) {
-    for (Eigen::Index i = 0; i < isb.rows(); ++i)
-      for (Eigen::Index k = 1; k < isb.cols(); ++k)
-        isb(i, k) -= 2.0 * std::numbers::pi * std::round((isb(i, k) - isb(i, k - 1)) / (2.0 * std::numbers::pi));
+    unwrapAlongFrames(isb);
     os << "  ISB angles (Wu 2005; SC, AC, ST Y-X-Z, HT, GH Y-X-Y; scapula frame AC, Ludewig 2009; unwrapped), deg:\n";
     for (int i = 0; i < kIsbAngleCount; ++i)
       os << "    " << std::left << std::setw(20) << isbAngleNames()[static_cast<std::size_t>(i)] << std::right
@@ -150,6 +149,7 @@ struct MarkersCli {
   std::vector<std::string> weights;
   std::string marker_map;
   bool no_thorax = false;
+  std::string clavicle_rotation = "ludewig2009";
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
@@ -195,6 +195,7 @@ void addMotionCommands(CLI::App& app) {
   abd->add_option("--hand-mass-kg", ab->hand_mass_kg, "mass held in the hand (kg, default 0)");
   abd->add_option("--derivatives", ab->derivatives, "fitted (default: derivatives of the delivered poses) or projected");
   registerAction(abd, [ab] {
+    requireKnownModel(ab->c.model);
     const Model model = loadModel(ab->c.model);
     AbductionOptions o = ab->o;
     o.plane = parseElevationPlane(ab->plane);
@@ -221,6 +222,7 @@ void addMotionCommands(CLI::App& app) {
   shr->add_option("--forearm-deg", sh->forearm_deg, "forearm rotation in deg");
   shr->add_option("--hand-mass-kg", sh->hand_mass_kg, "mass held in the hand (kg, default 0)");
   registerAction(shr, [sh] {
+    requireKnownModel(sh->c.model);
     const Model model = loadModel(sh->c.model);
     ShrugOptions o = sh->o;
     o.arm_elevation_deg = sh->arm_deg;
@@ -238,6 +240,7 @@ void addMotionCommands(CLI::App& app) {
   ang->add_option("--cutoff-hz", an->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
   ang->add_flag("--csv-radians", an->csv_radians, "CSV angles are in radians (default degrees)");
   registerAction(ang, [an] {
+    requireKnownModel(an->c.model);
     const Model model = loadModel(an->c.model);
     AngleReadOptions ro;
     ro.csv_in_degrees = !an->csv_radians;
@@ -254,15 +257,20 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--weight", mk->weights, "marker weight NAME=W (repeatable; default 1)");
   mar->add_option("--marker-map", mk->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");
   mar->add_flag("--no-thorax", mk->no_thorax, "do not build the thorax frame from IJ, PX, C7, T8");
+  mar->add_option("--clavicle-rotation", mk->clavicle_rotation,
+                  "the clavicle's axial rotation, which SC and AC cannot see: ludewig2009 (default: the bone-pin mean "
+                  "at the frame's elevation) or hold (kept from frame to frame)");
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
+    requireKnownModel(mk->c.model);
     const Model model = loadModel(mk->c.model);
     MarkerReadOptions ro;
     ro.csv_units_to_m = mk->csv_units == "mm" ? 1e-3 : mk->csv_units == "cm" ? 1e-2 : mk->csv_units == "m" ? 1.0 : -1.0;
     if (ro.csv_units_to_m < 0) throw MotionError("--csv-units must be m, cm or mm");
     MarkerMotionOptions o = mk->o;
     o.thorax_from_markers = !mk->no_thorax;
+    o.clavicle_rotation = parseClavicleRotation(mk->clavicle_rotation);
     for (const auto& w : mk->weights) {
       const auto eq = w.find('=');
       if (eq == std::string::npos) throw MotionError("--weight expects NAME=W, got '" + w + "'");
@@ -294,6 +302,7 @@ void addMotionCommands(CLI::App& app) {
   chk->add_option("FILE", ck->second, "motion file (.sto)")->required();
   chk->add_option("--model", ck->first.model, "model (default quental2012)");
   registerAction(chk, [ck] {
+    requireKnownModel(ck->first.model);
     const Model model = loadModel(ck->first.model);
     Common c = ck->first;
     c.out.clear();

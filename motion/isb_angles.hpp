@@ -88,6 +88,8 @@ class IsbKinematics {
   const Mat3& frameInBody(IsbBone bone) const { return R_BF_[static_cast<int>(bone)]; }
   /// R_GF of a bone's ISB frame at pose q.
   Mat3 frame(const Eigen::VectorXd& q, IsbBone bone) const;
+  /// The model body that carries a bone's frame.
+  int body(IsbBone bone) const { return body_[static_cast<std::size_t>(bone)]; }
 
   IsbAngles angles(const Eigen::VectorXd& q) const;
 
@@ -105,5 +107,9 @@ Eigen::MatrixXd isbAngleMatrix(const IsbKinematics& isb, const Eigen::MatrixXd& 
 /// (not a shoulder model, or no AA for ScapulaFrame::aa).
 Eigen::MatrixXd isbAngleMatrixIfShoulder(const Model& model, const Eigen::MatrixXd& q,
                                          ScapulaFrame scapula = ScapulaFrame::ac);
+
+/// Removes the ±360° steps between consecutive frames (columns) of each row, so that each
+/// angle's range is that of its continuous path.
+void unwrapAlongFrames(Eigen::MatrixXd& angles);
 
 }  // namespace girdle::motion

@@ -7,6 +7,7 @@ include(GoogleTest)
 gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
 # The command-line tool is tested through its real binary.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_outputs_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 # The report and the 3-D view in a real browser (Debian's chromium, headless); skipped (77) only
 # when chromium cannot run at all. The screenshots stay in the build folder for a look.
 add_test(NAME report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.sh $<TARGET_FILE:girdle>
@@ -36,3 +37,18 @@ set_tests_properties(study_cli PROPERTIES TIMEOUT 600)
 # Slurm cannot start here.
 add_test(NAME study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_slurm_test.sh $<TARGET_FILE:girdle>)
 set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The stdlib-only test scripts run under the Python the module uses, or any python3.
+if(Python3_EXECUTABLE)
+  set(script_python ${Python3_EXECUTABLE})
+else()
+  set(script_python python3)
+endif()
+# Hostile inputs (issue 18): every file of tests/data/hostile/ through its command: no crash,
+# bounded, a clear error naming the file, nothing left behind, no silent acceptance.
+add_test(NAME hostile_corpus COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py
+         $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
+set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 900)
+# Determinism (issue 18): repeated solves and worker counts give byte-identical results.
+add_test(NAME determinism COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_determinism.py
+         $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
+set_tests_properties(determinism PROPERTIES TIMEOUT 600)
