@@ -15,6 +15,7 @@
 #include "report/interval_chart.hpp"
 #include "report/result_tables.hpp"
 #include "report/svg_plot.hpp"
+#include "report/view_page.hpp"
 #include "report/work_chart.hpp"
 
 namespace girdle::report {
@@ -414,6 +415,21 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
          figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
 }
 
+// The 3-D view from view.json (written by `girdle solve` beside the tables), or a note.
+std::string viewSection3d(const fs::path& dir) {
+  const fs::path p = dir / "view.json";
+  if (!fs::exists(p))
+    return "<section id=\"view3d\"><h2>3-D view of the motion</h2>\n<p class=\"note\">No view.json in this folder (a "
+           "solve with --no-report or of an older girdle): no 3-D view. <code>girdle view MOTION --results DIR --out "
+           "view.html</code> draws one from the motion file and these tables.</p></section>\n";
+  try {
+    std::ifstream f(p);
+    return viewSection(nlohmann::json::parse(f));
+  } catch (const std::exception& e) {
+    throw ReportError(p.string() + ": " + e.what());
+  }
+}
+
 /// A reverse prosthesis' impingement (summary.json's variant.impingement, from impingement.csv):
 /// frames at 0 mm clearance are frames where the humeral component touches the scapula.
 std::string impingementSection(const nlohmann::json& summary) {
@@ -477,6 +493,7 @@ std::string buildReport(const fs::path& dir) {
   // shoulder (an OpenSim arm) instead of standing there empty.
   const bool shoulder = rn.find("GH_f").has_value();
   std::vector<std::pair<std::string, std::string>> sections;  // link text, HTML
+  sections.push_back({"3-D view", viewSection3d(dir)});
   sections.push_back({"summary", summarySection(summary)});
   const std::string impingement = impingementSection(summary);
   if (!impingement.empty()) sections.push_back({"impingement", impingement});
