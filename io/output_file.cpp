@@ -1,5 +1,7 @@
 #include "io/output_file.hpp"
 
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <system_error>
 
@@ -19,6 +21,21 @@ void probe(const fs::path& dir, const fs::path& shown) {
   std::error_code ec;
   fs::remove(p, ec);
   if (!ok) throw OutputError("cannot write " + shown.string() + ": the folder " + dir.string() + " does not accept files");
+}
+
+/// Fault injection for the resume test (tests/study/run_study_tests.sh): with
+/// GIRDLE_KILL_DURING_WRITE=N a process kills itself (SIGKILL, as an OOM killer or a power cut
+/// would) halfway through its N-th atomic write, leaving a half-written partial file behind.
+void killHalfwayIfAsked(std::ofstream& out, const std::string& text) {
+  static const long nth = [] {
+    const char* v = std::getenv("GIRDLE_KILL_DURING_WRITE");
+    return v ? std::strtol(v, nullptr, 10) : 0L;
+  }();
+  static long writes = 0;
+  if (nth <= 0 || ++writes != nth) return;
+  out << text.substr(0, text.size() / 2);
+  out.flush();
+  std::raise(SIGKILL);
 }
 
 }  // namespace
@@ -49,6 +66,7 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
   {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
     if (!out) throw OutputError("cannot write " + file.string() + ": cannot create " + partial.string());
+    killHalfwayIfAsked(out, text);
     out << text;
     out.close();
     if (!out) {

@@ -103,6 +103,22 @@ for f in subjects.csv curves.csv status.csv; do
   cmp -s "$tmp/A/merged/$f" "$tmp/B/merged/$f" || fail "merged/$f of the resumed run differs from the uninterrupted run"
 done
 
+# Killed halfway through writing a file (SIGKILL, the partial file left half-written): the
+# runner at its 3rd atomic write, each of its solves at their 3rd; the resumed run merges
+# byte-identically to the uninterrupted one.
+"$girdle" study plan "$tmp/pop.yaml" -o "$tmp/C" >/dev/null || fail "plan C"
+GIRDLE_KILL_DURING_WRITE=3 "$girdle" study run "$tmp/C" --workers 2 --progress none >/dev/null 2>&1 &
+runner=$!
+wait "$runner" 2>/dev/null
+[ $? -eq 137 ] || fail "the runner should have killed itself during a write"
+runner=""
+find "$tmp/C" -name '*.partial' | grep -q . || fail "no half-written partial file after the kill: $(find "$tmp/C" | head)"
+"$girdle" study run "$tmp/C" --workers 2 2>"$tmp/runC.txt" || fail "run after a kill during a write: $(cat "$tmp/runC.txt")"
+"$girdle" study merge "$tmp/C" >/dev/null || fail "merge C"
+for f in subjects.csv curves.csv status.csv; do
+  cmp -s "$tmp/A/merged/$f" "$tmp/C/merged/$f" || fail "merged/$f after a kill during a write differs from the uninterrupted run"
+done
+
 # The merged tables: documented columns, one curve row per frame, the % BW follows the mass.
 python3 - "$tmp/A/merged" <<'PY' || fail "merged tables"
 import csv, sys
