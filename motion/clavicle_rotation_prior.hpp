@@ -11,8 +11,8 @@
 // The prior: the ISB SC axial rotation (Y-X-Z, third angle; motion/isb_angles.hpp) is drawn to
 // the bone-pin mean of Ludewig et al. (2009) at the frame's own humerothoracic plane and
 // elevation (motion/bonepin_rhythm.hpp), the same curve the built-in abduction follows. As a
-// PoseTarget of the marker fit: r = c − c_ref(plane, elevation), with c_ref held during a step,
-// and the rate of c from the relative angular velocity ω' (clavicle ISB axes) of
+// PoseTarget of the marker fit: r = c − c_ref(plane, elevation); c_ref's gradient (through
+// the humerus and thorax rotations) by central differences, and the rate of c from the relative angular velocity ω' (clavicle ISB axes) of
 // R = R_y(a) R_x(b) R_z(c):  ċ = ω'_z + tan b (sin c ω'_x + cos c ω'_y),
 // ω' = C_Gᵀ (R_C ω'_C − R_T ω'_T) (C_G the clavicle's ISB frame in ground; R_C, R_T the body
 // rotations; ω' of each body in its own axes, as the velocity coordinates hold them).
@@ -43,6 +43,9 @@ class ClavicleRotationPrior final : public PoseTarget {
   double target(const Eigen::VectorXd& q) const;
 
  private:
+  /// The same from the thorax's and the humerus's ISB frames in ground.
+  double targetAt(const Mat3& thorax, const Mat3& humerus) const;
+
   IsbKinematics isb_;
   Ludewig2009Rhythm rhythm_;
   double weight_;

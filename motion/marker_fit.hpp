@@ -66,7 +66,7 @@ std::vector<ModelMarker> defaultModelMarkers(const Model& model);
 
 /// A soft target on one scalar function r(q) of the pose, for a direction the markers cannot
 /// see (motion/clavicle_rotation_prior.hpp): adds weight · r² to the objective, r linearised by
-/// its gradient in the velocity coordinates with the target held during the step.
+/// its gradient in the velocity coordinates.
 class PoseTarget {
  public:
   virtual ~PoseTarget() = default;

@@ -31,8 +31,8 @@ double clavicleSpinError(const Model& model, const Eigen::VectorXd& a, const Eig
 
 }  // namespace
 
-// r(q ⊕ δ) − r(q ⊖ δ) against 2 gᵀδ, the target held (it is held during a step), for random
-// rotations of every body at poses along the abduction.
+// r(q ⊕ δ) − r(q ⊖ δ) against 2 gᵀδ (the target moves with the humerus and the thorax and the
+// gradient says so), for random rotations of every body at poses along the abduction.
 TEST(ClavicleRotationPrior, GradientMatchesFiniteDifferences) {
   const Model& model = test::quental();
   const ClavicleRotationPrior prior(model);
@@ -47,7 +47,6 @@ TEST(ClavicleRotationPrior, GradientMatchesFiniteDifferences) {
     const Eigen::VectorXd q = m.q.col(k);
     setPositions(model, ws, q);
     prior.residual(ws, q, g);
-    const double target = prior.target(q);
     for (int trial = 0; trial < 5; ++trial) {
       Eigen::VectorXd d(nv);
       for (int i = 0; i < nv; ++i) d[i] = n01(rng);
@@ -55,11 +54,10 @@ TEST(ClavicleRotationPrior, GradientMatchesFiniteDifferences) {
       Eigen::VectorXd qp = q, qm = q;
       integratePositions(model, qp, h * d);
       integratePositions(model, qm, -h * d);
-      // The residual with the target of q held: c(q ⊕ δ) − target(q).
       setPositions(model, ws, qp);
-      const double rp = prior.residual(ws, qp, dummy) + prior.target(qp) - target;
+      const double rp = prior.residual(ws, qp, dummy);
       setPositions(model, ws, qm);
-      const double rm = prior.residual(ws, qm, dummy) + prior.target(qm) - target;
+      const double rm = prior.residual(ws, qm, dummy);
       const double fd = (rp - rm) / (2 * h);
       worst = std::max(worst, std::abs(fd - g.dot(d)) / std::max(1.0, std::abs(fd)));
     }
