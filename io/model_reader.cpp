@@ -454,7 +454,10 @@ void Reader::readBody(ModelBuilder& builder, const Item& item, int index) {
   const double mass = number(e, "mass_kg", mass_item);
   if (mass < 0.0) fail(e, "mass_kg", mass_item.line, "must be >= 0, got " + fmt(mass));
   const Item inertia_item = m.require(e, "inertia");
-  const auto [inertia, inertia_field] = readInertia(e, inertia_item);
+  // Not a structured binding: lambdas below capture these (clang before 16 cannot capture one).
+  const std::pair<Mat3, std::string> inertia_read = readInertia(e, inertia_item);
+  const Mat3& inertia = inertia_read.first;
+  const std::string& inertia_field = inertia_read.second;
   const Item position_item = m.require(e, "position_m");
   const Vec3 position = vec3(e, "position_m", position_item);
   const Item axes_item = m.require(e, "axes");
@@ -474,7 +477,9 @@ void Reader::readBody(ModelBuilder& builder, const Item& item, int index) {
   if (const auto landmarks = m.find("landmarks")) {
     const MapView lm(*this, e, "landmarks", *landmarks);
     lm.checkKeys(e, {});
-    for (const auto& [key, entry] : lm.entries()) {
+    for (const auto& key_entry : lm.entries()) {
+      const std::string& key = key_entry.first;
+      const auto& entry = key_entry.second;
       const std::string field = lm.field(key);
       if (!isIdentifier(key))
         fail(e, field, entry.key_line,
