@@ -77,7 +77,8 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
   const std::vector<Subject> subjects = readSubjects(run_dir);
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     throw StudyError("--shard must be in 0.." + std::to_string(o.shards - 1));
-  const auto [first, last] = shardRange(static_cast<int>(subjects.size()), o.shard, o.shards);
+  const auto shard = shardRange(static_cast<int>(subjects.size()), o.shard, o.shards);
+  const int first = shard.first, last = shard.second;  // captured below: no structured binding (clang < 16)
   const fs::path dir(run_dir), results = dir / "results", work = dir / "work";
   fs::create_directories(results);
   fs::create_directories(work);
