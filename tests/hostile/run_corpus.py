@@ -17,6 +17,7 @@ summary; exit 1 if any check fails.
 
 Usage: python3 tests/hostile/run_corpus.py GIRDLE ROOT
 """
+import os
 import pathlib
 import resource
 import shutil
@@ -25,7 +26,11 @@ import sys
 import tempfile
 import time
 
-TIME_LIMIT_S = 30
+# Under AddressSanitizer (scripts/sanitize.sh sets ASAN_OPTIONS) girdle runs several times
+# slower, and ASan reserves terabytes of address space for its shadow memory, so the memory
+# limit (an address-space limit) is left to ASan's own checks there.
+SANITIZED = "ASAN_OPTIONS" in os.environ
+TIME_LIMIT_S = 150 if SANITIZED else 30
 MEMORY_LIMIT_GB = 4
 LINE_LIMIT = 600
 BENIGN = ("crlf", "bom", "no_final_newline", "row_blank", "n3_tiny", "n40_tiny", "valid", "chain2000")
@@ -37,6 +42,8 @@ NOTED = ("issue", "warning", "note", "missing", "ignored", "skipped", "interpola
 
 
 def limit_memory():
+    if SANITIZED:
+        return
     size = MEMORY_LIMIT_GB << 30
     resource.setrlimit(resource.RLIMIT_AS, (size, size))
 
