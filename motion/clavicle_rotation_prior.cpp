@@ -29,27 +29,26 @@ double ClavicleRotationPrior::targetAt(const Mat3& T, const Mat3& H) const {
 }
 
 double ClavicleRotationPrior::residual(const Workspace& ws, const Eigen::VectorXd& q, Eigen::VectorXd& gradient) const {
-  const Mat3 C = isb_.frame(q, IsbBone::clavicle);
-  const Vec3 sc = anglesYXZ(isb_.frame(q, IsbBone::thorax).transpose() * C);
+  const Mat3 T = isb_.frame(q, IsbBone::thorax), C = isb_.frame(q, IsbBone::clavicle), H = isb_.frame(q, IsbBone::humerus);
+  const Vec3 sc = anglesYXZ(T.transpose() * C);
   const double b = sc[1], c = sc[2];
   const Vec3 dc_domega(std::tan(b) * std::sin(c), std::tan(b) * std::cos(c), 1.0);  // ċ per ω' (ISB axes)
   const Vec3 row_G = C * dc_domega;                                                  // per global ω
   const int clavicle = isb_.body(IsbBone::clavicle), thorax = isb_.body(IsbBone::thorax);
+  const int humerus = isb_.body(IsbBone::humerus);
+  const Mat3& R_T = ws.frames[static_cast<std::size_t>(thorax)].R_GB;
+  const Mat3& R_H = ws.frames[static_cast<std::size_t>(humerus)].R_GB;
   gradient.setZero();
   gradient.segment<3>(6 * clavicle + 3) += ws.frames[static_cast<std::size_t>(clavicle)].R_GB.transpose() * row_G;
-  gradient.segment<3>(6 * thorax + 3) -= ws.frames[static_cast<std::size_t>(thorax)].R_GB.transpose() * row_G;
+  gradient.segment<3>(6 * thorax + 3) -= R_T.transpose() * row_G;
   // The target moves with the humerus (and the thorax): its gradient by central differences
   // of body-frame rotations (a smooth curve of two angles), so that the step sees it and
   // Gauss–Newton keeps its convergence.
-  const Mat3 T = isb_.frame(q, IsbBone::thorax), H = isb_.frame(q, IsbBone::humerus);
-  const int humerus = isb_.body(IsbBone::humerus);
+  const Mat3& A_H = isb_.frameInBody(IsbBone::humerus);
+  const Mat3& A_T = isb_.frameInBody(IsbBone::thorax);
   constexpr double h = 1e-6;
   for (int k = 0; k < 3; ++k) {
     const Mat3 Rp = Eigen::AngleAxisd(h, Vec3::Unit(k)).toRotationMatrix(), Rm = Rp.transpose();
-    const Mat3& R_H = ws.frames[static_cast<std::size_t>(humerus)].R_GB;
-    const Mat3& R_T = ws.frames[static_cast<std::size_t>(thorax)].R_GB;
-    const Mat3& A_H = isb_.frameInBody(IsbBone::humerus);
-    const Mat3& A_T = isb_.frameInBody(IsbBone::thorax);
     gradient[6 * humerus + 3 + k] -= (targetAt(T, R_H * Rp * A_H) - targetAt(T, R_H * Rm * A_H)) / (2 * h);
     gradient[6 * thorax + 3 + k] -= (targetAt(R_T * Rp * A_T, H) - targetAt(R_T * Rm * A_T, H)) / (2 * h);
   }
