@@ -61,22 +61,6 @@ class Setup {
 
 bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
 
-}  // namespace
-
-namespace {
-OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob job);
-}  // namespace
-
-OpenSimSetup readOpenSimSetup(const std::string& path, OpenSimJob job) {
-  const Setup s(path);
-  OpenSimSetup out = readSetupFields(s, path, job);
-  s.requireFile("model_file", out.model_file);
-  s.requireFile("coordinates_file", out.coordinates_file);
-  return out;
-}
-
-namespace {
-
 /// Every field of the setup, checked.
 OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob job) {
   pugi::xml_document doc;
@@ -155,5 +139,13 @@ OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob
 }
 
 }  // namespace
+
+OpenSimSetup readOpenSimSetup(const std::string& path, OpenSimJob job) {
+  const Setup s(path);
+  OpenSimSetup out = readSetupFields(s, path, job);
+  s.requireFile("model_file", out.model_file);
+  s.requireFile("coordinates_file", out.coordinates_file);
+  return out;
+}
 
 }  // namespace girdle
