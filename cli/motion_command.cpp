@@ -7,13 +7,15 @@
 //   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
 //                           --no-thorax --clavicle-rotation ludewig2009|hold]
 //                           [--out FILE --residuals FILE.csv]
-//   girdle motion check     FILE: reads a motion file back and reports it.
+//   girdle motion check     FILE [--model M --marker-locations OUT.sto]: reads a motion file back
+//                           and reports it (for an .osim model, an OpenSim coordinates file).
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, the ranges
 // of the main DSEM angles and of the 15 ISB angles (deg), and the issues (input problems with
 // their frame and column).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -29,8 +31,10 @@
 #include "motion/consistent_kinematics.hpp"
 #include "motion/euler_angles.hpp"
 #include "motion/isb_angles.hpp"
+#include "motion/marker_locations.hpp"
 #include "motion/measured_motion.hpp"
 #include "motion/motion_file.hpp"
+#include "motion/opensim_motion.hpp"
 
 namespace girdle::cli {
 
@@ -297,16 +301,34 @@ void addMotionCommands(CLI::App& app) {
   });
 
   // check a motion file
-  auto ck = std::make_shared<std::pair<Common, std::string>>();
+  struct CheckOptions {
+    Common c;
+    std::string file, marker_locations;
+  };
+  auto ck = std::make_shared<CheckOptions>();
   CLI::App* chk = motion->add_subcommand("check", "read a motion file back and report it");
-  chk->add_option("FILE", ck->second, "motion file (.sto)")->required();
-  chk->add_option("--model", ck->first.model, "model (default quental2012)");
+  chk->add_option("FILE", ck->file, "motion file (.sto); with an .osim model an OpenSim coordinates file (.mot/.sto)")
+      ->required();
+  chk->add_option("--model", ck->c.model, "model (default quental2012) or an OpenSim model (.osim)");
+  chk->add_option("--marker-locations", ck->marker_locations,
+                  "write every marker's (landmark's) position in ground at every frame to this .sto "
+                  "(OpenSim's _ik_model_marker_locations layout: NAME_tx NAME_ty NAME_tz, m)")
+      ->check(writableFile());
   registerAction(chk, [ck] {
-    requireKnownModel(ck->first.model);
-    const Model model = loadModel(ck->first.model);
-    Common c = ck->first;
+    requireKnownModel(ck->c.model);
+    Common c = ck->c;
     c.out.clear();
-    return report(model, readMotion(ck->second, model), c, std::cout);
+    const bool osim = std::filesystem::path(c.model).extension() == ".osim";
+    const OsimModel imported = osim ? readOsimFile(c.model) : OsimModel{};
+    const Model model = osim ? imported.model : loadModel(c.model);
+    const Motion m = osim ? openSimCoordinateMotion(imported, readStorage(ck->file), {}, ck->file) : readMotion(ck->file, model);
+    const int code = report(model, m, c, std::cout);
+    if (!ck->marker_locations.empty()) {
+      writeStorage(ck->marker_locations, markerLocations(model, m), "marker locations of " + model.name());
+      std::cout << "  marker locations       " << ck->marker_locations << " (" << model.landmarks().size()
+                << " markers)\n";
+    }
+    return code;
   });
 }
 

@@ -2,13 +2,13 @@
 // coordinates that prescribe it (multibody/joint_coordinates.hpp). docs/osim-import.md
 // lists what is read and what is rejected.
 //
-// The subset: bodies (mass, mass_center, inertia), WeldJoint, PinJoint, BallJoint and
-// CustomJoint whose SpatialTransform has constant axes, no translation and at most one
-// rotation that is not identically zero, a constant or a linear function of one
-// coordinate; coordinates with default value, range and lock; gravity. Both layouts are
-// read: joints inside bodies (OpenSim 1.9 to 3.x) and a JointSet with offset frames (4.x).
-// Anything outside the subset is a ModelError naming the element type, its name, the
-// field and what to do, with the file line — never a silently different model.
+// The subset: bodies (mass, mass_center, inertia), the joints of io/osim_joint_reader.hpp
+// (WeldJoint, PinJoint, BallJoint, CustomJoint, ScapulothoracicJoint), PointConstraints
+// (loop closures, onto which the default coordinates are assembled), coordinates with
+// default value, range and lock, markers (as landmarks of their bodies) and gravity. Both
+// layouts are read: joints inside bodies (OpenSim 1.9 to 3.x) and a JointSet with offset
+// frames (4.x). Everything outside the subset is listed in one ModelError, each element
+// with its type, name, field, line and what to do — never a silently different model.
 //
 // Frames. An OpenSim body frame has its origin where the file puts it, with the centre of
 // mass at `mass_center`; a girdle body frame has the same axes and its origin at the

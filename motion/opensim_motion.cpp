@@ -17,9 +17,13 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
   if (coordinates.rows() < 4)
     throw MotionError(source_name + ": " + std::to_string(coordinates.rows()) + " rows; at least 4 are needed for splines");
   const Eigen::VectorXd defaults = osim.joints.defaultValues();
-  const double to_rad = coordinates.in_degrees ? std::numbers::pi / 180.0 : 1.0;
+  // OpenSim converts the rotational coordinates only; translations stay in metres.
+  Eigen::VectorXd to_si(nc);
+  for (int c = 0; c < nc; ++c)
+    to_si[c] = coordinates.in_degrees && coords[static_cast<std::size_t>(c)].rotational ? std::numbers::pi / 180.0 : 1.0;
   Eigen::MatrixXd raw(coordinates.rows(), nc);
   for (int c = 0; c < nc; ++c) {
+    const double to_rad = to_si[c];
     const auto col = coordinates.findColumn(coords[static_cast<std::size_t>(c)].name);
     if (coords[static_cast<std::size_t>(c)].locked) {
       raw.col(c).setConstant(defaults[c] / to_rad);
@@ -33,8 +37,9 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
         if (std::abs(raw(r, c) * to_rad) > 1e3) {
           std::ostringstream m;
           m << source_name << ", column '" << coords[static_cast<std::size_t>(c)].name << "' at t = "
-            << coordinates.time()[r] << " s: " << raw(r, c) << (coordinates.in_degrees ? " deg" : " rad")
-            << " is not a joint angle";
+            << coordinates.time()[r] << " s: " << raw(r, c)
+            << (!coords[static_cast<std::size_t>(c)].rotational ? " m" : coordinates.in_degrees ? " deg" : " rad")
+            << " is not a joint coordinate";
           throw MotionError(m.str());
         }
     }
@@ -48,7 +53,7 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
     values = f.data;
   }
   std::vector<CubicSpline> splines;
-  for (int c = 0; c < nc; ++c) splines.emplace_back(grid, Eigen::VectorXd(values.col(c) * to_rad));
+  for (int c = 0; c < nc; ++c) splines.emplace_back(grid, Eigen::VectorXd(values.col(c) * to_si[c]));
 
   const double t0 = options.initial_time.value_or(file_time[0]);
   const double t1 = options.final_time.value_or(file_time[file_time.size() - 1]);

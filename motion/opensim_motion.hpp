@@ -4,8 +4,8 @@
 //   1. the model's coordinate columns are taken (others, e.g. marker columns, ignored);
 //   2. with a cut-off > 0: padded, resampled and low-passed (motion/opensim_filter.hpp);
 //      without: the file's own rows;
-//   3. degrees converted to radians when the file says so (every girdle coordinate is a
-//      rotation);
+//   3. degrees converted to radians when the file says so, for the rotational coordinates
+//      (translations are in metres, as OpenSim writes them);
 //   4. a spline per coordinate gives q, q̇ and q̈ at the grid times (OpenSim differentiates
 //      a quintic interpolating spline; girdle uses its cubic one, which agrees with
 //      OpenSim's inverse dynamics on arm26 to 6e-4 N·m RMS);

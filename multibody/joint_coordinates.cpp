@@ -27,28 +27,51 @@ Eigen::VectorXd JointCoordinates::defaultValues() const {
 
 namespace {
 
-double angleOf(const JointRotation& r, const Eigen::VectorXd& x) {
-  return r.coordinate < 0 ? r.offset : r.slope * x[r.coordinate] + r.offset;
+double valueOf(const JointStep& s, const Eigen::VectorXd& x) {
+  return s.coordinate < 0 ? s.offset : s.slope * x[s.coordinate] + s.offset;
 }
-double rateOf(const JointRotation& r, const Eigen::VectorXd& x) { return r.coordinate < 0 ? 0.0 : r.slope * x[r.coordinate]; }
-
-/// Per rotation i: its axis in F (n_i, after the earlier rotations).
-std::vector<Vec3> axesInF(const TreeJoint& j, const Eigen::VectorXd& q) {
-  std::vector<Vec3> n;
-  Mat3 R = Mat3::Identity();
-  for (const JointRotation& r : j.rotations) {
-    n.push_back(R * r.axis);
-    R = R * Eigen::AngleAxisd(angleOf(r, q), r.axis).toRotationMatrix();
-  }
-  return n;
-}
+double rateOf(const JointStep& s, const Eigen::VectorXd& x) { return s.coordinate < 0 ? 0.0 : s.slope * x[s.coordinate]; }
 
 }  // namespace
 
-Mat3 jointRotation(const TreeJoint& joint, const Eigen::VectorXd& coordinate) {
-  Mat3 R = Mat3::Identity();
-  for (const JointRotation& r : joint.rotations) R = R * Eigen::AngleAxisd(angleOf(r, coordinate), r.axis).toRotationMatrix();
-  return R;
+RelativeMotion jointMotion(const TreeJoint& joint, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                           const Eigen::VectorXd& xdd) {
+  RelativeMotion m;
+  for (const JointStep& s : joint.steps) {
+    switch (s.kind) {
+      case JointStep::Kind::kRotation: {
+        const Vec3 n = m.R * s.axis;
+        const double rate = rateOf(s, xd);
+        m.w_rate += rateOf(s, xdd) * n + rate * m.w.cross(n);
+        m.w += rate * n;
+        m.R = m.R * Eigen::AngleAxisd(valueOf(s, x), s.axis).toRotationMatrix();
+        break;
+      }
+      case JointStep::Kind::kTranslation: {
+        const Vec3 a = m.R * s.axis;
+        const Vec3 d = a * valueOf(s, x);
+        const double rate = rateOf(s, xd);
+        m.p_acc += m.w_rate.cross(d) + m.w.cross(m.w.cross(d)) + 2.0 * rate * m.w.cross(a) + rateOf(s, xdd) * a;
+        m.p_rate += m.w.cross(d) + rate * a;
+        m.p += d;
+        break;
+      }
+      case JointStep::Kind::kEllipsoidOrigin: {
+        const Vec3 n = m.R.col(2);
+        const auto D = s.axis.asDiagonal();
+        m.p = D * n;
+        m.p_rate = D * m.w.cross(n);
+        m.p_acc = D * (m.w_rate.cross(n) + m.w.cross(m.w.cross(n)));
+        break;
+      }
+    }
+  }
+  return m;
+}
+
+RelativeMotion jointPose(const TreeJoint& joint, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(x.size());
+  return jointMotion(joint, x, zero, zero);
 }
 
 CartesianState composeState(const Model& model, const JointCoordinates& joints, const Eigen::VectorXd& x,
@@ -70,25 +93,19 @@ CartesianState composeState(const Model& model, const JointCoordinates& joints, 
     const Vec3 w_P = ground ? Vec3::Zero() : w[j.parent];
     const Vec3 wd_P = ground ? Vec3::Zero() : wd[j.parent];
     const Mat3 R_GF = R_P * j.R_PF;
-    // Relative angular velocity and acceleration of M in F, in F: Σ θ̇_i n_i and its
-    // derivative, where n_i turns with the earlier rotations (ṅ_i = ω_{<i} × n_i).
-    const std::vector<Vec3> nF = axesInF(j, x);
-    Vec3 w_rel = Vec3::Zero(), wd_rel = Vec3::Zero();
-    for (std::size_t i = 0; i < j.rotations.size(); ++i) {
-      const double rate = rateOf(j.rotations[i], xd), acc = rateOf(j.rotations[i], xdd);
-      wd_rel += acc * nF[i] + rate * w_rel.cross(nF[i]);
-      w_rel += rate * nF[i];
-    }
+    const RelativeMotion rel = jointMotion(j, x, xd, xdd);
     const int c = j.child;
-    R[c] = R_GF * jointRotation(j, x) * j.R_CM.transpose();
-    const Vec3 w_rel_G = R_GF * w_rel;
+    R[c] = R_GF * rel.R * j.R_CM.transpose();
+    const Vec3 w_rel_G = R_GF * rel.w;
     w[c] = w_P + w_rel_G;
-    wd[c] = wd_P + w_P.cross(w_rel_G) + R_GF * wd_rel;
-    const Vec3 d_P = R_P * j.s_PF;   // parent origin → joint centre
-    const Vec3 d_C = R[c] * j.s_CM;  // child origin → joint centre
-    const Vec3 o = r_P + d_P;
-    const Vec3 od = v_P + w_P.cross(d_P);
-    const Vec3 odd = a_P + wd_P.cross(d_P) + w_P.cross(w_P.cross(d_P));
+    wd[c] = wd_P + w_P.cross(w_rel_G) + R_GF * rel.w_rate;
+    // M's origin o_M = r_P + R_P s_PF + R_GF p, differentiated with F turning at ω_P.
+    const Vec3 d = R_P * j.s_PF + R_GF * rel.p;  // parent origin → M's origin
+    const Vec3 p_rate_G = R_GF * rel.p_rate;
+    const Vec3 o = r_P + d;
+    const Vec3 od = v_P + w_P.cross(d) + p_rate_G;
+    const Vec3 odd = a_P + wd_P.cross(d) + w_P.cross(w_P.cross(d)) + 2.0 * w_P.cross(p_rate_G) + R_GF * rel.p_acc;
+    const Vec3 d_C = R[c] * j.s_CM;  // child origin → M's origin
     r[c] = o - d_C;
     rd[c] = od - w[c].cross(d_C);
     rdd[c] = odd - wd[c].cross(d_C) - w[c].cross(w[c].cross(d_C));
@@ -109,27 +126,39 @@ Eigen::MatrixXd coordinateDriverRows(const Model& model, const Workspace& ws, co
                                      const Eigen::VectorXd& x) {
   const int nc = static_cast<int>(joints.coordinates.size());
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(nc, model.velocityCoordinateCount());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nc);
   for (std::size_t ji = 0; ji < joints.joints.size(); ++ji) {
     const TreeJoint& j = joints.joints[ji];
     std::vector<int> coords;
     for (int c = 0; c < nc; ++c)
       if (joints.coordinates[c].joint == static_cast<int>(ji)) coords.push_back(c);
     if (coords.empty()) continue;
-    // W: the relative angular velocity in F per unit rate of each coordinate; its
+    // W: the relative twist (ṗ, ω) of M in F per unit rate of each coordinate; its
     // pseudo-inverse gives rows with D_c J_c' = δ_cc'.
-    const std::vector<Vec3> nF = axesInF(j, x);
-    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(coords.size()));
-    for (std::size_t k = 0; k < coords.size(); ++k)
-      for (std::size_t i = 0; i < j.rotations.size(); ++i)
-        if (j.rotations[i].coordinate == coords[k]) W.col(static_cast<Eigen::Index>(k)) += j.rotations[i].slope * nF[i];
-    const Eigen::MatrixXd P = W.completeOrthogonalDecomposition().pseudoInverse();  // k × 3, acts on ω_rel in F
-    const Mat3 R_GP = j.parent == kGround ? Mat3::Identity() : ws.frames[j.parent].R_GB;
-    const Mat3 R_GF = R_GP * j.R_PF;
+    Eigen::MatrixXd W(6, static_cast<Eigen::Index>(coords.size()));
     for (std::size_t k = 0; k < coords.size(); ++k) {
-      const Eigen::RowVector3d rF = P.row(static_cast<Eigen::Index>(k));
-      const Eigen::RowVector3d rG = rF * R_GF.transpose();  // acts on ω_rel in G
-      D.block<1, 3>(coords[k], 6 * j.child + 3) = rG * ws.frames[j.child].R_GB;
-      if (j.parent != kGround) D.block<1, 3>(coords[k], 6 * j.parent + 3) = -rG * R_GP;
+      const RelativeMotion unit = jointMotion(j, x, Eigen::VectorXd::Unit(nc, coords[k]), zero);
+      W.col(static_cast<Eigen::Index>(k)) << unit.p_rate, unit.w;
+    }
+    const Eigen::MatrixXd P = W.completeOrthogonalDecomposition().pseudoInverse();  // k × 6, acts on (ṗ, ω) in F
+    // (ṗ, ω) in F from the bodies' velocities: ω = R_GFᵀ(R_C ω'_C − R_P ω'_P) and
+    // ṗ = R_GFᵀ(ṙ_C − R_C s̃_CM ω'_C − ṙ_P + R_P s̃_PF ω'_P + Δ̃ R_P ω'_P), Δ = o_M − o_F.
+    const bool ground = j.parent == kGround;
+    const Mat3 R_P = ground ? Mat3::Identity() : ws.frames[j.parent].R_GB;
+    const Vec3 r_P = ground ? Vec3::Zero() : ws.frames[j.parent].r_GB_G;
+    const BodyFrame& C = ws.frames[j.child];
+    const Mat3 R_GF = R_P * j.R_PF;
+    const Vec3 delta = C.pointToGlobal(j.s_CM) - (r_P + R_P * j.s_PF);
+    for (std::size_t k = 0; k < coords.size(); ++k) {
+      const Eigen::RowVector3d lin = P.row(static_cast<Eigen::Index>(k)).head<3>() * R_GF.transpose();
+      const Eigen::RowVector3d ang = P.row(static_cast<Eigen::Index>(k)).tail<3>() * R_GF.transpose();
+      const int row = coords[k];
+      D.block<1, 3>(row, 6 * j.child) = lin;
+      D.block<1, 3>(row, 6 * j.child + 3) = ang * C.R_GB - lin * C.R_GB * skew(j.s_CM);
+      if (!ground) {
+        D.block<1, 3>(row, 6 * j.parent) = -lin;
+        D.block<1, 3>(row, 6 * j.parent + 3) = -ang * R_P + lin * (R_P * skew(j.s_PF) + skew(delta) * R_P);
+      }
     }
   }
   return D;

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "multibody/revolute_joint.hpp"
+#include "multibody/scapulothoracic_joint.hpp"
+#include "multibody/universal_joint.hpp"
 #include "multibody/ligament_constraint.hpp"
 #include "multibody/spherical_joint.hpp"
 #include "multibody/weld_joint.hpp"
@@ -84,10 +86,17 @@ int ModelBuilder::addBody(const std::string& name, double mass_kg, const Mat3& i
   if ((inertia_B - inertia_B.transpose()).cwiseAbs().maxCoeff() > 1e-12)
     throw ModelError(element, "inertia", "must be symmetric");
   const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Mat3>(inertia_B).eigenvalues();
-  if (principal.minCoeff() < -1e-15) throw ModelError(element, "inertia", "must be positive semi-definite");
-  // Principal moments must satisfy the triangle inequality of a real mass distribution.
-  if (principal[0] + principal[1] < principal[2] * (1 - 1e-9))
-    throw ModelError(element, "inertia", "principal moments violate the triangle inequality (I1 + I2 >= I3)");
+  // Principal moments of a real mass distribution are >= 0 and satisfy the triangle inequality.
+  std::string unreal;
+  if (principal.minCoeff() < -1e-15)
+    unreal = "must be positive semi-definite (smallest principal moment " + number(principal.minCoeff()) + " kg m²)";
+  else if (principal[0] + principal[1] < principal[2] * (1 - 1e-9))
+    unreal = "principal moments violate the triangle inequality (I1 + I2 = " +
+             number((principal[0] + principal[1]) / principal[2]) + " I3)";
+  if (!unreal.empty()) {
+    if (strict_inertia_) throw ModelError(element, "inertia", unreal);
+    addWarning(element + ": inertia " + unreal + ": no real mass distribution has it; used as given");
+  }
   if (!r_G.allFinite()) throw ModelError(element, "position", "must be three finite numbers");
   if (!finite(R_GB) || !isRotationMatrix(R_GB, 1e-5)) {
     const double err = (R_GB.transpose() * R_GB - Mat3::Identity()).cwiseAbs().maxCoeff();
@@ -199,6 +208,38 @@ void ModelBuilder::addLigament(const std::string& name, const std::string& body_
     throw ModelError(element, "child_point", "the ligament is " + mm(length) +
                                                  " long at the reference pose (a ligament needs at least 1 mm)");
   addConstraint(std::make_shared<LigamentConstraint>(name, a, s_A, b, s_B, length, kind));
+}
+
+void ModelBuilder::checkReferenceResidual(const std::string& element, const Constraint& c) const {
+  Eigen::VectorXd phi(c.rows());
+  c.residual(referenceFrame(c.bodyA()), referenceFrame(c.bodyB()), phi.data());
+  const double worst = phi.cwiseAbs().maxCoeff();
+  if (!(worst <= joint_tolerance_m_))
+    throw ModelError(element, "child", "the joint is " + mm(worst) + " (largest row) from closed at the reference pose (tolerance " +
+                                           mm(joint_tolerance_m_) + ")");
+}
+
+void ModelBuilder::addUniversalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
+                                     const Vec3& u_A, const std::string& body_b, const Vec3& s_B, const Vec3& u_B) {
+  const auto [element, a, b] = newJoint(name, body_a, body_b);
+  if (!(u_A.norm() > 1e-9)) throw ModelError(element, "parent axis", "must be a non-zero vector");
+  if (!(u_B.norm() > 1e-9)) throw ModelError(element, "child axis", "must be a non-zero vector");
+  const double cos_angle = (referenceFrame(a).R_GB * u_A.normalized()).dot(referenceFrame(b).R_GB * u_B.normalized());
+  const UniversalJoint c(name, a, s_A, u_A, b, s_B, u_B, cos_angle);
+  checkReferenceResidual(element, c);
+  addConstraint(std::make_shared<UniversalJoint>(c));
+}
+
+void ModelBuilder::addScapulothoracicJoint(const std::string& name, const std::string& thorax,
+                                           const Ellipsoid& ellipsoid, const std::string& scapula, const Vec3& s_B,
+                                           const Vec3& w_B) {
+  const auto [element, a, b] = newJoint(name, thorax, scapula);
+  if (!ellipsoid.semi_axes.allFinite() || ellipsoid.semi_axes.minCoeff() <= 0.0)
+    throw ModelError(element, "thoracic_ellipsoid_radii_x_y_z", "must be three positive lengths");
+  if (!(w_B.norm() > 1e-9)) throw ModelError(element, "scapula_winging_axis_direction", "must be a non-zero vector");
+  const ScapulothoracicJoint c(name, a, ellipsoid, b, s_B, w_B);
+  checkReferenceResidual(element, c);
+  addConstraint(std::make_shared<ScapulothoracicJoint>(c));
 }
 
 void ModelBuilder::addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b) {

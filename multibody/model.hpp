@@ -115,6 +115,14 @@ class ModelBuilder {
   /// force element (free).
   void addLigament(const std::string& name, const std::string& body_a, const Vec3& s_A, const std::string& body_b,
                    const Vec3& s_B, LigamentLength kind = LigamentLength::constant);
+  /// Points s_A and s_B meet, and axis u_A of A keeps the angle to axis u_B of B it has in
+  /// the reference pose (universal_joint.hpp).
+  void addUniversalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A, const Vec3& u_A,
+                         const std::string& body_b, const Vec3& s_B, const Vec3& u_B);
+  /// OpenSim's scapulothoracic glide (scapulothoracic_joint.hpp): s_B on the ellipsoid fixed
+  /// to `thorax`, winging axis w_B tangent to it.
+  void addScapulothoracicJoint(const std::string& name, const std::string& thorax, const Ellipsoid& ellipsoid,
+                               const std::string& scapula, const Vec3& s_B, const Vec3& w_B);
   /// Fixes body_b to body_a as in the reference pose (position and orientation).
   void addWeldJoint(const std::string& name, const std::string& body_a, const std::string& body_b);
   void addPointOnEllipsoid(const std::string& name, const std::string& ellipsoid_body, const Ellipsoid& ellipsoid,
@@ -122,6 +130,10 @@ class ModelBuilder {
 
   /// Largest allowed gap between the two sides of a joint at the reference pose (m).
   void setJointTolerance(double tolerance_m) { joint_tolerance_m_ = tolerance_m; }
+  /// An inertia that no mass distribution has (principal moments breaking the triangle
+  /// inequality) is an error unless this is false; then it is a warning (imported models,
+  /// whose own tools accept such values, are taken as their authors wrote them).
+  void setStrictInertia(bool strict) { strict_inertia_ = strict; }
   double jointTolerance() const { return joint_tolerance_m_; }
   /// Landmark position by body and name; throws ModelError naming `element` if unknown.
   Vec3 landmark(const std::string& element, const std::string& body, const std::string& name) const;
@@ -141,11 +153,14 @@ class ModelBuilder {
   /// Distance between s_A on a and s_B on b in the reference pose (m).
   double referenceDistance(int a, const Vec3& s_A, int b, const Vec3& s_B) const;
   void checkNewConstraintName(const std::string& kind, const std::string& name) const;
+  /// Throws unless every row of `c` is within the joint tolerance at the reference pose.
+  void checkReferenceResidual(const std::string& element, const Constraint& c) const;
   void addConstraint(std::shared_ptr<const Constraint> c);
   BodyFrame referenceFrame(int body) const;
 
   Model model_;
   double joint_tolerance_m_ = 5e-5;
+  bool strict_inertia_ = true;
 };
 
 }  // namespace girdle

@@ -1,4 +1,5 @@
-// Every constraint type: the velocity-space Jacobian against central differences taken on
+// Every constraint type (spherical, revolute, universal, weld, point on ellipsoid,
+// scapulothoracic, ligament): the velocity-space Jacobian against central differences taken on
 // the manifold (unit and non-unit Euler parameters, body–body and body–ground), and γ
 // against the second derivative of Φ along a path of constant velocity (v̇ = 0 ⇒ Φ̈ = −γ).
 #include <gtest/gtest.h>
@@ -8,7 +9,9 @@
 #include "multibody/ligament_constraint.hpp"
 #include "multibody/point_on_ellipsoid.hpp"
 #include "multibody/revolute_joint.hpp"
+#include "multibody/scapulothoracic_joint.hpp"
 #include "multibody/spherical_joint.hpp"
+#include "multibody/universal_joint.hpp"
 #include "multibody/weld_joint.hpp"
 #include "test_support.hpp"
 
@@ -29,6 +32,9 @@ std::vector<std::shared_ptr<Constraint>> sampleConstraints(std::mt19937& rng, in
                                   test::randomUnitQuaternion(rng)),
       std::make_shared<PointOnEllipsoid>("ell", a, e, b, test::randomVec3(rng, 0.1)),
       std::make_shared<LigamentConstraint>("lig", a, test::randomVec3(rng, 0.1), b, test::randomVec3(rng, 0.1), 0.03),
+      std::make_shared<UniversalJoint>("uni", a, test::randomVec3(rng, 0.1), test::randomVec3(rng), b,
+                                       test::randomVec3(rng, 0.1), test::randomVec3(rng), 0.3),
+      std::make_shared<ScapulothoracicJoint>("st", a, e, b, test::randomVec3(rng, 0.1), test::randomVec3(rng)),
   };
 }
 

@@ -127,7 +127,7 @@ TEST(InverseDynamics, VirtualPowerCustomJointWithSlopeAndOffset) {
   </CustomJoint></objects></JointSet></Model></OpenSimDocument>)";
   const OsimModel m = readOsimString(xml, "custom.osim");
   ASSERT_EQ(m.joints.joints[0].kind, "revolute");
-  EXPECT_DOUBLE_EQ(m.joints.joints[0].rotations[0].slope, 2.0);
+  EXPECT_DOUBLE_EQ(m.joints.joints[0].steps[0].slope, 2.0);
   expectVirtualPower(m, Eigen::VectorXd::Constant(1, 0.6), Eigen::VectorXd::Constant(1, -1.3),
                      Eigen::VectorXd::Constant(1, 4.0));
   // The composed state satisfies the imported revolute joint.

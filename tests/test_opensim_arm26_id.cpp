@@ -82,5 +82,5 @@ TEST(OpenSimArm26, Version30ModelHasTheSameMechanism) {
     EXPECT_LT((a.model.body(i).reference.R_GB - b.model.body(i).reference.R_GB).norm(), 1e-12);
   }
   for (std::size_t j = 0; j < a.joints.joints.size(); ++j)
-    EXPECT_LT((a.joints.joints[j].rotations.at(0).axis - b.joints.joints[j].rotations.at(0).axis).norm(), 1e-12);
+    EXPECT_LT((a.joints.joints[j].steps.at(0).axis - b.joints.joints[j].steps.at(0).axis).norm(), 1e-12);
 }

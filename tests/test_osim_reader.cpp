@@ -107,7 +107,7 @@ TEST(OsimReader, WeldAndBallJoints) {
       <socket_child_frame>rod</socket_child_frame><coordinates><Coordinate name="x"/><Coordinate name="y"/>
       <Coordinate name="z"/></coordinates></BallJoint>)";
   const OsimModel b = readOsimString(model4(ball), "b.osim");
-  EXPECT_EQ(b.joints.joints[0].kind, "ball");
+  EXPECT_EQ(b.joints.joints[0].kind, "spherical");
   EXPECT_EQ(b.model.velocityConstraintCount(), 3);
   EXPECT_EQ(b.joints.coordinates.size(), 3u);
 }
@@ -120,31 +120,25 @@ TEST(OsimReader, RejectionsNameTheElementAndSayWhatToDo) {
   // An unsupported joint type.
   expectError(model4(R"(<SliderJoint name="s"><socket_parent_frame>ground</socket_parent_frame>
       <socket_child_frame>rod</socket_child_frame></SliderJoint>)"),
-              "SliderJoint s.*not supported.*WeldJoint, PinJoint, BallJoint and CustomJoint");
+              "SliderJoint s.*not supported.*WeldJoint, PinJoint, BallJoint, CustomJoint and ScapulothoracicJoint");
   // A spline CustomJoint axis.
   const std::string custom_head = R"(<CustomJoint name="c"><socket_parent_frame>ground</socket_parent_frame>
       <socket_child_frame>rod</socket_child_frame><coordinates><Coordinate name="q"/></coordinates><SpatialTransform>)";
   expectError(model4(custom_head + R"(<TransformAxis name="rotation1"><coordinates>q</coordinates><axis>0 0 1</axis>
       <SimmSpline name="function"/></TransformAxis></SpatialTransform></CustomJoint>)"),
-              "CustomJoint c.*rotation1.*SimmSpline.*Constant and LinearFunction");
-  // Two rotations.
-  expectError(model4(custom_head + R"(<TransformAxis name="rotation1"><coordinates>q</coordinates><axis>0 0 1</axis>
-      <LinearFunction name="function"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>
-      <TransformAxis name="rotation2"><coordinates></coordinates><axis>1 0 0</axis>
-      <Constant name="function"><value>0.2</value></Constant></TransformAxis></SpatialTransform></CustomJoint>)"),
-              "CustomJoint c.*2 rotations.*BallJoint");
-  // A translation.
+              "CustomJoint c.*rotation1.*SimmSpline.*Constant, LinearFunction and MultiplierFunction");
+  // A translation driven by the rotation's coordinate (a coupled coordinate).
   expectError(model4(custom_head + R"(<TransformAxis name="rotation1"><coordinates>q</coordinates><axis>0 0 1</axis>
       <LinearFunction name="function"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>
       <TransformAxis name="translation1"><coordinates>q</coordinates><axis>1 0 0</axis>
       <LinearFunction name="function"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>
       </SpatialTransform></CustomJoint>)"),
-              "CustomJoint c.*translation1.*prismatic");
+              "Coordinate q.*drives 2 transform axes");
   // A coordinate no axis uses.
-  expectError(model4(custom_head + R"(</SpatialTransform></CustomJoint>)"), "Coordinate q.*exactly one rotation");
-  // OpenSim constraints.
+  expectError(model4(custom_head + R"(</SpatialTransform></CustomJoint>)"), "Coordinate q.*drives 0 transform axes.*exactly one axis");
+  // OpenSim constraints other than PointConstraint.
   expectError(model4(kPin4, R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="cc"/></objects></ConstraintSet>)"),
-              "CoordinateCouplerConstraint cc.*does not import OpenSim constraints");
+              "CoordinateCouplerConstraint cc.*PointConstraint only");
   // A body without joint, a missing parent, bad numbers, and broken XML, with their lines.
   expectError(model4(""), "Body rod.*no joint");
   expectError(model4(R"(<PinJoint name="p"><socket_parent_frame>/bodyset/arm</socket_parent_frame>
@@ -157,5 +151,5 @@ TEST(OsimReader, RejectionsNameTheElementAndSayWhatToDo) {
   expectError(model4(R"(<PinJoint name="p"><socket_parent_frame>ground</socket_parent_frame>
       <socket_child_frame>rod</socket_child_frame><coordinates><Coordinate name="t"><motion_type>translational</motion_type>
       </Coordinate></coordinates></PinJoint>)"),
-              "Coordinate t.*rotational coordinates only");
+              "Coordinate t.*'translational' but the coordinate drives a rotation");
 }
