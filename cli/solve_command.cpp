@@ -301,10 +301,14 @@ int runSolve(const SolveOptions& given) {
   aopt.passive = !o.no_passive;
   if (osim) {
     // OpenSim's static optimisation: frames independent, no stability rows (there is no GH
-    // joint), no reserves (the model's force set only), the passive fibre force left out.
+    // joint), no girdle reserves (the model's force set only: its CoordinateActuators take
+    // part as OpenSim's do), the passive fibre force left out.
     aopt.coupling = aopt.stability = aopt.reserves = aopt.passive = false;
-    reporter->note("OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, reserves or "
-                   "passive force)",
+    const std::string actuators =
+        model.actuatorCount() == 0 ? "" : "; its " + std::to_string(model.actuatorCount()) +
+                                              " CoordinateActuators are solved for as OpenSim's are, in reserves";
+    reporter->note("OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, girdle reserves or "
+                   "passive force" + actuators + ")",
                    quiet_text);
   }
   aopt.body_mass_kg = o.body_mass_kg;
@@ -378,7 +382,12 @@ int runSolve(const SolveOptions& given) {
         << a.work[i].net << "\n";
     writeFileAtomically(dir / "muscle_work.csv", f.str());
   }
-  if (!a.reserve_names.empty()) writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
+  if (!a.reserve_names.empty()) {
+    // S·u (N·m or N; an OpenSim model's CoordinateActuator forces, as OpenSim's _force.sto) and
+    // u itself (their controls, as OpenSim's _activation.sto).
+    writeTable(dir, "reserves", mot.time, a.reserve_names, a.reserves);
+    writeTable(dir, "reserve_controls", mot.time, a.reserve_names, sol.reserves);
+  }
   writeTable(dir, "reactions_N", mot.time, reaction_labels, reactions);
   // % body weight needs a body mass: the Quental model's subject (77.5 kg), a variant's or
   // --body-mass-kg. An OpenSim arm model names none, and 77.5 kg would be an invented number.

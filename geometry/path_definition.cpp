@@ -118,6 +118,21 @@ void validatePath(const PathDefinition& path, int body_count, double rotation_to
     if (first >= points || last >= points || first >= last)
       throw ModelError(name, "range", "must name two different points of the path, first before last");
   }
+  for (const MovingPoint& mp : path.moving_points) {
+    if (mp.element < 0 || mp.element >= points || !isFixed(static_cast<std::size_t>(mp.element)))
+      throw ModelError(whole, "moving point", "element " + std::to_string(mp.element) + " is not a fixed point of the path");
+    const std::string name = elementName(path, static_cast<std::size_t>(mp.element));
+    if (mp.source < 0 || mp.source >= static_cast<int>(path.coordinate_sources.size()))
+      throw ModelError(name, "coordinate", "names no joint of the path's coordinate sources");
+    const JointCoordinateInverse& src = path.coordinate_sources[static_cast<std::size_t>(mp.source)];
+    if (mp.coordinate < 0 || mp.coordinate >= src.reference.size())
+      throw ModelError(name, "coordinate", "is not a coordinate of the model");
+    const TreeJoint& j = src.joint;
+    if (j.child < 0 || j.child >= body_count || j.parent < kGround || j.parent >= body_count)
+      throw ModelError(name, "coordinate", "its joint " + j.name + " names bodies the model does not have");
+    if (!mp.shift.allFinite() || !(mp.range_min <= mp.range_max))
+      throw ModelError(name, "location", "needs a finite shift and a range with min <= max");
+  }
 }
 
 Mat3 obstacleFrameFromAxes(const Vec3& x_axis, const Vec3& y_axis, const Vec3& z_axis, double* deviation) {

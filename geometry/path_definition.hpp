@@ -24,12 +24,15 @@
 // it with the body frames of one pose and keeps nothing between calls.
 #pragma once
 
+#include <array>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "geometry/opensim_wrap.hpp"
 #include "multibody/body_frame.hpp"
+#include "multibody/coordinate_function.hpp"
+#include "multibody/joint_coordinate_inverse.hpp"
 
 namespace girdle {
 
@@ -74,6 +77,22 @@ struct OsimPathWrap {
   int range_last = -1;
 };
 
+/// An OpenSim MovingPathPoint: the FixedPoint at `element` whose location in its body follows
+/// one joint coordinate x (geometry/moving_points.hpp). Its location in the girdle body frame
+/// is (f_x(x̄), f_y(x̄), f_z(x̄)) + shift, x̄ = x clamped to [range_min, range_max] as OpenSim's
+/// MovingPathPoint::getLocation clamps it; an axis that follows no coordinate is f(0). The
+/// FixedPoint's own p_BP_B holds the location at the reference (default) coordinates, for
+/// readers that take a path's points without a pose.
+struct MovingPoint {
+  int element = 0;
+  std::array<CoordinateFunction, 3> location;      ///< OpenSim body-frame coordinates (m)
+  std::array<bool, 3> follows{true, true, true};   ///< false: the axis follows no coordinate
+  Vec3 shift = Vec3::Zero();                       ///< OpenSim body frame → girdle's (−mass_center)
+  int source = 0;       ///< index into PathDefinition::coordinate_sources (the coordinate's joint)
+  int coordinate = 0;   ///< the coordinate (index into the source's coordinate vector)
+  double range_min = -1e300, range_max = 1e300;    ///< the coordinate's range (the clamp)
+};
+
 struct PathDefinition {
   std::string name;                     // e.g. "DLTa"; used in error messages
   std::vector<PathElement> elements;
@@ -81,6 +100,9 @@ struct PathDefinition {
   /// must be a FixedPoint and the path is evaluated by OpenSim's rules
   /// (opensim_wrap_path.hpp) instead of the obstacle-set method.
   std::vector<OsimPathWrap> opensim_wraps;
+  /// MovingPathPoints and the joints whose coordinates they follow (empty for fixed paths).
+  std::vector<MovingPoint> moving_points;
+  std::vector<JointCoordinateInverse> coordinate_sources;
   /// Optional: one label per element (e.g. "element 3 (stub)" or a file line); when empty,
   /// messages say "element k (kind)", k 1-based in `elements`.
   std::vector<std::string> element_labels;

@@ -6,6 +6,7 @@
 #include "geometry/body_poses.hpp"
 #include "geometry/cylinder_wrap.hpp"
 #include "geometry/double_cylinder_wrap.hpp"
+#include "geometry/moving_points.hpp"
 #include "geometry/opensim_wrap_path.hpp"
 #include "geometry/overloaded.hpp"
 #include "geometry/sphere_wrap.hpp"
@@ -187,6 +188,12 @@ class Evaluator {
 }  // namespace
 
 PathState evaluatePath(const PathDefinition& path, const std::vector<BodyFrame>& frames) {
+  if (!path.moving_points.empty()) {
+    std::vector<JointCoordinateFit> fits;
+    PathState s = evaluatePath(placeMovingPoints(path, frames, fits), frames);
+    addMovingPointTerms(path, fits, frames, s);
+    return s;
+  }
   if (!path.opensim_wraps.empty()) return evaluateOsimPath(path, frames);
   return Evaluator(path, frames).run();
 }
@@ -198,6 +205,13 @@ std::vector<BodyForceBlock> unitTensionForce(const PathState& state) {
     it->second.head<3>() -= t.g_G;
     it->second.tail<3>() -= t.p_BP_B.cross(t.g_B);
   }
+  for (const CoordinateLengthTerm& t : state.coordinate_terms) {
+    auto [child, c_new] = blocks.try_emplace(t.child, Eigen::Matrix<double, 6, 1>::Zero());
+    child->second -= t.force_derivative * t.speed_row.head<6>().transpose();
+    if (t.parent == kGround) continue;
+    auto [parent, p_new] = blocks.try_emplace(t.parent, Eigen::Matrix<double, 6, 1>::Zero());
+    parent->second -= t.force_derivative * t.speed_row.tail<6>().transpose();
+  }
   std::vector<BodyForceBlock> out;
   out.reserve(blocks.size());
   for (const auto& [body, f] : blocks) out.push_back({body, f});
@@ -208,6 +222,11 @@ void addUnitTensionForce(const PathState& state, double tension, Eigen::Ref<Eige
   for (const LengthGradientTerm& t : state.gradient) {
     generalised_force.segment<3>(6 * t.body) -= tension * t.g_G;
     generalised_force.segment<3>(6 * t.body + 3) -= tension * t.p_BP_B.cross(t.g_B);
+  }
+  for (const CoordinateLengthTerm& t : state.coordinate_terms) {
+    generalised_force.segment<6>(6 * t.child) -= tension * t.force_derivative * t.speed_row.head<6>().transpose();
+    if (t.parent != kGround)
+      generalised_force.segment<6>(6 * t.parent) -= tension * t.force_derivative * t.speed_row.tail<6>().transpose();
   }
 }
 
@@ -222,6 +241,15 @@ double lengtheningVelocity(const PathState& state, const std::vector<BodyTwist>&
   for (const LengthGradientTerm& t : state.gradient) {
     const BodyTwist& tw = twists[t.body];
     v += t.g_G.dot(tw.v_GB_G) + t.p_BP_B.cross(t.g_B).dot(tw.w_GB_B);
+  }
+  for (const CoordinateLengthTerm& t : state.coordinate_terms) {
+    const auto block = [&](int body, int at) {
+      const BodyTwist& tw = twists[body];
+      return (t.speed_row.segment<3>(at) * tw.v_GB_G).value() + (t.speed_row.segment<3>(at + 3) * tw.w_GB_B).value();
+    };
+    double u = block(t.child, 0);
+    if (t.parent != kGround) u += block(t.parent, 6);
+    v += t.length_derivative * u;
   }
   return v;
 }

@@ -18,6 +18,11 @@
 // (ṙ global, ω' body frame). Units: m, m/s; generalised forces in N per N of tension
 // (force, global frame; moment about the body origin, body frame, m).
 //
+// A definition with MovingPathPoints (geometry/moving_points.hpp) is evaluated with each point
+// fixed where its coordinate puts it at this pose; the points' own motion along the coordinate
+// enters the unit-tension force (as OpenSim's generalised force counts it) and the lengthening
+// velocity (all of it) through PathState::coordinate_terms.
+//
 // A definition with OpenSim wrap objects (PathDefinition::opensim_wraps) is evaluated by
 // OpenSim's rules instead (opensim_wrap_path.hpp); the result has the same form.
 //

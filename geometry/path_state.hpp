@@ -14,6 +14,7 @@
 // Units: m; g is dimensionless (a unit force gives newtons per newton of tension).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
@@ -67,11 +68,29 @@ struct LengthGradientTerm {
   Vec3 g_B = Vec3::Zero();     // the same vector in the body frame
 };
 
+/// A length term along one generalised speed u = S v of a joint (a MovingPathPoint that
+/// follows a coordinate of it; geometry/moving_points.hpp). S is nonzero on the velocity
+/// blocks of the joint's child and parent only.
+struct CoordinateLengthTerm {
+  int child = 0;
+  int parent = kGround;
+  Eigen::Matrix<double, 1, 12> speed_row = Eigen::Matrix<double, 1, 12>::Zero();  ///< child 0–5, parent 6–11
+  /// ∂L/∂u as OpenSim's generalised force of a tension counts it: the points' own motion on the
+  /// straight segments between two different bodies (GeometryPath::addInEquivalentForces).
+  double force_derivative = 0.0;
+  /// ∂L/∂u through the points' own motion on every segment (OpenSim's lengthening speed).
+  double length_derivative = 0.0;
+};
+
 struct PathState {
   double length = 0.0;                       // m
   std::vector<PathPoint> points;             // origin ... insertion, contact points included
   std::vector<ObstacleState> obstacles;      // in path order
   std::vector<LengthGradientTerm> gradient;  // δL = Σ g·δp
+  /// Moving points: their own motion along joint speeds (empty for fixed paths). The unit-
+  /// tension force and moment arms use force_derivative, the lengthening velocity
+  /// length_derivative (path_evaluation.hpp).
+  std::vector<CoordinateLengthTerm> coordinate_terms;
 
   /// True when every obstacle is kNoContact or kWrapped.
   bool regular() const;

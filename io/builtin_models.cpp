@@ -40,8 +40,8 @@ MusculoskeletalModel loadMusculoskeletalModel(const std::string& path_or_name) {
   if (isOsim(path_or_name)) {
     OsimModel osim = readOsimFile(path_or_name);
     std::vector<std::string> warnings;
-    std::vector<MuscleSegment> segments = readOsimMusclesFile(path_or_name, osim, {}, warnings);
-    return MusculoskeletalModel(std::move(osim.model), std::move(segments));
+    OsimForceSet forces = readOsimForceSetFile(path_or_name, osim, {}, warnings);
+    return MusculoskeletalModel(std::move(osim.model), std::move(forces.muscles), std::move(forces.actuators));
   }
   return readMusculoskeletalModelFile(path_or_name);
 }

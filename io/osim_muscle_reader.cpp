@@ -4,10 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "geometry/moving_points.hpp"
+#include "io/osim_xml.hpp"
 #include "io/text_trim.hpp"
 
 namespace girdle {
@@ -121,19 +125,199 @@ std::map<std::string, WrapEntry> readWrapObjects(const Reader& r, const pugi::xm
   return out;
 }
 
+/// OpenSim joint types by joint name (4.x JointSet, or the joints inside 3.x bodies).
+std::map<std::string, std::string> jointTypes(const pugi::xml_node& model) {
+  std::map<std::string, std::string> out;
+  auto add = [&](const pugi::xml_node& j) {
+    if (j.type() == pugi::node_element) out[j.attribute("name").value()] = j.name();
+  };
+  for (const pugi::xml_node& j : model.child("JointSet").child("objects").children()) add(j);
+  for (const pugi::xml_node& b : model.child("BodySet").child("objects").children("Body"))
+    for (const pugi::xml_node& j : b.child("Joint").children()) add(j);
+  return out;
+}
+
+/// A number that may be written Inf or -Inf (OpenSim's control bounds).
+double boundOf(const Reader& r, const pugi::xml_node& owner, const std::string& element, const char* field, double fallback) {
+  const pugi::xml_node n = owner.child(field);
+  if (!n) return fallback;
+  const std::string t = trim(n.text().get());
+  if (t == "Inf" || t == "inf" || t == "+Inf" || t == "Infinity") return std::numeric_limits<double>::infinity();
+  if (t == "-Inf" || t == "-inf" || t == "-Infinity") return -std::numeric_limits<double>::infinity();
+  return r.number(owner, element, field, fallback);
+}
+
+/// The coordinate an actuator or moving point names, and whether girdle can apply OpenSim's
+/// generalised speed of it (the rate, or a ScapulothoracicJoint's ellipsoid angular velocity).
+struct NamedCoordinate {
+  int coordinate = -1;
+  int joint = -1;
+  std::string problem;  // non-empty: why girdle does not import it
+};
+NamedCoordinate namedCoordinate(const OsimModel& osim, const std::map<std::string, std::string>& types,
+                                const std::string& name) {
+  NamedCoordinate out;
+  const auto c = osim.joints.findCoordinate(name);
+  if (!c) {
+    out.problem = "names coordinate '" + name + "', which the model does not have";
+    return out;
+  }
+  out.coordinate = *c;
+  out.joint = osim.joints.coordinates[static_cast<std::size_t>(*c)].joint;
+  const std::string& joint = osim.joints.joints[static_cast<std::size_t>(out.joint)].name;
+  const auto t = types.find(joint);
+  const std::string type = t == types.end() ? "" : t->second;
+  static const std::set<std::string> rate_speeds = {"CustomJoint", "PinJoint",    "SliderJoint",
+                                                    "UniversalJoint", "GimbalJoint", "ScapulothoracicJoint"};
+  if (!rate_speeds.count(type))
+    out.problem = "its coordinate " + name + " belongs to " + (type.empty() ? "joint" : type) + " " + joint +
+                  ", whose OpenSim speeds girdle does not map (CustomJoint, PinJoint, SliderJoint, UniversalJoint, "
+                  "GimbalJoint and ScapulothoracicJoint coordinates only)";
+  return out;
+}
+
+/// An OpenSim function of one coordinate (Constant, LinearFunction, SimmSpline,
+/// MultiplierFunction of these); std::nullopt after noting it as unsupported.
+std::optional<CoordinateFunction> coordinateFunction(const Reader& r, const osim::Source& src, const pugi::xml_node& f,
+                                                     const std::string& element, const std::string& field) {
+  const std::string type = f.name();
+  if (type == "Constant") return CoordinateFunction::constant(r.number(f, element, "value", 0.0));
+  if (type == "LinearFunction") {
+    const std::vector<double> c = r.numbers(f, element, "coefficients", 2, true);
+    return CoordinateFunction::linear(c[0], c[1]);
+  }
+  if (type == "SimmSpline") {
+    std::vector<double> x, y;
+    for (const char* which : {"x", "y"}) {
+      std::istringstream in(f.child(which).text().get());
+      std::vector<double>& v = which[0] == 'x' ? x : y;
+      for (std::string w; in >> w;) {
+        char* end = nullptr;
+        const double d = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0' || !std::isfinite(d))
+          r.fail(f, element, field + " SimmSpline " + which, "'" + w + "' is not a finite number");
+        v.push_back(d);
+      }
+    }
+    try {
+      return CoordinateFunction::spline(SimmSpline(std::move(x), std::move(y)));
+    } catch (const std::invalid_argument& e) {
+      r.fail(f, element, field + " SimmSpline", e.what());
+    }
+  }
+  if (type == "MultiplierFunction") {
+    const pugi::xml_node inner =
+        f.child("function").find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
+    if (!inner) r.fail(f, element, field + " MultiplierFunction", "holds no function");
+    const std::optional<CoordinateFunction> g = coordinateFunction(r, src, inner, element, field);
+    if (!g) return std::nullopt;
+    return g->scaled(r.number(f, element, "scale", 1.0));
+  }
+  src.unsupported(f, element, field,
+                  "is a " + type + "; girdle reads Constant, LinearFunction, SimmSpline and MultiplierFunction here");
+  return std::nullopt;
+}
+
+/// A MovingPathPoint (3.x MovingMusclePoint) of a path; false after noting it as unsupported.
+bool readMovingPoint(const Reader& r, const osim::Source& src, const pugi::xml_node& pt, const std::string& element,
+                     const OsimModel& osim, const std::map<std::string, std::string>& types, int body, PathDefinition& def) {
+  const std::string name = std::string(pt.name()) + " " + pt.attribute("name").value();
+  MovingPoint mp;
+  mp.element = static_cast<int>(def.elements.size());
+  mp.shift = body == kGround ? Vec3::Zero() : Vec3(-osim.mass_center.at(static_cast<std::size_t>(body)));
+  std::string coordinate;
+  bool ok = true;
+  const char* axes[3][4] = {{"x_location", "XAttachment", "socket_x_coordinate", "x_coordinate"},
+                            {"y_location", "YAttachment", "socket_y_coordinate", "y_coordinate"},
+                            {"z_location", "ZAttachment", "socket_z_coordinate", "z_coordinate"}};
+  for (int a = 0; a < 3; ++a) {
+    pugi::xml_node loc = pt.child(axes[a][0]);
+    if (!loc) loc = pt.child(axes[a][1]);
+    const pugi::xml_node fn =
+        loc.find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
+    if (!fn) r.fail(pt, element, name + " " + axes[a][0], "is missing or holds no function");
+    const std::optional<CoordinateFunction> f = coordinateFunction(r, src, fn, element, name + " " + axes[a][0]);
+    if (!f) ok = false;
+    else mp.location[static_cast<std::size_t>(a)] = *f;
+    std::string c = trim(pt.child(axes[a][2]).text().get());
+    if (c.empty()) c = trim(pt.child(axes[a][3]).text().get());
+    c = osim::lastComponent(c);
+    mp.follows[static_cast<std::size_t>(a)] = !c.empty();
+    if (c.empty()) continue;
+    if (!coordinate.empty() && c != coordinate) {
+      src.unsupported(pt, element, name,
+                      "follows two coordinates (" + coordinate + ", " + c +
+                          "); OpenSim 4 requires one coordinate for all three axes");
+      return false;
+    }
+    coordinate = c;
+  }
+  if (!ok) return false;
+  Vec3 at_reference = mp.shift;
+  for (int a = 0; a < 3; ++a) at_reference[a] += mp.location[static_cast<std::size_t>(a)].value(0.0);
+  if (!coordinate.empty()) {
+    const NamedCoordinate nc = namedCoordinate(osim, types, coordinate);
+    if (nc.coordinate < 0) r.fail(pt, element, name, nc.problem);
+    if (!nc.problem.empty()) {
+      src.unsupported(pt, element, name, nc.problem);
+      return false;
+    }
+    const JointCoordinate& jc = osim.joints.coordinates[static_cast<std::size_t>(nc.coordinate)];
+    mp.coordinate = nc.coordinate;
+    mp.range_min = jc.range_min;
+    mp.range_max = jc.range_max;
+    const auto known = std::find_if(def.coordinate_sources.begin(), def.coordinate_sources.end(),
+                                    [&](const JointCoordinateInverse& s) { return s.joint.name == osim.joints.joints[static_cast<std::size_t>(nc.joint)].name; });
+    mp.source = static_cast<int>(known - def.coordinate_sources.begin());
+    if (known == def.coordinate_sources.end()) def.coordinate_sources.push_back(jointCoordinateInverse(osim.joints, nc.joint));
+    at_reference = movingPointLocation(mp, jc.default_value);
+  }
+  def.elements.push_back(FixedPoint{body, at_reference});
+  def.element_labels.push_back(name);
+  def.moving_points.push_back(std::move(mp));
+  return true;
+}
+
+/// A CoordinateActuator; std::nullopt after noting it as unsupported.
+std::optional<CoordinateActuator> readCoordinateActuator(const Reader& r, const osim::Source& src, const pugi::xml_node& f,
+                                                         const std::string& element, const OsimModel& osim,
+                                                         const std::map<std::string, std::string>& types) {
+  CoordinateActuator a;
+  a.name = f.attribute("name").value();
+  a.coordinate_name = trim(f.child("coordinate").text().get());
+  if (a.coordinate_name.empty()) r.fail(f, element, "coordinate", "is missing");
+  const NamedCoordinate nc = namedCoordinate(osim, types, a.coordinate_name);
+  if (nc.coordinate < 0) r.fail(f.child("coordinate"), element, "coordinate", nc.problem);
+  if (!nc.problem.empty()) {
+    src.unsupported(f, element, "coordinate", nc.problem);
+    return std::nullopt;
+  }
+  a.coordinate = nc.coordinate;
+  a.joint = jointCoordinateInverse(osim.joints, nc.joint);
+  a.optimal_force = r.number(f, element, "optimal_force", 1.0);  // OpenSim's default
+  if (!(a.optimal_force > 0.0)) r.fail(f.child("optimal_force"), element, "optimal_force", "must be positive");
+  a.min_control = boundOf(r, f, element, "min_control", a.min_control);
+  a.max_control = boundOf(r, f, element, "max_control", a.max_control);
+  if (!(a.min_control <= a.max_control)) r.fail(f, element, "min_control", "exceeds max_control");
+  return a;
+}
+
 }  // namespace
 
-std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
-                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
+OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_name, const OsimModel& osim,
+                              const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
   const Reader r(source_name, xml);
+  const osim::Source src(source_name, xml);
   pugi::xml_document doc;
   if (!doc.load_buffer(xml.data(), xml.size())) throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
   const pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
   const pugi::xml_node forces = model.child("ForceSet").child("objects");
   const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
+  const std::map<std::string, std::string> joint_types = jointTypes(model);
   std::set<std::string> approximated;
   std::vector<std::string> millard_muscles;
-  std::vector<MuscleSegment> out;
+  OsimForceSet force_set;
+  std::vector<MuscleSegment>& out = force_set.muscles;
   for (const pugi::xml_node& f : forces.children()) {
     if (f.type() != pugi::node_element) continue;
     const std::string type = f.name(), name = f.attribute("name").value();
@@ -143,11 +327,18 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
       warnings.push_back(element + " is disabled and was not imported");
       continue;
     }
+    if (type == "CoordinateActuator") {
+      if (std::optional<CoordinateActuator> a = readCoordinateActuator(r, src, f, element, osim, joint_types))
+        force_set.actuators.push_back(std::move(*a));
+      continue;
+    }
     const bool millard = type == "Millard2012EquilibriumMuscle";
-    if (type != "Thelen2003Muscle" && !millard)
-      r.fail(f, element, "type",
-             "is not supported; girdle imports Thelen2003Muscle and Millard2012EquilibriumMuscle forces only: remove or "
-             "convert it");
+    if (type != "Thelen2003Muscle" && !millard) {
+      src.unsupported(f, element, "type",
+                      "is not supported; girdle imports Thelen2003Muscle, Millard2012EquilibriumMuscle and "
+                      "CoordinateActuator forces: remove or convert it");
+      continue;
+    }
 
     MuscleParameters p;
     p.name = name;
@@ -184,13 +375,18 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
     if (!path) r.fail(f, element, "GeometryPath", "is missing");
     PathDefinition def;
     def.name = name;
+    bool path_ok = true;
     for (const pugi::xml_node& pt : path.child("PathPointSet").child("objects").children()) {
       if (pt.type() != pugi::node_element) continue;
       const std::string pt_type = pt.name();
-      if (pt_type != "PathPoint")
-        r.fail(pt, element, pt_type + " " + pt.attribute("name").value(),
-               "girdle imports fixed PathPoints only (a conditional or moving point would change the path): "
-               "replace it by a PathPoint");
+      const bool moving = pt_type == "MovingPathPoint" || pt_type == "MovingMusclePoint";
+      if (pt_type != "PathPoint" && pt_type != "MusclePoint" && !moving) {
+        src.unsupported(pt, element, pt_type + " " + pt.attribute("name").value(),
+                        "girdle imports PathPoints and MovingPathPoints (a conditional point, which leaves the path "
+                        "over a coordinate range, is not read): replace it by a PathPoint");
+        path_ok = false;
+        continue;
+      }
       std::string body = trim(pt.child("body").text().get());
       if (body.empty()) body = trim(pt.child("socket_parent_frame").text().get());  // 4.x
       body = body.substr(body.find_last_of('/') == std::string::npos ? 0 : body.find_last_of('/') + 1);
@@ -200,11 +396,16 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
         if (!found) r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()), "names '" + body + "', which is not a body");
         b = *found;
       }
+      if (moving) {
+        path_ok = readMovingPoint(r, src, pt, element, osim, joint_types, b, def) && path_ok;
+        continue;
+      }
       const std::vector<double> loc = r.numbers(pt, element, "location", 3, true);
       const Vec3 shift = b == kGround ? Vec3::Zero() : osim.mass_center.at(static_cast<std::size_t>(b));
       def.elements.push_back(FixedPoint{b, Vec3(loc[0], loc[1], loc[2]) - shift});
       def.element_labels.push_back("PathPoint " + std::string(pt.attribute("name").value()));
     }
+    if (!path_ok) continue;  // an unsupported point, listed: the rest of the file is still read
     const int n_points = static_cast<int>(def.elements.size());
     for (const pugi::xml_node& w : path.child("PathWrapSet").child("objects").children()) {
       if (w.type() != pugi::node_element) continue;
@@ -246,8 +447,9 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
       }
       def.opensim_wraps.push_back(pw);
     }
-    out.push_back({name, name, std::move(def), std::move(p)});
+    if (path_ok) out.push_back({name, name, std::move(def), std::move(p)});
   }
+  src.throwIfUnsupported();
   if (!millard_muscles.empty()) {
     std::string list;
     for (const std::string& m : millard_muscles) list += (list.empty() ? "" : ", ") + m;
@@ -255,7 +457,25 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
                        "): imported with the De Groote 2016 curves, a closed-form stand-in for Millard's default "
                        "Bezier curves, and a rigid tendon, as for every girdle muscle");
   }
-  return out;
+  return force_set;
+}
+
+std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
+                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
+  OsimForceSet f = readOsimForceSet(xml, source_name, osim, options, warnings);
+  if (!f.actuators.empty())
+    warnings.push_back(std::to_string(f.actuators.size()) +
+                       " CoordinateActuator(s) read but not returned with the muscles (readOsimForceSet returns them)");
+  return std::move(f.muscles);
+}
+
+OsimForceSet readOsimForceSetFile(const std::string& path, const OsimModel& osim, const OsimMuscleOptions& options,
+                                  std::vector<std::string>& warnings) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError("file", "path", "cannot open " + path, path, 0);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return readOsimForceSet(s.str(), path, osim, options, warnings);
 }
 
 std::vector<MuscleSegment> readOsimMusclesFile(const std::string& path, const OsimModel& osim,

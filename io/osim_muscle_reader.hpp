@@ -16,9 +16,20 @@
 // An inactive wrap object is skipped with a warning; an ellipsoid whose method is not
 // "midpoint" is approximated by the midpoint rule, with a warning.
 //
-// Rejected with a ModelError naming the element: other force types, ConditionalPathPoint
-// and MovingPathPoint, other wrap types (WrapTorus, WrapDoubleCylinderObst, ...), a
-// PathWrap naming no wrap object, and bad ranges, methods or quadrants. The option
+// MovingPathPoint (3.x MovingMusclePoint): a path point whose location in its body is a
+// function (Constant, LinearFunction, SimmSpline, MultiplierFunction of these) of one joint
+// coordinate, evaluated at each pose from that joint's bodies (geometry/moving_points.hpp,
+// PathDefinition::moving_points). CoordinateActuator (coordinate, optimal_force, min_control,
+// max_control with Inf): the model's actuators (muscles/coordinate_actuator.hpp), returned by
+// readOsimForceSet.
+//
+// Not imported, and listed all at once with their lines in one ModelError after the whole
+// ForceSet is read (osim::Source::unsupported): other force types, ConditionalPathPoint, a
+// moving point's function of another kind or following two coordinates, an actuator or
+// moving point on a coordinate whose OpenSim speed girdle does not map (BallJoint,
+// FreeJoint, ...), other wrap types used by a path (WrapTorus, WrapDoubleCylinderObst, ...).
+// Malformed input stops at once with a ModelError naming the element: a PathWrap naming no
+// wrap object, unknown bodies or coordinates, bad numbers, ranges, methods or quadrants. The option
 // drop_wrap_objects imports the paths without their wraps, and says so in the warnings; it
 // exists for inspection, not for comparisons with OpenSim.
 #pragma once
@@ -35,7 +46,21 @@ struct OsimMuscleOptions {
   bool drop_wrap_objects = false;
 };
 
-/// Muscle segments of the ForceSet; disabled forces are skipped with a warning.
+/// The ForceSet as girdle imports it.
+struct OsimForceSet {
+  std::vector<MuscleSegment> muscles;
+  std::vector<CoordinateActuator> actuators;
+};
+
+/// The muscles and coordinate actuators of the ForceSet; disabled forces are skipped with a
+/// warning.
+OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_name, const OsimModel& osim,
+                              const OsimMuscleOptions& options, std::vector<std::string>& warnings);
+OsimForceSet readOsimForceSetFile(const std::string& path, const OsimModel& osim, const OsimMuscleOptions& options,
+                                  std::vector<std::string>& warnings);
+
+/// Muscle segments of the ForceSet (readOsimForceSet's muscles; a warning counts actuators
+/// left out); disabled forces are skipped with a warning.
 std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
                                            const OsimMuscleOptions& options, std::vector<std::string>& warnings);
 std::vector<MuscleSegment> readOsimMusclesFile(const std::string& path, const OsimModel& osim,

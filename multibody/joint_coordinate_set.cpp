@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "multibody/euler_parameters.hpp"
+#include "multibody/joint_coordinate_inverse.hpp"
 
 namespace girdle {
 
@@ -53,7 +54,20 @@ Eigen::VectorXd JointCoordinateSet::valuesFrom(const Eigen::VectorXd& q, const E
 }
 
 Eigen::VectorXd JointCoordinateSet::values(const Eigen::VectorXd& q) const {
-  return valuesFrom(q, joints_.defaultValues());
+  // The start: each joint's coordinates from its two bodies (joint_coordinate_inverse.hpp,
+  // whose branch choice follows the ranges), so that the tree's Gauss–Newton starts at the
+  // solution and does not wander to another branch or stall (a GlenoHumeral elevation of 100°
+  // from the defaults does).
+  std::vector<BodyFrame> frames(static_cast<std::size_t>(model_->bodyCount()));
+  for (int i = 0; i < model_->bodyCount(); ++i)
+    frames[static_cast<std::size_t>(i)] = BodyFrame::fromPose(q.segment<3>(7 * i), q.segment<4>(7 * i + 3).normalized());
+  Eigen::VectorXd start = joints_.defaultValues();
+  for (std::size_t j = 0; j < joints_.joints.size(); ++j) {
+    const JointCoordinateInverse inverse = jointCoordinateInverse(joints_, static_cast<int>(j));
+    const JointCoordinateFit fit = fitJointCoordinates(inverse, frames);
+    for (const int c : inverse.coordinates) start[c] = fit.x[c];
+  }
+  return valuesFrom(q, start);
 }
 
 Eigen::MatrixXd JointCoordinateSet::tangents(const Eigen::VectorXd& q) const { return tangentsAt(values(q)); }

@@ -7,7 +7,8 @@
 // coordinates' default values (or a given start), with the bodies' position and rotation
 // differences as the residual (the rotation as the axis-angle of R_target R_xᵀ); it stops at a
 // step below 1e-13 and throws std::runtime_error when the pose is not one the tree reaches
-// (residual above 1e-9).
+// (residual above 1e-9). values() starts it from each joint's coordinates recovered from its
+// bodies (joint_coordinate_inverse.hpp: the branch the ranges allow), not from the defaults.
 #pragma once
 
 #include "multibody/generalised_coordinates.hpp"

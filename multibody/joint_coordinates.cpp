@@ -122,43 +122,55 @@ CartesianState composeState(const Model& model, const JointCoordinates& joints, 
   return s;
 }
 
+JointDriverRows jointDriverRows(const TreeJoint& j, const std::vector<int>& coords, const Eigen::VectorXd& x,
+                                const std::vector<BodyFrame>& frames) {
+  const int nc = static_cast<int>(x.size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nc);
+  // W: the relative twist (ṗ, ω) of M in F per unit rate of each coordinate; its
+  // pseudo-inverse gives rows with D_c J_c' = δ_cc'.
+  Eigen::MatrixXd W(6, static_cast<Eigen::Index>(coords.size()));
+  for (std::size_t k = 0; k < coords.size(); ++k) {
+    const RelativeMotion unit = jointMotion(j, x, Eigen::VectorXd::Unit(nc, coords[k]), zero);
+    W.col(static_cast<Eigen::Index>(k)) << unit.p_rate, unit.w;
+  }
+  const Eigen::MatrixXd P = W.completeOrthogonalDecomposition().pseudoInverse();  // k × 6, acts on (ṗ, ω) in F
+  // (ṗ, ω) in F from the bodies' velocities: ω = R_GFᵀ(R_C ω'_C − R_P ω'_P) and
+  // ṗ = R_GFᵀ(ṙ_C − R_C s̃_CM ω'_C − ṙ_P + R_P s̃_PF ω'_P + Δ̃ R_P ω'_P), Δ = o_M − o_F.
+  const bool ground = j.parent == kGround;
+  const Mat3 R_P = ground ? Mat3::Identity() : frames[j.parent].R_GB;
+  const Vec3 r_P = ground ? Vec3::Zero() : frames[j.parent].r_GB_G;
+  const BodyFrame& C = frames[j.child];
+  const Mat3 R_GF = R_P * j.R_PF;
+  const Vec3 delta = C.pointToGlobal(j.s_CM) - (r_P + R_P * j.s_PF);
+  JointDriverRows D = JointDriverRows::Zero(static_cast<Eigen::Index>(coords.size()), 12);
+  for (std::size_t k = 0; k < coords.size(); ++k) {
+    const Eigen::Index row = static_cast<Eigen::Index>(k);
+    const Eigen::RowVector3d lin = P.row(row).head<3>() * R_GF.transpose();
+    const Eigen::RowVector3d ang = P.row(row).tail<3>() * R_GF.transpose();
+    D.block<1, 3>(row, 0) = lin;
+    D.block<1, 3>(row, 3) = ang * C.R_GB - lin * C.R_GB * skew(j.s_CM);
+    if (!ground) {
+      D.block<1, 3>(row, 6) = -lin;
+      D.block<1, 3>(row, 9) = -ang * R_P + lin * (R_P * skew(j.s_PF) + skew(delta) * R_P);
+    }
+  }
+  return D;
+}
+
 Eigen::MatrixXd coordinateDriverRows(const Model& model, const Workspace& ws, const JointCoordinates& joints,
                                      const Eigen::VectorXd& x) {
   const int nc = static_cast<int>(joints.coordinates.size());
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(nc, model.velocityCoordinateCount());
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nc);
   for (std::size_t ji = 0; ji < joints.joints.size(); ++ji) {
     const TreeJoint& j = joints.joints[ji];
     std::vector<int> coords;
     for (int c = 0; c < nc; ++c)
       if (joints.coordinates[c].joint == static_cast<int>(ji)) coords.push_back(c);
     if (coords.empty()) continue;
-    // W: the relative twist (ṗ, ω) of M in F per unit rate of each coordinate; its
-    // pseudo-inverse gives rows with D_c J_c' = δ_cc'.
-    Eigen::MatrixXd W(6, static_cast<Eigen::Index>(coords.size()));
+    const JointDriverRows rows = jointDriverRows(j, coords, x, ws.frames);
     for (std::size_t k = 0; k < coords.size(); ++k) {
-      const RelativeMotion unit = jointMotion(j, x, Eigen::VectorXd::Unit(nc, coords[k]), zero);
-      W.col(static_cast<Eigen::Index>(k)) << unit.p_rate, unit.w;
-    }
-    const Eigen::MatrixXd P = W.completeOrthogonalDecomposition().pseudoInverse();  // k × 6, acts on (ṗ, ω) in F
-    // (ṗ, ω) in F from the bodies' velocities: ω = R_GFᵀ(R_C ω'_C − R_P ω'_P) and
-    // ṗ = R_GFᵀ(ṙ_C − R_C s̃_CM ω'_C − ṙ_P + R_P s̃_PF ω'_P + Δ̃ R_P ω'_P), Δ = o_M − o_F.
-    const bool ground = j.parent == kGround;
-    const Mat3 R_P = ground ? Mat3::Identity() : ws.frames[j.parent].R_GB;
-    const Vec3 r_P = ground ? Vec3::Zero() : ws.frames[j.parent].r_GB_G;
-    const BodyFrame& C = ws.frames[j.child];
-    const Mat3 R_GF = R_P * j.R_PF;
-    const Vec3 delta = C.pointToGlobal(j.s_CM) - (r_P + R_P * j.s_PF);
-    for (std::size_t k = 0; k < coords.size(); ++k) {
-      const Eigen::RowVector3d lin = P.row(static_cast<Eigen::Index>(k)).head<3>() * R_GF.transpose();
-      const Eigen::RowVector3d ang = P.row(static_cast<Eigen::Index>(k)).tail<3>() * R_GF.transpose();
-      const int row = coords[k];
-      D.block<1, 3>(row, 6 * j.child) = lin;
-      D.block<1, 3>(row, 6 * j.child + 3) = ang * C.R_GB - lin * C.R_GB * skew(j.s_CM);
-      if (!ground) {
-        D.block<1, 3>(row, 6 * j.parent) = -lin;
-        D.block<1, 3>(row, 6 * j.parent + 3) = -ang * R_P + lin * (R_P * skew(j.s_PF) + skew(delta) * R_P);
-      }
+      D.block<1, 6>(coords[k], 6 * j.child) = rows.block<1, 6>(static_cast<Eigen::Index>(k), 0);
+      if (j.parent != kGround) D.block<1, 6>(coords[k], 6 * j.parent) = rows.block<1, 6>(static_cast<Eigen::Index>(k), 6);
     }
   }
   return D;

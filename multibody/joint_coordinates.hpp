@@ -109,6 +109,14 @@ RelativeMotion jointMotion(const TreeJoint& joint, const Eigen::VectorXd& coordi
 /// X_FM at the given coordinate values.
 RelativeMotion jointPose(const TreeJoint& joint, const Eigen::VectorXd& coordinate);
 
+/// The driver rows of some coordinates of one joint (one row each) at coordinate values x
+/// (all coordinates), as blocks on the velocity coordinates of the joint's child (columns
+/// 0–5) and parent (6–11; zero when the parent is ground), from the bodies' frames (e.g.
+/// Workspace::frames): D_c J_c' = δ_cc' over the joint's coordinates.
+using JointDriverRows = Eigen::Matrix<double, Eigen::Dynamic, 12>;
+JointDriverRows jointDriverRows(const TreeJoint& joint, const std::vector<int>& coordinates, const Eigen::VectorXd& x,
+                                const std::vector<BodyFrame>& frames);
+
 /// The driver rows D (one per coordinate, 6n columns) at the cached positions
 /// (setPositions), with D_c J_c' = δ_cc' (see the top of this file).
 Eigen::MatrixXd coordinateDriverRows(const Model& model, const Workspace& ws, const JointCoordinates& joints,

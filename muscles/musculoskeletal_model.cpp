@@ -1,5 +1,6 @@
 #include "muscles/musculoskeletal_model.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "geometry/path_evaluation.hpp"
@@ -55,6 +56,28 @@ MusculoskeletalModel::MusculoskeletalModel(Model skeleton, std::vector<MuscleSeg
     }
     muscle_segments_[static_cast<std::size_t>(muscle)].push_back(static_cast<int>(i));
     segment_muscle_.push_back(muscle);
+  }
+}
+
+MusculoskeletalModel::MusculoskeletalModel(Model skeleton, std::vector<MuscleSegment> segments,
+                                           std::vector<CoordinateActuator> actuators)
+    : MusculoskeletalModel(std::move(skeleton), std::move(segments)) {
+  actuators_ = std::move(actuators);
+  for (std::size_t i = 0; i < actuators_.size(); ++i) {
+    const CoordinateActuator& a = actuators_[i];
+    const std::string element = "CoordinateActuator " + (a.name.empty() ? "#" + std::to_string(i + 1) : a.name);
+    if (a.name.empty()) throw ModelError(element, "name", "an actuator needs a name");
+    if (findSegment(a.name)) throw ModelError(element, "name", "a muscle segment has the same name");
+    for (std::size_t k = 0; k < i; ++k)
+      if (actuators_[k].name == a.name) throw ModelError(element, "name", "duplicate actuator name");
+    const TreeJoint& j = a.joint.joint;
+    if (j.child < 0 || j.child >= skeleton_.bodyCount() || j.parent < kGround || j.parent >= skeleton_.bodyCount())
+      throw ModelError(element, "coordinate", "its joint " + j.name + " names bodies the skeleton does not have");
+    if (a.coordinate < 0 || a.coordinate >= a.joint.reference.size())
+      throw ModelError(element, "coordinate", "is not a coordinate of the model");
+    if (!(a.optimal_force > 0.0) || !std::isfinite(a.optimal_force))
+      throw ModelError(element, "optimal_force", "must be a positive finite number");
+    if (!(a.min_control <= a.max_control)) throw ModelError(element, "min_control", "must not exceed max_control");
   }
 }
 

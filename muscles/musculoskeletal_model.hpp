@@ -26,6 +26,7 @@
 #include "geometry/path_definition.hpp"
 #include "geometry/path_state.hpp"
 #include "multibody/model.hpp"
+#include "muscles/coordinate_actuator.hpp"
 #include "muscles/muscle_parameters.hpp"
 
 namespace girdle {
@@ -44,6 +45,11 @@ class MusculoskeletalModel {
   /// fails validatePath (bodies of `skeleton`, rotation tolerance 1e-9), invalid parameters,
   /// or path/parameter names that differ from the segment's.
   MusculoskeletalModel(Model skeleton, std::vector<MuscleSegment> segments);
+  /// With the model's coordinate actuators (an OpenSim model's CoordinateActuators); throws
+  /// ModelError (element "CoordinateActuator <name>") for an empty or repeated name (segments
+  /// included), a joint or coordinate the skeleton lacks, optimal_force not positive and finite,
+  /// or min_control > max_control.
+  MusculoskeletalModel(Model skeleton, std::vector<MuscleSegment> segments, std::vector<CoordinateActuator> actuators);
 
   const Model& skeleton() const { return skeleton_; }
   const std::string& name() const { return skeleton_.name(); }
@@ -52,6 +58,9 @@ class MusculoskeletalModel {
   const std::vector<MuscleSegment>& segments() const { return segments_; }
   const MuscleSegment& segment(int i) const { return segments_.at(static_cast<std::size_t>(i)); }
   std::optional<int> findSegment(const std::string& name) const;
+
+  int actuatorCount() const { return static_cast<int>(actuators_.size()); }
+  const std::vector<CoordinateActuator>& actuators() const { return actuators_; }
 
   /// Muscle names in order of first appearance among the segments.
   const std::vector<std::string>& muscles() const { return muscles_; }
@@ -67,6 +76,7 @@ class MusculoskeletalModel {
  private:
   Model skeleton_;
   std::vector<MuscleSegment> segments_;
+  std::vector<CoordinateActuator> actuators_;
   std::vector<std::string> muscles_;
   std::vector<std::vector<int>> muscle_segments_;
   std::vector<int> segment_muscle_;

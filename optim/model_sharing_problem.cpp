@@ -54,6 +54,20 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
         p.reserves.push_back({body + "_reserve_m" + std::string(1, "xyz"[j]), 6 * i + 3 + j, options.reserve_strength_Nm,
                               options.reserve_weight, kUnbounded});
   }
+  const int first_actuator = p.reserveCount();
+  if (options.model_actuators)
+    for (const CoordinateActuator& a : model.actuators()) {
+      ReserveActuator ra;
+      ra.name = a.name;
+      ra.coordinate = -1;  // direction per frame: reserve_directions
+      ra.strength = a.optimal_force;
+      ra.weight = 1.0;
+      ra.min_value = a.min_control;
+      ra.max_value = a.max_control;
+      ra.activation_like = true;
+      p.reserves.push_back(ra);
+    }
+  const int actuators = p.reserveCount() - first_actuator;
   for (int k = 0; k < static_cast<int>(skel.constraints().size()); ++k)
     for (int r = 0; r < skel.constraint(k).rows(); ++r)
       p.multiplier_labels.push_back(skel.constraint(k).name() + "_" + std::to_string(r));
@@ -135,6 +149,19 @@ ModelSharingProblem buildSharingProblem(const MusculoskeletalModel& model, const
     }
     f.unit_tension_force.resize(nv, m);
     f.unit_tension_force.setFromTriplets(q_entries.begin(), q_entries.end());
+    if (actuators > 0) {
+      std::vector<Eigen::Triplet<double>> d_entries;
+      for (int j = 0; j < actuators; ++j) {
+        const ActuatorDirection d = actuatorDirection(model.actuators()[static_cast<std::size_t>(j)], ws.frames);
+        for (int k = 0; k < 6; ++k) {
+          if (d.force[k] != 0.0) d_entries.emplace_back(6 * d.child + k, first_actuator + j, d.force[k]);
+          if (d.parent != kGround && d.force[6 + k] != 0.0)
+            d_entries.emplace_back(6 * d.parent + k, first_actuator + j, d.force[6 + k]);
+        }
+      }
+      f.reserve_directions.resize(nv, p.reserveCount());
+      f.reserve_directions.setFromTriplets(d_entries.begin(), d_entries.end());
+    }
 
     if (options.glenohumeral_stability) {
       GlenohumeralStabilitySpec spec;

@@ -4,7 +4,8 @@
 // M v̇ and g (gravity, gyroscopic terms, loads); each segment's path (length, lengthening
 // velocity, generalised force of a unit tension Q_i) and Hill state (C_i, P_i, K_i); the
 // glenohumeral stability rows and the scapulothoracic compression bounds; reserve
-// actuators on the rotational coordinates of the moving bodies.
+// actuators on the rotational coordinates of the moving bodies, and the model's coordinate
+// actuators (as reserves whose direction is the coordinate's, per frame).
 //
 // The glenoid frame (docs/sharing-problem.md §4, optim/glenoid_frame.hpp): built once per
 // model from the scapula's AC, TS, AI and GH landmarks — the scapular plane, the transverse
@@ -54,6 +55,12 @@ struct ModelProblemOptions {
   /// Reserve moments on the three rotational coordinates of every body with mass.
   bool reserves = true;
   double reserve_strength_Nm = 1.0;
+  /// The model's coordinate actuators (an OpenSim model's CoordinateActuators,
+  /// muscles/coordinate_actuator.hpp) as reserves after girdle's own: named as in the model,
+  /// strength optimal_force, bounds min_control and max_control, weight 1 and the muscles' own
+  /// objective term (ReserveActuator::activation_like), direction Sᵀ per frame from the pose.
+  /// This is how OpenSim's static optimisation treats them.
+  bool model_actuators = true;
   /// J per (N·m)²: far dearer than any muscle. The energy cost rises with a slope at a = 0
   /// while a reserve's cost is quadratic, so a reserve always takes a share of order
   /// (muscle slope)/(2 weight): 1e-4 N·m on the default abduction at 1e6, 1e-6 N·m at 1e8.

@@ -69,6 +69,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   popt.scapulothoracic_compression = o.stability && o.st_compression;
   if (!o.coupling) popt.coupling.activation_dynamics = false;
   popt.reserves = o.reserves;
+  popt.model_actuators = o.model_actuators;
   popt.reserve_weight = o.reserve_weight;
   popt.exclude_passive_force = !o.passive;
   popt.disabled_segments = o.disabled_segments;

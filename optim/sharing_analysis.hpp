@@ -35,6 +35,8 @@ struct AnalysisOptions {
   bool st_compression = true; ///< with `stability`: the ST compression rows
   bool reserves = true;
   double reserve_weight = ModelProblemOptions{}.reserve_weight;
+  /// The model's coordinate actuators (ModelProblemOptions::model_actuators).
+  bool model_actuators = true;
   bool passive = true;        ///< the passive muscle force
   /// Quental et al. do not state the subject's mass; their Table 1 segment masses match
   /// 75–80 kg with common segment-mass ratios (reference/validation-data.md).

@@ -123,8 +123,8 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
         if (f.multiplier_upper.size() == k_) x_u_[o + m_ + j] = f.multiplier_upper[j];
       }
     for (int j = 0; j < r_; ++j) {
-      x_l_[o + reserveOffset() + j] = -p.reserves[j].max_magnitude;
-      x_u_[o + reserveOffset() + j] = p.reserves[j].max_magnitude;
+      x_l_[o + reserveOffset() + j] = p.reserves[j].lower();
+      x_u_[o + reserveOffset() + j] = p.reserves[j].upper();
     }
 
     if (formulation_ == SharingFormulation::Full) addFrameFull(s, f, row);
@@ -169,7 +169,13 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
     }
     if (has_z_) lin_[o + boundOffset()] = 1.0;
     for (int j = 0; j < kv_; ++j) quad_[o + m_ + j] = obj.multiplier_regularisation;
-    for (int j = 0; j < r_; ++j) quad_[o + reserveOffset() + j] = p.reserves[j].weight;
+    for (int j = 0; j < r_; ++j) {
+      const ReserveActuator& ra = p.reserves[j];
+      if (ra.activation_like && obj.kind == ObjectiveKind::ActivationPower && power_case)
+        pow_w_[o + reserveOffset() + j] = ra.weight;
+      else
+        quad_[o + reserveOffset() + j] = ra.weight;
+    }
 
     // Smoothness to the previous frame (inside the range, or the fixed a⁻).
     if (ws > 0.0 && t > 0 && (s > 0 || prev != nullptr)) smooth_[s] = ws / (f.time_s - p.frames[t - 1].time_s);

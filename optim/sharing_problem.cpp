@@ -114,6 +114,8 @@ void validate(const SharingProblem& p) {
     if (!(ra.strength > 0.0 && std::isfinite(ra.strength))) fail(-1, f, "strength must be positive and finite");
     if (!(ra.weight > 0.0 && std::isfinite(ra.weight))) fail(-1, f, "weight must be positive and finite");
     if (!(ra.max_magnitude > 0.0)) fail(-1, f, "max_magnitude must be positive");
+    if (std::isnan(ra.min_value) || std::isnan(ra.max_value) || !(ra.lower() <= ra.upper()))
+      fail(-1, f, "min_value and max_value must leave an interval within |u| <= max_magnitude");
   }
   const SharingObjective& o = p.objective;
   if ((o.kind == ObjectiveKind::ActivationPower || o.kind == ObjectiveKind::StressPower) &&

@@ -36,11 +36,13 @@
 //   ActivationPower      Σ_i |a_i|^p                  (p = 2: OpenSim static optimisation)
 //   StressPower          Σ_i (K_i a_i/PCSA_i)^p       (Pa^p; contractile stress)
 //   MinMaxActivation     z_t + ε Σ_i a_i²  with a_i ≤ z_t  (one bound variable per frame)
-// plus Σ_j w_j u_j² for reserves and ε_λ Σ λ² if a multiplier regularisation is set.
+// plus Σ_j w_j u_j² for reserves (w_j |u_j|^p for an activation-like reserve under
+// ActivationPower: an OpenSim CoordinateActuator) and ε_λ Σ λ² if a multiplier regularisation is set.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <span>
@@ -83,6 +85,17 @@ struct ReserveActuator {
   double strength = 1.0;        ///< S (N or N·m per unit u)
   double weight = 1.0;          ///< cost w u² (J)
   double max_magnitude = kUnbounded;  ///< |u| ≤ this
+  /// One-sided bounds besides |u| ≤ max_magnitude (an OpenSim actuator's min_control and
+  /// max_control): min_value ≤ u ≤ max_value.
+  double min_value = -kUnbounded;
+  double max_value = kUnbounded;
+  /// The objective term of u: false, weight · u² (a reserve); true, the muscles' own term
+  /// weight · |u|^p under the ActivationPower objective (p its exponent; OpenSim's static
+  /// optimisation counts its actuators' controls so), weight · u² under the other objectives.
+  bool activation_like = false;
+
+  double lower() const { return std::max(-max_magnitude, min_value); }
+  double upper() const { return std::min(max_magnitude, max_value); }
 };
 
 /// Which kind of requirement an inequality row expresses (for reports).

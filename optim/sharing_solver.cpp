@@ -100,7 +100,7 @@ void checkFrame(const SharingProblem& p, const SharingSolution& sol, int t, bool
     if (f.multiplier_lower.size() == k) bv = std::max(bv, f.multiplier_lower[j] - lam[j]);
     if (f.multiplier_upper.size() == k) bv = std::max(bv, lam[j] - f.multiplier_upper[j]);
   }
-  for (int j = 0; j < r; ++j) bv = std::max(bv, std::abs(u[j]) - p.reserves[j].max_magnitude);
+  for (int j = 0; j < r; ++j) bv = std::max({bv, p.reserves[j].lower() - u[j], u[j] - p.reserves[j].upper()});
   fr.max_bound_violation = bv;
 
   std::vector<int> bad_coupling;
