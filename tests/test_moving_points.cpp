@@ -366,3 +366,43 @@ TEST(OsimForceSet, LatissimusLengthsAreContinuousAlongMeasuredMotions) {
     }
   }
 }
+
+// The same two statements on the thoracoscapular model: about shoulder_elv, girdle's moment arm
+// of each LatissimusDorsi (OpenSim's generalised force of a unit tension) equals −dL/dq (central
+// differences along the coordinate, the others held) plus the moving terms OpenSim leaves out,
+// length_derivative − force_derivative; those terms are of the order of millimetres.
+TEST(OsimForceSet, LatissimusMomentArmsAboutShoulderElevation) {
+  const std::string file = kDir + "TSM_subject_noWeight.osim";
+  const OsimModel osim = readOsimFile(file);
+  std::vector<std::string> warnings;
+  const OsimForceSet f = readOsimForceSetFile(file, osim, {}, warnings);
+  const motion::Motion mot = motion::openSimCoordinateMotion(osim, readStorage(kDir + "ABD01.mot"), {}, "ABD01.mot");
+  const JointCoordinateSet set(osim.model, osim.joints);
+  const int elv = *osim.joints.findCoordinate("shoulder_elv");
+  Workspace ws(osim.model);
+  double largest_term = 0.0;
+  for (const int k : {0, 300, 600, 900}) {
+    const Eigen::VectorXd q = mot.q.col(k);
+    const Eigen::VectorXd T = set.tangents(q).col(elv);
+    for (const MuscleSegment& m : f.muscles) {
+      if (m.path.moving_points.empty()) continue;
+      setPositions(osim.model, ws, q);
+      const PathState s = evaluatePath(m.path, ws.frames);
+      const double r = -lengthGradient(s, osim.model.bodyCount()).dot(T);
+      const double h = 1e-6;
+      auto lengthAt = [&](double d) {
+        setPositions(osim.model, ws, set.displaced(q, elv, d));
+        return evaluatePath(m.path, ws.frames).length;
+      };
+      const double minus_dLdq = -(lengthAt(h) - lengthAt(-h)) / (2 * h);
+      ASSERT_EQ(s.coordinate_terms.size(), 1u) << m.name;
+      const CoordinateLengthTerm& t = s.coordinate_terms[0];
+      EXPECT_NEAR(r, minus_dLdq + (t.length_derivative - t.force_derivative), 1e-8) << m.name << " frame " << k;
+      largest_term = std::max(largest_term, std::abs(t.length_derivative - t.force_derivative));
+      std::ostringstream v;
+      v << "r " << r << " -dL/dq " << minus_dLdq << " left out " << t.length_derivative - t.force_derivative;
+      RecordProperty(m.name + "_frame" + std::to_string(k), v.str());
+    }
+  }
+  EXPECT_GT(largest_term, 1e-3);  // the difference is there: OpenSim's convention is not −dL/dq
+}

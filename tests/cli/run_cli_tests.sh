@@ -510,6 +510,71 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1] + "/activations.csv")))
 assert len(rows) == 121 and abs(float(rows[0]["time"]) + 2e-7) < 1e-6, (len(rows), rows[0]["time"])
 PY
+# A CoordinateActuator in OpenSim's static optimisation: the closed-form answer of
+# tests/data/coordinate-actuator/README.md (min a² + u² with 24 a + 2 u = 4.905), the
+# actuator under its OpenSim name in reserves (force, N·m) and reserve_controls (control).
+ca="$src/tests/data/coordinate-actuator"
+for mode in per-frame global; do
+  if "$girdle" solve --model "$ca/pin_muscle_actuator.osim" --motion "$ca/static.mot" --objective activation2 \
+      --mode "$mode" --quiet --no-report --out "$tmp/actuator-$mode"; then
+    python3 - "$tmp/actuator-$mode" <<'PY' || fail "solve with a CoordinateActuator ($mode): values"
+import csv, sys
+d = sys.argv[1]
+act = list(csv.DictReader(open(d + "/activations.csv")))
+ctl = list(csv.DictReader(open(d + "/reserve_controls.csv")))
+frc = list(csv.DictReader(open(d + "/reserves.csv")))
+fr = list(csv.DictReader(open(d + "/frames.csv")))
+assert list(ctl[0].keys()) == ["time", "q_actuator"], ctl[0].keys()
+w = 2 * 9.81 * 0.25
+for a, c, f, s in zip(act, ctl, frc, fr):
+    assert abs(float(a["lifter"]) - 24 * w / 580) < 1e-6, a
+    assert abs(float(c["q_actuator"]) - 2 * w / 580) < 1e-6, c
+    assert abs(float(f["q_actuator"]) - 4 * w / 580) < 2e-6, f
+    assert float(s["ok"]) == 1 and float(s["max_equation_residual"]) < 1e-8, s
+assert len(act) == 5
+PY
+  else
+    fail "solve with a CoordinateActuator ($mode) exited non-zero"
+  fi
+done
+# The thoracoscapular subject model: its ForceSet (33 muscles with five MovingPathPoints, 17
+# CoordinateActuators) imports; paths writes lengths and moment arms along the first second of
+# ABD01; solve runs, every frame optimal, the actuators reported under their names.
+tsm="$src/tests/data/thoracoscapular-forces"
+if "$girdle" paths --model "$tsm/TSM_subject_noWeight.osim" --motion "$tsm/ABD01.mot" --moment-arms \
+    --out "$tmp/tsm_paths" >"$tmp/tsm_paths.txt" 2>&1; then
+  python3 - "$tmp" <<'PY' || fail "paths on the thoracoscapular model: values"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/tsm_paths.csv")))
+assert len(rows) == 1091, len(rows)
+L = [float(r["LatissimusDorsi_S_length_m"]) for r in rows]
+assert 0.2 < min(L) and max(L) < 0.35, (min(L), max(L))
+arms = list(csv.DictReader(open(sys.argv[1] + "/tsm_paths_moment_arm_shoulder_elv.csv")))
+assert len(arms) == 1091 and "LatissimusDorsi_S" in arms[0], list(arms[0].keys())[:4]
+r = [float(a["LatissimusDorsi_S"]) for a in arms]
+assert all(abs(x) < 0.1 for x in r), (min(r), max(r))
+PY
+else
+  fail "paths on the thoracoscapular model exited non-zero: $(tail -3 "$tmp/tsm_paths.txt")"
+fi
+if "$girdle" solve --model "$tsm/TSM_subject_noWeight.osim" --motion "$tsm/ABD01.mot" --objective activation2 \
+    --time-range 0 0.5 --mode per-frame --quiet --no-report --out "$tmp/tsm_solve"; then
+  python3 - "$tmp/tsm_solve" <<'PY' || fail "solve on the thoracoscapular model: values"
+import csv, json, sys
+d = sys.argv[1]
+fr = list(csv.DictReader(open(d + "/frames.csv")))
+assert len(fr) == 51 and all(float(r["ok"]) == 1 and float(r["max_equation_residual"]) < 1e-6 for r in fr)
+res = list(csv.DictReader(open(d + "/reserves.csv")))
+names = list(res[0].keys())[1:]
+assert len(names) == 17 and names[4] == "ground_thorax_ty_actuator" and names[-1] == "axial_rot_actuator", names
+# The thorax actuators carry the model: ty near its weight (24.68 kg) plus the IK's inertia.
+ty = [float(r["ground_thorax_ty_actuator"]) for r in res]
+assert 150 < sum(ty) / len(ty) < 350, sum(ty) / len(ty)
+assert len(list(csv.DictReader(open(d + "/activations.csv")))[0]) == 34
+PY
+else
+  fail "solve on the thoracoscapular model exited non-zero"
+fi
 # What girdle would not honour is refused, naming the element.
 cp "$arm/arm26_Setup_StaticOptimization.xml" "$tmp/setup.xml"
 sed -i 's|<external_loads_file>  </external_loads_file>|<external_loads_file>loads.xml</external_loads_file>|' "$tmp/setup.xml"
