@@ -1,4 +1,5 @@
 // `girdle model check MODEL [--json]` and `girdle model list`.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/named_inputs.hpp"
 #include "io/builtin_models.hpp"
+#include "io/osim_reader.hpp"
 #include "multibody/model_summary.hpp"
 
 namespace girdle::cli {
@@ -18,9 +20,36 @@ struct CheckOptions {
   bool json = false;
 };
 
+/// An OpenSim model's joint coordinates: name, joint, kind, lock, default (assembled) value.
+nlohmann::json jointCoordinatesJson(const JointCoordinates& joints) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const JointCoordinate& c : joints.coordinates) {
+    const TreeJoint& j = joints.joints[static_cast<std::size_t>(c.joint)];
+    out.push_back({{"name", c.name}, {"joint", j.name}, {"joint_kind", j.kind},
+                   {"motion_type", c.rotational ? "rotational" : "translational"}, {"locked", c.locked},
+                   {"default_value", c.default_value}});
+  }
+  return out;
+}
+
+void printJointCoordinates(const JointCoordinates& joints, std::ostream& os) {
+  int locked = 0;
+  for (const JointCoordinate& c : joints.coordinates) locked += c.locked ? 1 : 0;
+  os << "  joint coordinates      " << joints.coordinates.size() << "  (" << locked
+     << " locked; the model's own, which motions give; default values as assembled)\n";
+  for (const JointCoordinate& c : joints.coordinates) {
+    const TreeJoint& j = joints.joints[static_cast<std::size_t>(c.joint)];
+    os << "    " << std::left << std::setw(22) << c.name << std::setw(18) << j.name << std::setw(16) << j.kind
+       << std::setw(14) << (c.rotational ? "rotational" : "translational") << std::right << std::defaultfloat
+       << std::setprecision(6) << c.default_value << (c.rotational ? " rad" : " m") << (c.locked ? "  locked" : "") << "\n";
+  }
+}
+
 int runCheck(const CheckOptions& o) {
   requireKnownModel(o.model);
-  const Model model = loadModel(o.model);
+  const bool osim = std::filesystem::path(o.model).extension() == ".osim";
+  const OsimModel imported = osim ? readOsimFile(o.model) : OsimModel{};
+  const Model model = osim ? imported.model : loadModel(o.model);
   const ModelSummary s = summariseModel(model);
   if (o.json) {
     nlohmann::json j;
@@ -39,6 +68,7 @@ int runCheck(const CheckOptions& o) {
     nlohmann::json gaps = nlohmann::json::array();
     for (const auto& g : s.gaps) gaps.push_back({{"name", g.name}, {"kind", g.kind}, {"max_residual", g.max_residual}});
     j["joints"] = gaps;
+    if (osim) j["joint_coordinates"] = jointCoordinatesJson(imported.joints);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -60,6 +90,7 @@ int runCheck(const CheckOptions& o) {
   std::cout << "  joints at the reference pose:\n";
   for (const auto& g : s.gaps)
     std::cout << "    " << std::left << std::setw(24) << g.name << std::setw(20) << g.kind << g.max_residual << "\n";
+  if (osim) printJointCoordinates(imported.joints, std::cout);
   for (const auto& w : s.warnings) std::cout << "  warning: " << w << "\n";
   return 0;
 }
