@@ -43,6 +43,22 @@ if(Python3_EXECUTABLE)
 else()
   set(script_python python3)
 endif()
+# Scripts that need numpy run under Debian's interpreter (python3-numpy, scripts/setup-debian.sh)
+# unless the module's interpreter is set: a python3 found first on the PATH may lack numpy.
+if(Python3_EXECUTABLE)
+  set(numpy_python ${Python3_EXECUTABLE})
+elseif(EXISTS /usr/bin/python3)
+  set(numpy_python /usr/bin/python3)
+else()
+  set(numpy_python python3)
+endif()
+# The independent OpenSim forward-kinematics evaluator (validation/osim_forward_kinematics.py,
+# issue 20) against OpenSim's own IK of the thoracoscapular model: the PointConstraint AC closes
+# to IK's accuracy with OpenSim's conventions and opens by millimetres to centimetres with any
+# one of them wrong; analytic cases of every joint type, SIMM's spline, the degree rules.
+add_test(NAME osim_forward_kinematics COMMAND ${numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/thoracoscapular/run_forward_kinematics.py
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(osim_forward_kinematics PROPERTIES TIMEOUT 300)
 # Hostile inputs (issue 18): every file of tests/data/hostile/ through its command: no crash,
 # bounded, a clear error naming the file, nothing left behind, no silent acceptance.
 add_test(NAME hostile_corpus COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py
