@@ -249,7 +249,7 @@ void addMotionCommands(CLI::App& app) {
 
   // measured markers
   auto mk = std::make_shared<MarkersCli>();
-  CLI::App* mar = motion->add_subcommand("markers", "a motion from landmark trajectories (.trc, .csv)");
+  CLI::App* mar = motion->add_subcommand("markers", "a motion from landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)");
   addCommon(mar, mk->c);
   mar->add_option("FILE", mk->file, "marker trajectories")->required();
   mar->add_option("--cutoff-hz", mk->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");

@@ -79,7 +79,7 @@ void addSubjectCommands(CLI::App& app) {
   subject->require_subcommand(1);
   auto c = std::make_shared<SubjectCli>();
   CLI::App* fit = subject->add_subcommand("fit", "scale a model to a subject's ISB landmarks and write it");
-  fit->add_option("TRIAL", c->trial, "landmark trajectories (.trc, .csv)")->required()->check(CLI::ExistingFile);
+  fit->add_option("TRIAL", c->trial, "landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)")->required()->check(CLI::ExistingFile);
   fit->add_option("--static", c->static_trial, "static trial for the dimensions (default: the trial)")->check(CLI::ExistingFile);
   fit->add_option("--body-mass-kg", c->o.body_mass_kg, "the subject's body mass (kg)")->required();
   fit->add_option("--marker-map", c->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");

@@ -1,61 +1,27 @@
 #include "motion/measured_input.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
-#include <fstream>
-#include <limits>
 #include <map>
 #include <sstream>
 
 #include "io/storage.hpp"
-#include "io/text_trim.hpp"
 #include "io/text_file.hpp"
+#include "io/text_trim.hpp"
+#include "motion/measured_rows.hpp"
+#include "motion/opensim_marker_locations.hpp"
 
 namespace girdle::motion {
 
 namespace {
-// Beyond these a value is not a measurement (no laboratory is a kilometre wide, no joint turns
-// through 10^5 degrees): it is treated as missing, with an issue.
-constexpr double kMaxCoordinate_m = 1e3;
+// Beyond this an angle-table value is not a measurement (no joint turns through 10^5 degrees):
+// it is treated as missing, with an issue (markers: kMaxMarkerCoordinate_m).
 constexpr double kMaxAngleValue = 1e5;
-}  // namespace
-
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string unquote(std::string s) {
-  s = trim(s);
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
-  return s;
-}
 
 std::string extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
   return lower(path.substr(dot));
-}
-
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  return lines;
-}
-
-std::vector<std::string> splitWhitespace(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  std::string w;
-  while (in >> w) out.push_back(w);
-  return out;
 }
 
 /// Fields separated by `sep`, each trimmed (empty fields kept).
@@ -71,135 +37,6 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   return out;
 }
 
-std::string fmt(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
-enum class Token { ok, empty, nan, infinite, not_a_number };
-
-Token parseToken(const std::string& raw, double& x) {
-  const std::string tok = unquote(raw);
-  if (tok.empty()) return Token::empty;
-  const char* b = tok.data();
-  const char* e = b + tok.size();
-  if (*b == '+') ++b;
-  const auto r = std::from_chars(b, e, x, std::chars_format::general);
-  if (r.ec == std::errc::result_out_of_range) {
-    x = std::strtod(tok.c_str(), nullptr);
-  } else if (r.ec != std::errc() || r.ptr != e) {
-    // from_chars reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as well
-    // if they start with nan.
-    if (lower(tok).find("nan") != std::string::npos) return Token::nan;
-    return Token::not_a_number;
-  }
-  if (std::isnan(x)) return Token::nan;
-  if (std::isinf(x)) return Token::infinite;
-  return Token::ok;
-}
-
-const char* describe(Token t) {
-  switch (t) {
-    case Token::empty:
-      return "is empty";
-    case Token::nan:
-      return "is NaN";
-    case Token::infinite:
-      return "is infinite";
-    case Token::not_a_number:
-      return "is not a number";
-    case Token::ok:
-      break;
-  }
-  return "";
-}
-
-/// Collects rows by the rules of the header comment.
-class Collector {
- public:
-  /// `limit`: a value of larger magnitude (in the file's units) is not plausible and is
-  /// treated as missing, so that one absurd sample cannot pass the filter into every frame.
-  Collector(std::string source, std::vector<std::string> columns, double limit, std::string unit)
-      : source_(std::move(source)), columns_(std::move(columns)), limit_(limit), unit_(std::move(unit)) {}
-
-  /// One data row: its time token and its value tokens (one per column); `count_problem`
-  /// non-empty means the row's value count is wrong.
-  void row(int line, const std::string& time_token, const std::vector<std::string>& values,
-           const std::string& count_problem = {}) {
-    const int data_row = ++rows_seen_;
-    double t = 0.0;
-    const Token tt = parseToken(time_token, t);
-    const std::string at = source_ + " line " + std::to_string(line) + " (data row " + std::to_string(data_row);
-    if (tt != Token::ok) {
-      issues_.push_back({-1, data_row, kNaN, "time",
-                         at + "), column 'time': '" + unquote(time_token) + "' " + describe(tt) +
-                             ": the row cannot be placed in time and is not used as a frame"});
-      return;
-    }
-    if (!time_.empty() && !(t > time_.back())) {
-      issues_.push_back({-1, data_row, t, "time",
-                         at + "), column 'time': time " + fmt(t) + " s is not after " + fmt(time_.back()) +
-                             " s of data row " + std::to_string(data_rows_.back()) +
-                             " (time must increase): the row is not used as a frame"});
-      return;
-    }
-    const int frame = static_cast<int>(time_.size());
-    const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + fmt(t) + " s)";
-    std::vector<double> v(columns_.size(), kNaN);
-    if (!count_problem.empty()) {
-      issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
-    } else {
-      for (std::size_t c = 0; c < columns_.size(); ++c) {
-        const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
-        if (k == Token::ok && std::abs(v[c]) > limit_) {
-          issues_.push_back({frame, data_row, t, columns_[c],
-                             where + ", column '" + columns_[c] + "': " + fmt(v[c]) + " is not plausible (beyond ±" +
-                                 fmt(limit_) + " " + unit_ + "): treated as missing"});
-          v[c] = kNaN;
-          continue;
-        }
-        if (k != Token::ok) {
-          v[c] = kNaN;
-          const std::string shown = c < values.size() ? clipForMessage(unquote(values[c])) : std::string();
-          issues_.push_back({frame, data_row, t, columns_[c],
-                             where + ", column '" + columns_[c] + "': " +
-                                 (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)
-                                                                     : "'" + shown + "' " + describe(k)) +
-                                 ": treated as missing"});
-        }
-      }
-    }
-    time_.push_back(t);
-    rows_.push_back(std::move(v));
-    data_rows_.push_back(data_row);
-    lines_.push_back(line);
-  }
-
-  void finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::vector<int>& data_rows, std::vector<int>& lines,
-              std::vector<FrameIssue>& issues) {
-    const int n = static_cast<int>(time_.size());
-    time = Eigen::Map<const Eigen::VectorXd>(time_.data(), n);
-    values.resize(n, static_cast<Eigen::Index>(columns_.size()));
-    for (int r = 0; r < n; ++r)
-      for (std::size_t c = 0; c < columns_.size(); ++c) values(r, static_cast<Eigen::Index>(c)) = rows_[r][c];
-    data_rows = data_rows_;
-    lines = lines_;
-    issues.insert(issues.end(), issues_.begin(), issues_.end());
-  }
-
- private:
-  std::string source_;
-  std::vector<std::string> columns_;
-  double limit_;
-  std::string unit_;
-  int rows_seen_ = 0;
-  std::vector<double> time_;
-  std::vector<std::vector<double>> rows_;
-  std::vector<int> data_rows_, lines_;
-  std::vector<FrameIssue> issues_;
-};
-
 std::string readText(const std::string& path) {
   std::string problem;
   const auto text = readTextFile(path, problem);
@@ -208,7 +45,7 @@ std::string readText(const std::string& path) {
 }
 
 bool isTimeLabel(const std::string& label) {
-  const std::string l = lower(unquote(label));
+  const std::string l = lower(unquoteField(label));
   return l == "time" || l == "t" || l.rfind("time ", 0) == 0 || l.rfind("time(", 0) == 0 || l.rfind("time_", 0) == 0 ||
          l.rfind("time[", 0) == 0;
 }
@@ -233,7 +70,7 @@ int nextContentLine(const std::vector<std::string>& lines, int from) {
 SampledTable readStorageLike(const std::vector<std::string>& lines, const std::string& source) {
   int end = -1;
   for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-    if (lower(unquote(lines[i])) == "endheader") {
+    if (lower(unquoteField(lines[i])) == "endheader") {
       end = i;
       break;
     }
@@ -258,7 +95,7 @@ SampledTable readStorageLike(const std::vector<std::string>& lines, const std::s
                                     [](const std::string& w) { return w.find(" rows, the file has ") != std::string::npos; }),
                      out.warnings.end());
   out.columns.assign(t.labels.begin() + 1, t.labels.end());
-  Collector rows(source, out.columns, kMaxAngleValue, "in the file's units");
+  MeasuredRows rows(source, out.columns, kMaxAngleValue, "in the file's units");
   const std::size_t expected = t.labels.size();
   for (int i = label_line + 1; i < static_cast<int>(lines.size()); ++i) {
     const auto tok = splitWhitespace(lines[i]);
@@ -275,7 +112,7 @@ SampledTable readStorageLike(const std::vector<std::string>& lines, const std::s
 /// The data rows of a CSV table after its label line `li` (blank and '#' lines skipped;
 /// trailing empty fields dropped): time and values into `rows`, a wrong field count as the
 /// row's problem.
-void collectCsvRows(const std::vector<std::string>& lines, int li, char sep, std::size_t fields, Collector& rows) {
+void collectCsvRows(const std::vector<std::string>& lines, int li, char sep, std::size_t fields, MeasuredRows& rows) {
   for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
     const std::string t = trim(lines[i]);
     if (t.empty() || t[0] == '#') continue;
@@ -293,7 +130,7 @@ SampledTable readCsvTable(const std::vector<std::string>& lines, const std::stri
   if (li < 0) throw MotionError(source + ": empty file (no label line)");
   const char sep = csvDelimiter(lines[li]);
   std::vector<std::string> labels = splitOn(lines[li], sep);
-  for (auto& l : labels) l = unquote(l);
+  for (auto& l : labels) l = unquoteField(l);
   while (!labels.empty() && labels.back().empty()) labels.pop_back();
   if (labels.empty() || !isTimeLabel(labels[0]))
     throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time (labelled 'time'), got '" +
@@ -304,7 +141,7 @@ SampledTable readCsvTable(const std::vector<std::string>& lines, const std::stri
   SampledTable out;
   out.source = source;
   out.columns.assign(labels.begin() + 1, labels.end());
-  Collector rows(source, out.columns, kMaxAngleValue, "in the file's units");
+  MeasuredRows rows(source, out.columns, kMaxAngleValue, "in the file's units");
   collectCsvRows(lines, li, sep, labels.size(), rows);
   rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
   return out;
@@ -330,32 +167,6 @@ SampledTable readAngleFile(const std::string& path, const AngleReadOptions& opti
 
 namespace {
 
-double unitScale(const std::string& units, const std::string& source) {
-  const std::string u = lower(trim(units));
-  if (u == "mm" || u == "millimeters" || u == "millimetres") return 1e-3;
-  if (u == "cm") return 1e-2;
-  if (u == "m" || u == "meters" || u == "metres") return 1.0;
-  throw MotionError(source + ": unknown units '" + units + "' (mm, cm or m)");
-}
-
-void scaleAndFinish(MarkerTable& out, Collector& rows, double scale) {
-  Eigen::MatrixXd v;
-  rows.finish(out.time, v, out.data_rows, out.lines, out.issues);
-  out.xyz = v * scale;
-  // Labs declare more markers than they fill: a marker without a value in any frame gets one
-  // issue instead of one per value.
-  for (std::size_t i = 0; i < out.markers.size(); ++i) {
-    if (out.hasValues(static_cast<int>(i))) continue;
-    const std::string& m = out.markers[i];
-    out.issues.erase(std::remove_if(out.issues.begin(), out.issues.end(),
-                                    [&](const FrameIssue& f) {
-                                      return f.column == m + "_x" || f.column == m + "_y" || f.column == m + "_z";
-                                    }),
-                     out.issues.end());
-    out.issues.push_back({-1, -1, 0.0, m, out.source + ", marker '" + m + "': declared but has no value in any frame, ignored"});
-  }
-}
-
 MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& source) {
   if (lines.size() < 5) throw MotionError(source + ": a .trc file needs 5 header lines, it has " + std::to_string(lines.size()));
   const auto keys = splitOn(lines[1], '\t');
@@ -365,7 +176,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
     if (!keys[i].empty()) header[lower(keys[i])] = vals[i];
   const auto units = header.find("units");
   if (units == header.end()) throw MotionError(source + " line 2: no 'Units' entry in the .trc header");
-  const double scale = unitScale(units->second, source + " line 3");
+  const double scale = markerUnitScale(units->second, source + " line 3");
 
   const auto names_line = splitOn(lines[3], '\t');
   if (names_line.size() < 2 || lower(names_line[0]).rfind("frame", 0) != 0 || lower(names_line[1]) != "time")
@@ -381,7 +192,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   std::vector<std::string> columns;
   for (const auto& m : out.markers)
     for (const char* a : {"_x", "_y", "_z"}) columns.push_back(m + a);
-  Collector rows(source, columns, kMaxCoordinate_m / scale, trim(units->second));
+  MeasuredRows rows(source, columns, kMaxMarkerCoordinate_m / scale, trim(units->second));
   for (int i = 5; i < static_cast<int>(lines.size()); ++i) {
     if (trim(lines[i]).empty()) continue;
     std::vector<std::string> f =
@@ -398,7 +209,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
     values.resize(columns.size());  // trailing missing markers are empty fields
     rows.row(i + 1, time_token, values, problem);
   }
-  scaleAndFinish(out, rows, scale);
+  finishMarkerTable(out, rows, scale);
   if (const auto nf = header.find("numframes"); nf != header.end() && trim(nf->second) != std::to_string(out.frames()))
     out.warnings.push_back(source + ": the header says NumFrames " + trim(nf->second) + ", the file has " +
                            std::to_string(out.frames()) + " frames with a time");
@@ -410,7 +221,7 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
   if (li < 0) throw MotionError(source + ": empty file (no label line)");
   const char sep = csvDelimiter(lines[li]);
   std::vector<std::string> labels = splitOn(lines[li], sep);
-  for (auto& l : labels) l = unquote(l);
+  for (auto& l : labels) l = unquoteField(l);
   while (!labels.empty() && labels.back().empty()) labels.pop_back();
   if (labels.empty() || !isTimeLabel(labels[0]))
     throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time");
@@ -438,9 +249,9 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
     out.markers.push_back(name);
   }
   std::vector<std::string> columns(labels.begin() + 1, labels.end());
-  Collector rows(source, columns, kMaxCoordinate_m / scale, "in the file's units");
+  MeasuredRows rows(source, columns, kMaxMarkerCoordinate_m / scale, "in the file's units");
   collectCsvRows(lines, li, sep, labels.size(), rows);
-  scaleAndFinish(out, rows, scale);
+  finishMarkerTable(out, rows, scale);
   return out;
 }
 
@@ -450,7 +261,9 @@ MarkerTable readMarkerText(const std::string& text, const std::string& source, c
   const auto lines = splitLines(text);
   if (extension(source) == ".csv") return readMarkerCsv(lines, source, options.csv_units_to_m);
   if (!lines.empty() && lower(trim(lines[0])).rfind("pathfiletype", 0) == 0) return readTrc(lines, source);
-  throw MotionError(source + ": not a .trc file (line 1 must start with 'PathFileType') nor a .csv file");
+  if (extension(source) == ".sto") return readOpenSimMarkerLocations(text, source);
+  throw MotionError(source + ": not a .trc file (line 1 must start with 'PathFileType'), a .csv file nor an OpenSim "
+                    "marker-locations .sto");
 }
 
 MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& options) {

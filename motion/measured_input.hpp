@@ -29,7 +29,9 @@
 // frame number, time and x y z per marker, tab-separated; a missing marker is empty fields
 // (or fewer fields at the end of the row). Units mm, cm or m are converted to metres.
 // Marker CSV: labels time, <name>_x, <name>_y, <name>_z (or .X/.Y/.Z, any case), units
-// given by the caller (default metres).
+// given by the caller (default metres). Marker .sto: OpenSim's marker-locations table (IK's
+// _ik_model_marker_locations.sto; labels NAME_tx, NAME_ty, NAME_tz, metres),
+// motion/opensim_marker_locations.hpp. The rows of every format: motion/measured_rows.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -94,7 +96,8 @@ void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, 
 /// Parses "OLD=NEW,OLD2=NEW2" (MotionError naming the bad entry).
 std::vector<std::pair<std::string, std::string>> parseMarkerMap(const std::string& text);
 
-/// .trc or .csv (by extension).
+/// .trc, .csv or an OpenSim marker-locations .sto (motion/opensim_marker_locations.hpp), by
+/// extension (.trc: by its first line).
 MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& options = {});
 MarkerTable readMarkerText(const std::string& text, const std::string& source, const MarkerReadOptions& options = {});
 

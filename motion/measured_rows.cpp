@@ -1,0 +1,182 @@
+#include "motion/measured_rows.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "io/text_trim.hpp"
+
+namespace girdle::motion {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+enum class Token { ok, empty, nan, infinite, not_a_number };
+
+Token parseToken(const std::string& raw, double& x) {
+  const std::string tok = unquoteField(raw);
+  if (tok.empty()) return Token::empty;
+  const char* b = tok.data();
+  const char* e = b + tok.size();
+  if (*b == '+') ++b;
+  const auto r = std::from_chars(b, e, x, std::chars_format::general);
+  if (r.ec == std::errc::result_out_of_range) {
+    x = std::strtod(tok.c_str(), nullptr);
+  } else if (r.ec != std::errc() || r.ptr != e) {
+    // from_chars reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as well
+    // if they start with nan.
+    if (lower(tok).find("nan") != std::string::npos) return Token::nan;
+    return Token::not_a_number;
+  }
+  if (std::isnan(x)) return Token::nan;
+  if (std::isinf(x)) return Token::infinite;
+  return Token::ok;
+}
+
+const char* describe(Token t) {
+  switch (t) {
+    case Token::empty:
+      return "is empty";
+    case Token::nan:
+      return "is NaN";
+    case Token::infinite:
+      return "is infinite";
+    case Token::not_a_number:
+      return "is not a number";
+    case Token::ok:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string unquoteField(std::string s) {
+  s = trim(s);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
+  return s;
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::vector<std::string> splitWhitespace(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+MeasuredRows::MeasuredRows(std::string source, std::vector<std::string> columns, double limit, std::string unit)
+    : source_(std::move(source)), columns_(std::move(columns)), limit_(limit), unit_(std::move(unit)) {}
+
+void MeasuredRows::row(int line, const std::string& time_token, const std::vector<std::string>& values,
+                       const std::string& count_problem) {
+  const int data_row = ++rows_seen_;
+  double t = 0.0;
+  const Token tt = parseToken(time_token, t);
+  const std::string at = source_ + " line " + std::to_string(line) + " (data row " + std::to_string(data_row);
+  if (tt != Token::ok) {
+    issues_.push_back({-1, data_row, kNaN, "time",
+                       at + "), column 'time': '" + unquoteField(time_token) + "' " + describe(tt) +
+                           ": the row cannot be placed in time and is not used as a frame"});
+    return;
+  }
+  if (!time_.empty() && !(t > time_.back())) {
+    issues_.push_back({-1, data_row, t, "time",
+                       at + "), column 'time': time " + fmt(t) + " s is not after " + fmt(time_.back()) +
+                           " s of data row " + std::to_string(data_rows_.back()) +
+                           " (time must increase): the row is not used as a frame"});
+    return;
+  }
+  const int frame = static_cast<int>(time_.size());
+  const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + fmt(t) + " s)";
+  std::vector<double> v(columns_.size(), kNaN);
+  if (!count_problem.empty()) {
+    issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
+  } else {
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
+      if (k == Token::ok && std::abs(v[c]) > limit_) {
+        issues_.push_back({frame, data_row, t, columns_[c],
+                           where + ", column '" + columns_[c] + "': " + fmt(v[c]) + " is not plausible (beyond ±" +
+                               fmt(limit_) + " " + unit_ + "): treated as missing"});
+        v[c] = kNaN;
+        continue;
+      }
+      if (k != Token::ok) {
+        v[c] = kNaN;
+        const std::string shown = c < values.size() ? clipForMessage(unquoteField(values[c])) : std::string();
+        issues_.push_back({frame, data_row, t, columns_[c],
+                           where + ", column '" + columns_[c] + "': " +
+                               (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)
+                                                                   : "'" + shown + "' " + describe(k)) +
+                               ": treated as missing"});
+      }
+    }
+  }
+  time_.push_back(t);
+  rows_.push_back(std::move(v));
+  data_rows_.push_back(data_row);
+  lines_.push_back(line);
+}
+
+
+void MeasuredRows::finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::vector<int>& data_rows,
+                          std::vector<int>& lines, std::vector<FrameIssue>& issues) {
+  const int n = static_cast<int>(time_.size());
+  time = Eigen::Map<const Eigen::VectorXd>(time_.data(), n);
+  values.resize(n, static_cast<Eigen::Index>(columns_.size()));
+  for (int r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < columns_.size(); ++c) values(r, static_cast<Eigen::Index>(c)) = rows_[r][c];
+  data_rows = data_rows_;
+  lines = lines_;
+  issues.insert(issues.end(), issues_.begin(), issues_.end());
+}
+
+
+double markerUnitScale(const std::string& units, const std::string& where) {
+  const std::string u = lower(trim(units));
+  if (u == "mm" || u == "millimeters" || u == "millimetres") return 1e-3;
+  if (u == "cm") return 1e-2;
+  if (u == "m" || u == "meters" || u == "metres") return 1.0;
+  throw MotionError(where + ": unknown units '" + units + "' (mm, cm or m)");
+}
+
+
+void finishMarkerTable(MarkerTable& out, MeasuredRows& rows, double scale) {
+  Eigen::MatrixXd v;
+  rows.finish(out.time, v, out.data_rows, out.lines, out.issues);
+  out.xyz = v * scale;
+  // Labs declare more markers than they fill: a marker without a value in any frame gets one
+  // issue instead of one per value.
+  for (std::size_t i = 0; i < out.markers.size(); ++i) {
+    if (out.hasValues(static_cast<int>(i))) continue;
+    const std::string& m = out.markers[i];
+    const auto first = rows.columns().begin() + static_cast<std::ptrdiff_t>(3 * i);
+    out.issues.erase(std::remove_if(out.issues.begin(), out.issues.end(),
+                                    [&](const FrameIssue& f) { return std::find(first, first + 3, f.column) != first + 3; }),
+                     out.issues.end());
+    out.issues.push_back({-1, -1, 0.0, m, out.source + ", marker '" + m + "': declared but has no value in any frame, ignored"});
+  }
+}
+
+}  // namespace girdle::motion
