@@ -150,6 +150,7 @@ struct MarkersCli {
   std::string marker_map;
   bool no_thorax = false;
   std::string clavicle_rotation = "ludewig2009";
+  double elbow_deg = std::numeric_limits<double>::quiet_NaN(), forearm_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
@@ -260,6 +261,7 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--clavicle-rotation", mk->clavicle_rotation,
                   "the clavicle's axial rotation, which SC and AC cannot see: ludewig2009 (default: the bone-pin mean "
                   "at the frame's elevation) or hold (kept from frame to frame)");
+  addForearmHoldOptions(mar, mk->elbow_deg, mk->forearm_deg);
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
@@ -271,6 +273,8 @@ void addMotionCommands(CLI::App& app) {
     MarkerMotionOptions o = mk->o;
     o.thorax_from_markers = !mk->no_thorax;
     o.clavicle_rotation = parseClavicleRotation(mk->clavicle_rotation);
+    o.elbow_hold = mk->elbow_deg * M_PI / 180.0;
+    o.forearm_hold = mk->forearm_deg * M_PI / 180.0;
     for (const auto& w : mk->weights) {
       const auto eq = w.find('=');
       if (eq == std::string::npos) throw MotionError("--weight expects NAME=W, got '" + w + "'");

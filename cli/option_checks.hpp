@@ -45,4 +45,29 @@ inline CLI::Validator positiveNumber() {
       "POSITIVE", "PositiveNumber");
 }
 
+/// A finite number (an angle, a coordinate).
+inline CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!parseFiniteNumber(text, v)) return "must be a finite number, got '" + text + "'";
+        return {};
+      },
+      "NUMBER", "FiniteNumber");
+}
+
+/// The options --elbow-deg and --forearm-deg of the landmark commands: the elbow flexion and
+/// forearm rotation held when a landmark file has no forearm landmark (motion/forearm_hold.hpp);
+/// NaN (not given): the model's reference pose.
+inline void addForearmHoldOptions(CLI::App* app, double& elbow_deg, double& forearm_deg) {
+  app->add_option("--elbow-deg", elbow_deg,
+                  "elbow flexion to hold when the file has no forearm landmark (US, RS) (deg; default the model's "
+                  "reference pose)")
+      ->check(finiteNumber());
+  app->add_option("--forearm-deg", forearm_deg,
+                  "forearm rotation to hold when the file has no forearm landmark (deg; default the model's reference "
+                  "pose)")
+      ->check(finiteNumber());
+}
+
 }  // namespace girdle::cli

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "motion/euler_angles.hpp"
+#include "motion/forearm_hold.hpp"
 #include "motion/signal.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
@@ -520,6 +521,29 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   const auto prior = o.clavicle_rotation == ClavicleRotation::ludewig2009 ? clavicleRotationPrior(model) : nullptr;
   const bool clavicle_prior = prior != nullptr;
   if (prior) fit.pose_targets.push_back(prior);
+  // The elbow and forearm, if no fitted landmark sees them.
+  const auto onBody = [&](const char* name) {
+    const auto b = model.findBody(name);
+    return b && std::any_of(markers.begin(), markers.end(),
+                            [&](const ModelMarker& m) { return m.body == *b && m.weight > 0.0; });
+  };
+  bool forearm_held = false;
+  if (!onBody("Ulna") && !onBody("Radius")) {
+    const auto hold = forearmHold(model, o.elbow_hold, o.forearm_hold);
+    if (hold.size() == 2) {
+      fit.pose_targets.insert(fit.pose_targets.end(), hold.begin(), hold.end());
+      forearm_held = true;
+      issues.push_back({-1, -1, 0.0, "",
+                        table.source + ": no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at " +
+                            fmt(hold[0]->value() * 180.0 / M_PI) + " deg and the forearm rotation at " +
+                            fmt(hold[1]->value() * 180.0 / M_PI) + " deg" +
+                            (std::isnan(o.elbow_hold) && std::isnan(o.forearm_hold) ? " (the model's reference pose)" : "")});
+    }
+  } else if (!std::isnan(o.elbow_hold) || !std::isnan(o.forearm_hold)) {
+    issues.push_back({-1, -1, 0.0, "",
+                      table.source + ": the file has landmarks on the forearm: the elbow and forearm angles to hold are "
+                                     "not used"});
+  }
   std::vector<MarkerFitResult> fits(static_cast<std::size_t>(n));
   const auto fitAt = [&](int k, const Eigen::VectorXd& start) {
     fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(table.time[k]), start, fit);
@@ -598,7 +622,8 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
     << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
     << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "")
-    << (clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "");
+    << (clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "")
+    << (forearm_held ? ", elbow and forearm held (no forearm landmark)" : "");
   mo.description = d.str();
   return out;
 }

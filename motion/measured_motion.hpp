@@ -27,9 +27,11 @@
 // table has IJ, PX, C7 and T8, each frame is first expressed in the ISB thorax frame built
 // from them (Wu et al. 2005: origin IJ; Y from the PX–T8 midpoint to the IJ–C7 midpoint; Z
 // normal to the plane IJ, C7, PX–T8 midpoint, pointing right; X = Y × Z); a frame missing
-// one of them has all its markers missing.
+// one of them has all its markers missing. Without a fitted landmark on the Ulna or the Radius
+// the elbow flexion and forearm rotation are held (motion/forearm_hold.hpp), with one issue.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <string>
 
@@ -59,6 +61,10 @@ struct MarkerMotionOptions {
   // The clavicle's axial rotation, which SC and AC cannot see (motion/clavicle_rotation_prior.hpp);
   // used when the model has the Quental shoulder's bodies and landmarks.
   ClavicleRotation clavicle_rotation = ClavicleRotation::ludewig2009;
+  // The elbow flexion and forearm rotation when no fitted landmark is on the Ulna or the Radius
+  // (motion/forearm_hold.hpp): held at these (rad; NaN: the reference pose's angles).
+  double elbow_hold = std::numeric_limits<double>::quiet_NaN();
+  double forearm_hold = std::numeric_limits<double>::quiet_NaN();
   double step_s = 1e-3;  // δ of the derivatives
 };
 
