@@ -1,6 +1,8 @@
 // `girdle subject fit TRIAL [--static STATIC] --body-mass-kg M [--marker-map A=B,...] [--model BASE]
-//  [--cutoff-hz 6] --out subject.yaml [--json]`: a personalised model file from ISB landmarks (subject/subject_fit.hpp).
+//  [--cutoff-hz 6] [--gh-max-shift-mm 20] [--elbow-deg E --forearm-deg F] --out subject.yaml [--json]`: a personalised model file from ISB landmarks (subject/subject_fit.hpp).
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,6 +19,8 @@ namespace {
 struct SubjectCli {
   std::string trial, static_trial, marker_map, out;
   subject::SubjectFitOptions o;
+  double gh_max_shift_mm = 20.0;
+  double elbow_deg = std::numeric_limits<double>::quiet_NaN(), forearm_deg = std::numeric_limits<double>::quiet_NaN();
   bool json = false;
 };
 
@@ -86,6 +90,11 @@ void addSubjectCommands(CLI::App& app) {
   fit->add_option("--model", c->o.base_model, "base model (default quental2012)");
   fit->add_option("--cutoff-hz", c->o.ik.cutoff_hz,
                   "low-pass cut-off of the landmarks for the inverse-kinematics passes (Hz, default 6; 0 = none)");
+  fit->add_option("--gh-max-shift-mm", c->gh_max_shift_mm,
+                  "largest distance of a GH marker from the scaled model's GH (scapula frame) for it to be taken as "
+                  "the centre (mm, default 20)")
+      ->check(positiveNumber());
+  addForearmHoldOptions(fit, c->elbow_deg, c->forearm_deg);
   fit->add_option("--out", c->out, "the subject model file to write (.yaml)")->required()->check(writableFile());
   fit->add_flag("--json", c->json, "print one JSON object instead of the summary");
   registerAction(fit, [c] {
@@ -97,6 +106,9 @@ void addSubjectCommands(CLI::App& app) {
       st = std::make_unique<motion::MarkerTable>(motion::readMarkerFile(c->static_trial));
       motion::renameMarkers(*st, map);
     }
+    c->o.gh_max_shift_m = 1e-3 * c->gh_max_shift_mm;
+    c->o.ik.elbow_hold = c->elbow_deg * M_PI / 180.0;
+    c->o.ik.forearm_hold = c->forearm_deg * M_PI / 180.0;
     const subject::SubjectFit f = subject::fitSubject(trial, st.get(), c->o);
     std::ofstream out(c->out);
     out << subject::subjectModelText(f, c->trial);

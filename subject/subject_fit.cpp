@@ -27,8 +27,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Plausibility of a measured GH centre in the scapula frame (a glenohumeral translation of a
-// few millimetres is physiological; more is a marker that does not follow the scapula).
-constexpr double kMaxGhShift_m = 0.020, kMaxGhScatter_m = 0.005;
+// few millimetres is physiological; more is a marker that does not follow the scapula); the
+// largest distance from the scaled model's GH is SubjectFitOptions::gh_max_shift_m.
+constexpr double kMaxGhScatter_m = 0.005;
 
 std::string num(double x, int precision = 4) {
   std::ostringstream s;
@@ -251,7 +252,7 @@ void reshapeScapula(ModelDocument& doc, const Tracks& tracks, SubjectFit& fit) {
   fit.scapula_reshape_mm = 1e3 * std::max(d_ts.norm(), d_ai.norm());
 }
 
-void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, SubjectFit& fit) {
+void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, double max_shift_m, SubjectFit& fit) {
   const Eigen::MatrixX3d gh = tracks.get("GH");
   std::vector<Vec3> locals;  // GH in the measured triangle frame, per frame
   for (const Triangle& tri : triangles(tracks))
@@ -271,8 +272,8 @@ void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, SubjectFi
                               num(1e3 * shift) + " mm from the scaled model's GH, scatter " + num(1e3 * scatter) + " mm RMS";
   // A GH marker is an estimate itself (a regression or a functional fit in the lab's software):
   // it moves the joint only if it is fixed in the scapula and near where anatomy puts it.
-  if (shift > kMaxGhShift_m || scatter > kMaxGhScatter_m) {
-    fit.gh_source = "scaled model (the GH marker is not used: " + figures + ", limits " + num(1e3 * kMaxGhShift_m) +
+  if (shift > max_shift_m || scatter > kMaxGhScatter_m) {
+    fit.gh_source = "scaled model (the GH marker is not used: " + figures + ", limits " + num(1e3 * max_shift_m) +
                     " and " + num(1e3 * kMaxGhScatter_m) + " mm)";
     fit.notes.push_back("GH: the file's GH marker is not a plausible scapula-fixed centre (" + figures +
                         "); the scaled model's GH centre is kept and the marker is not fitted (weight 0): give "
@@ -500,7 +501,7 @@ SubjectFit fitSubject(const MarkerTable& trial, const MarkerTable* static_trial,
   // 3-4. Joint centres, the scapula's shape, the ellipsoid.
   placeSternoclavicularJoint(doc, tracks, fit);
   reshapeScapula(doc, tracks, fit);
-  placeGlenohumeralCentre(doc, tracks, fit);
+  placeGlenohumeralCentre(doc, tracks, o.gh_max_shift_m, fit);
   refitEllipsoid(doc, trial_tracks, o.ellipsoid, fit);
   seatReferencePose(doc, fit.notes);
 

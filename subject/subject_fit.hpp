@@ -21,8 +21,8 @@
 //     landmark. GH centre: where the file has a GH marker, the scapula's GH landmark is set to its median
 //     position in the scapula's AC–TS–AI triangle frame (origin AC, z from TS to AC, x normal
 //     to the plane), and the humerus follows, provided the marker is a plausible scapula-fixed
-//     centre: within 20 mm of the scaled model's GH and scattering by at most 5 mm RMS in that
-//     frame. Otherwise (and without a GH marker) the scaled model's GH is kept, and the note
+//     centre: within 20 mm (gh_max_shift_m) of the scaled model's GH and scattering by at most
+//     5 mm RMS in that frame. Otherwise (and without a GH marker) the scaled model's GH is kept, and the note
 //     says why (no regression is applied).
 //  4. The rib-cage ellipsoid refitted (geometry/ellipsoid_fit.hpp, the scaled ellipsoid as
 //     start and prior) to where the scapula's contact points are over the trial: per frame, the
@@ -59,6 +59,10 @@ struct SubjectFitOptions {
   std::string base_model = "quental2012";
   double body_mass_kg = 0.0;       // required (> 0)
   double base_body_mass_kg = 77.5; // M0 of the base model (the analysis default)
+  /// A GH marker farther than this from the scaled model's GH (in the scapula's AC-TS-AI
+  /// frame) is not taken as the centre (step 3); a model's own joint centre, exactly fixed in
+  /// the scapula but of another scapula's shape, may need more.
+  double gh_max_shift_m = 0.020;
   motion::MarkerMotionOptions ik;  // for the inverse-kinematics passes
   EllipsoidFitOptions ellipsoid;
 };

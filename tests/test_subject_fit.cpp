@@ -227,6 +227,33 @@ TEST(SubjectFit, MissingSegmentTakesTheGeometricMeanAndAStaticTrialScales) {
   EXPECT_LT(st.rms_after_mm, 0.05);
 }
 
+// A GH centre fixed in the scapula but 22 mm from where the scaled model has it (a model's own
+// joint centre on another scapula's shape, as the thoracoscapular model's): beyond the default
+// 20 mm it is refused (the scaled model's kept, the marker at weight 0); with
+// gh_max_shift_m = 25 mm it is the subject's centre.
+TEST(SubjectFit, GhLimitDecidesWhetherAFarScapulaFixedCentreIsUsed) {
+  MarkerTable trial = scaledTrial();
+  const int ac = trial.find("AC"), ts = trial.find("TS"), ai = trial.find("AI"), gh = trial.find("GH");
+  for (int k = 0; k < trial.frames(); ++k) {
+    const Vec3 x = (trial.position(k, ts) - trial.position(k, ai)).cross(trial.position(k, ac) - trial.position(k, ai)).normalized();
+    const Vec3 z = (trial.position(k, ac) - trial.position(k, ts)).normalized();
+    const Vec3 d = 0.018 * x + 0.0126 * z.cross(x);  // 21.97 mm, fixed in the scapula
+    trial.xyz.row(k).segment<3>(3 * gh) += d.transpose();
+  }
+  subject::SubjectFitOptions o;
+  o.body_mass_kg = 62.0;
+  const subject::SubjectFit refused = subject::fitSubject(trial, nullptr, o);
+  EXPECT_EQ(refused.gh_source.rfind("scaled model (the GH marker is not used", 0), 0u) << refused.gh_source;
+  EXPECT_NE(refused.gh_source.find("limits 20 and 5 mm"), std::string::npos) << refused.gh_source;
+  ASSERT_EQ(refused.marker_weights.count("GH"), 1u);
+  EXPECT_EQ(refused.marker_weights.at("GH"), 0.0);
+  o.gh_max_shift_m = 0.025;
+  const subject::SubjectFit used = subject::fitSubject(trial, nullptr, o);
+  EXPECT_EQ(used.gh_source.rfind("GH marker", 0), 0u) << used.gh_source;
+  EXPECT_NEAR(used.gh_shift_mm, 21.97, 0.05);
+  EXPECT_EQ(used.marker_weights.count("GH"), 0u);
+}
+
 // ------------------------------------------------------------------ OrthoLoad S8R
 
 // The S8R trial (tests/data/orthoload-s8r/README.md): empty declared columns, US2/RS2 for the
