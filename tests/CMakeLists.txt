@@ -55,9 +55,10 @@ endif()
 # The independent OpenSim forward-kinematics evaluator (validation/osim_forward_kinematics.py,
 # issue 20) against OpenSim's own IK of the thoracoscapular model: the PointConstraint AC closes
 # to IK's accuracy with OpenSim's conventions and opens by millimetres to centimetres with any
-# one of them wrong; analytic cases of every joint type, SIMM's spline, the degree rules.
+# one of them wrong; analytic cases of every joint type, SIMM's spline, the degree rules; its marker
+# tables through `girdle subject fit` and `girdle motion markers`.
 add_test(NAME osim_forward_kinematics COMMAND ${numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/thoracoscapular/run_forward_kinematics.py
-         ${CMAKE_SOURCE_DIR})
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:girdle>)
 set_tests_properties(osim_forward_kinematics PROPERTIES TIMEOUT 300)
 # Hostile inputs (issue 18): every file of tests/data/hostile/ through its command: no crash,
 # bounded, a clear error naming the file, nothing left behind, no silent acceptance.

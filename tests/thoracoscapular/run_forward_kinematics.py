@@ -19,8 +19,11 @@
    through two, and continues linearly with the end slopes.
 4. The command line writes OpenSim's _ik_model_marker_locations.sto layout, equal to the API's
    positions; errors name the file and line.
+5. With GIRDLE given, the user's path: the evaluator's marker table read by `girdle subject fit`
+   (SHRUG01) and `girdle motion markers` (ABD01, FLX01 on that subject) under the TSM-to-ISB
+   marker map: every frame assembled, the elbow held straight, median marker RMS below 10 mm.
 
-Usage: python3 tests/thoracoscapular/run_forward_kinematics.py ROOT   (needs numpy)
+Usage: python3 tests/thoracoscapular/run_forward_kinematics.py ROOT [GIRDLE]   (needs numpy)
 """
 import dataclasses
 import math
@@ -35,6 +38,7 @@ except ImportError:
     sys.exit(f"{sys.executable}: numpy is not installed (Debian: python3-numpy; run with /usr/bin/python3)")
 
 ROOT = pathlib.Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2]
+GIRDLE = sys.argv[2] if len(sys.argv) > 2 else None
 sys.path.insert(0, str(ROOT / "validation"))
 import osim_forward_kinematics as fk  # noqa: E402
 
@@ -316,10 +320,46 @@ def check_simm_spline():
     check(abs(2 * nat.c[0]) > 1.0, f"end conditions are not the natural spline's (s''(x0) = {2 * nat.c[0]:.3f})")
 
 
+# ----------------------------------------------------------------------------- 5. into girdle
+
+MAP = "ij=IJ,px=PX,c7=C7,t8=T8,sc=SC,ac=AC,aa=AA,ts=TS,ai=AI,HumHead_Center=GH,EpL=EL,EpM=EM"
+
+
+def check_girdle(tmp):
+    def fk_table(trial):
+        out = tmp / f"{pathlib.Path(trial).stem}.sto"
+        subprocess.run([sys.executable, str(ROOT / "validation" / "osim_forward_kinematics.py"),
+                        str(DATA / "TSM_subject_noWeight.osim"), str(DATA / trial), "--out", str(out)], check=True,
+                       capture_output=True)
+        return out
+
+    def girdle(*args):
+        return subprocess.run([GIRDLE, *map(str, args)], capture_output=True, text=True)
+
+    p = girdle("subject", "fit", fk_table("SHRUG01_20Hz.mot"), "--body-mass-kg", 52, "--marker-map", MAP,
+               "--gh-max-shift-mm", 25, "--elbow-deg", 0, "--out", tmp / "subject.yaml")
+    check(p.returncode == 0 and (tmp / "subject.yaml").exists(),
+          f"girdle subject fit reads the evaluator's .sto ({p.returncode}: {p.stderr.strip()[:300]})")
+    for trial in ("ABD01_20Hz.mot", "FLX01_20Hz.mot"):
+        table = fk_table(trial)
+        frames = len(fk.MotionTable(DATA / trial, fk.Model(DATA / "TSM_subject_noWeight.osim")).time)
+        p = girdle("motion", "markers", table, "--model", tmp / "subject.yaml", "--marker-map", MAP, "--elbow-deg", 0,
+                   "--out", tmp / "m.sto", "--residuals", tmp / "r.csv")
+        status = next((ln.split() for ln in p.stdout.splitlines() if ln.strip().startswith("status")), [])
+        ok = p.returncode == 0 and status[1:3] == ["ok", str(frames)]
+        rms = [float(x.split(",")[2]) for x in (tmp / "r.csv").read_text().splitlines()[1:]] if ok else [math.inf]
+        held = "the elbow flexion is held at 0 deg" in p.stdout
+        check(ok and held and float(np.median(rms)) < 10.0,
+              f"girdle motion markers {trial}: {' '.join(status)} of {frames} frames, elbow held {held}, median marker "
+              f"RMS {np.median(rms):.2f} mm (< 10) ({p.returncode}: {p.stderr.strip()[:300]})")
+
+
 def main():
     check_ac_gap()
     with tempfile.TemporaryDirectory(prefix="girdle-fk-") as d:
         check_small_model(pathlib.Path(d))
+        if GIRDLE:
+            check_girdle(pathlib.Path(d))
     check_simm_spline()
     if FAILURES:
         print(f"\n{len(FAILURES)} check(s) failed")
