@@ -4,8 +4,8 @@
 //                            --hand-mass-kg M --derivatives fitted|projected] [--out FILE]
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
-//   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
-//                           --no-thorax --clavicle-rotation ludewig2009|hold]
+//   girdle motion markers   FILE (.trc/.csv/.sto) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
+//                           --no-thorax --clavicle-rotation ludewig2009|hold --elbow-deg E --forearm-deg F]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE: reads a motion file back and reports it.
 // Each prints a summary: frames, statuses, the largest |Φ|, |Φ_v v| and |Φ_v v̇ − γ|, the ranges
