@@ -68,43 +68,16 @@ int nextContentLine(const std::vector<std::string>& lines, int from) {
 // ------------------------------------------------------------------ angle tables
 
 SampledTable readStorageLike(const std::vector<std::string>& lines, const std::string& source) {
-  int end = -1;
-  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-    if (lower(unquoteField(lines[i])) == "endheader") {
-      end = i;
-      break;
-    }
-  if (end < 0) throw MotionError(source + ": no 'endheader' line (not an OpenSim .mot/.sto table)");
-  int label_line = end + 1;
-  while (label_line < static_cast<int>(lines.size()) && trim(lines[label_line]).empty()) ++label_line;
-  if (label_line >= static_cast<int>(lines.size())) throw MotionError(source + ": no column labels after 'endheader'");
-  std::string header;
-  for (int i = 0; i <= label_line; ++i) header += lines[i] + "\n";
-  const Table t = readStorageString(header, source);  // header and labels only: StorageError if malformed
+  const StorageHeader h = readStorageHeader(lines, source, "an OpenSim .mot/.sto table");
+  const Table& t = h.table;
+  const int label_line = h.label_line;
   SampledTable out;
   out.source = source;
   out.in_degrees = t.in_degrees;
   out.warnings = t.warnings;
-  const bool time_inserted = std::any_of(t.warnings.begin(), t.warnings.end(), [](const std::string& w) {
-    return w.find("no time column") != std::string::npos;
-  });
-  if (time_inserted)
-    throw MotionError(source + " line " + std::to_string(label_line + 1) + ": the first column must be 'time' (got '" +
-                      t.labels[1] + "')");
-  out.warnings.erase(std::remove_if(out.warnings.begin(), out.warnings.end(),
-                                    [](const std::string& w) { return w.find(" rows, the file has ") != std::string::npos; }),
-                     out.warnings.end());
   out.columns.assign(t.labels.begin() + 1, t.labels.end());
   MeasuredRows rows(source, out.columns, kMaxAngleValue, "in the file's units");
-  const std::size_t expected = t.labels.size();
-  for (int i = label_line + 1; i < static_cast<int>(lines.size()); ++i) {
-    const auto tok = splitWhitespace(lines[i]);
-    if (tok.empty()) continue;
-    std::string problem;
-    if (tok.size() != expected)
-      problem = "the row has " + std::to_string(tok.size()) + " values for " + std::to_string(expected) + " columns";
-    rows.row(i + 1, tok[0], std::vector<std::string>(tok.begin() + 1, tok.end()), problem);
-  }
+  rows.storageRows(lines, label_line + 1, t.labels.size());
   rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
   return out;
 }

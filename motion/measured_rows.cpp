@@ -85,6 +85,41 @@ std::vector<std::string> splitWhitespace(const std::string& s) {
   return out;
 }
 
+StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind) {
+  int end = -1;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    if (lower(unquoteField(lines[i])) == "endheader") {
+      end = i;
+      break;
+    }
+  if (end < 0) throw MotionError(source + ": no 'endheader' line (not " + kind + ")");
+  StorageHeader out;
+  out.label_line = end + 1;
+  while (out.label_line < static_cast<int>(lines.size()) && trim(lines[out.label_line]).empty()) ++out.label_line;
+  if (out.label_line >= static_cast<int>(lines.size())) throw MotionError(source + ": no column labels after 'endheader'");
+  std::string header;
+  for (int i = 0; i <= out.label_line; ++i) header += lines[i] + "\n";
+  out.table = readStorageString(header, source);  // header and labels only
+  std::vector<std::string>& w = out.table.warnings;
+  if (std::any_of(w.begin(), w.end(), [](const std::string& x) { return x.find("no time column") != std::string::npos; }))
+    throw MotionError(source + " line " + std::to_string(out.label_line + 1) + ": the first column must be 'time' (got '" +
+                      out.table.labels[1] + "')");
+  w.erase(std::remove_if(w.begin(), w.end(), [](const std::string& x) { return x.find(" rows, the file has ") != std::string::npos; }),
+          w.end());
+  return out;
+}
+
+void MeasuredRows::storageRows(const std::vector<std::string>& lines, int first_line, std::size_t fields) {
+  for (int i = first_line; i < static_cast<int>(lines.size()); ++i) {
+    const auto tok = splitWhitespace(lines[i]);
+    if (tok.empty()) continue;
+    std::string problem;
+    if (tok.size() != fields)
+      problem = "the row has " + std::to_string(tok.size()) + " values for " + std::to_string(fields) + " columns";
+    row(i + 1, tok[0], std::vector<std::string>(tok.begin() + 1, tok.end()), problem);
+  }
+}
+
 MeasuredRows::MeasuredRows(std::string source, std::vector<std::string> columns, double limit, std::string unit)
     : source_(std::move(source)), columns_(std::move(columns)), limit_(limit), unit_(std::move(unit)) {}
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/storage.hpp"
 #include "motion/measured_input.hpp"
 #include "motion/motion.hpp"
 
@@ -27,6 +28,11 @@ class MeasuredRows {
   /// column); a non-empty `count_problem` says the row's value count is wrong.
   void row(int line, const std::string& time_token, const std::vector<std::string>& values,
            const std::string& count_problem = {});
+
+  /// The rows of an OpenSim table: every non-blank line from `first_line` (0-based) on, values
+  /// separated by any whitespace, time first; a row of other than `fields` values (time
+  /// included) has them all missing.
+  void storageRows(const std::vector<std::string>& lines, int first_line, std::size_t fields);
 
   void finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::vector<int>& data_rows, std::vector<int>& lines,
               std::vector<FrameIssue>& issues);
@@ -54,6 +60,17 @@ void finishMarkerTable(MarkerTable& table, MeasuredRows& rows, double scale);
 
 /// Metres per unit of a marker file's `units` (mm, cm, m; MotionError naming `where` otherwise).
 double markerUnitScale(const std::string& units, const std::string& where);
+
+/// The header and labels of an OpenSim table (.mot/.sto) among `lines`: parsed by io/storage
+/// (StorageError if malformed), `label_line` the 0-based line of the labels; the rows are left to
+/// the caller. MotionError naming `source` if there is no `endheader` (`kind` names what the file
+/// should be), no label line, or no `time` column first; io/storage's warning that `nRows`
+/// disagrees with the rows is dropped (the rows are not read here).
+struct StorageHeader {
+  Table table;
+  int label_line = 0;
+};
+StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind);
 
 /// The lines of a text (CR of CRLF removed).
 std::vector<std::string> splitLines(const std::string& text);
