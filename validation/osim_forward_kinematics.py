@@ -51,7 +51,10 @@ import pathlib
 import sys
 import xml.parsers.expat
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:
+    sys.exit(f"{sys.executable}: numpy is not installed (Debian: python3-numpy; run with /usr/bin/python3)")
 
 
 class OsimError(Exception):
