@@ -41,6 +41,7 @@ import math
 import os
 import pathlib
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -523,6 +524,8 @@ def main():
             jobs[(t, "base")] = pool.submit(drive, a.girdle, t, fk_results[t]["markers"], "quental2012", {}, work, "base")
         summaries = [summarise(t, fk_results[t], jobs[(t, "subject")].result(), jobs[(t, "base")].result())
                      for t in trials]
+    for f in (fit, fit_default):  # notes name the calibration file by its name, not the scratch folder
+        f["notes"] = [n.replace(f"{work}/", "") for n in f["notes"]]
     facts = landmark_facts(fk_results)
     t_total = time.monotonic() - t_start
     write_report(pathlib.Path(a.out), a, summaries, fit, fit_default, (wall, cpu), facts, t_total, version)
@@ -531,6 +534,8 @@ def main():
     print(f"{a.out}: {sum(r['assembled'] for r in summaries)} of {sum(r['frames'] for r in summaries)} frames assembled; "
           f"median marker RMS {np.median([r['rms_median'] for r in summaries]):.2f} mm"
           + (f"; intermediate files in {work}" if a.keep else ""))
+    if not a.keep:
+        shutil.rmtree(work)
     if bad or gaps:
         print(f"not every frame assembled: {bad}; AC gap above 1e-5 m: {gaps}", file=sys.stderr)
         return 1
