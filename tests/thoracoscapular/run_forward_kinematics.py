@@ -19,7 +19,10 @@
    through two, and continues linearly with the end slopes.
 4. The command line writes OpenSim's _ik_model_marker_locations.sto layout, equal to the API's
    positions; errors name the file and line.
-5. With GIRDLE given, the user's path: the evaluator's marker table read by `girdle subject fit`
+5. With GIRDLE given, girdle's own import (io/osim_reader) against this evaluator: every marker
+   at every frame of the four trials to 1e-6 m (`girdle motion check --marker-locations`), and
+   `girdle model check` of both subject models (7 bodies, 17 coordinates, 14 DOF, joints closed
+   to 1e-9 m at the assembled default pose). Then the user's path: the evaluator's marker table read by `girdle subject fit`
    (SHRUG01) and `girdle motion markers` (ABD01, FLX01 on that subject) under the TSM-to-ISB
    marker map: every frame assembled, the elbow held straight, median marker RMS below 10 mm.
 
@@ -354,11 +357,54 @@ def check_girdle(tmp):
               f"RMS {np.median(rms):.2f} mm (< 10) ({p.returncode}: {p.stderr.strip()[:300]})")
 
 
+def read_sto(path):
+    lines = pathlib.Path(path).read_text().splitlines()
+    start = lines.index("endheader") + 1
+    labels = lines[start].split("\t")
+    return labels, np.array([[float(v) for v in ln.split("\t")] for ln in lines[start + 1:] if ln.strip()])
+
+
+def check_girdle_import(tmp):
+    """girdle's own import of the models (io/osim_reader) against this evaluator: every marker
+    at every frame of the four trials to 1e-6 m, and the counts `model check` prints."""
+    for trial, model in TRIALS:
+        ours = tmp / "fk.sto"
+        theirs = tmp / "girdle.sto"
+        subprocess.run([sys.executable, str(ROOT / "validation" / "osim_forward_kinematics.py"), str(DATA / model),
+                        str(DATA / trial), "--out", str(ours)], check=True, capture_output=True)
+        p = subprocess.run([GIRDLE, "motion", "check", DATA / trial, "--model", DATA / model, "--marker-locations",
+                            theirs], capture_output=True, text=True)
+        if p.returncode != 0:
+            check(False, f"girdle motion check {trial} --marker-locations ({p.stderr.strip()[:300]})")
+            continue
+        la, a = read_sto(ours)
+        lb, b = read_sto(theirs)
+        same_labels = la == lb and a.shape == b.shape
+        worst = float(np.abs(a[:, 1:] - b[:, 1:]).max()) if same_labels else math.inf
+        check(same_labels and worst <= 1e-6,
+              f"girdle's import = the evaluator on {trial}: {len(la) // 3} markers x {a.shape[0]} frames, largest "
+              f"difference {worst:.2e} m (<= 1e-6)")
+    for model, dof in (("TSM_subject_noWeight.osim", 14), ("TSM_subject_2kgWeight.osim", 14)):
+        p = subprocess.run([GIRDLE, "model", "check", DATA / model, "--json"], capture_output=True, text=True)
+        if p.returncode != 0:
+            check(False, f"girdle model check {model} ({p.stderr.strip()[:300]})")
+            continue
+        import json
+        j = json.loads(p.stdout)
+        kinds = {g["name"]: g["kind"] for g in j["joints"]}
+        check(j["bodies"] == 7 and len(j["joint_coordinates"]) == 17 and j["dof"] == dof and
+              j["reference_residual_m"] <= 1e-9 and kinds.get("scapulothoracic") == "scapulothoracic" and
+              kinds.get("AC") == "spherical" and kinds.get("sternoclavicular") == "universal",
+              f"girdle model check {model}: {j['bodies']} bodies, {len(j['joint_coordinates'])} coordinates, "
+              f"{j['dof']} DOF (17 - 3 of AC), joints assembled to {j['reference_residual_m']:.1e} m (<= 1e-9)")
+
+
 def main():
     check_ac_gap()
     with tempfile.TemporaryDirectory(prefix="girdle-fk-") as d:
         check_small_model(pathlib.Path(d))
         if GIRDLE:
+            check_girdle_import(pathlib.Path(d))
             check_girdle(pathlib.Path(d))
     check_simm_spline()
     if FAILURES:
