@@ -11,7 +11,7 @@ build="$root/build-sanitize"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DGIRDLE_BUILD_PYTHON=OFF -DGIRDLE_BUILD_BENCH=OFF >/dev/null
+  -DGIRDLE_BUILD_PYTHON=OFF -DGIRDLE_BUILD_BENCH=OFF -DGIRDLE_TEST_TIMEOUT_SCALE=4 >/dev/null
 cmake --build "$build" -j "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=99:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"

@@ -5,6 +5,14 @@ target_link_libraries(girdle_tests PRIVATE girdle_lib GTest::gtest GTest::gtest_
 target_compile_definitions(girdle_tests PRIVATE GIRDLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)
+
+# Time limits of the long script tests, scaled for slow builds (scripts/sanitize.sh sets 4:
+# ASan and UBSan make the population solve about three times slower).
+set(GIRDLE_TEST_TIMEOUT_SCALE 1 CACHE STRING "factor on the long tests' time limits")
+function(girdle_test_timeout name seconds)
+  math(EXPR scaled "${seconds} * ${GIRDLE_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${scaled})
+endfunction()
 # The command-line tool is tested through its real binary.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_outputs_tests.sh $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
@@ -12,7 +20,8 @@ add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_outputs_te
 # when chromium cannot run at all. The screenshots stay in the build folder for a look.
 add_test(NAME report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.sh $<TARGET_FILE:girdle>
          ${CMAKE_BINARY_DIR}/report-screenshot.png ${CMAKE_BINARY_DIR}/view-shots)
-set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77)
+girdle_test_timeout(report_browser 600)
 # The Python module: one ctest per pytest file (they run in parallel), against the build tree.
 if(GIRDLE_BUILD_PYTHON)
   set(python_test_env
@@ -31,12 +40,13 @@ endif()
 add_test(NAME cpp_install_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 # `girdle study`: plan, worker processes, statuses, resume after a kill, merge, sensitivity.
 add_test(NAME study_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_study_tests.sh $<TARGET_FILE:girdle>)
-set_tests_properties(study_cli PROPERTIES TIMEOUT 600)
+girdle_test_timeout(study_cli 600)
 # A 4-subject Slurm job array on a single-node Slurm started by the test (munge, slurmctld,
 # slurmd on localhost) against a local 2-worker run; skipped (77) with a message only when
 # Slurm cannot start here.
 add_test(NAME study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study/run_slurm_test.sh $<TARGET_FILE:girdle>)
-set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(study_slurm PROPERTIES SKIP_RETURN_CODE 77)
+girdle_test_timeout(study_slurm 600)
 # The stdlib-only test scripts run under the Python the module uses, or any python3.
 if(Python3_EXECUTABLE)
   set(script_python ${Python3_EXECUTABLE})
@@ -59,18 +69,18 @@ endif()
 # tables through `girdle subject fit` and `girdle motion markers`.
 add_test(NAME osim_forward_kinematics COMMAND ${numpy_python} ${CMAKE_CURRENT_SOURCE_DIR}/thoracoscapular/run_forward_kinematics.py
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:girdle>)
-set_tests_properties(osim_forward_kinematics PROPERTIES TIMEOUT 300)
+girdle_test_timeout(osim_forward_kinematics 300)
 # Hostile inputs (issue 18): every file of tests/data/hostile/ through its command: no crash,
 # bounded, a clear error naming the file, nothing left behind, no silent acceptance.
 add_test(NAME hostile_corpus COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
-set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 900)
+girdle_test_timeout(hostile_corpus 900)
 # Determinism (issue 18): repeated solves and worker counts give byte-identical results.
 add_test(NAME determinism COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/determinism/run_determinism.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
-set_tests_properties(determinism PROPERTIES TIMEOUT 600)
+girdle_test_timeout(determinism 600)
 # Population regression (issue 18): 100 subjects of seed 002 on 2 workers, none failed, peaks
 # as stored (tests/data/population/seed002_100.csv; --update regenerates it).
 add_test(NAME population_regression COMMAND ${script_python} ${CMAKE_CURRENT_SOURCE_DIR}/study/run_population_regression.py
          $<TARGET_FILE:girdle> ${CMAKE_SOURCE_DIR})
-set_tests_properties(population_regression PROPERTIES TIMEOUT 900)
+girdle_test_timeout(population_regression 900)
