@@ -6,6 +6,7 @@ std::string_view curveFamilyName(CurveFamily family) {
   switch (family) {
     case CurveFamily::DeGroote2016: return "degroote2016";
     case CurveFamily::Thelen2003: return "thelen2003";
+    case CurveFamily::Millard2012: return "millard2012";
   }
   return "unknown";
 }
@@ -18,16 +19,19 @@ std::optional<CurveFamily> curveFamilyFromName(std::string_view name) {
 
 CurveValue MuscleCurves::activeForceLength(double l) const {
   if (const auto* t = thelen()) return thelenActiveForceLength(*t, l);
+  if (const auto* m = millard()) return m->activeForceLength(l);
   return deGrooteActiveForceLength(*deGroote(), l);
 }
 
 CurveValue MuscleCurves::passiveForceLength(double l) const {
   if (const auto* t = thelen()) return thelenPassiveForceLength(*t, l);
+  if (const auto* m = millard()) return m->passiveForceLength(l);
   return deGrootePassiveForceLength(*deGroote(), l);
 }
 
 CurveValue MuscleCurves::forceVelocity(double v) const {
   if (const auto* t = thelen()) return thelenForceVelocity(*t, v, t->fv_activation);
+  if (const auto* m = millard()) return m->forceVelocity(v);
   return deGrooteForceVelocity(*deGroote(), v);
 }
 

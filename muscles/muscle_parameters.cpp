@@ -59,6 +59,7 @@ void validateCurves(const Checker& check, const MuscleCurves& curves) {
       check.fail("curves.fv_activation", "must lie in (0, 1] (" + describe(t->fv_activation, "") + ")");
     return;
   }
+  if (curves.millard()) return;  // its constructor has checked every parameter
   const auto* d = curves.deGroote();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 4; ++j)

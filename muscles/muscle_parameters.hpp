@@ -60,7 +60,8 @@ struct MuscleParameters {
 /// field: F0, L0, vmax, PCSA, V, τact, τdeact positive and finite; LTs finite and ≥ 0;
 /// α0 finite in [0, π/2); 0 ≤ a_min < a_max ≤ 1; the curve constants (Thelen: γ, kPE, ε0M,
 /// Af > 0, Flen > 1, 1/Flen < fv_linear_extrap_threshold < 1, 0 < fv_activation ≤ 1;
-/// De Groote: finite, kPE ≠ 0, e0 > 0, d1·d2 > 0 so that f_V increases).
+/// De Groote: finite, kPE ≠ 0, e0 > 0, d1·d2 > 0 so that f_V increases; Millard 2012: checked
+/// when its curves are built, millard2012_curves.hpp).
 void validate(const MuscleParameters& p);
 
 struct PcsaAndVolume {
