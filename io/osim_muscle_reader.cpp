@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/text_trim.hpp"
+#include "muscles/millard2012_muscle.hpp"
 
 namespace girdle {
 
@@ -56,6 +57,71 @@ class Reader {
 };
 
 bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
+
+// A boolean property: "true" or "false", the default when absent.
+bool flag(const Reader& r, const pugi::xml_node& owner, const std::string& element, const char* field, bool fallback) {
+  const pugi::xml_node n = owner.child(field);
+  if (!n) return fallback;
+  const std::string v = trim(n.text().get());
+  if (v != "true" && v != "false") r.fail(n, element, field, "'" + v + "' is not true or false");
+  return v == "true";
+}
+
+// The curve objects of a Millard2012EquilibriumMuscle: every property the file writes
+// overrides OpenSim's default (muscles/millard2012_curves.hpp).
+Millard2012CurveParameters readMillardCurves(const Reader& r, const pugi::xml_node& f, const std::string& element) {
+  Millard2012CurveParameters c;
+  const auto read = [&](const char* object, const char* field, double& value) {
+    value = r.number(f.child(object), element + " " + object, field, value);
+  };
+  const auto optional = [&](const char* object, const char* field, std::optional<double>& value) {
+    if (f.child(object).child(field)) value = r.number(f.child(object), element + " " + object, field, 0.0);
+  };
+  auto& a = c.active_force_length;
+  read("ActiveForceLengthCurve", "min_norm_active_fiber_length", a.min_norm_active_fiber_length);
+  read("ActiveForceLengthCurve", "transition_norm_fiber_length", a.transition_norm_fiber_length);
+  read("ActiveForceLengthCurve", "max_norm_active_fiber_length", a.max_norm_active_fiber_length);
+  read("ActiveForceLengthCurve", "shallow_ascending_slope", a.shallow_ascending_slope);
+  read("ActiveForceLengthCurve", "minimum_value", a.minimum_value);
+  auto& v = c.force_velocity;
+  read("ForceVelocityCurve", "concentric_slope_at_vmax", v.concentric_slope_at_vmax);
+  read("ForceVelocityCurve", "concentric_slope_near_vmax", v.concentric_slope_near_vmax);
+  read("ForceVelocityCurve", "isometric_slope", v.isometric_slope);
+  read("ForceVelocityCurve", "eccentric_slope_at_vmax", v.eccentric_slope_at_vmax);
+  read("ForceVelocityCurve", "eccentric_slope_near_vmax", v.eccentric_slope_near_vmax);
+  read("ForceVelocityCurve", "max_eccentric_velocity_force_multiplier", v.max_eccentric_velocity_force_multiplier);
+  read("ForceVelocityCurve", "concentric_curviness", v.concentric_curviness);
+  read("ForceVelocityCurve", "eccentric_curviness", v.eccentric_curviness);
+  auto& p = c.fiber_force_length;
+  read("FiberForceLengthCurve", "strain_at_zero_force", p.strain_at_zero_force);
+  read("FiberForceLengthCurve", "strain_at_one_norm_force", p.strain_at_one_norm_force);
+  optional("FiberForceLengthCurve", "stiffness_at_low_force", p.stiffness_at_low_force);
+  optional("FiberForceLengthCurve", "stiffness_at_one_norm_force", p.stiffness_at_one_norm_force);
+  optional("FiberForceLengthCurve", "curviness", p.curviness);
+  return c;
+}
+
+// The curves and activation bound of a Millard2012EquilibriumMuscle as OpenSim uses them
+// (muscles/millard2012_muscle.hpp); OpenSim's changes to the file's values are returned in
+// `changes`. An error names the muscle and the line of the element at fault.
+Millard2012Curves millardCurvesInUse(const Reader& r, const pugi::xml_node& f, const std::string& element,
+                                     MuscleParameters& p, std::vector<std::string>& changes) {
+  Millard2012MuscleProperties props;
+  props.fiber_damping = r.number(f, element, "fiber_damping", props.fiber_damping);
+  props.ignore_tendon_compliance = flag(r, f, element, "ignore_tendon_compliance", false);
+  props.minimum_activation = r.number(f, element, "minimum_activation", props.minimum_activation);
+  props.min_control = p.min_activation;
+  props.curves = readMillardCurves(r, f, element);
+  try {
+    const Millard2012MuscleInUse in_use = millard2012MuscleInUse(props);
+    changes = in_use.changes;
+    return Millard2012Curves(in_use.curves);
+  } catch (const ModelError& e) {
+    const std::string object = e.field().substr(0, e.field().find('.'));
+    const pugi::xml_node at = f.child(object.c_str()) ? f.child(object.c_str()) : f;
+    r.fail(at, element, e.field(), e.problem());
+  }
+}
 
 /// A wrap object of a body's WrapObjectSet, as read (or why it cannot be).
 struct WrapEntry {
@@ -132,7 +198,7 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
   const pugi::xml_node forces = model.child("ForceSet").child("objects");
   const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
   std::set<std::string> approximated;
-  std::vector<std::string> millard_muscles;
+  std::map<std::string, std::vector<std::string>> millard_changes;  // OpenSim's change -> muscles
   std::vector<MuscleSegment> out;
   for (const pugi::xml_node& f : forces.children()) {
     if (f.type() != pugi::node_element) continue;
@@ -158,15 +224,13 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
     p.max_contraction_velocity = r.number(f, element, "max_contraction_velocity", 10.0);
     p.activation_time_constant = r.number(f, element, "activation_time_constant", p.activation_time_constant);
     p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
-    p.min_activation = r.number(f, element, "min_control", 0.0);
+    // Millard's constructor sets min_control from its default minimum_activation (0.01).
+    p.min_activation = r.number(f, element, "min_control", millard ? kMillardDefaultMinControl : 0.0);
     p.max_activation = r.number(f, element, "max_control", 1.0);
     if (millard) {
-      // Millard's quintic-Bézier curves are not among girdle's curve families; the closed-form
-      // De Groote et al. (2016) curves stand in for their default shapes.
-      p.curves = MuscleCurves{};
-      if (f.child("ActiveForceLengthCurve") || f.child("FiberForceLengthCurve") || f.child("ForceVelocityCurve"))
-        warnings.push_back(element + ": its own curve objects are not read; girdle uses the De Groote 2016 curves");
-      millard_muscles.push_back(name);
+      std::vector<std::string> changes;
+      p.curves = MuscleCurves::millard2012(millardCurvesInUse(r, f, element, p, changes));
+      for (const std::string& c : changes) millard_changes[c].push_back(name);
     } else {
       Thelen2003Curves c = Thelen2003Curves::openSim4();
       c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
@@ -248,12 +312,11 @@ std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::st
     }
     out.push_back({name, name, std::move(def), std::move(p)});
   }
-  if (!millard_muscles.empty()) {
+  for (const auto& [change, muscles] : millard_changes) {
     std::string list;
-    for (const std::string& m : millard_muscles) list += (list.empty() ? "" : ", ") + m;
-    warnings.push_back("Millard2012EquilibriumMuscle (" + list +
-                       "): imported with the De Groote 2016 curves, a closed-form stand-in for Millard's default "
-                       "Bezier curves, and a rigid tendon, as for every girdle muscle");
+    for (const std::string& m : muscles) list += (list.empty() ? "" : ", ") + m;
+    warnings.push_back("Millard2012EquilibriumMuscle (" + list + "): " + change +
+                       ", as OpenSim changes it for the muscle's model (damped or classic; docs/osim-import.md)");
   }
   return out;
 }

@@ -6,7 +6,15 @@
 // constants, min_control/max_control as the activation bounds, and the curve constants
 // KshapeActive, KshapePassive, FmaxMuscleStrain, Af, Flen into girdle's thelen2003 curves),
 // with a GeometryPath of PathPoints (shifted by −mass_center into girdle's body frames).
-// girdle's tendon is rigid, so FmaxTendonStrain is not used; PCSA and volume, which only
+// Millard2012EquilibriumMuscle: the same shared properties (min_control defaulting to 0.01,
+// as OpenSim's constructor sets it), fiber_damping, ignore_tendon_compliance,
+// minimum_activation and the properties of its ActiveForceLengthCurve, ForceVelocityCurve and
+// FiberForceLengthCurve objects over OpenSim's defaults; OpenSim's changes for the damped or
+// classic model are applied (muscles/millard2012_muscle.hpp; one warning per change, naming
+// the muscles) and the curves are OpenSim's quintic-Bézier curves
+// (muscles/millard2012_curves.hpp).
+// girdle's tendon is rigid, as OpenSim's static optimisation takes every tendon, so
+// FmaxTendonStrain and the TendonForceLengthCurve are not used; PCSA and volume, which only
 // girdle's energy cost needs, come from F0 at the default specific tension.
 //
 // Wrap objects: WrapCylinder, WrapSphere and WrapEllipsoid of the bodies' (and the 4.x
@@ -16,7 +24,8 @@
 // An inactive wrap object is skipped with a warning; an ellipsoid whose method is not
 // "midpoint" is approximated by the midpoint rule, with a warning.
 //
-// Rejected with a ModelError naming the element: other force types, ConditionalPathPoint
+// Rejected with a ModelError naming the element: Millard parameters OpenSim refuses, other
+// force types, ConditionalPathPoint
 // and MovingPathPoint, other wrap types (WrapTorus, WrapDoubleCylinderObst, ...), a
 // PathWrap naming no wrap object, and bad ranges, methods or quadrants. The option
 // drop_wrap_objects imports the paths without their wraps, and says so in the warnings; it

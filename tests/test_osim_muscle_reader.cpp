@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/osim_muscle_reader.hpp"
+#include "multibody/model_error.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/workspace.hpp"
 
@@ -123,12 +124,17 @@ TEST(OsimMuscleReader, Arm26WithoutWrapping) {
   EXPECT_NEAR(states[0].length, length, 1e-12);
 }
 
-// Millard2012EquilibriumMuscle: the same parameters, the De Groote 2016 curves, and one warning
-// that names the approximation and the muscles it applies to.
-TEST(OsimMuscleReader, MillardMusclesComeInWithTheDeGrooteCurves) {
-  std::string xml = fileText();
+std::string asMillard(std::string xml) {
   for (std::size_t at = xml.find("Thelen2003Muscle"); at != std::string::npos; at = xml.find("Thelen2003Muscle", at))
     xml.replace(at, std::string("Thelen2003Muscle").size(), "Millard2012EquilibriumMuscle");
+  return xml;
+}
+
+// Millard2012EquilibriumMuscle: the shared parameters as for Thelen, OpenSim's Bézier curves
+// with its defaults, the damped model's minimum_value 0 with one warning for all muscles, and
+// the Millard default min_control (0.01) where the file gives none.
+TEST(OsimMuscleReader, MillardMusclesComeInWithOpenSimsCurves) {
+  const std::string xml = asMillard(fileText());
   const OsimModel osim = readOsimFile(kFile);
   std::vector<std::string> thelen_warnings, millard_warnings;
   const std::vector<MuscleSegment> thelen = readOsimMusclesFile(kFile, osim, {}, thelen_warnings);
@@ -136,21 +142,86 @@ TEST(OsimMuscleReader, MillardMusclesComeInWithTheDeGrooteCurves) {
   ASSERT_EQ(millard.size(), thelen.size());
   for (std::size_t i = 0; i < millard.size(); ++i) {
     EXPECT_EQ(millard[i].name, thelen[i].name);
-    EXPECT_EQ(millard[i].parameters.curves.family(), CurveFamily::DeGroote2016);
+    ASSERT_EQ(millard[i].parameters.curves.family(), CurveFamily::Millard2012);
     EXPECT_EQ(thelen[i].parameters.curves.family(), CurveFamily::Thelen2003);
     EXPECT_DOUBLE_EQ(millard[i].parameters.max_isometric_force, thelen[i].parameters.max_isometric_force);
     EXPECT_DOUBLE_EQ(millard[i].parameters.optimal_fibre_length, thelen[i].parameters.optimal_fibre_length);
     EXPECT_DOUBLE_EQ(millard[i].parameters.tendon_slack_length, thelen[i].parameters.tendon_slack_length);
+    EXPECT_DOUBLE_EQ(millard[i].parameters.min_activation, 1e-5);
     EXPECT_EQ(millard[i].path.opensim_wraps.size(), thelen[i].path.opensim_wraps.size());
+    const Millard2012Curves& c = *millard[i].parameters.curves.millard();
+    EXPECT_EQ(c.parameters()->active_force_length.minimum_value, 0.0);  // damped model
+    EXPECT_NEAR(c.activeForceLength(1.0).value, 1.0, 1e-15);
+    EXPECT_NEAR(c.forceVelocity(1.0).value, 1.4, 1e-15);
   }
   const auto note = std::find_if(millard_warnings.begin(), millard_warnings.end(), [](const std::string& w) {
-    return w.find("Millard2012EquilibriumMuscle (TRIlong, TRIlat") != std::string::npos &&
-           w.find("De Groote 2016 curves") != std::string::npos;
+    return w.find("Millard2012EquilibriumMuscle (TRIlong, TRIlat, TRImed, BIClong, BICshort, BRA): "
+                  "ActiveForceLengthCurve minimum_value 0.1 -> 0") != std::string::npos;
   });
   EXPECT_NE(note, millard_warnings.end());
+  for (const std::string& w : millard_warnings) EXPECT_EQ(w.find("De Groote"), std::string::npos) << w;
+  // Without min_control the Millard default 0.01 (set from the default minimum_activation).
+  std::string no_min = xml;
+  for (auto at = no_min.find("<min_control>0.00001</min_control>"); at != std::string::npos;
+       at = no_min.find("<min_control>0.00001</min_control>"))
+    no_min.erase(at, std::string("<min_control>0.00001</min_control>").size());
+  std::vector<std::string> w2;
+  EXPECT_DOUBLE_EQ(readOsimMuscles(no_min, "no min_control", osim, {}, w2)[0].parameters.min_activation, 0.01);
   const std::string other = errorOf(replaced(replaced(fileText(), "<Thelen2003Muscle name=\"TRIlong\">",
                                                       "<McKibbenActuator name=\"TRIlong\">"),
                                              "</Thelen2003Muscle>", "</McKibbenActuator>"));
   EXPECT_NE(other.find("McKibbenActuator TRIlong"), std::string::npos) << other;
   EXPECT_NE(other.find("Thelen2003Muscle and Millard2012EquilibriumMuscle forces only"), std::string::npos) << other;
+}
+
+// The file's curve objects override OpenSim's defaults property by property; minimum_value
+// survives only in the classic model (fiber_damping below 0.001 with an elastic tendon), where
+// OpenSim raises it to at least 0.1.
+TEST(OsimMuscleReader, MillardCurveObjectsOverrideTheDefaults) {
+  const OsimModel osim = readOsimFile(kFile);
+  const std::string curves =
+      "<ActiveForceLengthCurve name=\"x\"><max_norm_active_fiber_length>1.6</max_norm_active_fiber_length>"
+      "<minimum_value>0.2</minimum_value></ActiveForceLengthCurve>"
+      "<ForceVelocityCurve><max_eccentric_velocity_force_multiplier>1.8</max_eccentric_velocity_force_multiplier>"
+      "</ForceVelocityCurve><FiberForceLengthCurve><strain_at_one_norm_force>0.5</strain_at_one_norm_force>"
+      "</FiberForceLengthCurve><fiber_damping>0</fiber_damping>"
+      "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">";
+  // TRIlong's own min_control and minimum_activation are the first in the file.
+  std::string xml = replaced(asMillard(fileText()), "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">", curves);
+  xml = replaced(xml, "<min_control>0.00001</min_control>", "<min_control>0.02</min_control>");
+  xml = replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.01</minimum_activation>");
+  std::vector<std::string> warnings;
+  const std::vector<MuscleSegment> segments = readOsimMuscles(xml, "edited", osim, {}, warnings);
+  const Millard2012Curves& tri_long = *segments[0].parameters.curves.millard();
+  EXPECT_NEAR(tri_long.activeForceLength(1.6).value, 0.2, 1e-15);   // the file's l3 and floor (classic model)
+  EXPECT_NEAR(tri_long.activeForceLength(2.0).value, 0.2, 1e-15);
+  EXPECT_NEAR(tri_long.forceVelocity(1.0).value, 1.8, 1e-15);
+  EXPECT_NEAR(tri_long.passiveForceLength(1.5).value, 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(tri_long.parameters()->force_velocity.concentric_slope_at_vmax, 0.125);  // raised: classic model
+  // The min_control given wins over the Millard default (it is, as in OpenSim, not below
+  // minimum_activation); TRIlat keeps today's defaults and the damped model.
+  EXPECT_DOUBLE_EQ(segments[0].parameters.min_activation, 0.02);
+  const Millard2012Curves& tri_lat = *segments[1].parameters.curves.millard();
+  EXPECT_GT(tri_lat.activeForceLength(1.6).value, 0.1);
+  EXPECT_EQ(tri_lat.activeForceLength(2.0).value, 0.0);
+  EXPECT_NEAR(tri_lat.forceVelocity(1.0).value, 1.4, 1e-15);
+}
+
+// A parameter OpenSim refuses is refused naming the muscle, the curve property and the line.
+TEST(OsimMuscleReader, MillardBadParametersAreRefusedByName) {
+  const std::string xml = asMillard(fileText());
+  const std::string at = "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">";
+  const std::string slope = errorOf(replaced(
+      xml, at, "<ForceVelocityCurve><isometric_slope>0.5</isometric_slope></ForceVelocityCurve>" + at));
+  EXPECT_NE(slope.find("Millard2012EquilibriumMuscle TRIlong"), std::string::npos) << slope;
+  EXPECT_NE(slope.find("ForceVelocityCurve.isometric_slope"), std::string::npos) << slope;
+  EXPECT_NE(slope.find("line"), std::string::npos) << slope;
+  const std::string partial = errorOf(replaced(
+      xml, at, "<FiberForceLengthCurve><curviness>0.5</curviness></FiberForceLengthCurve>" + at));
+  EXPECT_NE(partial.find("all three or none"), std::string::npos) << partial;
+  const std::string control =
+      errorOf(replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.05</minimum_activation>"));
+  EXPECT_NE(control.find("min_control"), std::string::npos) << control;
+  const std::string flag = errorOf(replaced(xml, at, "<ignore_tendon_compliance>yes</ignore_tendon_compliance>" + at));
+  EXPECT_NE(flag.find("ignore_tendon_compliance"), std::string::npos) << flag;
 }
