@@ -500,6 +500,41 @@ PY
 else
   fail "solve --opensim-setup exited non-zero"
 fi
+# arm26 with its muscles as Millard2012EquilibriumMuscle, made as OpenSim's test makes it (the
+# class renamed, Millard's defaults for the rest): the solve uses OpenSim's Millard Bezier curves
+# and is within OpenSim's own tolerance for this class (0.04 activation, 5 N RMS) of its
+# reference (the De Groote stand-in used before misses it: 5.8 N), and is not the Thelen result
+# (BIClong differs from Thelen's reference by > 0.02; girdle's Thelen solve is within 0.002).
+sed 's/Thelen2003Muscle/Millard2012EquilibriumMuscle/g' "$arm/arm26.osim" >"$tmp/arm26_millard.osim"
+if "$girdle" solve --model "$tmp/arm26_millard.osim" --motion "$arm/arm26_InverseKinematics.mot" --objective activation2 \
+    --lowpass-hz 6 --time-range 0.25 0.75 --mode per-frame --quiet --no-report --out "$tmp/arm26millard"; then
+  python3 - "$tmp/arm26millard" "$arm" <<'PY' || fail "solve arm26 as Millard muscles: results"
+import csv, math, sys
+def std(name, kind):
+    lines = open(sys.argv[2] + "/std_" + name + "_arm26_StaticOptimization_" + kind + ".sto").read().split("endheader")[1].split("\n")
+    rows = [l.split() for l in lines if l.strip()]
+    return rows[0], [[float(x) for x in r] for r in rows[1:]]
+def rms(ours, table, muscle):
+    labels, rows = table
+    j = labels.index(muscle)
+    d = []
+    for r in ours:
+        row = min(rows, key=lambda s: abs(s[0] - float(r["time"])))
+        assert abs(row[0] - float(r["time"])) < 1e-6, (row[0], r["time"])
+        d.append(float(r[muscle]) - row[j])
+    return math.sqrt(sum(x * x for x in d) / (len(d) - 1))
+for kind, tol in (("activation", 0.04), ("force", 5.0)):
+    ours = list(csv.DictReader(open(sys.argv[1] + ("/activations.csv" if kind == "activation" else "/forces.csv"))))
+    assert len(ours) == 61, len(ours)
+    millard = std("Millard2012EquilibriumMuscle", kind)
+    for m in millard[0][1:]:
+        assert rms(ours, millard, m) < tol, (kind, m, rms(ours, millard, m))
+    if kind == "activation":
+        assert rms(ours, std("Thelen2003Muscle", kind), "BIClong") > 0.02, "the Thelen curves were used"
+PY
+else
+  fail "solve arm26 as Millard muscles exited non-zero"
+fi
 # The InverseDynamicsTool setup gives its time range (0 to 1 s: 121 frames of OpenSim's grid);
 # the model and motion given here win over the setup's (ID/ holds no copy of the .mot).
 "$girdle" solve --model "$arm/arm26.osim" --motion "$arm/arm26_InverseKinematics.mot" \
