@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -67,37 +68,45 @@ bool flag(const Reader& r, const pugi::xml_node& owner, const std::string& eleme
   return v == "true";
 }
 
+// The number properties of one curve object, by name, over the values `target` holds.
+template <class Curve>
+void readCurveObject(const Reader& r, const pugi::xml_node& f, const std::string& element, const char* object,
+                     Curve& target, std::initializer_list<std::pair<const char*, double Curve::*>> fields) {
+  for (const auto& [field, member] : fields)
+    target.*member = r.number(f.child(object), element + " " + object, field, target.*member);
+}
+
 // The curve objects of a Millard2012EquilibriumMuscle: every property the file writes
 // overrides OpenSim's default (muscles/millard2012_curves.hpp).
 Millard2012CurveParameters readMillardCurves(const Reader& r, const pugi::xml_node& f, const std::string& element) {
+  using A = Millard2012CurveParameters::ActiveForceLength;
+  using V = Millard2012CurveParameters::ForceVelocity;
+  using P = Millard2012CurveParameters::FiberForceLength;
   Millard2012CurveParameters c;
-  const auto read = [&](const char* object, const char* field, double& value) {
-    value = r.number(f.child(object), element + " " + object, field, value);
-  };
-  const auto optional = [&](const char* object, const char* field, std::optional<double>& value) {
-    if (f.child(object).child(field)) value = r.number(f.child(object), element + " " + object, field, 0.0);
-  };
-  auto& a = c.active_force_length;
-  read("ActiveForceLengthCurve", "min_norm_active_fiber_length", a.min_norm_active_fiber_length);
-  read("ActiveForceLengthCurve", "transition_norm_fiber_length", a.transition_norm_fiber_length);
-  read("ActiveForceLengthCurve", "max_norm_active_fiber_length", a.max_norm_active_fiber_length);
-  read("ActiveForceLengthCurve", "shallow_ascending_slope", a.shallow_ascending_slope);
-  read("ActiveForceLengthCurve", "minimum_value", a.minimum_value);
-  auto& v = c.force_velocity;
-  read("ForceVelocityCurve", "concentric_slope_at_vmax", v.concentric_slope_at_vmax);
-  read("ForceVelocityCurve", "concentric_slope_near_vmax", v.concentric_slope_near_vmax);
-  read("ForceVelocityCurve", "isometric_slope", v.isometric_slope);
-  read("ForceVelocityCurve", "eccentric_slope_at_vmax", v.eccentric_slope_at_vmax);
-  read("ForceVelocityCurve", "eccentric_slope_near_vmax", v.eccentric_slope_near_vmax);
-  read("ForceVelocityCurve", "max_eccentric_velocity_force_multiplier", v.max_eccentric_velocity_force_multiplier);
-  read("ForceVelocityCurve", "concentric_curviness", v.concentric_curviness);
-  read("ForceVelocityCurve", "eccentric_curviness", v.eccentric_curviness);
-  auto& p = c.fiber_force_length;
-  read("FiberForceLengthCurve", "strain_at_zero_force", p.strain_at_zero_force);
-  read("FiberForceLengthCurve", "strain_at_one_norm_force", p.strain_at_one_norm_force);
-  optional("FiberForceLengthCurve", "stiffness_at_low_force", p.stiffness_at_low_force);
-  optional("FiberForceLengthCurve", "stiffness_at_one_norm_force", p.stiffness_at_one_norm_force);
-  optional("FiberForceLengthCurve", "curviness", p.curviness);
+  readCurveObject<A>(r, f, element, "ActiveForceLengthCurve", c.active_force_length,
+                     {{"min_norm_active_fiber_length", &A::min_norm_active_fiber_length},
+                      {"transition_norm_fiber_length", &A::transition_norm_fiber_length},
+                      {"max_norm_active_fiber_length", &A::max_norm_active_fiber_length},
+                      {"shallow_ascending_slope", &A::shallow_ascending_slope},
+                      {"minimum_value", &A::minimum_value}});
+  readCurveObject<V>(r, f, element, "ForceVelocityCurve", c.force_velocity,
+                     {{"concentric_slope_at_vmax", &V::concentric_slope_at_vmax},
+                      {"concentric_slope_near_vmax", &V::concentric_slope_near_vmax},
+                      {"isometric_slope", &V::isometric_slope},
+                      {"eccentric_slope_at_vmax", &V::eccentric_slope_at_vmax},
+                      {"eccentric_slope_near_vmax", &V::eccentric_slope_near_vmax},
+                      {"max_eccentric_velocity_force_multiplier", &V::max_eccentric_velocity_force_multiplier},
+                      {"concentric_curviness", &V::concentric_curviness},
+                      {"eccentric_curviness", &V::eccentric_curviness}});
+  readCurveObject<P>(r, f, element, "FiberForceLengthCurve", c.fiber_force_length,
+                     {{"strain_at_zero_force", &P::strain_at_zero_force},
+                      {"strain_at_one_norm_force", &P::strain_at_one_norm_force}});
+  // The three optional properties stay unset when absent (OpenSim then fits all three).
+  const pugi::xml_node passive = f.child("FiberForceLengthCurve");
+  for (const auto& [field, member] : {std::pair{"stiffness_at_low_force", &P::stiffness_at_low_force},
+                                      std::pair{"stiffness_at_one_norm_force", &P::stiffness_at_one_norm_force},
+                                      std::pair{"curviness", &P::curviness}})
+    if (passive.child(field)) c.fiber_force_length.*member = r.number(passive, element + " FiberForceLengthCurve", field, 0.0);
   return c;
 }
 
