@@ -4,8 +4,8 @@
 //                            --hand-mass-kg M --derivatives fitted|projected] [--out FILE]
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
-//   girdle motion markers   FILE (.trc/.csv) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
-//                           --no-thorax --clavicle-rotation ludewig2009|hold]
+//   girdle motion markers   FILE (.trc/.csv/.sto) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
+//                           --no-thorax --clavicle-rotation ludewig2009|hold --elbow-deg E --forearm-deg F]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE [--model M --marker-locations OUT.sto]: reads a motion file back
 //                           and reports it (for an .osim model, an OpenSim coordinates file).
@@ -154,6 +154,7 @@ struct MarkersCli {
   std::string marker_map;
   bool no_thorax = false;
   std::string clavicle_rotation = "ludewig2009";
+  double elbow_deg = std::numeric_limits<double>::quiet_NaN(), forearm_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
@@ -253,7 +254,7 @@ void addMotionCommands(CLI::App& app) {
 
   // measured markers
   auto mk = std::make_shared<MarkersCli>();
-  CLI::App* mar = motion->add_subcommand("markers", "a motion from landmark trajectories (.trc, .csv)");
+  CLI::App* mar = motion->add_subcommand("markers", "a motion from landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)");
   addCommon(mar, mk->c);
   mar->add_option("FILE", mk->file, "marker trajectories")->required();
   mar->add_option("--cutoff-hz", mk->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
@@ -264,6 +265,7 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--clavicle-rotation", mk->clavicle_rotation,
                   "the clavicle's axial rotation, which SC and AC cannot see: ludewig2009 (default: the bone-pin mean "
                   "at the frame's elevation) or hold (kept from frame to frame)");
+  addForearmHoldOptions(mar, mk->elbow_deg, mk->forearm_deg);
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
@@ -275,6 +277,8 @@ void addMotionCommands(CLI::App& app) {
     MarkerMotionOptions o = mk->o;
     o.thorax_from_markers = !mk->no_thorax;
     o.clavicle_rotation = parseClavicleRotation(mk->clavicle_rotation);
+    o.elbow_hold = mk->elbow_deg * M_PI / 180.0;
+    o.forearm_hold = mk->forearm_deg * M_PI / 180.0;
     for (const auto& w : mk->weights) {
       const auto eq = w.find('=');
       if (eq == std::string::npos) throw MotionError("--weight expects NAME=W, got '" + w + "'");

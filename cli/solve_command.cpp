@@ -518,8 +518,14 @@ int runSolve(const SolveOptions& given) {
     Eigen::Index ju = 0, tu = 0;
     const double peak = u.size() ? u.cwiseAbs().maxCoeff(&ju, &tu) : 0.0;
     std::ostringstream reserves;
+    // A girdle reserve is a moment; an OpenSim CoordinateActuator on a translation is a force.
+    std::string unit = "N m";
+    for (const CoordinateActuator& ca : model.actuators())
+      if (u.size() && ca.name == problem.reserves[ju].name)
+        for (const JointStep& step : ca.joint.joint.steps)
+          if (step.coordinate == ca.coordinate && step.kind == JointStep::Kind::kTranslation) unit = "N";
     if (peak > 1e-6)
-      reserves << std::fixed << std::setprecision(4) << peak << " N m at most (" << problem.reserves[ju].name
+      reserves << std::fixed << std::setprecision(4) << peak << " " << unit << " at most (" << problem.reserves[ju].name
                << ", t = " << std::setprecision(2) << mot.time[tu] << " s); see reserves.csv";
     else
       reserves << (a.reserve_names.empty() ? "none in the problem" : "none used");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "geometry/moving_points.hpp"
 #include "io/osim_xml.hpp"
 #include "io/text_trim.hpp"
+#include "muscles/millard2012_muscle.hpp"
 
 namespace girdle {
 
@@ -60,6 +62,79 @@ class Reader {
 };
 
 bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
+
+// A boolean property: "true" or "false", the default when absent.
+bool flag(const Reader& r, const pugi::xml_node& owner, const std::string& element, const char* field, bool fallback) {
+  const pugi::xml_node n = owner.child(field);
+  if (!n) return fallback;
+  const std::string v = trim(n.text().get());
+  if (v != "true" && v != "false") r.fail(n, element, field, "'" + v + "' is not true or false");
+  return v == "true";
+}
+
+// The number properties of one curve object, by name, over the values `target` holds.
+template <class Curve>
+void readCurveObject(const Reader& r, const pugi::xml_node& f, const std::string& element, const char* object,
+                     Curve& target, std::initializer_list<std::pair<const char*, double Curve::*>> fields) {
+  for (const auto& [field, member] : fields)
+    target.*member = r.number(f.child(object), element + " " + object, field, target.*member);
+}
+
+// The curve objects of a Millard2012EquilibriumMuscle: every property the file writes
+// overrides OpenSim's default (muscles/millard2012_curves.hpp).
+Millard2012CurveParameters readMillardCurves(const Reader& r, const pugi::xml_node& f, const std::string& element) {
+  using A = Millard2012CurveParameters::ActiveForceLength;
+  using V = Millard2012CurveParameters::ForceVelocity;
+  using P = Millard2012CurveParameters::FiberForceLength;
+  Millard2012CurveParameters c;
+  readCurveObject<A>(r, f, element, "ActiveForceLengthCurve", c.active_force_length,
+                     {{"min_norm_active_fiber_length", &A::min_norm_active_fiber_length},
+                      {"transition_norm_fiber_length", &A::transition_norm_fiber_length},
+                      {"max_norm_active_fiber_length", &A::max_norm_active_fiber_length},
+                      {"shallow_ascending_slope", &A::shallow_ascending_slope},
+                      {"minimum_value", &A::minimum_value}});
+  readCurveObject<V>(r, f, element, "ForceVelocityCurve", c.force_velocity,
+                     {{"concentric_slope_at_vmax", &V::concentric_slope_at_vmax},
+                      {"concentric_slope_near_vmax", &V::concentric_slope_near_vmax},
+                      {"isometric_slope", &V::isometric_slope},
+                      {"eccentric_slope_at_vmax", &V::eccentric_slope_at_vmax},
+                      {"eccentric_slope_near_vmax", &V::eccentric_slope_near_vmax},
+                      {"max_eccentric_velocity_force_multiplier", &V::max_eccentric_velocity_force_multiplier},
+                      {"concentric_curviness", &V::concentric_curviness},
+                      {"eccentric_curviness", &V::eccentric_curviness}});
+  readCurveObject<P>(r, f, element, "FiberForceLengthCurve", c.fiber_force_length,
+                     {{"strain_at_zero_force", &P::strain_at_zero_force},
+                      {"strain_at_one_norm_force", &P::strain_at_one_norm_force}});
+  // The three optional properties stay unset when absent (OpenSim then fits all three).
+  const pugi::xml_node passive = f.child("FiberForceLengthCurve");
+  for (const auto& [field, member] : {std::pair{"stiffness_at_low_force", &P::stiffness_at_low_force},
+                                      std::pair{"stiffness_at_one_norm_force", &P::stiffness_at_one_norm_force},
+                                      std::pair{"curviness", &P::curviness}})
+    if (passive.child(field)) c.fiber_force_length.*member = r.number(passive, element + " FiberForceLengthCurve", field, 0.0);
+  return c;
+}
+
+// The curves and activation bound of a Millard2012EquilibriumMuscle as OpenSim uses them
+// (muscles/millard2012_muscle.hpp); OpenSim's changes to the file's values are returned in
+// `changes`. An error names the muscle and the line of the element at fault.
+Millard2012Curves millardCurvesInUse(const Reader& r, const pugi::xml_node& f, const std::string& element,
+                                     MuscleParameters& p, std::vector<std::string>& changes) {
+  Millard2012MuscleProperties props;
+  props.fiber_damping = r.number(f, element, "fiber_damping", props.fiber_damping);
+  props.ignore_tendon_compliance = flag(r, f, element, "ignore_tendon_compliance", false);
+  props.minimum_activation = r.number(f, element, "minimum_activation", props.minimum_activation);
+  props.min_control = p.min_activation;
+  props.curves = readMillardCurves(r, f, element);
+  try {
+    const Millard2012MuscleInUse in_use = millard2012MuscleInUse(props);
+    changes = in_use.changes;
+    return Millard2012Curves(in_use.curves);
+  } catch (const ModelError& e) {
+    const std::string object = e.field().substr(0, e.field().find('.'));
+    const pugi::xml_node at = f.child(object.c_str()) ? f.child(object.c_str()) : f;
+    r.fail(at, element, e.field(), e.problem());
+  }
+}
 
 /// A wrap object of a body's WrapObjectSet, as read (or why it cannot be).
 struct WrapEntry {
@@ -315,7 +390,7 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
   const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
   const std::map<std::string, std::string> joint_types = jointTypes(model);
   std::set<std::string> approximated;
-  std::vector<std::string> millard_muscles;
+  std::map<std::string, std::vector<std::string>> millard_changes;  // OpenSim's change -> muscles
   OsimForceSet force_set;
   std::vector<MuscleSegment>& out = force_set.muscles;
   for (const pugi::xml_node& f : forces.children()) {
@@ -349,15 +424,13 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
     p.max_contraction_velocity = r.number(f, element, "max_contraction_velocity", 10.0);
     p.activation_time_constant = r.number(f, element, "activation_time_constant", p.activation_time_constant);
     p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
-    p.min_activation = r.number(f, element, "min_control", 0.0);
+    // Millard's constructor sets min_control from its default minimum_activation (0.01).
+    p.min_activation = r.number(f, element, "min_control", millard ? kMillardDefaultMinControl : 0.0);
     p.max_activation = r.number(f, element, "max_control", 1.0);
     if (millard) {
-      // Millard's quintic-Bézier curves are not among girdle's curve families; the closed-form
-      // De Groote et al. (2016) curves stand in for their default shapes.
-      p.curves = MuscleCurves{};
-      if (f.child("ActiveForceLengthCurve") || f.child("FiberForceLengthCurve") || f.child("ForceVelocityCurve"))
-        warnings.push_back(element + ": its own curve objects are not read; girdle uses the De Groote 2016 curves");
-      millard_muscles.push_back(name);
+      std::vector<std::string> changes;
+      p.curves = MuscleCurves::millard2012(millardCurvesInUse(r, f, element, p, changes));
+      for (const std::string& c : changes) millard_changes[c].push_back(name);
     } else {
       Thelen2003Curves c = Thelen2003Curves::openSim4();
       c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
@@ -450,12 +523,11 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
     if (path_ok) out.push_back({name, name, std::move(def), std::move(p)});
   }
   src.throwIfUnsupported();
-  if (!millard_muscles.empty()) {
+  for (const auto& [change, muscles] : millard_changes) {
     std::string list;
-    for (const std::string& m : millard_muscles) list += (list.empty() ? "" : ", ") + m;
-    warnings.push_back("Millard2012EquilibriumMuscle (" + list +
-                       "): imported with the De Groote 2016 curves, a closed-form stand-in for Millard's default "
-                       "Bezier curves, and a rigid tendon, as for every girdle muscle");
+    for (const std::string& m : muscles) list += (list.empty() ? "" : ", ") + m;
+    warnings.push_back("Millard2012EquilibriumMuscle (" + list + "): " + change +
+                       ", as OpenSim changes it for the muscle's model (damped or classic; docs/osim-import.md)");
   }
   return force_set;
 }

@@ -43,6 +43,25 @@ Eigen::MatrixXd fileCoordinates(const OsimModel& osim, const std::string& file) 
   return x;
 }
 
+/// The GlenoHumeral joint's inverse and the indices of its three coordinates.
+struct Glenohumeral {
+  JointCoordinateInverse inverse;
+  int plane, elv, axial;
+  explicit Glenohumeral(const OsimModel& osim)
+      : inverse(jointCoordinateInverse(osim.joints, *osim.joints.findJoint("GlenoHumeral"))),
+        plane(*osim.joints.findCoordinate("plane_elv")),
+        elv(*osim.joints.findCoordinate("shoulder_elv")),
+        axial(*osim.joints.findCoordinate("axial_rot")) {}
+  /// The default coordinates with the GH angles set.
+  Eigen::VectorXd at(const OsimModel& osim, double p, double e, double a) const {
+    Eigen::VectorXd x = osim.joints.defaultValues();
+    x[plane] = p;
+    x[elv] = e;
+    x[axial] = a;
+    return x;
+  }
+};
+
 std::vector<BodyFrame> framesAt(const OsimModel& osim, const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                 Eigen::VectorXd* v = nullptr) {
   const CartesianState s = composeState(osim.model, osim.joints, x, xd, Eigen::VectorXd::Zero(x.size()));
@@ -91,20 +110,16 @@ TEST(JointCoordinateInverse, RecoversTheThoracoscapularCoordinatesAlongMeasuredM
   }
 }
 
-// The GlenoHumeral chain reaches each orientation twice; the second set of angles
-// (plane + π, −elevation, axial + π for equal first and third axes) puts axial_rot outside
-// ±π/2, so the range decides, even from a start that converges to the other branch.
+// The GlenoHumeral chain reaches each orientation twice; for this pose the second set of
+// angles puts axial_rot outside ±π/2, so the range decides, even with a reference (the
+// defaults) on the other branch's side.
 TEST(JointCoordinateInverse, GlenohumeralBranchFollowsTheRanges) {
   const OsimModel& osim = tsm();
-  const int gh = *osim.joints.findJoint("GlenoHumeral");
-  const int plane = *osim.joints.findCoordinate("plane_elv"), elv = *osim.joints.findCoordinate("shoulder_elv"),
-            axial = *osim.joints.findCoordinate("axial_rot");
-  JointCoordinateInverse inv = jointCoordinateInverse(osim.joints, gh);
+  const Glenohumeral g(osim);
+  const int plane = g.plane, elv = g.elv, axial = g.axial;
+  JointCoordinateInverse inv = g.inverse;
   ASSERT_EQ(inv.coordinates.size(), 3u);
-  Eigen::VectorXd x = osim.joints.defaultValues();
-  x[plane] = 1.2;
-  x[elv] = 0.4;
-  x[axial] = -1.3;
+  const Eigen::VectorXd x = g.at(osim, 1.2, 0.4, -1.3);
   const std::vector<BodyFrame> frames = framesAt(osim, x, Eigen::VectorXd::Zero(x.size()));
   // A reference on the far branch: the fit starts there, leaves the range, and comes back.
   inv.reference[plane] = 1.2 + std::numbers::pi - 2.0 * std::numbers::pi;
@@ -119,18 +134,15 @@ TEST(JointCoordinateInverse, GlenohumeralBranchFollowsTheRanges) {
 }
 
 // At zero elevation plane_elv and axial_rot turn about nearly the same axis: only their
-// combination is defined, but shoulder_elv is, and the pose is reached.
+// combination is well defined, but shoulder_elv is (on the defaults' side of the branch
+// point), and the pose is reached.
 TEST(JointCoordinateInverse, ShoulderElevationAtTheYxySingularity) {
   const OsimModel& osim = tsm();
-  const int gh = *osim.joints.findJoint("GlenoHumeral");
-  const int plane = *osim.joints.findCoordinate("plane_elv"), elv = *osim.joints.findCoordinate("shoulder_elv"),
-            axial = *osim.joints.findCoordinate("axial_rot");
-  const JointCoordinateInverse inv = jointCoordinateInverse(osim.joints, gh);
+  const Glenohumeral g(osim);
+  const JointCoordinateInverse& inv = g.inverse;
+  const int elv = g.elv;
   for (const double e : {0.0, 1e-9, 1e-5, -1e-3}) {
-    Eigen::VectorXd x = osim.joints.defaultValues();
-    x[plane] = 0.7;
-    x[elv] = e;
-    x[axial] = 0.3;
+    const Eigen::VectorXd x = g.at(osim, 0.7, e, 0.3);
     const std::vector<BodyFrame> frames = framesAt(osim, x, Eigen::VectorXd::Zero(x.size()));
     const JointCoordinateFit fit = fitJointCoordinates(inv, frames);
     EXPECT_NEAR(fit.x[elv], e, 1e-9) << e;
@@ -181,10 +193,9 @@ TEST(JointCoordinateInverse, SpeedRowsGiveOpenSimsGeneralisedSpeeds) {
 // reference's (the default's) side, shoulder_elv ≥ φ. Both are the same pose.
 TEST(JointCoordinateInverse, GlenohumeralBranchesMirrorAboutTheBranchPoint) {
   const OsimModel& osim = tsm();
-  const int gh = *osim.joints.findJoint("GlenoHumeral");
-  const int plane = *osim.joints.findCoordinate("plane_elv"), elv = *osim.joints.findCoordinate("shoulder_elv"),
-            axial = *osim.joints.findCoordinate("axial_rot");
-  const JointCoordinateInverse inv = jointCoordinateInverse(osim.joints, gh);
+  const Glenohumeral g(osim);
+  const JointCoordinateInverse& inv = g.inverse;
+  const int elv = g.elv;
   const double phi = std::atan2(-0.058400000000000001, 0.99470000000000003);
   struct Case {
     double elevation, axial;
@@ -192,10 +203,7 @@ TEST(JointCoordinateInverse, GlenohumeralBranchesMirrorAboutTheBranchPoint) {
   };
   for (const Case c : {Case{-0.07, 0.3, true}, Case{-0.1, 0.3, true}, Case{-0.2, 0.9, true}, Case{-0.2, 0.3, false},
                        Case{-0.5, 0.3, false}, Case{-0.03, 0.3, false}}) {
-    Eigen::VectorXd x = osim.joints.defaultValues();
-    x[plane] = 0.7;
-    x[elv] = c.elevation;
-    x[axial] = c.axial;
+    const Eigen::VectorXd x = g.at(osim, 0.7, c.elevation, c.axial);
     const std::vector<BodyFrame> frames = framesAt(osim, x, Eigen::VectorXd::Zero(x.size()));
     const JointCoordinateFit fit = fitJointCoordinates(inv, frames);
     EXPECT_EQ(fit.range_violation, 0.0);
