@@ -8,6 +8,10 @@
 // muscle name. The muscle name only groups segments (reports, EMG comparison): no algorithm
 // adds anything up per muscle.
 //
+// An OpenSim model also brings its CoordinateActuators (muscles/coordinate_actuator.hpp):
+// generalised forces along joint coordinates, which the static optimisation solves for beside
+// the muscles (optim/model_sharing_problem.hpp).
+//
 // Frames and units: as in the skeleton. Path points and obstacle centres are in the frame of
 // the body they are fixed to (m); parameters in SI (N, m, rad, s), vmax in L0/s.
 //
