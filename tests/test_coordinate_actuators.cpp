@@ -88,7 +88,7 @@ TEST(CoordinateActuators, ControlBoundsAreTheActuatorsBounds) {
 // OpenSim's speed of its coordinate: d·v = q̇ for the CustomJoint coordinates and winging,
 // ω_FM·e_k in F for the scapula's abduction, elevation and upward rotation.
 TEST(CoordinateActuators, ThoracoscapularDirectionsAreOpenSimsSpeeds) {
-  const std::string file = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/TSM_subject_noWeight.osim";
+  const std::string file = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/TSM_subject_noWeight.osim";
   const OsimModel osim = readOsimFile(file);
   const MusculoskeletalModel model = loadMusculoskeletalModel(file);
   ASSERT_EQ(model.actuatorCount(), 17);

@@ -22,10 +22,11 @@ using namespace girdle;
 
 namespace {
 
-const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";
+const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";  // the 100 Hz motions
+const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";     // the subject models
 
 const OsimModel& tsm() {
-  static const OsimModel m = readOsimFile(kDir + "TSM_subject_noWeight.osim");
+  static const OsimModel m = readOsimFile(kModels + "TSM_subject_noWeight.osim");
   return m;
 }
 

@@ -37,7 +37,8 @@ using namespace girdle;
 
 namespace {
 
-const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";
+const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";  // the 100 Hz motions
+const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";     // the subject models
 
 // Spline of B's x location: four knots, so the spline is their cubic.
 const std::vector<double> kKnots = {-1.0, 0.0, 1.0, 2.0};
@@ -265,9 +266,9 @@ TEST(OsimForceSet, UnsupportedElementsAreListedTogether) {
 // The subject models' force sets: 33 muscles, 17 actuators, five moving points.
 TEST(OsimForceSet, ThoracoscapularSubjectModelsImport) {
   for (const char* file : {"TSM_subject_noWeight.osim", "TSM_subject_2kgWeight.osim"}) {
-    const OsimModel osim = readOsimFile(kDir + file);
+    const OsimModel osim = readOsimFile(kModels + file);
     std::vector<std::string> warnings;
-    const OsimForceSet f = readOsimForceSetFile(kDir + file, osim, {}, warnings);
+    const OsimForceSet f = readOsimForceSetFile(kModels + file, osim, {}, warnings);
     EXPECT_EQ(f.muscles.size(), 33u) << file;
     ASSERT_EQ(f.actuators.size(), 17u) << file;
     int moving = 0;
@@ -286,7 +287,7 @@ TEST(OsimForceSet, ThoracoscapularSubjectModelsImport) {
 // the file's shoulder_elv: scale · (y0 + (y1 − y0) (q − x0)/(x1 − x0)) per axis, from the
 // file's two-knot splines, recovered from the poses alone.
 TEST(OsimForceSet, LatissimusPointsFollowShoulderElevation) {
-  const std::string file = kDir + "TSM_subject_noWeight.osim";
+  const std::string file = kModels + "TSM_subject_noWeight.osim";
   const OsimModel osim = readOsimFile(file);
   std::vector<std::string> warnings;
   const OsimForceSet f = readOsimForceSetFile(file, osim, {}, warnings);
@@ -331,7 +332,7 @@ TEST(OsimForceSet, LatissimusPointsFollowShoulderElevation) {
 // (trapezoid rule), and the lengthening velocity agrees with the lengths' central differences.
 // The earlier defect these catch, a branch flip of shoulder_elv, moved LatissimusDorsi by 1 cm.
 TEST(OsimForceSet, LatissimusLengthsAreContinuousAlongMeasuredMotions) {
-  const std::string file = kDir + "TSM_subject_noWeight.osim";
+  const std::string file = kModels + "TSM_subject_noWeight.osim";
   const OsimModel osim = readOsimFile(file);
   std::vector<std::string> warnings;
   const OsimForceSet f = readOsimForceSetFile(file, osim, {}, warnings);
@@ -372,7 +373,7 @@ TEST(OsimForceSet, LatissimusLengthsAreContinuousAlongMeasuredMotions) {
 // differences along the coordinate, the others held) plus the moving terms OpenSim leaves out,
 // length_derivative − force_derivative; those terms are of the order of millimetres.
 TEST(OsimForceSet, LatissimusMomentArmsAboutShoulderElevation) {
-  const std::string file = kDir + "TSM_subject_noWeight.osim";
+  const std::string file = kModels + "TSM_subject_noWeight.osim";
   const OsimModel osim = readOsimFile(file);
   std::vector<std::string> warnings;
   const OsimForceSet f = readOsimForceSetFile(file, osim, {}, warnings);

@@ -576,7 +576,8 @@ done
 # CoordinateActuators) imports; paths writes lengths and moment arms along the first second of
 # ABD01; solve runs, every frame optimal, the actuators reported under their names.
 tsm="$src/tests/data/thoracoscapular-forces"
-if "$girdle" paths --model "$tsm/TSM_subject_noWeight.osim" --motion "$tsm/ABD01.mot" --moment-arms \
+tsm_model="$src/tests/data/thoracoscapular/TSM_subject_noWeight.osim"
+if "$girdle" paths --model "$tsm_model" --motion "$tsm/ABD01.mot" --moment-arms \
     --out "$tmp/tsm_paths" >"$tmp/tsm_paths.txt" 2>&1; then
   python3 - "$tmp" <<'PY' || fail "paths on the thoracoscapular model: values"
 import csv, sys
@@ -592,7 +593,7 @@ PY
 else
   fail "paths on the thoracoscapular model exited non-zero: $(tail -3 "$tmp/tsm_paths.txt")"
 fi
-if "$girdle" solve --model "$tsm/TSM_subject_noWeight.osim" --motion "$tsm/ABD01.mot" --objective activation2 \
+if "$girdle" solve --model "$tsm_model" --motion "$tsm/ABD01.mot" --objective activation2 \
     --time-range 0 0.5 --mode per-frame --quiet --no-report --out "$tmp/tsm_solve"; then
   python3 - "$tmp/tsm_solve" <<'PY' || fail "solve on the thoracoscapular model: values"
 import csv, json, sys
