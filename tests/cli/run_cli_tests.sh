@@ -53,7 +53,7 @@ sed 's/CustomJoint/UniversalJoint/g' "$src/tests/data/opensim-arm26/arm26.osim" 
 "$girdle" model check "$tmp/bad.osim" 2>"$tmp/osim_err.txt"
 rc=$?
 [ "$rc" -eq 2 ] || fail "bad .osim: exit code $rc, expected 2"
-grep -q "UniversalJoint r_shoulder.*not supported.*line 176" "$tmp/osim_err.txt" || fail "bad .osim: message: $(cat "$tmp/osim_err.txt")"
+grep -q "line 176: UniversalJoint r_shoulder.*not supported" "$tmp/osim_err.txt" || fail "bad .osim: message: $(cat "$tmp/osim_err.txt")"
 
 # Human-readable output names the counts.
 "$girdle" model check | grep -q "degrees of freedom     9" || fail "text output lacks the dof line"
