@@ -6,10 +6,12 @@ OpenSim IK on the subject-scaled thoracoscapular model, TSM; CC BY 4.0) is solve
 static optimisation on the matching subject model (trials ABD2x, FLX2x, SHRUG2x on
 TSM_subject_2kgWeight.osim, the others on TSM_subject_noWeight.osim), as OpenSim's SO would set
 it up: 33 Millard2012 muscles with OpenSim's curves, the models' 17 CoordinateActuators,
-objective sum of squared activations, no passive force, no activation coupling:
+objective sum of squared activations, no passive force, no activation coupling, the coordinates
+low-passed at 6 Hz by OpenSim's filter (the usual AnalyzeTool setting; unfiltered IK accelerations
+put hundreds of newtons on the thorax actuators):
 
     girdle solve --model M --motion TRIAL.mot --objective activation2 --mode per-frame|global
-                 --body-mass-kg 52 --out DIR --no-report --quiet
+                 --lowpass-hz 6 --body-mass-kg 52 --out DIR --no-report --quiet
 
 Per trial and mode the report gives: frames, statuses, the largest equation residual, the largest
 actuator (reserve) value, the peak glenohumeral reaction (N and % body weight, 52 kg: the subject
@@ -53,7 +55,7 @@ def read_table(path):
 
 def solve(girdle, trial, tsm, mode, out):
     args = [girdle, "solve", "--model", model_of(trial, tsm), "--motion", tsm / "IK-solutions" / f"{trial}.mot",
-            "--objective", "activation2", "--mode", mode, "--body-mass-kg", BODY_MASS_KG, "--out", out, "--no-report",
+            "--objective", "activation2", "--mode", mode, "--lowpass-hz", 6, "--body-mass-kg", BODY_MASS_KG, "--out", out, "--no-report",
             "--quiet", "--force"]
     started = time.monotonic()
     p = subprocess.run([str(a) for a in args], capture_output=True, text=True)
@@ -64,6 +66,12 @@ def solve(girdle, trial, tsm, mode, out):
         return result
     s = json.loads(summary.read_text())
     result["summary"] = s
+    labels, rows = read_table(out / "reserves.csv")
+    columns = {name: [abs(r[i + 1]) for r in rows] for i, name in enumerate(labels[1:])}
+    thorax = [n for n in columns if n.startswith("ground_thorax")]
+    result["thorax_ty_N"] = max(columns.get("ground_thorax_ty_actuator", [float("nan")]))
+    shoulder = {n: max(v) for n, v in columns.items() if n not in thorax}
+    result["shoulder_actuator"] = max(shoulder.items(), key=lambda kv: kv[1]) if shoulder else ("–", float("nan"))
     labels, rows = read_table(out / "activations.csv")
     result["activation_labels"] = labels[1:]
     result["activations"] = [r[1:] for r in rows]
@@ -98,10 +106,14 @@ def main():
     lines = ["# The 18 thoracoscapular trials solved on their own OpenSim models", "",
              f"Written by `validation/tsm_trials_solve.py` on {datetime.date.today()} ({platform.node()}, "
              f"{a.workers} workers). Static optimisation as OpenSim's (activation², no passive force, no coupling), "
-             "the subject models' 33 Millard2012 muscles and 17 CoordinateActuators; % BW of 52 kg (the subject of "
+             "the subject models' 33 Millard2012 muscles and 17 CoordinateActuators, coordinates low-passed at 6 Hz; % BW of 52 kg (the subject of "
              "Seth et al. 2019).", "",
-             "| trial | mode | frames | status | max residual | max actuator | peak GH (N, % BW) | most active (peak a) "
-             "| solve s (÷ duration) |", "|---|---|---:|---|---:|---:|---:|---|---:|"]
+             "The thorax is free in these models (its six coordinates are unlocked), so its actuators carry the whole "
+             "model's weight (`thorax ty`, N); `largest other actuator` is the largest of the eleven shoulder, elbow "
+             "and forearm actuators (N m): what the muscles leave unbalanced.", "",
+             "| trial | mode | frames | status | max residual | thorax ty (N) | largest other actuator (N m) | "
+             "peak GH (N, % BW) | most active (peak a) | solve s (÷ duration) |",
+             "|---|---|---:|---|---:|---:|---:|---:|---|---:|"]
     for t in trials:
         for m in MODES:
             r = by[(t, m)]
@@ -124,16 +136,28 @@ def main():
                 failures.append(f"{t} {m}: residual {s.get('max_equation_residual')}")
             lines.append(
                 f"| {t} | {m} | {s['frames']} | {status} | {s.get('max_equation_residual', float('nan')):.1e} | "
-                f"{s.get('reserves_max', 0) or 0:.3g} | {gh_text} | "
+                f"{r['thorax_ty_N']:.0f} | {r['shoulder_actuator'][1]:.3g} ({r['shoulder_actuator'][0].replace('_actuator', '')}) | "
+                f"{gh_text} | "
                 + ", ".join(f"{n} {v:.2f}" for n, v in top)
                 + f" | {s.get('solve_seconds', float('nan')):.2f} ({s.get('solve_seconds', 0) / duration:.3f}) |")
         a_pf, a_gl = by[(t, "per-frame")].get("activations"), by[(t, "global")].get("activations")
         if a_pf and a_gl and len(a_pf) == len(a_gl):
             diff = max(abs(x - y) for ra, rb in zip(a_pf, a_gl) for x, y in zip(ra, rb))
-            lines.append(f"| {t} | per-frame vs global | | | | | | largest activation difference {diff:.1e} | |")
+            lines.append(f"| {t} | per-frame vs global | | | | | | | largest activation difference {diff:.1e} | |")
             if diff > 1e-4:
                 failures.append(f"{t}: per-frame and global differ by {diff:.2e} in activation")
-    lines += ["", "## Checks", ""]
+    lines += ["", "## Beside the literature", "",
+              "- Seth et al. (2019, seed 001) report, from CMC on the same trials, that superior trapezius, serratus "
+              "anterior and the deltoids were the most active muscles and did the most positive work during the "
+              "elevation phase of every task, and that in shrugging levator scapulae elevates the scapula while "
+              "superior trapezius elevates and upward-rotates it (their Figs. 2-4). The five most active muscles "
+              "above are, for every abduction and flexion, serratus anterior (M, I), superior trapezius "
+              "(TrapeziusScapula_S) and the deltoids; for the shrugs levator scapulae and superior trapezius "
+              "(TrapeziusClavicle_S) lead. Seth et al. give no joint reaction forces.",
+              "- The RMR-solver study (Belli et al. 2023) reports glenohumeral forces for these trials with and "
+              "without its stability constraint; its figures are not among the project's reference data "
+              "(`shared/peers/thoracoscapular/README.md`: its results files carry no readable labels), so no number "
+              "of it is compared here.", "", "## Checks", ""]
     lines += [f"- FAIL {f}" for f in failures] or ["- every frame optimal, residuals <= 1e-6, modes agree to 1e-4"]
     pathlib.Path(a.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
