@@ -1,5 +1,6 @@
 #include "motion/inverse_dynamics_run.hpp"
 
+#include <Eigen/LU>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -52,6 +53,34 @@ Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates,
   return t;
 }
 
+/// OpenSim's generalised forces of a ScapulothoracicJoint's first three coordinates are
+/// conjugate to its generalised speeds u = ω_FM in F, not to the coordinate rates: with
+/// ω = W q̇ (W: ω per unit rate of q1..q3), τ_u = W⁻ᵀ τ_q. Rewrites those columns so that the
+/// table is OpenSim's (docs/osim-import.md).
+void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& coordinates, const Motion& m,
+                     Table& t) {
+  const int nc = static_cast<int>(joints.coordinates.size());
+  for (std::size_t ji = 0; ji < joints.joints.size(); ++ji) {
+    if (joints.joints[ji].kind != "scapulothoracic") continue;
+    std::vector<int> c;
+    for (int k = 0; k < nc; ++k)
+      if (joints.coordinates[static_cast<std::size_t>(k)].joint == static_cast<int>(ji)) c.push_back(k);
+    int frame = 0;  // the table's rows are frames of m, in order (forcesAlong)
+    for (Eigen::Index row = 0; row < t.data.rows(); ++row) {
+      while (m.time[frame] != t.data(row, 0)) ++frame;
+      const Eigen::VectorXd x = coordinates.values(m.q.col(frame));
+      Mat3 W;
+      for (int i = 0; i < 3; ++i)
+        W.col(i) = jointMotion(joints.joints[ji], x, Eigen::VectorXd::Unit(nc, c[static_cast<std::size_t>(i)]),
+                               Eigen::VectorXd::Zero(nc)).w;
+      Vec3 tau_q;
+      for (int i = 0; i < 3; ++i) tau_q[i] = t.data(row, 1 + c[static_cast<std::size_t>(i)]);
+      const Vec3 tau_u = W.transpose().partialPivLu().solve(tau_q);
+      for (int i = 0; i < 3; ++i) t.data(row, 1 + c[static_cast<std::size_t>(i)]) = tau_u[i];
+    }
+  }
+}
+
 }  // namespace
 
 InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
@@ -97,6 +126,7 @@ InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
     run.model_name = osim.model.name();
     run.motion_description = m.description;
     run.forces = forcesAlong(osim.model, coordinates, m, {}, run.notes);
+    toOpenSimSpeeds(osim.joints, coordinates, m, run.forces);
     return run;
   }
   if (request.lowpass_hz) throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
