@@ -20,17 +20,13 @@ namespace girdle {
 
 namespace {
 
+/// The muscle reader's view of osim::Source: numbers named by the force that owns them.
 class Reader {
  public:
-  Reader(std::string source, const std::string& text) : source_(std::move(source)) {
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') newlines_.push_back(static_cast<std::ptrdiff_t>(i));
-  }
+  explicit Reader(const osim::Source& src) : src_(src) {}
   [[noreturn]] void fail(const pugi::xml_node& n, const std::string& element, const std::string& field,
                          const std::string& problem) const {
-    const std::ptrdiff_t off = n.offset_debug();
-    const int line = off < 0 ? 0 : 1 + static_cast<int>(std::lower_bound(newlines_.begin(), newlines_.end(), off) - newlines_.begin());
-    throw ModelError(element, field, problem, source_, line);
+    src_.fail(n, element, field, problem);
   }
   std::vector<double> numbers(const pugi::xml_node& owner, const std::string& element, const char* field,
                               std::size_t count, bool required) const {
@@ -57,8 +53,7 @@ class Reader {
   }
 
  private:
-  std::string source_;
-  std::vector<std::ptrdiff_t> newlines_;
+  const osim::Source& src_;
 };
 
 bool isTrue(const pugi::xml_node& n) { return trim(n.text().get()) == "true"; }
@@ -381,8 +376,8 @@ std::optional<CoordinateActuator> readCoordinateActuator(const Reader& r, const 
 
 OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_name, const OsimModel& osim,
                               const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
-  const Reader r(source_name, xml);
   const osim::Source src(source_name, xml);
+  const Reader r(src);
   pugi::xml_document doc;
   if (!doc.load_buffer(xml.data(), xml.size())) throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
   const pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
