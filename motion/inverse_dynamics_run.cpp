@@ -13,6 +13,7 @@
 #include "motion/motion_file.hpp"
 #include "motion/opensim_motion.hpp"
 #include "multibody/generalised_forces.hpp"
+#include "multibody/joint_coordinate_inverse.hpp"
 #include "multibody/joint_coordinate_set.hpp"
 
 namespace girdle::motion {
@@ -53,30 +54,39 @@ Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates,
   return t;
 }
 
-/// OpenSim's generalised forces of a ScapulothoracicJoint's first three coordinates are
-/// conjugate to its generalised speeds u = ω_FM in F, not to the coordinate rates: with
-/// ω = W q̇ (W: ω per unit rate of q1..q3), τ_u = W⁻ᵀ τ_q. Rewrites those columns so that the
-/// table is OpenSim's (docs/osim-import.md).
+/// OpenSim's generalised forces of an ellipsoid mobilizer's rotations (a
+/// ScapulothoracicJoint's first three coordinates) are conjugate to its generalised speeds,
+/// components of ω_FM in F (JointCoordinateInverse::angular_velocity_component), not to the
+/// coordinate rates: with those speeds u = P q̇ (P: the rows of W = ∂ω/∂q̇ that each entry's
+/// speed takes), τ_u = P⁻ᵀ τ_q. Rewrites those columns so that the table is OpenSim's
+/// (docs/osim-import.md).
 void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& coordinates, const Motion& m,
                      Table& t) {
   const int nc = static_cast<int>(joints.coordinates.size());
   for (std::size_t ji = 0; ji < joints.joints.size(); ++ji) {
-    if (joints.joints[ji].kind != "scapulothoracic") continue;
-    std::vector<int> c;
-    for (int k = 0; k < nc; ++k)
-      if (joints.coordinates[static_cast<std::size_t>(k)].joint == static_cast<int>(ji)) c.push_back(k);
+    const JointCoordinateInverse inverse = jointCoordinateInverse(joints, static_cast<int>(ji));
+    std::vector<int> c, component;  // global coordinate and ω component of each ellipsoid speed
+    for (std::size_t e = 0; e < inverse.coordinates.size(); ++e)
+      if (inverse.angular_velocity_component[e] >= 0) {
+        c.push_back(inverse.coordinates[e]);
+        component.push_back(inverse.angular_velocity_component[e]);
+      }
+    if (c.empty()) continue;
+    const auto k = static_cast<Eigen::Index>(c.size());
     int frame = 0;  // the table's rows are frames of m, in order (forcesAlong)
     for (Eigen::Index row = 0; row < t.data.rows(); ++row) {
       while (m.time[frame] != t.data(row, 0)) ++frame;
       const Eigen::VectorXd x = coordinates.values(m.q.col(frame));
-      Mat3 W;
-      for (int i = 0; i < 3; ++i)
-        W.col(i) = jointMotion(joints.joints[ji], x, Eigen::VectorXd::Unit(nc, c[static_cast<std::size_t>(i)]),
-                               Eigen::VectorXd::Zero(nc)).w;
-      Vec3 tau_q;
-      for (int i = 0; i < 3; ++i) tau_q[i] = t.data(row, 1 + c[static_cast<std::size_t>(i)]);
-      const Vec3 tau_u = W.transpose().partialPivLu().solve(tau_q);
-      for (int i = 0; i < 3; ++i) t.data(row, 1 + c[static_cast<std::size_t>(i)]) = tau_u[i];
+      Eigen::MatrixXd P(k, k);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const Vec3 w = jointMotion(joints.joints[ji], x, Eigen::VectorXd::Unit(nc, c[static_cast<std::size_t>(j)]),
+                                   Eigen::VectorXd::Zero(nc)).w;
+        for (Eigen::Index i = 0; i < k; ++i) P(i, j) = w[component[static_cast<std::size_t>(i)]];
+      }
+      Eigen::VectorXd tau_q(k);
+      for (Eigen::Index i = 0; i < k; ++i) tau_q[i] = t.data(row, 1 + c[static_cast<std::size_t>(i)]);
+      const Eigen::VectorXd tau_u = P.transpose().partialPivLu().solve(tau_q);
+      for (Eigen::Index i = 0; i < k; ++i) t.data(row, 1 + c[static_cast<std::size_t>(i)]) = tau_u[i];
     }
   }
 }
