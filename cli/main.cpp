@@ -5,8 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/unknown_argument.hpp"
-#include "multibody/model_error.hpp"
-#include "study/study_file.hpp"
+#include "multibody/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"girdle: muscle and joint forces of the human shoulder and arm"};
@@ -37,12 +36,9 @@ int main(int argc, char** argv) {
   }
   try {
     return girdle::cli::runSelected(app);
-  } catch (const girdle::study::StudyError& e) {
-    std::cerr << "girdle: study error: " << e.what() << "\n";
-    return 2;
-  } catch (const girdle::ModelError& e) {
-    std::cerr << "girdle: model error: " << e.what() << "\n";
-    return 2;
+  } catch (const girdle::Error& e) {
+    std::cerr << "girdle: " << e.kind() << ": " << e.what() << "\n";
+    return e.exitCode();
   } catch (const std::exception& e) {
     std::cerr << "girdle: error: " << e.what() << "\n";
     return 1;

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 #include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
 #include "multibody/model_summary.hpp"
@@ -46,7 +46,7 @@ void printJointCoordinates(const JointCoordinates& joints, std::ostream& os) {
 }
 
 int runCheck(const CheckOptions& o) {
-  requireKnownModel(o.model);
+  pipeline::requireKnownModel(o.model);
   const bool osim = std::filesystem::path(o.model).extension() == ".osim";
   const OsimModel imported = osim ? readOsimFile(o.model) : OsimModel{};
   const Model model = osim ? imported.model : loadModel(o.model);

@@ -24,7 +24,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
@@ -200,7 +200,7 @@ void addMotionCommands(CLI::App& app) {
   abd->add_option("--hand-mass-kg", ab->hand_mass_kg, "mass held in the hand (kg, default 0)");
   abd->add_option("--derivatives", ab->derivatives, "fitted (default: derivatives of the delivered poses) or projected");
   registerAction(abd, [ab] {
-    requireKnownModel(ab->c.model);
+    pipeline::requireKnownModel(ab->c.model);
     const Model model = loadModel(ab->c.model);
     AbductionOptions o = ab->o;
     o.plane = parseElevationPlane(ab->plane);
@@ -227,7 +227,7 @@ void addMotionCommands(CLI::App& app) {
   shr->add_option("--forearm-deg", sh->forearm_deg, "forearm rotation in deg");
   shr->add_option("--hand-mass-kg", sh->hand_mass_kg, "mass held in the hand (kg, default 0)");
   registerAction(shr, [sh] {
-    requireKnownModel(sh->c.model);
+    pipeline::requireKnownModel(sh->c.model);
     const Model model = loadModel(sh->c.model);
     ShrugOptions o = sh->o;
     o.arm_elevation_deg = sh->arm_deg;
@@ -245,7 +245,7 @@ void addMotionCommands(CLI::App& app) {
   ang->add_option("--cutoff-hz", an->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
   ang->add_flag("--csv-radians", an->csv_radians, "CSV angles are in radians (default degrees)");
   registerAction(ang, [an] {
-    requireKnownModel(an->c.model);
+    pipeline::requireKnownModel(an->c.model);
     const Model model = loadModel(an->c.model);
     AngleReadOptions ro;
     ro.csv_in_degrees = !an->csv_radians;
@@ -269,7 +269,7 @@ void addMotionCommands(CLI::App& app) {
   mar->add_option("--residuals", mk->residuals, "write the per-frame marker residuals (mm) to this CSV file")
       ->check(writableFile());
   registerAction(mar, [mk] {
-    requireKnownModel(mk->c.model);
+    pipeline::requireKnownModel(mk->c.model);
     const Model model = loadModel(mk->c.model);
     MarkerReadOptions ro;
     ro.csv_units_to_m = mk->csv_units == "mm" ? 1e-3 : mk->csv_units == "cm" ? 1e-2 : mk->csv_units == "m" ? 1.0 : -1.0;
@@ -319,7 +319,7 @@ void addMotionCommands(CLI::App& app) {
                   "(OpenSim's _ik_model_marker_locations layout: NAME_tx NAME_ty NAME_tz, m)")
       ->check(writableFile());
   registerAction(chk, [ck] {
-    requireKnownModel(ck->c.model);
+    pipeline::requireKnownModel(ck->c.model);
     Common c = ck->c;
     c.out.clear();
     const bool osim = std::filesystem::path(c.model).extension() == ".osim";

@@ -1,7 +1,7 @@
 // `girdle paths [--model MODEL] --motion MOTION --out FILE [--format both|sto|csv]`
 //
 // For every muscle segment at every frame of MOTION (abduction, sweep or a motion file; see
-// cli/path_motion.hpp): the musculotendon (path) length l_MT (m), its lengthening velocity
+// pipeline/builtin_motions.hpp): the musculotendon (path) length l_MT (m), its lengthening velocity
 // (m/s, from the frame's velocities), the normalised fibre length l̃ (muscles/muscle_state.hpp,
 // rigid tendon) and the wrap status, written as an OpenSim .sto table (io/storage.hpp) and as
 // CSV. FILE's extension is replaced: FILE.sto and FILE.csv (--format both, the default).
@@ -29,9 +29,10 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 #include "cli/option_checks.hpp"
-#include "cli/path_motion.hpp"
+#include "cli/obstacle_status.hpp"
+#include "pipeline/builtin_motions.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
@@ -67,8 +68,8 @@ int runPaths(const PathsOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out FILE is required");
   if (o.format != "both" && o.format != "sto" && o.format != "csv")
     throw std::runtime_error("--format must be both, sto or csv, got '" + o.format + "'");
-  requireKnownModel(o.model);
-  requireKnownMotion(o.motion, builtinMotionNames());
+  pipeline::requireKnownModel(o.model);
+  pipeline::requireKnownMotion(o.motion, pipeline::builtinMotionNames());
   const MusculoskeletalModel mm = loadMusculoskeletalModel(o.model);
   const Model& model = mm.skeleton();
   const int n = mm.segmentCount();
@@ -77,7 +78,7 @@ int runPaths(const PathsOptions& o) {
   if (osim && (o.motion == "abduction" || o.motion == "sweep" || o.motion == "elbow"))
     throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto)");
   const motion::Motion m = osim ? motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), {}, o.motion)
-                                : pathMotion(model, o.motion);
+                                : pipeline::pathMotion(model, o.motion);
   std::unique_ptr<GeneralisedCoordinates> coordinates;
   if (o.moment_arms) {
     std::string why;

@@ -4,7 +4,7 @@
 // muscle segment, the path length at the model's reference pose (wrap included, the C++ path
 // engine), its straight-line length (origin → via points → insertion, for the generator's
 // staleness check), the obstacle statuses there, and the range of the path length over
-// motions (default: the default abduction and the elbow and forearm ranges, cli/path_motion.hpp:
+// motions (default: the default abduction and the elbow and forearm ranges, pipeline/builtin_motions.hpp:
 // the elbow muscles must work over the elbow's range, not only at the reference angle). The generator scripts/make_quental2012_model.py
 // reads the CSV to set L0 and LTs (rule 3 of reference/muscle-parameters.md, "Decided").
 // The parameters of the model do not enter this file, only its skeleton and paths; the output
@@ -19,9 +19,10 @@
 #include <variant>
 
 #include "cli/commands.hpp"
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 #include "cli/option_checks.hpp"
-#include "cli/path_motion.hpp"
+#include "cli/obstacle_status.hpp"
+#include "pipeline/builtin_motions.hpp"
 #include "motion/elbow_range.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
@@ -63,7 +64,7 @@ double straightLength(const PathDefinition& path, const std::vector<BodyFrame>& 
 }
 
 int runReferenceLengths(const ReferenceLengthsOptions& o) {
-  requireKnownModel(o.model);
+  pipeline::requireKnownModel(o.model);
   const MusculoskeletalModel mm = loadMusculoskeletalModel(o.model);
   const Model& model = mm.skeleton();
   if (mm.segmentCount() == 0) throw std::runtime_error("model " + model.name() + " has no muscles");
@@ -87,7 +88,7 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
     // The elbow range after another motion keeps that motion's shoulder (its first pose).
     const motion::Motion m = spec == "elbow" && previous_first_pose.size()
                                  ? motion::elbowRangeMotion(model, previous_first_pose)
-                                 : pathMotion(model, spec);
+                                 : pipeline::pathMotion(model, spec);
     if (m.frames() > 0) previous_first_pose = m.q.col(0);
     description += (description.empty() ? "" : "; plus ") + m.description;
     frames += m.frames();

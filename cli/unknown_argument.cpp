@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "cli/nearest_name.hpp"
+#include "pipeline/nearest_name.hpp"
 
 namespace girdle::cli {
 
@@ -43,7 +43,7 @@ std::string optionName(const std::string& word) {
 std::optional<std::string> unknownOption(const CLI::App& app, const std::string& path, const std::string& word) {
   const std::string name = optionName(word);
   if (name.empty() || app.get_option_no_throw(name)) return std::nullopt;
-  return path + ": unknown option '" + name + "'" + didYouMean(name, optionNames(app)) + "; see " + path + " --help";
+  return path + ": unknown option '" + name + "'" + pipeline::didYouMean(name, optionNames(app)) + "; see " + path + " --help";
 }
 
 }  // namespace
@@ -59,13 +59,13 @@ std::optional<std::string> describeUnknownArgument(const CLI::App& app, const st
       ++i;
     }
     const std::vector<std::string> names = subcommandNames(*level);
-    if (i == args.size()) return path + ": A subcommand is required: one of " + joinNames(names);
+    if (i == args.size()) return path + ": A subcommand is required: one of " + pipeline::joinNames(names);
     const CLI::App* next = nullptr;
     for (const CLI::App* s : subcommandsOf(*level))
       if (s->get_name() == args[i]) next = s;
     if (!next)
-      return path + ": unknown command '" + args[i] + "'" + didYouMean(args[i], names) + "; commands: " +
-             joinNames(names);
+      return path + ": unknown command '" + args[i] + "'" + pipeline::didYouMean(args[i], names) + "; commands: " +
+             pipeline::joinNames(names);
     level = next;
     path += " " + args[i++];
   }

@@ -1,7 +1,7 @@
 // What a parse error was about, in words: CLI11 answers `girdle slove` with "A subcommand is
 // required" and `girdle solve --outt x` with "The following arguments were not expected".
 // Walking the arguments against the command tree finds the word that was not understood and
-// names it with the nearest known spelling (cli/nearest_name.hpp):
+// names it with the nearest known spelling (pipeline/nearest_name.hpp):
 //   girdle: unknown command 'slove' (did you mean 'solve'?); commands: model, motion, ...
 //   girdle solve: unknown option '--outt' (did you mean '--out'?); see girdle solve --help
 #pragma once

@@ -2,7 +2,7 @@
 // one self-contained page (report/view_page.hpp).
 //   INPUT a result folder of `girdle solve` (it holds view.json: the solve's motion, activations,
 //         forces and GH force, drawn as in its report; --model and --results do not apply);
-//   INPUT a motion: abduction, sweep, elbow or a motion file (cli/path_motion.hpp) of --model,
+//   INPUT a motion: abduction, sweep, elbow or a motion file (pipeline/builtin_motions.hpp) of --model,
 //         muscles in one colour, or coloured by the tables of a result folder given with
 //         --results (activations.csv, forces.csv, reactions_N.csv; matched to the motion's
 //         frames by time), for a folder without view.json.
@@ -14,7 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
-#include "cli/path_motion.hpp"
+#include "pipeline/builtin_motions.hpp"
 #include "io/builtin_models.hpp"
 #include "io/output_file.hpp"
 #include "report/result_tables.hpp"
@@ -62,7 +62,7 @@ int runView(const ViewOptions& o) {
     geometry = nlohmann::json::parse(f);
   } else {
     const MusculoskeletalModel model = loadMusculoskeletalModel(o.model);
-    motion::Motion mot = pathMotion(model.skeleton(), o.input);
+    motion::Motion mot = pipeline::pathMotion(model.skeleton(), o.input);
     report::ViewValues values;
     values.title = "model " + model.name() + ", motion " + o.input;
     if (!o.results.empty()) {

@@ -19,12 +19,13 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "multibody/error.hpp"
 
 namespace girdle::emg {
 
-class EmgError : public std::runtime_error {
+class EmgError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit EmgError(const std::string& message) : Error(message) {}
 };
 
 struct OnOffOptions {

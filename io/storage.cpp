@@ -112,7 +112,7 @@ bool isColumnCountKey(const std::string& k) { return k == "ncolumns" || k == "nc
 
 StorageError::StorageError(const std::string& file, int line, int data_row, const std::string& column,
                            const std::string& problem)
-    : std::runtime_error(compose(file, line, data_row, column, problem)),
+    : Error(compose(file, line, data_row, column, problem)),
       file_(file),
       line_(line),
       data_row_(data_row),

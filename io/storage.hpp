@@ -46,6 +46,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "multibody/error.hpp"
 
 namespace girdle {
 
@@ -74,7 +75,7 @@ struct Table {
 
 /// A problem in a table file: names the file and, when it applies, the line (1-based), the
 /// data row (1-based, counting data rows only) and the column label.
-class StorageError : public std::runtime_error {
+class StorageError : public Error {
  public:
   StorageError(const std::string& file, int line, int data_row, const std::string& column, const std::string& problem);
 

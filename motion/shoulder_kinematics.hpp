@@ -30,14 +30,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "multibody/error.hpp"
 #include "multibody/model.hpp"
 
 namespace girdle::motion {
 
 /// A problem with a motion (input, model or generation), naming what and where.
-class MotionError : public std::runtime_error {
+class MotionError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit MotionError(const std::string& message) : Error(message) {}
 };
 
 inline constexpr int kJointAngleCount = 11;

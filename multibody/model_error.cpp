@@ -14,7 +14,7 @@ std::string compose(const std::string& element, const std::string& field, const 
 }  // namespace
 
 ModelError::ModelError(std::string element, std::string field, std::string problem, std::string file, int line)
-    : std::runtime_error(compose(element, field, problem, file, line)),
+    : Error(compose(element, field, problem, file, line), "model error", ExitCode::kBadFile),
       element_(std::move(element)),
       field_(std::move(field)),
       problem_(std::move(problem)),

@@ -2,12 +2,13 @@
 // file reader adds the file and line, so that a user can go straight to the mistake.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "multibody/error.hpp"
 
 namespace girdle {
 
-class ModelError : public std::runtime_error {
+class ModelError : public Error {
  public:
   ModelError(std::string element, std::string field, std::string problem, std::string file = {}, int line = 0);
 

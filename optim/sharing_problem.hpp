@@ -50,6 +50,7 @@
 #include <string>
 #include <vector>
 
+#include "multibody/error.hpp"
 #include "muscles/energy_cost.hpp"
 #include "muscles/muscle_parameters.hpp"
 #include "optim/joint_stability.hpp"
@@ -59,9 +60,9 @@ namespace girdle {
 inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 /// Invalid sharing-problem data; the message names the frame, the element and the field.
-class SharingProblemError : public std::invalid_argument {
+class SharingProblemError : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  explicit SharingProblemError(const std::string& message) : Error(message) {}
 };
 
 /// The per-muscle constants the sharing problem needs.

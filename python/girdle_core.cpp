@@ -9,7 +9,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <filesystem>
 #include <memory>
+#include <optional>
+#include <variant>
 
 #include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
@@ -20,6 +24,8 @@
 #include "motion/opensim_motion.hpp"
 #include "multibody/model_error.hpp"
 #include "optim/sharing_analysis.hpp"
+#include "pipeline/result_folder.hpp"
+#include "pipeline/solve_request.hpp"
 #include "variants/apply_variant.hpp"
 
 namespace py = pybind11;
@@ -119,27 +125,8 @@ py::dict frameDiagnostics(const SharingAnalysis& a) {
   return out;
 }
 
-py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, const std::string& mode, const std::string& objective,
-               bool coupling, bool stability, bool reserves, double reserve_weight, bool passive, double body_mass_kg,
-               const std::vector<std::string>& disabled_segments,
-               const std::optional<ReverseGlenohumeralStability>& reverse = std::nullopt,
-               const std::string& linear_solver = "auto") {
-  if (mot.q.rows() != model.skeleton().positionCoordinateCount())
-    throw std::invalid_argument("the motion has " + std::to_string(mot.q.rows() / 7) + " bodies, model " +
-                                model.name() + " has " + std::to_string(model.skeleton().bodyCount()));
-  AnalysisOptions o;
-  o.mode = parseSharingMode(mode);
-  o.objective = parseObjectiveKind(objective);
-  o.coupling = coupling;
-  o.stability = stability;
-  o.reserves = reserves;
-  o.reserve_weight = reserve_weight;
-  o.passive = passive;
-  o.body_mass_kg = body_mass_kg;
-  o.disabled_segments = disabled_segments;
-  o.reverse_stability = reverse;
-  o.linear_solver = linear_solver;
-  const SharingAnalysis a = analyseSharing(model, mot, o);
+/// The arrays of an analysis, frames first, as Results (python/girdle/__init__.py) holds them.
+py::dict resultsDict(const SharingAnalysis& a) {
   py::dict d;
   d["time"] = a.time;
   d["segment_names"] = a.segment_names;
@@ -157,12 +144,62 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
   d["muscle_lengths"] = byFrame(a.musculotendon_length_m);
   d["muscle_velocities"] = byFrame(a.musculotendon_velocity_m_s);
   Eigen::MatrixXd work(static_cast<Eigen::Index>(a.work.size()), 3);
-  for (std::size_t i = 0; i < a.work.size(); ++i) work.row(static_cast<Eigen::Index>(i)) << a.work[i].positive, a.work[i].negative, a.work[i].net;
+  for (std::size_t i = 0; i < a.work.size(); ++i)
+    work.row(static_cast<Eigen::Index>(i)) << a.work[i].positive, a.work[i].negative, a.work[i].net;
   d["muscle_work_J"] = work;
   d["failed_frames"] = a.failed_frames;
   d["acceptable_frames"] = a.acceptable_frames;
   d.attr("update")(frameDiagnostics(a));
-  d["summary_json"] = analysisSummary(a).dump();
+  return d;
+}
+
+using ModelArg = std::variant<std::string, std::shared_ptr<MusculoskeletalModel>>;
+using MotionArg = std::variant<std::string, motion::Motion>;
+
+/// `girdle solve` from Python: the same request, the same steps (pipeline/solve_request.hpp),
+/// and with `out` the same result folder.
+py::dict solve(const ModelArg& model, const MotionArg& mot, const std::string& mode, const std::string& objective,
+               bool coupling, bool stability, bool gh_stability, bool st_compression, bool reserves,
+               double reserve_weight, bool passive, std::optional<double> body_mass_kg,
+               const std::vector<std::string>& disabled_segments, const std::vector<std::string>& variant,
+               const std::string& linear_solver, const std::string& rhythm,
+               std::optional<std::array<double, 2>> time_range, std::optional<double> lowpass_hz,
+               double glenoid_version_deg, double glenoid_inclination_deg, std::optional<std::string> out,
+               bool report) {
+  pipeline::SolveRequest r;
+  if (const auto* name = std::get_if<std::string>(&model)) r.model = *name;
+  else r.loaded_model = std::get<std::shared_ptr<MusculoskeletalModel>>(model);
+  if (const auto* name = std::get_if<std::string>(&mot)) r.motion = *name;
+  else r.loaded_motion = std::get<motion::Motion>(mot);
+  r.rhythm = rhythm;
+  r.variant_assignments = variant;
+  r.time_range = time_range;
+  r.lowpass_hz = lowpass_hz;
+  AnalysisOptions& o = r.analysis;
+  o.mode = parseSharingMode(mode);
+  o.objective = parseObjectiveKind(objective);
+  o.coupling = coupling;
+  o.stability = stability;
+  o.gh_stability = gh_stability;
+  o.st_compression = st_compression;
+  o.reserves = reserves;
+  o.reserve_weight = reserve_weight;
+  o.passive = passive;
+  o.body_mass_kg = body_mass_kg.value_or(o.body_mass_kg);
+  o.disabled_segments = disabled_segments;
+  o.linear_solver = linear_solver;
+  o.glenoid.version_deg = glenoid_version_deg;
+  o.glenoid.inclination_deg = glenoid_inclination_deg;
+  r.objective_given = true;
+  r.body_mass_given = body_mass_kg.has_value();
+  const pipeline::SolveRun run = pipeline::solve(r);
+  py::dict d = resultsDict(run.analysis);
+  if (out) {
+    std::filesystem::create_directories(*out);
+    d["summary_json"] = pipeline::writeResultFolder(*out, run, {report, true}).summary.dump();
+  } else {
+    d["summary_json"] = pipeline::runSummary(run).dump();
+  }
   return d;
 }
 
@@ -171,11 +208,13 @@ py::dict solve(const MusculoskeletalModel& model, const motion::Motion& mot, con
 PYBIND11_MODULE(_core, m) {
   m.doc() = "girdle's C++ core; use the `girdle` package";
   // Same messages as the CLI (which prints "girdle: model error: <message>").
-  py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
-  py::register_exception<motion::MotionError>(m, "MotionError", PyExc_ValueError);
-  py::register_exception<StorageError>(m, "StorageError", PyExc_ValueError);
-  py::register_exception<SharingProblemError>(m, "SharingProblemError", PyExc_ValueError);
-  py::register_exception<variants::VariantError>(m, "VariantError", PyExc_ValueError);
+  // girdle::Error and its kinds (multibody/error.hpp); pybind11 tries the last registered first.
+  const py::object error = py::register_exception<Error>(m, "Error", PyExc_ValueError);
+  py::register_exception<ModelError>(m, "ModelError", error.ptr());
+  py::register_exception<motion::MotionError>(m, "MotionError", error.ptr());
+  py::register_exception<StorageError>(m, "StorageError", error.ptr());
+  py::register_exception<SharingProblemError>(m, "SharingProblemError", error.ptr());
+  py::register_exception<variants::VariantError>(m, "VariantError", error.ptr());
 
   py::class_<MusculoskeletalModel, std::shared_ptr<MusculoskeletalModel>>(m, "Model")
       .def_property_readonly("name", &MusculoskeletalModel::name)
@@ -273,16 +312,6 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("path_or_name"), py::arg("assignments"), py::arg("base_body_mass_kg"));
   m.def(
-      "with_hand_load",
-      [](const MusculoskeletalModel& model, motion::Motion mot, double kg) {
-        motion::HandLoadOptions h;
-        h.mass_kg = kg;
-        const auto loads = motion::handLoads(model.skeleton(), h);
-        mot.loads.insert(mot.loads.end(), loads.begin(), loads.end());
-        return mot;
-      },
-      py::arg("model"), py::arg("motion"), py::arg("mass_kg"));
-  m.def(
       "read_motion", [](const std::string& path, const MusculoskeletalModel& model) { return motion::readMotion(path, model.skeleton()); },
       py::arg("path"), py::arg("model"));
   // An OpenSim coordinates file (.mot/.sto, e.g. an IK result) prepared as OpenSim's tools do
@@ -301,9 +330,13 @@ PYBIND11_MODULE(_core, m) {
       py::arg("osim_path"), py::arg("coordinates_path"), py::arg("lowpass_hz"), py::arg("initial_time"),
       py::arg("final_time"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
-        py::arg("coupling"), py::arg("stability"), py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"),
-        py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("reverse") = py::none(),
-        py::arg("linear_solver") = "auto");
+        py::arg("coupling"), py::arg("stability"), py::arg("gh_stability"), py::arg("st_compression"),
+        py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"), py::arg("body_mass_kg"),
+        py::arg("disabled_segments"), py::arg("variant"), py::arg("linear_solver"), py::arg("rhythm"),
+        py::arg("time_range"), py::arg("lowpass_hz"), py::arg("glenoid_version_deg"),
+        py::arg("glenoid_inclination_deg"), py::arg("out"), py::arg("report"));
   m.attr("default_reserve_weight") = AnalysisOptions{}.reserve_weight;
   m.attr("default_body_mass_kg") = AnalysisOptions{}.body_mass_kg;
+  m.attr("default_glenoid_version_deg") = GlenoidFrameOptions{}.version_deg;
+  m.attr("default_glenoid_inclination_deg") = GlenoidFrameOptions{}.inclination_deg;
 }

@@ -7,12 +7,13 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "multibody/error.hpp"
 
 namespace girdle::report {
 
 /// Bad or missing report input; the message names the file (and line).
-struct ReportError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ReportError : Error {
+  explicit ReportError(const std::string& message) : Error(message) {}
 };
 
 struct ResultTable {

@@ -13,13 +13,14 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "multibody/error.hpp"
 
 namespace girdle::study {
 
 /// A problem with a study file or run folder, naming the file, line and key where known.
-class StudyError : public std::runtime_error {
+class StudyError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StudyError(const std::string& message) : Error(message, "study error", ExitCode::kBadFile) {}
 };
 
 using Setting = std::pair<std::string, std::string>;  // key, value as text

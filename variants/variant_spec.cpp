@@ -11,7 +11,7 @@
 namespace girdle::variants {
 
 VariantError::VariantError(std::string key, const std::string& problem)
-    : std::runtime_error("variant key '" + key + "': " + problem), key_(std::move(key)) {}
+    : Error("variant key '" + key + "': " + problem), key_(std::move(key)) {}
 
 namespace {
 

@@ -27,10 +27,11 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "multibody/error.hpp"
 
 namespace girdle::variants {
 
-class VariantError : public std::runtime_error {
+class VariantError : public Error {
  public:
   VariantError(std::string key, const std::string& problem);
   /// The key(s) the error is about ("rsa.cup_depth_mm", or "head_radius_mm, rsa").

@@ -16,9 +16,9 @@ the GIL during a solve so that threads are safe but serial.
 Model variants (docs/variants.md): solve("quental2012", variant={"rsa": "grammont"}) or
 variant_model(name, {...}); a bad key raises VariantError naming it.
 
-Errors raise exceptions with the CLI's messages: ModelError (a bad model file names the
-element, field and line), MotionError, StorageError, SharingProblemError, VariantError (all ValueError),
-ValueError for a bad option, RuntimeError for a motion frame that is not assembled.
+Errors raise exceptions with the CLI's messages, all girdle.Error (a ValueError): ModelError (a
+bad model file names the element, field and line), MotionError, StorageError,
+SharingProblemError, VariantError; ValueError for a bad option.
 """
 
 import json
@@ -44,13 +44,13 @@ try:
 except ImportError as e:
     raise _wrong_interpreter("numpy cannot be imported") from e
 try:
-    from girdle._core import (Model, ModelError, Motion, MotionError, SharingProblemError, StorageError, VariantError,
+    from girdle._core import (Error, Model, ModelError, Motion, MotionError, SharingProblemError, StorageError, VariantError,
                               builtin_models, load_model)
     from girdle import _core
 except ImportError as e:
     raise _wrong_interpreter(f"the compiled module cannot be loaded ({e})") from e
 
-__all__ = ["__version__", "Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
+__all__ = ["__version__", "Error", "Model", "Motion", "Results", "ModelError", "MotionError", "StorageError", "SharingProblemError",
            "VariantError", "builtin_models", "load_model", "read_motion", "opensim_motion", "abduction", "variant_model",
            "isb_angles", "solve", "ANGLE_NAMES", "ISB_ANGLE_NAMES"]
 
@@ -208,10 +208,6 @@ class Results:
                 f"objective {self.summary['objective']:.6g}>")
 
 
-def _is_osim(model):
-    return isinstance(model, str) and model.endswith(".osim")
-
-
 def opensim_motion(osim_path, coordinates, lowpass_hz=None, time_range=None):
     """An OpenSim coordinates file (.mot or .sto, e.g. the inverse-kinematics result) as a Motion
     of the OpenSim model osim_path, prepared as OpenSim's tools do (padded, resampled, low-pass
@@ -245,60 +241,51 @@ def variant_model(model, variant, body_mass_kg=_core.default_body_mass_kg):
 
 
 def solve(model, motion="abduction", *, mode="global", objective="energy", coupling=True, stability=True,
-          reserves=True, reserve_weight=_core.default_reserve_weight, passive=True,
-          body_mass_kg=_core.default_body_mass_kg, disabled_segments=(), variant=None, linear_solver="auto"):
-    """Muscle-force sharing along a motion, as `girdle solve`.
+          gh_stability=True, st_compression=True, reserves=True, reserve_weight=_core.default_reserve_weight,
+          passive=True, body_mass_kg=None, disabled_segments=(), variant=None, linear_solver="auto", rhythm="",
+          time_range=None, lowpass_hz=None, glenoid_version_deg=_core.default_glenoid_version_deg,
+          glenoid_inclination_deg=_core.default_glenoid_inclination_deg, out=None, report=True):
+    """Muscle-force sharing along a motion, as `girdle solve` (the same library steps, so the
+    same policy and numbers).
 
-    model: a Model, or a built-in name or model file; motion: a Motion, "abduction" (the
-    default one) or a motion file. mode: "global" (one NLP) or "per-frame"; objective:
-    "energy", "activation2", "stress2" or "minmax"; coupling: activation dynamics between
-    frames; stability: GH stability and ST compression; reserves and reserve_weight (J per
-    (N m)^2); passive: the passive muscle force; body_mass_kg for % body weight;
+    model: a Model, or a built-in name or model file; motion: a Motion, a built-in motion
+    ("abduction", the default, or "shrug") or a motion file. mode: "global" (one NLP) or
+    "per-frame"; objective: "energy", "activation2", "stress2" or "minmax"; coupling: activation
+    dynamics between frames; stability: GH stability and ST compression (gh_stability and
+    st_compression each alone); reserves and reserve_weight (J per (N m)^2); passive: the
+    passive muscle force; body_mass_kg for % body weight (default 77.5 kg for a girdle model);
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
     variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
     model must then be a built-in name or a file, and a given Motion object takes the hand load
-    but not rhythm_scale (which only the built-in abduction has). linear_solver: Ipopt's KKT
-    solver, "auto" (girdle's band solver where it applies, else MUMPS), "schur" or "mumps";
-    summary["linear_solver"] names the one used.
+    but not rhythm_scale (which only the built-in abduction has). rhythm: the built-in
+    abduction's shoulder rhythm ("ludewig2009" or "degroot2001"); time_range = (first, last) in
+    s; glenoid_version_deg and glenoid_inclination_deg: the glenoid frame. linear_solver:
+    Ipopt's KKT solver, "auto" (girdle's band solver where it applies, else MUMPS), "schur" or
+    "mumps"; summary["linear_solver"] names the one used.
+
+    out: a folder to write the result files to, exactly as `girdle solve --out` writes them
+    (report: with report.html and view.json). Frames whose pose is not assembled are left out
+    and listed in summary["frames_left_out"].
 
     An OpenSim model (a .osim path) is solved as OpenSim's static optimisation, as `girdle
-    solve` does: motion is its coordinates file (see opensim_motion) or a Motion from it, and
-    coupling, stability, reserves and the passive force are off (objective="activation2" is
-    OpenSim's default cost).
+    solve` does: motion is its coordinates file (lowpass_hz, time_range as OpenSim's tools) or a
+    Motion from opensim_motion, and coupling, stability, reserves and the passive force are off
+    (objective="activation2" is OpenSim's default cost).
     """
-    if _is_osim(model):
-        if variant:
-            raise VariantError("variants edit girdle models; " + model + " is an OpenSim model")
-        if isinstance(motion, str):
-            if motion == "abduction":
-                raise ValueError("an OpenSim model needs an OpenSim coordinates file (.mot or .sto), "
-                                 "e.g. the inverse-kinematics result")
-            motion = opensim_motion(model, motion)
-        coupling = stability = reserves = passive = False
-    reverse = None
+    assignments = []
     if variant:
-        model, info = variant_model(model, variant, body_mass_kg)
-        body_mass_kg = info["body_mass_kg"]
-        if isinstance(disabled_segments, str):
-            disabled_segments = [disabled_segments]
-        disabled_segments = list(disabled_segments) + [s for s in info["removed_segments"] if s not in disabled_segments]
-        reverse = info["reverse"]
-        if isinstance(motion, str) and motion == "abduction":
-            motion = abduction(model, hand_mass_kg=info["hand_load_kg"], rhythm_scale=info["rhythm_scale"])
-        else:
-            if info["has_rhythm_scale"]:
-                raise VariantError("variant key 'rhythm_scale': applies to the built-in abduction only")
-            if isinstance(motion, str):
-                motion = read_motion(motion, model)
-            if info["hand_load_kg"] > 0:
-                motion = _core.with_hand_load(model, motion, info["hand_load_kg"])
-    if isinstance(model, str):
-        model = load_model(model)
-    if isinstance(motion, str):
-        motion = abduction(model) if motion == "abduction" else read_motion(motion, model)
+        if not isinstance(model, str):
+            raise TypeError("a variant edits the model's file: pass the model as a built-in name or a file path")
+        for key, value in dict(variant).items():
+            if isinstance(value, (list, tuple)):
+                value = ",".join(str(v) for v in value)
+            assignments.append(f"{key}={value}")
     if isinstance(disabled_segments, str):
         disabled_segments = [disabled_segments]
-    raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(reserves),
-                      float(reserve_weight), bool(passive), float(body_mass_kg), list(disabled_segments), reverse,
-                      str(linear_solver))
+    raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(gh_stability),
+                      bool(st_compression), bool(reserves), float(reserve_weight), bool(passive),
+                      None if body_mass_kg is None else float(body_mass_kg), list(disabled_segments), assignments,
+                      str(linear_solver), str(rhythm), None if time_range is None else tuple(map(float, time_range)),
+                      None if lowpass_hz is None else float(lowpass_hz), float(glenoid_version_deg),
+                      float(glenoid_inclination_deg), None if out is None else str(out), bool(report))
     return Results(raw)

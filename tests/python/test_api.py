@@ -12,7 +12,7 @@ SUMMARY_KEYS = {"status", "success", "mode", "objective_kind", "frames", "variab
                 "min_gh_stability_margin", "max_gh_utilisation", "min_st_compression_N", "solve_seconds",
                 "total_seconds", "body_weight_N", "reserves_max", "peak_muscle_force_N", "peak_reaction_BW",
                 "disabled_segments", "segment_muscle", "muscle_work_J", "linear_solver", "linear_solver_notes",
-                "glenoid_frame", "failed_frames", "acceptable_frames", "body_mass_kg", "peak_reaction_N"}
+                "glenoid_frame", "failed_frames", "acceptable_frames", "body_mass_kg", "peak_reaction_N", "run"}
 
 
 def test_model_names(model):

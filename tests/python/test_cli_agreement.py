@@ -25,9 +25,10 @@ def read_csv(path):
 def test_summary_matches_cli(default_results, cli_run):
     cli_summary = json.loads((cli_run / "summary.json").read_text())
     py_summary = default_results.summary
-    # "run" records the model and motion as the CLI was given them (names or files), which a
-    # Python solve of Model and Motion objects does not have.
-    assert set(cli_summary) - {"run"} == set(py_summary)
+    # "run" records the model and motion as they were given: a Python solve of Model and
+    # Motion objects names the model and says the motion was an object.
+    assert set(cli_summary) == set(py_summary)
+    assert py_summary["run"] == dict(cli_summary["run"], motion="(a Motion object)")
     for key in set(cli_summary) - TIMINGS - {"run"}:
         c, p = cli_summary[key], py_summary[key]
         if isinstance(c, dict):
@@ -74,3 +75,20 @@ def test_opensim_model_solves_as_the_cli(cli, source_dir, tmp_path):
     assert m.frames > 3 and abs(m.time[0] - 0.1) < 1e-5  # the file's sample nearest 0.1 s
     with pytest.raises(ValueError, match="coordinates file"):
         girdle.solve(osim)
+
+
+def test_result_folder_matches_cli(cli_run, tmp_path):
+    # solve(out=...) writes the folder with the CLI's writer: the same files, byte for byte
+    # (timings and the folder's own path aside).
+    import girdle
+    import re
+    out = tmp_path / "py"
+    girdle.solve("quental2012", "abduction", out=out)
+    names = sorted(p.name for p in cli_run.iterdir())
+    assert names == sorted(p.name for p in out.iterdir())
+    timing = re.compile(r'"(solve_seconds|total_seconds|seconds|cpu_seconds)": [-0-9.e+]+|'
+                        r'<th>solve time \(s\)</th><td class="num">[-0-9.e+]+</td>')
+    for name in names:
+        a = timing.sub("T", (cli_run / name).read_text().replace(str(cli_run), "DIR"))
+        b = timing.sub("T", (out / name).read_text().replace(str(out), "DIR"))
+        assert a == b, name

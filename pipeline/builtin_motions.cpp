@@ -1,4 +1,4 @@
-#include "cli/path_motion.hpp"
+#include "pipeline/builtin_motions.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 #include "motion/abduction.hpp"
 #include "motion/elbow_range.hpp"
 #include "motion/motion_file.hpp"
@@ -16,7 +16,7 @@
 #include "multibody/kinematic_analysis.hpp"
 #include "multibody/workspace.hpp"
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 namespace {
 
@@ -88,17 +88,6 @@ motion::Motion humeralElevationSweep(const Model& model, double total_deg, doubl
   return m;
 }
 
-std::string obstacleStatusText(const PathState& state) {
-  if (state.obstacles.empty()) return "none";
-  std::string out;
-  for (const ObstacleState& o : state.obstacles) {
-    if (!out.empty()) out.append(";");
-    out.append(toString(o.part_status[0]));
-    if (o.kind == ObstacleKind::kDoubleCylinder) out.append("+").append(toString(o.part_status[1]));
-  }
-  return out;
-}
-
 const std::vector<std::string>& builtinMotionNames() {
   static const std::vector<std::string> names = {"abduction", "shrug", "sweep", "elbow"};
   return names;
@@ -107,6 +96,13 @@ const std::vector<std::string>& builtinMotionNames() {
 bool isBuiltinMotion(const std::string& spec) {
   const auto& n = builtinMotionNames();
   return std::find(n.begin(), n.end(), spec) != n.end();
+}
+
+std::vector<std::string> solvableBuiltinMotions() {
+  std::vector<std::string> n;
+  for (const std::string& m : builtinMotionNames())
+    if (m != "sweep" && m != "elbow") n.push_back(m);
+  return n;
 }
 
 motion::Motion pathMotion(const Model& model, const std::string& spec) {
@@ -119,4 +115,4 @@ motion::Motion pathMotion(const Model& model, const std::string& spec) {
   return motion::readMotion(spec, model);
 }
 
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline

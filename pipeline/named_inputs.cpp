@@ -1,14 +1,14 @@
-#include "cli/named_inputs.hpp"
+#include "pipeline/named_inputs.hpp"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "cli/nearest_name.hpp"
+#include "pipeline/nearest_name.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/shoulder_kinematics.hpp"
 #include "multibody/model_error.hpp"
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 namespace {
 bool isOneOf(const std::string& s, const std::vector<std::string>& names) {
@@ -34,4 +34,4 @@ void requireKnownMotion(const std::string& spec, const std::vector<std::string>&
                             didYouMean(spec, builtin) + "; built-in motions: " + joinNames(builtin));
 }
 
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 /// True if `spec` looks like a name rather than a path: no folder and no extension.
 bool looksLikeName(const std::string& spec);
@@ -17,7 +17,7 @@ bool looksLikeName(const std::string& spec);
 void requireKnownModel(const std::string& spec);
 
 /// Throws MotionError for a motion name that is neither a file nor one of `builtin`
-/// (the built-in motions the command accepts, cli/path_motion.hpp).
+/// (the built-in motions the command accepts, pipeline/builtin_motions.hpp).
 void requireKnownMotion(const std::string& spec, const std::vector<std::string>& builtin);
 
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline

@@ -20,26 +20,24 @@
 #include <string>
 #include <vector>
 
-#include "geometry/path_state.hpp"
 #include "motion/motion.hpp"
 #include "multibody/model.hpp"
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 /// The names of the built-in motions above, for every command that takes --motion.
 const std::vector<std::string>& builtinMotionNames();
 bool isBuiltinMotion(const std::string& spec);
+/// The built-in motions a solve accepts: those whose accelerations are computed (the sweep
+/// and the elbow range carry none).
+std::vector<std::string> solvableBuiltinMotions();
 
 /// The motion named by `spec` (a built-in name or a motion file) for `model`; a misspelt name
-/// is a MotionError listing the built-in ones (cli/named_inputs.hpp).
+/// is a MotionError listing the built-in ones (pipeline/named_inputs.hpp).
 motion::Motion pathMotion(const Model& model, const std::string& spec);
 
 /// The built-in sweep described above (rate in Hz, total rotation in degrees).
 motion::Motion humeralElevationSweep(const Model& model, double total_deg = 100.0, double rate_deg_per_s = 10.0,
                                      double frame_rate_hz = 20.0);
 
-/// Each obstacle's status in path order, ';'-separated, a double cylinder's two parts joined by
-/// '+' ("wrapped;no_contact", "wrapped+no_contact"); "none" for a path without obstacles.
-std::string obstacleStatusText(const PathState& state);
-
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline

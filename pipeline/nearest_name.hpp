@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 /// Optimal-string-alignment distance between `a` and `b`, ignoring case.
 std::size_t editDistance(const std::string& a, const std::string& b);
@@ -26,4 +26,4 @@ std::string didYouMean(const std::string& given, const std::vector<std::string>&
 /// "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);
 
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline

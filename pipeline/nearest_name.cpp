@@ -1,9 +1,9 @@
-#include "cli/nearest_name.hpp"
+#include "pipeline/nearest_name.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace girdle::cli {
+namespace girdle::pipeline {
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   const auto same = [](char x, char y) {
@@ -47,4 +47,4 @@ std::string joinNames(const std::vector<std::string>& names) {
   return out;
 }
 
-}  // namespace girdle::cli
+}  // namespace girdle::pipeline
