@@ -33,13 +33,6 @@ add_library(girdle_suitesparse INTERFACE)
 target_include_directories(girdle_suitesparse SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(girdle_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
-# One library; each folder contributes its sources (one concept per file).
-set(GIRDLE_CORE_DIRS multibody geometry muscles optim io motion emg report variants study subject)
-set(GIRDLE_SOURCES "")
-foreach(dir ${GIRDLE_CORE_DIRS})
-  file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
-  list(APPEND GIRDLE_SOURCES ${dir_sources})
-endforeach()
 # Built-in models: every models/*.yaml is compiled into the library (io/builtin_models.cpp).
 file(GLOB BUILTIN_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.yaml)
 set(BUILTIN_MODEL_ARGS "")
@@ -57,13 +50,34 @@ add_custom_command(
   COMMENT "Embedding built-in models"
   VERBATIM)  # the model list is joined by '|', which a shell would read as a pipe
 
-add_library(girdle_lib ${GIRDLE_SOURCES} ${BUILTIN_MODELS_HEADER})
+# One target per folder (a layer), each with the layers and libraries it uses declared; a
+# header of a layer that is not declared cannot be found, so a wrong-way include fails to
+# build (cmake/girdle_layer.cmake). Lowest first.
+include(cmake/girdle_layer.cmake)
+girdle_layer(multibody LIBRARIES girdle_suitesparse)
+girdle_layer(geometry LAYERS multibody LIBRARIES PkgConfig::FCL)
+girdle_layer(muscles LAYERS geometry multibody)
+girdle_layer(io LAYERS geometry multibody muscles LIBRARIES yaml-cpp pugixml::pugixml)
+girdle_layer(motion LAYERS io multibody)
+girdle_layer(optim LAYERS geometry motion multibody muscles LIBRARIES PkgConfig::IPOPT LAPACK::LAPACK girdle_suitesparse)
+girdle_layer(emg LAYERS io motion)
+girdle_layer(report LAYERS geometry io motion multibody muscles optim)
+girdle_layer(variants LAYERS io motion multibody muscles optim LIBRARIES PkgConfig::FCL yaml-cpp)
+girdle_layer(study LAYERS io motion report variants LIBRARIES yaml-cpp)
+girdle_layer(subject LAYERS geometry io motion multibody muscles variants)
+girdle_layer(pipeline LAYERS io motion multibody muscles optim report variants)
+target_sources(girdle_io PRIVATE ${BUILTIN_MODELS_HEADER})
+target_include_directories(girdle_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The library the front-ends (cli/, python/) and users link: every layer in one archive.
+add_library(girdle_lib STATIC)
+foreach(layer ${GIRDLE_LAYERS})
+  target_sources(girdle_lib PRIVATE $<TARGET_OBJECTS:girdle_${layer}>)
+endforeach()
 # Position-independent so that the Python extension module can link the static library.
-set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle POSITION_INDEPENDENT_CODE ON)
+set_target_properties(girdle_lib PROPERTIES OUTPUT_NAME girdle POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE CXX)
 target_include_directories(girdle_lib
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/girdle>
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/girdle>)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp pugixml::pugixml girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL LAPACK::LAPACK)
@@ -89,6 +103,13 @@ if(GIRDLE_BUILD_PYTHON)
   endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   add_subdirectory(python)
+endif()
+# Fixtures the tests and benchmarks share (not part of the library or its install).
+if(GIRDLE_BUILD_TESTS OR GIRDLE_BUILD_BENCH)
+  file(GLOB TESTING_SOURCES CONFIGURE_DEPENDS tests/fixtures/*.cpp)
+  add_library(girdle_testing STATIC ${TESTING_SOURCES})
+  target_link_libraries(girdle_testing PUBLIC girdle_lib)
+  target_compile_options(girdle_testing PRIVATE -Wall -Wextra -Wpedantic)
 endif()
 if(GIRDLE_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 // The all-frames muscle-force-sharing solve at the size of the Quental 2012 shoulder
 // (42 velocity coordinates, 33 multipliers, 37 muscle segments) on the synthetic problem of
-// optim/synthetic_problem.hpp: GH stability (9 rows) and ST compression (2 bounds) at every
+// tests/fixtures/synthetic_problem.hpp: GH stability (9 rows) and ST compression (2 bounds) at every
 // frame, the energy objective, default solver options (reduced formulation, Mehrotra, all
 // activation-dynamics rows that can be active, forward Euler).
 //
@@ -32,7 +32,7 @@
 #include "motion/abduction.hpp"
 #include "optim/model_sharing_problem.hpp"
 #include "optim/sharing_solver.hpp"
-#include "optim/synthetic_problem.hpp"
+#include "tests/fixtures/synthetic_problem.hpp"
 
 using namespace girdle;
 

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(girdle_tests ${TEST_SOURCES})
-target_link_libraries(girdle_tests PRIVATE girdle_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(girdle_tests PRIVATE girdle_testing GTest::gtest GTest::gtest_main)
 target_compile_definitions(girdle_tests PRIVATE GIRDLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(girdle_tests DISCOVERY_TIMEOUT 60)

@@ -8,7 +8,7 @@
 #include "optim/sharing_nlp.hpp"
 #include "optim/sharing_problem.hpp"
 #include "optim/sharing_results.hpp"
-#include "optim/synthetic_problem.hpp"
+#include "tests/fixtures/synthetic_problem.hpp"
 
 using namespace girdle;
 

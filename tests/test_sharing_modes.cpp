@@ -8,7 +8,7 @@
 #include "optim/sharing_results.hpp"
 #include "optim/sharing_solver.hpp"
 #include "sharing_fixtures.hpp"
-#include "optim/synthetic_problem.hpp"
+#include "tests/fixtures/synthetic_problem.hpp"
 
 using namespace girdle;
 
