@@ -62,17 +62,34 @@ bool reducedFormulationApplies(const SharingProblem& p, int first, int count, st
 }
 
 SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activation_dynamics,
-                       const Eigen::VectorXd* prev, SharingFormulation formulation,
-                       const std::vector<char>* coupling_mask)
+                       const Eigen::VectorXd* prev, SharingFormulation formulation, const CouplingMask* coupling_mask)
     : p_(p), formulation_(formulation), first_(first), count_(count) {
   if (formulation_ == SharingFormulation::Auto)
     formulation_ = reducedFormulationApplies(p, first, count) ? SharingFormulation::Reduced : SharingFormulation::Full;
-  m_ = p.muscleCount();
-  k_ = p.multiplierCount();
+  allocate();
+  const EnergyCostWeights w = effectiveEnergyWeights(p);
+  int row = 0;
+  for (int s = 0; s < count_; ++s) {
+    const SharingFrame& f = p.frames[first_ + s];
+    setVariableBounds(s, activation_dynamics ? prev : nullptr);
+    if (formulation_ == SharingFormulation::Full) addFrameFull(s, f, row);
+    else addFrameReduced(s, f, row);
+    addMinMaxRows(s, row);
+    setObjectiveTerms(s, w);
+    setSmoothness(s, prev);
+  }
+  frame_rows_ = row;
+  if (activation_dynamics) addCouplingRows(coupling_mask, row);
+  setHessianPattern();
+}
+
+void SharingNlp::allocate() {
+  const SharingObjective& obj = p_.objective;
+  m_ = p_.muscleCount();
+  k_ = p_.multiplierCount();
   kv_ = formulation_ == SharingFormulation::Full ? k_ : 0;
-  r_ = p.reserveCount();
-  nv_ = p.coordinateCount();
-  const SharingObjective& obj = p.objective;
+  r_ = p_.reserveCount();
+  nv_ = p_.coordinateCount();
   has_z_ = obj.kind == ObjectiveKind::MinMaxActivation;
   nx_ = m_ + kv_ + r_ + (has_z_ ? 1 : 0);
   const int n = nx_ * count_;
@@ -84,160 +101,157 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
   frame_const_.assign(count_, 0.0);
   smooth_.assign(count_, 0.0);
   exponent_ = obj.exponent;
-  const bool power_case = (obj.kind == ObjectiveKind::ActivationPower || obj.kind == ObjectiveKind::StressPower) &&
-                          obj.exponent != 2.0;
-  has_power_ = power_case;
-  hessian_constant_ = !power_case;
-  const EnergyCostWeights w = effectiveEnergyWeights(p);
+  has_power_ = (obj.kind == ObjectiveKind::ActivationPower || obj.kind == ObjectiveKind::StressPower) &&
+               obj.exponent != 2.0;
+  hessian_constant_ = !has_power_;
   if (obj.kind == ObjectiveKind::StressPower) objective_scale_ = std::pow(obj.stress_reference_Pa, -obj.exponent);
-  const ActivationDiscretisation disc = p.coupling.discretisation;
-  const double ws = p.coupling.smoothness_weight;
   if (formulation_ == SharingFormulation::Reduced) {
     lambda0_.resize(count_);
     lambda1_.resize(count_);
   }
+}
 
-  int row = 0;
-  for (int s = 0; s < count_; ++s) {
+void SharingNlp::setVariableBounds(int s, const Eigen::VectorXd* prev) {
+  const int t = first_ + s;
+  const SharingFrame& f = p_.frames[t];
+  const int o = s * nx_;
+  for (int i = 0; i < m_; ++i) {
+    double lo = p_.muscles[i].min_activation, hi = p_.muscles[i].max_activation;
+    if (s == 0 && prev != nullptr && t > 0) {
+      const ActivationStep st =
+          activationStep(p_.muscles[i], f.time_s - p_.frames[t - 1].time_s, p_.coupling.discretisation);
+      const double a0 = (*prev)[i];
+      hi = std::min(hi, (1.0 - st.activation) * a0 + st.activation * p_.muscles[i].max_activation);
+      lo = std::max(lo, (1.0 - st.deactivation) * a0 + st.deactivation * p_.muscles[i].min_activation);
+      if (lo > hi) lo = hi = 0.5 * (lo + hi);  // only through rounding: a0 within its bounds gives lo ≤ a0 ≤ hi
+    }
+    x_l_[o + i] = lo;
+    x_u_[o + i] = hi;
+  }
+  if (kv_ > 0)
+    for (int j = 0; j < k_; ++j) {
+      if (f.multiplier_lower.size() == k_) x_l_[o + m_ + j] = f.multiplier_lower[j];
+      if (f.multiplier_upper.size() == k_) x_u_[o + m_ + j] = f.multiplier_upper[j];
+    }
+  for (int j = 0; j < r_; ++j) {
+    x_l_[o + reserveOffset() + j] = p_.reserves[j].lower();
+    x_u_[o + reserveOffset() + j] = p_.reserves[j].upper();
+  }
+}
+
+void SharingNlp::addMinMaxRows(int s, int& row) {
+  if (!has_z_) return;
+  const int o = s * nx_;
+  for (int i = 0; i < m_; ++i) {
+    addJac(row, o + i, 1.0);
+    addJac(row, o + boundOffset(), -1.0);
+    g_l_.push_back(-kInf);
+    g_u_.push_back(0.0);
+    ++row;
+  }
+}
+
+void SharingNlp::setObjectiveTerms(int s, const EnergyCostWeights& w) {
+  const SharingObjective& obj = p_.objective;
+  const SharingFrame& f = p_.frames[first_ + s];
+  const int o = s * nx_;
+  const Eigen::VectorXd& K = f.active_fibre_coefficient.size() == m_ ? f.active_fibre_coefficient : f.active_tendon_coefficient;
+  for (int i = 0; i < m_; ++i) {
+    const SharingMuscle& mu = p_.muscles[i];
+    switch (obj.kind) {
+      case ObjectiveKind::Energy: {
+        const QuadraticInActivation term = energyCostTerm(w, mu.volume, mu.pcsa, K[i], 0.0);
+        quad_[o + i] = term.quadratic;
+        lin_[o + i] = term.linear;
+        frame_const_[s] += term.constant;
+        break;
+      }
+      case ObjectiveKind::ActivationPower:
+        if (has_power_) pow_w_[o + i] = 1.0;
+        else quad_[o + i] = 1.0;
+        break;
+      case ObjectiveKind::StressPower: {
+        const double sk = K[i] / mu.pcsa;  // Pa per unit a
+        if (has_power_) pow_w_[o + i] = std::pow(sk, obj.exponent);
+        else quad_[o + i] = sk * sk;
+        break;
+      }
+      case ObjectiveKind::MinMaxActivation:
+        quad_[o + i] = obj.minmax_regularisation;
+        break;
+    }
+  }
+  if (has_z_) lin_[o + boundOffset()] = 1.0;
+  for (int j = 0; j < kv_; ++j) quad_[o + m_ + j] = obj.multiplier_regularisation;
+  for (int j = 0; j < r_; ++j) {
+    const ReserveActuator& ra = p_.reserves[j];
+    if (ra.activation_like && obj.kind == ObjectiveKind::ActivationPower && has_power_)
+      pow_w_[o + reserveOffset() + j] = ra.weight;
+    else
+      quad_[o + reserveOffset() + j] = ra.weight;
+  }
+}
+
+void SharingNlp::setSmoothness(int s, const Eigen::VectorXd* prev) {
+  const int t = first_ + s;
+  const int o = s * nx_;
+  const double ws = p_.coupling.smoothness_weight;
+  if (ws > 0.0 && t > 0 && (s > 0 || prev != nullptr)) smooth_[s] = ws / (p_.frames[t].time_s - p_.frames[t - 1].time_s);
+  if (s == 0 && smooth_[0] > 0.0) {
+    // w (a − a⁻)² = w a² − 2 w a⁻ a + w a⁻²: folded into the frame's own terms.
+    for (int i = 0; i < m_; ++i) {
+      const double a0 = (*prev)[i];
+      quad_[o + i] += smooth_[0];
+      lin_[o + i] += -2.0 * smooth_[0] * a0;
+      frame_const_[0] += smooth_[0] * a0 * a0;
+    }
+    smooth_[0] = 0.0;
+  }
+}
+
+void SharingNlp::addCouplingRows(const CouplingMask* mask, int& row) {
+  coupling_row_of_.assign(CouplingMask::rowCount(m_, count_), -1);
+  for (int s = 1; s < count_; ++s) {
     const int t = first_ + s;
-    const SharingFrame& f = p.frames[t];
-    const int o = s * nx_;
-    const Eigen::VectorXd& K = f.active_fibre_coefficient.size() == m_ ? f.active_fibre_coefficient : f.active_tendon_coefficient;
-
-    // Variable bounds.
+    const double dt = p_.frames[t].time_s - p_.frames[t - 1].time_s;
     for (int i = 0; i < m_; ++i) {
-      double lo = p.muscles[i].min_activation, hi = p.muscles[i].max_activation;
-      if (s == 0 && prev != nullptr && activation_dynamics && t > 0) {
-        const ActivationStep st = activationStep(p.muscles[i], f.time_s - p.frames[t - 1].time_s, disc);
-        const double a0 = (*prev)[i];
-        hi = std::min(hi, (1.0 - st.activation) * a0 + st.activation * p.muscles[i].max_activation);
-        lo = std::max(lo, (1.0 - st.deactivation) * a0 + st.deactivation * p.muscles[i].min_activation);
-        if (lo > hi) lo = hi = 0.5 * (lo + hi);  // only through rounding: a0 within its bounds gives lo ≤ a0 ≤ hi
-      }
-      x_l_[o + i] = lo;
-      x_u_[o + i] = hi;
-    }
-    if (kv_ > 0)
-      for (int j = 0; j < k_; ++j) {
-        if (f.multiplier_lower.size() == k_) x_l_[o + m_ + j] = f.multiplier_lower[j];
-        if (f.multiplier_upper.size() == k_) x_u_[o + m_ + j] = f.multiplier_upper[j];
-      }
-    for (int j = 0; j < r_; ++j) {
-      x_l_[o + reserveOffset() + j] = p.reserves[j].lower();
-      x_u_[o + reserveOffset() + j] = p.reserves[j].upper();
-    }
-
-    if (formulation_ == SharingFormulation::Full) addFrameFull(s, f, row);
-    else addFrameReduced(s, f, row);
-
-    // Min–max rows a_i − z ≤ 0.
-    if (has_z_) {
-      for (int i = 0; i < m_; ++i) {
-        addJac(row, o + i, 1.0);
-        addJac(row, o + boundOffset(), -1.0);
+      const ActivationStep st = activationStep(p_.muscles[i], dt, p_.coupling.discretisation);
+      const int cur = s * nx_ + i, pre = (s - 1) * nx_ + i;
+      const bool want_act = mask == nullptr || mask->includes(s, i, ActivationBound::Activation);
+      const bool want_deact = mask == nullptr || mask->includes(s, i, ActivationBound::Deactivation);
+      // Each row implies the simple bound on a_t it points at (a_{t−1} within its own bounds
+      // gives a_t ≤ a_max, resp. a_t ≥ a_min), so that bound is left out: the feasible set is
+      // the same, and a muscle resting at a_min no longer has two active constraints on one
+      // variable (degenerate). Measured on the coupled 100 Hz abduction: 22 → 19 iterations,
+      // same optimum. Not for a power objective, whose aᵖ needs a ≥ 0 at every iterate, nor
+      // for a fixed activation (a disabled muscle).
+      if (want_act && couplingRowNeeded(st.activation)) {
+        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::Activation)] = row;
+        addJac(row, cur, 1.0);
+        addJac(row, pre, -(1.0 - st.activation));
         g_l_.push_back(-kInf);
-        g_u_.push_back(0.0);
+        g_u_.push_back(st.activation * p_.muscles[i].max_activation);
         ++row;
+        ++coupling_row_count_;
+        if (!has_power_ && x_l_[cur] < x_u_[cur]) x_u_[cur] = kInf;
       }
-    }
-
-    // Objective terms of the frame.
-    for (int i = 0; i < m_; ++i) {
-      const SharingMuscle& mu = p.muscles[i];
-      switch (obj.kind) {
-        case ObjectiveKind::Energy: {
-          const QuadraticInActivation term = energyCostTerm(w, mu.volume, mu.pcsa, K[i], 0.0);
-          quad_[o + i] = term.quadratic;
-          lin_[o + i] = term.linear;
-          frame_const_[s] += term.constant;
-          break;
-        }
-        case ObjectiveKind::ActivationPower:
-          if (power_case) pow_w_[o + i] = 1.0;
-          else quad_[o + i] = 1.0;
-          break;
-        case ObjectiveKind::StressPower: {
-          const double sk = K[i] / mu.pcsa;  // Pa per unit a
-          if (power_case) pow_w_[o + i] = std::pow(sk, obj.exponent);
-          else quad_[o + i] = sk * sk;
-          break;
-        }
-        case ObjectiveKind::MinMaxActivation:
-          quad_[o + i] = obj.minmax_regularisation;
-          break;
-      }
-    }
-    if (has_z_) lin_[o + boundOffset()] = 1.0;
-    for (int j = 0; j < kv_; ++j) quad_[o + m_ + j] = obj.multiplier_regularisation;
-    for (int j = 0; j < r_; ++j) {
-      const ReserveActuator& ra = p.reserves[j];
-      if (ra.activation_like && obj.kind == ObjectiveKind::ActivationPower && power_case)
-        pow_w_[o + reserveOffset() + j] = ra.weight;
-      else
-        quad_[o + reserveOffset() + j] = ra.weight;
-    }
-
-    // Smoothness to the previous frame (inside the range, or the fixed a⁻).
-    if (ws > 0.0 && t > 0 && (s > 0 || prev != nullptr)) smooth_[s] = ws / (f.time_s - p.frames[t - 1].time_s);
-    if (s == 0 && smooth_[0] > 0.0) {
-      // w (a − a⁻)² = w a² − 2 w a⁻ a + w a⁻²: folded into the frame's own terms.
-      for (int i = 0; i < m_; ++i) {
-        const double a0 = (*prev)[i];
-        quad_[o + i] += smooth_[0];
-        lin_[o + i] += -2.0 * smooth_[0] * a0;
-        frame_const_[0] += smooth_[0] * a0 * a0;
-      }
-      smooth_[0] = 0.0;
-    }
-  }
-
-  // Activation-dynamics rows between consecutive frames of the range (those the bounds do
-  // not already imply).
-  frame_rows_ = row;
-  if (activation_dynamics && count_ > 1) coupling_row_of_.assign(2 * static_cast<std::size_t>(m_) * (count_ - 1), -1);
-  if (activation_dynamics) {
-    for (int s = 1; s < count_; ++s) {
-      const int t = first_ + s;
-      const double dt = p.frames[t].time_s - p.frames[t - 1].time_s;
-      for (int i = 0; i < m_; ++i) {
-        const ActivationStep st = activationStep(p.muscles[i], dt, disc);
-        const int cur = s * nx_ + i, pre = (s - 1) * nx_ + i;
-        const std::size_t mask_at = 2 * (static_cast<std::size_t>(s - 1) * m_ + i);
-        const bool want_act = coupling_mask == nullptr || (*coupling_mask)[mask_at] != 0;
-        const bool want_deact = coupling_mask == nullptr || (*coupling_mask)[mask_at + 1] != 0;
-        // Each row implies the simple bound on a_t it points at (a_{t−1} within its own bounds
-        // gives a_t ≤ a_max, resp. a_t ≥ a_min), so that bound is left out: the feasible set is
-        // the same, and a muscle resting at a_min no longer has two active constraints on one
-        // variable (degenerate). Measured on the coupled 100 Hz abduction: 22 → 19 iterations,
-        // same optimum. Not for a power objective, whose aᵖ needs a ≥ 0 at every iterate, nor
-        // for a fixed activation (a disabled muscle).
-        if (want_act && couplingRowNeeded(st.activation)) {
-          coupling_row_of_[mask_at] = row;
-          addJac(row, cur, 1.0);
-          addJac(row, pre, -(1.0 - st.activation));
-          g_l_.push_back(-kInf);
-          g_u_.push_back(st.activation * p.muscles[i].max_activation);
-          ++row;
-          ++coupling_rows_;
-          if (!has_power_ && x_l_[cur] < x_u_[cur]) x_u_[cur] = kInf;
-        }
-        if (want_deact && couplingRowNeeded(st.deactivation)) {
-          coupling_row_of_[mask_at + 1] = row;
-          addJac(row, cur, 1.0);
-          addJac(row, pre, -(1.0 - st.deactivation));
-          g_l_.push_back(st.deactivation * p.muscles[i].min_activation);
-          g_u_.push_back(kInf);
-          ++row;
-          ++coupling_rows_;
-          if (!has_power_ && x_l_[cur] < x_u_[cur]) x_l_[cur] = -kInf;
-        }
+      if (want_deact && couplingRowNeeded(st.deactivation)) {
+        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::Deactivation)] = row;
+        addJac(row, cur, 1.0);
+        addJac(row, pre, -(1.0 - st.deactivation));
+        g_l_.push_back(st.deactivation * p_.muscles[i].min_activation);
+        g_u_.push_back(kInf);
+        ++row;
+        ++coupling_row_count_;
+        if (!has_power_ && x_l_[cur] < x_u_[cur]) x_l_[cur] = -kInf;
       }
     }
   }
+}
 
-  // Hessian pattern (lower triangle): diagonals of a, λ (if regularised), u; smoothness
-  // off-diagonals.
-  hess_diag_index_.assign(n, -1);
+void SharingNlp::setHessianPattern() {
+  // Lower triangle: diagonals of a, λ (if regularised), u; smoothness off-diagonals.
+  hess_diag_index_.assign(variableCount(), -1);
   hess_off_index_.assign(static_cast<std::size_t>(count_) * m_, -1);
   for (int s = 0; s < count_; ++s) {
     const int o = s * nx_;
@@ -245,7 +259,7 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
       const bool is_a = j < m_;
       const bool is_lambda = j >= m_ && j < m_ + kv_;
       const bool is_u = j >= reserveOffset() && j < reserveOffset() + r_;
-      if (is_a || is_u || (is_lambda && obj.multiplier_regularisation > 0.0)) {
+      if (is_a || is_u || (is_lambda && p_.objective.multiplier_regularisation > 0.0)) {
         hess_diag_index_[o + j] = static_cast<int>(hess_row_.size());
         hess_row_.push_back(o + j);
         hess_col_.push_back(o + j);

@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "optim/coupling_mask.hpp"
 #include "optim/sharing_problem.hpp"
 
 namespace girdle {
@@ -62,14 +63,13 @@ class SharingNlp {
   /// `previous_activations` (size m, the solved frame first − 1) if given.
   /// `formulation` must be Full or Reduced (resolve Auto with reducedFormulationApplies);
   /// Reduced throws SharingProblemError if a frame's Φ_v is rank-deficient.
-  /// `coupling_rows` (optional, size 2 m (count − 1)): which activation-dynamics rows to
-  /// include, entry 2 (m (s−1) + i) for the activation row of muscle i on the interval
-  /// (s−1, s) and the next entry for its deactivation row; null: all (that bounds do not
-  /// imply). Used by the active-set strategy of the solver.
+  /// `coupling_mask` (optional, over the `count` frames of the range): which
+  /// activation-dynamics rows to include; null: all (that bounds do not imply). Used by the
+  /// active-set strategy of the solver.
   SharingNlp(const SharingProblem& problem, int first, int count, bool activation_dynamics,
              const Eigen::VectorXd* previous_activations = nullptr,
              SharingFormulation formulation = SharingFormulation::Full,
-             const std::vector<char>* coupling_rows = nullptr);
+             const CouplingMask* coupling_mask = nullptr);
 
   /// Whether an activation-dynamics row with coefficient c (α or β') can ever be active:
   /// false when the bounds imply it to within 1e-12 (c ≥ 1 − 1e-12).
@@ -80,10 +80,13 @@ class SharingNlp {
   int constraintCount() const { return static_cast<int>(g_l_.size()); }
   int equalityCount() const { return equality_count_; }
   int inequalityCount() const { return constraintCount() - equality_count_; }
-  int couplingRowCount() const { return coupling_rows_; }
-  /// Constraint row of activation-dynamics entry `index` (numbered as the coupling_rows
-  /// mask), or −1 if it is not in this NLP.
-  int couplingRow(std::size_t index) const { return index < coupling_row_of_.size() ? coupling_row_of_[index] : -1; }
+  /// Activation-dynamics rows in this NLP (the others are left out or implied by bounds).
+  int couplingRowCount() const { return coupling_row_count_; }
+  /// Constraint row of the activation-dynamics row at `position` (CouplingMask::position),
+  /// or −1 if it is not in this NLP.
+  int couplingRow(std::size_t position) const {
+    return position < coupling_row_of_.size() ? coupling_row_of_[position] : -1;
+  }
   /// Rows before the activation-dynamics rows (the frames' own rows).
   int frameRowCount() const { return frame_rows_; }
   int firstFrame() const { return first_; }
@@ -138,8 +141,16 @@ class SharingNlp {
                 const Eigen::Ref<const Eigen::VectorXd>& lambda, const Eigen::Ref<const Eigen::VectorXd>& u) const;
 
  private:
+  // The construction steps, in the constructor's order; `row` is the next constraint row.
+  void allocate();
+  void setVariableBounds(int s, const Eigen::VectorXd* previous_activations);
   void addFrameFull(int s, const SharingFrame& f, int& row);
   void addFrameReduced(int s, const SharingFrame& f, int& row);
+  void addMinMaxRows(int s, int& row);
+  void setObjectiveTerms(int s, const EnergyCostWeights& weights);
+  void setSmoothness(int s, const Eigen::VectorXd* previous_activations);
+  void addCouplingRows(const CouplingMask* mask, int& row);
+  void setHessianPattern();
   void addJac(int row, int col, double val) {
     jac_row_.push_back(row);
     jac_col_.push_back(col);
@@ -152,7 +163,7 @@ class SharingNlp {
   int m_, k_, kv_, r_, nv_, nx_;
   bool has_z_;
   int equality_count_ = 0;
-  int coupling_rows_ = 0;
+  int coupling_row_count_ = 0;
   int frame_rows_ = 0;
   std::vector<int> coupling_row_of_;
   std::vector<double> x_l_, x_u_, g_l_, g_u_;

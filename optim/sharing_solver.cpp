@@ -45,13 +45,11 @@ double SharingSolution::cpuSeconds() const {
                          [](double s, const SolveReport& r) { return s + r.cpu_seconds; });
 }
 
-SharingSolution startingPoint(const SharingProblem& p, const Eigen::MatrixXd& a, const Eigen::MatrixXd& l,
-                              const Eigen::MatrixXd& u) {
+SharingSolution startingPoint(const Eigen::MatrixXd& a, const Eigen::MatrixXd& l, const Eigen::MatrixXd& u) {
   SharingSolution s;
   s.activations = a;
   s.multipliers = l;
   s.reserves = u;
-  (void)p;
   return s;
 }
 
@@ -175,7 +173,7 @@ SharingFormulation chooseFormulation(const SharingProblem& p, const SolverOption
 /// near-active if its bound is tighter than the simple bound (a muscle resting at a_min
 /// sits on its deactivation row harmlessly). Returns whether a left-out row is violated by more than
 /// active_set_violation.
-bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const SolverOptions& opt, std::vector<char>& mask) {
+bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const SolverOptions& opt, CouplingMask& mask) {
   const int m = p.muscleCount(), n = p.frameCount();
   bool violated = false;
   std::vector<ActivationStep> steps(n);
@@ -188,31 +186,30 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
     auto lo = [&](int t, double prev) { return (1.0 - steps[t].deactivation) * prev + steps[t].deactivation * mu.min_activation; };
     // Violations of the current trajectory.
     for (int t = 1; t < n; ++t) {
-      const std::size_t at = 2 * (static_cast<std::size_t>(t - 1) * m + i);
-      if (!mask[at] && SharingNlp::couplingRowNeeded(steps[t].activation) && A(i, t) - up(t, A(i, t - 1)) > opt.active_set_violation) {
-        mask[at] = 1;
+      if (!mask.includes(t, i, ActivationBound::Activation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
+          A(i, t) - up(t, A(i, t - 1)) > opt.active_set_violation) {
+        mask.include(t, i, ActivationBound::Activation);
         violated = true;
       }
-      if (!mask[at + 1] && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
+      if (!mask.includes(t, i, ActivationBound::Deactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
           lo(t, A(i, t - 1)) - A(i, t) > opt.active_set_violation) {
-        mask[at + 1] = 1;
+        mask.include(t, i, ActivationBound::Deactivation);
         violated = true;
       }
     }
     // The lifted and the lowered trajectories and their active rows.
     auto markActive = [&](const Eigen::VectorXd& traj) {
       for (int t = 1; t < n; ++t) {
-        const std::size_t at = 2 * (static_cast<std::size_t>(t - 1) * m + i);
         const double u = up(t, traj[t - 1]), l = lo(t, traj[t - 1]);
         // Slack relative to the change the row allows: rise α (a_max − a⁻), drop β' (a⁻ − a_min).
         const double allowed_rise = steps[t].activation * (mu.max_activation - traj[t - 1]);
         const double allowed_drop = steps[t].deactivation * (traj[t - 1] - mu.min_activation);
-        if (!mask[at] && SharingNlp::couplingRowNeeded(steps[t].activation) && mu.max_activation - u > opt.active_set_violation &&
-            u - traj[t] <= opt.active_set_margin * allowed_rise)
-          mask[at] = 1;
-        if (!mask[at + 1] && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
+        if (!mask.includes(t, i, ActivationBound::Activation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
+            mu.max_activation - u > opt.active_set_violation && u - traj[t] <= opt.active_set_margin * allowed_rise)
+          mask.include(t, i, ActivationBound::Activation);
+        if (!mask.includes(t, i, ActivationBound::Deactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
             l - mu.min_activation > opt.active_set_violation && traj[t] - l <= opt.active_set_margin * allowed_drop)
-          mask[at + 1] = 1;
+          mask.include(t, i, ActivationBound::Deactivation);
       }
     };
     lifted = A.row(i).transpose();
@@ -306,16 +303,13 @@ void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::Ip
   }
 }
 
-}  // namespace
-
-SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
-  validate(p);
+/// The solution before any solve: zero matrices of the problem's sizes, one FrameResult per
+/// frame, and the sizes of the all-frames problem as written.
+SharingSolution emptySolution(const SharingProblem& p, SharingMode mode, bool dyn) {
   const int n = p.frameCount(), m = p.muscleCount(), k = p.multiplierCount(), r = p.reserveCount();
-  const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::Global);
   const bool minmax = p.objective.kind == ObjectiveKind::MinMaxActivation;
-
   SharingSolution sol;
-  sol.mode = opt.mode;
+  sol.mode = mode;
   sol.activations = Eigen::MatrixXd::Zero(m, n);
   sol.multipliers = Eigen::MatrixXd::Zero(k, n);
   sol.reserves = Eigen::MatrixXd::Zero(r, n);
@@ -326,8 +320,117 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
   sol.equality_constraints = n * p.coordinateCount();
   int ineq = 0;
   for (const SharingFrame& f : p.frames) ineq += f.inequalities.rows() + (minmax ? m : 0);
-  if (dyn) ineq += 2 * m * (n - 1);  // as written; rows implied by the bounds are not passed to Ipopt
+  // As written; rows implied by the bounds are not passed to Ipopt.
+  if (dyn) ineq += static_cast<int>(CouplingMask::rowCount(m, n));
   sol.inequality_constraints = ineq;
+  return sol;
+}
+
+/// The previous active-set round's duals on this round's NLP: bounds as they were, frame rows
+/// as they were, coupling rows by their position (zero for the rows new in this round).
+NlpDuals carriedDuals(const SharingNlp& nlp, const NlpDuals& previous, const std::vector<int>& previous_coupling_rows) {
+  NlpDuals carried;
+  carried.bound_lower = previous.bound_lower;
+  carried.bound_upper = previous.bound_upper;
+  carried.constraints = Eigen::VectorXd::Zero(nlp.constraintCount());
+  carried.constraints.head(nlp.frameRowCount()) = previous.constraints.head(nlp.frameRowCount());
+  for (std::size_t q = 0; q < previous_coupling_rows.size(); ++q) {
+    const int now = nlp.couplingRow(q), before = previous_coupling_rows[q];
+    if (now >= 0 && before >= 0) carried.constraints[now] = previous.constraints[before];
+  }
+  return carried;
+}
+
+/// The global solve: one NLP over all frames, re-solved with more activation-dynamics rows
+/// while the active-set strategy finds left-out rows violated. Sets the solution and the
+/// overall status; returns the iterations summed over the rounds.
+int solveGlobalRounds(const SharingProblem& p, const SolverOptions& opt, detail::IpoptRunner& runner,
+                      const SharingSolution* start, bool dyn, SharingSolution& sol) {
+  const int n = p.frameCount();
+  std::string note;
+  const SharingFormulation form = chooseFormulation(p, opt, 0, n, note);
+  const bool active_set = dyn && opt.coupling_strategy == CouplingStrategy::ActiveSet && n > 1;
+  CouplingMask mask = active_set ? CouplingMask(p.muscleCount(), n) : CouplingMask();
+  const bool user_start = startMatches(p, start);
+  if (active_set && user_start) addCouplingRows(p, start->activations, opt, mask);
+  int total_iterations = 0;
+  std::vector<double> prev_x;
+  NlpDuals prev_duals;
+  std::vector<int> prev_rows;
+  for (int round = 0;; ++round) {
+    SharingNlp nlp(p, 0, n, dyn, nullptr, form, active_set ? &mask : nullptr);
+    std::vector<double> x0;
+    NlpDuals carried;  // the previous round's duals on this round's rows
+    if (round > 0 && opt.active_set_warm_start) {
+      x0 = prev_x;
+      carried = carriedDuals(nlp, prev_duals, prev_rows);
+    } else if (user_start) {
+      x0 = nlp.startingPoint(&start->activations, &start->multipliers, &start->reserves);
+    } else {
+      x0 = nlp.startingPoint(nullptr, nullptr, nullptr);
+    }
+    const NlpDuals* duals = nullptr;
+    if (round == 0 && opt.warm_start_duals && user_start && start->duals.size() == 1) duals = &start->duals[0];
+    if (round > 0 && opt.active_set_warm_start && carried.bound_lower.size() == nlp.variableCount()) duals = &carried;
+    std::vector<double> x;
+    NlpDuals d;
+    SolveReport rep = runner.run(nlp, std::move(x0), duals, x, d);
+    rep.formulation_note = note;
+    prev_x = x;
+    prev_duals = d;
+    prev_rows.assign(mask.rowCount(), -1);
+    for (std::size_t q = 0; q < mask.rowCount(); ++q) prev_rows[q] = nlp.couplingRow(q);
+    for (int s2 = 0; s2 < n; ++s2) copyBlock(nlp, x, s2, sol);
+    sol.status = rep.status;
+    total_iterations += rep.iterations;
+    for (int t = 0; t < n; ++t) sol.frames[t].objective = nlp.frameObjective(x.data(), t);
+    sol.solves.push_back(std::move(rep));
+    sol.duals.clear();
+    sol.duals.push_back(std::move(d));
+    if (!active_set || !usable(sol.status) || round + 1 >= opt.max_active_set_rounds) {
+      if (active_set && usable(sol.status) && addCouplingRows(p, sol.activations, opt, mask))
+        sol.status = SolveStatus::IterationLimit;  // rounds exhausted with rows still violated
+      break;
+    }
+    if (!addCouplingRows(p, sol.activations, opt, mask)) break;
+  }
+  return total_iterations;
+}
+
+/// The global solve, the check of its frames and, if it failed, the per-frame fallback.
+void solveGlobal(const SharingProblem& p, const SolverOptions& opt, detail::IpoptRunner& runner,
+                 const SharingSolution* start, bool dyn, SharingSolution& sol, const std::function<void(int)>& frame_done) {
+  const int total_iterations = solveGlobalRounds(p, opt, runner, start, dyn, sol);
+  for (int t = 0; t < p.frameCount(); ++t) {
+    FrameResult& fr = sol.frames[t];
+    fr.status = sol.status;
+    fr.iterations = total_iterations;
+    checkFrame(p, sol, t, dyn, opt, fr);
+  }
+  if (!usable(sol.status) && opt.per_frame_fallback) {
+    sol.used_fallback = true;
+    SolverOptions fb = opt;
+    fb.mode = SharingMode::PerFrame;
+    runner.on_iteration = nullptr;  // from here on, progress is counted in frames
+    solvePerFrame(p, fb, runner, nullptr, dyn, true, sol, frame_done);
+    // sol.status stays the failed global status.
+  }
+}
+
+SolveStatus worstFrameStatus(const SharingSolution& sol) {
+  SolveStatus worst = SolveStatus::Optimal;
+  for (const FrameResult& f : sol.frames)
+    if (severity(f.status) > severity(worst)) worst = f.status;
+  return worst;
+}
+
+}  // namespace
+
+SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
+  validate(p);
+  const int n = p.frameCount();
+  const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::Global);
+  SharingSolution sol = emptySolution(p, opt.mode, dyn);
 
   detail::IpoptRunner runner(opt);
   const auto started = std::chrono::steady_clock::now();
@@ -343,79 +446,9 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
   };
   if (opt.mode == SharingMode::PerFrame) {
     solvePerFrame(p, opt, runner, start, dyn, false, sol, frame_done);
-    SolveStatus worst = SolveStatus::Optimal;
-    for (const FrameResult& f : sol.frames)
-      if (severity(f.status) > severity(worst)) worst = f.status;
-    sol.status = worst;
+    sol.status = worstFrameStatus(sol);
   } else {
-    std::string note;
-    const SharingFormulation form = chooseFormulation(p, opt, 0, n, note);
-    const bool active_set = dyn && opt.coupling_strategy == CouplingStrategy::ActiveSet && n > 1;
-    std::vector<char> mask(active_set ? 2 * static_cast<std::size_t>(m) * (n - 1) : 0, 0);
-    const bool user_start = startMatches(p, start);
-    if (active_set && user_start) addCouplingRows(p, start->activations, opt, mask);
-    int total_iterations = 0;
-    std::vector<double> prev_x;
-    NlpDuals prev_duals;
-    std::vector<int> prev_rows;
-    for (int round = 0;; ++round) {
-      SharingNlp nlp(p, 0, n, dyn, nullptr, form, active_set ? &mask : nullptr);
-      std::vector<double> x0;
-      NlpDuals carried;  // the previous round's duals on this round's rows
-      if (round > 0 && opt.active_set_warm_start) {
-        x0 = prev_x;
-        carried.bound_lower = prev_duals.bound_lower;
-        carried.bound_upper = prev_duals.bound_upper;
-        carried.constraints = Eigen::VectorXd::Zero(nlp.constraintCount());
-        carried.constraints.head(nlp.frameRowCount()) = prev_duals.constraints.head(nlp.frameRowCount());
-        for (std::size_t q = 0; q < mask.size(); ++q) {
-          const int now = nlp.couplingRow(q), before = prev_rows[q];
-          if (now >= 0 && before >= 0) carried.constraints[now] = prev_duals.constraints[before];
-        }
-      } else if (user_start) {
-        x0 = nlp.startingPoint(&start->activations, &start->multipliers, &start->reserves);
-      } else {
-        x0 = nlp.startingPoint(nullptr, nullptr, nullptr);
-      }
-      const NlpDuals* duals = nullptr;
-      if (round == 0 && opt.warm_start_duals && user_start && start->duals.size() == 1) duals = &start->duals[0];
-      if (round > 0 && opt.active_set_warm_start && carried.bound_lower.size() == nlp.variableCount()) duals = &carried;
-      std::vector<double> x;
-      NlpDuals d;
-      SolveReport rep = runner.run(nlp, std::move(x0), duals, x, d);
-      rep.formulation_note = note;
-      prev_x = x;
-      prev_duals = d;
-      prev_rows.assign(mask.size(), -1);
-      for (std::size_t q = 0; q < mask.size(); ++q) prev_rows[q] = nlp.couplingRow(q);
-      for (int s2 = 0; s2 < n; ++s2) copyBlock(nlp, x, s2, sol);
-      sol.status = rep.status;
-      total_iterations += rep.iterations;
-      for (int t = 0; t < n; ++t) sol.frames[t].objective = nlp.frameObjective(x.data(), t);
-      sol.solves.push_back(std::move(rep));
-      sol.duals.clear();
-      sol.duals.push_back(std::move(d));
-      if (!active_set || !usable(sol.status) || round + 1 >= opt.max_active_set_rounds) {
-        if (active_set && usable(sol.status) && addCouplingRows(p, sol.activations, opt, mask))
-          sol.status = SolveStatus::IterationLimit;  // rounds exhausted with rows still violated
-        break;
-      }
-      if (!addCouplingRows(p, sol.activations, opt, mask)) break;
-    }
-    for (int t = 0; t < n; ++t) {
-      FrameResult& fr = sol.frames[t];
-      fr.status = sol.status;
-      fr.iterations = total_iterations;
-      checkFrame(p, sol, t, dyn, opt, fr);
-    }
-    if (!usable(sol.status) && opt.per_frame_fallback) {
-      sol.used_fallback = true;
-      SolverOptions fb = opt;
-      fb.mode = SharingMode::PerFrame;
-      runner.on_iteration = nullptr;  // from here on, progress is counted in frames
-      solvePerFrame(p, fb, runner, nullptr, dyn, true, sol, frame_done);
-      // sol.status stays the failed global status.
-    }
+    solveGlobal(p, opt, runner, start, dyn, sol, frame_done);
   }
   sol.objective = 0.0;
   for (const FrameResult& f : sol.frames) sol.objective += f.objective;

@@ -239,7 +239,7 @@ SharingSolution solveSharing(const SharingProblem& problem, const SolverOptions&
                              const SharingSolution* start = nullptr);
 
 /// A starting point with the given matrices (m × n, k × n, r × n; empty → default).
-SharingSolution startingPoint(const SharingProblem& problem, const Eigen::MatrixXd& activations,
-                              const Eigen::MatrixXd& multipliers = {}, const Eigen::MatrixXd& reserves = {});
+SharingSolution startingPoint(const Eigen::MatrixXd& activations, const Eigen::MatrixXd& multipliers = {},
+                              const Eigen::MatrixXd& reserves = {});
 
 }  // namespace girdle

@@ -57,7 +57,7 @@ TEST(OptimProblem, SyntheticReferenceSolutionIsFeasible) {
   EXPECT_EQ(p.coordinateCount(), 42);
   EXPECT_EQ(p.multiplierCount(), 33);
   EXPECT_EQ(p.muscleCount(), 37);
-  SharingSolution ref = startingPoint(p, sp.reference_activations, sp.reference_multipliers,
+  SharingSolution ref = startingPoint(sp.reference_activations, sp.reference_multipliers,
                                       Eigen::MatrixXd::Zero(0, p.frameCount()));
   ref.reserves.resize(0, p.frameCount());
   EXPECT_LT(equationResiduals(p, ref).lpNorm<Eigen::Infinity>(), 1e-9);

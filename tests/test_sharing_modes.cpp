@@ -152,8 +152,8 @@ TEST(SharingModes, ThreeStartingPointsGiveTheSameOptimum) {
     for (int i = 0; i < m; ++i) A_random(i, t) = unit(rng);
     for (int j = 0; j < k; ++j) L_random(j, t) = big(rng);
   }
-  const SharingSolution start_high = startingPoint(p, Eigen::MatrixXd::Constant(m, n, 0.9));
-  const SharingSolution start_random = startingPoint(p, A_random, L_random);
+  const SharingSolution start_high = startingPoint(Eigen::MatrixXd::Constant(m, n, 0.9));
+  const SharingSolution start_random = startingPoint(A_random, L_random);
   for (const SharingFormulation form : {SharingFormulation::Reduced, SharingFormulation::Full}) {
     SolverOptions o = options(SharingMode::Global, 1e-11);
     o.formulation = form;

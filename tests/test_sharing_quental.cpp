@@ -94,10 +94,10 @@ TEST(SharingQuental, GlobalWithoutCouplingEqualsPerFrame) {
 TEST(SharingQuental, ThreeStartingPointsReachOneOptimum) {
   const SharingProblem& p = abductionProblem().problem;
   const int m = p.muscleCount(), n = p.frameCount();
-  const SharingSolution high = startingPoint(p, Eigen::MatrixXd::Constant(m, n, 0.8));
+  const SharingSolution high = startingPoint(Eigen::MatrixXd::Constant(m, n, 0.8));
   Eigen::MatrixXd ramp(m, n);
   for (int i = 0; i < m; ++i) ramp.row(i).setConstant((i + 1.0) / (m + 1.0));
-  const SharingSolution ramped = startingPoint(p, ramp);
+  const SharingSolution ramped = startingPoint(ramp);
   const SharingSolution s0 = solveSharing(p, options(SharingMode::Global));
   const SharingSolution s1 = solveSharing(p, options(SharingMode::Global), &high);
   const SharingSolution s2 = solveSharing(p, options(SharingMode::Global), &ramped);
