@@ -20,6 +20,16 @@ std::string sizeText(Eigen::Index rows, Eigen::Index cols) {
   return std::to_string(rows) + " x " + std::to_string(cols);
 }
 
+/// The generalised force of reserve j at frame t for unit u: S_j d_j (n_v).
+Eigen::VectorXd reserveGeneralisedForce(const SharingProblem& p, int t, int j) {
+  const ReserveActuator& ra = p.reserves.at(j);
+  const int nv = p.coordinateCount();
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(nv);
+  if (ra.coordinate >= 0) d[ra.coordinate] = 1.0;
+  else d = p.frames.at(t).reserve_directions.col(j);
+  return ra.strength * d;
+}
+
 }  // namespace
 
 SharingMuscle sharingMuscle(const MuscleParameters& p) {
@@ -86,11 +96,10 @@ int SharingProblem::multiplierCount() const {
   return frames.empty() ? 0 : static_cast<int>(frames.front().constraint_jacobian.rows());
 }
 
-void validate(const SharingProblem& p) {
-  const int m = p.muscleCount(), r = p.reserveCount();
-  if (p.frames.empty()) fail(-1, "frames", "there are no frames");
-  const int nv = p.coordinateCount(), k = p.multiplierCount();
-  if (nv <= 0) fail(0, "constraint_jacobian", "has no columns (velocity coordinates)");
+namespace {
+
+void validateMuscles(const SharingProblem& p) {
+  const int m = p.muscleCount();
   for (int i = 0; i < m; ++i) {
     const SharingMuscle& mu = p.muscles[i];
     const std::string f = "muscles[" + std::to_string(i) + "] (" + mu.name + ")";
@@ -107,6 +116,10 @@ void validate(const SharingProblem& p) {
     if (kind == ObjectiveKind::Energy && !(mu.volume > 0.0 && std::isfinite(mu.volume)))
       fail(-1, f, "the energy objective needs a positive volume (got " + std::to_string(mu.volume) + " m^3)");
   }
+}
+
+void validateReserves(const SharingProblem& p) {
+  const int r = p.reserveCount(), nv = p.coordinateCount();
   for (int j = 0; j < r; ++j) {
     const ReserveActuator& ra = p.reserves[j];
     const std::string f = "reserves[" + std::to_string(j) + "] (" + ra.name + ")";
@@ -117,6 +130,10 @@ void validate(const SharingProblem& p) {
     if (std::isnan(ra.min_value) || std::isnan(ra.max_value) || !(ra.lower() <= ra.upper()))
       fail(-1, f, "min_value and max_value must leave an interval within |u| <= max_magnitude");
   }
+}
+
+void validateObjectiveAndLabels(const SharingProblem& p) {
+  const int nv = p.coordinateCount(), k = p.multiplierCount();
   const SharingObjective& o = p.objective;
   if ((o.kind == ObjectiveKind::ActivationPower || o.kind == ObjectiveKind::StressPower) &&
       !(o.exponent >= 1.0 && std::isfinite(o.exponent)))
@@ -135,59 +152,82 @@ void validate(const SharingProblem& p) {
   if (!p.multiplier_labels.empty() && static_cast<int>(p.multiplier_labels.size()) != k)
     fail(-1, "multiplier_labels", "has " + std::to_string(p.multiplier_labels.size()) + " labels for " +
                                       std::to_string(k) + " multipliers");
+}
 
+/// Frame t's time and sizes against frame 0's and the problem's counts.
+void validateFrameSizes(const SharingProblem& p, int t) {
+  const int m = p.muscleCount(), nv = p.coordinateCount(), k = p.multiplierCount();
+  const SharingFrame& f = p.frames[t];
+  if (!std::isfinite(f.time_s)) fail(t, "time_s", "is not finite");
+  if (t > 0 && !(f.time_s > p.frames[t - 1].time_s))
+    fail(t, "time_s", "times must increase strictly (" + std::to_string(p.frames[t - 1].time_s) + " then " +
+                          std::to_string(f.time_s) + " s)");
+  if (f.constraint_jacobian.rows() != k || f.constraint_jacobian.cols() != nv)
+    fail(t, "constraint_jacobian", "is " + sizeText(f.constraint_jacobian.rows(), f.constraint_jacobian.cols()) +
+                                       ", expected " + sizeText(k, nv) + " (as frame 0)");
+  if (f.inertial_force.size() != nv) fail(t, "inertial_force", "size " + std::to_string(f.inertial_force.size()) + ", expected " + std::to_string(nv));
+  if (f.applied_force.size() != nv) fail(t, "applied_force", "size " + std::to_string(f.applied_force.size()) + ", expected " + std::to_string(nv));
+  if (f.unit_tension_force.rows() != nv || f.unit_tension_force.cols() != m)
+    fail(t, "unit_tension_force", "is " + sizeText(f.unit_tension_force.rows(), f.unit_tension_force.cols()) +
+                                      ", expected " + sizeText(nv, m));
+  if (f.active_tendon_coefficient.size() != m) fail(t, "active_tendon_coefficient", "size must be the muscle count " + std::to_string(m));
+  if (f.passive_tendon_force.size() != m) fail(t, "passive_tendon_force", "size must be the muscle count " + std::to_string(m));
+  if (f.active_fibre_coefficient.size() != 0 && f.active_fibre_coefficient.size() != m)
+    fail(t, "active_fibre_coefficient", "size must be 0 or the muscle count " + std::to_string(m));
+}
+
+/// Frame t's values (finite, signs, bounds, inequality columns) and the sizes of its
+/// optional parts (reserve directions, multiplier bounds); its other sizes being right.
+void validateFrameValues(const SharingProblem& p, int t) {
+  const int m = p.muscleCount(), r = p.reserveCount(), nv = p.coordinateCount(), k = p.multiplierCount();
+  const SharingFrame& f = p.frames[t];
+  for (int i = 0; i < m; ++i) {
+    if (!(f.active_tendon_coefficient[i] >= 0.0 && std::isfinite(f.active_tendon_coefficient[i])))
+      fail(t, "active_tendon_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")",
+           "must be finite and >= 0 (a muscle cannot push)");
+    if (f.active_fibre_coefficient.size() == m &&
+        !(f.active_fibre_coefficient[i] >= 0.0 && std::isfinite(f.active_fibre_coefficient[i])))
+      fail(t, "active_fibre_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite and >= 0");
+    if (!std::isfinite(f.passive_tendon_force[i]))
+      fail(t, "passive_tendon_force[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite");
+  }
+  if (!f.inertial_force.allFinite()) fail(t, "inertial_force", "contains a non-finite value");
+  if (!f.applied_force.allFinite()) fail(t, "applied_force", "contains a non-finite value");
+  for (int c = 0; c < f.constraint_jacobian.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(f.constraint_jacobian, c); it; ++it)
+      if (!std::isfinite(it.value())) fail(t, "constraint_jacobian", "contains a non-finite value");
+  for (int c = 0; c < f.unit_tension_force.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(f.unit_tension_force, c); it; ++it)
+      if (!std::isfinite(it.value())) fail(t, "unit_tension_force", "contains a non-finite value (muscle " + p.muscles[c].name + ")");
+  const bool needs_directions = std::any_of(p.reserves.begin(), p.reserves.end(), [](const ReserveActuator& a) { return a.coordinate < 0; });
+  if (needs_directions && (f.reserve_directions.rows() != nv || f.reserve_directions.cols() != r))
+    fail(t, "reserve_directions", "is " + sizeText(f.reserve_directions.rows(), f.reserve_directions.cols()) +
+                                      ", expected " + sizeText(nv, r) + " (a reserve has coordinate -1)");
+  for (const auto* bounds : {&f.multiplier_lower, &f.multiplier_upper})
+    if (bounds->size() != 0 && bounds->size() != k)
+      fail(t, bounds == &f.multiplier_lower ? "multiplier_lower" : "multiplier_upper", "size must be 0 or " + std::to_string(k));
+  if (f.multiplier_lower.size() == k && f.multiplier_upper.size() == k)
+    for (int j = 0; j < k; ++j)
+      if (!(f.multiplier_lower[j] <= f.multiplier_upper[j]))
+        fail(t, "multiplier bounds", "lower > upper for multiplier " + std::to_string(j));
+  for (int row = 0; row < f.inequalities.rows(); ++row)
+    for (int c : f.inequalities.columns(row))
+      if (c >= m + k)
+        fail(t, "inequalities", "row " + std::to_string(row) + " ('" + f.inequalities.label(row) + "') has column " +
+                                    std::to_string(c) + " beyond [a; lambda] (" + std::to_string(m + k) + ")");
+}
+
+}  // namespace
+
+void validate(const SharingProblem& p) {
+  if (p.frames.empty()) fail(-1, "frames", "there are no frames");
+  if (p.coordinateCount() <= 0) fail(0, "constraint_jacobian", "has no columns (velocity coordinates)");
+  validateMuscles(p);
+  validateReserves(p);
+  validateObjectiveAndLabels(p);
   for (int t = 0; t < p.frameCount(); ++t) {
-    const SharingFrame& f = p.frames[t];
-    if (!std::isfinite(f.time_s)) fail(t, "time_s", "is not finite");
-    if (t > 0 && !(f.time_s > p.frames[t - 1].time_s))
-      fail(t, "time_s", "times must increase strictly (" + std::to_string(p.frames[t - 1].time_s) + " then " +
-                            std::to_string(f.time_s) + " s)");
-    if (f.constraint_jacobian.rows() != k || f.constraint_jacobian.cols() != nv)
-      fail(t, "constraint_jacobian", "is " + sizeText(f.constraint_jacobian.rows(), f.constraint_jacobian.cols()) +
-                                         ", expected " + sizeText(k, nv) + " (as frame 0)");
-    if (f.inertial_force.size() != nv) fail(t, "inertial_force", "size " + std::to_string(f.inertial_force.size()) + ", expected " + std::to_string(nv));
-    if (f.applied_force.size() != nv) fail(t, "applied_force", "size " + std::to_string(f.applied_force.size()) + ", expected " + std::to_string(nv));
-    if (f.unit_tension_force.rows() != nv || f.unit_tension_force.cols() != m)
-      fail(t, "unit_tension_force", "is " + sizeText(f.unit_tension_force.rows(), f.unit_tension_force.cols()) +
-                                        ", expected " + sizeText(nv, m));
-    if (f.active_tendon_coefficient.size() != m) fail(t, "active_tendon_coefficient", "size must be the muscle count " + std::to_string(m));
-    if (f.passive_tendon_force.size() != m) fail(t, "passive_tendon_force", "size must be the muscle count " + std::to_string(m));
-    if (f.active_fibre_coefficient.size() != 0 && f.active_fibre_coefficient.size() != m)
-      fail(t, "active_fibre_coefficient", "size must be 0 or the muscle count " + std::to_string(m));
-    for (int i = 0; i < m; ++i) {
-      if (!(f.active_tendon_coefficient[i] >= 0.0 && std::isfinite(f.active_tendon_coefficient[i])))
-        fail(t, "active_tendon_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")",
-             "must be finite and >= 0 (a muscle cannot push)");
-      if (f.active_fibre_coefficient.size() == m &&
-          !(f.active_fibre_coefficient[i] >= 0.0 && std::isfinite(f.active_fibre_coefficient[i])))
-        fail(t, "active_fibre_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite and >= 0");
-      if (!std::isfinite(f.passive_tendon_force[i]))
-        fail(t, "passive_tendon_force[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite");
-    }
-    if (!f.inertial_force.allFinite()) fail(t, "inertial_force", "contains a non-finite value");
-    if (!f.applied_force.allFinite()) fail(t, "applied_force", "contains a non-finite value");
-    for (int c = 0; c < f.constraint_jacobian.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(f.constraint_jacobian, c); it; ++it)
-        if (!std::isfinite(it.value())) fail(t, "constraint_jacobian", "contains a non-finite value");
-    for (int c = 0; c < f.unit_tension_force.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(f.unit_tension_force, c); it; ++it)
-        if (!std::isfinite(it.value())) fail(t, "unit_tension_force", "contains a non-finite value (muscle " + p.muscles[c].name + ")");
-    const bool needs_directions = std::any_of(p.reserves.begin(), p.reserves.end(), [](const ReserveActuator& a) { return a.coordinate < 0; });
-    if (needs_directions && (f.reserve_directions.rows() != nv || f.reserve_directions.cols() != r))
-      fail(t, "reserve_directions", "is " + sizeText(f.reserve_directions.rows(), f.reserve_directions.cols()) +
-                                        ", expected " + sizeText(nv, r) + " (a reserve has coordinate -1)");
-    for (const auto* bounds : {&f.multiplier_lower, &f.multiplier_upper})
-      if (bounds->size() != 0 && bounds->size() != k)
-        fail(t, bounds == &f.multiplier_lower ? "multiplier_lower" : "multiplier_upper", "size must be 0 or " + std::to_string(k));
-    if (f.multiplier_lower.size() == k && f.multiplier_upper.size() == k)
-      for (int j = 0; j < k; ++j)
-        if (!(f.multiplier_lower[j] <= f.multiplier_upper[j]))
-          fail(t, "multiplier bounds", "lower > upper for multiplier " + std::to_string(j));
-    for (int row = 0; row < f.inequalities.rows(); ++row)
-      for (int c : f.inequalities.columns(row))
-        if (c >= m + k)
-          fail(t, "inequalities", "row " + std::to_string(row) + " ('" + f.inequalities.label(row) + "') has column " +
-                                      std::to_string(c) + " beyond [a; lambda] (" + std::to_string(m + k) + ")");
+    validateFrameSizes(p, t);
+    validateFrameValues(p, t);
   }
 }
 
@@ -203,15 +243,6 @@ Eigen::VectorXd equationRightHandSide(const SharingFrame& f) {
   Eigen::VectorXd e = f.applied_force - f.inertial_force;
   e += f.unit_tension_force * f.passive_tendon_force;
   return e;
-}
-
-Eigen::VectorXd reserveGeneralisedForce(const SharingProblem& p, int t, int j) {
-  const ReserveActuator& ra = p.reserves.at(j);
-  const int nv = p.coordinateCount();
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(nv);
-  if (ra.coordinate >= 0) d[ra.coordinate] = 1.0;
-  else d = p.frames.at(t).reserve_directions.col(j);
-  return ra.strength * d;
 }
 
 Eigen::VectorXd equationResidual(const SharingProblem& p, int t, const Eigen::Ref<const Eigen::VectorXd>& a,

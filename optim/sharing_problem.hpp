@@ -202,8 +202,6 @@ Eigen::VectorXd equationRightHandSide(const SharingFrame& frame);
 Eigen::VectorXd equationResidual(const SharingProblem& problem, int frame, const Eigen::Ref<const Eigen::VectorXd>& a,
                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                  const Eigen::Ref<const Eigen::VectorXd>& u);
-/// The generalised force of reserve j at frame t for unit u: S_j d_j (n_v).
-Eigen::VectorXd reserveGeneralisedForce(const SharingProblem& problem, int frame, int reserve);
 
 /// Coefficients of the activation-dynamics bounds of one muscle over an interval Δt:
 ///   a_{t+1} ≤ (1 − activation) a_t + activation · a_max,
