@@ -83,7 +83,6 @@ class IsbKinematics {
   /// The same, with the reference pose of an existing ShoulderKinematics (no second assembly).
   IsbKinematics(const ShoulderKinematics& sk, ScapulaFrame scapula = ScapulaFrame::ac);
 
-  ScapulaFrame scapulaFrame() const { return scapula_; }
   /// The ISB frame's axes (columns) in the body's axes: R_GF = R_GB · frameInBody(bone).
   const Mat3& frameInBody(IsbBone bone) const { return R_BF_[static_cast<int>(bone)]; }
   /// R_GF of a bone's ISB frame at pose q.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -221,16 +222,20 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
 
 // ------------------------------------------------------------------ joint angles
 
-Motion motionFromJointAngles(const Model& model, const SampledTable& table, const AngleMotionOptions& o) {
-  const ShoulderKinematics sk(model);
-  const int n = static_cast<int>(table.time.size());
-  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
-  // The file's header notes first, then its per-value issues.
-  std::vector<FrameIssue> issues;
-  for (const std::string& w : table.warnings) issues.push_back({-1, -1, 0.0, "", w});
-  issues.insert(issues.end(), table.issues.begin(), table.issues.end());
+namespace {
 
-  // 1. columns
+/// The file's header notes first, then its per-value issues.
+std::vector<FrameIssue> fileIssues(const std::vector<std::string>& warnings, const std::vector<FrameIssue>& value_issues) {
+  std::vector<FrameIssue> issues;
+  for (const std::string& w : warnings) issues.push_back({-1, -1, 0.0, "", w});
+  issues.insert(issues.end(), value_issues.begin(), value_issues.end());
+  return issues;
+}
+
+/// The table column of each joint angle (−1: none). A column that is not a joint angle, or a
+/// second one for an angle, is ignored with an issue; the humerus's plane of elevation and
+/// elevation are required.
+std::array<int, kJointAngleCount> jointAngleColumns(const SampledTable& table, std::vector<FrameIssue>& issues) {
   std::array<int, kJointAngleCount> col;
   col.fill(-1);
   const auto& names = jointAngleNames();
@@ -258,79 +263,125 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
     if (col[a] < 0)
       throw MotionError(table.source + ": no column '" + names[a] +
                         "': a joint-angle motion needs at least the humerus's plane of elevation and elevation");
+  return col;
+}
 
-  // 2. smoothing
+/// The used angle columns in radians, unwrapped and smoothed, and the frames' input status.
+struct SmoothedAngles {
+  std::array<Smoothed, kJointAngleCount> columns;
+  std::vector<FrameStatus> input_status;
+  bool filtered = false;
+};
+
+SmoothedAngles smoothAngles(const SampledTable& table, const std::array<int, kJointAngleCount>& col, double cutoff_hz,
+                            std::vector<FrameIssue>& issues) {
+  SmoothedAngles out;
   double rate = 0.0;
-  const bool filter = canFilter(table.time, o.cutoff_hz, table.source, rate, issues);
+  out.filtered = canFilter(table.time, cutoff_hz, table.source, rate, issues);
   const double to_rad = table.in_degrees ? kPi / 180.0 : 1.0;
-  std::array<Smoothed, kJointAngleCount> sm;
   std::vector<const Smoothed*> used;
   for (int a = 0; a < kJointAngleCount; ++a) {
     if (col[a] < 0) continue;
     Eigen::VectorXd x = table.values.col(col[a]) * to_rad;
     unwrap(x);
-    sm[a] = smoothColumn(table.time, x, o.cutoff_hz, filter, rate, table.source, table.columns[col[a]]);
-    used.push_back(&sm[a]);
-    endIssues(table.source, table.columns[col[a]], sm[a], table.time, issues);
+    out.columns[a] = smoothColumn(table.time, x, cutoff_hz, out.filtered, rate, table.source, table.columns[col[a]]);
+    used.push_back(&out.columns[a]);
+    endIssues(table.source, table.columns[col[a]], out.columns[a], table.time, issues);
   }
-  std::vector<FrameStatus> input_status(static_cast<std::size_t>(n), FrameStatus::ok);
-  markFrames(table.time, used, input_status);
+  out.input_status.assign(table.time.size(), FrameStatus::ok);
+  markFrames(table.time, used, out.input_status);
+  return out;
+}
 
-  // 3. the prescribed path
-  const AngleVector ref = sk.referenceAngles();
-  const double margin = 1.5 * o.kinematics.step_s;
-  const GirdleAngles g_rest = deGrootBrand2001(0.0, ref[kHumerusElevation], o.rest);
-  const RhythmSlopes slopes = deGrootBrand2001Slopes();
-  const auto angles = [&](double t, AngleVector& a, AngleVector& da, AngleVector& dda) {
-    a = ref;
-    da.setZero();
-    dda.setZero();
-    for (int i = 0; i < kJointAngleCount; ++i)
-      if (col[i] >= 0) sm[i].at(t, margin, a[i], da[i], dda[i]);
-    const double hy = a[kHumerusPlane], hz = a[kHumerusElevation];
-    const GirdleAngles g = deGrootBrand2001(hy, hz, o.rest);
-    const Vec3 gc[2] = {g.clavicle - g_rest.clavicle, g.scapula - g_rest.scapula};
-    const Vec3 sp[2] = {slopes.clavicle_d_plane, slopes.scapula_d_plane};
-    const Vec3 se[2] = {slopes.clavicle_d_elevation, slopes.scapula_d_elevation};
-    for (int b = 0; b < 2; ++b)
-      for (int j = 0; j < 3; ++j) {
-        const int i = 3 * b + j;
-        if (col[i] >= 0) continue;
-        a[i] = ref[i] + gc[b][j];
-        da[i] = sp[b][j] * da[kHumerusPlane] + se[b][j] * da[kHumerusElevation];
-        dda[i] = sp[b][j] * dda[kHumerusPlane] + se[b][j] * dda[kHumerusElevation];
-      }
-    if (col[kHumerusAxial] < 0) {
-      a[kHumerusAxial] = ref[kHumerusPlane] + ref[kHumerusAxial] - hy;
-      da[kHumerusAxial] = -da[kHumerusPlane];
-      dda[kHumerusAxial] = -dda[kHumerusPlane];
-    }
-  };
-  const PrescribedPath path = [&](double t) {
+/// The prescribed path of a joint-angle motion: the measured angles where the table has them;
+/// the clavicle and scapula from de Groot & Brand 2001 (reference + G(Hy, Hz) − G(0, Hz_ref));
+/// the reference axial orientation of the humerus, (Hy + Ha)_ref − Hy; the other angles held
+/// at the reference pose's.
+class JointAnglePath {
+ public:
+  JointAnglePath(const ShoulderKinematics& sk, const std::array<int, kJointAngleCount>& col,
+                 const std::array<Smoothed, kJointAngleCount>& smoothed, const RhythmRest& rest, double margin)
+      : sk_(sk), col_(col), smoothed_(smoothed), rest_(rest), margin_(margin), ref_(sk.referenceAngles()),
+        g_rest_(deGrootBrand2001(0.0, ref_[kHumerusElevation], rest)), slopes_(deGrootBrand2001Slopes()) {}
+
+  /// Whether a clavicle or scapula angle comes from the rhythm.
+  bool usesRhythm() const {
+    for (int i = 0; i < 6; ++i)
+      if (col_[i] < 0) return true;
+    return false;
+  }
+
+  PrescribedFrame operator()(double t) const {
     AngleVector a, da, dda;
     angles(t, a, da, dda);
     PrescribedFrame f;
-    f.q = sk.pose(a);
-    sk.bodyRates(a, da, dda, f.v, f.vdot);
+    f.q = sk_.pose(a);
+    sk_.bodyRates(a, da, dda, f.v, f.vdot);
     return f;
-  };
-  bool regression = false;
-  for (int i = 0; i < 6; ++i) regression = regression || col[i] < 0;
+  }
+
+ private:
+  void angles(double t, AngleVector& a, AngleVector& da, AngleVector& dda) const {
+    a = ref_;
+    da.setZero();
+    dda.setZero();
+    for (int i = 0; i < kJointAngleCount; ++i)
+      if (col_[i] >= 0) smoothed_[i].at(t, margin_, a[i], da[i], dda[i]);
+    const double hy = a[kHumerusPlane], hz = a[kHumerusElevation];
+    const GirdleAngles g = deGrootBrand2001(hy, hz, rest_);
+    const Vec3 gc[2] = {g.clavicle - g_rest_.clavicle, g.scapula - g_rest_.scapula};
+    const Vec3 sp[2] = {slopes_.clavicle_d_plane, slopes_.scapula_d_plane};
+    const Vec3 se[2] = {slopes_.clavicle_d_elevation, slopes_.scapula_d_elevation};
+    for (int b = 0; b < 2; ++b)
+      for (int j = 0; j < 3; ++j) {
+        const int i = 3 * b + j;
+        if (col_[i] >= 0) continue;
+        a[i] = ref_[i] + gc[b][j];
+        da[i] = sp[b][j] * da[kHumerusPlane] + se[b][j] * da[kHumerusElevation];
+        dda[i] = sp[b][j] * dda[kHumerusPlane] + se[b][j] * dda[kHumerusElevation];
+      }
+    if (col_[kHumerusAxial] < 0) {
+      a[kHumerusAxial] = ref_[kHumerusPlane] + ref_[kHumerusAxial] - hy;
+      da[kHumerusAxial] = -da[kHumerusPlane];
+      dda[kHumerusAxial] = -dda[kHumerusPlane];
+    }
+  }
+
+  const ShoulderKinematics& sk_;
+  const std::array<int, kJointAngleCount>& col_;
+  const std::array<Smoothed, kJointAngleCount>& smoothed_;
+  const RhythmRest& rest_;
+  double margin_;
+  AngleVector ref_;
+  GirdleAngles g_rest_;
+  RhythmSlopes slopes_;
+};
+
+}  // namespace
+
+Motion motionFromJointAngles(const Model& model, const SampledTable& table, const AngleMotionOptions& o) {
+  const ShoulderKinematics sk(model);
+  const int n = static_cast<int>(table.time.size());
+  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
+  std::vector<FrameIssue> issues = fileIssues(table.warnings, table.issues);
+  const std::array<int, kJointAngleCount> col = jointAngleColumns(table, issues);
+  const SmoothedAngles sm = smoothAngles(table, col, o.cutoff_hz, issues);
+  const JointAnglePath path(sk, col, sm.columns, o.rest, 1.5 * o.kinematics.step_s);
+  const bool regression = path.usesRhythm();
   if (regression)
     issues.push_back({-1, -1, 0.0, "",
                       table.source + ": clavicle or scapula angles missing: they follow de Groot & Brand 2001 from the "
                                      "humerus angles"});
 
-  // 4. poses and rates
   Motion m;
-  computeMotion(model, path, table.time, shoulderWeights(sk, o.weights), o.kinematics, m);
-  mergeStatus(m.status, input_status);
+  computeMotion(model, [&path](double t) { return path(t); }, table.time, shoulderWeights(sk, o.weights), o.kinematics, m);
+  mergeStatus(m.status, sm.input_status);
   m.angles.resize(kJointAngleCount, n);
   for (int k = 0; k < n; ++k) m.angles.col(k) = sk.angles(m.q.col(k));
   issues.insert(issues.end(), m.issues.begin(), m.issues.end());
   m.issues = issues;
   std::ostringstream d;
-  d << "joint angles from " << table.source << ", low-pass " << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
+  d << "joint angles from " << table.source << ", low-pass " << (sm.filtered ? fmt(o.cutoff_hz) + " Hz" : "none")
     << (regression ? ", girdle from de Groot & Brand 2001" : "");
   m.description = d.str();
   return m;
@@ -378,78 +429,102 @@ MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered) {
   return out;
 }
 
-MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& o) {
-  const int n = table.frames();
-  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
-  // The file's header notes first, then its per-value issues.
-  std::vector<FrameIssue> issues;
-  for (const std::string& w : table.warnings) issues.push_back({-1, -1, 0.0, "", w});
-  issues.insert(issues.end(), table.issues.begin(), table.issues.end());
-  // A marker without a value in any frame is ignored as if it were not declared (the reader
-  // reported it).
+namespace {
+
+/// Whether a marker is one of those that define the thorax frame besides its origin IJ.
+bool definesThoraxFrame(const std::string& name) {
+  const std::string l = lower(name);
+  return l == "px" || l == "c7" || l == "t8";
+}
+
+/// A marker without a value in any frame is ignored as if it were not declared (the reader
+/// reported it).
+std::vector<bool> emptyMarkers(const MarkerTable& table) {
   std::vector<bool> empty(table.markers.size());
   for (std::size_t i = 0; i < table.markers.size(); ++i)
     empty[i] = !table.xyz.middleCols(3 * static_cast<Eigen::Index>(i), 3).array().isFinite().rowwise().all().any();
-  const auto findMarker = [&](const std::string& name) -> int {
-    for (std::size_t i = 0; i < table.markers.size(); ++i)
-      if (!empty[i] && lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
-    return -1;
-  };
+  return empty;
+}
 
-  // Positions per frame, registered to the thorax if possible.
-  bool thorax = false;
-  Eigen::MatrixXd xyz = table.xyz;
-  if (o.thorax_from_markers) {
-    const MarkerTable registered = inThoraxFrame(table, thorax);
-    xyz = registered.xyz;
-    issues.insert(issues.end(), registered.issues.begin() + static_cast<long>(table.issues.size()), registered.issues.end());
-  } else {
+/// The table's column of a non-empty marker of that name (any case), or −1.
+int findTableMarker(const MarkerTable& table, const std::vector<bool>& empty, const std::string& name) {
+  for (std::size_t i = 0; i < table.markers.size(); ++i)
+    if (!empty[i] && lower(table.markers[i]) == lower(name)) return static_cast<int>(i);
+  return -1;
+}
+
+/// Positions per frame, registered to the thorax if asked and possible (`thorax` says so).
+Eigen::MatrixXd markerPositions(const MarkerTable& table, bool thorax_from_markers, bool& thorax,
+                                std::vector<FrameIssue>& issues) {
+  thorax = false;
+  if (!thorax_from_markers) {
     issues.push_back({-1, -1, 0.0, "",
                       table.source + ": thorax registration off: marker positions are taken as given, in the model's "
                                      "thorax frame (origin IJ, X anterior, Y superior, Z right)"});
+    return table.xyz;
   }
+  const MarkerTable registered = inThoraxFrame(table, thorax);
+  issues.insert(issues.end(), registered.issues.begin() + static_cast<long>(table.issues.size()), registered.issues.end());
+  return registered.xyz;
+}
 
-  // Model markers present in the table: direct ones first, then composites (a marker the file
-  // lacks, as the midpoint of points it has and the model does not).
+/// The model's default markers, with the extra ones added or replacing those of their name.
+std::vector<ModelMarker> candidateMarkers(const Model& model, const std::vector<ModelMarker>& extra) {
   std::vector<ModelMarker> candidates = defaultModelMarkers(model);
-  for (const ModelMarker& e : o.extra_markers) {
+  for (const ModelMarker& e : extra) {
     auto it = std::find_if(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return lower(c.name) == lower(e.name); });
     if (it != candidates.end()) *it = e;
     else candidates.push_back(e);
   }
+  return candidates;
+}
+
+/// The weight the options give any of `names` (the last match), else `w`.
+double markerWeight(const std::map<std::string, double>& weights, const std::vector<std::string>& names, double w) {
+  for (const auto& [name, value] : weights)
+    for (const std::string& n : names)
+      if (lower(name) == lower(n)) w = value;
+  return w;
+}
+
+/// The model markers to fit and their measured positions (n × 3 each).
+struct FittedMarkers {
   std::vector<ModelMarker> markers;
-  std::vector<Eigen::MatrixXd> columns;  // n × 3 per used marker
-  std::vector<bool> used_table(table.markers.size(), false);
-  const auto weightOf = [&](const std::vector<std::string>& names, double w) {
-    for (const auto& [name, value] : o.weights)
-      for (const std::string& n : names)
-        if (lower(name) == lower(n)) w = value;
-    return w;
-  };
-  const auto usedMarker = [&](const std::string& name) {
+  std::vector<Eigen::MatrixXd> columns;
+
+  bool uses(const std::string& name) const {
     return std::any_of(markers.begin(), markers.end(), [&](const ModelMarker& m) { return lower(m.name) == lower(name); });
-  };
+  }
+};
+
+/// Model markers present in the table: direct ones first, then composites (a marker the file
+/// lacks, as the midpoint of points it has and the model does not). Every table marker used
+/// is marked in `used_table`.
+FittedMarkers selectMarkers(const std::vector<ModelMarker>& candidates, const MarkerTable& table, const Eigen::MatrixXd& xyz,
+                            const std::vector<bool>& empty, bool thorax, const MarkerMotionOptions& o,
+                            std::vector<bool>& used_table, std::vector<FrameIssue>& issues) {
+  const int n = table.frames();
+  FittedMarkers out;
   std::vector<const ModelMarker*> composite_targets;
   for (const ModelMarker& c : candidates) {
-    const std::string l = lower(c.name);
-    if (thorax && (l == "px" || l == "c7" || l == "t8")) continue;  // they define the frame
-    const int i = findMarker(c.name);
+    if (thorax && definesThoraxFrame(c.name)) continue;  // they define the frame
+    const int i = findTableMarker(table, empty, c.name);
     if (i < 0) {
       composite_targets.push_back(&c);
       continue;
     }
     used_table[static_cast<std::size_t>(i)] = true;
     ModelMarker mm = c;
-    mm.weight = weightOf({c.name}, c.weight);
-    markers.push_back(mm);
-    columns.push_back(xyz.middleCols(3 * i, 3));
+    mm.weight = markerWeight(o.weights, {c.name}, c.weight);
+    out.markers.push_back(mm);
+    out.columns.push_back(xyz.middleCols(3 * i, 3));
   }
   for (const ModelMarker* c : composite_targets) {
     for (const CompositeMarker& comp : compositeMarkers()) {
-      if (lower(comp.target) != lower(c->name) || usedMarker(c->name)) continue;
+      if (lower(comp.target) != lower(c->name) || out.uses(c->name)) continue;
       std::vector<int> parts;
       for (const std::string& p : comp.parts)
-        if (const int i = findMarker(p); i >= 0 && !usedMarker(p)) parts.push_back(i);
+        if (const int i = findTableMarker(table, empty, p); i >= 0 && !out.uses(p)) parts.push_back(i);
       if (parts.size() != comp.parts.size()) continue;
       Eigen::MatrixXd block = Eigen::MatrixXd::Zero(n, 3);
       for (int i : parts) {
@@ -459,80 +534,102 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
       ModelMarker mm = *c;
       std::vector<std::string> names = comp.parts;
       names.push_back(c->name);
-      mm.weight = weightOf(names, c->weight);
-      markers.push_back(mm);
-      columns.push_back(block);
+      mm.weight = markerWeight(o.weights, names, c->weight);
+      out.markers.push_back(mm);
+      out.columns.push_back(block);
       issues.push_back({-1, -1, 0.0, c->name,
                         table.source + ": model marker " + c->name + " fitted to the midpoint of " + comp.description});
     }
   }
+  return out;
+}
+
+/// One issue per table marker left unused (neither a model landmark nor a frame marker).
+void reportUnusedMarkers(const MarkerTable& table, const std::vector<ModelMarker>& candidates,
+                         const std::vector<bool>& used_table, const std::vector<bool>& empty, bool thorax,
+                         std::vector<FrameIssue>& issues) {
   std::string model_names;
   for (const IsbMarkerBody& e : isbMarkerBodies())
     if (std::any_of(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return c.name == e.marker; }))
       model_names += (model_names.empty() ? "" : ", ") + std::string(e.marker);
   for (std::size_t i = 0; i < table.markers.size(); ++i) {
     if (used_table[i] || empty[i]) continue;
-    const std::string l = lower(table.markers[i]);
-    if (thorax && (l == "px" || l == "c7" || l == "t8")) continue;
+    if (thorax && definesThoraxFrame(table.markers[i])) continue;
     issues.push_back({-1, -1, 0.0, table.markers[i],
                       table.source + ", marker '" + table.markers[i] + "': no model landmark of that name, ignored (the model's ISB markers: " +
                           model_names + "; rename with a marker map, or let `girdle subject fit` register it)"});
   }
-  if (markers.empty()) throw MotionError(table.source + ": none of the markers has a model landmark");
+}
 
-  // Smoothing.
+/// The fitted markers' coordinates smoothed (three columns per marker), which frames measure
+/// each marker, and the frames' input status.
+struct SmoothedMarkers {
+  std::vector<Smoothed> columns;
+  std::vector<std::vector<bool>> measured;  // [marker][frame]
+  std::vector<FrameStatus> input_status;
+  bool filtered = false;
+
+  /// The smoothed marker positions at t (3 per marker).
+  Eigen::VectorXd targets(double t, double margin) const {
+    Eigen::VectorXd x(static_cast<Eigen::Index>(columns.size()));
+    double dy, ddy;
+    for (std::size_t j = 0; j < columns.size(); ++j) columns[j].at(t, margin, x[static_cast<Eigen::Index>(j)], dy, ddy);
+    return x;
+  }
+};
+
+SmoothedMarkers smoothMarkers(const MarkerTable& table, const FittedMarkers& fitted, double cutoff_hz,
+                              std::vector<FrameIssue>& issues) {
+  const int n = table.frames();
+  const std::vector<ModelMarker>& markers = fitted.markers;
+  SmoothedMarkers out;
   double rate = 0.0;
-  const bool filter = canFilter(table.time, o.cutoff_hz, table.source, rate, issues);
-  std::vector<Smoothed> sm;
-  sm.reserve(3 * markers.size());
-  std::vector<std::vector<bool>> measured(markers.size(), std::vector<bool>(static_cast<std::size_t>(n)));
+  out.filtered = canFilter(table.time, cutoff_hz, table.source, rate, issues);
+  out.columns.reserve(3 * markers.size());
+  out.measured.assign(markers.size(), std::vector<bool>(static_cast<std::size_t>(n)));
   for (std::size_t m = 0; m < markers.size(); ++m) {
-    for (int k = 0; k < n; ++k) measured[m][static_cast<std::size_t>(k)] = columns[m].row(k).allFinite();
+    for (int k = 0; k < n; ++k) out.measured[m][static_cast<std::size_t>(k)] = fitted.columns[m].row(k).allFinite();
     for (int a = 0; a < 3; ++a) {
-      Eigen::VectorXd x = columns[m].col(a);
+      Eigen::VectorXd x = fitted.columns[m].col(a);
       for (int k = 0; k < n; ++k)
-        if (!measured[m][static_cast<std::size_t>(k)]) x[k] = std::numeric_limits<double>::quiet_NaN();
-      sm.push_back(smoothColumn(table.time, x, o.cutoff_hz, filter, rate, table.source, markers[m].name + "_" + "xyz"[a]));
+        if (!out.measured[m][static_cast<std::size_t>(k)]) x[k] = std::numeric_limits<double>::quiet_NaN();
+      out.columns.push_back(
+          smoothColumn(table.time, x, cutoff_hz, out.filtered, rate, table.source, markers[m].name + "_" + "xyz"[a]));
     }
-    endIssues(table.source, markers[m].name, sm.back(), table.time, issues);
+    endIssues(table.source, markers[m].name, out.columns.back(), table.time, issues);
   }
   std::vector<const Smoothed*> used;
-  for (const Smoothed& s : sm) used.push_back(&s);
-  std::vector<FrameStatus> input_status(static_cast<std::size_t>(n), FrameStatus::ok);
-  markFrames(table.time, used, input_status);
-  const double margin = 1.5 * o.step_s;
-  const auto targets = [&](double t) {
-    Eigen::VectorXd x(3 * static_cast<Eigen::Index>(markers.size()));
-    double dy, ddy;
-    for (std::size_t j = 0; j < sm.size(); ++j) sm[j].at(t, margin, x[static_cast<Eigen::Index>(j)], dy, ddy);
-    return x;
-  };
+  for (const Smoothed& s : out.columns) used.push_back(&s);
+  out.input_status.assign(static_cast<std::size_t>(n), FrameStatus::ok);
+  markFrames(table.time, used, out.input_status);
+  return out;
+}
 
-  // Fits: a forward sweep, each frame starting from the last assembled pose; a backward sweep
-  // retries what it left from the next assembled pose (a bad start is the usual cause); a
-  // frame that still fails is bridged between its assembled neighbours.
-  MarkerMotion out;
-  Motion& mo = out.motion;
-  mo.resize(model, n);
-  mo.time = table.time;
-  Workspace ws(model);
-  const Eigen::VectorXd W = defaultKinematicWeights(model);
-  MarkerFitOptions fit = o.fit;
+/// The fit options with the pose targets the markers need: the clavicle's axial rotation
+/// prior, and the elbow and forearm held if no fitted landmark sees them.
+struct MarkerFitSetup {
+  MarkerFitOptions fit;
+  bool clavicle_prior = false;
+  bool forearm_held = false;
+};
+
+MarkerFitSetup markerFitSetup(const Model& model, const std::vector<ModelMarker>& markers, const MarkerTable& table,
+                              const MarkerMotionOptions& o, std::vector<FrameIssue>& issues) {
+  MarkerFitSetup setup;
+  setup.fit = o.fit;
   const auto prior = o.clavicle_rotation == ClavicleRotation::ludewig2009 ? clavicleRotationPrior(model) : nullptr;
-  const bool clavicle_prior = prior != nullptr;
-  if (prior) fit.pose_targets.push_back(prior);
-  // The elbow and forearm, if no fitted landmark sees them.
+  setup.clavicle_prior = prior != nullptr;
+  if (prior) setup.fit.pose_targets.push_back(prior);
   const auto onBody = [&](const char* name) {
     const auto b = model.findBody(name);
     return b && std::any_of(markers.begin(), markers.end(),
                             [&](const ModelMarker& m) { return m.body == *b && m.weight > 0.0; });
   };
-  bool forearm_held = false;
   if (!onBody("Ulna") && !onBody("Radius")) {
     const auto hold = forearmHold(model, o.elbow_hold, o.forearm_hold);
     if (hold.size() == 2) {
-      fit.pose_targets.insert(fit.pose_targets.end(), hold.begin(), hold.end());
-      forearm_held = true;
+      setup.fit.pose_targets.insert(setup.fit.pose_targets.end(), hold.begin(), hold.end());
+      setup.forearm_held = true;
       issues.push_back({-1, -1, 0.0, "",
                         table.source + ": no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at " +
                             fmt(hold[0]->value() * 180.0 / M_PI) + " deg and the forearm rotation at " +
@@ -544,9 +641,19 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
                       table.source + ": the file has landmarks on the forearm: the elbow and forearm angles to hold are "
                                      "not used"});
   }
+  return setup;
+}
+
+/// The pose fits: a forward sweep, each frame starting from the last assembled pose; a
+/// backward sweep retries what it left from the next assembled pose (a bad start is the usual
+/// cause).
+std::vector<MarkerFitResult> fitFrames(const Model& model, Workspace& ws, const std::vector<ModelMarker>& markers,
+                                       const std::function<Eigen::VectorXd(double)>& targets,
+                                       const Eigen::VectorXd& time, const MarkerFitOptions& fit) {
+  const int n = static_cast<int>(time.size());
   std::vector<MarkerFitResult> fits(static_cast<std::size_t>(n));
   const auto fitAt = [&](int k, const Eigen::VectorXd& start) {
-    fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(table.time[k]), start, fit);
+    fits[static_cast<std::size_t>(k)] = fitMarkers(model, ws, markers, targets(time[k]), start, fit);
     return fits[static_cast<std::size_t>(k)].converged;
   };
   const auto fitted = [&](int k) { return fits[static_cast<std::size_t>(k)].converged; };
@@ -558,32 +665,46 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
       const MarkerFitResult forward = fits[static_cast<std::size_t>(k)];
       if (!fitAt(k, fits[static_cast<std::size_t>(k + 1)].q)) fits[static_cast<std::size_t>(k)] = forward;
     }
+  return fits;
+}
+
+/// The fitted poses, and their rates from the fits at t ± δ (the consistent rates nearest
+/// zero, with an issue, where those do not converge).
+void setFittedFrames(const Model& model, Workspace& ws, const std::vector<ModelMarker>& markers,
+                     const std::function<Eigen::VectorXd(double)>& targets, const MarkerTable& table,
+                     const std::vector<MarkerFitResult>& fits, const MarkerFitOptions& fit, double step_s, Motion& mo,
+                     std::vector<FrameIssue>& issues) {
+  const Eigen::VectorXd W = defaultKinematicWeights(model);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.velocityCoordinateCount());
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < table.frames(); ++k) {
     const double t = table.time[k];
     const MarkerFitResult& f = fits[static_cast<std::size_t>(k)];
     mo.q.col(k) = f.q;
     mo.max_residual_m[k] = f.max_residual_m;
     if (!f.converged) continue;
-    const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + o.step_s), f.q, fit);
-    const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - o.step_s), f.q, fit);
+    const MarkerFitResult plus = fitMarkers(model, ws, markers, targets(t + step_s), f.q, fit);
+    const MarkerFitResult minus = fitMarkers(model, ws, markers, targets(t - step_s), f.q, fit);
     Eigen::VectorXd v, vd;
     if (plus.converged && minus.converged) {
-      consistentRates(model, ws, f.q, minus.q, plus.q, o.step_s, W, zero, zero, v, vd);
+      consistentRates(model, ws, f.q, minus.q, plus.q, step_s, W, zero, zero, v, vd);
     } else {
       issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
                         table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) +
                             " s): the fit at t ± δ did not converge: velocity and acceleration set to the consistent "
                             "values nearest zero"});
-      consistentRates(model, ws, f.q, f.q, f.q, o.step_s, W, zero, zero, v, vd);
+      consistentRates(model, ws, f.q, f.q, f.q, step_s, W, zero, zero, v, vd);
     }
     mo.v.col(k) = v;
     mo.vdot.col(k) = vd;
   }
-  bridgeFrames(model, ws, table, fits, mo, issues);
+}
 
-  // Residuals against the markers measured in each frame; RMS and worst over the fitted ones.
-  MarkerResiduals& res = out.residuals;
+/// Residuals against the markers measured in each frame; RMS and worst over the fitted ones.
+MarkerResiduals markerResiduals(const Model& model, Workspace& ws, const Motion& mo, const FittedMarkers& fitted,
+                                const std::vector<std::vector<bool>>& measured) {
+  const std::vector<ModelMarker>& markers = fitted.markers;
+  const int n = mo.frames();
+  MarkerResiduals res;
   for (const auto& mk : markers) res.markers.push_back(mk.name);
   res.error_mm = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
   res.rms_mm = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
@@ -597,7 +718,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
     for (std::size_t m = 0; m < markers.size(); ++m) {
       if (!measured[m][static_cast<std::size_t>(k)]) continue;
       const Vec3 p = ws.frames[static_cast<std::size_t>(markers[m].body)].pointToGlobal(markers[m].p_B);
-      const double e = 1000.0 * (p - columns[m].row(k).transpose()).norm();
+      const double e = 1000.0 * (p - fitted.columns[m].row(k).transpose()).norm();
       res.error_mm(static_cast<Eigen::Index>(m), k) = e;
       if (!(markers[m].weight > 0.0)) continue;  // reported, but a marker not fitted is not in the RMS
       sum += e * e;
@@ -609,21 +730,51 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
     }
     if (count > 0) res.rms_mm[k] = std::sqrt(sum / count);
   }
-  mergeStatus(mo.status, input_status);
-  try {
-    const ShoulderKinematics sk(model);
-    mo.angles.resize(kJointAngleCount, n);
-    for (int k = 0; k < n; ++k) mo.angles.col(k) = sk.angles(mo.q.col(k));
-  } catch (const MotionError&) {
-    mo.angles.resize(0, 0);
-  }
+  return res;
+}
+
+}  // namespace
+
+MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, const MarkerMotionOptions& o) {
+  const int n = table.frames();
+  if (n == 0) throw MotionError(table.source + ": no frame with a valid time");
+  std::vector<FrameIssue> issues = fileIssues(table.warnings, table.issues);
+  const std::vector<bool> empty = emptyMarkers(table);
+  bool thorax = false;
+  const Eigen::MatrixXd xyz = markerPositions(table, o.thorax_from_markers, thorax, issues);
+
+  const std::vector<ModelMarker> candidates = candidateMarkers(model, o.extra_markers);
+  std::vector<bool> used_table(table.markers.size(), false);
+  const FittedMarkers fitted = selectMarkers(candidates, table, xyz, empty, thorax, o, used_table, issues);
+  reportUnusedMarkers(table, candidates, used_table, empty, thorax, issues);
+  if (fitted.markers.empty()) throw MotionError(table.source + ": none of the markers has a model landmark");
+  const std::vector<ModelMarker>& markers = fitted.markers;
+
+  const SmoothedMarkers sm = smoothMarkers(table, fitted, o.cutoff_hz, issues);
+  const double margin = 1.5 * o.step_s;
+  const std::function<Eigen::VectorXd(double)> targets = [&sm, margin](double t) { return sm.targets(t, margin); };
+
+  // A frame that no sweep fits is bridged between its assembled neighbours.
+  MarkerMotion out;
+  Motion& mo = out.motion;
+  mo.resize(model, n);
+  mo.time = table.time;
+  Workspace ws(model);
+  const MarkerFitSetup setup = markerFitSetup(model, markers, table, o, issues);
+  const std::vector<MarkerFitResult> fits = fitFrames(model, ws, markers, targets, table.time, setup.fit);
+  setFittedFrames(model, ws, markers, targets, table, fits, setup.fit, o.step_s, mo, issues);
+  bridgeFrames(model, ws, table, fits, mo, issues);
+
+  out.residuals = markerResiduals(model, ws, mo, fitted, sm.measured);
+  mergeStatus(mo.status, sm.input_status);
+  mo.angles = jointAngleMatrixIfShoulder(model, mo.q);
   mo.issues = issues;
   std::ostringstream d;
   d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
-    << (filter ? fmt(o.cutoff_hz) + " Hz" : "none")
+    << (sm.filtered ? fmt(o.cutoff_hz) + " Hz" : "none")
     << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "")
-    << (clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "")
-    << (forearm_held ? ", elbow and forearm held (no forearm landmark)" : "");
+    << (setup.clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "")
+    << (setup.forearm_held ? ", elbow and forearm held (no forearm landmark)" : "");
   mo.description = d.str();
   return out;
 }

@@ -133,67 +133,65 @@ Table motionToTable(const Model& model, const Motion& m) {
   return t;
 }
 
-Motion motionFromTable(const Model& model, const Table& t, const std::string& source) {
-  // io/storage numbers the rows when a file has no time column; a motion without its times is
-  // not a motion (its rates would be per row), so say so instead.
+namespace {
+
+/// io/storage numbers the rows when a file has no time column; a motion without its times is
+/// not a motion (its rates would be per row), so say so instead.
+void requireTimeColumn(const Table& t, const std::string& source) {
   for (const std::string& w : t.warnings)
     if (w.find("no time column") != std::string::npos)
       throw MotionError(source + ": no time column (the first column must be 'time'); a motion file needs the time of "
                                  "every frame");
-  Motion m;
-  const int n = t.rows();
-  m.resize(model, n);
-  m.time = t.time();
+}
+
+/// The header's model name (a note if it is another model's file) and description.
+void readHeaderNotes(const Model& model, const Table& t, const std::string& source, Motion& m) {
   if (const auto it = t.header.find("model"); it != t.header.end() && it->second != model.name())
     m.issues.push_back({-1, -1, 0.0, "",
                         source + ": the file was written for model '" + it->second + "', read with model '" +
                             model.name() + "'"});
   if (const auto it = t.header.find("description"); it != t.header.end()) m.description = it->second;
+}
 
-  const auto columnOf = [&](const std::string& label) { return t.findColumn(label); };
-  const auto need = [&](const std::string& label) {
-    const auto c = columnOf(label);
-    if (!c)
-      throw MotionError(source + ": no column '" + label + "': a motion of model '" + model.name() +
-                        "' needs the pose columns <Body>_rx _ry _rz _e0 _e1 _e2 _e3 of every body");
-    return *c;
-  };
+void readPoses(const Model& model, const Table& t, const std::string& source, Motion& m) {
   const std::vector<std::string> pl = poseLabels(model);
   for (std::size_t j = 0; j < pl.size(); ++j) {
-    const int c = need(pl[j]);
-    for (int k = 0; k < n; ++k) m.q(static_cast<Eigen::Index>(j), k) = t.data(k, c);
+    const auto c = t.findColumn(pl[j]);
+    if (!c)
+      throw MotionError(source + ": no column '" + pl[j] + "': a motion of model '" + model.name() +
+                        "' needs the pose columns <Body>_rx _ry _rz _e0 _e1 _e2 _e3 of every body");
+    for (int k = 0; k < t.rows(); ++k) m.q(static_cast<Eigen::Index>(j), k) = t.data(k, *c);
   }
-  const auto readBlock = [&](const std::vector<std::string>& labels, Eigen::MatrixXd& out) {
-    std::vector<int> cols;
-    for (const auto& l : labels)
-      if (const auto c = columnOf(l)) cols.push_back(*c);
-    if (cols.empty()) return false;
-    if (cols.size() != labels.size())
-      throw MotionError(source + ": some but not all of the columns " + labels.front() + " ... " + labels.back() +
-                        " are present");
-    for (std::size_t j = 0; j < cols.size(); ++j)
-      for (int k = 0; k < n; ++k) out(static_cast<Eigen::Index>(j), k) = t.data(k, cols[j]);
-    return true;
-  };
-  const bool has_v = readBlock(velocityLabels(model), m.v);
-  const bool has_a = readBlock(accelerationLabels(model), m.vdot);
+}
 
-  if (const auto c = columnOf("status")) {
-    for (int k = 0; k < n; ++k) {
-      const double s = t.data(k, *c);
-      if (!(s == 0.0 || s == 1.0 || s == 2.0 || s == 3.0 || s == 4.0))
-        throw MotionError(source + ": data row " + std::to_string(k + 1) + " (frame " + std::to_string(k) +
-                          "), column 'status': " + shortest(s) + " is not a status code (0 to 4)");
-      m.status[static_cast<std::size_t>(k)] = static_cast<FrameStatus>(static_cast<int>(s));
-    }
+/// The columns `labels` into the rows of `out`, if all are present; false if none is.
+bool readBlock(const Table& t, const std::string& source, const std::vector<std::string>& labels, Eigen::MatrixXd& out) {
+  std::vector<int> cols;
+  for (const auto& l : labels)
+    if (const auto c = t.findColumn(l)) cols.push_back(*c);
+  if (cols.empty()) return false;
+  if (cols.size() != labels.size())
+    throw MotionError(source + ": some but not all of the columns " + labels.front() + " ... " + labels.back() +
+                      " are present");
+  for (std::size_t j = 0; j < cols.size(); ++j)
+    for (int k = 0; k < t.rows(); ++k) out(static_cast<Eigen::Index>(j), k) = t.data(k, cols[j]);
+  return true;
+}
+
+void readStatus(const Table& t, const std::string& source, Motion& m) {
+  const auto c = t.findColumn("status");
+  if (!c) return;
+  for (int k = 0; k < t.rows(); ++k) {
+    const double s = t.data(k, *c);
+    if (!(s == 0.0 || s == 1.0 || s == 2.0 || s == 3.0 || s == 4.0))
+      throw MotionError(source + ": data row " + std::to_string(k + 1) + " (frame " + std::to_string(k) +
+                        "), column 'status': " + shortest(s) + " is not a status code (0 to 4)");
+    m.status[static_cast<std::size_t>(k)] = static_cast<FrameStatus>(static_cast<int>(s));
   }
+}
 
-  // Angles: read if all present, else measured below when the model allows.
-  Eigen::MatrixXd angles(kJointAngleCount, n);
-  const std::vector<std::string> an(jointAngleNames().begin(), jointAngleNames().end());
-  const bool has_angles = readBlock(an, angles);
-
-  // Loads from the header: load.<name>.body / .point_m / .mass_kg.
+/// Loads from the header: load.<name>.body / .point_m / .mass_kg, in name order.
+std::vector<PointMass> readLoads(const Model& model, const Table& t, const std::string& source) {
   std::map<std::string, PointMass> loads;
   for (const auto& [key, value] : t.header) {
     if (key.rfind("load.", 0) != 0) continue;
@@ -221,32 +219,48 @@ Motion motionFromTable(const Model& model, const Table& t, const std::string& so
       throw MotionError(source + ": header entry '" + key + "': unknown load field '" + field + "'");
     }
   }
-  for (auto& [name, l] : loads) m.loads.push_back(l);
+  std::vector<PointMass> out;
+  for (auto& [name, l] : loads) out.push_back(l);
+  return out;
+}
 
+void setAssemblyResiduals(const Model& model, Motion& m) {
   Workspace ws(model);
   Eigen::VectorXd phi;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < m.frames(); ++k) {
     setPositions(model, ws, m.q.col(k));
     kinematicResiduals(model, ws, phi);
     m.max_residual_m[k] = phi.size() ? phi.cwiseAbs().maxCoeff() : 0.0;
   }
+}
+
+}  // namespace
+
+Motion motionFromTable(const Model& model, const Table& t, const std::string& source) {
+  requireTimeColumn(t, source);
+  Motion m;
+  const int n = t.rows();
+  m.resize(model, n);
+  m.time = t.time();
+  readHeaderNotes(model, t, source, m);
+  readPoses(model, t, source, m);
+  const bool has_v = readBlock(t, source, velocityLabels(model), m.v);
+  const bool has_a = readBlock(t, source, accelerationLabels(model), m.vdot);
+  readStatus(t, source, m);
+  // Angles: read if all present, else measured below when the model allows.
+  Eigen::MatrixXd angles(kJointAngleCount, n);
+  const std::vector<std::string> an(jointAngleNames().begin(), jointAngleNames().end());
+  const bool has_angles = readBlock(t, source, an, angles);
+  m.loads = readLoads(model, t, source);
+
+  setAssemblyResiduals(model, m);
   if (!has_v || !has_a) {
     differentiatePoses(model, m, defaultKinematicWeights(model));
     m.issues.push_back({-1, -1, 0.0, "",
                         source + ": no velocity or acceleration columns: v and v-dot computed from the poses by cubic "
                                  "splines and projected onto the constraints"});
   }
-  if (has_angles) {
-    m.angles = angles;
-  } else {
-    try {
-      const ShoulderKinematics sk(model);
-      m.angles.resize(kJointAngleCount, n);
-      for (int k = 0; k < n; ++k) m.angles.col(k) = sk.angles(m.q.col(k));
-    } catch (const MotionError&) {
-      m.angles.resize(0, 0);  // not a shoulder model: no angles
-    }
-  }
+  m.angles = has_angles ? angles : jointAngleMatrixIfShoulder(model, m.q);
   return m;
 }
 

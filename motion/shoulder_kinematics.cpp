@@ -183,4 +183,15 @@ void ShoulderKinematics::bodyRates(const AngleVector& a, const AngleVector& da, 
   put(b_.radius, R, w_R, al_R);
 }
 
+Eigen::MatrixXd jointAngleMatrixIfShoulder(const Model& model, const Eigen::MatrixXd& q) {
+  try {
+    const ShoulderKinematics sk(model);
+    Eigen::MatrixXd angles(kJointAngleCount, q.cols());
+    for (Eigen::Index k = 0; k < q.cols(); ++k) angles.col(k) = sk.angles(q.col(k));
+    return angles;
+  } catch (const MotionError&) {
+    return {};
+  }
+}
+
 }  // namespace girdle::motion

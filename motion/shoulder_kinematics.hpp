@@ -101,4 +101,8 @@ class ShoulderKinematics {
   Mat3 R_HU_ref_, R_UR_ref_;  // ulna in humerus, radius in ulna, at the assembled reference
 };
 
+/// The angles of every column of q (kJointAngleCount × columns), or an empty matrix when the
+/// model is not a shoulder model (ShoulderKinematics throws).
+Eigen::MatrixXd jointAngleMatrixIfShoulder(const Model& model, const Eigen::MatrixXd& q);
+
 }  // namespace girdle::motion
