@@ -133,6 +133,64 @@ class Reader {
     return d;
   }
 
+  /// The subjects list: one variant per entry, {} or {id: ...} the base model as it is.
+  void readSubjects(const YAML::Node& list, StudySpec& s) const {
+    if (!list.IsSequence() || list.size() == 0) fail(lineOf(list), "subjects", "must be a non-empty list");
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = "subjects[" + std::to_string(i) + "]";
+      Variant v;
+      if (list[i].IsMap() && list[i]["id"]) {
+        v.id = scalar(list[i]["id"], key + ".id");
+        checkKey(list[i]["id"], v.id);
+        if (!ids.insert(v.id).second) fail(lineOf(list[i]["id"]), key + ".id", "'" + v.id + "' is used twice");
+      }
+      if (list[i].IsMap() && list[i].size() == (v.id.empty() ? 0u : 1u)) {
+        // {} or {id: intact}: the base model as it is.
+      } else {
+        v.settings = settings(list[i], key, {"id"});
+      }
+      s.variants.push_back(std::move(v));
+    }
+  }
+
+  /// The sampling method, count and seed, and the sampled inputs' distributions.
+  void readSampling(const YAML::Node& root, StudySpec& s) const {
+    if (!root["sampling"]) fail(lineOf(root["inputs"]), "sampling", "sampled inputs need sampling: {method:, count:, seed:}");
+    if (!root["inputs"]) fail(lineOf(root["sampling"]), "inputs", "sampling needs inputs: {KEY: DISTRIBUTION, ...}");
+    const YAML::Node sm = root["sampling"];
+    if (!sm.IsMap()) fail(lineOf(sm), "sampling", "must be a mapping {method:, count:, seed:}");
+    onlyKeys(sm, "sampling", {"method", "count", "seed"});
+    for (const char* f : {"count", "seed"})
+      if (!sm[f]) fail(lineOf(sm), std::string("sampling.") + f, "is missing");
+    if (sm["method"]) {
+      const std::string m = scalar(sm["method"], "sampling.method");
+      if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs") s.method = SamplingMethod::latin_hypercube;
+      else if (m == "monte-carlo" || m == "monte_carlo") s.method = SamplingMethod::monte_carlo;
+      else fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
+    }
+    const double count = number(sm["count"], "sampling.count");
+    // 10^6 subjects plan in about 1 GB and 9 s; 10^7 took 10 GB (issue 18). A larger
+    // population is several studies with different seeds.
+    if (count < 1 || count > 1e6 || count != std::floor(count))
+      fail(lineOf(sm["count"]), "sampling.count",
+           "must be a whole number from 1 to 10^6 (for more subjects, plan several studies with different seeds)");
+    s.count = static_cast<int>(count);
+    const std::string seed = scalar(sm["seed"], "sampling.seed");
+    const auto [end, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), s.seed);
+    if (ec != std::errc() || end != seed.data() + seed.size())
+      fail(lineOf(sm["seed"]), "sampling.seed", "must be a whole number >= 0, got '" + seed + "'");
+    const YAML::Node in = root["inputs"];
+    if (!in.IsMap() || in.size() == 0) fail(lineOf(in), "inputs", "must be a non-empty mapping KEY: DISTRIBUTION");
+    for (const auto& kv : in) {
+      const std::string k = kv.first.as<std::string>();
+      checkKey(kv.first, k);
+      for (const auto& fixed : s.settings)
+        if (fixed.first == k) fail(lineOf(kv.first), "inputs." + k, "is also in settings");
+      s.inputs.push_back({k, distribution(kv.second, "inputs." + k), lineOf(kv.first)});
+    }
+  }
+
   StudySpec read(const YAML::Node& root) const {
     if (!root.IsMap()) fail(1, "(top level)", "a study file is a mapping (name:, model:, motion:, ...)");
     onlyKeys(root, "", {"name", "model", "motion", "settings", "subjects", "sampling", "inputs", "outputs", "timeout_s"});
@@ -166,60 +224,8 @@ class Reader {
     if (listed && sampled)
       fail(lineOf(root["subjects"]), "subjects", "give either a subjects list or sampling + inputs, not both");
     if (!listed && !sampled) fail(1, "subjects", "the study has no subjects: give a subjects list or sampling + inputs");
-    if (listed) {
-      const YAML::Node list = root["subjects"];
-      if (!list.IsSequence() || list.size() == 0) fail(lineOf(list), "subjects", "must be a non-empty list");
-      std::set<std::string> ids;
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string key = "subjects[" + std::to_string(i) + "]";
-        Variant v;
-        if (list[i].IsMap() && list[i]["id"]) {
-          v.id = scalar(list[i]["id"], key + ".id");
-          checkKey(list[i]["id"], v.id);
-          if (!ids.insert(v.id).second) fail(lineOf(list[i]["id"]), key + ".id", "'" + v.id + "' is used twice");
-        }
-        if (list[i].IsMap() && list[i].size() == (v.id.empty() ? 0u : 1u)) {
-          // {} or {id: intact}: the base model as it is.
-        } else {
-          v.settings = settings(list[i], key, {"id"});
-        }
-        s.variants.push_back(std::move(v));
-      }
-    } else {
-      if (!root["sampling"]) fail(lineOf(root["inputs"]), "sampling", "sampled inputs need sampling: {method:, count:, seed:}");
-      if (!root["inputs"]) fail(lineOf(root["sampling"]), "inputs", "sampling needs inputs: {KEY: DISTRIBUTION, ...}");
-      const YAML::Node sm = root["sampling"];
-      if (!sm.IsMap()) fail(lineOf(sm), "sampling", "must be a mapping {method:, count:, seed:}");
-      onlyKeys(sm, "sampling", {"method", "count", "seed"});
-      for (const char* f : {"count", "seed"})
-        if (!sm[f]) fail(lineOf(sm), std::string("sampling.") + f, "is missing");
-      if (sm["method"]) {
-        const std::string m = scalar(sm["method"], "sampling.method");
-        if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs") s.method = SamplingMethod::latin_hypercube;
-        else if (m == "monte-carlo" || m == "monte_carlo") s.method = SamplingMethod::monte_carlo;
-        else fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
-      }
-      const double count = number(sm["count"], "sampling.count");
-      // 10^6 subjects plan in about 1 GB and 9 s; 10^7 took 10 GB (issue 18). A larger
-      // population is several studies with different seeds.
-      if (count < 1 || count > 1e6 || count != std::floor(count))
-        fail(lineOf(sm["count"]), "sampling.count",
-             "must be a whole number from 1 to 10^6 (for more subjects, plan several studies with different seeds)");
-      s.count = static_cast<int>(count);
-      const std::string seed = scalar(sm["seed"], "sampling.seed");
-      const auto [end, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), s.seed);
-      if (ec != std::errc() || end != seed.data() + seed.size())
-        fail(lineOf(sm["seed"]), "sampling.seed", "must be a whole number >= 0, got '" + seed + "'");
-      const YAML::Node in = root["inputs"];
-      if (!in.IsMap() || in.size() == 0) fail(lineOf(in), "inputs", "must be a non-empty mapping KEY: DISTRIBUTION");
-      for (const auto& kv : in) {
-        const std::string k = kv.first.as<std::string>();
-        checkKey(kv.first, k);
-        for (const auto& fixed : s.settings)
-          if (fixed.first == k) fail(lineOf(kv.first), "inputs." + k, "is also in settings");
-        s.inputs.push_back({k, distribution(kv.second, "inputs." + k), lineOf(kv.first)});
-      }
-    }
+    if (listed) readSubjects(root["subjects"], s);
+    else readSampling(root, s);
     if (const YAML::Node out = root["outputs"]) {
       if (!out.IsMap()) fail(lineOf(out), "outputs", "must be a mapping {curves: [...], at_elevation_deg: [...]}");
       onlyKeys(out, "outputs", {"curves", "at_elevation_deg"});
