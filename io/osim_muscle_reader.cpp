@@ -372,6 +372,127 @@ std::optional<CoordinateActuator> readCoordinateActuator(const Reader& r, const 
   return a;
 }
 
+/// A Thelen or Millard muscle's parameters and curves; the changes OpenSim makes to a Millard
+/// muscle's curves are listed per change in `millard_changes`.
+MuscleParameters readMuscleParameters(const Reader& r, const pugi::xml_node& f, const std::string& element,
+                                      const std::string& name, bool millard,
+                                      std::map<std::string, std::vector<std::string>>& millard_changes) {
+  MuscleParameters p;
+  p.name = name;
+  p.max_isometric_force = r.number(f, element, "max_isometric_force", 0.0, true);
+  p.optimal_fibre_length = r.number(f, element, "optimal_fiber_length", 0.0, true);
+  p.tendon_slack_length = r.number(f, element, "tendon_slack_length", 0.0, true);
+  p.pennation_at_optimal = r.number(f, element, "pennation_angle_at_optimal", 0.0);
+  p.max_contraction_velocity = r.number(f, element, "max_contraction_velocity", 10.0);
+  p.activation_time_constant = r.number(f, element, "activation_time_constant", p.activation_time_constant);
+  p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
+  // Millard's constructor sets min_control from its default minimum_activation (0.01).
+  p.min_activation = r.number(f, element, "min_control", millard ? kMillardDefaultMinControl : 0.0);
+  p.max_activation = r.number(f, element, "max_control", 1.0);
+  if (millard) {
+    std::vector<std::string> changes;
+    p.curves = MuscleCurves::millard2012(millardCurvesInUse(r, f, element, p, changes));
+    for (const std::string& c : changes) millard_changes[c].push_back(name);
+  } else {
+    Thelen2003Curves c = Thelen2003Curves::openSim4();
+    c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
+    c.passive_shape = r.number(f, element, "KshapePassive", c.passive_shape);
+    c.passive_strain_at_one = r.number(f, element, "FmaxMuscleStrain", c.passive_strain_at_one);
+    c.af = r.number(f, element, "Af", c.af);
+    c.flen = r.number(f, element, "Flen", c.flen);
+    p.curves = MuscleCurves::thelen2003(c);
+  }
+  const PcsaAndVolume pv = pcsaAndVolumeFromSpecificTension(p.max_isometric_force, p.optimal_fibre_length);
+  p.pcsa = pv.pcsa;
+  p.volume = pv.volume;
+  return p;
+}
+
+/// The path points of a muscle into `def`; false if one is of a kind girdle does not import
+/// (listed in `src`).
+bool readPathPoints(const Reader& r, const osim::Source& src, const pugi::xml_node& path, const std::string& element,
+                    const OsimModel& osim, const std::map<std::string, std::string>& joint_types, PathDefinition& def) {
+  bool path_ok = true;
+  for (const pugi::xml_node& pt : path.child("PathPointSet").child("objects").children()) {
+    if (pt.type() != pugi::node_element) continue;
+    const std::string pt_type = pt.name();
+    const bool moving = pt_type == "MovingPathPoint" || pt_type == "MovingMusclePoint";
+    if (pt_type != "PathPoint" && pt_type != "MusclePoint" && !moving) {
+      src.unsupported(pt, element, pt_type + " " + pt.attribute("name").value(),
+                      "girdle imports PathPoints and MovingPathPoints (a conditional point, which leaves the path "
+                      "over a coordinate range, is not read): replace it by a PathPoint");
+      path_ok = false;
+      continue;
+    }
+    std::string body = trim(pt.child("body").text().get());
+    if (body.empty()) body = trim(pt.child("socket_parent_frame").text().get());  // 4.x
+    body = body.substr(body.find_last_of('/') == std::string::npos ? 0 : body.find_last_of('/') + 1);
+    int b = kGround;
+    if (body != "ground") {
+      const auto found = osim.model.findBody(body);
+      if (!found) r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()), "names '" + body + "', which is not a body");
+      b = *found;
+    }
+    if (moving) {
+      path_ok = readMovingPoint(r, src, pt, element, osim, joint_types, b, def) && path_ok;
+      continue;
+    }
+    const std::vector<double> loc = r.numbers(pt, element, "location", 3, true);
+    const Vec3 shift = b == kGround ? Vec3::Zero() : osim.mass_center.at(static_cast<std::size_t>(b));
+    def.elements.push_back(FixedPoint{b, Vec3(loc[0], loc[1], loc[2]) - shift});
+    def.element_labels.push_back("PathPoint " + std::string(pt.attribute("name").value()));
+  }
+  return path_ok;
+}
+
+/// The wrap objects a muscle path uses, into `def` (its points read); ellipsoids placed by the
+/// midpoint rule are noted once per wrap object in `approximated`.
+void readPathWraps(const Reader& r, const pugi::xml_node& path, const std::string& element,
+                   const std::map<std::string, WrapEntry>& wraps, const OsimMuscleOptions& options,
+                   std::set<std::string>& approximated, std::vector<std::string>& warnings, PathDefinition& def) {
+  const int n_points = static_cast<int>(def.elements.size());
+  for (const pugi::xml_node& w : path.child("PathWrapSet").child("objects").children()) {
+    if (w.type() != pugi::node_element) continue;
+    const std::string wrap = trim(w.child("wrap_object").text().get());
+    if (options.drop_wrap_objects) {
+      warnings.push_back(element + ": wrap object " + wrap + " dropped");
+      continue;
+    }
+    const auto found = wraps.find(wrap);
+    if (found == wraps.end())
+      r.fail(w, element, "PathWrap", "names wrap object '" + wrap + "', which no body's WrapObjectSet holds: fix the name");
+    const WrapEntry& e = found->second;
+    if (!e.unsupported.empty())
+      r.fail(e.node, e.unsupported + " " + wrap, "type",
+             "is not supported (used by " + element + "); girdle imports WrapCylinder, WrapSphere and WrapEllipsoid: "
+             "replace it by one of those, or read with drop_wrap_objects to inspect the path without it");
+    if (!e.active) {
+      warnings.push_back(element + ": wrap object " + wrap + " is not active and was not applied");
+      continue;
+    }
+    const std::string method = w.child("method") ? trim(w.child("method").text().get()) : "hybrid";
+    if (method != "hybrid" && method != "midpoint" && method != "axial")
+      r.fail(w, element, "PathWrap " + wrap + " method", "'" + method + "' is not hybrid, midpoint or axial");
+    if (e.object.shape == OsimWrapShape::kEllipsoid && method != "midpoint" && approximated.insert(wrap).second)
+      warnings.push_back(element + ": WrapEllipsoid " + wrap + " uses the '" + method +
+                         "' method; girdle places the wrapping plane by the midpoint rule (docs/osim-import.md)");
+    OsimPathWrap pw;
+    pw.object = e.object;
+    const std::vector<double> range = r.numbers(w, element, "range", 2, false);
+    if (!range.empty()) {
+      // 1-based path points; below 1 means the first (last) point.
+      auto index = [&](double v) { return v < 1.0 ? -1 : static_cast<int>(std::lround(v)) - 1; };
+      pw.range_first = index(range[0]);
+      pw.range_last = index(range[1]);
+      const int first = pw.range_first < 0 ? 0 : pw.range_first, last = pw.range_last < 0 ? n_points - 1 : pw.range_last;
+      if (first >= n_points || last >= n_points || first >= last)
+        r.fail(w, element, "PathWrap " + wrap + " range",
+               "must name two points of the path's " + std::to_string(n_points) + ", the first before the last");
+    }
+    def.opensim_wraps.push_back(pw);
+  }
+}
+
 }  // namespace
 
 OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_name, const OsimModel& osim,
@@ -409,113 +530,15 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
                       "CoordinateActuator forces: remove or convert it");
       continue;
     }
-
-    MuscleParameters p;
-    p.name = name;
-    p.max_isometric_force = r.number(f, element, "max_isometric_force", 0.0, true);
-    p.optimal_fibre_length = r.number(f, element, "optimal_fiber_length", 0.0, true);
-    p.tendon_slack_length = r.number(f, element, "tendon_slack_length", 0.0, true);
-    p.pennation_at_optimal = r.number(f, element, "pennation_angle_at_optimal", 0.0);
-    p.max_contraction_velocity = r.number(f, element, "max_contraction_velocity", 10.0);
-    p.activation_time_constant = r.number(f, element, "activation_time_constant", p.activation_time_constant);
-    p.deactivation_time_constant = r.number(f, element, "deactivation_time_constant", p.deactivation_time_constant);
-    // Millard's constructor sets min_control from its default minimum_activation (0.01).
-    p.min_activation = r.number(f, element, "min_control", millard ? kMillardDefaultMinControl : 0.0);
-    p.max_activation = r.number(f, element, "max_control", 1.0);
-    if (millard) {
-      std::vector<std::string> changes;
-      p.curves = MuscleCurves::millard2012(millardCurvesInUse(r, f, element, p, changes));
-      for (const std::string& c : changes) millard_changes[c].push_back(name);
-    } else {
-      Thelen2003Curves c = Thelen2003Curves::openSim4();
-      c.active_shape = r.number(f, element, "KshapeActive", c.active_shape);
-      c.passive_shape = r.number(f, element, "KshapePassive", c.passive_shape);
-      c.passive_strain_at_one = r.number(f, element, "FmaxMuscleStrain", c.passive_strain_at_one);
-      c.af = r.number(f, element, "Af", c.af);
-      c.flen = r.number(f, element, "Flen", c.flen);
-      p.curves = MuscleCurves::thelen2003(c);
-    }
-    const PcsaAndVolume pv = pcsaAndVolumeFromSpecificTension(p.max_isometric_force, p.optimal_fibre_length);
-    p.pcsa = pv.pcsa;
-    p.volume = pv.volume;
-
+    MuscleParameters p = readMuscleParameters(r, f, element, name, millard, millard_changes);
     const pugi::xml_node path = f.child("GeometryPath");
     if (!path) r.fail(f, element, "GeometryPath", "is missing");
     PathDefinition def;
     def.name = name;
-    bool path_ok = true;
-    for (const pugi::xml_node& pt : path.child("PathPointSet").child("objects").children()) {
-      if (pt.type() != pugi::node_element) continue;
-      const std::string pt_type = pt.name();
-      const bool moving = pt_type == "MovingPathPoint" || pt_type == "MovingMusclePoint";
-      if (pt_type != "PathPoint" && pt_type != "MusclePoint" && !moving) {
-        src.unsupported(pt, element, pt_type + " " + pt.attribute("name").value(),
-                        "girdle imports PathPoints and MovingPathPoints (a conditional point, which leaves the path "
-                        "over a coordinate range, is not read): replace it by a PathPoint");
-        path_ok = false;
-        continue;
-      }
-      std::string body = trim(pt.child("body").text().get());
-      if (body.empty()) body = trim(pt.child("socket_parent_frame").text().get());  // 4.x
-      body = body.substr(body.find_last_of('/') == std::string::npos ? 0 : body.find_last_of('/') + 1);
-      int b = kGround;
-      if (body != "ground") {
-        const auto found = osim.model.findBody(body);
-        if (!found) r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()), "names '" + body + "', which is not a body");
-        b = *found;
-      }
-      if (moving) {
-        path_ok = readMovingPoint(r, src, pt, element, osim, joint_types, b, def) && path_ok;
-        continue;
-      }
-      const std::vector<double> loc = r.numbers(pt, element, "location", 3, true);
-      const Vec3 shift = b == kGround ? Vec3::Zero() : osim.mass_center.at(static_cast<std::size_t>(b));
-      def.elements.push_back(FixedPoint{b, Vec3(loc[0], loc[1], loc[2]) - shift});
-      def.element_labels.push_back("PathPoint " + std::string(pt.attribute("name").value()));
-    }
-    if (!path_ok) continue;  // an unsupported point, listed: the rest of the file is still read
-    const int n_points = static_cast<int>(def.elements.size());
-    for (const pugi::xml_node& w : path.child("PathWrapSet").child("objects").children()) {
-      if (w.type() != pugi::node_element) continue;
-      const std::string wrap = trim(w.child("wrap_object").text().get());
-      if (options.drop_wrap_objects) {
-        warnings.push_back(element + ": wrap object " + wrap + " dropped");
-        continue;
-      }
-      const auto found = wraps.find(wrap);
-      if (found == wraps.end())
-        r.fail(w, element, "PathWrap", "names wrap object '" + wrap + "', which no body's WrapObjectSet holds: fix the name");
-      const WrapEntry& e = found->second;
-      if (!e.unsupported.empty())
-        r.fail(e.node, e.unsupported + " " + wrap, "type",
-               "is not supported (used by " + element + "); girdle imports WrapCylinder, WrapSphere and WrapEllipsoid: "
-               "replace it by one of those, or read with drop_wrap_objects to inspect the path without it");
-      if (!e.active) {
-        warnings.push_back(element + ": wrap object " + wrap + " is not active and was not applied");
-        continue;
-      }
-      const std::string method = w.child("method") ? trim(w.child("method").text().get()) : "hybrid";
-      if (method != "hybrid" && method != "midpoint" && method != "axial")
-        r.fail(w, element, "PathWrap " + wrap + " method", "'" + method + "' is not hybrid, midpoint or axial");
-      if (e.object.shape == OsimWrapShape::kEllipsoid && method != "midpoint" && approximated.insert(wrap).second)
-        warnings.push_back(element + ": WrapEllipsoid " + wrap + " uses the '" + method +
-                           "' method; girdle places the wrapping plane by the midpoint rule (docs/osim-import.md)");
-      OsimPathWrap pw;
-      pw.object = e.object;
-      const std::vector<double> range = r.numbers(w, element, "range", 2, false);
-      if (!range.empty()) {
-        // 1-based path points; below 1 means the first (last) point.
-        auto index = [&](double v) { return v < 1.0 ? -1 : static_cast<int>(std::lround(v)) - 1; };
-        pw.range_first = index(range[0]);
-        pw.range_last = index(range[1]);
-        const int first = pw.range_first < 0 ? 0 : pw.range_first, last = pw.range_last < 0 ? n_points - 1 : pw.range_last;
-        if (first >= n_points || last >= n_points || first >= last)
-          r.fail(w, element, "PathWrap " + wrap + " range",
-                 "must name two points of the path's " + std::to_string(n_points) + ", the first before the last");
-      }
-      def.opensim_wraps.push_back(pw);
-    }
-    if (path_ok) out.push_back({name, name, std::move(def), std::move(p)});
+    if (!readPathPoints(r, src, path, element, osim, joint_types, def))
+      continue;  // an unsupported point, listed: the rest of the file is still read
+    readPathWraps(r, path, element, wraps, options, approximated, warnings, def);
+    out.push_back({name, name, std::move(def), std::move(p)});
   }
   src.throwIfUnsupported();
   for (const auto& [change, muscles] : millard_changes) {

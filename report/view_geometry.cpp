@@ -144,6 +144,76 @@ void checkShape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, 
                                 std::to_string(cols));
 }
 
+/// The frame times (0.1 ms), and the humeral elevation (0.1°) if the motion has its angles.
+void addTimes(const motion::Motion& motion, nlohmann::json& j) {
+  const int n = motion.frames();
+  nlohmann::json time = nlohmann::json::array();
+  for (int k = 0; k < n; ++k) time.push_back(std::round(motion.time[k] * 1e4) / 1e4);
+  j["time"] = time;
+  if (motion.angles.rows() == motion::kJointAngleCount && motion.angles.cols() == n) {
+    nlohmann::json e = nlohmann::json::array();
+    for (int k = 0; k < n; ++k) e.push_back(std::round(motion.angles(motion::kHumerusElevation, k) * 1800.0 / M_PI) / 10.0);
+    j["elevation_deg"] = e;
+  }
+}
+
+/// The glenoid to draw (given, or the model's default if asked), in the scapula.
+void addGlenoid(const MusculoskeletalModel& model, const ViewValues& values, nlohmann::json& j) {
+  const std::optional<ScapularGlenoidFrame> g =
+      values.glenoid ? values.glenoid : values.default_glenoid ? defaultGlenoid(model) : std::nullopt;
+  const std::optional<int> scapula = model.skeleton().findBody("Scapula");
+  if (!g || !scapula) return;
+  nlohmann::json ratios = nlohmann::json::array();
+  for (double r : kLippittMatsenRatios) ratios.push_back(r);
+  j["glenoid"] = {{"body", *scapula},       {"head", point(g->head_centre_B)}, {"centre", point(g->centre_B)},
+                  {"normal", unitVector(g->normal_B)}, {"e0", unitVector(g->superior_B)},
+                  {"e90", unitVector(g->anterior_B)},  {"radius", tenthMm(g->head_radius_m)}, {"ratios", ratios}};
+}
+
+/// Every body's origin and rotation (scaled as the paths see it) at the workspace's pose.
+nlohmann::json bodyPoses(const Workspace& ws, int bodies) {
+  nlohmann::json pose = nlohmann::json::array();
+  for (int b = 0; b < bodies; ++b) {
+    const BodyFrame& f = ws.frames[b];
+    for (const auto& c : point(f.r_GB_G)) pose.push_back(c);
+    const Mat3 R = f.R_GB / f.p_GB.squaredNorm();  // as the paths see it (geometry/body_poses.hpp)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) pose.push_back(scaled(R(r, c), 1e-4));
+  }
+  return pose;
+}
+
+/// Each segment's polyline at frame k (0.1 mm), as differences to its last frame's where the
+/// point count is the same: from one frame to the next a path moves by a few 0.1 mm, and its
+/// differences take about half the characters of the coordinates.
+nlohmann::json framePaths(const MusculoskeletalModel& model, const Workspace& ws, const std::vector<PathState>& states,
+                          int k, std::vector<std::vector<long long>>& previous) {
+  nlohmann::json frame_paths = nlohmann::json::array();
+  for (int s = 0; s < model.segmentCount(); ++s) {
+    std::vector<long long> coords;
+    for (const Vec3& p : pathPolyline(model.segment(s).path, states[s], ws.frames))
+      for (double x : {p.x(), p.y(), p.z()}) coords.push_back(tenthMm(x));
+    std::vector<long long>& last = previous[static_cast<std::size_t>(s)];
+    const bool delta = k > 0 && last.size() == coords.size();
+    nlohmann::json line = nlohmann::json::array({delta ? 1 : 0});
+    for (std::size_t i = 0; i < coords.size(); ++i) line.push_back(delta ? coords[i] - last[i] : coords[i]);
+    last = std::move(coords);
+    frame_paths.push_back(std::move(line));
+  }
+  return frame_paths;
+}
+
+/// A rows × frames table as one array per frame, in `unit` (non-finite values as 0).
+nlohmann::json perFrame(const Eigen::MatrixXd& v, double unit) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < v.cols(); ++k) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index r = 0; r < v.rows(); ++r) row.push_back(std::isfinite(v(r, k)) ? scaled(v(r, k), unit) : 0);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Motion& motion, const ViewValues& values) {
@@ -158,28 +228,13 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
   j["version"] = 1;
   j["title"] = values.title;
   j["model"] = model.name();
-  nlohmann::json time = nlohmann::json::array(), bodies = nlohmann::json::array();
-  for (int k = 0; k < n; ++k) time.push_back(std::round(motion.time[k] * 1e4) / 1e4);
-  j["time"] = time;
-  if (motion.angles.rows() == motion::kJointAngleCount && motion.angles.cols() == n) {
-    nlohmann::json e = nlohmann::json::array();
-    for (int k = 0; k < n; ++k) e.push_back(std::round(motion.angles(motion::kHumerusElevation, k) * 1800.0 / M_PI) / 10.0);
-    j["elevation_deg"] = e;
-  }
+  addTimes(motion, j);
+  nlohmann::json bodies = nlohmann::json::array();
   for (const Body& b : skel.bodies()) bodies.push_back(b.name);
   j["bodies"] = bodies;
   j["bones"] = boneOutlines(skel);
   j["ellipsoids"] = ellipsoids(skel);
-  const std::optional<ScapularGlenoidFrame> g =
-      values.glenoid ? values.glenoid : values.default_glenoid ? defaultGlenoid(model) : std::nullopt;
-  const std::optional<int> scapula = skel.findBody("Scapula");
-  if (g && scapula) {
-    nlohmann::json ratios = nlohmann::json::array();
-    for (double r : kLippittMatsenRatios) ratios.push_back(r);
-    j["glenoid"] = {{"body", *scapula},       {"head", point(g->head_centre_B)}, {"centre", point(g->centre_B)},
-                    {"normal", unitVector(g->normal_B)}, {"e0", unitVector(g->superior_B)},
-                    {"e90", unitVector(g->anterior_B)},  {"radius", tenthMm(g->head_radius_m)}, {"ratios", ratios}};
-  }
+  addGlenoid(model, values, j);
   nlohmann::json segments = nlohmann::json::array(), muscles = nlohmann::json::array();
   for (int s = 0; s < m; ++s) {
     segments.push_back(model.segment(s).name);
@@ -201,47 +256,16 @@ nlohmann::json viewGeometry(const MusculoskeletalModel& model, const motion::Mot
   nlohmann::json poses = nlohmann::json::array(), paths = nlohmann::json::array();
   for (int k = 0; k < n; ++k) {
     setPositions(skel, ws, motion.q.col(k));
-    nlohmann::json pose = nlohmann::json::array();
-    for (int b = 0; b < nb; ++b) {
-      const BodyFrame& f = ws.frames[b];
-      for (const auto& c : point(f.r_GB_G)) pose.push_back(c);
-      const Mat3 R = f.R_GB / f.p_GB.squaredNorm();  // as the paths see it (geometry/body_poses.hpp)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) pose.push_back(scaled(R(r, c), 1e-4));
-    }
-    poses.push_back(std::move(pose));
+    poses.push_back(bodyPoses(ws, nb));
     if (gh_centre) {
       auto frame = [&](int i) -> const BodyFrame& { return i < 0 ? ground : ws.frames[i]; };
       gh_at.push_back(point(gh_joint->reactionPoint_G(frame(gh_joint->bodyA()), frame(gh_joint->bodyB()))));
     }
     evaluateMusclePaths(model, ws.frames, states);
-    nlohmann::json frame_paths = nlohmann::json::array();
-    for (int s = 0; s < m; ++s) {
-      std::vector<long long> coords;
-      for (const Vec3& p : pathPolyline(model.segment(s).path, states[s], ws.frames))
-        for (double x : {p.x(), p.y(), p.z()}) coords.push_back(tenthMm(x));
-      // From one frame to the next a path moves by a few 0.1 mm: with the same number of points
-      // its differences take about half the characters of the coordinates.
-      std::vector<long long>& last = previous[static_cast<std::size_t>(s)];
-      const bool delta = k > 0 && last.size() == coords.size();
-      nlohmann::json line = nlohmann::json::array({delta ? 1 : 0});
-      for (std::size_t i = 0; i < coords.size(); ++i) line.push_back(delta ? coords[i] - last[i] : coords[i]);
-      last = std::move(coords);
-      frame_paths.push_back(std::move(line));
-    }
-    paths.push_back(std::move(frame_paths));
+    paths.push_back(framePaths(model, ws, states, k, previous));
   }
   j["pose"] = std::move(poses);
   j["paths"] = std::move(paths);
-  auto perFrame = [n](const Eigen::MatrixXd& v, double unit) {
-    nlohmann::json out = nlohmann::json::array();
-    for (int k = 0; k < n; ++k) {
-      nlohmann::json row = nlohmann::json::array();
-      for (Eigen::Index r = 0; r < v.rows(); ++r) row.push_back(std::isfinite(v(r, k)) ? scaled(v(r, k), unit) : 0);
-      out.push_back(std::move(row));
-    }
-    return out;
-  };
   if (values.activations.size()) j["activation"] = perFrame(values.activations, 1e-3);
   if (values.forces_N.size()) j["force"] = perFrame(values.forces_N, 1.0);
   if (values.gh_on_glenoid_N.size()) j["gh"] = perFrame(values.gh_on_glenoid_N, 1.0);
