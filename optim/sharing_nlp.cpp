@@ -71,7 +71,7 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
   int row = 0;
   for (int s = 0; s < count_; ++s) {
     const SharingFrame& f = p.frames[first_ + s];
-    setVariableBounds(s, activation_dynamics ? prev : nullptr);
+    setVariableBounds(s, activation_dynamics ? prev : nullptr);  // a⁻ bounds a_0 with activation dynamics only
     if (formulation_ == SharingFormulation::Full) addFrameFull(s, f, row);
     else addFrameReduced(s, f, row);
     addMinMaxRows(s, row);
