@@ -12,6 +12,7 @@
 #include "cli/option_checks.hpp"
 #include "io/measured_load_reader.hpp"
 #include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "report/load_comparison.hpp"
 #include "report/load_comparison_output.hpp"
 #include "report/predicted_load.hpp"
@@ -43,9 +44,7 @@ report::LoadSeries series(const MeasuredLoad& m) { return {m.time_s, m.F_N, m.Fx
 
 std::string num(double x, int precision = 1) {
   if (!std::isfinite(x)) return "–";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << x;
-  return s.str();
+  return formatNumber(x, fixedDecimals(precision));
 }
 
 void printSummary(const report::LoadComparison& c, const report::LoadComparisonInputs& in, const MeasuredLoad& m,

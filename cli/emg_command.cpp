@@ -17,6 +17,7 @@
 #include "emg/emg_table.hpp"
 #include "io/output_file.hpp"
 #include "io/storage.hpp"
+#include "io/table_files.hpp"
 
 namespace girdle::cli {
 
@@ -80,8 +81,7 @@ int runOnOff(EmgOptions& o) {
     env.data.resize(t.time.size(), static_cast<Eigen::Index>(channels.size()) + 1);
     env.data.col(0) = t.time;
     nlohmann::json detail = nlohmann::json::object();
-    std::ostringstream csv;
-    csv << std::setprecision(10) << "time";
+    std::vector<std::string> csv_labels = {"time"};  // the channel names as given (see storageLabel)
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const std::string label = storageLabel(channels[c].channel);
       if (std::find(env.labels.begin(), env.labels.end(), label) != env.labels.end())
@@ -89,26 +89,17 @@ int runOnOff(EmgOptions& o) {
                                     label + "' in envelopes.sto; rename one");
       env.labels.push_back(label);
       env.data.col(static_cast<Eigen::Index>(c) + 1) = channels[c].envelope;
-      // A channel name with a comma or quote is quoted as CSV quotes it.
-      std::string name = channels[c].channel;
-      if (name.find_first_of(",\"") != std::string::npos) {
-        for (std::size_t q = name.find('"'); q != std::string::npos; q = name.find('"', q + 2)) name.insert(q, "\"");
-        name = "\"" + name + "\"";
-      }
-      csv << "," << name;
+      csv_labels.push_back(channels[c].channel);
       detail[channels[c].channel] = {{"intervals", intervalsJson(channels[c].intervals)},
                                      {"baseline_mean", channels[c].baseline_mean},
                                      {"baseline_sd", channels[c].baseline_sd},
                                      {"threshold", channels[c].threshold},
                                      {"envelopes_sto_column", label}};
     }
-    csv << "\n";
-    for (Eigen::Index r = 0; r < env.data.rows(); ++r) {
-      for (Eigen::Index c = 0; c < env.data.cols(); ++c) csv << (c ? "," : "") << env.data(r, c);
-      csv << "\n";
-    }
     writeStorage((dir / "envelopes.sto").string(), env, "envelopes");
-    writeFileAtomically(dir / "envelopes.csv", csv.str());
+    Table csv = env;
+    csv.labels = csv_labels;
+    writeFileAtomically(dir / "envelopes.csv", csvText(csv));
     writeFileAtomically(dir / "onoff.json", detail.dump(2) + "\n");
   }
   if (o.json) {

@@ -21,12 +21,12 @@
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
+#include "io/csv.hpp"
 #include "motion/abduction.hpp"
 #include "motion/consistent_kinematics.hpp"
 #include "motion/euler_angles.hpp"
@@ -158,18 +158,18 @@ struct MarkersCli {
 };
 
 void writeResiduals(const std::string& path, const Motion& m, const MarkerResiduals& r) {
-  std::ostringstream out;
-  out << "time,status,rms_mm,worst_mm,worst_marker";
-  for (const auto& n : r.markers) out << "," << n << "_mm";
-  out << "\n" << std::setprecision(10);
+  CsvWriter out(significantDigits(10));
+  out.field("time").field("status").field("rms_mm").field("worst_mm").field("worst_marker");
+  for (const auto& n : r.markers) out.field(n + "_mm");
+  out.endRecord();
   for (int k = 0; k < m.frames(); ++k) {
     const int w = r.worst_marker[static_cast<std::size_t>(k)];
-    out << m.time[k] << "," << toString(m.status[static_cast<std::size_t>(k)]) << "," << r.rms_mm[k] << "," << r.worst_mm[k]
-        << "," << (w >= 0 ? r.markers[static_cast<std::size_t>(w)] : std::string());
-    for (Eigen::Index i = 0; i < r.error_mm.rows(); ++i) out << "," << r.error_mm(i, k);
-    out << "\n";
+    out.field(m.time[k]).field(toString(m.status[static_cast<std::size_t>(k)])).field(r.rms_mm[k]).field(r.worst_mm[k]);
+    out.field(w >= 0 ? r.markers[static_cast<std::size_t>(w)] : std::string());
+    for (Eigen::Index i = 0; i < r.error_mm.rows(); ++i) out.field(r.error_mm(i, k));
+    out.endRecord();
   }
-  writeFileAtomically(path, out.str());
+  writeFileAtomically(path, out.text());
 }
 
 }  // namespace

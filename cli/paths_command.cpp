@@ -37,6 +37,7 @@
 #include "io/osim_reader.hpp"
 #include "io/table_files.hpp"
 #include "io/storage.hpp"
+#include "io/csv.hpp"
 #include "multibody/assembly.hpp"
 #include "motion/model_coordinates.hpp"
 #include "motion/opensim_motion.hpp"
@@ -56,12 +57,6 @@ struct PathsOptions {
   int max_changes = 40;
   bool moment_arms = false;
 };
-
-std::string csvNumber(double x) {
-  std::ostringstream s;
-  s << std::setprecision(12) << x;
-  return s.str();
-}
 
 int runPaths(const PathsOptions& o) {
   if (o.out.empty()) throw std::runtime_error("--out FILE is required");
@@ -150,26 +145,25 @@ int runPaths(const PathsOptions& o) {
   }
   if (o.format != "sto") {
     const std::string csv = base.string() + ".csv";
-    std::ostringstream f;
-    f << "time,frame_status";
+    CsvWriter f(significantDigits(12));
+    f.field("time").field("frame_status");
     for (const MuscleSegment& s : mm.segments())
-      f << "," << s.name << "_length_m," << s.name << "_velocity_m_per_s," << s.name << "_norm_fibre_length," << s.name
-        << "_status," << s.name << "_obstacles";
-    f << "\n";
+      for (const char* quantity : {"_length_m", "_velocity_m_per_s", "_norm_fibre_length", "_status", "_obstacles"})
+        f.field(s.name + quantity);
+    f.endRecord();
     for (int k = 0; k < frames; ++k) {
-      f << csvNumber(m.time[k]) << "," << motion::toString(m.status[static_cast<std::size_t>(k)]);
+      f.field(m.time[k]).field(motion::toString(m.status[static_cast<std::size_t>(k)]));
       for (int i = 0; i < n; ++i) {
         const Eigen::Index c = 1 + 4 * i;
         const auto code = static_cast<int>(table.data(k, c + 3));
         static constexpr const char* kWords[] = {"no_contact", "wrapped", "end_point_inside", "wrong_side",
                                                  "no_solution"};
-        f << "," << csvNumber(table.data(k, c)) << "," << csvNumber(table.data(k, c + 1)) << ","
-          << csvNumber(table.data(k, c + 2)) << "," << kWords[std::clamp(code, 0, 4)] << ","
-          << detail[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+        f.field(table.data(k, c)).field(table.data(k, c + 1)).field(table.data(k, c + 2));
+        f.field(kWords[std::clamp(code, 0, 4)]).field(detail[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
       }
-      f << "\n";
+      f.endRecord();
     }
-    writeFileAtomically(csv, f.str());
+    writeFileAtomically(csv, f.text());
     written.push_back(csv);
   }
 

@@ -10,7 +10,6 @@
 // The parameters of the model do not enter this file, only its skeleton and paths; the output
 // has no time stamp, so rerunning on an unchanged model reproduces it byte for byte.
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -25,6 +24,7 @@
 #include "motion/elbow_range.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
+#include "io/csv.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "muscles/musculoskeletal_model.hpp"
@@ -39,12 +39,6 @@ struct ReferenceLengthsOptions {
   std::string out;
   std::string motion = "abduction+elbow";
 };
-
-std::string number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9f", x);
-  return buf;
-}
 
 double straightLength(const PathDefinition& path, const std::vector<BodyFrame>& frames) {
   double length = 0.0;
@@ -101,16 +95,18 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
   out << "# girdle model reference-lengths: muscle path lengths of model " << model.name()
       << " (C++ path engine, geometry/path_evaluation.hpp)\n"
       << "# reference = the model's reference pose; motion = " << description << "; " << used << " of " << frames
-      << " frames assembled and used\n"
-      << "segment,muscle,straight_length_m,reference_length_m,reference_statuses,motion_min_length_m,"
-         "motion_max_length_m,motion_frames\n";
+      << " frames assembled and used\n";
+  CsvWriter csv(fixedDecimals(9));
+  csv.record({"segment", "muscle", "straight_length_m", "reference_length_m", "reference_statuses", "motion_min_length_m",
+              "motion_max_length_m", "motion_frames"});
   for (int i = 0; i < n; ++i) {
     const MuscleSegment& s = mm.segment(i);
     const std::size_t u = static_cast<std::size_t>(i);
-    out << s.name << "," << s.muscle << "," << number(straightLength(s.path, reference_frames)) << ","
-        << number(reference[u].length) << "," << obstacleStatusText(reference[u]) << "," << number(range.min(i)) << ","
-        << number(range.max(i)) << "," << used << "\n";
+    csv.field(s.name).field(s.muscle).field(straightLength(s.path, reference_frames)).field(reference[u].length);
+    csv.field(obstacleStatusText(reference[u])).field(range.min(i)).field(range.max(i)).field(std::to_string(used));
+    csv.endRecord();
   }
+  out << csv.text();
   if (o.out.empty()) {
     std::cout << out.str();
   } else {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::emg {
 
@@ -49,9 +49,8 @@ std::vector<ChannelMap> parseChannelMap(const std::string& text, const std::stri
     ChannelMap m;
     m.channel = trim(t.substr(0, colon));
     m.line = number;
-    std::istringstream segs(t.substr(colon + 1));
-    for (std::string s; std::getline(segs, s, ',');)
-      if (!trim(s).empty()) m.segments.push_back(trim(s));
+    for (const std::string& s : splitFields(t.substr(colon + 1), ','))
+      if (!s.empty()) m.segments.push_back(s);
     if (m.channel.empty()) throw EmgError(where + ": no channel name before ':'");
     if (m.segments.empty()) throw EmgError(where + ": channel '" + m.channel + "' maps to no segment");
     for (const ChannelMap& seen : out)

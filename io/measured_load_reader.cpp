@@ -1,35 +1,15 @@
 #include "io/measured_load_reader.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
-#include "io/text_trim.hpp"
+#include "io/csv.hpp"
+#include "io/text.hpp"
 #include "io/text_file.hpp"
 
 namespace girdle {
 
 namespace {
-
-std::vector<std::string> splitOn(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream s(line);
-  while (std::getline(s, field, sep)) out.push_back(trim(field));
-  if (!line.empty() && line.back() == sep) out.emplace_back();
-  return out;
-}
-
-std::vector<std::string> splitWhitespace(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream s(line);
-  for (std::string field; s >> field;) out.push_back(field);
-  return out;
-}
 
 std::optional<std::size_t> findColumn(const std::vector<std::string>& labels, std::initializer_list<const char*> names) {
   for (const char* name : names)
@@ -72,27 +52,22 @@ constexpr double kLargestValue = 1e7;
 
 Field parseField(const std::string& text, double& value) {
   if (text.empty()) return Field::Gap;
-  // strtod also reads hexadecimal ("0x1p3" = 8), which no lab writes: a damaged field.
-  if (text.find_first_of("xX") != std::string::npos) return Field::Bad;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  if (*end != '\0') return Field::Bad;
+  const auto number = parseNumber(text);  // hexadecimal ("0x1p3"), which no lab writes, is not a number
+  if (!number) return Field::Bad;
+  value = *number;
   return std::isnan(value) ? Field::Gap : Field::Number;
 }
 
-// Fills `out` from the data rows (lines[first...]) split by `split`.
-template <class Split>
-void readRows(const std::vector<std::string>& lines, std::size_t first, const std::vector<std::string>& labels,
-              const Columns& c, const std::string& source, Split split, MeasuredLoad& out) {
+// Fills `out` from the data rows (no blank ones, fields trimmed).
+void readRows(const std::vector<CsvRecord>& rows, const std::vector<std::string>& labels, const Columns& c,
+              const std::string& source, MeasuredLoad& out) {
   std::vector<std::size_t> used = {c.time};
   for (const auto& col : {c.fx, c.fy, c.fz, c.f})
     if (col) used.push_back(*col);
-  for (std::size_t i = first; i < lines.size(); ++i) {
-    const std::string line = trim(lines[i]);
-    if (line.empty()) continue;
-    const int line_no = static_cast<int>(i) + 1;
+  for (const CsvRecord& row : rows) {
+    const int line_no = row.line;
     const std::string at = source + " line " + std::to_string(line_no);
-    const std::vector<std::string> fields = split(line);
+    const std::vector<std::string>& fields = row.fields;
     if (fields.size() != labels.size())
       throw MeasuredLoadError(at + ": " + std::to_string(fields.size()) + " fields, the header has " +
                               std::to_string(labels.size()));
@@ -130,29 +105,45 @@ bool isOrthoLoadLabelLine(const std::string& line) {
   return f.size() >= 2 && lower(f[0]) == "time";
 }
 
+/// The CSV records of a measured-load table after its header record, fields trimmed.
+std::vector<CsvRecord> csvRows(const std::string& text, const std::string& source) {
+  std::vector<CsvRecord> records;
+  try {
+    records = readCsvRecords(text, source);
+  } catch (const CsvError& e) {
+    throw MeasuredLoadError(e.what());
+  }
+  std::erase_if(records, [](const CsvRecord& r) { return r.blank(); });
+  for (CsvRecord& r : records)
+    for (std::string& f : r.fields) f = trim(f);
+  records.erase(records.begin());
+  return records;
+}
+
+/// The rows of an OrthoLoad table from line `first` (0-based) on, fields separated by whitespace.
+std::vector<CsvRecord> whitespaceRows(const std::vector<std::string>& lines, std::size_t first) {
+  std::vector<CsvRecord> rows;
+  for (std::size_t i = first; i < lines.size(); ++i)
+    if (!trim(lines[i]).empty()) rows.push_back({static_cast<int>(i) + 1, splitWhitespace(lines[i])});
+  return rows;
+}
+
 }  // namespace
 
 MeasuredLoad parseMeasuredLoad(const std::string& text, const std::string& source) {
-  std::vector<std::string> lines;
-  {
-    std::istringstream s(text);
-    for (std::string line; std::getline(s, line);) {
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      lines.push_back(line);
-    }
-  }
+  const std::vector<std::string> lines = splitLines(text);
   MeasuredLoad out;
   out.source = source;
   std::size_t first = 0;
   while (first < lines.size() && trim(lines[first]).empty()) ++first;
   if (first == lines.size()) throw MeasuredLoadError(source + " is empty");
 
-  const std::vector<std::string> csv_header = splitOn(trim(lines[first]), ',');
+  const std::vector<std::string> csv_header = splitFields(trim(lines[first]), ',');
   if (csv_header.size() >= 2 && lower(csv_header[0]) == "time") {
     out.format = "csv";
     const std::string where = source + " line " + std::to_string(first + 1);
     const Columns c = findForceColumns(csv_header, where, false);
-    readRows(lines, first + 1, csv_header, c, source, [](const std::string& l) { return splitOn(l, ','); }, out);
+    readRows(csvRows(text, source), csv_header, c, source, out);
   } else {
     std::size_t label = first;
     while (label < lines.size() && !isOrthoLoadLabelLine(lines[label])) ++label;
@@ -177,7 +168,7 @@ MeasuredLoad parseMeasuredLoad(const std::string& text, const std::string& sourc
       }
       ++data;
     }
-    readRows(lines, data, labels, c, source, splitWhitespace, out);
+    readRows(whitespaceRows(lines, data), labels, c, source, out);
   }
   if (out.time_s.size() < 2)
     throw MeasuredLoadError(source + ": " + std::to_string(out.time_s.size()) + " usable samples, need at least 2");

@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <initializer_list>
 #include <map>
@@ -23,7 +22,7 @@
 #include "geometry/path_definition.hpp"
 #include "muscles/muscle_curves.hpp"
 #include "io/text_file.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle {
 
@@ -69,11 +68,7 @@ const std::vector<std::string_view> kCylinderKeys = {"type", "body", "centre_m",
 const std::vector<std::string_view> kCylinderPartKeys = {"body", "centre_m", "axes", "diameter_m"};
 const std::vector<std::string_view> kDoubleCylinderKeys = {"type", "first", "second"};
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string fmt(double x) { return formatNumber(x, significantDigits(6)); }
 
 std::string join(const std::vector<std::string_view>& words) {
   std::string s;
@@ -306,9 +301,8 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
   if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")
     fail(e, field, line, prefix + "expected a number, got a value tagged '" + tag + "'");
   // YAML's spellings of infinity and not-a-number.
-  std::string lower = s;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf")
+  const std::string folded = lower(s);
+  if (folded == ".nan" || folded == ".inf" || folded == "+.inf" || folded == "-.inf")
     fail(e, field, line, prefix + "must be a finite number, got " + clipForMessage(s));
   std::string_view digits = s;
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);

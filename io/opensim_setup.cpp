@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "io/osim_reader.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::osim {
 

@@ -13,7 +13,7 @@
 
 #include "geometry/moving_points.hpp"
 #include "io/osim_xml.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 #include "muscles/millard2012_muscle.hpp"
 
 namespace girdle {

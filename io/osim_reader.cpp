@@ -11,7 +11,7 @@
 #include "io/osim_joint_reader.hpp"
 #include "io/osim_xml.hpp"
 #include "io/text_file.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 #include "multibody/coordinate_assembly.hpp"
 #include "multibody/spherical_joint.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::osim {
 

@@ -1,15 +1,13 @@
 #include "io/storage.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include "io/output_file.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 #include "io/text_file.hpp"
 
 namespace girdle {
@@ -27,41 +25,13 @@ std::string compose(const std::string& file, int line, int data_row, const std::
 
 constexpr const char* kWhitespace = " \t\r\n\f\v";
 
-/// Trimmed, and without one pair of enclosing double quotes (spreadsheets add them).
-std::string cleanHeaderLine(const std::string& raw) {
-  std::string s = trim(raw);
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
-  return s;
-}
-
 bool endsWithMot(const std::string& path) {
   return path.size() >= 4 && lower(path.substr(path.size() - 4)) == ".mot";
 }
 
-std::vector<std::string> splitWhitespace(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (true) {
-    i = s.find_first_not_of(kWhitespace, i);
-    if (i == std::string::npos) break;
-    const std::size_t e = s.find_first_of(kWhitespace, i);
-    out.push_back(s.substr(i, e == std::string::npos ? std::string::npos : e - i));
-    if (e == std::string::npos) break;
-    i = e;
-  }
-  return out;
-}
-
 /// Tab-separated fields, each trimmed; trailing empty fields (a line padded with tabs) dropped.
 std::vector<std::string> splitTabs(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (true) {
-    const std::size_t e = s.find('\t', i);
-    out.push_back(trim(s.substr(i, e == std::string::npos ? std::string::npos : e - i)));
-    if (e == std::string::npos) break;
-    i = e + 1;
-  }
+  std::vector<std::string> out = splitFields(s, '\t');
   while (!out.empty() && out.back().empty()) out.pop_back();
   return out;
 }
@@ -69,16 +39,9 @@ std::vector<std::string> splitTabs(const std::string& s) {
 enum class Parsed { ok, not_a_number, non_finite };
 
 Parsed parseDouble(const std::string& token, double& value) {
-  const char* begin = token.data();
-  const char* end = token.data() + token.size();
-  if (begin != end && *begin == '+') ++begin;  // from_chars does not take a leading '+'
-  const auto [ptr, ec] = std::from_chars(begin, end, value, std::chars_format::general);
-  if (ec == std::errc::result_out_of_range) {
-    // Overflow or underflow: strtod's answer (±HUGE_VAL or a denormal/zero) decides.
-    value = std::strtod(token.c_str(), nullptr);
-  } else if (ec != std::errc() || ptr != end) {
-    return Parsed::not_a_number;
-  }
+  const auto number = parseNumber(token);
+  if (!number) return Parsed::not_a_number;
+  value = *number;
   return std::isfinite(value) ? Parsed::ok : Parsed::non_finite;
 }
 
@@ -88,12 +51,6 @@ std::optional<int> parseCount(const std::string& text) {
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
   if (ec != std::errc() || ptr != t.data() + t.size() || n < 0) return std::nullopt;
   return n;
-}
-
-std::string formatDouble(double x) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, ec == std::errc() ? ptr : buf);
 }
 
 /// True when a header line reads as `key=value` (a key without whitespace before the '=').
@@ -157,7 +114,7 @@ Table readStorageString(const std::string& text, const std::string& source, cons
   std::optional<std::string> in_degrees_text;
   int first_data_like_line = 0;
   for (; li < n_lines; ++li) {
-    const std::string line = cleanHeaderLine(lines[li]);
+    const std::string line = unquote(lines[li]);
     if (line.empty()) continue;
     if (lower(line) == "endheader") {
       found_end = true;
@@ -300,7 +257,7 @@ Table readStorageString(const std::string& text, const std::string& source, cons
     const double t0 = table.data(static_cast<Eigen::Index>(r) - 1, 0);
     const double t1 = table.data(static_cast<Eigen::Index>(r), 0);
     if (t1 > t0) continue;
-    const std::string problem = "time does not increase: " + formatDouble(t1) + " s after " + formatDouble(t0) +
+    const std::string problem = "time does not increase: " + formatNumber(t1) + " s after " + formatNumber(t0) +
                                 " s (data row " + std::to_string(r) + ", line " + std::to_string(row_lines[r - 1]) + ")";
     if (!options.allow_non_increasing_time)
       throw StorageError(source, row_lines[r], static_cast<int>(r) + 1, "time", problem);
@@ -367,7 +324,7 @@ std::string formatStorage(const Table& table, const std::string& name) {
   for (Eigen::Index r = 0; r < table.data.rows(); ++r) {
     for (Eigen::Index c = 0; c < table.data.cols(); ++c) {
       if (c) out += '\t';
-      out += formatDouble(table.data(r, c));
+      out += formatNumber(table.data(r, c));
     }
     out += '\n';
   }

@@ -1,8 +1,6 @@
 #include "io/table_files.hpp"
 
-#include <iomanip>
-#include <sstream>
-
+#include "io/csv.hpp"
 #include "io/output_file.hpp"
 
 namespace girdle {
@@ -19,15 +17,13 @@ Table tableOfFrames(const Eigen::VectorXd& time, const std::vector<std::string>&
 }
 
 std::string csvText(const Table& t) {
-  std::ostringstream f;
-  f << std::setprecision(10);
-  for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.labels[c];
-  f << "\n";
+  CsvWriter csv(significantDigits(10));
+  csv.record(t.labels);
   for (int r = 0; r < t.rows(); ++r) {
-    for (int c = 0; c < t.columns(); ++c) f << (c ? "," : "") << t.data(r, c);
-    f << "\n";
+    for (int c = 0; c < t.columns(); ++c) csv.field(t.data(r, c));
+    csv.endRecord();
   }
-  return f.str();
+  return csv.text();
 }
 
 void writeTableFiles(const std::filesystem::path& base, const Table& table, const std::string& name, bool sto, bool csv) {

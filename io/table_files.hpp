@@ -15,7 +15,8 @@ namespace girdle {
 /// The table with columns time, labels… from per-frame values (labels × frames).
 Table tableOfFrames(const Eigen::VectorXd& time, const std::vector<std::string>& labels,
                     const Eigen::MatrixXd& columns_by_frame);
-/// CSV text: the labels, then one row per frame at 10 significant digits (nan/inf as such).
+/// CSV text (io/csv.hpp): the labels, then one row per frame at 10 significant digits (nan/inf
+/// as such).
 std::string csvText(const Table& table);
 /// Writes `base`.sto (header line `name`) and/or `base`.csv; `base` has no extension.
 void writeTableFiles(const std::filesystem::path& base, const Table& table, const std::string& name, bool sto = true,

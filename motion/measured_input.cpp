@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <map>
-#include <sstream>
 
+#include "io/csv.hpp"
 #include "io/storage.hpp"
 #include "io/text_file.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 #include "motion/measured_rows.hpp"
 #include "motion/opensim_marker_locations.hpp"
 
@@ -24,19 +24,6 @@ std::string extension(const std::string& path) {
   return lower(path.substr(dot));
 }
 
-/// Fields separated by `sep`, each trimmed (empty fields kept).
-std::vector<std::string> splitOn(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::size_t i = 0;
-  while (true) {
-    const std::size_t e = s.find(sep, i);
-    out.push_back(trim(s.substr(i, e == std::string::npos ? std::string::npos : e - i)));
-    if (e == std::string::npos) break;
-    i = e + 1;
-  }
-  return out;
-}
-
 std::string readText(const std::string& path) {
   std::string problem;
   const auto text = readTextFile(path, problem);
@@ -45,7 +32,7 @@ std::string readText(const std::string& path) {
 }
 
 bool isTimeLabel(const std::string& label) {
-  const std::string l = lower(unquoteField(label));
+  const std::string l = lower(unquote(label));
   return l == "time" || l == "t" || l.rfind("time ", 0) == 0 || l.rfind("time(", 0) == 0 || l.rfind("time_", 0) == 0 ||
          l.rfind("time[", 0) == 0;
 }
@@ -56,13 +43,36 @@ char csvDelimiter(const std::string& label_line) {
   return ',';
 }
 
-/// First non-empty, non-comment line at or after `from`.
-int nextContentLine(const std::vector<std::string>& lines, int from) {
-  for (int i = from; i < static_cast<int>(lines.size()); ++i) {
-    const std::string t = trim(lines[i]);
-    if (!t.empty() && t[0] != '#') return i;
+bool isComment(const std::string& line) {
+  const std::string t = trim(line);
+  return !t.empty() && t[0] == '#';
+}
+
+/// The records of a lab CSV table without its blank and '#' comment lines, fields trimmed: the
+/// first is the label line, whose first ',', ';' or tab is the separator of the whole table.
+std::vector<CsvRecord> labCsvRecords(const std::string& text, const std::string& source) {
+  const std::vector<std::string> lines = splitLines(text);
+  const auto label_line = std::find_if(lines.begin(), lines.end(),
+                                       [](const std::string& l) { return !trim(l).empty() && !isComment(l); });
+  if (label_line == lines.end()) throw MotionError(source + ": empty file (no label line)");
+  std::vector<CsvRecord> records;
+  try {
+    records = readCsvRecords(text, source, csvDelimiter(*label_line));
+  } catch (const CsvError& e) {
+    throw MotionError(e.what());
   }
-  return -1;
+  std::erase_if(records, [](const CsvRecord& r) { return r.blank() || isComment(r.fields[0]); });
+  for (CsvRecord& r : records)
+    for (std::string& f : r.fields) f = trim(f);
+  return records;
+}
+
+/// The labels of a lab CSV table's label record, trailing empty ones (a line padded with
+/// separators) dropped.
+std::vector<std::string> csvLabels(const CsvRecord& label_record) {
+  std::vector<std::string> labels = label_record.fields;
+  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+  return labels;
 }
 
 // ------------------------------------------------------------------ angle tables
@@ -82,40 +92,33 @@ SampledTable readStorageLike(const std::vector<std::string>& lines, const std::s
   return out;
 }
 
-/// The data rows of a CSV table after its label line `li` (blank and '#' lines skipped;
-/// trailing empty fields dropped): time and values into `rows`, a wrong field count as the
-/// row's problem.
-void collectCsvRows(const std::vector<std::string>& lines, int li, char sep, std::size_t fields, MeasuredRows& rows) {
-  for (int i = li + 1; i < static_cast<int>(lines.size()); ++i) {
-    const std::string t = trim(lines[i]);
-    if (t.empty() || t[0] == '#') continue;
-    std::vector<std::string> f = splitOn(lines[i], sep);
+/// The data records of a CSV table (all but its label record; trailing empty fields dropped):
+/// time and values into `rows`, a wrong field count as the row's problem.
+void collectCsvRows(const std::vector<CsvRecord>& records, std::size_t fields, MeasuredRows& rows) {
+  for (std::size_t i = 1; i < records.size(); ++i) {
+    std::vector<std::string> f = records[i].fields;
     while (f.size() > fields && f.back().empty()) f.pop_back();
     std::string problem;
     if (f.size() != fields)
       problem = "the row has " + std::to_string(f.size()) + " fields for " + std::to_string(fields) + " columns";
-    rows.row(i + 1, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
+    rows.row(records[i].line, f[0], std::vector<std::string>(f.begin() + 1, f.end()), problem);
   }
 }
 
-SampledTable readCsvTable(const std::vector<std::string>& lines, const std::string& source) {
-  const int li = nextContentLine(lines, 0);
-  if (li < 0) throw MotionError(source + ": empty file (no label line)");
-  const char sep = csvDelimiter(lines[li]);
-  std::vector<std::string> labels = splitOn(lines[li], sep);
-  for (auto& l : labels) l = unquoteField(l);
-  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+SampledTable readCsvTable(const std::string& text, const std::string& source) {
+  const std::vector<CsvRecord> records = labCsvRecords(text, source);
+  const std::vector<std::string> labels = csvLabels(records.front());
+  const std::string at = source + " line " + std::to_string(records.front().line);
   if (labels.empty() || !isTimeLabel(labels[0]))
-    throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time (labelled 'time'), got '" +
-                      (labels.empty() ? std::string() : labels[0]) + "'");
+    throw MotionError(at + ": the first column must be the time (labelled 'time'), got '" +
+                      (labels.empty() ? std::string() : clipForMessage(labels[0])) + "'");
   for (std::size_t c = 1; c < labels.size(); ++c)
-    if (labels[c].empty())
-      throw MotionError(source + " line " + std::to_string(li + 1) + ": column " + std::to_string(c + 1) + " has no label");
+    if (labels[c].empty()) throw MotionError(at + ": column " + std::to_string(c + 1) + " has no label");
   SampledTable out;
   out.source = source;
   out.columns.assign(labels.begin() + 1, labels.end());
   MeasuredRows rows(source, out.columns, kMaxAngleValue, "in the file's units");
-  collectCsvRows(lines, li, sep, labels.size(), rows);
+  collectCsvRows(records, labels.size(), rows);
   rows.finish(out.time, out.values, out.data_rows, out.lines, out.issues);
   return out;
 }
@@ -123,13 +126,12 @@ SampledTable readCsvTable(const std::vector<std::string>& lines, const std::stri
 }  // namespace
 
 SampledTable readAngleText(const std::string& text, const std::string& source, const AngleReadOptions& options) {
-  const auto lines = splitLines(text);
   if (extension(source) == ".csv") {
-    SampledTable t = readCsvTable(lines, source);
+    SampledTable t = readCsvTable(text, source);
     t.in_degrees = options.csv_in_degrees;
     return t;
   }
-  return readStorageLike(lines, source);
+  return readStorageLike(splitLines(text), source);
 }
 
 SampledTable readAngleFile(const std::string& path, const AngleReadOptions& options) {
@@ -142,8 +144,8 @@ namespace {
 
 MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& source) {
   if (lines.size() < 5) throw MotionError(source + ": a .trc file needs 5 header lines, it has " + std::to_string(lines.size()));
-  const auto keys = splitOn(lines[1], '\t');
-  const auto vals = splitOn(lines[2], '\t');
+  const auto keys = splitFields(lines[1], '\t');
+  const auto vals = splitFields(lines[2], '\t');
   std::map<std::string, std::string> header;
   for (std::size_t i = 0; i < keys.size() && i < vals.size(); ++i)
     if (!keys[i].empty()) header[lower(keys[i])] = vals[i];
@@ -151,7 +153,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   if (units == header.end()) throw MotionError(source + " line 2: no 'Units' entry in the .trc header");
   const double scale = markerUnitScale(units->second, source + " line 3");
 
-  const auto names_line = splitOn(lines[3], '\t');
+  const auto names_line = splitFields(lines[3], '\t');
   if (names_line.size() < 2 || lower(names_line[0]).rfind("frame", 0) != 0 || lower(names_line[1]) != "time")
     throw MotionError(source + " line 4: expected 'Frame#', 'Time' and the marker names");
   MarkerTable out;
@@ -169,7 +171,7 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   for (int i = 5; i < static_cast<int>(lines.size()); ++i) {
     if (trim(lines[i]).empty()) continue;
     std::vector<std::string> f =
-        lines[i].find('\t') != std::string::npos ? splitOn(lines[i], '\t') : splitWhitespace(lines[i]);
+        lines[i].find('\t') != std::string::npos ? splitFields(lines[i], '\t') : splitWhitespace(lines[i]);
     while (f.size() > columns.size() + 2 && f.back().empty()) f.pop_back();
     std::string problem;
     if (f.size() < 2)
@@ -189,13 +191,10 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   return out;
 }
 
-MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::string& source, double scale) {
-  const int li = nextContentLine(lines, 0);
-  if (li < 0) throw MotionError(source + ": empty file (no label line)");
-  const char sep = csvDelimiter(lines[li]);
-  std::vector<std::string> labels = splitOn(lines[li], sep);
-  for (auto& l : labels) l = unquoteField(l);
-  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+MarkerTable readMarkerCsv(const std::string& text, const std::string& source, double scale) {
+  const std::vector<CsvRecord> records = labCsvRecords(text, source);
+  const std::vector<std::string> labels = csvLabels(records.front());
+  const int li = records.front().line - 1;
   if (labels.empty() || !isTimeLabel(labels[0]))
     throw MotionError(source + " line " + std::to_string(li + 1) + ": the first column must be the time");
   MarkerTable out;
@@ -223,7 +222,7 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
   }
   std::vector<std::string> columns(labels.begin() + 1, labels.end());
   MeasuredRows rows(source, columns, kMaxMarkerCoordinate_m / scale, "in the file's units");
-  collectCsvRows(lines, li, sep, labels.size(), rows);
+  collectCsvRows(records, labels.size(), rows);
   finishMarkerTable(out, rows, scale);
   return out;
 }
@@ -231,8 +230,8 @@ MarkerTable readMarkerCsv(const std::vector<std::string>& lines, const std::stri
 }  // namespace
 
 MarkerTable readMarkerText(const std::string& text, const std::string& source, const MarkerReadOptions& options) {
+  if (extension(source) == ".csv") return readMarkerCsv(text, source, options.csv_units_to_m);
   const auto lines = splitLines(text);
-  if (extension(source) == ".csv") return readMarkerCsv(lines, source, options.csv_units_to_m);
   if (!lines.empty() && lower(trim(lines[0])).rfind("pathfiletype", 0) == 0) return readTrc(lines, source);
   if (extension(source) == ".sto") return readOpenSimMarkerLocations(text, source);
   throw MotionError(source + ": not a .trc file (line 1 must start with 'PathFileType'), a .csv file nor an OpenSim "
@@ -273,10 +272,7 @@ void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, 
 
 std::vector<std::pair<std::string, std::string>> parseMarkerMap(const std::string& text) {
   std::vector<std::pair<std::string, std::string>> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    item = trim(item);
+  for (const std::string& item : splitFields(text, ',')) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
     const std::string from = eq == std::string::npos ? "" : trim(item.substr(0, eq));

@@ -13,7 +13,7 @@
 #include "motion/signal.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::motion {
 

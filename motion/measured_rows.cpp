@@ -1,12 +1,10 @@
 #include "motion/measured_rows.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::motion {
 
@@ -14,29 +12,19 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
 enum class Token { ok, empty, nan, infinite, not_a_number };
 
 Token parseToken(const std::string& raw, double& x) {
-  const std::string tok = unquoteField(raw);
+  const std::string tok = unquote(raw);
   if (tok.empty()) return Token::empty;
-  const char* b = tok.data();
-  const char* e = b + tok.size();
-  if (*b == '+') ++b;
-  const auto r = std::from_chars(b, e, x, std::chars_format::general);
-  if (r.ec == std::errc::result_out_of_range) {
-    x = std::strtod(tok.c_str(), nullptr);
-  } else if (r.ec != std::errc() || r.ptr != e) {
-    // from_chars reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as well
-    // if they start with nan.
+  const auto number = parseNumber(tok);
+  if (!number) {
+    // parseNumber reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as
+    // well if they hold nan.
     if (lower(tok).find("nan") != std::string::npos) return Token::nan;
     return Token::not_a_number;
   }
+  x = *number;
   if (std::isnan(x)) return Token::nan;
   if (std::isinf(x)) return Token::infinite;
   return Token::ok;
@@ -60,35 +48,10 @@ const char* describe(Token t) {
 
 }  // namespace
 
-std::string unquoteField(std::string s) {
-  s = trim(s);
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));
-  return s;
-}
-
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  return lines;
-}
-
-std::vector<std::string> splitWhitespace(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  std::string w;
-  while (in >> w) out.push_back(w);
-  return out;
-}
-
 StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind) {
   int end = -1;
   for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-    if (lower(unquoteField(lines[i])) == "endheader") {
+    if (lower(unquote(lines[i])) == "endheader") {
       end = i;
       break;
     }
@@ -131,19 +94,19 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
   const std::string at = source_ + " line " + std::to_string(line) + " (data row " + std::to_string(data_row);
   if (tt != Token::ok) {
     issues_.push_back({-1, data_row, kNaN, "time",
-                       at + "), column 'time': '" + unquoteField(time_token) + "' " + describe(tt) +
+                       at + "), column 'time': '" + unquote(time_token) + "' " + describe(tt) +
                            ": the row cannot be placed in time and is not used as a frame"});
     return;
   }
   if (!time_.empty() && !(t > time_.back())) {
     issues_.push_back({-1, data_row, t, "time",
-                       at + "), column 'time': time " + fmt(t) + " s is not after " + fmt(time_.back()) +
+                       at + "), column 'time': time " + formatNumber(t) + " s is not after " + formatNumber(time_.back()) +
                            " s of data row " + std::to_string(data_rows_.back()) +
                            " (time must increase): the row is not used as a frame"});
     return;
   }
   const int frame = static_cast<int>(time_.size());
-  const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + fmt(t) + " s)";
+  const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + formatNumber(t) + " s)";
   std::vector<double> v(columns_.size(), kNaN);
   if (!count_problem.empty()) {
     issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
@@ -152,14 +115,14 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
       const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
       if (k == Token::ok && std::abs(v[c]) > limit_) {
         issues_.push_back({frame, data_row, t, columns_[c],
-                           where + ", column '" + columns_[c] + "': " + fmt(v[c]) + " is not plausible (beyond ±" +
-                               fmt(limit_) + " " + unit_ + "): treated as missing"});
+                           where + ", column '" + columns_[c] + "': " + formatNumber(v[c]) + " is not plausible (beyond ±" +
+                               formatNumber(limit_) + " " + unit_ + "): treated as missing"});
         v[c] = kNaN;
         continue;
       }
       if (k != Token::ok) {
         v[c] = kNaN;
-        const std::string shown = c < values.size() ? clipForMessage(unquoteField(values[c])) : std::string();
+        const std::string shown = c < values.size() ? clipForMessage(unquote(values[c])) : std::string();
         issues_.push_back({frame, data_row, t, columns_[c],
                            where + ", column '" + columns_[c] + "': " +
                                (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)

@@ -72,11 +72,4 @@ struct StorageHeader {
 };
 StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind);
 
-/// The lines of a text (CR of CRLF removed).
-std::vector<std::string> splitLines(const std::string& text);
-/// The whitespace-separated words of a line.
-std::vector<std::string> splitWhitespace(const std::string& s);
-/// `s` trimmed, without one pair of surrounding double quotes (spreadsheets quote fields).
-std::string unquoteField(std::string s);
-
 }  // namespace girdle::motion

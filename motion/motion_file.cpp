@@ -1,12 +1,13 @@
 #include "motion/motion_file.hpp"
 
+#include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <map>
 #include <cmath>
 #include <set>
 #include <sstream>
 
+#include "io/text.hpp"
 #include "motion/isb_angles.hpp"
 #include "motion/signal.hpp"
 #include "multibody/assembly.hpp"
@@ -21,22 +22,11 @@ const char* const kPoseSuffix[7] = {"_rx", "_ry", "_rz", "_e0", "_e1", "_e2", "_
 const char* const kVelocitySuffix[6] = {"_vx", "_vy", "_vz", "_wx", "_wy", "_wz"};
 const char* const kAccelerationSuffix[6] = {"_ax", "_ay", "_az", "_dwx", "_dwy", "_dwz"};
 
-std::string shortest(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
 double parseNumber(const std::string& text, const std::string& source, const std::string& what) {
-  double x = 0.0;
-  const char* b = text.data();
-  const char* e = b + text.size();
-  while (b != e && (*b == ' ' || *b == '\t')) ++b;
-  if (b != e && *b == '+') ++b;
-  const auto r = std::from_chars(b, e, x);
-  if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x))
+  const auto x = parseNumber(std::string_view(text).substr(std::min(text.find_first_not_of(" \t"), text.size())));
+  if (!x || !std::isfinite(*x))
     throw MotionError(source + ": header entry " + what + ": '" + text + "' is not a finite number");
-  return x;
+  return *x;
 }
 
 std::vector<std::string> withSuffixes(const Model& model, const char* const* suffix, int count) {
@@ -89,8 +79,8 @@ Table motionToTable(const Model& model, const Motion& m) {
       throw MotionError("motionToTable: load name '" + l.name + "' must be unique and made of letters, digits, _ or -");
     const std::string k = "load." + l.name + ".";
     t.header[k + "body"] = l.body;
-    t.header[k + "point_m"] = shortest(l.p_B.x()) + "," + shortest(l.p_B.y()) + "," + shortest(l.p_B.z());
-    t.header[k + "mass_kg"] = shortest(l.mass_kg);
+    t.header[k + "point_m"] = formatNumber(l.p_B.x()) + "," + formatNumber(l.p_B.y()) + "," + formatNumber(l.p_B.z());
+    t.header[k + "mass_kg"] = formatNumber(l.mass_kg);
   }
 
   t.labels.push_back("time");
@@ -183,7 +173,7 @@ Motion motionFromTable(const Model& model, const Table& t, const std::string& so
       const double s = t.data(k, *c);
       if (!(s == 0.0 || s == 1.0 || s == 2.0 || s == 3.0 || s == 4.0))
         throw MotionError(source + ": data row " + std::to_string(k + 1) + " (frame " + std::to_string(k) +
-                          "), column 'status': " + shortest(s) + " is not a status code (0 to 4)");
+                          "), column 'status': " + formatNumber(s) + " is not a status code (0 to 4)");
       m.status[static_cast<std::size_t>(k)] = static_cast<FrameStatus>(static_cast<int>(s));
     }
   }

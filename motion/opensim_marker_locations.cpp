@@ -1,6 +1,6 @@
 #include "motion/opensim_marker_locations.hpp"
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 #include "motion/measured_rows.hpp"
 
 namespace girdle::motion {

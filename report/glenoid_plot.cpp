@@ -44,8 +44,8 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
   const int height = static_cast<int>(top + plot + bottom);
   const LinearScale sx{-extent, extent, margin, margin + plot};
   const LinearScale sy{-extent, extent, top + plot, top};  // superior up
-  auto px = [&](double v) { return formatNumber(sx(std::clamp(v, -extent, extent)), 6); };
-  auto py = [&](double v) { return formatNumber(sy(std::clamp(v, -extent, extent)), 6); };
+  auto px = [&](double v) { return plotNumber(sx(std::clamp(v, -extent, extent)), 6); };
+  auto py = [&](double v) { return plotNumber(sy(std::clamp(v, -extent, extent)), 6); };
 
   std::ostringstream svg;
   svg << "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << height
@@ -55,10 +55,10 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
   for (double t : niceTicks(-extent, extent, 4)) {
     svg << "<line x1=\"" << px(t) << "\" y1=\"" << top << "\" x2=\"" << px(t) << "\" y2=\"" << top + plot
         << "\" class=\"grid\"/><text x=\"" << px(t) << "\" y=\"" << top + plot + 13
-        << "\" class=\"tk\" text-anchor=\"middle\">" << formatNumber(t, 3) << "</text>\n";
+        << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(t, 3) << "</text>\n";
     svg << "<line x1=\"" << margin << "\" y1=\"" << py(t) << "\" x2=\"" << margin + plot << "\" y2=\"" << py(t)
         << "\" class=\"grid\"/><text x=\"" << margin - 4 << "\" y=\"" << py(t)
-        << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">" << formatNumber(t, 3) << "</text>\n";
+        << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">" << plotNumber(t, 3) << "</text>\n";
   }
   svg << "<rect x=\"" << margin << "\" y=\"" << top << "\" width=\"" << plot << "\" height=\"" << plot
       << "\" class=\"frame\"/>\n";
@@ -77,7 +77,7 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
     const char* anchor = sn > 0.1 ? "start" : sn < -0.1 ? "end" : "middle";
     svg << "<text x=\"" << px(lr * sn) << "\" y=\"" << py(lr * std::cos(th)) << "\" class=\"tk\" text-anchor=\"" << anchor
         << "\" dy=\"" << (std::cos(th) > 0.1 ? "-0.2em" : std::cos(th) < -0.1 ? "0.9em" : "0.32em") << "\">" << d * 45
-        << "°: " << formatNumber(r, 2) << "</text>\n";
+        << "°: " << plotNumber(r, 2) << "</text>\n";
   }
   svg << "<polygon points=\"" << poly << "\" fill=\"#e8f3e8\" fill-opacity=\"0.6\" stroke=\"#2a7a2a\" stroke-width=\"1.5\">"
       << "<title>" << escapeXml(polygon_title) << "</title></polygon>\n";
@@ -90,24 +90,24 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
     if (!std::isfinite(p.ratio_e0) || !std::isfinite(p.ratio_e90)) continue;
     const double f = tmax > tmin ? (p.time_s - tmin) / (tmax - tmin) : 1.0;
     svg << "<circle cx=\"" << px(p.ratio_e90) << "\" cy=\"" << py(p.ratio_e0) << "\" r=\"2.6\" fill=\"" << timeColour(f)
-        << "\"><title>t = " << formatNumber(p.time_s, 4) << " s</title></circle>\n";
+        << "\"><title>t = " << plotNumber(p.time_s, 4) << " s</title></circle>\n";
   }
   // Axis labels: the glenoid directions, so no one has to remember the frame convention.
-  svg << "<text x=\"" << formatNumber(margin + plot / 2) << "\" y=\"" << top + plot + 28
+  svg << "<text x=\"" << plotNumber(margin + plot / 2) << "\" y=\"" << top + plot + 28
       << "\" class=\"lbl\" text-anchor=\"middle\">← 270° " << escapeXml(two_seventy_label) << "   ratio along e90   90° "
       << escapeXml(ninety_label) << " →</text>\n";
-  const std::string cy = formatNumber(top + plot / 2);
+  const std::string cy = plotNumber(top + plot / 2);
   svg << "<text x=\"13\" y=\"" << cy << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << cy
       << ")\">← 180° inferior   ratio along e0   0° superior →</text>\n";
   // Colour key for time.
   if (any) {
     const double ky = top + plot + 44;
     for (int i = 0; i <= 10; ++i)
-      svg << "<rect x=\"" << formatNumber(margin + 60 + i * 12.0) << "\" y=\"" << ky << "\" width=\"12\" height=\"8\" fill=\""
+      svg << "<rect x=\"" << plotNumber(margin + 60 + i * 12.0) << "\" y=\"" << ky << "\" width=\"12\" height=\"8\" fill=\""
           << timeColour(i / 10.0) << "\"/>\n";
     svg << "<text x=\"" << margin + 56 << "\" y=\"" << ky + 7 << "\" class=\"tk\" text-anchor=\"end\">t = "
-        << formatNumber(tmin, 3) << " s</text><text x=\"" << margin + 60 + 11 * 12 + 4 << "\" y=\"" << ky + 7
-        << "\" class=\"tk\">" << formatNumber(tmax, 3) << " s</text>\n";
+        << plotNumber(tmin, 3) << " s</text><text x=\"" << margin + 60 + 11 * 12 + 4 << "\" y=\"" << ky + 7
+        << "\" class=\"tk\">" << plotNumber(tmax, 3) << " s</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "io/text.hpp"
 #include "optim/joint_stability.hpp"
 #include "report/glenoid_plot.hpp"
 #include "report/interval_chart.hpp"
@@ -53,9 +54,7 @@ std::vector<double> column(const ResultTable& t, std::size_t c) { return t.colum
 std::string numberCell(const nlohmann::json& v) {
   if (v.is_null()) return "–";
   if (v.is_number()) {
-    std::ostringstream s;
-    s << std::setprecision(4) << v.get<double>();
-    return s.str();
+    return formatNumber(v.get<double>(), significantDigits(4));
   }
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   if (v.is_string()) return escapeXml(v.get<std::string>());
@@ -233,7 +232,7 @@ std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
     h += "<p class=\"note\">Reverse prosthesis: direction of the force on the humeral cup per unit compression "
          "(shear/compression in the cup frame: 0° = the humerus's anterior axis), one dot per frame (light: early, "
          "dark: late), inside the octagon inscribed in the reverse stability cone (half-angle " +
-         formatNumber(summary["variant"]["rsa"]["cone_half_angle_deg"].get<double>(), 3) +
+         plotNumber(summary["variant"]["rsa"]["cone_half_angle_deg"].get<double>(), 3) +
          "°, docs/variants.md §5). A dot outside it is a potentially dislocating load.";
   } else {
     h += "<p class=\"note\">Direction of the humeral head's load on the glenoid per unit compression "
@@ -333,7 +332,7 @@ std::string diagnosticsSection(const std::optional<ResultTable>& frames) {
   if (!ok || !residual || !reserve) throw ReportError(f.path + ": needs the columns ok, max_equation_residual, max_reserve");
   std::vector<std::string> bad;
   for (std::size_t k = 0; k < f.time.size(); ++k)
-    if (f.columns[*ok][k] != 1.0) bad.push_back(formatNumber(f.time[k], 4));
+    if (f.columns[*ok][k] != 1.0) bad.push_back(plotNumber(f.time[k], 4));
   h += "<p class=\"note\">" + std::to_string(f.time.size() - bad.size()) + " of " + std::to_string(f.time.size()) +
        " frames optimal and within tolerance";
   if (!bad.empty()) {
@@ -440,14 +439,14 @@ std::string impingementSection(const nlohmann::json& summary) {
   std::string h = "<section id=\"impingement\"><h2>Implant impingement</h2>\n<p class=\"note\">";
   if (times.empty()) {
     h += "The humeral component does not touch the scapula in any frame; smallest clearance " +
-         formatNumber(imp.value("min_distance_mm", 0.0), 3) + " mm at t = " +
-         formatNumber(imp.value("min_distance_time_s", 0.0), 3) + " s.";
+         plotNumber(imp.value("min_distance_mm", 0.0), 3) + " mm at t = " +
+         plotNumber(imp.value("min_distance_time_s", 0.0), 3) + " s.";
   } else {
     h += "<span class=\"bad\">" + std::to_string(times.size()) + " of " + std::to_string(summary.value("frames", 0)) +
          " frames at 0 mm clearance</span>: the humeral cup or stem touches the scapular neck or the inferior glenoid "
          "pillar (the contact behind scapular notching), t = " +
-         formatNumber(*std::min_element(times.begin(), times.end()), 3) + " to " +
-         formatNumber(*std::max_element(times.begin(), times.end()), 3) + " s.";
+         plotNumber(*std::min_element(times.begin(), times.end()), 3) + " to " +
+         plotNumber(*std::max_element(times.begin(), times.end()), 3) + " s.";
   }
   return h + " Distances per frame and solid pair in impingement.csv (docs/variants.md).</p></section>\n";
 }
@@ -532,7 +531,7 @@ std::string buildReport(const fs::path& dir) {
     << escapeXml(run.empty() ? dir.filename().string() : run) << "</title>\n<style>" << kStyle
     << "</style>\n</head>\n<body>\n<h1>girdle solve report" << (run.empty() ? "" : ": " + escapeXml(run))
     << "</h1>\n<p class=\"note\">Folder <code>" << escapeXml(fs::absolute(dir).string()) << "</code>; "
-    << act.time.size() << " frames, t = " << formatNumber(t0) << "–" << formatNumber(t1) << " s. Contents: ";
+    << act.time.size() << " frames, t = " << plotNumber(t0) << "–" << plotNumber(t1) << " s. Contents: ";
   for (std::size_t i = 0; i < sections.size(); ++i) {
     const std::string& html = sections[i].second;
     const auto id_at = html.find("id=\"") + 4;

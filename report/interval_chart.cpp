@@ -23,15 +23,15 @@ std::string intervalChart(const std::vector<IntervalRow>& rows, double t0, doubl
       << "\" y=\"30\" class=\"leg\">EMG on</text><rect x=\"" << left + 80 << "\" y=\"22\" width=\"14\" height=\"8\" fill=\"#0072B2\"/>"
       << "<text x=\"" << left + 98 << "\" y=\"30\" class=\"leg\">model on (activation above threshold)</text>\n";
   for (double t : niceTicks(t0, t1, 8)) {
-    const std::string x = formatNumber(sx(t), 6);
+    const std::string x = plotNumber(sx(t), 6);
     svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << bottom_y << "\" class=\"grid\"/><text x=\""
-        << x << "\" y=\"" << bottom_y + 13 << "\" class=\"tk\" text-anchor=\"middle\">" << formatNumber(t, 3) << "</text>\n";
+        << x << "\" y=\"" << bottom_y + 13 << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(t, 3) << "</text>\n";
   }
   auto bars = [&](const std::vector<std::pair<double, double>>& iv, double y, const char* colour) {
     for (const auto& [on, off] : iv) {
       if (!std::isfinite(on) || !std::isfinite(off)) continue;
       const double a = sx(std::clamp(on, t0, t1)), b = sx(std::clamp(off, t0, t1));
-      svg << "<rect x=\"" << formatNumber(a, 6) << "\" y=\"" << y << "\" width=\"" << formatNumber(std::max(b - a, 1.0), 6)
+      svg << "<rect x=\"" << plotNumber(a, 6) << "\" y=\"" << y << "\" width=\"" << plotNumber(std::max(b - a, 1.0), 6)
           << "\" height=\"11\" fill=\"" << colour << "\"/>\n";
     }
   };
@@ -47,7 +47,7 @@ std::string intervalChart(const std::vector<IntervalRow>& rows, double t0, doubl
     svg << "<line x1=\"" << left << "\" y1=\"" << y + row_h - 2 << "\" x2=\"" << left + pw << "\" y2=\"" << y + row_h - 2
         << "\" stroke=\"#ddd\"/>\n";
   }
-  svg << "<text x=\"" << formatNumber(left + pw / 2) << "\" y=\"" << height - 8 << "\" class=\"lbl\" text-anchor=\"middle\">time (s)</text>\n"
+  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << height - 8 << "\" class=\"lbl\" text-anchor=\"middle\">time (s)</text>\n"
       << "</svg>\n";
   return svg.str();
 }

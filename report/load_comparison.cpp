@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
+
+#include "io/text.hpp"
 
 namespace girdle::report {
 
@@ -14,11 +15,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string brief(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string brief(double x) { return formatNumber(x, significantDigits(6)); }
 
 void checkSeries(const LoadSeries& s, const char* what) {
   const std::size_t n = s.time_s.size();

@@ -1,10 +1,10 @@
 #include "report/load_comparison_output.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
+#include "io/csv.hpp"
 #include "report/svg_plot.hpp"
 
 namespace girdle::report {
@@ -29,12 +29,10 @@ nlohmann::json peakJson(const LoadPeak& p) {
 
 std::string csvNumber(double x) {
   if (std::isnan(x)) return "nan";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
+  return formatNumber(x, significantDigits(10));
 }
 
-std::string fmt(double x, int digits = 4) { return std::isfinite(x) ? formatNumber(x, digits) : "–"; }
+std::string fmt(double x, int digits = 4) { return std::isfinite(x) ? plotNumber(x, digits) : "–"; }
 
 }  // namespace
 
@@ -102,22 +100,24 @@ nlohmann::json loadComparisonJson(const LoadComparison& c, const LoadComparisonI
 }
 
 std::string loadComparisonCsv(const LoadComparison& c, const PredictedLoad& p) {
-  std::ostringstream s;
+  CsvWriter csv;
   const bool mc = !c.measured_components_N.empty(), pc = p.load.hasComponents();
-  s << "time,measured_time,humerus_elevation_deg,measured_F_N,predicted_F_N";
-  if (mc) s << ",measured_Fx_N,measured_Fy_N,measured_Fz_N";
-  if (pc) s << ",predicted_Fx_N,predicted_Fy_N,predicted_Fz_N";
-  s << ",status\n";
+  std::vector<std::string> header = {"time", "measured_time", "humerus_elevation_deg", "measured_F_N", "predicted_F_N"};
+  if (mc) header.insert(header.end(), {"measured_Fx_N", "measured_Fy_N", "measured_Fz_N"});
+  if (pc) header.insert(header.end(), {"predicted_Fx_N", "predicted_Fy_N", "predicted_Fz_N"});
+  header.push_back("status");
+  csv.record(header);
   for (std::size_t i = 0; i < c.status.size(); ++i) {
-    s << csvNumber(p.load.time_s[i]) << ',' << csvNumber(c.measured_time_s[i]) << ','
-      << csvNumber(p.elevation_deg.empty() ? kNaN : p.elevation_deg[i]) << ',' << csvNumber(c.measured_F_N[i]) << ','
-      << csvNumber(p.load.F_N[i]);
+    for (double v : {p.load.time_s[i], c.measured_time_s[i], p.elevation_deg.empty() ? kNaN : p.elevation_deg[i],
+                     c.measured_F_N[i], p.load.F_N[i]})
+      csv.field(csvNumber(v));
     if (mc)
-      for (double v : c.measured_components_N[i]) s << ',' << csvNumber(v);
-    if (pc) s << ',' << csvNumber(p.load.Fx_N[i]) << ',' << csvNumber(p.load.Fy_N[i]) << ',' << csvNumber(p.load.Fz_N[i]);
-    s << ',' << frameStatusName(c.status[i]) << '\n';
+      for (double v : c.measured_components_N[i]) csv.field(csvNumber(v));
+    if (pc)
+      for (double v : {p.load.Fx_N[i], p.load.Fy_N[i], p.load.Fz_N[i]}) csv.field(csvNumber(v));
+    csv.field(frameStatusName(c.status[i])).endRecord();
   }
-  return s.str();
+  return csv.text();
 }
 
 std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInputs& in, const PredictedLoad& p,

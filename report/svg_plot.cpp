@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "io/text.hpp"
+
 namespace girdle::report {
 
 std::string escapeXml(std::string_view text) {
@@ -24,11 +26,9 @@ std::string escapeXml(std::string_view text) {
   return out;
 }
 
-std::string formatNumber(double value, int digits) {
+std::string plotNumber(double value, int digits) {
   if (!std::isfinite(value) || std::abs(value) < 1e-12) return "0";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
-  return buf;  // %g: an exponent only for |x| ≥ 10^digits or < 1e-4, which SVG accepts
+  return formatNumber(value, significantDigits(digits));  // an exponent only for |x| ≥ 10^digits or < 1e-4, which SVG accepts
 }
 
 double LinearScale::operator()(double value) const {
@@ -87,7 +87,7 @@ std::vector<std::string> polylinePoints(const std::vector<double>& x, const std:
       continue;
     }
     if (!current.empty()) current += ' ';
-    current += formatNumber(px, 6) + "," + formatNumber(py, 6);
+    current += plotNumber(px, 6) + "," + plotNumber(py, 6);
   }
   if (!current.empty()) runs.push_back(std::move(current));
   return runs;
@@ -150,28 +150,28 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const double lx = left + slots[i].first, ly = 30 + 13.0 * slots[i].second;
     const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;
-    svg << "<line x1=\"" << formatNumber(lx) << "\" y1=\"" << ly - 3 << "\" x2=\"" << formatNumber(lx + 14) << "\" y2=\""
+    svg << "<line x1=\"" << plotNumber(lx) << "\" y1=\"" << ly - 3 << "\" x2=\"" << plotNumber(lx + 14) << "\" y2=\""
         << ly - 3 << "\" stroke=\"" << c << "\" stroke-width=\"2\"" << (series[i].dashed ? " stroke-dasharray=\"4 2\"" : "")
-        << "/><text x=\"" << formatNumber(lx + 17) << "\" y=\"" << ly << "\" class=\"leg\">" << escapeXml(series[i].name)
+        << "/><text x=\"" << plotNumber(lx + 17) << "\" y=\"" << ly << "\" class=\"leg\">" << escapeXml(series[i].name)
         << "</text>\n";
   }
   // Grid and tick labels.
   for (double t : niceTicks(yd.first, yd.second, 4)) {
-    const std::string py = formatNumber(sy(t), 6);
+    const std::string py = plotNumber(sy(t), 6);
     svg << "<line x1=\"" << left << "\" y1=\"" << py << "\" x2=\"" << left + pw << "\" y2=\"" << py
         << "\" class=\"grid\"/><text x=\"" << left - 4 << "\" y=\"" << py << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">"
-        << formatNumber(t, 6) << "</text>\n";
+        << plotNumber(t, 6) << "</text>\n";
   }
   for (double t : niceTicks(xlo, xhi, 5)) {
-    const std::string px = formatNumber(sx(t), 6);
+    const std::string px = plotNumber(sx(t), 6);
     svg << "<line x1=\"" << px << "\" y1=\"" << top << "\" x2=\"" << px << "\" y2=\"" << top + ph
         << "\" class=\"grid\"/><text x=\"" << px << "\" y=\"" << top + ph + 13 << "\" class=\"tk\" text-anchor=\"middle\">"
-        << formatNumber(t, 6) << "</text>\n";
+        << plotNumber(t, 6) << "</text>\n";
   }
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" class=\"frame\"/>\n";
-  svg << "<text x=\"" << formatNumber(left + pw / 2) << "\" y=\"" << o.height - 6 << "\" class=\"lbl\" text-anchor=\"middle\">"
+  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << o.height - 6 << "\" class=\"lbl\" text-anchor=\"middle\">"
       << escapeXml(o.x_label) << "</text>\n";
-  const std::string ly = formatNumber(top + ph / 2);
+  const std::string ly = plotNumber(top + ph / 2);
   svg << "<text x=\"13\" y=\"" << ly << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << ly << ")\">"
       << escapeXml(o.y_label) << "</text>\n";
   // Series last, on top of the grid.

@@ -16,7 +16,7 @@ std::string escapeXml(std::string_view text);
 /// Number as short text for coordinates and tick labels: up to `digits` significant digits,
 /// no exponent for ordinary magnitudes; "0" for -0 and tiny values; never "nan"/"inf"
 /// (non-finite input gives "0": callers skip non-finite points before they get here).
-std::string formatNumber(double value, int digits = 4);
+std::string plotNumber(double value, int digits = 4);
 
 /// Maps the data interval [d0, d1] linearly onto the pixel interval [r0, r1]; a degenerate
 /// interval (d0 == d1) maps everything to the middle of the pixel range.

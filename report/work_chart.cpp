@@ -23,7 +23,7 @@ std::string workChart(const std::vector<WorkRow>& rows, int width) {
   const auto [lo, hi] = niceDomain(-std::max(extent, 1e-3), std::max(extent, 1e-3), 6);
   const double span = std::max(-lo, hi);
   const LinearScale sx{-span, span, left, width - right};
-  const std::string x0 = formatNumber(sx(0.0), 6);
+  const std::string x0 = plotNumber(sx(0.0), 6);
 
   std::ostringstream svg;
   svg << "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
@@ -35,9 +35,9 @@ std::string workChart(const std::vector<WorkRow>& rows, int width) {
       << "\" y=\"30\" class=\"leg\">positive</text><rect x=\"" << left + 80 << "\" y=\"22\" width=\"14\" height=\"8\" "
       << "fill=\"#D55E00\"/><text x=\"" << left + 98 << "\" y=\"30\" class=\"leg\">negative</text>\n";
   for (double w : niceTicks(-span, span, 8)) {
-    const std::string x = formatNumber(sx(w), 6);
+    const std::string x = plotNumber(sx(w), 6);
     svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << bottom_y << "\" class=\"grid\"/><text x=\""
-        << x << "\" y=\"" << bottom_y + 13 << "\" class=\"tk\" text-anchor=\"middle\">" << formatNumber(w, 3) << "</text>\n";
+        << x << "\" y=\"" << bottom_y + 13 << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(w, 3) << "</text>\n";
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y = top + row_h * static_cast<double>(r);
@@ -45,16 +45,16 @@ std::string workChart(const std::vector<WorkRow>& rows, int width) {
     svg << "<text x=\"" << left - 6 << "\" y=\"" << y + 10 << "\" class=\"tk\" text-anchor=\"end\">"
         << escapeXml(rows[r].segment) << "</text>\n";
     if (pos > 0.0)
-      svg << "<rect x=\"" << x0 << "\" y=\"" << y + 2 << "\" width=\"" << formatNumber(sx(pos) - sx(0.0), 6)
+      svg << "<rect x=\"" << x0 << "\" y=\"" << y + 2 << "\" width=\"" << plotNumber(sx(pos) - sx(0.0), 6)
           << "\" height=\"10\" fill=\"#0072B2\"/>\n";
     if (neg < 0.0)
-      svg << "<rect x=\"" << formatNumber(sx(neg), 6) << "\" y=\"" << y + 2 << "\" width=\""
-          << formatNumber(sx(0.0) - sx(neg), 6) << "\" height=\"10\" fill=\"#D55E00\"/>\n";
+      svg << "<rect x=\"" << plotNumber(sx(neg), 6) << "\" y=\"" << y + 2 << "\" width=\""
+          << plotNumber(sx(0.0) - sx(neg), 6) << "\" height=\"10\" fill=\"#D55E00\"/>\n";
     svg << "<text x=\"" << width - right + 6 << "\" y=\"" << y + 10 << "\" class=\"tk\">"
-        << formatNumber(finiteOrZero(rows[r].net_J), 3) << " J</text>\n";
+        << plotNumber(finiteOrZero(rows[r].net_J), 3) << " J</text>\n";
   }
   svg << "<line x1=\"" << x0 << "\" y1=\"" << top << "\" x2=\"" << x0 << "\" y2=\"" << bottom_y << "\" stroke=\"#333\"/>\n"
-      << "<text x=\"" << formatNumber((left + width - right) / 2) << "\" y=\"" << height - 8
+      << "<text x=\"" << plotNumber((left + width - right) / 2) << "\" y=\"" << height - 8
       << "\" class=\"lbl\" text-anchor=\"middle\">work (J)</text>\n</svg>\n";
   return svg.str();
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/text.hpp"
 #include "report/svg_plot.hpp"
 #include "study/study_plan.hpp"
 #include "study/text_table.hpp"
@@ -16,11 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool parseNumber(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(v);
+/// `s` as a finite number into `v`; false for an empty, non-numeric or non-finite field.
+bool finiteNumber(const std::string& s, double& v) {
+  const auto x = parseNumber(s);
+  if (!x || !std::isfinite(*x)) return false;
+  v = *x;
+  return true;
 }
 
 std::string fileStem(const std::string& output) {
@@ -66,8 +68,8 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
       if (row[status_col] != "ok" && row[status_col] != "acceptable") continue;  // the subjects with a result
       double y = 0.0;
       std::vector<double> x(in_cols.size());
-      bool ok = parseNumber(row[col], y);
-      for (std::size_t j = 0; j < in_cols.size() && ok; ++j) ok = parseNumber(row[in_cols[j]], x[j]);
+      bool ok = finiteNumber(row[col], y);
+      for (std::size_t j = 0; j < in_cols.size() && ok; ++j) ok = finiteNumber(row[in_cols[j]], x[j]);
       if (ok) xs.push_back(x), ys.push_back(y);
     }
     Eigen::MatrixXd x(static_cast<Eigen::Index>(xs.size()), static_cast<Eigen::Index>(in_cols.size()));
@@ -162,9 +164,9 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
   h << "</tr>\n";
   for (const auto& r : s.rows) {
     h << "<tr><td>" << report::escapeXml(r.output) << "</td><td class=\"num\">" << r.regression.n
-      << "</td><td class=\"num\">" << report::formatNumber(r.regression.r2, 3) << "</td>";
+      << "</td><td class=\"num\">" << report::plotNumber(r.regression.r2, 3) << "</td>";
     for (std::size_t k = 0; k < inputs.size(); ++k)
-      h << "<td class=\"num\">" << report::formatNumber(r.regression.standardised[k], 3) << "</td>";
+      h << "<td class=\"num\">" << report::plotNumber(r.regression.standardised[k], 3) << "</td>";
     h << "</tr>\n";
   }
   h << "</table>\n</body>\n</html>\n";

@@ -1,7 +1,7 @@
 // The CSV files of a study (subject table, merged outputs, status): a header row and rows of
-// text fields, quoted when they hold a comma, quote or newline (a setting such as
-// `--disable: SUPR,INFR`). Numbers are written with formatValue so that the same double
-// always gives the same text — the merged result of a resumed run is compared byte for byte.
+// text fields, read and written by io/csv.hpp (a setting such as `--disable: SUPR,INFR` is
+// quoted). Numbers are written with formatValue so that the same double always gives the same
+// text — the merged result of a resumed run is compared byte for byte.
 #pragma once
 
 #include "io/output_file.hpp"

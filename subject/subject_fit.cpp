@@ -15,7 +15,7 @@
 #include "muscles/path_length_range.hpp"
 #include "muscles/working_range.hpp"
 #include "variants/anthropometric_scaling.hpp"
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::subject {
 

@@ -91,11 +91,11 @@ TEST(ReportSvg, NiceTicksAreRoundAndCoverTheRange) {
 }
 
 TEST(ReportSvg, FormatsNumbersWithoutNaN) {
-  EXPECT_EQ(formatNumber(12.5), "12.5");
-  EXPECT_EQ(formatNumber(-0.0), "0");
-  EXPECT_EQ(formatNumber(1e-15), "0");
-  EXPECT_EQ(formatNumber(kNaN), "0");
-  EXPECT_EQ(formatNumber(123.456789, 6), "123.457");
+  EXPECT_EQ(plotNumber(12.5), "12.5");
+  EXPECT_EQ(plotNumber(-0.0), "0");
+  EXPECT_EQ(plotNumber(1e-15), "0");
+  EXPECT_EQ(plotNumber(kNaN), "0");
+  EXPECT_EQ(plotNumber(123.456789, 6), "123.457");
 }
 
 TEST(ReportSvg, PolylineCoordinatesAndBreaksAtNaN) {

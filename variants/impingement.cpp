@@ -3,12 +3,11 @@
 #include <fcl/fcl.h>
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <sstream>
 
+#include "io/csv.hpp"
 #include "io/output_file.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/workspace.hpp"
@@ -107,18 +106,16 @@ ImpingementSeries reverseImpingement(const MusculoskeletalModel& model, const Re
 }
 
 void writeImpingement(const ImpingementSeries& s, const std::filesystem::path& csv) {
-  std::ostringstream f;
-  {
-    f << std::setprecision(8) << "time,elevation_deg";
-    for (const std::string& p : ImpingementSeries::pairNames()) f << "," << p << "_mm";
-    f << ",min_mm,impinged\n";
-    for (Eigen::Index k = 0; k < s.time.size(); ++k) {
-      f << s.time[k] << "," << s.elevation_deg[k];
-      for (int p = 0; p < 4; ++p) f << "," << 1e3 * s.distance_m(p, k);
-      f << "," << 1e3 * s.min_distance_m[k] << "," << (s.min_distance_m[k] <= 0.0 ? 1 : 0) << "\n";
-    }
+  CsvWriter f(significantDigits(8));
+  f.field("time").field("elevation_deg");
+  for (const std::string& p : ImpingementSeries::pairNames()) f.field(p + "_mm");
+  f.field("min_mm").field("impinged").endRecord();
+  for (Eigen::Index k = 0; k < s.time.size(); ++k) {
+    f.field(s.time[k]).field(s.elevation_deg[k]);
+    for (int p = 0; p < 4; ++p) f.field(1e3 * s.distance_m(p, k));
+    f.field(1e3 * s.min_distance_m[k]).field(s.min_distance_m[k] <= 0.0 ? "1" : "0").endRecord();
   }
-  writeFileAtomically(csv, f.str());
+  writeFileAtomically(csv, f.text());
 }
 
 nlohmann::json impingementSummary(const ImpingementSeries& s) {

@@ -1,11 +1,10 @@
 #include "variants/variant_compare.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
+#include "io/csv.hpp"
 #include "io/output_file.hpp"
 #include "motion/motion_file.hpp"
 #include "multibody/assembly.hpp"
@@ -111,31 +110,33 @@ PathComparison comparePaths(const MusculoskeletalModel& base, const Musculoskele
 }
 
 void writePathComparison(const PathComparison& c, const std::filesystem::path& csv) {
-  std::ostringstream f;
-  {
-    f << std::setprecision(6);
-    f << "segment,muscle,ref_length_base_mm,ref_length_variant_mm,ref_length_change_mm,mean_length_base_mm,"
-         "mean_length_variant_mm,mean_length_change_mm,mean_arm_base_mm,mean_arm_variant_mm,mean_arm_change_mm";
-    const double at[] = {30.0, 60.0, 90.0};
-    for (double e : at) f << ",arm_" << e << "deg_base_mm,arm_" << e << "deg_variant_mm";
-    f << "\n";
-    for (std::size_t i = 0; i < c.segments.size(); ++i) {
-      const int r = static_cast<int>(i);
-      const double lb = mean(c.length_base, r), lv = mean(c.length_variant, r);
-      const double ab = mean(c.arm_base, r), av = mean(c.arm_variant, r);
-      f << c.segments[i] << "," << c.muscles[i] << "," << 1e3 * c.reference_length_base[r] << ","
-        << 1e3 * c.reference_length_variant[r] << ","
-        << 1e3 * (c.reference_length_variant[r] - c.reference_length_base[r]) << "," << 1e3 * lb << "," << 1e3 * lv
-        << "," << 1e3 * (lv - lb) << "," << 1e3 * ab << "," << 1e3 * av << "," << 1e3 * (av - ab);
-      for (double e : at) {
-        const int k = nearestFrame(c.elevation_deg, e);
-        if (k < 0) f << ",nan,nan";
-        else f << "," << 1e3 * c.arm_base(r, k) << "," << 1e3 * c.arm_variant(r, k);
-      }
-      f << "\n";
-    }
+  CsvWriter f(significantDigits(6));
+  for (const char* label : {"segment", "muscle", "ref_length_base_mm", "ref_length_variant_mm", "ref_length_change_mm",
+                            "mean_length_base_mm", "mean_length_variant_mm", "mean_length_change_mm", "mean_arm_base_mm",
+                            "mean_arm_variant_mm", "mean_arm_change_mm"})
+    f.field(label);
+  const double at[] = {30.0, 60.0, 90.0};
+  for (double e : at) {
+    const std::string deg = formatNumber(e, significantDigits(6));
+    f.field("arm_" + deg + "deg_base_mm").field("arm_" + deg + "deg_variant_mm");
   }
-  writeFileAtomically(csv, f.str());
+  f.endRecord();
+  for (std::size_t i = 0; i < c.segments.size(); ++i) {
+    const int r = static_cast<int>(i);
+    const double lb = mean(c.length_base, r), lv = mean(c.length_variant, r);
+    const double ab = mean(c.arm_base, r), av = mean(c.arm_variant, r);
+    f.field(c.segments[i]).field(c.muscles[i]);
+    for (double v : {c.reference_length_base[r], c.reference_length_variant[r],
+                     c.reference_length_variant[r] - c.reference_length_base[r], lb, lv, lv - lb, ab, av, av - ab})
+      f.field(1e3 * v);
+    for (double e : at) {
+      const int k = nearestFrame(c.elevation_deg, e);
+      if (k < 0) f.field("nan").field("nan");
+      else f.field(1e3 * c.arm_base(r, k)).field(1e3 * c.arm_variant(r, k));
+    }
+    f.endRecord();
+  }
+  writeFileAtomically(csv, f.text());
 }
 
 nlohmann::json pathComparisonSummary(const PathComparison& c) {

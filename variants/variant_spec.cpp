@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "io/text_trim.hpp"
+#include "io/text.hpp"
 
 namespace girdle::variants {
 
