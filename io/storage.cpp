@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <sstream>
 #include <system_error>
 
 #include "io/output_file.hpp"
@@ -96,31 +95,60 @@ int Table::nearestRow(double t) const {
   return best;
 }
 
-Table readStorageString(const std::string& text, const std::string& source, const StorageReadOptions& options) {
-  std::vector<std::string> lines;
-  {
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) lines.push_back(line);
-  }
-  const int n_lines = static_cast<int>(lines.size());
+namespace {
 
-  Table table;
-  // --- header ---
-  int li = 0;
-  bool found_end = false;
-  bool first = true;
+/// What the header says besides the entries it stores in the Table.
+struct HeaderCounts {
   std::optional<int> declared_rows, declared_columns;
   std::optional<std::string> in_degrees_text;
+};
+
+/// One `key=value` header entry: stored in the table, and the version, counts, degrees flag and
+/// data type taken from it.
+void readKeyValue(const std::string& line, std::size_t eq, int line_no, const std::string& source, Table& table,
+                  HeaderCounts& counts) {
+  const std::string key = trim(line.substr(0, eq));
+  const std::string value = trim(line.substr(eq + 1));
+  table.header[key] = value;
+  const std::string k = lower(key);
+  if (k == "version") {
+    const auto v = parseCount(value);
+    if (!v) throw StorageError(source, line_no, 0, "", "version must be a non-negative integer, got '" + value + "'");
+    table.version = *v;
+  } else if (isRowCountKey(k) || isColumnCountKey(k)) {
+    const auto v = parseCount(value);
+    if (!v) throw StorageError(source, line_no, 0, "", key + " must be a non-negative integer, got '" + value + "'");
+    (isRowCountKey(k) ? counts.declared_rows : counts.declared_columns) = *v;
+  } else if (k == "indegrees") {
+    counts.in_degrees_text = value;
+  } else if (k == "datatype" && lower(value) != "double") {
+    throw StorageError(source, line_no, 0, "", "DataType=" + value + " is not supported (only tables of plain numbers)");
+  }
+}
+
+/// A header line that is not `key=value`: a SIMM key line ("datarows 121") or free description.
+void readDescriptionLine(const std::string& line, Table& table, HeaderCounts& counts) {
+  const auto words = splitWhitespace(line);
+  const std::string k = lower(words.front());
+  if (words.size() == 2 && (isRowCountKey(k) || isColumnCountKey(k))) {
+    // "nRows=" style entries take precedence over the SIMM block.
+    if (const auto v = parseCount(words[1])) {
+      auto& slot = isRowCountKey(k) ? counts.declared_rows : counts.declared_columns;
+      if (!slot) slot = *v;
+    }
+  }
+  table.description.push_back(line);
+}
+
+/// The header up to `endheader` into `table`; returns the index of the line after it.
+std::size_t readHeader(const std::vector<std::string>& lines, const std::string& source, Table& table,
+                       HeaderCounts& counts) {
+  bool first = true;
   int first_data_like_line = 0;
-  for (; li < n_lines; ++li) {
+  for (std::size_t li = 0; li < lines.size(); ++li) {
     const std::string line = unquote(lines[li]);
     if (line.empty()) continue;
-    if (lower(line) == "endheader") {
-      found_end = true;
-      ++li;
-      break;
-    }
+    if (lower(line) == "endheader") return li + 1;
     std::size_t eq = 0;
     const bool key_value = readsAsKeyValue(line, eq);
     if (first && !key_value) {
@@ -131,95 +159,84 @@ Table readStorageString(const std::string& text, const std::string& source, cons
     first = false;
     double dummy = 0.0;
     if (first_data_like_line == 0 && parseDouble(splitWhitespace(line).front(), dummy) != Parsed::not_a_number)
-      first_data_like_line = li + 1;
-    if (key_value) {
-      const std::string key = trim(line.substr(0, eq));
-      const std::string value = trim(line.substr(eq + 1));
-      table.header[key] = value;
-      const std::string k = lower(key);
-      if (k == "version") {
-        const auto v = parseCount(value);
-        if (!v) throw StorageError(source, li + 1, 0, "", "version must be a non-negative integer, got '" + value + "'");
-        table.version = *v;
-      } else if (isRowCountKey(k) || isColumnCountKey(k)) {
-        const auto v = parseCount(value);
-        if (!v) throw StorageError(source, li + 1, 0, "", key + " must be a non-negative integer, got '" + value + "'");
-        (isRowCountKey(k) ? declared_rows : declared_columns) = *v;
-      } else if (k == "indegrees") {
-        in_degrees_text = value;
-      } else if (k == "datatype" && lower(value) != "double") {
-        throw StorageError(source, li + 1, 0, "",
-                           "DataType=" + value + " is not supported (only tables of plain numbers)");
-      }
-      continue;
-    }
-    // A SIMM key line ("datarows 121") or free description.
-    const auto words = splitWhitespace(line);
-    const std::string k = lower(words.front());
-    if (words.size() == 2 && (isRowCountKey(k) || isColumnCountKey(k))) {
-      // "nRows=" style entries take precedence over the SIMM block.
-      if (const auto v = parseCount(words[1])) {
-        auto& slot = isRowCountKey(k) ? declared_rows : declared_columns;
-        if (!slot) slot = *v;
-      }
-    }
-    table.description.push_back(line);
+      first_data_like_line = static_cast<int>(li) + 1;
+    if (key_value) readKeyValue(line, eq, static_cast<int>(li) + 1, source, table, counts);
+    else readDescriptionLine(line, table, counts);
   }
-  if (!found_end) {
-    std::string problem = "no 'endheader' line";
-    if (first_data_like_line > 0)
-      problem += " (line " + std::to_string(first_data_like_line) + " looks like data: is the header incomplete?)";
-    throw StorageError(source, 0, 0, "", problem);
-  }
+  std::string problem = "no 'endheader' line";
+  if (first_data_like_line > 0)
+    problem += " (line " + std::to_string(first_data_like_line) + " looks like data: is the header incomplete?)";
+  throw StorageError(source, 0, 0, "", problem);
+}
 
-  // The degrees rule of OpenSim 4 (Storage.cpp): inDegrees=yes|y, and a version-0 .mot is
-  // always in degrees.
-  if (in_degrees_text) {
-    const std::string v = lower(*in_degrees_text);
+/// The degrees rule of OpenSim 4 (Storage.cpp): inDegrees=yes|y, and a version-0 .mot is always
+/// in degrees.
+void applyDegreesRule(const HeaderCounts& counts, const std::string& source, Table& table) {
+  if (counts.in_degrees_text) {
+    const std::string v = lower(*counts.in_degrees_text);
     table.in_degrees = v == "yes" || v == "y";
   }
   if (table.version == 0 && endsWithMot(source)) table.in_degrees = true;
+}
 
-  // --- labels ---
-  while (li < n_lines && trim(lines[li]).empty()) ++li;
-  if (li >= n_lines) throw StorageError(source, 0, 0, "", "no column labels after 'endheader'");
-  const int label_line = li + 1;
-  std::vector<std::string> labels = table.version >= 2 ? splitTabs(lines[li]) : splitWhitespace(lines[li]);
+struct LabelLine {
+  std::vector<std::string> labels;  ///< as in the file, a time-like first label renamed "time"
+  int line = 0;                     ///< 1-based
+  bool has_time = false;
+};
+
+/// The labels line, the first non-blank line from `li` (advanced past it), with its warnings.
+LabelLine readLabels(const std::vector<std::string>& lines, std::size_t& li, const std::string& source,
+                     const HeaderCounts& counts, Table& table) {
+  while (li < lines.size() && trim(lines[li]).empty()) ++li;
+  if (li >= lines.size()) throw StorageError(source, 0, 0, "", "no column labels after 'endheader'");
+  LabelLine out;
+  out.line = static_cast<int>(li) + 1;
+  std::vector<std::string>& labels = out.labels;
+  labels = table.version >= 2 ? splitTabs(lines[li]) : splitWhitespace(lines[li]);
   ++li;
   for (std::size_t c = 0; c < labels.size(); ++c)
     if (labels[c].empty())
-      throw StorageError(source, label_line, 0, "", "column " + std::to_string(c + 1) + " has an empty label");
-  if (labels.empty()) throw StorageError(source, label_line, 0, "", "the labels line is empty");
-  const int file_columns = static_cast<int>(labels.size());
+      throw StorageError(source, out.line, 0, "", "column " + std::to_string(c + 1) + " has an empty label");
+  if (labels.empty()) throw StorageError(source, out.line, 0, "", "the labels line is empty");
   const std::string first_label = lower(labels.front());
-  bool has_time = first_label == "time" || (table.version < 2 && first_label == "range");
-  if (!has_time && table.version >= 2)
-    throw StorageError(source, label_line, 0, labels.front(), "the first column must be 'time'");
-  if (has_time && labels.front() != "time") {
+  out.has_time = first_label == "time" || (table.version < 2 && first_label == "range");
+  if (!out.has_time && table.version >= 2)
+    throw StorageError(source, out.line, 0, labels.front(), "the first column must be 'time'");
+  if (out.has_time && labels.front() != "time") {
     table.warnings.push_back("column '" + labels.front() + "' taken as the time column");
     labels.front() = "time";
   }
   for (std::size_t c = 1; c < labels.size(); ++c)
     if (std::find(labels.begin(), labels.begin() + static_cast<long>(c), labels[c]) != labels.begin() + static_cast<long>(c))
       table.warnings.push_back("label '" + labels[c] + "' appears more than once; column() finds the first");
-  if (declared_columns && *declared_columns != file_columns)
-    table.warnings.push_back("the header says " + std::to_string(*declared_columns) + " columns, the labels line has " +
-                             std::to_string(file_columns));
+  if (counts.declared_columns && *counts.declared_columns != static_cast<int>(labels.size()))
+    table.warnings.push_back("the header says " + std::to_string(*counts.declared_columns) +
+                             " columns, the labels line has " + std::to_string(labels.size()));
+  return out;
+}
 
-  // --- rows, to the end of the file ---
-  std::vector<std::vector<double>> rows;
-  std::vector<int> row_lines;
-  for (; li < n_lines; ++li) {
+struct DataRows {
+  std::vector<std::vector<double>> values;
+  std::vector<int> lines;  ///< 1-based line of each row
+};
+
+/// Every non-blank line from `li` to the end of the file, one value per label.
+DataRows readRows(const std::vector<std::string>& lines, std::size_t li, const std::string& source,
+                  const std::vector<std::string>& labels) {
+  const std::size_t file_columns = labels.size();
+  DataRows rows;
+  for (; li < lines.size(); ++li) {
     const auto tokens = splitWhitespace(lines[li]);
     if (tokens.empty()) continue;
-    const int line_no = li + 1;
-    const int data_row = static_cast<int>(rows.size()) + 1;
-    if (static_cast<int>(tokens.size()) != file_columns)
+    const int line_no = static_cast<int>(li) + 1;
+    const int data_row = static_cast<int>(rows.values.size()) + 1;
+    if (tokens.size() != file_columns)
       throw StorageError(source, line_no, data_row, "",
                          "the row has " + std::to_string(tokens.size()) + " values but there are " +
                              std::to_string(file_columns) + " column labels");
     std::vector<double> row(file_columns);
-    for (int c = 0; c < file_columns; ++c) {
+    for (std::size_t c = 0; c < file_columns; ++c) {
       switch (parseDouble(tokens[c], row[c])) {
         case Parsed::ok:
           break;
@@ -231,38 +248,60 @@ Table readStorageString(const std::string& text, const std::string& source, cons
                                  "')");
       }
     }
-    rows.push_back(std::move(row));
-    row_lines.push_back(line_no);
+    rows.values.push_back(std::move(row));
+    rows.lines.push_back(line_no);
   }
-  if (declared_rows && *declared_rows != static_cast<int>(rows.size()))
-    table.warnings.push_back("the header says " + std::to_string(*declared_rows) + " rows, the file has " +
-                             std::to_string(rows.size()) + " (all were read)");
+  return rows;
+}
 
-  // --- assemble, with a time column first ---
-  const int offset = has_time ? 0 : 1;
+/// The table's labels and data, with a time column first (rows numbered 0, 1, 2, ... if the
+/// file has none).
+void assemble(const LabelLine& labels, const DataRows& rows, Table& table) {
+  const int offset = labels.has_time ? 0 : 1;
+  const int file_columns = static_cast<int>(labels.labels.size());
   table.labels.clear();
-  if (!has_time) {
+  if (!labels.has_time) {
     table.labels.push_back("time");
     table.warnings.push_back("no time column: rows numbered 0, 1, 2, ... as time");
   }
-  table.labels.insert(table.labels.end(), labels.begin(), labels.end());
-  table.data.resize(static_cast<Eigen::Index>(rows.size()), file_columns + offset);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (!has_time) table.data(static_cast<Eigen::Index>(r), 0) = static_cast<double>(r);
-    for (int c = 0; c < file_columns; ++c) table.data(static_cast<Eigen::Index>(r), c + offset) = rows[r][c];
+  table.labels.insert(table.labels.end(), labels.labels.begin(), labels.labels.end());
+  table.data.resize(static_cast<Eigen::Index>(rows.values.size()), file_columns + offset);
+  for (std::size_t r = 0; r < rows.values.size(); ++r) {
+    if (!labels.has_time) table.data(static_cast<Eigen::Index>(r), 0) = static_cast<double>(r);
+    for (int c = 0; c < file_columns; ++c) table.data(static_cast<Eigen::Index>(r), c + offset) = rows.values[r][c];
   }
+}
 
-  // --- time must increase ---
-  for (std::size_t r = 1; r < rows.size(); ++r) {
+/// Time must increase: a StorageError, or a warning if the options allow it.
+void checkTimeIncreases(const DataRows& rows, const std::string& source, const StorageReadOptions& options,
+                        Table& table) {
+  for (std::size_t r = 1; r < rows.values.size(); ++r) {
     const double t0 = table.data(static_cast<Eigen::Index>(r) - 1, 0);
     const double t1 = table.data(static_cast<Eigen::Index>(r), 0);
     if (t1 > t0) continue;
     const std::string problem = "time does not increase: " + formatNumber(t1) + " s after " + formatNumber(t0) +
-                                " s (data row " + std::to_string(r) + ", line " + std::to_string(row_lines[r - 1]) + ")";
+                                " s (data row " + std::to_string(r) + ", line " + std::to_string(rows.lines[r - 1]) + ")";
     if (!options.allow_non_increasing_time)
-      throw StorageError(source, row_lines[r], static_cast<int>(r) + 1, "time", problem);
-    table.warnings.push_back("line " + std::to_string(row_lines[r]) + ": " + problem);
+      throw StorageError(source, rows.lines[r], static_cast<int>(r) + 1, "time", problem);
+    table.warnings.push_back("line " + std::to_string(rows.lines[r]) + ": " + problem);
   }
+}
+
+}  // namespace
+
+Table readStorageString(const std::string& text, const std::string& source, const StorageReadOptions& options) {
+  const std::vector<std::string> lines = splitLines(text);
+  Table table;
+  HeaderCounts counts;
+  std::size_t li = readHeader(lines, source, table, counts);
+  applyDegreesRule(counts, source, table);
+  const LabelLine labels = readLabels(lines, li, source, counts, table);
+  const DataRows rows = readRows(lines, li, source, labels.labels);
+  if (counts.declared_rows && *counts.declared_rows != static_cast<int>(rows.values.size()))
+    table.warnings.push_back("the header says " + std::to_string(*counts.declared_rows) + " rows, the file has " +
+                             std::to_string(rows.values.size()) + " (all were read)");
+  assemble(labels, rows, table);
+  checkTimeIncreases(rows, source, options, table);
   return table;
 }
 
