@@ -170,12 +170,9 @@ void treePoses(const JointCoordinates& joints, const Eigen::VectorXd& x, std::ve
   }
 }
 
-}  // namespace
-
-OsimModel readOsimString(const std::string& xml, const std::string& source_name) {
-  const Source src(source_name, xml);
-  pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
+/// The Model element of an OpenSim document (ModelError naming the line of an XML error).
+pugi::xml_node modelElement(const pugi::xml_document& doc, const pugi::xml_parse_result& parsed, const Source& src,
+                            const std::string& xml, const std::string& source_name) {
   if (!parsed) {
     throw ModelError("OpenSimDocument", "XML", parsed.description(), source_name,
                      1 + static_cast<int>(std::count(xml.begin(), xml.begin() + std::min<std::ptrdiff_t>(parsed.offset, static_cast<std::ptrdiff_t>(xml.size())), '\n')));
@@ -184,134 +181,168 @@ OsimModel readOsimString(const std::string& xml, const std::string& source_name)
   if (!document) throw ModelError("OpenSimDocument", "root", "the file is not an OpenSim document", source_name, 1);
   const pugi::xml_node m = document.child("Model");
   if (!m) src.fail(document, "OpenSimDocument", "Model", "is missing");
+  return m;
+}
 
-  OsimModel out{Model{}, {}, {}, document.attribute("Version").as_int(0), {}};
-  const std::string model_name = m.attribute("name").value();
-
-  // Bodies and joints, in either layout.
-  std::vector<RawBody> bodies;
-  std::vector<RawJoint> raw_joints;
+/// What the Model element holds, read before anything is built: bodies and joints (in either
+/// layout), loop closures and markers, and the joints in tree order.
+struct RawModel {
+  pugi::xml_node node;
+  std::string name;
   std::string ground = "ground";
+  std::vector<RawBody> bodies;
+  std::vector<RawJoint> joints;
+  std::vector<RawPointConstraint> closures;
+  std::vector<RawMarker> markers;
+  std::map<std::string, int> body_index;
+  std::vector<int> order;  ///< indices into `joints`, each after its parent's
+
+  Vec3 massCenter(const std::string& body) const {
+    return body == ground ? Vec3::Zero().eval() : bodies[static_cast<std::size_t>(body_index.at(body))].mass_center;
+  }
+  int bodyOf(const std::string& body) const { return body == ground ? kGround : body_index.at(body); }
+  std::string nameOf(int body) const { return body == kGround ? std::string("ground") : bodies[static_cast<std::size_t>(body)].name; }
+};
+
+RawModel readRawModel(const Source& src, const pugi::xml_node& m, std::vector<std::string>& warnings) {
+  RawModel raw;
+  raw.node = m;
+  raw.name = m.attribute("name").value();
   const bool joint_set = hasObjects(m.child("JointSet"));
-  if (const pugi::xml_node g = m.child("Ground")) ground = g.attribute("name").value();
+  if (const pugi::xml_node g = m.child("Ground")) raw.ground = g.attribute("name").value();
   for (const pugi::xml_node& b : m.child("BodySet").child("objects").children("Body")) {
     const pugi::xml_node jn = b.child("Joint").find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
     const std::string name = b.attribute("name").value();
     if (!joint_set && !jn && !m.child("Ground") && name == "ground") continue;  // the old ground body
-    bodies.push_back(readBody(src, b));
-    if (jn) raw_joints.push_back(osim::nestedJoint(src, jn, name));
+    raw.bodies.push_back(readBody(src, b));
+    if (jn) raw.joints.push_back(osim::nestedJoint(src, jn, name));
   }
   if (joint_set)
     for (const pugi::xml_node& jn : m.child("JointSet").child("objects").children())
-      if (jn.type() == pugi::node_element) raw_joints.push_back(osim::jointSetJoint(src, jn));
-  const std::vector<RawPointConstraint> closures = readConstraintSet(src, m);
-  const std::vector<RawMarker> markers = readMarkerSet(src, m);
+      if (jn.type() == pugi::node_element) raw.joints.push_back(osim::jointSetJoint(src, jn));
+  raw.closures = readConstraintSet(src, m);
+  raw.markers = readMarkerSet(src, m);
   if (hasObjects(m.child("ForceSet")))
-    out.warnings.push_back("the ForceSet (muscles, actuators) is not part of the imported skeleton");
+    warnings.push_back("the ForceSet (muscles, actuators) is not part of the imported skeleton");
+  for (std::size_t i = 0; i < raw.bodies.size(); ++i) raw.body_index[raw.bodies[i].name] = static_cast<int>(i);
+  raw.order = treeOrder(src, m, raw.bodies, raw.joints, raw.body_index, raw.ground);
+  return raw;
+}
 
-  std::map<std::string, int> body_index;
-  for (std::size_t i = 0; i < bodies.size(); ++i) body_index[bodies[i].name] = static_cast<int>(i);
-  const std::vector<int> order = treeOrder(src, m, bodies, raw_joints, body_index, ground);
-
-  // Joint tree (girdle frames).
-  const auto massCenter = [&](const std::string& b) { return b == ground ? Vec3::Zero().eval() : bodies[static_cast<std::size_t>(body_index[b])].mass_center; };
-  for (int k : order) {
-    RawJoint& j = raw_joints[static_cast<std::size_t>(k)];
+/// The joint tree in girdle frames (origins at the centres of mass), with its coordinates.
+JointCoordinates jointTree(const Source& src, RawModel& raw) {
+  JointCoordinates tree;
+  for (int k : raw.order) {
+    RawJoint& j = raw.joints[static_cast<std::size_t>(k)];
     const osim::JointChain chain = osim::readJointChain(src, j);
     TreeJoint t;
     t.name = j.name;
-    t.parent = j.parent == ground ? kGround : body_index[j.parent];
-    t.child = body_index[j.child];
-    t.s_PF = j.p_parent - massCenter(j.parent);
+    t.parent = raw.bodyOf(j.parent);
+    t.child = raw.body_index.at(j.child);
+    t.s_PF = j.p_parent - raw.massCenter(j.parent);
     t.R_PF = j.R_parent * chain.frame_turn;
-    t.s_CM = j.p_child - massCenter(j.child);
+    t.s_CM = j.p_child - raw.massCenter(j.child);
     t.R_CM = j.R_child;
     t.steps = chain.steps;
-    const int first = static_cast<int>(out.joints.coordinates.size());
+    const int first = static_cast<int>(tree.coordinates.size());
     for (JointStep& step : t.steps)
       if (step.coordinate >= 0) step.coordinate += first;
     for (const osim::RawCoordinate& c : j.coordinates) {
-      if (out.joints.findCoordinate(c.name))
+      if (tree.findCoordinate(c.name))
         src.fail(c.node, "Coordinate " + c.name, "name", "is used twice; coordinate names must be unique");
-      out.joints.coordinates.push_back({c.name, static_cast<int>(out.joints.joints.size()), c.default_value,
-                                        c.range_min, c.range_max, c.locked, c.rotational});
+      tree.coordinates.push_back({c.name, static_cast<int>(tree.joints.size()), c.default_value, c.range_min,
+                                  c.range_max, c.locked, c.rotational});
     }
-    out.joints.joints.push_back(t);
+    tree.joints.push_back(t);
   }
-  const Eigen::VectorXd x0 = out.joints.defaultValues();
-  std::vector<osim::JointConstraintSpec> specs;
-  for (std::size_t k = 0; k < out.joints.joints.size(); ++k)
-    specs.push_back(osim::jointConstraint(src, raw_joints[static_cast<std::size_t>(order[k])], out.joints.joints[k],
-                                          out.joints.coordinates, x0));
-  for (const RawPointConstraint& p : closures)
+  return tree;
+}
+
+/// Every closure and marker names a body of the model.
+void checkBodyNames(const Source& src, const RawModel& raw) {
+  for (const RawPointConstraint& p : raw.closures)
     for (const std::string* b : {&p.body_1, &p.body_2})
-      if (*b != ground && !body_index.count(*b))
+      if (*b != raw.ground && !raw.body_index.count(*b))
         src.fail(p.node, "PointConstraint " + p.name, "socket_body", "names '" + *b + "', which is not a body");
-  for (const RawMarker& k : markers)
-    if (k.body != ground && !body_index.count(k.body))
+  for (const RawMarker& k : raw.markers)
+    if (k.body != raw.ground && !raw.body_index.count(k.body))
       src.fail(k.node, "Marker " + k.name, "socket_parent_frame", "names '" + k.body + "', which is not a body");
-  src.throwIfUnsupported();
+}
 
-  // The loop closures in girdle frames, and the coordinates assembled onto them (the tree
-  // holds its own joints at any values; a closure holds only where the coordinates agree).
-  const auto bodyOf = [&](const std::string& b) { return b == ground ? kGround : body_index[b]; };
-  std::vector<std::shared_ptr<const Constraint>> closure_rows;
-  for (const RawPointConstraint& p : closures)
-    closure_rows.push_back(std::make_shared<SphericalJoint>(p.name, bodyOf(p.body_1), p.location_1 - massCenter(p.body_1),
-                                                            bodyOf(p.body_2), p.location_2 - massCenter(p.body_2)));
-  std::vector<Mat3> R(bodies.size(), Mat3::Identity());
-  std::vector<Vec3> r(bodies.size(), Vec3::Zero());
-  Eigen::VectorXd x_ref = x0;
-  if (!closure_rows.empty()) {
-    treePoses(out.joints, x0, r, R);
-    ModelBuilder skeleton("tree");
-    skeleton.setStrictInertia(false);
-    for (std::size_t i = 0; i < bodies.size(); ++i) skeleton.addBody(bodies[i].name, bodies[i].mass, bodies[i].inertia, r[i], R[i]);
-    const Model tree = std::move(skeleton).build();
-    const CoordinateAssembly assembled = assembleCoordinates(tree, out.joints, closure_rows, x0);
-    if (!(assembled.residual <= 1e-9))
-      src.fail(m.child("ConstraintSet"), "Model " + model_name, "ConstraintSet",
-               "the constraints cannot be met near the default coordinate values (largest gap " +
-                   std::to_string(assembled.residual) + " m after assembly)");
-    x_ref = assembled.values;
-    const double moved = (x_ref - x0).cwiseAbs().maxCoeff();
-    if (moved > 1e-9)
-      out.warnings.push_back("the default coordinate values were assembled onto the model's constraints (largest change " +
-                             std::to_string(moved) + ")");
-    for (std::size_t c = 0; c < out.joints.coordinates.size(); ++c)
-      out.joints.coordinates[c].default_value = x_ref[static_cast<Eigen::Index>(c)];
-  }
-  treePoses(out.joints, x_ref, r, R);
+/// The loop closures in girdle frames.
+std::vector<std::shared_ptr<const Constraint>> closureRows(const RawModel& raw) {
+  std::vector<std::shared_ptr<const Constraint>> rows;
+  for (const RawPointConstraint& p : raw.closures)
+    rows.push_back(std::make_shared<SphericalJoint>(p.name, raw.bodyOf(p.body_1), p.location_1 - raw.massCenter(p.body_1),
+                                                    raw.bodyOf(p.body_2), p.location_2 - raw.massCenter(p.body_2)));
+  return rows;
+}
 
-  ModelBuilder builder(model_name.empty() ? "osim" : model_name);
-  builder.setGravity(vec3Of(src, m, "gravity", true));
-  builder.setStrictInertia(false);  // OpenSim accepts such inertias (the thoracoscapular clavicle has one)
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const RawBody& b = bodies[i];
+/// The default coordinate values assembled onto the loop closures (the tree holds its own
+/// joints at any values; a closure holds only where the coordinates agree), written back as
+/// the coordinates' defaults.
+void assembleDefaults(const Source& src, const RawModel& raw, const std::vector<std::shared_ptr<const Constraint>>& closures,
+                      OsimModel& out) {
+  if (closures.empty()) return;
+  const Eigen::VectorXd x0 = out.joints.defaultValues();
+  std::vector<Mat3> R(raw.bodies.size(), Mat3::Identity());
+  std::vector<Vec3> r(raw.bodies.size(), Vec3::Zero());
+  treePoses(out.joints, x0, r, R);
+  ModelBuilder skeleton("tree");
+  skeleton.setStrictInertia(false);
+  for (std::size_t i = 0; i < raw.bodies.size(); ++i)
+    skeleton.addBody(raw.bodies[i].name, raw.bodies[i].mass, raw.bodies[i].inertia, r[i], R[i]);
+  const Model tree = std::move(skeleton).build();
+  const CoordinateAssembly assembled = assembleCoordinates(tree, out.joints, closures, x0);
+  if (!(assembled.residual <= 1e-9))
+    src.fail(raw.node.child("ConstraintSet"), "Model " + raw.name, "ConstraintSet",
+             "the constraints cannot be met near the default coordinate values (largest gap " +
+                 std::to_string(assembled.residual) + " m after assembly)");
+  const Eigen::VectorXd& x_ref = assembled.values;
+  const double moved = (x_ref - x0).cwiseAbs().maxCoeff();
+  if (moved > 1e-9)
+    out.warnings.push_back("the default coordinate values were assembled onto the model's constraints (largest change " +
+                           std::to_string(moved) + ")");
+  for (std::size_t c = 0; c < out.joints.coordinates.size(); ++c)
+    out.joints.coordinates[c].default_value = x_ref[static_cast<Eigen::Index>(c)];
+}
+
+/// The bodies at their poses for the default coordinate values, and the markers as landmarks
+/// (a marker fixed in ground is no part of the model's motion).
+void addBodiesAndLandmarks(const Source& src, const RawModel& raw, ModelBuilder& builder, OsimModel& out) {
+  std::vector<Mat3> R(raw.bodies.size(), Mat3::Identity());
+  std::vector<Vec3> r(raw.bodies.size(), Vec3::Zero());
+  treePoses(out.joints, out.joints.defaultValues(), r, R);
+  for (std::size_t i = 0; i < raw.bodies.size(); ++i) {
+    const RawBody& b = raw.bodies[i];
     try {
       builder.addBody(b.name, b.mass, b.inertia, r[i], R[i]);
     } catch (const ModelError& e) {
-      throw e.at(source_name, src.line(b.node));
+      throw e.at(src.name(), src.line(b.node));
     }
     out.mass_center.push_back(b.mass_center);
   }
-  for (const RawMarker& k : markers) {
-    if (k.body == ground) {  // fixed in ground: no part of the model's motion
+  for (const RawMarker& k : raw.markers) {
+    if (k.body == raw.ground) {
       out.warnings.push_back("marker " + k.name + " is fixed in ground and not imported");
       continue;
     }
     try {
-      builder.addLandmark(k.body, k.name, k.location - massCenter(k.body));
+      builder.addLandmark(k.body, k.name, k.location - raw.massCenter(k.body));
     } catch (const ModelError& e) {
-      throw e.at(source_name, src.line(k.node));
+      throw e.at(src.name(), src.line(k.node));
     }
   }
-  const auto nameOf = [&](int b) { return b == kGround ? std::string("ground") : bodies[static_cast<std::size_t>(b)].name; };
+}
+
+/// Each tree joint as the constraint of its kind.
+void addJoints(const Source& src, const RawModel& raw, const std::vector<osim::JointConstraintSpec>& specs,
+               ModelBuilder& builder, OsimModel& out) {
   for (std::size_t k = 0; k < out.joints.joints.size(); ++k) {
     TreeJoint& t = out.joints.joints[k];
     const osim::JointConstraintSpec& spec = specs[k];
     t.kind = spec.kind;
-    const std::string parent = nameOf(t.parent), child = nameOf(t.child);
+    const std::string parent = raw.nameOf(t.parent), child = raw.nameOf(t.child);
     try {
       if (spec.kind == "free") continue;
       if (spec.kind == "weld") builder.addWeldJoint(t.name, parent, child);
@@ -325,18 +356,51 @@ OsimModel readOsimString(const std::string& xml, const std::string& source_name)
       else
         throw ModelError("joint " + t.name, "kind", "girdle has no constraint of kind '" + spec.kind + "'");
     } catch (const ModelError& e) {
-      throw e.at(source_name, src.line(raw_joints[static_cast<std::size_t>(order[k])].node));
+      throw e.at(src.name(), src.line(raw.joints[static_cast<std::size_t>(raw.order[k])].node));
     }
   }
-  for (std::size_t k = 0; k < closures.size(); ++k) {
-    const RawPointConstraint& p = closures[k];
-    const auto& c = static_cast<const SphericalJoint&>(*closure_rows[k]);
+}
+
+/// Each loop closure as a spherical joint.
+void addClosures(const Source& src, const RawModel& raw, const std::vector<std::shared_ptr<const Constraint>>& closures,
+                 ModelBuilder& builder) {
+  for (std::size_t k = 0; k < raw.closures.size(); ++k) {
+    const RawPointConstraint& p = raw.closures[k];
+    const auto& c = static_cast<const SphericalJoint&>(*closures[k]);
     try {
       builder.addSphericalJoint(p.name, p.body_1, c.pointOnA(), p.body_2, c.pointOnB());
     } catch (const ModelError& e) {
-      throw e.at(source_name, src.line(p.node));
+      throw e.at(src.name(), src.line(p.node));
     }
   }
+}
+
+}  // namespace
+
+OsimModel readOsimString(const std::string& xml, const std::string& source_name) {
+  const Source src(source_name, xml);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
+  const pugi::xml_node m = modelElement(doc, parsed, src, xml, source_name);
+  OsimModel out{Model{}, {}, {}, doc.child("OpenSimDocument").attribute("Version").as_int(0), {}};
+  RawModel raw = readRawModel(src, m, out.warnings);
+  out.joints = jointTree(src, raw);
+  const Eigen::VectorXd x0 = out.joints.defaultValues();
+  std::vector<osim::JointConstraintSpec> specs;
+  for (std::size_t k = 0; k < out.joints.joints.size(); ++k)
+    specs.push_back(osim::jointConstraint(src, raw.joints[static_cast<std::size_t>(raw.order[k])], out.joints.joints[k],
+                                          out.joints.coordinates, x0));
+  checkBodyNames(src, raw);
+  src.throwIfUnsupported();
+  const std::vector<std::shared_ptr<const Constraint>> closures = closureRows(raw);
+  assembleDefaults(src, raw, closures, out);
+
+  ModelBuilder builder(raw.name.empty() ? "osim" : raw.name);
+  builder.setGravity(vec3Of(src, m, "gravity", true));
+  builder.setStrictInertia(false);  // OpenSim accepts such inertias (the thoracoscapular clavicle has one)
+  addBodiesAndLandmarks(src, raw, builder, out);
+  addJoints(src, raw, specs, builder, out);
+  addClosures(src, raw, closures, builder);
   for (const JointCoordinate& c : out.joints.coordinates)
     if (c.default_value < c.range_min || c.default_value > c.range_max)
       out.warnings.push_back("coordinate " + c.name + ": default value outside its range");
