@@ -20,15 +20,9 @@ class Setup {
     throw std::runtime_error(path_ + ": <" + element + "> " + problem);
   }
   std::vector<double> numbers(const pugi::xml_node& owner, const char* field) const {
-    std::istringstream in(owner.child(field).text().get());
-    std::vector<double> out;
-    for (std::string w; in >> w;) {
-      char* end = nullptr;
-      const double v = std::strtod(w.c_str(), &end);
-      if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail(field, "'" + w + "' is not a finite number");
-      out.push_back(v);
-    }
-    return out;
+    NumberList list = readNumberList(owner.child(field).text().get());
+    if (list.bad_word) fail(field, "'" + *list.bad_word + "' is not a finite number");
+    return std::move(list.values);
   }
   std::optional<double> number(const pugi::xml_node& owner, const char* field) const {
     if (!owner.child(field)) return std::nullopt;

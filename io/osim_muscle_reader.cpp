@@ -9,7 +9,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "geometry/moving_points.hpp"
 #include "io/osim_xml.hpp"
@@ -28,23 +27,11 @@ class Reader {
                          const std::string& problem) const {
     src_.fail(n, element, field, problem);
   }
+  /// `count` numbers, or none when the field is absent and not `required`.
   std::vector<double> numbers(const pugi::xml_node& owner, const std::string& element, const char* field,
                               std::size_t count, bool required) const {
-    const pugi::xml_node n = owner.child(field);
-    if (!n) {
-      if (required) fail(owner, element, field, "is missing");
-      return {};
-    }
-    std::istringstream in(n.text().get());
-    std::vector<double> out;
-    for (std::string w; in >> w;) {
-      char* end = nullptr;
-      const double v = std::strtod(w.c_str(), &end);
-      if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail(n, element, field, "'" + w + "' is not a finite number");
-      out.push_back(v);
-    }
-    if (out.size() != count) fail(n, element, field, "needs " + std::to_string(count) + " number(s), has " + std::to_string(out.size()));
-    return out;
+    static const std::vector<double> none;
+    return osim::numbersOf(src_, owner, element, field, count, required ? nullptr : &none);
   }
   double number(const pugi::xml_node& owner, const std::string& element, const char* field, double fallback,
                 bool required = false) const {
@@ -259,15 +246,9 @@ std::optional<CoordinateFunction> coordinateFunction(const Reader& r, const osim
   if (type == "SimmSpline") {
     std::vector<double> x, y;
     for (const char* which : {"x", "y"}) {
-      std::istringstream in(f.child(which).text().get());
-      std::vector<double>& v = which[0] == 'x' ? x : y;
-      for (std::string w; in >> w;) {
-        char* end = nullptr;
-        const double d = std::strtod(w.c_str(), &end);
-        if (end == w.c_str() || *end != '\0' || !std::isfinite(d))
-          r.fail(f, element, field + " SimmSpline " + which, "'" + w + "' is not a finite number");
-        v.push_back(d);
-      }
+      NumberList list = readNumberList(f.child(which).text().get());
+      if (list.bad_word) r.fail(f, element, field + " SimmSpline " + which, "'" + *list.bad_word + "' is not a finite number");
+      (which[0] == 'x' ? x : y) = std::move(list.values);
     }
     try {
       return CoordinateFunction::spline(SimmSpline(std::move(x), std::move(y)));

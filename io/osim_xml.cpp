@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "io/text.hpp"
 
@@ -42,25 +41,25 @@ std::string elementName(const pugi::xml_node& n) {
   return std::string(n.name()) + " " + (n.attribute("name") ? std::string(n.attribute("name").value()) : "(unnamed)");
 }
 
-std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, const char* field, std::size_t count,
-                              const std::vector<double>* fallback) {
+std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, const std::string& element,
+                              const char* field, std::size_t count, const std::vector<double>* fallback) {
   const pugi::xml_node n = owner.child(field);
   if (!n) {
     if (fallback) return *fallback;
-    src.fail(owner, elementName(owner), field, "is missing");
+    src.fail(owner, element, field, "is missing");
   }
-  std::istringstream in(n.text().get());
-  std::vector<double> v;
-  for (std::string word; in >> word;) {
-    char* end = nullptr;
-    const double x = std::strtod(word.c_str(), &end);
-    if (end == word.c_str() || *end != '\0' || !std::isfinite(x))
-      src.fail(n, elementName(owner), field, "'" + word + "' is not a finite number");
-    v.push_back(x);
-  }
+  const NumberList list = readNumberList(n.text().get());
+  if (list.bad_word) src.fail(n, element, field, "'" + *list.bad_word + "' is not a finite number");
+  const std::vector<double>& v = list.values;
   if (v.size() != count)
-    src.fail(n, elementName(owner), field, "needs " + std::to_string(count) + " numbers, has " + std::to_string(v.size()));
+    src.fail(n, element, field,
+             "needs " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", has " + std::to_string(v.size()));
   return v;
+}
+
+std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, const char* field, std::size_t count,
+                              const std::vector<double>* fallback) {
+  return numbersOf(src, owner, elementName(owner), field, count, fallback);
 }
 
 Vec3 vec3Of(const Source& src, const pugi::xml_node& owner, const char* field, bool required) {

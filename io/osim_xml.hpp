@@ -37,8 +37,11 @@ class Source {
 /// "CustomJoint elbow" for messages.
 std::string elementName(const pugi::xml_node& n);
 
-/// The numbers of child `field` of `owner`; `count` of them, or `fallback` when absent
-/// (nullptr: required).
+/// The numbers of child `field` of `owner` (named `element` in messages); `count` of them, or
+/// `fallback` when absent (nullptr: required).
+std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, const std::string& element,
+                              const char* field, std::size_t count, const std::vector<double>* fallback);
+/// The same, `owner` named by elementName.
 std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, const char* field, std::size_t count,
                               const std::vector<double>* fallback);
 Vec3 vec3Of(const Source& src, const pugi::xml_node& owner, const char* field, bool required = false);
