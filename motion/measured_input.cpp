@@ -62,6 +62,7 @@ std::vector<CsvRecord> labCsvRecords(const std::string& text, const std::string&
     throw MotionError(e.what());
   }
   std::erase_if(records, [](const CsvRecord& r) { return r.blank() || isComment(r.fields[0]); });
+  if (records.empty()) throw MotionError(source + ": empty file (no label line)");  // a quoted comment took it
   for (CsvRecord& r : records)
     for (std::string& f : r.fields) f = trim(f);
   return records;

@@ -22,7 +22,7 @@ const char* const kPoseSuffix[7] = {"_rx", "_ry", "_rz", "_e0", "_e1", "_e2", "_
 const char* const kVelocitySuffix[6] = {"_vx", "_vy", "_vz", "_wx", "_wy", "_wz"};
 const char* const kAccelerationSuffix[6] = {"_ax", "_ay", "_az", "_dwx", "_dwy", "_dwz"};
 
-double parseNumber(const std::string& text, const std::string& source, const std::string& what) {
+double headerNumber(const std::string& text, const std::string& source, const std::string& what) {
   const auto x = parseNumber(std::string_view(text).substr(std::min(text.find_first_not_of(" \t"), text.size())));
   if (!x || !std::isfinite(*x))
     throw MotionError(source + ": header entry " + what + ": '" + text + "' is not a finite number");
@@ -197,14 +197,14 @@ Motion motionFromTable(const Model& model, const Table& t, const std::string& so
         throw MotionError(source + ": header entry '" + key + "': model '" + model.name() + "' has no body '" + value + "'");
       l.body = value;
     } else if (field == "mass_kg") {
-      l.mass_kg = parseNumber(value, source, key);
+      l.mass_kg = headerNumber(value, source, key);
     } else if (field == "point_m") {
       std::stringstream ss(value);
       std::string part;
       int i = 0;
       while (std::getline(ss, part, ',')) {
         if (i > 2) break;
-        l.p_B[i++] = parseNumber(part, source, key);
+        l.p_B[i++] = headerNumber(part, source, key);
       }
       if (i != 3) throw MotionError(source + ": header entry '" + key + "' must be x,y,z (m), got '" + value + "'");
     } else {
