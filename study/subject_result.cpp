@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
+#include "io/text.hpp"
 #include "study/study_file.hpp"
 #include "study/text_table.hpp"
 
@@ -21,11 +21,11 @@ nlohmann::json readJson(const fs::path& path) {
   return nlohmann::json::parse(f);
 }
 
+/// A value of a table the solve wrote ("nan" where there is none).
 double number(const std::string& text) {
-  if (text == "nan" || text == "-nan") return std::numeric_limits<double>::quiet_NaN();
-  std::size_t used = 0;
-  const double v = std::stod(text, &used);
-  return v;
+  const auto v = parseNumber(text);
+  if (!v) throw StudyError("'" + clipForMessage(text) + "' in a result table is not a number");
+  return *v;
 }
 
 /// Column `name` of a TextTable as numbers.
