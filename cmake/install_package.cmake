@@ -11,27 +11,12 @@ set_target_properties(girdle_suitesparse PROPERTIES EXPORT_NAME suitesparse)
 install(TARGETS girdle_lib girdle_suitesparse EXPORT girdleTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT cpp)
 # The public headers: those the front-ends (cli/, python/, examples/) include, and what they
-# include in turn; the rest are a layer's internals and stay out of the install.
-set(queue "")
-file(GLOB front_ends cli/*.cpp cli/*.hpp python/*.cpp examples/cpp/*.cpp)
-list(APPEND queue ${front_ends})
-set(public_headers "")
-while(queue)
-  list(POP_FRONT queue file)
-  file(STRINGS ${file} includes REGEX "^#include \"[a-z_]+/[a-z_0-9]+\\.hpp\"")
-  foreach(line ${includes})
-    string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" header "${line}")
-    string(REGEX REPLACE "/.*" "" folder "${header}")
-    if(folder IN_LIST GIRDLE_LAYERS AND NOT header IN_LIST public_headers AND EXISTS ${CMAKE_SOURCE_DIR}/${header})
-      list(APPEND public_headers ${header})
-      list(APPEND queue ${CMAKE_SOURCE_DIR}/${header})
-    endif()
-  endforeach()
-endwhile()
-foreach(header ${public_headers})
-  get_filename_component(folder ${header} DIRECTORY)
-  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/girdle/${folder} COMPONENT cpp)
-endforeach()
+# include in turn, found when installing (cmake/install_public_headers.cmake); the rest are a
+# layer's internals and stay out of the install.
+install(CODE "set(GIRDLE_SOURCE \"${CMAKE_SOURCE_DIR}\")
+set(GIRDLE_LAYERS \"${GIRDLE_LAYERS}\")
+set(GIRDLE_INCLUDE_DESTINATION \"${CMAKE_INSTALL_INCLUDEDIR}/girdle\")" COMPONENT cpp)
+install(SCRIPT ${CMAKE_CURRENT_LIST_DIR}/install_public_headers.cmake COMPONENT cpp)
 set(GIRDLE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/girdle)
 install(EXPORT girdleTargets NAMESPACE girdle:: DESTINATION ${GIRDLE_CMAKE_DIR} COMPONENT cpp)
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/girdleConfig.cmake.in

@@ -8,8 +8,12 @@ src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" --component cpp >/dev/null
-for f in lib/libgirdle.a include/girdle/optim/sharing_analysis.hpp lib/cmake/girdle/girdleConfig.cmake; do
+for f in lib/libgirdle.a include/girdle/optim/sharing_analysis.hpp include/girdle/pipeline/solve_request.hpp lib/cmake/girdle/girdleConfig.cmake; do
   [ -e "$tmp/prefix/$f" ] || { echo "FAIL: the install lacks $f"; exit 1; }
+done
+# A layer's internals (the Ipopt adapter, the wrapping kernels) are not part of the package.
+for f in include/girdle/optim/ipopt_adapter.hpp include/girdle/geometry/sphere_wrap.hpp; do
+  [ ! -e "$tmp/prefix/$f" ] || { echo "FAIL: the install holds the internal header $f"; exit 1; }
 done
 cmake -S "$src/examples/cpp" -B "$tmp/example" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$tmp/example" -j2 >/dev/null
