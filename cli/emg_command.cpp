@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "io/result_files.hpp"
 #include "cli/commands.hpp"
 #include "emg/emg_compare.hpp"
 #include "emg/emg_onoff.hpp"
@@ -116,7 +117,7 @@ int runOnOff(EmgOptions& o) {
 }
 
 int runCompare(EmgOptions& o) {
-  const emg::EmgTable results = emg::readEmgTable((std::filesystem::path(o.results) / "activations.csv").string());
+  const emg::EmgTable results = emg::readEmgTable((std::filesystem::path(o.results) / result_files::csv(result_files::kActivations)).string());
   const emg::EmgTable t = emg::readEmgTable(o.file);
   const std::vector<emg::ChannelOnOff> channels = detectAll(t, o);
   const auto map = emg::readChannelMap(o.map);
@@ -129,7 +130,7 @@ int runCompare(EmgOptions& o) {
                     {"mae", number(r.mae)},           {"emg_intervals", intervalsJson(c.intervals)},
                     {"model_intervals", intervalsJson(r.model_intervals)}};
   }
-  writeFileAtomically(std::filesystem::path(o.results) / "emg_compare.json", j.dump(2) + "\n");
+  writeFileAtomically(std::filesystem::path(o.results) / result_files::kEmgCompare, j.dump(2) + "\n");
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {

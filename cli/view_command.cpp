@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "io/result_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "pipeline/builtin_motions.hpp"
@@ -54,7 +55,7 @@ int runView(const ViewOptions& o) {
   if (fs::is_directory(in)) {
     if (o.model_given || !o.results.empty())
       throw std::invalid_argument("--model and --results apply to a motion; " + o.input + " is a result folder");
-    const fs::path p = in / "view.json";
+    const fs::path p = in / result_files::kView;
     if (!fs::exists(p))
       throw std::runtime_error(o.input + ": no view.json (a solve with --no-report or of an older girdle); give the "
                                "motion instead: girdle view MOTION --model M --results " + o.input + " --out FILE");
@@ -67,7 +68,7 @@ int runView(const ViewOptions& o) {
     values.title = "model " + model.name() + ", motion " + o.input;
     if (!o.results.empty()) {
       const fs::path dir(o.results);
-      const report::ResultTable act = report::readResultTable((dir / "activations.csv").string());
+      const report::ResultTable act = report::readResultTable((dir / result_files::csv(result_files::kActivations)).string());
       // The solve may have left frames out (--time-range, unassembled frames): keep the motion
       // frames it solved, each matched to its row by time.
       std::vector<int> frames, rows;
@@ -83,8 +84,8 @@ int runView(const ViewOptions& o) {
       }
       mot = mot.selectFrames(frames);
       values.activations = segmentColumns(act, model, rows);
-      if (fs::exists(dir / "forces.csv"))
-        values.forces_N = segmentColumns(report::readResultTable((dir / "forces.csv").string()), model, rows);
+      if (fs::exists(dir / result_files::csv(result_files::kForces)))
+        values.forces_N = segmentColumns(report::readResultTable((dir / result_files::csv(result_files::kForces)).string()), model, rows);
       if (fs::exists(dir / "reactions_N.csv")) {
         const report::ResultTable r = report::readResultTable((dir / "reactions_N.csv").string());
         const auto fx = r.find("GH_fx"), fy = r.find("GH_fy"), fz = r.find("GH_fz");

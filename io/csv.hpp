@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "io/text.hpp"
+#include "multibody/error.hpp"
 
 namespace girdle {
 
 /// Malformed CSV (an unterminated quoted field); the message names the source and line.
-struct CsvError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct CsvError : Error {
+  explicit CsvError(const std::string& message) : Error(message) {}
 };
 
 /// One record: its fields (quotes removed, nothing trimmed) and the 1-based line it starts on.

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <fstream>
-#include <iomanip>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "io/builtin_models.hpp"
+#include "io/csv.hpp"
 #include "io/output_file.hpp"
 #include "io/result_files.hpp"
 #include "io/table_files.hpp"
@@ -87,12 +86,12 @@ void writeKinematics(const TableWriter& write, const PreparedSolve& p) {
 }
 
 void writeMuscleWork(const std::filesystem::path& dir, const SharingAnalysis& a) {
-  std::ostringstream f;
-  f << std::setprecision(10) << "segment,muscle,positive_J,negative_J,net_J\n";
+  CsvWriter f(significantDigits(10));
+  f.record({"segment", "muscle", "positive_J", "negative_J", "net_J"});
   for (std::size_t i = 0; i < a.work.size(); ++i)
-    f << a.segment_names[i] << ',' << a.segment_muscles[i] << ',' << a.work[i].positive << ',' << a.work[i].negative
-      << ',' << a.work[i].net << "\n";
-  writeFileAtomically(dir / rf::kMuscleWork, f.str());
+    f.field(a.segment_names[i]).field(a.segment_muscles[i]).field(a.work[i].positive).field(a.work[i].negative)
+        .field(a.work[i].net).endRecord();
+  writeFileAtomically(dir / rf::kMuscleWork, f.text());
 }
 
 /// Reactions: fx, fy, fz and |f| of each joint in N (and % body weight when the body mass is

@@ -1,3 +1,4 @@
+#include "io/result_files.hpp"
 #include "report/html_report.hpp"
 
 #include <algorithm>
@@ -209,7 +210,7 @@ std::string reactionsSection(const ResultTable& bw, bool per_bw) {
 
 std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
   std::string h = "<section id=\"glenoid\"><h2>Glenohumeral stability</h2>\n";
-  const fs::path p = dir / "gh_stability.csv";
+  const fs::path p = dir / result_files::csv(result_files::kGhStability);
   if (!fs::exists(p))
     return h + "<p class=\"note\">No gh_stability.csv in this folder (a solve without the GH stability constraint, or an "
                "older solve): nothing to show.</p></section>\n";
@@ -290,7 +291,7 @@ std::string scapulothoracicSection(const ResultTable& n) {
 
 std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) {
   std::string h = "<section id=\"reserves\"><h2>Reserve actuators</h2>\n";
-  const fs::path p = dir / "reserves.csv";
+  const fs::path p = dir / result_files::csv(result_files::kReserves);
   if (!fs::exists(p)) return h + "<p class=\"note\">The solve had no reserves.</p></section>\n";
   const ResultTable r = readResultTable(p.string());
   h += "<p class=\"note\">Reserves are not muscles: non-zero values mark where the muscles alone could not balance "
@@ -383,7 +384,7 @@ std::vector<std::pair<double, double>> intervals(const nlohmann::json& j) {
 }
 
 std::string emgSection(const fs::path& dir, double t0, double t1) {
-  const fs::path p = dir / "emg_compare.json";
+  const fs::path p = dir / result_files::kEmgCompare;
   if (!fs::exists(p)) return "";
   nlohmann::json j;
   try {
@@ -416,7 +417,7 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
 
 // The 3-D view from view.json (written by `girdle solve` beside the tables), or a note.
 std::string viewSection3d(const fs::path& dir) {
-  const fs::path p = dir / "view.json";
+  const fs::path p = dir / result_files::kView;
   if (!fs::exists(p))
     return "<section id=\"view3d\"><h2>3-D view of the motion</h2>\n<p class=\"note\">No view.json in this folder (a "
            "solve with --no-report or of an older girdle): no 3-D view. <code>girdle view MOTION --results DIR --out "
@@ -461,7 +462,7 @@ std::string runDescription(const nlohmann::json& summary) {
 }
 
 nlohmann::json readSummary(const fs::path& dir) {
-  const fs::path p = need(dir, "summary.json");
+  const fs::path p = need(dir, result_files::kSummary);
   try {
     std::ifstream f(p);
     return nlohmann::json::parse(f);
@@ -475,15 +476,15 @@ nlohmann::json readSummary(const fs::path& dir) {
 std::string buildReport(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw ReportError("no such folder: " + dir.string());
   const nlohmann::json summary = readSummary(dir);
-  const ResultTable act = readResultTable(need(dir, "activations.csv").string());
-  const ResultTable force = readResultTable(need(dir, "forces.csv").string());
+  const ResultTable act = readResultTable(need(dir, result_files::csv(result_files::kActivations)).string());
+  const ResultTable force = readResultTable(need(dir, result_files::csv(result_files::kForces)).string());
   const ResultTable rn = readResultTable(need(dir, "reactions_N.csv").string());
   // reactions_BW.csv only when the solve knew the body mass (summary.json's body_weight_N).
   std::optional<ResultTable> rbw;
   if (!summary.contains("body_weight_N") || !summary["body_weight_N"].is_null())
     rbw = readResultTable(need(dir, "reactions_BW.csv").string());
   std::optional<ResultTable> frames;  // per-frame solver state and humeral elevation
-  if (fs::exists(dir / "frames.csv")) frames = readResultTable((dir / "frames.csv").string());
+  if (fs::exists(dir / result_files::csv(result_files::kFrames))) frames = readResultTable((dir / result_files::csv(result_files::kFrames)).string());
   const double t0 = act.time.empty() ? 0.0 : act.time.front(), t1 = act.time.empty() ? 1.0 : act.time.back();
 
   // The sections this folder has, in page order; the contents links are made from the same
@@ -520,7 +521,7 @@ std::string buildReport(const fs::path& dir) {
     sections.push_back({"GH stability", glenoidSection(dir, summary)});
     sections.push_back({"scapulothoracic contact", scapulothoracicSection(rn)});
   }
-  if (shoulder || fs::exists(dir / "reserves.csv")) sections.push_back({"reserves", reservesSection(dir, summary)});
+  if (shoulder || fs::exists(dir / result_files::csv(result_files::kReserves))) sections.push_back({"reserves", reservesSection(dir, summary)});
   sections.push_back({"solver diagnostics", diagnosticsSection(frames)});
   const std::string emg = emgSection(dir, t0, t1);
   if (!emg.empty()) sections.push_back({"EMG", emg});
@@ -546,7 +547,7 @@ std::string buildReport(const fs::path& dir) {
 
 fs::path writeReport(const fs::path& dir) {
   const std::string html = buildReport(dir);
-  const fs::path final_path = dir / "report.html";
+  const fs::path final_path = dir / result_files::kReport;
   // Same folder, so the rename is atomic on one file system; *.partial as for the solve's files.
   const fs::path tmp = dir / "report.html.partial";
   {

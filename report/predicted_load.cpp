@@ -1,3 +1,4 @@
+#include "io/result_files.hpp"
 #include "report/predicted_load.hpp"
 
 #include <algorithm>
@@ -27,12 +28,12 @@ void requireSameFrames(const ResultTable& a, const ResultTable& b) {
 
 PredictedJointLoad readPredictedJointLoad(const std::filesystem::path& dir, const std::string& joint) {
   if (!std::filesystem::is_directory(dir)) throw ReportError("no result folder " + dir.string());
-  const auto need = [&](const char* name) {
+  const auto need = [&](const std::string& name) {
     const std::filesystem::path f = dir / name;
     if (!std::filesystem::exists(f)) throw ReportError("missing " + f.string() + " (written by girdle solve)");
     return readResultTable(f.string());
   };
-  const ResultTable reactions = need("reactions_N.csv");
+  const ResultTable reactions = need(result_files::csv(result_files::kReactionsN));
   PredictedJointLoad out;
   for (const std::string& label : reactions.labels) {
     // A joint is there when all four of its columns are.
@@ -49,14 +50,14 @@ PredictedJointLoad readPredictedJointLoad(const std::filesystem::path& dir, cons
   p.load.time_s = reactions.time;
   p.load.F_N = column(reactions, joint + "_f");
 
-  const ResultTable frames = need("frames.csv");
+  const ResultTable frames = need(result_files::csv(result_files::kFrames));
   requireSameFrames(reactions, frames);
   const auto& ok = column(frames, "ok");
   const auto& within = column(frames, "within_tolerance");
   for (std::size_t i = 0; i < ok.size(); ++i) p.kept.push_back(!(ok[i] == 0.0 && within[i] == 0.0));
   if (frames.find("humerus_elevation_deg")) p.elevation_deg = column(frames, "humerus_elevation_deg");
 
-  const std::filesystem::path gh = dir / "gh_stability.csv";
+  const std::filesystem::path gh = dir / result_files::csv(result_files::kGhStability);
   if (joint == "GH" && std::filesystem::exists(gh)) {
     const ResultTable g = readResultTable(gh.string());
     requireSameFrames(reactions, g);

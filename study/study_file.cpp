@@ -1,3 +1,4 @@
+#include "io/result_files.hpp"
 #include "study/study_file.hpp"
 #include "io/text_file.hpp"
 
@@ -239,9 +240,12 @@ class Reader {
             fail(lineOf(item), "outputs.curves", "'" + name + "': expected TABLE.COLUMN, e.g. reactions_N.GH_f");
           // The per-frame tables `girdle solve` writes (cli/solve_command.cpp): a misspelt table
           // would otherwise give every subject an empty curve.
-          static const std::vector<std::string> kTables = {
-              "activations",  "forces",       "forces_active", "forces_passive", "frames",   "gh_stability",
-              "muscle_lengths", "muscle_velocities", "reactions_BW", "reactions_N", "reactions_body_frame", "reserves"};
+          static const std::vector<std::string> kTables = [] {
+            std::vector<std::string> t;
+            for (const result_files::ResultFile& f : result_files::resultFiles())
+              if (f.table) t.push_back(f.name);
+            return t;
+          }();
           const std::string table = name.substr(0, dot);
           if (std::find(kTables.begin(), kTables.end(), table) == kTables.end()) {
             std::string known;

@@ -1,3 +1,4 @@
+#include "io/result_files.hpp"
 #include "study/study_plan.hpp"
 
 #include <algorithm>
@@ -116,15 +117,16 @@ auto inStudy(const StudySpec& spec, const std::string& what, F&& f) {
 /// joints in the reaction tables (a misspelt one would give every subject an empty curve).
 void checkCurveColumns(const StudySpec& spec) {
   const MusculoskeletalModel model = inStudy(spec, "model " + spec.model, [&] { return loadMusculoskeletalModel(spec.model); });
-  static const std::vector<std::string> kMuscleTables = {"activations", "forces", "forces_active", "forces_passive",
-                                                         "muscle_lengths", "muscle_velocities"};
+  namespace rf = result_files;
+  static const std::vector<std::string> kMuscleTables = {rf::kActivations,   rf::kForces,         rf::kForcesActive,
+                                                         rf::kForcesPassive, rf::kMuscleLengths, rf::kMuscleVelocities};
   static const std::vector<std::string> kReactionSuffixes = {"_fx", "_fy", "_fz", "_f"};
   for (const std::string& curve : spec.curves) {
     const std::string table = curve.substr(0, curve.find('.')), column = curve.substr(curve.find('.') + 1);
     std::vector<std::string> known;
     if (std::find(kMuscleTables.begin(), kMuscleTables.end(), table) != kMuscleTables.end()) {
       for (const MuscleSegment& m : model.segments()) known.push_back(m.name);
-    } else if (table == "reactions_N" || table == "reactions_BW") {
+    } else if (table == rf::kReactionsN || table == rf::kReactionsBW) {
       for (const auto& c : model.skeleton().constraints())
         for (const std::string& suffix : kReactionSuffixes) known.push_back(c->name() + suffix);
     } else {

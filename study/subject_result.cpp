@@ -1,3 +1,4 @@
+#include "io/result_files.hpp"
 #include "study/subject_result.hpp"
 
 #include <algorithm>
@@ -64,7 +65,7 @@ std::string lastLines(const fs::path& log, std::size_t max_chars) {
 
 nlohmann::json reduceSolveOutput(const fs::path& dir, const std::vector<std::string>& curves,
                                  const ElevationCurve* elevation, const std::vector<double>& at_deg) {
-  const nlohmann::json s = readJson(dir / "summary.json");
+  const nlohmann::json s = readJson(dir / result_files::kSummary);
   nlohmann::json out = nlohmann::json::object();
   const double bw = s.at("body_weight_N").get<double>();
   for (const char* key : {"min_gh_stability_margin", "max_gh_utilisation", "min_st_compression_N", "reserves_max",
@@ -76,8 +77,8 @@ nlohmann::json reduceSolveOutput(const fs::path& dir, const std::vector<std::str
   }
   for (const auto& [seg, f] : s.at("peak_muscle_force_N").items()) out["peak_force_N." + seg] = f;
   // A muscle's force is the sum of its segments' (the deltoid: DLTc + DLTa + DLTs), frame by frame.
-  if (s.contains("segment_muscle") && fs::exists(dir / "forces.csv")) {
-    const TextTable forces = readCsv((dir / "forces.csv").string());
+  if (s.contains("segment_muscle") && fs::exists(dir / result_files::csv(result_files::kForces))) {
+    const TextTable forces = readCsv((dir / result_files::csv(result_files::kForces)).string());
     std::map<std::string, std::vector<double>> total;
     for (const auto& [seg, muscle] : s["segment_muscle"].items()) {
       const int c = forces.column(seg);
@@ -145,15 +146,15 @@ SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, co
     // A result on every frame; "acceptable" when Ipopt stopped at its acceptable level and
     // girdle's own checks (equations, bounds, rows, coupling) pass on every frame.
     o.status = "ok";
-    if (fs::exists(dir / "summary.json") && readJson(dir / "summary.json").value("status", "") == "acceptable") {
+    if (fs::exists(dir / result_files::kSummary) && readJson(dir / result_files::kSummary).value("status", "") == "acceptable") {
       o.status = "acceptable";
       o.message = "within tolerance at Ipopt's acceptable level (girdle's checks pass on every frame)";
     }
     return o;
   }
   // Exit code 3: the solve ran but did not succeed; summary.json says how.
-  if (exit_code == 3 && fs::exists(dir / "summary.json")) {
-    const nlohmann::json s = readJson(dir / "summary.json");
+  if (exit_code == 3 && fs::exists(dir / result_files::kSummary)) {
+    const nlohmann::json s = readJson(dir / result_files::kSummary);
     const std::string st = s.value("status", "unknown");
     o.status = st.find("infeasible") != std::string::npos ? "infeasible" : "failed";
     o.message = "solver status " + st;
