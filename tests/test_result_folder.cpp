@@ -13,6 +13,7 @@
 #include "motion/abduction.hpp"
 #include "pipeline/result_folder.hpp"
 #include "pipeline/solve_request.hpp"
+#include "quental_fixtures.hpp"
 
 namespace girdle {
 namespace {
@@ -20,12 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 motion::Motion shortAbduction(const MusculoskeletalModel& model) {
-  motion::AbductionOptions o;
-  o.start_deg = 40.0;
-  o.end_deg = 60.0;
-  o.duration_s = 0.5;
-  o.rate_hz = 10.0;
-  return motion::generateAbduction(model.skeleton(), o);
+  return motion::generateAbduction(model.skeleton(), test::shortAbductionOptions());
 }
 
 fs::path freshFolder(const std::string& name) {

@@ -10,20 +10,14 @@
 #include "multibody/assembly.hpp"
 #include "multibody/workspace.hpp"
 #include "optim/sharing_analysis.hpp"
+#include "quental_fixtures.hpp"
 
 namespace girdle {
 namespace {
 
 struct ShortAbduction {
   MusculoskeletalModel model = loadMusculoskeletalModel("quental2012");
-  motion::Motion motion = [this] {
-    motion::AbductionOptions o;
-    o.start_deg = 40.0;
-    o.end_deg = 60.0;
-    o.duration_s = 0.5;
-    o.rate_hz = 10.0;
-    return motion::generateAbduction(model.skeleton(), o);
-  }();
+  motion::Motion motion = motion::generateAbduction(model.skeleton(), test::shortAbductionOptions());
 };
 
 const ShortAbduction& shortAbduction() {
