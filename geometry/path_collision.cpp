@@ -6,9 +6,9 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
-#include <variant>
+
+#include "geometry/obstacle_solid.hpp"
 #endif
 
 namespace girdle {
@@ -33,17 +33,6 @@ namespace {
 
 using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
-struct Pose {
-  Vec3 r = Vec3::Zero();
-  Mat3 R = Mat3::Identity();
-};
-
-Pose poseOf(const std::vector<BodyFrame>& frames, int body) {
-  if (body == kGround) return {};
-  const BodyFrame& f = frames[body];
-  return {f.r_GB_G, f.R_GB / f.p_GB.squaredNorm()};
-}
-
 fcl::Transform3d transform(const Vec3& origin_G, const Mat3& R_G) {
   fcl::Transform3d t = fcl::Transform3d::Identity();
   t.linear() = R_G;
@@ -51,23 +40,25 @@ fcl::Transform3d transform(const Vec3& origin_G, const Mat3& R_G) {
   return t;
 }
 
-// A solid in the global frame: its FCL geometry and pose, and a point-inside test.
+// A solid in the global frame: its FCL geometry and pose, and a point-inside test (for a
+// path's own obstacles, the obstacle's surface distance).
 struct Solid {
   Geometry geometry;
   fcl::Transform3d tf;
-  enum class Kind { kSphere, kInfiniteCylinder, kStub, kCapsule, kEllipsoid } kind;
+  enum class Kind { kObstacle, kSphere, kCapsule, kEllipsoid } kind;
+  ObstacleSolid obstacle;  // kObstacle
   Vec3 centre_G;
   Mat3 R_G;
   double radius = 0.0, length = 0.0;
   Vec3 semi_axes = Vec3::Zero();
 
   bool contains(const Vec3& p_G) const {
-    const Vec3 u = R_G.transpose() * (p_G - centre_G);
     const double tol = 1e-12;
+    if (kind == Kind::kObstacle) return obstacle.surfaceDistance(p_G) < -tol;
+    const Vec3 u = R_G.transpose() * (p_G - centre_G);
     switch (kind) {
+      case Kind::kObstacle: break;  // above
       case Kind::kSphere: return u.norm() < radius - tol;
-      case Kind::kInfiniteCylinder: return std::hypot(u.x(), u.y()) < radius - tol;
-      case Kind::kStub: return (u.z() >= 0.0 ? u.norm() : std::hypot(u.x(), u.y())) < radius - tol;
       case Kind::kCapsule: {
         const double z = std::clamp(u.z(), -0.5 * length, 0.5 * length);
         return (u - Vec3(0, 0, z)).norm() < radius - tol;
@@ -78,43 +69,33 @@ struct Solid {
   }
 };
 
-Solid sphereSolid(const Vec3& c_G, double r) {
+/// An obstacle's solid for FCL: the sphere and cylinder centred on the obstacle centre, the
+/// cylinder `cylinder_length` long (FCL has no infinite one); the stub a capsule
+/// `stub_length` long whose upper cap is centred on the stub's centre (fcl::Capsule is
+/// centred, caps at ±length/2 along z).
+Solid obstacleSolid(const ObstacleSolid& o, const CollisionCheckOptions& options) {
   Solid s;
-  s.kind = Solid::Kind::kSphere;
-  s.geometry = std::make_shared<fcl::Sphered>(r);
-  s.centre_G = c_G;
-  s.R_G = Mat3::Identity();
-  s.radius = r;
-  s.tf = transform(c_G, Mat3::Identity());
+  s.kind = Solid::Kind::kObstacle;
+  s.obstacle = o;
+  switch (o.shape) {
+    case ObstacleSolid::Shape::kSphere:
+      s.geometry = std::make_shared<fcl::Sphered>(o.radius);
+      s.tf = transform(o.centre_G, Mat3::Identity());
+      break;
+    case ObstacleSolid::Shape::kCylinder:
+      s.geometry = std::make_shared<fcl::Cylinderd>(o.radius, options.cylinder_length);
+      s.tf = transform(o.centre_G, o.R_GO);
+      break;
+    case ObstacleSolid::Shape::kStub:
+      s.geometry = std::make_shared<fcl::Capsuled>(o.radius, options.stub_length);
+      s.tf = transform(o.centre_G - 0.5 * options.stub_length * o.R_GO.col(2), o.R_GO);
+      break;
+  }
   return s;
 }
 
-Solid cylinderSolid(const Vec3& c_G, const Mat3& R_G, double r, double length) {
-  Solid s;
-  s.kind = Solid::Kind::kInfiniteCylinder;
-  s.geometry = std::make_shared<fcl::Cylinderd>(r, length);
-  s.centre_G = c_G;
-  s.R_G = R_G;
-  s.radius = r;
-  s.tf = transform(c_G, R_G);
-  return s;
-}
-
-Solid stubSolid(const Vec3& c_G, const Mat3& R_G, double r, double length) {
-  Solid s;
-  s.kind = Solid::Kind::kStub;
-  // fcl::Capsule is centred with its caps at ±length/2 along z: shift it so that the upper
-  // cap is centred at the stub's centre.
-  s.geometry = std::make_shared<fcl::Capsuled>(r, length);
-  s.centre_G = c_G;
-  s.R_G = R_G;
-  s.radius = r;
-  s.tf = transform(c_G - 0.5 * length * R_G.col(2), R_G);
-  return s;
-}
-
-Solid primitiveSolid(const BonePrimitive& p, const std::vector<BodyFrame>& frames) {
-  const Pose pose = poseOf(frames, p.body);
+Solid primitiveSolid(const BonePrimitive& p, const BodyPoses& poses) {
+  const BodyPose& pose = poses.pose(p.body);
   Solid s;
   s.centre_G = pose.r + pose.R * p.p_BC_B;
   s.R_G = pose.R * p.R_BC;
@@ -183,44 +164,21 @@ std::vector<PathIntersection> findPathIntersections(const PathDefinition& path, 
                                                     const std::vector<BodyFrame>& frames,
                                                     const std::vector<BonePrimitive>& primitives,
                                                     const CollisionCheckOptions& options) {
+  const BodyPoses poses(frames);
   std::vector<NamedSolid> solids;
   if (options.check_own_obstacles) {
     for (std::size_t k = 0; k < path.elements.size(); ++k) {
       const std::string name = "element " + std::to_string(k + 1) + " (" + elementKindName(path.elements[k]) + ")";
-      const int kk = static_cast<int>(k);
-      auto addCylinder = [&](const CylinderObstacle& c, int part) {
-        const Pose p = poseOf(frames, c.body);
-        const double r = 0.5 * std::abs(c.diameter) - options.obstacle_shrink;
-        if (r > 0.0)
-          solids.push_back({cylinderSolid(p.r + p.R * c.p_BO_B, p.R * c.R_BO, r, options.cylinder_length),
-                            PathIntersection::Target::kOwnObstacle, kk, part, name});
-      };
-      std::visit(
-          [&](const auto& e) {
-            using T = std::decay_t<decltype(e)>;
-            if constexpr (std::is_same_v<T, SphereObstacle>) {
-              const Pose p = poseOf(frames, e.body);
-              const double r = 0.5 * std::abs(e.diameter) - options.obstacle_shrink;
-              if (r > 0.0)
-                solids.push_back({sphereSolid(p.r + p.R * e.p_BO_B, r), PathIntersection::Target::kOwnObstacle, kk, 0, name});
-            } else if constexpr (std::is_same_v<T, CylinderObstacle>) {
-              addCylinder(e, 0);
-            } else if constexpr (std::is_same_v<T, DoubleCylinderObstacle>) {
-              addCylinder(e.first, 0);
-              addCylinder(e.second, 1);
-            } else if constexpr (std::is_same_v<T, StubObstacle>) {
-              const Pose p = poseOf(frames, e.body);
-              const double r = 0.5 * std::abs(e.diameter) - options.obstacle_shrink;
-              if (r > 0.0)
-                solids.push_back({stubSolid(p.r + p.R * e.p_BO_B, p.R * e.R_BO, r, options.stub_length),
-                                  PathIntersection::Target::kOwnObstacle, kk, 0, name});
-            }
-          },
-          path.elements[k]);
+      for (ObstacleSolid o : obstacleSolids(path.elements[k], poses)) {
+        o.radius -= options.obstacle_shrink;
+        if (o.radius > 0.0)
+          solids.push_back({obstacleSolid(o, options), PathIntersection::Target::kOwnObstacle, static_cast<int>(k),
+                            o.part, name});
+      }
     }
   }
   for (std::size_t i = 0; i < primitives.size(); ++i)
-    solids.push_back({primitiveSolid(primitives[i], frames), PathIntersection::Target::kPrimitive,
+    solids.push_back({primitiveSolid(primitives[i], poses), PathIntersection::Target::kPrimitive,
                       static_cast<int>(i), 0, primitives[i].name});
 
   std::vector<PathIntersection> out;
@@ -255,8 +213,9 @@ std::vector<PathIntersection> findPathIntersections(const PathDefinition& path, 
 
 std::vector<PrimitiveContact> findPrimitiveContacts(const std::vector<BonePrimitive>& primitives,
                                                     const std::vector<BodyFrame>& frames) {
+  const BodyPoses poses(frames);
   std::vector<Solid> solids;
-  for (const BonePrimitive& p : primitives) solids.push_back(primitiveSolid(p, frames));
+  for (const BonePrimitive& p : primitives) solids.push_back(primitiveSolid(p, poses));
   std::vector<PrimitiveContact> out;
   for (std::size_t i = 0; i < solids.size(); ++i)
     for (std::size_t j = i + 1; j < solids.size(); ++j) {

@@ -20,7 +20,9 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/overloaded.hpp"
 #include "geometry/path_definition.hpp"
+#include "io/obstacle_schema.hpp"
 #include "muscles/muscle_curves.hpp"
 #include "io/text_file.hpp"
 #include "io/text_trim.hpp"
@@ -61,14 +63,6 @@ const std::vector<std::string_view> kMuscleKeys = {"name",
                                                    "min_activation",
                                                    "max_activation",
                                                    "path"};
-const std::vector<std::string_view> kPathTypes = {"origin", "via",      "insertion",      "sphere",
-                                                  "cylinder", "double_cylinder", "stub"};
-const std::vector<std::string_view> kPointElementKeys = {"type", "body", "point"};
-const std::vector<std::string_view> kSphereKeys = {"type", "body", "centre_m", "diameter_m"};
-const std::vector<std::string_view> kCylinderKeys = {"type", "body", "centre_m", "axes", "diameter_m"};
-const std::vector<std::string_view> kCylinderPartKeys = {"body", "centre_m", "axes", "diameter_m"};
-const std::vector<std::string_view> kDoubleCylinderKeys = {"type", "first", "second"};
-
 std::string fmt(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -205,6 +199,7 @@ class Reader {
                             std::map<std::string, int>& segment_lines) const;
   PathElement readPathElement(const Model& model, const Element& e, const Item& item, std::size_t index,
                               std::size_t count, std::string& label) const;
+  FixedPoint readFixedPoint(const Model& model, const Element& e, const MapView& m) const;
   int pathBody(const Model& model, const Element& e, const std::string& field, const Item& item) const;
   CylinderObstacle readCylinder(const Model& model, const Element& e, const std::string& prefix, const Item& item,
                                 const std::vector<std::string_view>& keys) const;
@@ -886,14 +881,14 @@ CylinderObstacle Reader::readCylinder(const Model& model, const Element& e, cons
   const MapView m(*this, e, prefix, item);
   m.checkKeys(e, keys);
   CylinderObstacle c;
-  c.body = pathBody(model, e, m.field("body"), m.require(e, "body"));
-  c.p_BO_B = vec3(e, m.field("centre_m"), m.require(e, "centre_m"));
-  const Item axes_item = m.require(e, "axes");
+  c.body = pathBody(model, e, m.field(schema::kBody), m.require(e, schema::kBody));
+  c.p_BO_B = vec3(e, m.field(schema::kCentre), m.require(e, schema::kCentre));
+  const Item axes_item = m.require(e, schema::kAxes);
   // The same rules as a body's axes (unit, perpendicular, right-handed to 1e-5), then made
   // exactly orthonormal with the z axis (the cylinder axis) kept.
-  const Mat3 printed = readAxes(e, m.field("axes"), axes_item);
+  const Mat3 printed = readAxes(e, m.field(schema::kAxes), axes_item);
   c.R_BO = obstacleFrameFromAxes(printed.col(0), printed.col(1), printed.col(2));
-  c.diameter = diameter(e, m.field("diameter_m"), m.require(e, "diameter_m"), true);
+  c.diameter = diameter(e, m.field(schema::kDiameter), m.require(e, schema::kDiameter), true);
   return c;
 }
 
@@ -902,72 +897,83 @@ PathElement Reader::readPathElement(const Model& model, const Element& segment, 
   label = "element " + std::to_string(index + 1);
   Element e{segment.name + ", " + label};
   const MapView m(*this, e, "", item);
-  const Item type_item = m.require(e, "type");
-  const std::string type = text(e, "type", type_item);
-  if (std::find(kPathTypes.begin(), kPathTypes.end(), type) == kPathTypes.end())
-    fail(e, "type", type_item.line,
-         "unknown path element type '" + type + "'" + suggestion(type, kPathTypes) + " (expected " + join(kPathTypes) +
-             ")");
+  const Item type_item = m.require(e, schema::kType);
+  const std::string type = text(e, schema::kType, type_item);
+  std::optional<PathElement> element = schema::pathElementOfKind(type);
+  if (!element) {
+    const std::vector<std::string_view> kinds = schema::pathElementKinds();
+    fail(e, schema::kType, type_item.line,
+         "unknown path element type '" + type + "'" + suggestion(type, kinds) + " (expected " + join(kinds) + ")");
+  }
   label += " (" + type + ")";
   e.name = segment.name + ", " + label;
   const bool first = index == 0, last = index + 1 == count;
-  if (first && type != "origin")
-    fail(e, "type", type_item.line, "the first element of a path must be the origin, got '" + type + "'");
-  if (last && type != "insertion")
-    fail(e, "type", type_item.line, "the last element of a path must be the insertion, got '" + type + "'");
-  if (!first && type == "origin")
-    fail(e, "type", type_item.line, "only the first element can be the origin (use 'via' for a point on the way)");
-  if (!last && type == "insertion")
-    fail(e, "type", type_item.line, "only the last element can be the insertion (use 'via' for a point on the way)");
+  if (first && type != schema::kOrigin)
+    fail(e, schema::kType, type_item.line, "the first element of a path must be the origin, got '" + type + "'");
+  if (last && type != schema::kInsertion)
+    fail(e, schema::kType, type_item.line, "the last element of a path must be the insertion, got '" + type + "'");
+  if (!first && type == schema::kOrigin)
+    fail(e, schema::kType, type_item.line,
+         "only the first element can be the origin (use 'via' for a point on the way)");
+  if (!last && type == schema::kInsertion)
+    fail(e, schema::kType, type_item.line,
+         "only the last element can be the insertion (use 'via' for a point on the way)");
 
-  if (type == "origin" || type == "via" || type == "insertion") {
-    m.checkKeys(e, kPointElementKeys);
-    const Item body_item = m.require(e, "body");
-    FixedPoint p;
-    p.body = pathBody(model, e, "body", body_item);
-    const Item point_item = m.require(e, "point");
-    if (point_item.node.IsSequence()) {
-      p.p_BP_B = vec3(e, "point", point_item);
-    } else {
-      if (!point_item.node.IsScalar())
-        fail(e, "point", point_item.line,
-             "expected a landmark name or a point [x, y, z], got " + kindOf(point_item.node));
-      const std::string landmark = point_item.node.Scalar();
-      const std::string body = text(e, "body", body_item);
-      if (p.body == kGround)
-        fail(e, "point", point_item.line,
-             "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + landmark + "'");
-      const auto found = model.findLandmark(body, landmark);
-      if (!found) {
-        const auto& names = landmarks_.at(body);
-        const std::vector<std::string_view> candidates(names.begin(), names.end());
-        fail(e, "point", point_item.line,
-             "body " + body + " has no landmark '" + landmark + "'" + suggestion(landmark, candidates) +
-                 " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
-      }
-      p.p_BP_B = model.landmarks().at(static_cast<std::size_t>(*found)).p_BL_B;
-    }
+  // One reader per alternative of PathElement: std::visit does not compile without each.
+  std::visit(Overloaded{[&](FixedPoint& p) { p = readFixedPoint(model, e, m); },
+                        [&](SphereObstacle& s) {
+                          m.checkKeys(e, schema::PathElementSchema<SphereObstacle>::keys);
+                          s.body = pathBody(model, e, schema::kBody, m.require(e, schema::kBody));
+                          s.p_BO_B = vec3(e, schema::kCentre, m.require(e, schema::kCentre));
+                          s.diameter = diameter(e, schema::kDiameter, m.require(e, schema::kDiameter), false);
+                        },
+                        [&](CylinderObstacle& c) {
+                          c = readCylinder(model, e, "", item, schema::PathElementSchema<CylinderObstacle>::keys);
+                        },
+                        [&](DoubleCylinderObstacle& d) {
+                          m.checkKeys(e, schema::PathElementSchema<DoubleCylinderObstacle>::keys);
+                          const auto& [first_key, second_key] = schema::kCylinderParts;
+                          d.first = readCylinder(model, e, first_key, m.require(e, first_key), schema::kCylinderPartKeys);
+                          d.second =
+                              readCylinder(model, e, second_key, m.require(e, second_key), schema::kCylinderPartKeys);
+                        },
+                        [&](StubObstacle& s) {
+                          const CylinderObstacle c =
+                              readCylinder(model, e, "", item, schema::PathElementSchema<StubObstacle>::keys);
+                          s = StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
+                        }},
+             *element);
+  return *element;
+}
+
+FixedPoint Reader::readFixedPoint(const Model& model, const Element& e, const MapView& m) const {
+  m.checkKeys(e, schema::PathElementSchema<FixedPoint>::keys);
+  const Item body_item = m.require(e, schema::kBody);
+  FixedPoint p;
+  p.body = pathBody(model, e, schema::kBody, body_item);
+  const Item point_item = m.require(e, schema::kPoint);
+  if (point_item.node.IsSequence()) {
+    p.p_BP_B = vec3(e, schema::kPoint, point_item);
     return p;
   }
-  if (type == "sphere") {
-    m.checkKeys(e, kSphereKeys);
-    SphereObstacle s;
-    s.body = pathBody(model, e, "body", m.require(e, "body"));
-    s.p_BO_B = vec3(e, "centre_m", m.require(e, "centre_m"));
-    s.diameter = diameter(e, "diameter_m", m.require(e, "diameter_m"), false);
-    return s;
+  if (!point_item.node.IsScalar())
+    fail(e, schema::kPoint, point_item.line,
+         "expected a landmark name or a point [x, y, z], got " + kindOf(point_item.node));
+  const std::string landmark = point_item.node.Scalar();
+  const std::string body = text(e, schema::kBody, body_item);
+  if (p.body == kGround)
+    fail(e, schema::kPoint, point_item.line,
+         "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + landmark + "'");
+  const auto found = model.findLandmark(body, landmark);
+  if (!found) {
+    const auto& names = landmarks_.at(body);
+    const std::vector<std::string_view> candidates(names.begin(), names.end());
+    fail(e, schema::kPoint, point_item.line,
+         "body " + body + " has no landmark '" + landmark + "'" + suggestion(landmark, candidates) +
+             " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
   }
-  if (type == "cylinder") return readCylinder(model, e, "", item, kCylinderKeys);
-  if (type == "stub") {
-    const CylinderObstacle c = readCylinder(model, e, "", item, kCylinderKeys);
-    return StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
-  }
-  // double_cylinder
-  m.checkKeys(e, kDoubleCylinderKeys);
-  DoubleCylinderObstacle d;
-  d.first = readCylinder(model, e, "first", m.require(e, "first"), kCylinderPartKeys);
-  d.second = readCylinder(model, e, "second", m.require(e, "second"), kCylinderPartKeys);
-  return d;
+  p.p_BP_B = model.landmarks().at(static_cast<std::size_t>(*found)).p_BL_B;
+  return p;
 }
 
 }  // namespace

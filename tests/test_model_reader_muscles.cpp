@@ -208,6 +208,10 @@ TEST(ModelReaderMuscles, ObstacleErrorsNameTheElement) {
               "diameter must be non-zero");
   expectError(baseWith(33, "        diameter_m: .nan"), "muscle M, element 2 (cylinder)", "diameter_m", 33, "finite");
   expectError(baseWith(29, "      - type: cylindre"), "muscle M, element 2", "type", 29, "did you mean 'cylinder'?");
+  // An unknown kind is named with the line, and every kind of io/obstacle_schema.hpp listed.
+  expectError(baseWith(29, "      - type: torus"), "muscle M, element 2", "type", 29,
+              "unknown path element type 'torus' (expected origin, via, insertion, sphere, cylinder, double_cylinder, "
+              "stub)");
   expectError(baseWith(30, "        body: Armm"), "muscle M, element 2 (cylinder)", "body", 30, "did you mean 'Arm'?");
   expectError(baseWith(31, "        centre_m: [0, 0.1]"), "muscle M, element 2 (cylinder)", "centre_m", 31, "got 2");
   expectError(baseWith(32, "        axes: {x: [1, 0, 0], y: [0.1, 1, 0], z: [0, 0, 1]}"),

@@ -91,20 +91,28 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
       }
       if (spec.rsa) out.reverse = applyReverseArthroplasty(doc, *spec.rsa, out.notes);
       if (head || spec.rsa) doc.replaceBodies(before_head, [](const std::string&) { return 1.0; });
-      const auto n = keepObstaclesOffTheirPoints(doc, original);
-      out.notes.insert(out.notes.end(), n.begin(), n.end());
     } catch (const VariantError&) {
       throw;
     } catch (const std::exception& e) {
       throw VariantError(keys, e.what());
     }
-    MusculoskeletalModel edited = [&] {
+    const auto build = [&] {
       try {
         return doc.build();
       } catch (const ModelError& e) {
         throw VariantError(keys, std::string("the variant model is not valid: ") + e.what());
       }
-    }();
+    };
+    MusculoskeletalModel edited = build();
+    try {
+      const auto n = keepObstaclesOffTheirPoints(doc, edited, original, out.model);
+      out.notes.insert(out.notes.end(), n.begin(), n.end());
+      if (!n.empty()) edited = build();
+    } catch (const VariantError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw VariantError(keys, e.what());
+    }
     // Every path must be regular at the reference pose, as in the base model.
     {
       Workspace ws(edited.skeleton());

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/obstacle_schema.hpp"
+
 namespace girdle::variants {
 
 namespace {
@@ -22,7 +24,7 @@ namespace {
 
 YAML::Node obstacleNode(const ModelDocument& doc, const ObstacleRef& r) {
   YAML::Node e = doc.root()["muscles"][r.segment]["path"][r.element];
-  return r.part < 0 ? e : e[r.part == 0 ? "first" : "second"];
+  return r.part < 0 ? e : e[schema::kCylinderParts.at(static_cast<std::size_t>(r.part))];
 }
 
 }  // namespace
@@ -33,9 +35,10 @@ HumeralHead findHumeralHead(ModelDocument& doc) {
   h.centre_scapula_B = doc.landmark("Scapula", "GH");
   for (YAML::Node m : doc.root()["muscles"])
     for (YAML::Node e : m["path"])
-      if (e["type"].as<std::string>() == "sphere" && e["body"].as<std::string>() == "Humerus" &&
-          (readVec3(e["centre_m"]) - h.centre_humerus_B).norm() <= kSphereCentreTolerance_m)
-        h.radius_m = e["diameter_m"].as<double>() / 2.0;
+      if (e[schema::kType].as<std::string>() == schema::kindName<SphereObstacle>() &&
+          e[schema::kBody].as<std::string>() == "Humerus" &&
+          (readVec3(e[schema::kCentre]) - h.centre_humerus_B).norm() <= kSphereCentreTolerance_m)
+        h.radius_m = e[schema::kDiameter].as<double>() / 2.0;
   if (!(h.radius_m > 0.0))
     throw std::runtime_error("model " + doc.sourceName() +
                              ": no sphere obstacle centred at Humerus/GH stands for the humeral head");
@@ -44,10 +47,10 @@ HumeralHead findHumeralHead(ModelDocument& doc) {
     int ei = 0;
     for (YAML::Node e : m["path"]) {
       for (int part : {-1, 0, 1}) {
-        const YAML::Node o = part < 0 ? e : e[part == 0 ? "first" : "second"];
-        if (!o || !o["centre_m"] || !o["diameter_m"] || !o["centre_m"].IsSequence()) continue;
-        const std::string body = o["body"].as<std::string>();
-        if (isHeadObstacle(h, body, readVec3(o["centre_m"]))) {
+        const YAML::Node o = part < 0 ? e : e[schema::kCylinderParts.at(static_cast<std::size_t>(part))];
+        if (!o || !o[schema::kCentre] || !o[schema::kDiameter] || !o[schema::kCentre].IsSequence()) continue;
+        const std::string body = o[schema::kBody].as<std::string>();
+        if (isHeadObstacle(h, body, readVec3(o[schema::kCentre]))) {
           h.obstacles.push_back(m["name"].as<std::string>() + " (" + body + ")");
           h.refs.push_back({si, ei, part});
         }
@@ -69,21 +72,22 @@ std::vector<std::string> changeHeadRadius(ModelDocument& doc, const HumeralHead&
   std::vector<std::string> notes;
   for (const ObstacleRef& ref : head.refs) {
     YAML::Node o = obstacleNode(doc, ref);
-    const double d = o["diameter_m"].as<double>();
+    const double d = o[schema::kDiameter].as<double>();
     const double r = std::abs(d) / 2.0 + dR;
     if (!(r > 0.0))
       throw std::runtime_error("the head obstacle of " + doc.root()["muscles"][ref.segment]["name"].as<std::string>() +
                                " would have a radius <= 0");
-    o["diameter_m"] = (d < 0.0 ? -2.0 : 2.0) * r;
+    o[schema::kDiameter] = (d < 0.0 ? -2.0 : 2.0) * r;
   }
   int moved = 0;
   for (YAML::Node m : doc.root()["muscles"])
     for (YAML::Node e : m["path"]) {
-      if (!e["point"] || !e["point"].IsSequence() || e["body"].as<std::string>() != "Humerus") continue;
-      const Vec3 p = readVec3(e["point"]);
+      if (!e[schema::kPoint] || !e[schema::kPoint].IsSequence() || e[schema::kBody].as<std::string>() != "Humerus")
+        continue;
+      const Vec3 p = readVec3(e[schema::kPoint]);
       const Vec3 d = p - head.centre_humerus_B;
       if (d.norm() > head.radius_m + kSurfaceBand_m || d.norm() == 0.0) continue;
-      writeVec3(e["point"], p + dR * d.normalized());
+      writeVec3(e[schema::kPoint], p + dR * d.normalized());
       ++moved;
     }
   std::ostringstream o;
@@ -96,13 +100,14 @@ std::vector<std::string> changeHeadRadius(ModelDocument& doc, const HumeralHead&
 void moveHeadOnHumerus(ModelDocument& doc, const HumeralHead& head, const Vec3& d_B) {
   for (const ObstacleRef& ref : head.refs) {
     YAML::Node o = obstacleNode(doc, ref);
-    if (o["body"].as<std::string>() == "Humerus") writeVec3(o["centre_m"], readVec3(o["centre_m"]) + d_B);
+    if (o[schema::kBody].as<std::string>() == "Humerus")
+      writeVec3(o[schema::kCentre], readVec3(o[schema::kCentre]) + d_B);
   }
   for (YAML::Node m : doc.root()["muscles"])
     for (YAML::Node e : m["path"])
-      if (e["point"] && e["point"].IsSequence() && e["body"].as<std::string>() == "Humerus") {
-        const Vec3 p = readVec3(e["point"]);
-        if ((p - head.centre_humerus_B).norm() <= head.radius_m + kSurfaceBand_m) writeVec3(e["point"], p + d_B);
+      if (e[schema::kPoint] && e[schema::kPoint].IsSequence() && e[schema::kBody].as<std::string>() == "Humerus") {
+        const Vec3 p = readVec3(e[schema::kPoint]);
+        if ((p - head.centre_humerus_B).norm() <= head.radius_m + kSurfaceBand_m) writeVec3(e[schema::kPoint], p + d_B);
       }
   doc.setLandmark("Humerus", "GH", doc.landmark("Humerus", "GH") + d_B);
 }
@@ -110,7 +115,8 @@ void moveHeadOnHumerus(ModelDocument& doc, const HumeralHead& head, const Vec3& 
 void moveCentreOnScapula(ModelDocument& doc, const HumeralHead& head, const Vec3& d_S) {
   for (const ObstacleRef& ref : head.refs) {
     YAML::Node o = obstacleNode(doc, ref);
-    if (o["body"].as<std::string>() == "Scapula") writeVec3(o["centre_m"], readVec3(o["centre_m"]) + d_S);
+    if (o[schema::kBody].as<std::string>() == "Scapula")
+      writeVec3(o[schema::kCentre], readVec3(o[schema::kCentre]) + d_S);
   }
   doc.setLandmark("Scapula", "GH", doc.landmark("Scapula", "GH") + d_S);
 }

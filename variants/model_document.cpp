@@ -7,6 +7,7 @@
 
 #include "io/builtin_models.hpp"
 #include "io/model_reader.hpp"
+#include "io/obstacle_schema.hpp"
 
 namespace girdle::variants {
 
@@ -67,6 +68,15 @@ Mat3 ModelDocument::rotation(const std::string& b) const {
   return R;
 }
 
+std::vector<BodyFrame> ModelDocument::bodyFrames(const Model& skeleton) const {
+  std::vector<BodyFrame> frames;
+  for (int i = 0; i < skeleton.bodyCount(); ++i) {
+    const std::string& name = skeleton.body(i).name;
+    frames.push_back({position(name), Vec4(1.0, 0.0, 0.0, 0.0), rotation(name)});
+  }
+  return frames;
+}
+
 Vec3 ModelDocument::jointPoint(const YAML::Node& joint, const std::string& key) const {
   const YAML::Node p = joint[key];
   const std::string side = key.rfind("parent", 0) == 0 ? "parent" : "child";
@@ -102,10 +112,10 @@ void ModelDocument::forEachPoint(const std::function<void(const std::string&, Ve
   if (root_["muscles"])
     for (YAML::Node m : root_["muscles"])
       for (YAML::Node e : m["path"]) {
-        if (e["point"]) visit(e["body"].as<std::string>(), e["point"]);
-        if (e["centre_m"]) visit(e["body"].as<std::string>(), e["centre_m"]);
-        for (const char* part : {"first", "second"})
-          if (e[part]) visit(e[part]["body"].as<std::string>(), e[part]["centre_m"]);
+        if (e[schema::kPoint]) visit(e[schema::kBody].as<std::string>(), e[schema::kPoint]);
+        if (e[schema::kCentre]) visit(e[schema::kBody].as<std::string>(), e[schema::kCentre]);
+        for (const char* part : schema::kCylinderParts)
+          if (e[part]) visit(e[part][schema::kBody].as<std::string>(), e[part][schema::kCentre]);
       }
 }
 
@@ -113,19 +123,19 @@ void ModelDocument::forEachObstacle(
     const std::function<void(const std::string&, const std::string&, Vec3&, double&)>& fn) {
   if (!root_["muscles"]) return;
   auto visit = [&](const std::string& seg, YAML::Node o) {
-    if (!o["centre_m"] || !o["diameter_m"] || !isNumericPoint(o["centre_m"])) return;
-    Vec3 c = readVec3(o["centre_m"]);
-    const double d = o["diameter_m"].as<double>();
+    if (!o[schema::kCentre] || !o[schema::kDiameter] || !isNumericPoint(o[schema::kCentre])) return;
+    Vec3 c = readVec3(o[schema::kCentre]);
+    const double d = o[schema::kDiameter].as<double>();
     double r = std::abs(d) / 2.0;
-    fn(seg, o["body"].as<std::string>(), c, r);
-    writeVec3(o["centre_m"], c);
-    o["diameter_m"] = (d < 0.0 ? -2.0 : 2.0) * r;
+    fn(seg, o[schema::kBody].as<std::string>(), c, r);
+    writeVec3(o[schema::kCentre], c);
+    o[schema::kDiameter] = (d < 0.0 ? -2.0 : 2.0) * r;
   };
   for (YAML::Node m : root_["muscles"]) {
     const std::string seg = m["name"].as<std::string>();
     for (YAML::Node e : m["path"]) {
-      if (e["centre_m"]) visit(seg, e);
-      for (const char* part : {"first", "second"})
+      if (e[schema::kCentre]) visit(seg, e);
+      for (const char* part : schema::kCylinderParts)
         if (e[part]) visit(seg, e[part]);
     }
   }

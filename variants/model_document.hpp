@@ -36,6 +36,10 @@ class ModelDocument {
   void setPosition(const std::string& body, const Vec3& r_G);
   /// R_GB: the file's axes as columns.
   Mat3 rotation(const std::string& body) const;
+  /// The bodies of `skeleton` (read from this document) at the document's poses: the file's
+  /// positions and axes as they are, with unit Euler parameters so that path code
+  /// (geometry/body_poses.hpp) takes the axes without re-normalising them.
+  std::vector<BodyFrame> bodyFrames(const Model& skeleton) const;
 
   /// A joint side's point in its body frame (a landmark name or a vector in the file).
   Vec3 jointPoint(const YAML::Node& joint, const std::string& key) const;
