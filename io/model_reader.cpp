@@ -42,10 +42,21 @@ const std::vector<std::string_view> kBodyKeys = {"name", "mass_kg", "inertia", "
 const std::vector<std::string_view> kInertiaKeys = {"principal", "matrix"};
 const std::vector<std::string_view> kAxesKeys = {"x", "y", "z"};
 const std::vector<std::string_view> kJointCommonKeys = {"name", "type", "parent", "child"};
-const std::vector<std::string_view> kSphericalKeys = {"parent_point", "child_point"};
-const std::vector<std::string_view> kLigamentKeys = {"parent_point", "child_point", "length"};
-const std::vector<std::string_view> kRevoluteKeys = {"parent_point", "child_point",       "parent_axis",
-                                                     "child_axis",   "parent_axis_point", "child_axis_point"};
+// A joint's `type`: its name, and the keys it adds to the common ones. Every JointType has a
+// row and a case in Reader::readJoint's switch (-Werror=switch: CMakeLists.txt).
+enum class JointType { kSpherical, kRevolute, kWeld, kLigament };
+struct JointTypeRow {
+  JointType type;
+  std::string_view name;
+  std::vector<std::string_view> keys;
+};
+const std::vector<JointTypeRow> kJointTypes = {
+    {JointType::kSpherical, "spherical", {"parent_point", "child_point"}},
+    {JointType::kRevolute,
+     "revolute",
+     {"parent_point", "child_point", "parent_axis", "child_axis", "parent_axis_point", "child_axis_point"}},
+    {JointType::kWeld, "weld", {}},
+    {JointType::kLigament, "ligament", {"parent_point", "child_point", "length"}}};
 const std::vector<std::string_view> kContactKeys = {"name", "type", "ellipsoid_body", "ellipsoid", "point_body", "point"};
 const std::vector<std::string_view> kEllipsoidKeys = {"centre_m", "semi_axes_m", "axes"};
 const std::vector<std::string_view> kMuscleKeys = {"name",
@@ -595,93 +606,111 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
     e.name = "joint " + name;
   }
   const auto type_item = m.find("type");
-  std::string type;
+  const JointTypeRow* row = nullptr;
   std::vector<std::string_view> allowed = kJointCommonKeys;
   if (type_item) {
-    type = text(e, "type", *type_item);
-    if (type == "spherical")
-      allowed.insert(allowed.end(), kSphericalKeys.begin(), kSphericalKeys.end());
-    else if (type == "ligament")
-      allowed.insert(allowed.end(), kLigamentKeys.begin(), kLigamentKeys.end());
-    else if (type == "revolute")
-      allowed.insert(allowed.end(), kRevoluteKeys.begin(), kRevoluteKeys.end());
-    else if (type != "weld" && type != "ligament")
+    const std::string type = text(e, "type", *type_item);
+    for (const JointTypeRow& r : kJointTypes)
+      if (r.name == type) row = &r;
+    if (!row) {
+      std::vector<std::string_view> names;
+      std::string expected;
+      for (std::size_t k = 0; k < kJointTypes.size(); ++k) {
+        names.push_back(kJointTypes[k].name);
+        expected += std::string(k == 0 ? "" : k + 1 == kJointTypes.size() ? " or " : ", ") +
+                    std::string(kJointTypes[k].name);
+      }
       fail(e, "type", type_item->line,
-           "unknown joint type '" + type + "'" + suggestion(type, {"spherical", "revolute", "weld", "ligament"}) +
-               " (expected spherical, revolute, weld or ligament; contacts go in the 'contacts' list)");
+           "unknown joint type '" + type + "'" + suggestion(type, names) + " (expected " + expected +
+               "; contacts go in the 'contacts' list)");
+    }
+    allowed.insert(allowed.end(), row->keys.begin(), row->keys.end());
   }
   m.checkKeys(e, allowed);
   m.require(e, "name");
   claimConstraintName(e, name, name_item->line);
   m.require(e, "type");
+  const JointType type = row->type;
 
   const Item parent_item = m.require(e, "parent");
   const Item child_item = m.require(e, "child");
   const std::string parent = bodyReference(e, "parent", parent_item, true);
-  const std::string child = bodyReference(e, "child", child_item, type != "weld");
+  const std::string child = bodyReference(e, "child", child_item, type != JointType::kWeld);
   if (parent == child) fail(e, "child", child_item.line, "joins body '" + parent + "' to itself");
 
-  if (type == "weld") {
-    located([&] { builder.addWeldJoint(name, parent, child); },
-            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line}}, item.line);
-    return;
-  }
+  // The two joint points, which every type but the weld has.
+  struct Points {
+    Item parent_item, child_item;
+    Vec3 s_A, s_B;
+  };
+  const auto points = [&] {
+    const Item parent_point_item = m.require(e, "parent_point");
+    const Item child_point_item = m.require(e, "child_point");
+    return Points{parent_point_item, child_point_item, point(builder, e, "parent_point", parent_point_item, parent),
+                  point(builder, e, "child_point", child_point_item, child)};
+  };
 
-  const Item parent_point_item = m.require(e, "parent_point");
-  const Item child_point_item = m.require(e, "child_point");
-  const Vec3 s_A = point(builder, e, "parent_point", parent_point_item, parent);
-  const Vec3 s_B = point(builder, e, "child_point", child_point_item, child);
-
-  if (type == "spherical") {
-    // The two sides have been checked above; "child" is now only the gap at the reference pose.
-    located([&] { builder.addSphericalJoint(name, parent, s_A, child, s_B); },
-            {{"parent", "parent", parent_item.line}, {"child", "child_point", child_point_item.line}}, item.line);
-    return;
-  }
-
-  if (type == "ligament") {
-    LigamentLength kind = LigamentLength::constant;
-    if (const auto length_item = m.find("length")) {
-      const std::string value = text(e, "length", *length_item);
-      if (value == "free")
-        kind = LigamentLength::free;
-      else if (value != "constant")
-        fail(e, "length", length_item->line,
-             "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
-             "that follows the motion), got '" + value + "'");
+  switch (type) {
+    case JointType::kWeld:
+      located([&] { builder.addWeldJoint(name, parent, child); },
+              {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line}}, item.line);
+      return;
+    case JointType::kSpherical: {
+      const Points p = points();
+      // The two sides have been checked above; "child" is now only the gap at the reference pose.
+      located([&] { builder.addSphericalJoint(name, parent, p.s_A, child, p.s_B); },
+              {{"parent", "parent", parent_item.line}, {"child", "child_point", p.child_item.line}}, item.line);
+      return;
     }
-    located([&] { builder.addLigament(name, parent, s_A, child, s_B, kind); },
-            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
-             {"child_point", "child_point", child_point_item.line}},
-            item.line);
-    return;
+    case JointType::kLigament: {
+      const Points p = points();
+      LigamentLength kind = LigamentLength::constant;
+      if (const auto length_item = m.find("length")) {
+        const std::string value = text(e, "length", *length_item);
+        if (value == "free")
+          kind = LigamentLength::free;
+        else if (value != "constant")
+          fail(e, "length", length_item->line,
+               "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
+               "that follows the motion), got '" + value + "'");
+      }
+      located([&] { builder.addLigament(name, parent, p.s_A, child, p.s_B, kind); },
+              {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
+               {"child_point", "child_point", p.child_item.line}},
+              item.line);
+      return;
+    }
+    case JointType::kRevolute: {
+      const Points p = points();
+      // Each axis either as a vector or as a second landmark (axis = landmark − point).
+      struct Axis {
+        Vec3 h;
+        std::string field;
+        int line;
+      };
+      const auto axis = [&](const std::string& side, const std::string& body, const Vec3& s) {
+        const auto vector = m.find(side + "_axis");
+        const auto second = m.find(side + "_axis_point");
+        if (vector && second)
+          fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
+        if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
+        if (second)
+          return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
+        fail(e, side + "_axis", m.line(),
+             "missing required key '" + side + "_axis' (a vector) or '" + side +
+                 "_axis_point' (a second point on the axis)");
+      };
+      const Axis h_A = axis("parent", parent, p.s_A);
+      const Axis h_B = axis("child", child, p.s_B);
+      located([&] { builder.addRevoluteJoint(name, parent, p.s_A, h_A.h, child, p.s_B, h_B.h); },
+              {{"parent", "parent", parent_item.line},
+               {"child", "child_point", p.child_item.line},
+               {"parent axis", h_A.field, h_A.line},
+               {"child axis", h_B.field, h_B.line}},
+              item.line);
+      return;
+    }
   }
-
-  // Revolute: each axis either as a vector or as a second landmark (axis = landmark − point).
-  struct Axis {
-    Vec3 h;
-    std::string field;
-    int line;
-  };
-  const auto axis = [&](const std::string& side, const std::string& body, const Vec3& s) {
-    const auto vector = m.find(side + "_axis");
-    const auto second = m.find(side + "_axis_point");
-    if (vector && second)
-      fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
-    if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
-    if (second)
-      return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
-    fail(e, side + "_axis", m.line(),
-         "missing required key '" + side + "_axis' (a vector) or '" + side + "_axis_point' (a second point on the axis)");
-  };
-  const Axis h_A = axis("parent", parent, s_A);
-  const Axis h_B = axis("child", child, s_B);
-  located([&] { builder.addRevoluteJoint(name, parent, s_A, h_A.h, child, s_B, h_B.h); },
-          {{"parent", "parent", parent_item.line},
-           {"child", "child_point", child_point_item.line},
-           {"parent axis", h_A.field, h_A.line},
-           {"child axis", h_B.field, h_B.line}},
-          item.line);
 }
 
 void Reader::readContact(ModelBuilder& builder, const Item& item, int index) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/osim_reader.hpp"
 #include "io/text_trim.hpp"
@@ -270,8 +271,12 @@ JointConstraintSpec jointConstraint(const Source& src, const RawJoint& raw, cons
   int free_translations = 0;
   for (std::size_t i = 0; i < t.steps.size(); ++i) {
     if (!isFree(t.steps[i])) continue;
-    if (t.steps[i].kind == JointStep::Kind::kTranslation) ++free_translations;
-    else free_rotations.push_back(i);
+    switch (t.steps[i].kind) {
+      case JointStep::Kind::kTranslation: ++free_translations; break;
+      case JointStep::Kind::kRotation: free_rotations.push_back(i); break;
+      case JointStep::Kind::kEllipsoidOrigin:
+        throw std::logic_error(raw.type + " " + raw.name + ": only a ScapulothoracicJoint has an ellipsoid-origin step");
+    }
   }
   const std::string element = raw.type + " " + raw.name;
   if (free_translations == 3 && free_rotations.size() == 3) {
