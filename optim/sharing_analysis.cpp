@@ -12,30 +12,6 @@
 
 namespace girdle {
 
-const std::vector<ObjectiveChoice>& objectiveChoices() {
-  static const std::vector<ObjectiveChoice> choices = {
-      {ObjectiveKind::Energy, "energy", "metabolic energy, Praagman 2006 as Quental writes it (J; the default)"},
-      {ObjectiveKind::ActivationPower, "activation2", "sum of squared activations (OpenSim's static optimisation)"},
-      {ObjectiveKind::StressPower, "stress2", "sum of squared muscle stresses, force over PCSA"},
-      {ObjectiveKind::MinMaxActivation, "minmax", "the largest activation of each frame (min-max fatigue)"}};
-  return choices;
-}
-
-ObjectiveKind parseObjectiveKind(const std::string& s) {
-  std::string names;
-  for (const ObjectiveChoice& c : objectiveChoices()) {
-    if (s == c.name) return c.kind;
-    names += (names.empty() ? "" : ", ") + std::string(c.name);
-  }
-  throw std::invalid_argument("unknown objective '" + s + "' (" + names + ")");
-}
-
-const char* objectiveName(ObjectiveKind kind) {
-  for (const ObjectiveChoice& c : objectiveChoices())
-    if (c.kind == kind) return c.name;
-  return "?";
-}
-
 SharingMode parseSharingMode(const std::string& s) {
   if (s == "global") return SharingMode::Global;
   if (s == "per-frame") return SharingMode::PerFrame;

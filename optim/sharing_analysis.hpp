@@ -55,17 +55,6 @@ struct AnalysisOptions {
   std::string linear_solver = "auto";
 };
 
-/// An objective's name as the CLI and Python take it, and what it minimises in one line.
-struct ObjectiveChoice {
-  ObjectiveKind kind;
-  const char* name;
-  const char* summary;
-};
-/// Every objective, the default first (docs/sharing-problem.md §6).
-const std::vector<ObjectiveChoice>& objectiveChoices();
-/// A name of objectiveChoices(); throws std::invalid_argument listing them.
-ObjectiveKind parseObjectiveKind(const std::string& name);
-const char* objectiveName(ObjectiveKind kind);
 /// "global", "per-frame"; throws std::invalid_argument.
 SharingMode parseSharingMode(const std::string& name);
 

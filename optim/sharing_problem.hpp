@@ -53,6 +53,7 @@
 #include "muscles/energy_cost.hpp"
 #include "muscles/muscle_parameters.hpp"
 #include "optim/joint_stability.hpp"
+#include "optim/objective_kind.hpp"
 
 namespace girdle {
 
@@ -144,8 +145,6 @@ struct SharingFrame {
   std::vector<GlenohumeralStabilitySpec> glenohumeral;     ///< recorded by addGlenohumeralStability
   std::vector<ScapulothoracicContactSpec> scapulothoracic; ///< recorded by addScapulothoracicCompression
 };
-
-enum class ObjectiveKind { Energy, ActivationPower, StressPower, MinMaxActivation };
 
 struct SharingObjective {
   ObjectiveKind kind = ObjectiveKind::Energy;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "io/builtin_models.hpp"
 #include "motion/abduction.hpp"
@@ -138,6 +140,20 @@ TEST(SharingAnalysis, BadOptionsAreNamed) {
   for (const char* name : {"energy", "activation2", "stress2", "minmax"})
     EXPECT_STREQ(objectiveName(parseObjectiveKind(name)), name);
   EXPECT_EQ(parseSharingMode("per-frame"), SharingMode::PerFrame);
+}
+
+TEST(SharingAnalysis, TheObjectiveTableIsInKindOrderAndTheDocsNameEachObjective) {
+  std::ifstream in(std::string(GIRDLE_SOURCE_DIR) + "/docs/sharing-problem.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(docs.empty());
+  const std::vector<ObjectiveChoice>& rows = objectiveChoices();
+  ASSERT_FALSE(rows.empty());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(static_cast<std::size_t>(rows[k].kind), k);
+    EXPECT_EQ(parseObjectiveKind(rows[k].name), rows[k].kind);
+    EXPECT_NE(docs.find(std::string("`") + rows[k].name + "`"), std::string::npos)
+        << rows[k].name << ": docs/sharing-problem.md §6 does not name it";
+  }
 }
 
 TEST(SharingAnalysis, ReactionsInTheJointBodysAxesAreTheGlobalOnesRotated) {

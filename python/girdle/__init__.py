@@ -250,9 +250,9 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     """Muscle-force sharing along a motion, as `girdle solve`.
 
     model: a Model, or a built-in name or model file; motion: a Motion, "abduction" (the
-    default one) or a motion file. mode: "global" (one NLP) or "per-frame"; objective:
-    "energy", "activation2", "stress2" or "minmax"; coupling: activation dynamics between
-    frames; stability: GH stability and ST compression; reserves and reserve_weight (J per
+    default one) or a motion file. mode: "global" (one NLP) or "per-frame"; objective: a
+    name `girdle solve --help` lists (optim/objective_kind.hpp); coupling: activation dynamics
+    between frames; stability: GH stability and ST compression; reserves and reserve_weight (J per
     (N m)^2); passive: the passive muscle force; body_mass_kg for % body weight;
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
     variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
