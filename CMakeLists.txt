@@ -64,6 +64,13 @@ target_include_directories(girdle_lib
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/girdle>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(girdle_lib PRIVATE -Wall -Wextra -Wpedantic)
+# Dispatches over a closed set of kinds are switches without a default (obstacle solids,
+# objectives, joint types and steps): in these files a forgotten kind is a compile error
+# (docs/contributing.md).
+set_source_files_properties(
+  geometry/obstacle_solid.cpp geometry/path_collision.cpp io/model_reader.cpp io/osim_joint_reader.cpp
+  multibody/joint_coordinates.cpp multibody/joint_coordinate_inverse.cpp optim/objective_kind.cpp optim/sharing_nlp.cpp
+  PROPERTIES COMPILE_OPTIONS -Werror=switch)
 target_link_libraries(girdle_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp pugixml::pugixml girdle_suitesparse PkgConfig::IPOPT PkgConfig::FCL LAPACK::LAPACK)
