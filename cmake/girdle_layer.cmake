@@ -24,7 +24,9 @@ function(girdle_layer name)
   target_link_libraries(girdle_${name} PUBLIC ${layer_targets} Eigen3::Eigen nlohmann_json::nlohmann_json
                                        PRIVATE ${arg_LIBRARIES})
   set_target_properties(girdle_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(girdle_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  # A switch over a closed set of kinds (obstacle solids, objectives, joint types and steps)
+  # has no default: a forgotten kind is a compile error (docs/contributing.md).
+  target_compile_options(girdle_${name} PRIVATE -Wall -Wextra -Wpedantic -Werror=switch)
   target_compile_definitions(girdle_${name} PUBLIC GIRDLE_WITH_FCL)
   set(GIRDLE_LAYERS ${GIRDLE_LAYERS} ${name} PARENT_SCOPE)
 endfunction()

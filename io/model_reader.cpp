@@ -19,7 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/overloaded.hpp"
 #include "geometry/path_definition.hpp"
+#include "io/obstacle_schema.hpp"
 #include "muscles/muscle_curves.hpp"
 #include "io/text_file.hpp"
 #include "io/text.hpp"
@@ -39,10 +41,21 @@ const std::vector<std::string_view> kBodyKeys = {"name", "mass_kg", "inertia", "
 const std::vector<std::string_view> kInertiaKeys = {"principal", "matrix"};
 const std::vector<std::string_view> kAxesKeys = {"x", "y", "z"};
 const std::vector<std::string_view> kJointCommonKeys = {"name", "type", "parent", "child"};
-const std::vector<std::string_view> kSphericalKeys = {"parent_point", "child_point"};
-const std::vector<std::string_view> kLigamentKeys = {"parent_point", "child_point", "length"};
-const std::vector<std::string_view> kRevoluteKeys = {"parent_point", "child_point",       "parent_axis",
-                                                     "child_axis",   "parent_axis_point", "child_axis_point"};
+// A joint's `type`: its name, and the keys it adds to the common ones. Every JointType has a
+// row and a case in Reader::readJoint's switch (-Werror=switch: CMakeLists.txt).
+enum class JointType { kSpherical, kRevolute, kWeld, kLigament };
+struct JointTypeRow {
+  JointType type;
+  std::string_view name;
+  std::vector<std::string_view> keys;
+};
+const std::vector<JointTypeRow> kJointTypes = {
+    {JointType::kSpherical, "spherical", {"parent_point", "child_point"}},
+    {JointType::kRevolute,
+     "revolute",
+     {"parent_point", "child_point", "parent_axis", "child_axis", "parent_axis_point", "child_axis_point"}},
+    {JointType::kWeld, "weld", {}},
+    {JointType::kLigament, "ligament", {"parent_point", "child_point", "length"}}};
 const std::vector<std::string_view> kContactKeys = {"name", "type", "ellipsoid_body", "ellipsoid", "point_body", "point"};
 const std::vector<std::string_view> kEllipsoidKeys = {"centre_m", "semi_axes_m", "axes"};
 const std::vector<std::string_view> kMuscleKeys = {"name",
@@ -60,14 +73,6 @@ const std::vector<std::string_view> kMuscleKeys = {"name",
                                                    "min_activation",
                                                    "max_activation",
                                                    "path"};
-const std::vector<std::string_view> kPathTypes = {"origin", "via",      "insertion",      "sphere",
-                                                  "cylinder", "double_cylinder", "stub"};
-const std::vector<std::string_view> kPointElementKeys = {"type", "body", "point"};
-const std::vector<std::string_view> kSphereKeys = {"type", "body", "centre_m", "diameter_m"};
-const std::vector<std::string_view> kCylinderKeys = {"type", "body", "centre_m", "axes", "diameter_m"};
-const std::vector<std::string_view> kCylinderPartKeys = {"body", "centre_m", "axes", "diameter_m"};
-const std::vector<std::string_view> kDoubleCylinderKeys = {"type", "first", "second"};
-
 std::string fmt(double x) { return formatNumber(x, significantDigits(6)); }
 
 std::string join(const std::vector<std::string_view>& words) {
@@ -200,6 +205,7 @@ class Reader {
                             std::map<std::string, int>& segment_lines) const;
   PathElement readPathElement(const Model& model, const Element& e, const Item& item, std::size_t index,
                               std::size_t count, std::string& label) const;
+  FixedPoint readFixedPoint(const Model& model, const Element& e, const MapView& m) const;
   int pathBody(const Model& model, const Element& e, const std::string& field, const Item& item) const;
   CylinderObstacle readCylinder(const Model& model, const Element& e, const std::string& prefix, const Item& item,
                                 const std::vector<std::string_view>& keys) const;
@@ -594,93 +600,111 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
     e.name = "joint " + name;
   }
   const auto type_item = m.find("type");
-  std::string type;
+  const JointTypeRow* row = nullptr;
   std::vector<std::string_view> allowed = kJointCommonKeys;
   if (type_item) {
-    type = text(e, "type", *type_item);
-    if (type == "spherical")
-      allowed.insert(allowed.end(), kSphericalKeys.begin(), kSphericalKeys.end());
-    else if (type == "ligament")
-      allowed.insert(allowed.end(), kLigamentKeys.begin(), kLigamentKeys.end());
-    else if (type == "revolute")
-      allowed.insert(allowed.end(), kRevoluteKeys.begin(), kRevoluteKeys.end());
-    else if (type != "weld" && type != "ligament")
+    const std::string type = text(e, "type", *type_item);
+    for (const JointTypeRow& r : kJointTypes)
+      if (r.name == type) row = &r;
+    if (!row) {
+      std::vector<std::string_view> names;
+      std::string expected;
+      for (std::size_t k = 0; k < kJointTypes.size(); ++k) {
+        names.push_back(kJointTypes[k].name);
+        expected += std::string(k == 0 ? "" : k + 1 == kJointTypes.size() ? " or " : ", ") +
+                    std::string(kJointTypes[k].name);
+      }
       fail(e, "type", type_item->line,
-           "unknown joint type '" + type + "'" + suggestion(type, {"spherical", "revolute", "weld", "ligament"}) +
-               " (expected spherical, revolute, weld or ligament; contacts go in the 'contacts' list)");
+           "unknown joint type '" + type + "'" + suggestion(type, names) + " (expected " + expected +
+               "; contacts go in the 'contacts' list)");
+    }
+    allowed.insert(allowed.end(), row->keys.begin(), row->keys.end());
   }
   m.checkKeys(e, allowed);
   m.require(e, "name");
   claimConstraintName(e, name, name_item->line);
   m.require(e, "type");
+  const JointType type = row->type;
 
   const Item parent_item = m.require(e, "parent");
   const Item child_item = m.require(e, "child");
   const std::string parent = bodyReference(e, "parent", parent_item, true);
-  const std::string child = bodyReference(e, "child", child_item, type != "weld");
+  const std::string child = bodyReference(e, "child", child_item, type != JointType::kWeld);
   if (parent == child) fail(e, "child", child_item.line, "joins body '" + parent + "' to itself");
 
-  if (type == "weld") {
-    located([&] { builder.addWeldJoint(name, parent, child); },
-            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line}}, item.line);
-    return;
-  }
+  // The two joint points, which every type but the weld has.
+  struct Points {
+    Item parent_item, child_item;
+    Vec3 s_A, s_B;
+  };
+  const auto points = [&] {
+    const Item parent_point_item = m.require(e, "parent_point");
+    const Item child_point_item = m.require(e, "child_point");
+    return Points{parent_point_item, child_point_item, point(builder, e, "parent_point", parent_point_item, parent),
+                  point(builder, e, "child_point", child_point_item, child)};
+  };
 
-  const Item parent_point_item = m.require(e, "parent_point");
-  const Item child_point_item = m.require(e, "child_point");
-  const Vec3 s_A = point(builder, e, "parent_point", parent_point_item, parent);
-  const Vec3 s_B = point(builder, e, "child_point", child_point_item, child);
-
-  if (type == "spherical") {
-    // The two sides have been checked above; "child" is now only the gap at the reference pose.
-    located([&] { builder.addSphericalJoint(name, parent, s_A, child, s_B); },
-            {{"parent", "parent", parent_item.line}, {"child", "child_point", child_point_item.line}}, item.line);
-    return;
-  }
-
-  if (type == "ligament") {
-    LigamentLength kind = LigamentLength::constant;
-    if (const auto length_item = m.find("length")) {
-      const std::string value = text(e, "length", *length_item);
-      if (value == "free")
-        kind = LigamentLength::free;
-      else if (value != "constant")
-        fail(e, "length", length_item->line,
-             "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
-             "that follows the motion), got '" + value + "'");
+  switch (type) {
+    case JointType::kWeld:
+      located([&] { builder.addWeldJoint(name, parent, child); },
+              {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line}}, item.line);
+      return;
+    case JointType::kSpherical: {
+      const Points p = points();
+      // The two sides have been checked above; "child" is now only the gap at the reference pose.
+      located([&] { builder.addSphericalJoint(name, parent, p.s_A, child, p.s_B); },
+              {{"parent", "parent", parent_item.line}, {"child", "child_point", p.child_item.line}}, item.line);
+      return;
     }
-    located([&] { builder.addLigament(name, parent, s_A, child, s_B, kind); },
-            {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
-             {"child_point", "child_point", child_point_item.line}},
-            item.line);
-    return;
+    case JointType::kLigament: {
+      const Points p = points();
+      LigamentLength kind = LigamentLength::constant;
+      if (const auto length_item = m.find("length")) {
+        const std::string value = text(e, "length", *length_item);
+        if (value == "free")
+          kind = LigamentLength::free;
+        else if (value != "constant")
+          fail(e, "length", length_item->line,
+               "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
+               "that follows the motion), got '" + value + "'");
+      }
+      located([&] { builder.addLigament(name, parent, p.s_A, child, p.s_B, kind); },
+              {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
+               {"child_point", "child_point", p.child_item.line}},
+              item.line);
+      return;
+    }
+    case JointType::kRevolute: {
+      const Points p = points();
+      // Each axis either as a vector or as a second landmark (axis = landmark − point).
+      struct Axis {
+        Vec3 h;
+        std::string field;
+        int line;
+      };
+      const auto axis = [&](const std::string& side, const std::string& body, const Vec3& s) {
+        const auto vector = m.find(side + "_axis");
+        const auto second = m.find(side + "_axis_point");
+        if (vector && second)
+          fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
+        if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
+        if (second)
+          return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
+        fail(e, side + "_axis", m.line(),
+             "missing required key '" + side + "_axis' (a vector) or '" + side +
+                 "_axis_point' (a second point on the axis)");
+      };
+      const Axis h_A = axis("parent", parent, p.s_A);
+      const Axis h_B = axis("child", child, p.s_B);
+      located([&] { builder.addRevoluteJoint(name, parent, p.s_A, h_A.h, child, p.s_B, h_B.h); },
+              {{"parent", "parent", parent_item.line},
+               {"child", "child_point", p.child_item.line},
+               {"parent axis", h_A.field, h_A.line},
+               {"child axis", h_B.field, h_B.line}},
+              item.line);
+      return;
+    }
   }
-
-  // Revolute: each axis either as a vector or as a second landmark (axis = landmark − point).
-  struct Axis {
-    Vec3 h;
-    std::string field;
-    int line;
-  };
-  const auto axis = [&](const std::string& side, const std::string& body, const Vec3& s) {
-    const auto vector = m.find(side + "_axis");
-    const auto second = m.find(side + "_axis_point");
-    if (vector && second)
-      fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
-    if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
-    if (second)
-      return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
-    fail(e, side + "_axis", m.line(),
-         "missing required key '" + side + "_axis' (a vector) or '" + side + "_axis_point' (a second point on the axis)");
-  };
-  const Axis h_A = axis("parent", parent, s_A);
-  const Axis h_B = axis("child", child, s_B);
-  located([&] { builder.addRevoluteJoint(name, parent, s_A, h_A.h, child, s_B, h_B.h); },
-          {{"parent", "parent", parent_item.line},
-           {"child", "child_point", child_point_item.line},
-           {"parent axis", h_A.field, h_A.line},
-           {"child axis", h_B.field, h_B.line}},
-          item.line);
 }
 
 void Reader::readContact(ModelBuilder& builder, const Item& item, int index) {
@@ -880,14 +904,14 @@ CylinderObstacle Reader::readCylinder(const Model& model, const Element& e, cons
   const MapView m(*this, e, prefix, item);
   m.checkKeys(e, keys);
   CylinderObstacle c;
-  c.body = pathBody(model, e, m.field("body"), m.require(e, "body"));
-  c.p_BO_B = vec3(e, m.field("centre_m"), m.require(e, "centre_m"));
-  const Item axes_item = m.require(e, "axes");
+  c.body = pathBody(model, e, m.field(schema::kBody), m.require(e, schema::kBody));
+  c.p_BO_B = vec3(e, m.field(schema::kCentre), m.require(e, schema::kCentre));
+  const Item axes_item = m.require(e, schema::kAxes);
   // The same rules as a body's axes (unit, perpendicular, right-handed to 1e-5), then made
   // exactly orthonormal with the z axis (the cylinder axis) kept.
-  const Mat3 printed = readAxes(e, m.field("axes"), axes_item);
+  const Mat3 printed = readAxes(e, m.field(schema::kAxes), axes_item);
   c.R_BO = obstacleFrameFromAxes(printed.col(0), printed.col(1), printed.col(2));
-  c.diameter = diameter(e, m.field("diameter_m"), m.require(e, "diameter_m"), true);
+  c.diameter = diameter(e, m.field(schema::kDiameter), m.require(e, schema::kDiameter), true);
   return c;
 }
 
@@ -896,72 +920,83 @@ PathElement Reader::readPathElement(const Model& model, const Element& segment, 
   label = "element " + std::to_string(index + 1);
   Element e{segment.name + ", " + label};
   const MapView m(*this, e, "", item);
-  const Item type_item = m.require(e, "type");
-  const std::string type = text(e, "type", type_item);
-  if (std::find(kPathTypes.begin(), kPathTypes.end(), type) == kPathTypes.end())
-    fail(e, "type", type_item.line,
-         "unknown path element type '" + type + "'" + suggestion(type, kPathTypes) + " (expected " + join(kPathTypes) +
-             ")");
+  const Item type_item = m.require(e, schema::kType);
+  const std::string type = text(e, schema::kType, type_item);
+  std::optional<PathElement> element = schema::pathElementOfKind(type);
+  if (!element) {
+    const std::vector<std::string_view> kinds = schema::pathElementKinds();
+    fail(e, schema::kType, type_item.line,
+         "unknown path element type '" + type + "'" + suggestion(type, kinds) + " (expected " + join(kinds) + ")");
+  }
   label += " (" + type + ")";
   e.name = segment.name + ", " + label;
   const bool first = index == 0, last = index + 1 == count;
-  if (first && type != "origin")
-    fail(e, "type", type_item.line, "the first element of a path must be the origin, got '" + type + "'");
-  if (last && type != "insertion")
-    fail(e, "type", type_item.line, "the last element of a path must be the insertion, got '" + type + "'");
-  if (!first && type == "origin")
-    fail(e, "type", type_item.line, "only the first element can be the origin (use 'via' for a point on the way)");
-  if (!last && type == "insertion")
-    fail(e, "type", type_item.line, "only the last element can be the insertion (use 'via' for a point on the way)");
+  if (first && type != schema::kOrigin)
+    fail(e, schema::kType, type_item.line, "the first element of a path must be the origin, got '" + type + "'");
+  if (last && type != schema::kInsertion)
+    fail(e, schema::kType, type_item.line, "the last element of a path must be the insertion, got '" + type + "'");
+  if (!first && type == schema::kOrigin)
+    fail(e, schema::kType, type_item.line,
+         "only the first element can be the origin (use 'via' for a point on the way)");
+  if (!last && type == schema::kInsertion)
+    fail(e, schema::kType, type_item.line,
+         "only the last element can be the insertion (use 'via' for a point on the way)");
 
-  if (type == "origin" || type == "via" || type == "insertion") {
-    m.checkKeys(e, kPointElementKeys);
-    const Item body_item = m.require(e, "body");
-    FixedPoint p;
-    p.body = pathBody(model, e, "body", body_item);
-    const Item point_item = m.require(e, "point");
-    if (point_item.node.IsSequence()) {
-      p.p_BP_B = vec3(e, "point", point_item);
-    } else {
-      if (!point_item.node.IsScalar())
-        fail(e, "point", point_item.line,
-             "expected a landmark name or a point [x, y, z], got " + kindOf(point_item.node));
-      const std::string landmark = point_item.node.Scalar();
-      const std::string body = text(e, "body", body_item);
-      if (p.body == kGround)
-        fail(e, "point", point_item.line,
-             "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + landmark + "'");
-      const auto found = model.findLandmark(body, landmark);
-      if (!found) {
-        const auto& names = landmarks_.at(body);
-        const std::vector<std::string_view> candidates(names.begin(), names.end());
-        fail(e, "point", point_item.line,
-             "body " + body + " has no landmark '" + landmark + "'" + suggestion(landmark, candidates) +
-                 " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
-      }
-      p.p_BP_B = model.landmarks().at(static_cast<std::size_t>(*found)).p_BL_B;
-    }
+  // One reader per alternative of PathElement: std::visit does not compile without each.
+  std::visit(Overloaded{[&](FixedPoint& p) { p = readFixedPoint(model, e, m); },
+                        [&](SphereObstacle& s) {
+                          m.checkKeys(e, schema::PathElementSchema<SphereObstacle>::keys);
+                          s.body = pathBody(model, e, schema::kBody, m.require(e, schema::kBody));
+                          s.p_BO_B = vec3(e, schema::kCentre, m.require(e, schema::kCentre));
+                          s.diameter = diameter(e, schema::kDiameter, m.require(e, schema::kDiameter), false);
+                        },
+                        [&](CylinderObstacle& c) {
+                          c = readCylinder(model, e, "", item, schema::PathElementSchema<CylinderObstacle>::keys);
+                        },
+                        [&](DoubleCylinderObstacle& d) {
+                          m.checkKeys(e, schema::PathElementSchema<DoubleCylinderObstacle>::keys);
+                          const auto& [first_key, second_key] = schema::kCylinderParts;
+                          d.first = readCylinder(model, e, first_key, m.require(e, first_key), schema::kCylinderPartKeys);
+                          d.second =
+                              readCylinder(model, e, second_key, m.require(e, second_key), schema::kCylinderPartKeys);
+                        },
+                        [&](StubObstacle& s) {
+                          const CylinderObstacle c =
+                              readCylinder(model, e, "", item, schema::PathElementSchema<StubObstacle>::keys);
+                          s = StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
+                        }},
+             *element);
+  return *element;
+}
+
+FixedPoint Reader::readFixedPoint(const Model& model, const Element& e, const MapView& m) const {
+  m.checkKeys(e, schema::PathElementSchema<FixedPoint>::keys);
+  const Item body_item = m.require(e, schema::kBody);
+  FixedPoint p;
+  p.body = pathBody(model, e, schema::kBody, body_item);
+  const Item point_item = m.require(e, schema::kPoint);
+  if (point_item.node.IsSequence()) {
+    p.p_BP_B = vec3(e, schema::kPoint, point_item);
     return p;
   }
-  if (type == "sphere") {
-    m.checkKeys(e, kSphereKeys);
-    SphereObstacle s;
-    s.body = pathBody(model, e, "body", m.require(e, "body"));
-    s.p_BO_B = vec3(e, "centre_m", m.require(e, "centre_m"));
-    s.diameter = diameter(e, "diameter_m", m.require(e, "diameter_m"), false);
-    return s;
+  if (!point_item.node.IsScalar())
+    fail(e, schema::kPoint, point_item.line,
+         "expected a landmark name or a point [x, y, z], got " + kindOf(point_item.node));
+  const std::string landmark = point_item.node.Scalar();
+  const std::string body = text(e, schema::kBody, body_item);
+  if (p.body == kGround)
+    fail(e, schema::kPoint, point_item.line,
+         "ground has no landmarks; give the point as [x, y, z] in the global frame, got '" + landmark + "'");
+  const auto found = model.findLandmark(body, landmark);
+  if (!found) {
+    const auto& names = landmarks_.at(body);
+    const std::vector<std::string_view> candidates(names.begin(), names.end());
+    fail(e, schema::kPoint, point_item.line,
+         "body " + body + " has no landmark '" + landmark + "'" + suggestion(landmark, candidates) +
+             " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
   }
-  if (type == "cylinder") return readCylinder(model, e, "", item, kCylinderKeys);
-  if (type == "stub") {
-    const CylinderObstacle c = readCylinder(model, e, "", item, kCylinderKeys);
-    return StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
-  }
-  // double_cylinder
-  m.checkKeys(e, kDoubleCylinderKeys);
-  DoubleCylinderObstacle d;
-  d.first = readCylinder(model, e, "first", m.require(e, "first"), kCylinderPartKeys);
-  d.second = readCylinder(model, e, "second", m.require(e, "second"), kCylinderPartKeys);
-  return d;
+  p.p_BP_B = model.landmarks().at(static_cast<std::size_t>(*found)).p_BL_B;
+  return p;
 }
 
 }  // namespace

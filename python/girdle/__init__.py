@@ -250,10 +250,11 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
 
     model: a Model, or a built-in name or model file; motion: a Motion, a built-in motion
     ("abduction", the default, or "shrug") or a motion file. mode: "global" (one NLP) or
-    "per-frame"; objective: "energy", "activation2", "stress2" or "minmax"; coupling: activation
-    dynamics between frames; stability: GH stability and ST compression (gh_stability and
-    st_compression each alone); reserves and reserve_weight (J per (N m)^2); passive: the
-    passive muscle force; body_mass_kg for % body weight (default 77.5 kg for a girdle model);
+    "per-frame"; objective: a name `girdle solve --help` lists (optim/objective_kind.hpp);
+    coupling: activation dynamics between frames; stability: GH stability and ST compression
+    (gh_stability and st_compression each alone); reserves and reserve_weight (J per (N m)^2);
+    passive: the passive muscle force; body_mass_kg for % body weight (default 77.5 kg for a
+    girdle model);
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
     variant: a dict of variant keys (docs/variants.md), as `girdle solve --set KEY=VALUE`; the
     model must then be a built-in name or a file, and a given Motion object takes the hand load
