@@ -49,7 +49,7 @@ BENCHMARK(BM_AbductionDefault)->Unit(benchmark::kMillisecond);
 
 void BM_AbductionProjectedRates(benchmark::State& state) {
   AbductionOptions o;
-  o.kinematics.derivatives = DerivativeMethod::projected_prescribed;
+  o.kinematics.derivatives = DerivativeMethod::kProjectedPrescribed;
   for (auto _ : state) {
     const Motion m = generateAbduction(model(), o);
     benchmark::DoNotOptimize(m.vdot.data());

@@ -44,14 +44,14 @@ const Arm26& arm26() {
 AnalysisOptions soOptions(SharingMode mode) {
   AnalysisOptions o;
   o.mode = mode;
-  o.objective = ObjectiveKind::ActivationPower;
+  o.objective = ObjectiveKind::kActivationPower;
   o.coupling = o.stability = o.reserves = o.passive = false;
   return o;
 }
 
 ModelProblemOptions problemOptions() {
   ModelProblemOptions p;
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.glenohumeral_stability = p.scapulothoracic_compression = false;
   p.reserves = false;
   p.exclude_passive_force = true;
@@ -97,13 +97,13 @@ void BM_Arm26StaticOptimisationSolve(benchmark::State& state) {
   const Arm26& a = arm26();
   const SharingProblem p = buildSharingProblem(a.model, framesOf(a.motion), problemOptions()).problem;
   SolverOptions o;
-  o.mode = state.range(0) ? SharingMode::Global : SharingMode::PerFrame;
+  o.mode = state.range(0) ? SharingMode::kGlobal : SharingMode::kPerFrame;
   measure(state, p.frameCount(), [&] { return solveSharing(p, o).success(); });
 }
 
 void BM_Arm26StaticOptimisationAnalysis(benchmark::State& state) {
   const Arm26& a = arm26();
-  const AnalysisOptions o = soOptions(state.range(0) ? SharingMode::Global : SharingMode::PerFrame);
+  const AnalysisOptions o = soOptions(state.range(0) ? SharingMode::kGlobal : SharingMode::kPerFrame);
   measure(state, a.motion.frames(), [&] { return analyseSharing(a.model, a.motion, o).failed_frames.empty(); });
 }
 

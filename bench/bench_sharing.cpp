@@ -115,7 +115,7 @@ void BM_SharingGlobal(benchmark::State& state) {
 /// frame to frame).
 void runModes(benchmark::State& state, SharingProblem p) {
   SolverOptions per_frame, mumps;
-  per_frame.mode = SharingMode::PerFrame;
+  per_frame.mode = SharingMode::kPerFrame;
   mumps.ipopt.linear_solver = "mumps";
   double g = 0, gc = 0, mc = 0, u = 0, uc = 0, f = 0, fc = 0;
   int iters_g = 0, iters_u = 0, iters_f = 0, rows = 0;

@@ -32,8 +32,8 @@ void BM_TsmTrialAnalysis(benchmark::State& state) {
   const OsimModel osim = readOsimFile(kModel);
   const Table coordinates = readStorage(kTrial);
   AnalysisOptions o;
-  o.mode = state.range(0) ? SharingMode::Global : SharingMode::PerFrame;
-  o.objective = ObjectiveKind::ActivationPower;
+  o.mode = state.range(0) ? SharingMode::kGlobal : SharingMode::kPerFrame;
+  o.objective = ObjectiveKind::kActivationPower;
   o.coupling = o.stability = o.reserves = o.passive = false;
   bool ok = true;
   double duration = 0.0;

@@ -68,8 +68,8 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
      << "  frames                 " << m.frames();
   if (m.frames() > 0) os << "  (t = " << m.time[0] << " to " << m.time[m.frames() - 1] << " s)";
   os << "\n  status                 ";
-  for (FrameStatus s : {FrameStatus::ok, FrameStatus::interpolated, FrameStatus::extrapolated, FrameStatus::bridged,
-                        FrameStatus::unassembled})
+  for (FrameStatus s : {FrameStatus::kOk, FrameStatus::kInterpolated, FrameStatus::kExtrapolated, FrameStatus::kBridged,
+                        FrameStatus::kUnassembled})
     os << toString(s) << " " << m.count(s) << "  ";
   os << "\n" << std::scientific << std::setprecision(2)
      << "  max |Phi|              " << worst.position_m << " m   (consistent frames)\n"
@@ -118,8 +118,8 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
 }
 
 DerivativeMethod parseDerivatives(const std::string& s) {
-  if (s == "fitted") return DerivativeMethod::fitted_path;
-  if (s == "projected") return DerivativeMethod::projected_prescribed;
+  if (s == "fitted") return DerivativeMethod::kFittedPath;
+  if (s == "projected") return DerivativeMethod::kProjectedPrescribed;
   throw MotionError("--derivatives must be 'fitted' or 'projected', got '" + s + "'");
 }
 
@@ -205,8 +205,8 @@ void addMotionCommands(CLI::App& app) {
     AbductionOptions o = ab->o;
     o.plane = parseElevationPlane(ab->plane);
     o.rhythm = parseShoulderRhythm(ab->rhythm);
-    o.humerus_axial = ab->humerus_axial == "bonepin" ? AbductionOptions::HumerusAxial::bonepin
-                                                     : AbductionOptions::HumerusAxial::reference;
+    o.humerus_axial = ab->humerus_axial == "bonepin" ? AbductionOptions::HumerusAxial::kBonepin
+                                                     : AbductionOptions::HumerusAxial::kReference;
     o.plane_deg = ab->plane_deg;
     o.elbow_deg = ab->elbow_deg;
     o.forearm_deg = ab->forearm_deg;

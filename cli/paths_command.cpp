@@ -185,7 +185,7 @@ int runPaths(const PathsOptions& o) {
 
   std::cout << "model " << model.name() << ": " << n << " segments of " << mm.muscleCount() << " muscles\n"
             << "motion: " << m.description << "\n"
-            << "  frames " << frames << " (unassembled " << m.count(motion::FrameStatus::unassembled)
+            << "  frames " << frames << " (unassembled " << m.count(motion::FrameStatus::kUnassembled)
             << "), frames with an irregular status (end point inside, wrong side, no solution): " << irregular_frames
             << "\n"
             << "  segment      length (m)           l~ (normalised fibre length)\n"

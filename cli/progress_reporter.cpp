@@ -57,7 +57,7 @@ void ProgressReporter::finish(const std::string& status, int frames, int failed_
 }
 
 void ProgressReporter::report(const SolveProgress& p) {
-  const bool per_frame = p.mode == SharingMode::PerFrame;
+  const bool per_frame = p.mode == SharingMode::kPerFrame;
   if (jsonl_) {
     printRecord({{"event", "progress"},
                  {"mode", per_frame ? "per-frame" : "global"},

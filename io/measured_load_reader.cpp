@@ -46,16 +46,16 @@ Columns findForceColumns(const std::vector<std::string>& labels, const std::stri
   return c;
 }
 
-enum class Field { Number, Gap, Bad };
+enum class Field { kNumber, kGap, kBad };
 
 constexpr double kLargestValue = 1e7;
 
 Field parseField(const std::string& text, double& value) {
-  if (text.empty()) return Field::Gap;
+  if (text.empty()) return Field::kGap;
   const auto number = parseNumber(text);  // hexadecimal ("0x1p3"), which no lab writes, is not a number
-  if (!number) return Field::Bad;
+  if (!number) return Field::kBad;
   value = *number;
-  return std::isnan(value) ? Field::Gap : Field::Number;
+  return std::isnan(value) ? Field::kGap : Field::kNumber;
 }
 
 // Fills `out` from the data rows (no blank ones, fields trimmed).
@@ -75,8 +75,8 @@ void readRows(const std::vector<CsvRecord>& rows, const std::vector<std::string>
     bool gap = false;
     for (std::size_t k : used) {
       const Field f = parseField(fields[k], v[k]);
-      if (f == Field::Bad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) + "' is not a number");
-      if (f == Field::Gap || !std::isfinite(v[k])) gap = true;
+      if (f == Field::kBad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) + "' is not a number");
+      if (f == Field::kGap || !std::isfinite(v[k])) gap = true;
       // No joint load (N) or trial time (s) comes near 1e7: a damaged value, not a gap.
       else if (std::abs(v[k]) > kLargestValue)
         throw MeasuredLoadError(at + ", column '" + labels[k] + "': " + clipForMessage(fields[k]) + " is implausibly large");

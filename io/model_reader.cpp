@@ -658,11 +658,11 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
     }
     case JointType::kLigament: {
       const Points p = points();
-      LigamentLength kind = LigamentLength::constant;
+      LigamentLength kind = LigamentLength::kConstant;
       if (const auto length_item = m.find("length")) {
         const std::string value = text(e, "length", *length_item);
         if (value == "free")
-          kind = LigamentLength::free;
+          kind = LigamentLength::kFree;
         else if (value != "constant")
           fail(e, "length", length_item->line,
                "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
@@ -812,7 +812,7 @@ MuscleSegment Reader::readSegment(const Model& model, const Item& item, int inde
       fail(e, "curves", curves->line,
            "unknown curve family '" + family + "'" + suggestion(family, {"degroote2016", "thelen2003"}) +
                " (expected degroote2016 or thelen2003)");
-    p.curves = *parsed == CurveFamily::Thelen2003 ? MuscleCurves::thelen2003() : MuscleCurves::deGroote2016();
+    p.curves = *parsed == CurveFamily::kThelen2003 ? MuscleCurves::thelen2003() : MuscleCurves::deGroote2016();
   }
 
   // Numbers: the key, and the line to blame when validate() rejects the value.

@@ -1,8 +1,8 @@
 // The files of a solve's result folder, named once: the writer (pipeline/result_folder.cpp)
 // and every reader of a result folder (report/, study/, emg/, the `view` and `emg` commands)
 // take the names from here. A table is written twice, as NAME.sto (OpenSim) and NAME.csv.
-// docs/report.md describes each file; tests/test_result_folder.cpp checks that a solve writes
-// only files listed in resultFiles().
+// tests/test_result_folder.cpp checks that a solve writes only files listed in resultFiles()
+// (docs/contributing.md, "Add an output file").
 #pragma once
 
 #include <string>

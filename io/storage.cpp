@@ -35,13 +35,13 @@ std::vector<std::string> splitTabs(const std::string& s) {
   return out;
 }
 
-enum class Parsed { ok, not_a_number, non_finite };
+enum class Parsed { kOk, kNotANumber, kNonFinite };
 
 Parsed parseDouble(const std::string& token, double& value) {
   const auto number = parseNumber(token);
-  if (!number) return Parsed::not_a_number;
+  if (!number) return Parsed::kNotANumber;
   value = *number;
-  return std::isfinite(value) ? Parsed::ok : Parsed::non_finite;
+  return std::isfinite(value) ? Parsed::kOk : Parsed::kNonFinite;
 }
 
 std::optional<int> parseCount(const std::string& text) {
@@ -158,7 +158,7 @@ std::size_t readHeader(const std::vector<std::string>& lines, const std::string&
     }
     first = false;
     double dummy = 0.0;
-    if (first_data_like_line == 0 && parseDouble(splitWhitespace(line).front(), dummy) != Parsed::not_a_number)
+    if (first_data_like_line == 0 && parseDouble(splitWhitespace(line).front(), dummy) != Parsed::kNotANumber)
       first_data_like_line = static_cast<int>(li) + 1;
     if (key_value) readKeyValue(line, eq, static_cast<int>(li) + 1, source, table, counts);
     else readDescriptionLine(line, table, counts);
@@ -238,11 +238,11 @@ DataRows readRows(const std::vector<std::string>& lines, std::size_t li, const s
     std::vector<double> row(file_columns);
     for (std::size_t c = 0; c < file_columns; ++c) {
       switch (parseDouble(tokens[c], row[c])) {
-        case Parsed::ok:
+        case Parsed::kOk:
           break;
-        case Parsed::not_a_number:
+        case Parsed::kNotANumber:
           throw StorageError(source, line_no, data_row, labels[c], "'" + clipForMessage(tokens[c]) + "' is not a number");
-        case Parsed::non_finite:
+        case Parsed::kNonFinite:
           throw StorageError(source, line_no, data_row, labels[c],
                              std::string("value is ") + (std::isnan(row[c]) ? "NaN" : "infinite") + " ('" + tokens[c] +
                                  "')");

@@ -90,14 +90,14 @@ NumberList readNumberList(const std::string& text) {
 std::string formatNumber(double x, NumberFormat format) {
   char buf[400];  // %.*f of 1e308 has 309 digits before the point
   switch (format.style) {
-    case NumberFormat::Style::shortest: {
+    case NumberFormat::Style::kShortest: {
       const auto r = std::to_chars(buf, buf + sizeof buf, x);
       return std::string(buf, r.ptr);
     }
-    case NumberFormat::Style::significant:
+    case NumberFormat::Style::kSignificant:
       std::snprintf(buf, sizeof buf, "%.*g", format.digits, x);
       return buf;
-    case NumberFormat::Style::decimals:
+    case NumberFormat::Style::kDecimals:
       std::snprintf(buf, sizeof buf, "%.*f", format.digits, x);
       return buf;
   }

@@ -52,13 +52,13 @@ NumberList readNumberList(const std::string& text);
 /// setprecision writes) or `digits` decimals (printf's %.*f). NaN and infinities are written
 /// "nan", "-nan", "inf" and "-inf" in all three.
 struct NumberFormat {
-  enum class Style { shortest, significant, decimals };
-  Style style = Style::shortest;
+  enum class Style { kShortest, kSignificant, kDecimals };
+  Style style = Style::kShortest;
   int digits = 0;
 };
 constexpr NumberFormat kShortestNumber{};
-constexpr NumberFormat significantDigits(int digits) { return {NumberFormat::Style::significant, digits}; }
-constexpr NumberFormat fixedDecimals(int digits) { return {NumberFormat::Style::decimals, digits}; }
+constexpr NumberFormat significantDigits(int digits) { return {NumberFormat::Style::kSignificant, digits}; }
+constexpr NumberFormat fixedDecimals(int digits) { return {NumberFormat::Style::kDecimals, digits}; }
 
 /// `x` as text in `format` (the one number formatter of every file girdle writes).
 std::string formatNumber(double x, NumberFormat format = kShortestNumber);

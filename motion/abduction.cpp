@@ -12,35 +12,35 @@ namespace girdle::motion {
 
 double planeOfElevation(ElevationPlane plane) {
   switch (plane) {
-    case ElevationPlane::coronal:
+    case ElevationPlane::kCoronal:
       return 0.0;
-    case ElevationPlane::scapular:
+    case ElevationPlane::kScapular:
       return radians(35.0);
-    case ElevationPlane::flexion:
+    case ElevationPlane::kFlexion:
       return radians(90.0);
   }
   return 0.0;
 }
 
 ElevationPlane parseElevationPlane(const std::string& text) {
-  if (text == "coronal" || text == "abduction") return ElevationPlane::coronal;
-  if (text == "scapular") return ElevationPlane::scapular;
-  if (text == "flexion" || text == "sagittal") return ElevationPlane::flexion;
+  if (text == "coronal" || text == "abduction") return ElevationPlane::kCoronal;
+  if (text == "scapular") return ElevationPlane::kScapular;
+  if (text == "flexion" || text == "sagittal") return ElevationPlane::kFlexion;
   throw MotionError("unknown plane of elevation '" + text + "' (coronal, scapular or flexion)");
 }
 
 ShoulderRhythm parseShoulderRhythm(const std::string& text) {
-  if (text == "ludewig2009") return ShoulderRhythm::ludewig2009;
-  if (text == "degroot2001") return ShoulderRhythm::degroot2001;
+  if (text == "ludewig2009") return ShoulderRhythm::kLudewig2009;
+  if (text == "degroot2001") return ShoulderRhythm::kDegroot2001;
   throw MotionError("unknown shoulder rhythm '" + text + "' (ludewig2009: bone-pin means of Ludewig et al. 2009; "
                     "degroot2001: the de Groot & Brand 2001 regression)");
 }
 
 std::string rhythmName(ShoulderRhythm rhythm) {
   switch (rhythm) {
-    case ShoulderRhythm::ludewig2009:
+    case ShoulderRhythm::kLudewig2009:
       return "ludewig2009";
-    case ShoulderRhythm::degroot2001:
+    case ShoulderRhythm::kDegroot2001:
       return "degroot2001";
   }
   throw MotionError("unknown shoulder rhythm");
@@ -80,7 +80,7 @@ std::vector<PointMass> handLoads(const Model& model, const HandLoadOptions& o) {
 
 ShoulderWeights abductionWeights(const AbductionOptions& o) {
   if (o.weights) return *o.weights;
-  return o.rhythm == ShoulderRhythm::ludewig2009 ? ShoulderWeights::forBonePins() : ShoulderWeights{};
+  return o.rhythm == ShoulderRhythm::kLudewig2009 ? ShoulderWeights::forBonePins() : ShoulderWeights{};
 }
 
 Eigen::VectorXd frameTimes(double duration_s, double rate_hz) {
@@ -142,11 +142,11 @@ AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOption
   forearm_ = o.forearm_deg ? radians(*o.forearm_deg) : ref[kForearmRotation];
   hz_ref_ = ref[kHumerusElevation];
   g_rest_ = deGrootBrand2001(0.0, hz_ref_, o.rest);
-  if (o.rhythm == ShoulderRhythm::ludewig2009 || o.humerus_axial == AbductionOptions::HumerusAxial::bonepin) {
+  if (o.rhythm == ShoulderRhythm::kLudewig2009 || o.humerus_axial == AbductionOptions::HumerusAxial::kBonepin) {
     const IsbKinematics isb(sk);
-    R_clavicle_isb_B_ = isb.frameInBody(IsbBone::clavicle);
-    R_scapula_isb_B_ = isb.frameInBody(IsbBone::scapula);
-    R_humerus_isb_B_ = isb.frameInBody(IsbBone::humerus);
+    R_clavicle_isb_B_ = isb.frameInBody(IsbBone::kClavicle);
+    R_scapula_isb_B_ = isb.frameInBody(IsbBone::kScapula);
+    R_humerus_isb_B_ = isb.frameInBody(IsbBone::kHumerus);
     ludewig_ref_ = ludewig_.at(plane_, hz_ref_);
   }
 }
@@ -169,11 +169,11 @@ AngleVector AbductionPath::bonePinGirdle(double elevation) const {
   // Body orientations in the thorax (the global frame) from the ISB frames, then the DSEM
   // angles that ShoulderKinematics::pose takes: R_GB = R_GF R_BFᵀ, R_D = P R_GB P_boneᵀ.
   const Mat3& P = isbToDsem();
-  const Mat3 R_clavicle = eulerMatrix(EulerSequence::YXZ, sc) * R_clavicle_isb_B_.transpose();
-  const Mat3 R_scapula = eulerMatrix(EulerSequence::YXZ, st) * R_scapula_isb_B_.transpose();
+  const Mat3 R_clavicle = eulerMatrix(EulerSequence::kYXZ, sc) * R_clavicle_isb_B_.transpose();
+  const Mat3 R_scapula = eulerMatrix(EulerSequence::kYXZ, st) * R_scapula_isb_B_.transpose();
   AngleVector a = AngleVector::Zero();
-  a.segment<3>(kClavicleProtraction) = eulerAngles(EulerSequence::YZX, P * R_clavicle * P.transpose());
-  a.segment<3>(kScapulaProtraction) = eulerAngles(EulerSequence::YZX, P * R_scapula);
+  a.segment<3>(kClavicleProtraction) = eulerAngles(EulerSequence::kYZX, P * R_clavicle * P.transpose());
+  a.segment<3>(kScapulaProtraction) = eulerAngles(EulerSequence::kYZX, P * R_scapula);
   return a;
 }
 
@@ -182,19 +182,19 @@ AngleVector AbductionPath::elevationDependent(double elevation) const {
   a[kHumerusPlane] = plane_;
   a[kHumerusElevation] = elevation;
   a[kHumerusAxial] = axial_;
-  if (o_.humerus_axial == AbductionOptions::HumerusAxial::bonepin) {
+  if (o_.humerus_axial == AbductionOptions::HumerusAxial::kBonepin) {
     // ISB thorax → humerus Y-X-Y (plane, −elevation, axial) → body → DSEM Y-Z-Y.
     const Vec3 ht(plane_, -elevation,
                   ludewig_.humerusAxial(plane_, elevation) + radians(o_.humerus_axial_offset_deg));
     const Mat3& P = isbToDsem();
-    const Mat3 R_humerus = eulerMatrix(EulerSequence::YXY, ht) * R_humerus_isb_B_.transpose();
-    a.segment<3>(kHumerusPlane) = eulerAngles(EulerSequence::YZY, P * R_humerus * P.transpose());
+    const Mat3 R_humerus = eulerMatrix(EulerSequence::kYXY, ht) * R_humerus_isb_B_.transpose();
+    a.segment<3>(kHumerusPlane) = eulerAngles(EulerSequence::kYZY, P * R_humerus * P.transpose());
   }
   return a;
 }
 
 AngleVector AbductionPath::girdleAngles(double elevation) const {
-  return o_.rhythm == ShoulderRhythm::ludewig2009 ? bonePinGirdle(elevation) : deGrootGirdle(elevation);
+  return o_.rhythm == ShoulderRhythm::kLudewig2009 ? bonePinGirdle(elevation) : deGrootGirdle(elevation);
 }
 
 void AbductionPath::angles(double t, AngleVector& a, AngleVector& da, AngleVector& dda) const {
@@ -215,7 +215,7 @@ void AbductionPath::angles(double t, AngleVector& a, AngleVector& da, AngleVecto
   // conversions), so G' and G'' are taken by fourth-order central differences (h = 1 mrad:
   // truncation ~h⁴, rounding ~1e-10).
   Eigen::Matrix<double, 9, 1> d1 = Eigen::Matrix<double, 9, 1>::Zero(), d2 = d1;
-  if (o_.rhythm == ShoulderRhythm::degroot2001 && o_.humerus_axial == AbductionOptions::HumerusAxial::reference) {
+  if (o_.rhythm == ShoulderRhythm::kDegroot2001 && o_.humerus_axial == AbductionOptions::HumerusAxial::kReference) {
     const RhythmSlopes k = deGrootBrand2001Slopes();
     d1.segment<3>(kClavicleProtraction) = o_.rhythm_scale * k.clavicle_d_elevation;
     d1.segment<3>(kScapulaProtraction) = o_.rhythm_scale * k.scapula_d_elevation;
@@ -244,7 +244,7 @@ Motion generateAbduction(const Model& model, const AbductionOptions& o) {
     << o.duration_s << " s at " << o.rate_hz << " Hz, plane of elevation " << degrees(planeOfElevation(o.plane))
     << " deg";
   if (o.plane_deg) d << " (given " << *o.plane_deg << " deg)";
-  if (o.rhythm == ShoulderRhythm::ludewig2009)
+  if (o.rhythm == ShoulderRhythm::kLudewig2009)
     d << ", clavicle and scapula by the bone-pin means of Ludewig et al. 2009 (ISB angles)";
   else
     d << ", clavicle and scapula by de Groot & Brand 2001 relative to the reference pose";

@@ -6,8 +6,8 @@
 // and Ha = (Hy + Ha)_ref − Hy + offset: the humerus keeps the axial orientation it has in the
 // model's reference pose (where only Hy + Ha is defined, the arm hanging), so a coronal
 // abduction is a rotation about the thorax's antero-posterior axis and the forearm (flexed
-// 86° in the reference pose) keeps pointing forward (HumerusAxial::reference, the default;
-// HumerusAxial::bonepin prescribes the bone pins' ISB axial rotation instead, plus the offset).
+// 86° in the reference pose) keeps pointing forward (HumerusAxial::kReference, the default;
+// HumerusAxial::kBonepin prescribes the bone pins' ISB axial rotation instead, plus the offset).
 // The clavicle and scapula follow one of two rhythms (`AbductionOptions::rhythm`).
 //
 // ludewig2009 (bonepin_rhythm.hpp): the bone-pin means of Ludewig et al. (2009), absolute ISB
@@ -57,7 +57,7 @@
 
 namespace girdle::motion {
 
-enum class ElevationPlane { coronal, scapular, flexion };
+enum class ElevationPlane { kCoronal, kScapular, kFlexion };
 /// Plane of elevation Hy (rad): coronal 0, scapular 35°, flexion 90°.
 double planeOfElevation(ElevationPlane plane);
 ElevationPlane parseElevationPlane(const std::string& text);  // throws MotionError
@@ -79,7 +79,7 @@ struct ShoulderWeights {
 };
 
 /// Where the clavicle and scapula come from in the built-in abduction.
-enum class ShoulderRhythm { ludewig2009, degroot2001 };
+enum class ShoulderRhythm { kLudewig2009, kDegroot2001 };
 ShoulderRhythm parseShoulderRhythm(const std::string& text);  // throws MotionError
 std::string rhythmName(ShoulderRhythm rhythm);
 /// The 6-per-body weight vector described above.
@@ -97,7 +97,7 @@ struct AbductionOptions {
   double end_deg = 109.0;
   double duration_s = 7.0;
   double rate_hz = 20.0;
-  ElevationPlane plane = ElevationPlane::coronal;
+  ElevationPlane plane = ElevationPlane::kCoronal;
   std::optional<double> plane_deg;  // overrides `plane`
   std::optional<double> elbow_deg;  // default: the reference pose's
   std::optional<double> forearm_deg;
@@ -105,8 +105,8 @@ struct AbductionOptions {
   /// The humerus's axial rotation: `reference` keeps the reference pose's (plus the offset);
   /// `bonepin` takes the ISB axial rotation of the bone pins (Ludewig2009Rhythm::humerusAxial,
   /// plus the offset) at the prescribed plane and elevation.
-  enum class HumerusAxial { reference, bonepin } humerus_axial = HumerusAxial::reference;
-  ShoulderRhythm rhythm = ShoulderRhythm::ludewig2009;
+  enum class HumerusAxial { kReference, kBonepin } humerus_axial = HumerusAxial::kReference;
+  ShoulderRhythm rhythm = ShoulderRhythm::kLudewig2009;
   RhythmRest rest;  // de Groot & Brand only
   /// Scales the girdle's (clavicle and scapula) change from the reference elevation: 1 = the
   /// rhythm as published, 0 = no girdle motion (all elevation at the GH joint; seed 002's range).

@@ -51,7 +51,7 @@ ArmCoordinates::Turn ArmCoordinates::turnOf(const Eigen::VectorXd& q, int c) con
   Turn t;
   if (c <= kGhAxialRotation) {
     // Axes of R_y(a) R_x(b) R_y(c) in the scapula's ISB frame: y, R_y(a) x, R_y(a) R_x(b) y.
-    const Mat3 R_GS = isb_.frame(q, IsbBone::scapula);
+    const Mat3 R_GS = isb_.frame(q, IsbBone::kScapula);
     const Vec3 abc = isb_.angles(q).gh;
     const Mat3 Ra = Eigen::AngleAxisd(abc[0], Vec3::UnitY()).toRotationMatrix();
     const Mat3 Rb = Eigen::AngleAxisd(abc[1], Vec3::UnitX()).toRotationMatrix();
@@ -89,7 +89,7 @@ Eigen::VectorXd ArmCoordinates::displaced(const Eigen::VectorXd& q, int c, doubl
   if (c <= kGhAxialRotation) {
     // The exact new GH rotation from the changed angle, so that the pose's ISB angles are
     // the old ones with one changed (a GH Euler axis moves when an earlier angle does not).
-    const Mat3 R_GS = isb_.frame(q, IsbBone::scapula);
+    const Mat3 R_GS = isb_.frame(q, IsbBone::kScapula);
     Vec3 abc = isb_.angles(q).gh;
     const Mat3 R_old = rotationYXY(abc);
     abc[c] += c == kGhElevation ? -delta : delta;

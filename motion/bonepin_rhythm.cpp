@@ -84,12 +84,12 @@ Ludewig2009Rhythm::Ludewig2009Rhythm() {
     // The humerus in the thorax, R_TH = R_ST(Y-X-Z) R_GH(X-Z-Y), and its ISB axial rotation.
     Eigen::Matrix<double, kSamples, 1> axial;
     for (int k = 0; k < kSamples; ++k) {
-      const Mat3 R_TS = eulerMatrix(EulerSequence::YXZ, Vec3(radians(kMeansDeg[p][3][k]), radians(kMeansDeg[p][4][k]),
+      const Mat3 R_TS = eulerMatrix(EulerSequence::kYXZ, Vec3(radians(kMeansDeg[p][3][k]), radians(kMeansDeg[p][4][k]),
                                                              radians(kMeansDeg[p][5][k])));
       const Mat3 R_SH = axisRotation(0, radians(kGlenohumeralDeg[p][0][k])) *
                         axisRotation(2, radians(kGlenohumeralDeg[p][1][k])) *
                         axisRotation(1, radians(kGlenohumeralDeg[p][2][k]));
-      axial[k] = degrees(eulerAngles(EulerSequence::YXY, R_TS * R_SH)[2]);
+      axial[k] = degrees(eulerAngles(EulerSequence::kYXY, R_TS * R_SH)[2]);
     }
     cubic_[p][kHumerusAxialCurve] = qr.solve(axial);
   }

@@ -27,7 +27,7 @@
 namespace girdle::motion {
 
 /// Where a marker fit takes the clavicle's axial rotation from.
-enum class ClavicleRotation { ludewig2009, hold };
+enum class ClavicleRotation { kLudewig2009, kHold };
 /// "ludewig2009" or "hold"; MotionError otherwise.
 ClavicleRotation parseClavicleRotation(const std::string& text);
 const char* toString(ClavicleRotation c);

@@ -67,7 +67,7 @@ FrameKinematics frameKinematics(const Model& model, Workspace& ws, const Prescri
     return out;
   }
 
-  if (options.derivatives == DerivativeMethod::fitted_path) {
+  if (options.derivatives == DerivativeMethod::kFittedPath) {
     const double h = options.step_s;
     const ProjectionResult plus = fitPose(model, ws, path(t + h).q, weights, options);
     const ProjectionResult minus = fitPose(model, ws, path(t - h).q, weights, options);
@@ -100,7 +100,7 @@ void computeMotion(const Model& model, const PrescribedPath& path, const Eigen::
     motion.v.col(k) = f.v;
     motion.vdot.col(k) = f.vdot;
     motion.max_residual_m[k] = f.max_residual_m;
-    if (!f.assembled) motion.status[k] = FrameStatus::unassembled;
+    if (!f.assembled) motion.status[k] = FrameStatus::kUnassembled;
     if (!f.message.empty()) {
       std::ostringstream m;
       m << "frame " << k << " (t = " << times[k] << " s): " << f.message;

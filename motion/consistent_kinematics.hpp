@@ -43,12 +43,12 @@ struct PrescribedFrame {
 };
 using PrescribedPath = std::function<PrescribedFrame(double t)>;
 
-enum class DerivativeMethod { fitted_path, projected_prescribed };
+enum class DerivativeMethod { kFittedPath, kProjectedPrescribed };
 
 struct KinematicsOptions {
   double tolerance_m = 1e-13;  // assembly tolerance on |Φ|∞
   int max_iterations = 50;
-  DerivativeMethod derivatives = DerivativeMethod::fitted_path;
+  DerivativeMethod derivatives = DerivativeMethod::kFittedPath;
   double step_s = 1e-3;  // δ of the central differences (fitted_path)
 };
 

@@ -37,7 +37,7 @@ Motion elbowRangeMotion(const Model& model, const Eigen::VectorXd& shoulder_pose
     m.time[i] = 0.1 * static_cast<double>(k);
     m.q.col(i) = p.q;
     m.max_residual_m[i] = p.max_residual;
-    m.status[k] = p.converged ? FrameStatus::ok : FrameStatus::unassembled;
+    m.status[k] = p.converged ? FrameStatus::kOk : FrameStatus::kUnassembled;
     if (!p.converged) m.issues.push_back({i, -1, m.time[i], "", "frame " + std::to_string(i) + ": " + p.message});
   }
   std::ostringstream d;

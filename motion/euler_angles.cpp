@@ -13,10 +13,10 @@ struct Axes {
 
 Axes axesOf(EulerSequence seq) {
   switch (seq) {
-    case EulerSequence::YZX: return {1, 2, 0};
-    case EulerSequence::YZY: return {1, 2, 1};
-    case EulerSequence::YXZ: return {1, 0, 2};
-    case EulerSequence::YXY: return {1, 0, 1};
+    case EulerSequence::kYZX: return {1, 2, 0};
+    case EulerSequence::kYZY: return {1, 2, 1};
+    case EulerSequence::kYXZ: return {1, 0, 2};
+    case EulerSequence::kYXY: return {1, 0, 1};
   }
   return {1, 2, 0};
 }
@@ -48,13 +48,13 @@ Mat3 eulerMatrix(EulerSequence seq, const Vec3& abc) {
 
 Vec3 eulerAngles(EulerSequence seq, const Mat3& R) {
   Vec3 out;
-  if (seq == EulerSequence::YZX) {
+  if (seq == EulerSequence::kYZX) {
     // R = Ry(a) Rz(b) Rx(c): R10 = sin b, R00 = cos a cos b, R20 = −sin a cos b,
     // R11 = cos b cos c, R12 = −cos b sin c.
     out[1] = std::asin(std::clamp(R(1, 0), -1.0, 1.0));
     out[0] = std::atan2(-R(2, 0), R(0, 0));
     out[2] = std::atan2(-R(1, 2), R(1, 1));
-  } else if (seq == EulerSequence::YXZ) {
+  } else if (seq == EulerSequence::kYXZ) {
     // R = Ry(a) Rx(b) Rz(c): R12 = −sin b, R02 = sin a cos b, R22 = cos a cos b,
     // R10 = cos b sin c, R11 = cos b cos c.
     out[1] = std::asin(std::clamp(-R(1, 2), -1.0, 1.0));
@@ -66,7 +66,7 @@ Vec3 eulerAngles(EulerSequence seq, const Mat3& R) {
       out[0] = std::atan2(R(0, 2), R(2, 2));
       out[2] = std::atan2(R(1, 0), R(1, 1));
     }
-  } else if (seq == EulerSequence::YXY) {
+  } else if (seq == EulerSequence::kYXY) {
     // R = Ry(a) Rx(b) Ry(c): R11 = cos b, R01 = sin a sin b, R21 = cos a sin b,
     // R10 = sin b sin c, R12 = −sin b cos c; with b in [−π, 0], sin b ≤ 0.
     out[1] = -std::acos(std::clamp(R(1, 1), -1.0, 1.0));

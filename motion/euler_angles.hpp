@@ -40,7 +40,7 @@
 
 namespace girdle::motion {
 
-enum class EulerSequence { YZX, YZY, YXZ, YXY };
+enum class EulerSequence { kYZX, kYZY, kYXZ, kYXY };
 
 /// P: ISB (girdle global) coordinates → DSEM coordinates.
 const Mat3& isbToDsem();
@@ -58,10 +58,10 @@ Mat3 eulerMatrix(EulerSequence seq, const Vec3& abc);
 Vec3 eulerAngles(EulerSequence seq, const Mat3& R);
 
 /// The ISB sequences by name (the rhythm generator and isb_angles.hpp use them).
-inline Mat3 rotationYXZ(const Vec3& abc) { return eulerMatrix(EulerSequence::YXZ, abc); }
-inline Vec3 anglesYXZ(const Mat3& R) { return eulerAngles(EulerSequence::YXZ, R); }
-inline Mat3 rotationYXY(const Vec3& abc) { return eulerMatrix(EulerSequence::YXY, abc); }
-inline Vec3 anglesYXY(const Mat3& R) { return eulerAngles(EulerSequence::YXY, R); }
+inline Mat3 rotationYXZ(const Vec3& abc) { return eulerMatrix(EulerSequence::kYXZ, abc); }
+inline Vec3 anglesYXZ(const Mat3& R) { return eulerAngles(EulerSequence::kYXZ, R); }
+inline Mat3 rotationYXY(const Vec3& abc) { return eulerMatrix(EulerSequence::kYXY, abc); }
+inline Vec3 anglesYXY(const Mat3& R) { return eulerAngles(EulerSequence::kYXY, R); }
 
 struct AngularKinematics {
   Vec3 w_B = Vec3::Zero();   // angular velocity, rotating-frame axes (rad/s)

@@ -31,13 +31,13 @@ Mat3 columns(const Vec3& x, const Vec3& y, const Vec3& z) {
 
 }  // namespace
 
-const char* toString(ScapulaFrame f) { return f == ScapulaFrame::aa ? "AA" : "AC"; }
+const char* toString(ScapulaFrame f) { return f == ScapulaFrame::kAA ? "AA" : "AC"; }
 
 ScapulaFrame parseScapulaFrame(const std::string& s) {
   std::string u;
   for (char c : s) u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (u == "AC") return ScapulaFrame::ac;
-  if (u == "AA") return ScapulaFrame::aa;
+  if (u == "AC") return ScapulaFrame::kAC;
+  if (u == "AA") return ScapulaFrame::kAA;
   throw MotionError("ISB scapula frame must be 'AC' (Ludewig 2009) or 'AA' (ISB), got '" + s + "'");
 }
 
@@ -56,9 +56,9 @@ IsbAngleVector toVector(const IsbAngles& a) {
 
 IsbKinematics::IsbKinematics(const Model& model, ScapulaFrame scapula) : scapula_(scapula) {
   // Check the ISB's own needs first, so that a missing AA is named before anything else fails.
-  if (scapula_ == ScapulaFrame::aa)
+  if (scapula_ == ScapulaFrame::kAA)
     requireLandmark(model, "Scapula", "AA",
-                    "the ISB scapula frame (ScapulaFrame::aa) needs the acromial angle; ScapulaFrame::ac uses AC as "
+                    "the ISB scapula frame (ScapulaFrame::kAA) needs the acromial angle; ScapulaFrame::kAC uses AC as "
                     "Ludewig et al. 2009 do");
   const ShoulderKinematics sk(model);
   resolve(model, sk);
@@ -86,10 +86,10 @@ void IsbKinematics::resolve(const Model& model, const ShoulderKinematics& sk) {
   R_BF_[1] = R_C_ref.transpose() * columns(x_C, z_C.cross(x_C), z_C);
 
   // Scapula: AC (or AA), TS, AI, all in the body frame.
-  const Vec3 lateral = scapula_ == ScapulaFrame::aa
+  const Vec3 lateral = scapula_ == ScapulaFrame::kAA
                            ? requireLandmark(model, "Scapula", "AA",
-                                             "the ISB scapula frame (ScapulaFrame::aa) needs the acromial angle; "
-                                             "ScapulaFrame::ac uses AC as Ludewig et al. 2009 do")
+                                             "the ISB scapula frame (ScapulaFrame::kAA) needs the acromial angle; "
+                                             "ScapulaFrame::kAC uses AC as Ludewig et al. 2009 do")
                            : requireLandmark(model, "Scapula", "AC", chain);
   const Vec3 ts = requireLandmark(model, "Scapula", "TS", chain);
   const Vec3 ai = requireLandmark(model, "Scapula", "AI", chain);
@@ -111,8 +111,8 @@ Mat3 IsbKinematics::frame(const Eigen::VectorXd& q, IsbBone bone) const {
 }
 
 IsbAngles IsbKinematics::angles(const Eigen::VectorXd& q) const {
-  const Mat3 T = frame(q, IsbBone::thorax), C = frame(q, IsbBone::clavicle);
-  const Mat3 S = frame(q, IsbBone::scapula), H = frame(q, IsbBone::humerus);
+  const Mat3 T = frame(q, IsbBone::kThorax), C = frame(q, IsbBone::kClavicle);
+  const Mat3 S = frame(q, IsbBone::kScapula), H = frame(q, IsbBone::kHumerus);
   IsbAngles a;
   a.sc = anglesYXZ(T.transpose() * C);
   a.ac = anglesYXZ(C.transpose() * S);

@@ -12,10 +12,10 @@
 //             fixed in the Clavicle body. The clavicle's spin about SC–AC moves no landmark, so,
 //             as in bone-pin studies, the frame is defined at a reference posture and moves with
 //             the bone (at other poses X is no longer ⟂ Y_thorax: that is the axial rotation).
-//   scapula   ScapulaFrame::ac (default; the frame of Ludewig et al. 2009): origin AC,
+//   scapula   ScapulaFrame::kAC (default; the frame of Ludewig et al. 2009): origin AC,
 //             Z = unit(AC − TS), X = unit((TS − AI) × (AC − AI)) (normal of the plane AI, TS,
 //             AC, pointing forward), Y = Z × X, from the Scapula landmarks AC, TS, AI.
-//             ScapulaFrame::aa (the ISB's own choice): the same with a Scapula landmark AA in
+//             ScapulaFrame::kAA (the ISB's own choice): the same with a Scapula landmark AA in
 //             place of AC; the Quental model has none (MotionError naming it).
 //   humerus   origin GH, Y = unit(GH − HUC) (the elbow centre to GH); the model has no
 //             epicondyles, so X = the part of the Humerus body's x axis ⟂ Y (normalised) and
@@ -51,7 +51,7 @@ namespace girdle::motion {
 
 /// Which scapula landmark is the frame's origin and lateral point: AC (Ludewig 2009, the
 /// default) or AA (the ISB's acromial angle).
-enum class ScapulaFrame { ac, aa };
+enum class ScapulaFrame { kAC, kAA };
 /// "AC" or "AA".
 const char* toString(ScapulaFrame f);
 /// "AC"/"ac" or "AA"/"aa"; MotionError otherwise.
@@ -73,15 +73,15 @@ const std::array<std::string, kIsbAngleCount>& isbAngleNames();
 IsbAngleVector toVector(const IsbAngles& a);
 
 /// The ISB bones, in the order their frames are resolved.
-enum class IsbBone { thorax, clavicle, scapula, humerus };
+enum class IsbBone { kThorax, kClavicle, kScapula, kHumerus };
 
 class IsbKinematics {
  public:
   /// Resolves the bodies and landmarks and the clavicle frame at the assembled reference pose;
-  /// throws MotionError naming the first thing missing (e.g. Scapula/AA for ScapulaFrame::aa).
-  explicit IsbKinematics(const Model& model, ScapulaFrame scapula = ScapulaFrame::ac);
+  /// throws MotionError naming the first thing missing (e.g. Scapula/AA for ScapulaFrame::kAA).
+  explicit IsbKinematics(const Model& model, ScapulaFrame scapula = ScapulaFrame::kAC);
   /// The same, with the reference pose of an existing ShoulderKinematics (no second assembly).
-  IsbKinematics(const ShoulderKinematics& sk, ScapulaFrame scapula = ScapulaFrame::ac);
+  IsbKinematics(const ShoulderKinematics& sk, ScapulaFrame scapula = ScapulaFrame::kAC);
 
   /// The ISB frame's axes (columns) in the body's axes: R_GF = R_GB · frameInBody(bone).
   const Mat3& frameInBody(IsbBone bone) const { return R_BF_[static_cast<int>(bone)]; }
@@ -103,9 +103,9 @@ class IsbKinematics {
 /// ISB angles of every column of q (kIsbAngleCount × columns, isbAngleNames() order).
 Eigen::MatrixXd isbAngleMatrix(const IsbKinematics& isb, const Eigen::MatrixXd& q);
 /// The same for a model, or an empty matrix when the model has not the bodies and landmarks
-/// (not a shoulder model, or no AA for ScapulaFrame::aa).
+/// (not a shoulder model, or no AA for ScapulaFrame::kAA).
 Eigen::MatrixXd isbAngleMatrixIfShoulder(const Model& model, const Eigen::MatrixXd& q,
-                                         ScapulaFrame scapula = ScapulaFrame::ac);
+                                         ScapulaFrame scapula = ScapulaFrame::kAC);
 
 /// Removes the ±360° steps between consecutive frames (columns) of each row, so that each
 /// angle's range is that of its continuous path.

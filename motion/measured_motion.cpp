@@ -110,7 +110,7 @@ void markFrames(const Eigen::VectorXd& t, const std::vector<const Smoothed*>& co
     for (const Smoothed* c : cols) {
       if (c->valid[static_cast<std::size_t>(k)]) continue;
       FrameStatus& s = status[static_cast<std::size_t>(k)];
-      const FrameStatus here = (t[k] < c->t_lo || t[k] > c->t_hi) ? FrameStatus::extrapolated : FrameStatus::interpolated;
+      const FrameStatus here = (t[k] < c->t_lo || t[k] > c->t_hi) ? FrameStatus::kExtrapolated : FrameStatus::kInterpolated;
       if (static_cast<int>(here) > static_cast<int>(s)) s = here;
     }
 }
@@ -171,7 +171,7 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
     std::string where = table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) + " s): " +
                         fits[static_cast<std::size_t>(k)].message;
     if (before < 0 && after >= n) {
-      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
+      mo.status[static_cast<std::size_t>(k)] = FrameStatus::kUnassembled;
       issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; no frame of the motion could be fitted"});
       continue;
     }
@@ -187,12 +187,12 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
     mo.q.col(k) = p.q;
     mo.max_residual_m[k] = p.max_residual;
     if (!p.converged) {
-      mo.status[static_cast<std::size_t>(k)] = FrameStatus::unassembled;
+      mo.status[static_cast<std::size_t>(k)] = FrameStatus::kUnassembled;
       issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; bridging failed too: " + p.message});
       continue;
     }
     bridged[static_cast<std::size_t>(k)] = true;
-    mo.status[static_cast<std::size_t>(k)] = FrameStatus::bridged;
+    mo.status[static_cast<std::size_t>(k)] = FrameStatus::kBridged;
     issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
                       where + "; bridged: pose " +
                           (before < 0 || after >= n ? "held at frame " + std::to_string(before < 0 ? after : before)
@@ -288,7 +288,7 @@ SmoothedAngles smoothAngles(const SampledTable& table, const std::array<int, kJo
     used.push_back(&out.columns[a]);
     endIssues(table.source, table.columns[col[a]], out.columns[a], table.time, issues);
   }
-  out.input_status.assign(table.time.size(), FrameStatus::ok);
+  out.input_status.assign(table.time.size(), FrameStatus::kOk);
   markFrames(table.time, used, out.input_status);
   return out;
 }
@@ -600,7 +600,7 @@ SmoothedMarkers smoothMarkers(const MarkerTable& table, const FittedMarkers& fit
   }
   std::vector<const Smoothed*> used;
   for (const Smoothed& s : out.columns) used.push_back(&s);
-  out.input_status.assign(static_cast<std::size_t>(n), FrameStatus::ok);
+  out.input_status.assign(static_cast<std::size_t>(n), FrameStatus::kOk);
   markFrames(table.time, used, out.input_status);
   return out;
 }
@@ -617,7 +617,7 @@ MarkerFitSetup markerFitSetup(const Model& model, const std::vector<ModelMarker>
                               const MarkerMotionOptions& o, std::vector<FrameIssue>& issues) {
   MarkerFitSetup setup;
   setup.fit = o.fit;
-  const auto prior = o.clavicle_rotation == ClavicleRotation::ludewig2009 ? clavicleRotationPrior(model) : nullptr;
+  const auto prior = o.clavicle_rotation == ClavicleRotation::kLudewig2009 ? clavicleRotationPrior(model) : nullptr;
   setup.clavicle_prior = prior != nullptr;
   if (prior) setup.fit.pose_targets.push_back(prior);
   const auto onBody = [&](const char* name) {

@@ -60,7 +60,7 @@ struct MarkerMotionOptions {
   MarkerFitOptions fit;
   // The clavicle's axial rotation, which SC and AC cannot see (motion/clavicle_rotation_prior.hpp);
   // used when the model has the Quental shoulder's bodies and landmarks.
-  ClavicleRotation clavicle_rotation = ClavicleRotation::ludewig2009;
+  ClavicleRotation clavicle_rotation = ClavicleRotation::kLudewig2009;
   // The elbow flexion and forearm rotation when no fitted landmark is on the Ulna or the Radius
   // (motion/forearm_hold.hpp): held at these (rad; NaN: the reference pose's angles).
   double elbow_hold = std::numeric_limits<double>::quiet_NaN();

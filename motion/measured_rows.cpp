@@ -12,35 +12,35 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum class Token { ok, empty, nan, infinite, not_a_number };
+enum class Token { kOk, kEmpty, kNan, kInfinite, kNotANumber };
 
 Token parseToken(const std::string& raw, double& x) {
   const std::string tok = unquote(raw);
-  if (tok.empty()) return Token::empty;
+  if (tok.empty()) return Token::kEmpty;
   const auto number = parseNumber(tok);
   if (!number) {
     // parseNumber reads "nan"/"inf"; other spellings (e.g. "-nan(ind)", "NaN%") are NaN as
     // well if they hold nan.
-    if (lower(tok).find("nan") != std::string::npos) return Token::nan;
-    return Token::not_a_number;
+    if (lower(tok).find("nan") != std::string::npos) return Token::kNan;
+    return Token::kNotANumber;
   }
   x = *number;
-  if (std::isnan(x)) return Token::nan;
-  if (std::isinf(x)) return Token::infinite;
-  return Token::ok;
+  if (std::isnan(x)) return Token::kNan;
+  if (std::isinf(x)) return Token::kInfinite;
+  return Token::kOk;
 }
 
 const char* describe(Token t) {
   switch (t) {
-    case Token::empty:
+    case Token::kEmpty:
       return "is empty";
-    case Token::nan:
+    case Token::kNan:
       return "is NaN";
-    case Token::infinite:
+    case Token::kInfinite:
       return "is infinite";
-    case Token::not_a_number:
+    case Token::kNotANumber:
       return "is not a number";
-    case Token::ok:
+    case Token::kOk:
       break;
   }
   return "";
@@ -92,7 +92,7 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
   double t = 0.0;
   const Token tt = parseToken(time_token, t);
   const std::string at = source_ + " line " + std::to_string(line) + " (data row " + std::to_string(data_row);
-  if (tt != Token::ok) {
+  if (tt != Token::kOk) {
     issues_.push_back({-1, data_row, kNaN, "time",
                        at + "), column 'time': '" + unquote(time_token) + "' " + describe(tt) +
                            ": the row cannot be placed in time and is not used as a frame"});
@@ -112,20 +112,20 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
     issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
   } else {
     for (std::size_t c = 0; c < columns_.size(); ++c) {
-      const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::empty;
-      if (k == Token::ok && std::abs(v[c]) > limit_) {
+      const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::kEmpty;
+      if (k == Token::kOk && std::abs(v[c]) > limit_) {
         issues_.push_back({frame, data_row, t, columns_[c],
                            where + ", column '" + columns_[c] + "': " + formatNumber(v[c]) + " is not plausible (beyond ±" +
                                formatNumber(limit_) + " " + unit_ + "): treated as missing"});
         v[c] = kNaN;
         continue;
       }
-      if (k != Token::ok) {
+      if (k != Token::kOk) {
         v[c] = kNaN;
         const std::string shown = c < values.size() ? clipForMessage(unquote(values[c])) : std::string();
         issues_.push_back({frame, data_row, t, columns_[c],
                            where + ", column '" + columns_[c] + "': " +
-                               (shown.empty() || k == Token::empty ? std::string("value ") + describe(k)
+                               (shown.empty() || k == Token::kEmpty ? std::string("value ") + describe(k)
                                                                    : "'" + shown + "' " + describe(k)) +
                                ": treated as missing"});
       }

@@ -6,15 +6,15 @@ namespace girdle::motion {
 
 const char* toString(FrameStatus s) {
   switch (s) {
-    case FrameStatus::ok:
+    case FrameStatus::kOk:
       return "ok";
-    case FrameStatus::interpolated:
+    case FrameStatus::kInterpolated:
       return "interpolated";
-    case FrameStatus::extrapolated:
+    case FrameStatus::kExtrapolated:
       return "extrapolated";
-    case FrameStatus::unassembled:
+    case FrameStatus::kUnassembled:
       return "unassembled";
-    case FrameStatus::bridged:
+    case FrameStatus::kBridged:
       return "bridged";
   }
   return "unknown";
@@ -25,7 +25,7 @@ void Motion::resize(const Model& model, int n) {
   q.setZero(model.positionCoordinateCount(), n);
   v.setZero(model.velocityCoordinateCount(), n);
   vdot.setZero(model.velocityCoordinateCount(), n);
-  status.assign(static_cast<std::size_t>(n), FrameStatus::ok);
+  status.assign(static_cast<std::size_t>(n), FrameStatus::kOk);
   max_residual_m.setZero(n);
   model_name = model.name();
 }

@@ -27,16 +27,16 @@
 namespace girdle::motion {
 
 enum class FrameStatus : int {
-  ok = 0,            // from valid input, assembled
-  interpolated = 1,  // some input of this frame was missing or invalid; filled from neighbours, assembled
-  extrapolated = 2,  // input missing at the start or end; held at the nearest valid frame, assembled
-  unassembled = 3,   // the pose could not be put on the constraints: q, v, v̇ are not consistent
-  bridged = 4,       // the input could not be fitted (markers); the pose interpolated between fitted
+  kOk = 0,            // from valid input, assembled
+  kInterpolated = 1,  // some input of this frame was missing or invalid; filled from neighbours, assembled
+  kExtrapolated = 2,  // input missing at the start or end; held at the nearest valid frame, assembled
+  kUnassembled = 3,   // the pose could not be put on the constraints: q, v, v̇ are not consistent
+  kBridged = 4,       // the input could not be fitted (markers); the pose kInterpolated between fitted
                      // neighbours and put on the constraints: consistent, but not a fit of this frame
 };
 const char* toString(FrameStatus s);
 /// True for statuses whose q, v, v̇ satisfy the constraints.
-inline bool isConsistent(FrameStatus s) { return s != FrameStatus::unassembled; }
+inline bool isConsistent(FrameStatus s) { return s != FrameStatus::kUnassembled; }
 
 /// A problem found in the input or while building a frame.
 struct FrameIssue {

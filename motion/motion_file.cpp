@@ -72,7 +72,7 @@ Table motionToTable(const Model& model, const Motion& m) {
   t.header["units"] = "SI (m, s, rad); q = r and Euler parameters per body; v = rdot (global) and omega' (body "
                       "frame); vdot = rddot (global) and omega'dot (body frame)";
   t.header["status_codes"] = "0 ok, 1 interpolated, 2 extrapolated, 3 unassembled, 4 bridged";
-  t.header["frames_not_ok"] = std::to_string(n - m.count(FrameStatus::ok));
+  t.header["frames_not_ok"] = std::to_string(n - m.count(FrameStatus::kOk));
   std::set<std::string> names;
   for (const PointMass& l : m.loads) {
     if (!validLoadName(l.name) || !names.insert(l.name).second)
@@ -91,7 +91,7 @@ Table motionToTable(const Model& model, const Motion& m) {
   const bool has_angles = m.angles.rows() == kJointAngleCount && m.angles.cols() == n;
   if (has_angles) add({jointAngleNames().begin(), jointAngleNames().end()});
   // ISB angles of the poses, for other tools (a reader ignores them); only for shoulder models.
-  const Eigen::MatrixXd isb = isbAngleMatrixIfShoulder(model, m.q, ScapulaFrame::ac);
+  const Eigen::MatrixXd isb = isbAngleMatrixIfShoulder(model, m.q, ScapulaFrame::kAC);
   const bool has_isb = isb.rows() == kIsbAngleCount;
   if (has_isb) {
     add({isbAngleNames().begin(), isbAngleNames().end()});

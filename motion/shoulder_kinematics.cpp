@@ -88,10 +88,10 @@ AngleVector ShoulderKinematics::angles(const Eigen::VectorXd& q) const {
   const Mat3 R_U = rotationOf(q, b_.ulna), R_R = rotationOf(q, b_.radius);
   AngleVector a;
   a.segment<3>(kClavicleProtraction) =
-      eulerAngles(EulerSequence::YZX, P * R_T.transpose() * R_C * clavicleOrHumerusMap().transpose());
-  a.segment<3>(kScapulaProtraction) = eulerAngles(EulerSequence::YZX, P * R_T.transpose() * R_S);
+      eulerAngles(EulerSequence::kYZX, P * R_T.transpose() * R_C * clavicleOrHumerusMap().transpose());
+  a.segment<3>(kScapulaProtraction) = eulerAngles(EulerSequence::kYZX, P * R_T.transpose() * R_S);
   a.segment<3>(kHumerusPlane) =
-      eulerAngles(EulerSequence::YZY, P * R_T.transpose() * R_H * clavicleOrHumerusMap().transpose());
+      eulerAngles(EulerSequence::kYZY, P * R_T.transpose() * R_H * clavicleOrHumerusMap().transpose());
   a[kElbowFlexion] = signedAngleAbout(R_H * hu_axis_H_, R_H.col(1), R_U.col(1));
   a[kForearmRotation] = signedAngleAbout(R_U * ru_axis_U_, R_U.col(0), R_R.col(0));
   return a;
@@ -102,11 +102,11 @@ Eigen::VectorXd ShoulderKinematics::pose(const AngleVector& a) const {
   Eigen::VectorXd q = q_ref_;
   const Mat3 R_T = rotationOf(q, b_.thorax);
   const Vec3 r_T = originOf(q, b_.thorax);
-  const Mat3 R_C = R_T * P.transpose() * eulerMatrix(EulerSequence::YZX, a.segment<3>(kClavicleProtraction)) *
+  const Mat3 R_C = R_T * P.transpose() * eulerMatrix(EulerSequence::kYZX, a.segment<3>(kClavicleProtraction)) *
                    clavicleOrHumerusMap();
-  const Mat3 R_S = R_T * P.transpose() * eulerMatrix(EulerSequence::YZX, a.segment<3>(kScapulaProtraction));
+  const Mat3 R_S = R_T * P.transpose() * eulerMatrix(EulerSequence::kYZX, a.segment<3>(kScapulaProtraction));
   const Mat3 R_H =
-      R_T * P.transpose() * eulerMatrix(EulerSequence::YZY, a.segment<3>(kHumerusPlane)) * clavicleOrHumerusMap();
+      R_T * P.transpose() * eulerMatrix(EulerSequence::kYZY, a.segment<3>(kHumerusPlane)) * clavicleOrHumerusMap();
   const Mat3 R_U = R_H * rotationAbout(hu_axis_H_, a[kElbowFlexion] - a_ref_[kElbowFlexion]) * R_HU_ref_;
   const Mat3 R_R = R_U * rotationAbout(ru_axis_U_, a[kForearmRotation] - a_ref_[kForearmRotation]) * R_UR_ref_;
 
@@ -138,9 +138,9 @@ void ShoulderKinematics::bodyRates(const AngleVector& a, const AngleVector& da, 
     al = R * (bone_map.transpose() * k.dw_B);
   };
   Vec3 w_C, al_C, w_S, al_S, w_H, al_H;
-  euler(EulerSequence::YZX, kClavicleProtraction, clavicleOrHumerusMap(), b_.clavicle, w_C, al_C);
-  euler(EulerSequence::YZX, kScapulaProtraction, Mat3::Identity(), b_.scapula, w_S, al_S);
-  euler(EulerSequence::YZY, kHumerusPlane, clavicleOrHumerusMap(), b_.humerus, w_H, al_H);
+  euler(EulerSequence::kYZX, kClavicleProtraction, clavicleOrHumerusMap(), b_.clavicle, w_C, al_C);
+  euler(EulerSequence::kYZX, kScapulaProtraction, Mat3::Identity(), b_.scapula, w_S, al_S);
+  euler(EulerSequence::kYZY, kHumerusPlane, clavicleOrHumerusMap(), b_.humerus, w_H, al_H);
   // The thorax is welded to the ground in these models: its rates are zero.
 
   const Vec3 h = rotationOf(q, b_.humerus) * hu_axis_H_;

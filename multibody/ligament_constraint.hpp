@@ -1,10 +1,10 @@
 // A taut ligament between point s_A of body A and point s_B of body B (1 row), in one of two
 // idealisations of a stiff ligament whose rest length and stiffness are unknown:
 //
-//   LigamentLength::constant  a rigid link: the points keep the distance L they have in the
+//   LigamentLength::kConstant  a rigid link: the points keep the distance L they have in the
 //       model's reference pose (van der Helm's DSEM and AnyBody's conoid). A kinematic
 //       constraint: it removes one degree of freedom.
-//   LigamentLength::free      a tension-only force element: taut at whatever length the motion
+//   LigamentLength::kFree      a tension-only force element: taut at whatever length the motion
 //       gives (its strain, a few per cent, is below what rigid-body kinematics resolve), so it
 //       constrains nothing (constrainsMotion() is false) and only its tension enters the
 //       equations of motion, along the line between the points.
@@ -22,12 +22,12 @@
 
 namespace girdle {
 
-enum class LigamentLength { constant, free };
+enum class LigamentLength { kConstant, kFree };
 
 class LigamentConstraint final : public Constraint {
  public:
   LigamentConstraint(std::string name, int body_a, Vec3 s_A, int body_b, Vec3 s_B, double length_m,
-                     LigamentLength kind = LigamentLength::constant)
+                     LigamentLength kind = LigamentLength::kConstant)
       : Constraint(std::move(name), body_a, body_b), s_A_(s_A), s_B_(s_B), length_(length_m), kind_(kind) {}
 
   std::string_view kind() const override { return "ligament"; }
@@ -42,7 +42,7 @@ class LigamentConstraint final : public Constraint {
   const Vec3& pointOnB() const { return s_B_; }
   double length() const { return length_; }
   LigamentLength lengthKind() const { return kind_; }
-  bool constrainsMotion() const override { return kind_ == LigamentLength::constant; }
+  bool constrainsMotion() const override { return kind_ == LigamentLength::kConstant; }
 
  private:
   Vec3 s_A_, s_B_;

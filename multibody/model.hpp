@@ -114,7 +114,7 @@ class ModelBuilder {
   /// 1 mm long at the reference pose: a rigid link of that length (constant) or a tension-only
   /// force element (free).
   void addLigament(const std::string& name, const std::string& body_a, const Vec3& s_A, const std::string& body_b,
-                   const Vec3& s_B, LigamentLength kind = LigamentLength::constant);
+                   const Vec3& s_B, LigamentLength kind = LigamentLength::kConstant);
   /// Points s_A and s_B meet, and axis u_A of A keeps the angle to axis u_B of B it has in
   /// the reference pose (universal_joint.hpp).
   void addUniversalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A, const Vec3& u_A,

@@ -4,16 +4,16 @@ namespace girdle {
 
 std::string_view curveFamilyName(CurveFamily family) {
   switch (family) {
-    case CurveFamily::DeGroote2016: return "degroote2016";
-    case CurveFamily::Thelen2003: return "thelen2003";
-    case CurveFamily::Millard2012: return "millard2012";
+    case CurveFamily::kDeGroote2016: return "degroote2016";
+    case CurveFamily::kThelen2003: return "thelen2003";
+    case CurveFamily::kMillard2012: return "millard2012";
   }
   return "unknown";
 }
 
 std::optional<CurveFamily> curveFamilyFromName(std::string_view name) {
-  if (name == "degroote2016") return CurveFamily::DeGroote2016;
-  if (name == "thelen2003") return CurveFamily::Thelen2003;
+  if (name == "degroote2016") return CurveFamily::kDeGroote2016;
+  if (name == "thelen2003") return CurveFamily::kThelen2003;
   return std::nullopt;
 }
 

@@ -3,11 +3,11 @@
 // Theory: a rigid-tendon Hill muscle needs three dimensionless curves, the active
 // force–length f_L(l̃), the force–velocity f_V(ṽ) and the passive force–length f_PE(l̃), with
 // l̃ = l_M/L0 and ṽ = v_M/v_max (lengthening positive). Three families are offered:
-//   CurveFamily::DeGroote2016 (default) — smooth closed forms, De Groote et al. 2016
+//   CurveFamily::kDeGroote2016 (default) — smooth closed forms, De Groote et al. 2016
 //                                          (muscles/degroote2016_curves.hpp);
-//   CurveFamily::Thelen2003             — Thelen 2003 as OpenSim 4's Thelen2003Muscle
+//   CurveFamily::kThelen2003             — Thelen 2003 as OpenSim 4's Thelen2003Muscle
 //                                          implements it (muscles/thelen2003_curves.hpp);
-//   CurveFamily::Millard2012            — the quintic-Bézier curves of OpenSim's
+//   CurveFamily::kMillard2012            — the quintic-Bézier curves of OpenSim's
 //                                          Millard2012EquilibriumMuscle
 //                                          (muscles/millard2012_curves.hpp), for muscles
 //                                          imported from .osim files (model files name the
@@ -29,7 +29,7 @@
 
 namespace girdle {
 
-enum class CurveFamily { DeGroote2016, Thelen2003, Millard2012 };
+enum class CurveFamily { kDeGroote2016, kThelen2003, kMillard2012 };
 
 /// "degroote2016", "thelen2003" or "millard2012"; curveFamilyFromName knows the first two, the
 /// names model files use.
@@ -47,9 +47,9 @@ class MuscleCurves {
   static MuscleCurves millard2012(const Millard2012Curves& c) { return MuscleCurves(c); }
 
   CurveFamily family() const {
-    if (std::holds_alternative<Thelen2003Curves>(curves_)) return CurveFamily::Thelen2003;
-    if (std::holds_alternative<Millard2012Curves>(curves_)) return CurveFamily::Millard2012;
-    return CurveFamily::DeGroote2016;
+    if (std::holds_alternative<Thelen2003Curves>(curves_)) return CurveFamily::kThelen2003;
+    if (std::holds_alternative<Millard2012Curves>(curves_)) return CurveFamily::kMillard2012;
+    return CurveFamily::kDeGroote2016;
   }
   /// The constants of the family in use; nullptr for the other families.
   const DeGroote2016Curves* deGroote() const { return std::get_if<DeGroote2016Curves>(&curves_); }

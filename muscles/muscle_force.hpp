@@ -29,7 +29,7 @@
 namespace girdle {
 
 struct MuscleForce {
-  MuscleStatus status = MuscleStatus::NonFinite;
+  MuscleStatus status = MuscleStatus::kNonFinite;
   bool velocity_beyond_vmax = false;    ///< f_V was negative and has been set to 0
   double active_force_length = 0.0;     ///< f_L(l̃)
   double force_velocity = 0.0;          ///< f_V(ṽ), ≥ 0

@@ -7,9 +7,9 @@ namespace girdle {
 
 std::string_view muscleStatusName(MuscleStatus status) {
   switch (status) {
-    case MuscleStatus::Ok: return "ok";
-    case MuscleStatus::Slack: return "slack";
-    case MuscleStatus::NonFinite: return "non-finite input";
+    case MuscleStatus::kOk: return "ok";
+    case MuscleStatus::kSlack: return "slack";
+    case MuscleStatus::kNonFinite: return "non-finite input";
   }
   return "unknown";
 }
@@ -23,7 +23,7 @@ MuscleState muscleState(const MuscleParameters& p, double l_mt, double v_mt) {
   const double w = p.fibreWidth();
   s.fibre_length_along_tendon = x;
   if (!(x > 0.0)) {
-    s.status = MuscleStatus::Slack;
+    s.status = MuscleStatus::kSlack;
     s.fibre_length = w;
     s.norm_fibre_length = w / p.optimal_fibre_length;
     if (w > 0.0) {
@@ -35,7 +35,7 @@ MuscleState muscleState(const MuscleParameters& p, double l_mt, double v_mt) {
     }
     return s;
   }
-  s.status = MuscleStatus::Ok;
+  s.status = MuscleStatus::kOk;
   const double l_m = std::hypot(x, w);
   s.fibre_length = l_m;
   s.cos_pennation = x / l_m;

@@ -31,14 +31,14 @@
 
 namespace girdle {
 
-enum class MuscleStatus { Ok, Slack, NonFinite };
+enum class MuscleStatus { kOk, kSlack, kNonFinite };
 std::string_view muscleStatusName(MuscleStatus status);
 
 inline constexpr double kWorkingRangeMin = 0.5;
 inline constexpr double kWorkingRangeMax = 1.6;
 
 struct MuscleState {
-  MuscleStatus status = MuscleStatus::NonFinite;
+  MuscleStatus status = MuscleStatus::kNonFinite;
   double musculotendon_length = 0.0;       ///< l_MT (m)
   double musculotendon_velocity = 0.0;     ///< v_MT (m/s), lengthening positive
   double fibre_length_along_tendon = 0.0;  ///< x = l_MT − LTs = l_M cos α (m) (Slack: the actual x ≤ 0)
@@ -51,7 +51,7 @@ struct MuscleState {
   double pennation = 0.0;                  ///< α (rad)
   double pennation_rate = 0.0;             ///< α̇ (rad/s)
 
-  bool ok() const { return status == MuscleStatus::Ok; }
+  bool ok() const { return status == MuscleStatus::kOk; }
   bool isInWorkingRange() const {
     return ok() && norm_fibre_length >= kWorkingRangeMin && norm_fibre_length <= kWorkingRangeMax;
   }

@@ -12,7 +12,7 @@
 namespace girdle {
 
 /// Which bound of the activation dynamics a row expresses (sharing_problem.hpp, Coupling).
-enum class ActivationBound { Activation = 0, Deactivation = 1 };
+enum class ActivationBound { kActivation = 0, kDeactivation = 1 };
 
 class CouplingMask {
  public:

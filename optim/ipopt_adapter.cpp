@@ -51,12 +51,12 @@ const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return SolveStatus::Optimal;
-    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::Acceptable;
-    case Ipopt::Infeasible_Problem_Detected: return SolveStatus::Infeasible;
-    case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::IterationLimit;
-    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::TimeLimit;
-    default: return SolveStatus::Failed;
+    case Ipopt::Solve_Succeeded: return SolveStatus::kOptimal;
+    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::kAcceptable;
+    case Ipopt::Infeasible_Problem_Detected: return SolveStatus::kInfeasible;
+    case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::kIterationLimit;
+    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::kTimeLimit;
+    default: return SolveStatus::kFailed;
   }
 }
 
@@ -306,7 +306,7 @@ SolveReport IpoptRunner::runWithFallback(App& a, const SharingNlp& nlp, const st
   const std::string solver = linearSolverFor(nlp, note);
   SolveReport rep = runOnce(a, nlp, x0, warm_duals, x_out, duals_out, solver);
   if (rep.linear_solver_note.empty()) rep.linear_solver_note = note;
-  if (solver != "schur" || rep.status != SolveStatus::Failed) return rep;
+  if (solver != "schur" || rep.status != SolveStatus::kFailed) return rep;
   SolveReport again = runOnce(a, nlp, x0, warm_duals, x_out, duals_out, "mumps");
   again.linear_solver_note = "schur ended with " + rep.message +
                              (rep.linear_solver_note.empty() ? "" : " (" + rep.linear_solver_note + ")") +
@@ -318,7 +318,7 @@ SolveReport IpoptRunner::runWithFallback(App& a, const SharingNlp& nlp, const st
 SolveReport IpoptRunner::run(const SharingNlp& nlp, std::vector<double> x0, const NlpDuals* warm_duals,
                              std::vector<double>& x_out, NlpDuals& duals_out) {
   SolveReport rep = runWithFallback(primary, nlp, x0, warm_duals, x_out, duals_out);
-  const bool usable = rep.status == SolveStatus::Optimal || rep.status == SolveStatus::Acceptable;
+  const bool usable = rep.status == SolveStatus::kOptimal || rep.status == SolveStatus::kAcceptable;
   if (usable || !options.ipopt.mehrotra_algorithm || !options.ipopt.retry_without_mehrotra) return rep;
   if (!robust) robust = std::make_unique<App>(makeApp(options, false));
   SolveReport again = runWithFallback(*robust, nlp, x0, nullptr, x_out, duals_out);
@@ -386,7 +386,7 @@ SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vecto
     x_out = x0;
     duals_out = {};
     rep.objective = nlp.objective(x_out.data()) / nlp.objectiveScale();
-    if (rep.status == SolveStatus::Optimal) rep.status = SolveStatus::Failed;  // cannot happen; never claim success
+    if (rep.status == SolveStatus::kOptimal) rep.status = SolveStatus::kFailed;  // cannot happen; never claim success
   }
   if (Ipopt::IsValid(journal)) rep.log = journal->text;
   return rep;

@@ -61,14 +61,14 @@ void factorise(ipfint*, ipfint* nz, const ipfint*, const ipfint*, double* a, ipf
   }
   iw[0] = ikeep[0];
   switch (s->factorize({a, static_cast<std::size_t>(*nz)})) {
-    case SchurKktSolver::Status::Ok:
+    case SchurKktSolver::Status::kOk:
       info[14] = s->negativeEigenvalues();
       break;
-    case SchurKktSolver::Status::Singular:
+    case SchurKktSolver::Status::kSingular:
       info[0] = kSingular;
       info[1] = s->dimension() - 1;  // rank (an estimate; Ipopt only needs "singular")
       break;
-    case SchurKktSolver::Status::NotApplicable:
+    case SchurKktSolver::Status::kNotApplicable:
       // Reported as singular, not as an error: Ipopt then adds δ_w, which gives a variable
       // without curvature its positive diagonal (Ipopt 3.11 crashes on a linear-solver error
       // inside its restoration phase).

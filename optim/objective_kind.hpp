@@ -13,7 +13,7 @@
 
 namespace girdle {
 
-enum class ObjectiveKind { Energy, ActivationPower, StressPower, MinMaxActivation };
+enum class ObjectiveKind { kEnergy, kActivationPower, kStressPower, kMinMaxActivation };
 
 /// An objective's name as the CLI and Python take it, and what it minimises in one line.
 struct ObjectiveChoice {
@@ -25,13 +25,13 @@ struct ObjectiveChoice {
 /// The row of `kind`; nullopt for an integer past the last kind (objectiveChoices counts so).
 inline std::optional<ObjectiveChoice> objectiveRow(ObjectiveKind kind) {
   switch (kind) {
-    case ObjectiveKind::Energy:
+    case ObjectiveKind::kEnergy:
       return ObjectiveChoice{kind, "energy", "metabolic energy, Praagman 2006 as Quental writes it (J; the default)"};
-    case ObjectiveKind::ActivationPower:
+    case ObjectiveKind::kActivationPower:
       return ObjectiveChoice{kind, "activation2", "sum of squared activations (OpenSim's static optimisation)"};
-    case ObjectiveKind::StressPower:
+    case ObjectiveKind::kStressPower:
       return ObjectiveChoice{kind, "stress2", "sum of squared muscle stresses, force over PCSA"};
-    case ObjectiveKind::MinMaxActivation:
+    case ObjectiveKind::kMinMaxActivation:
       return ObjectiveChoice{kind, "minmax", "the largest activation of each frame (min-max fatigue)"};
   }
   return std::nullopt;

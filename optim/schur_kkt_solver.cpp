@@ -184,7 +184,7 @@ SchurKktSolver::Status SchurKktSolver::factorize(std::span<const double> values)
   for (int k : diag_triplets_) diag_[rows_[k]] += values[k];
   split_.resize(n_);
   for (int i = 0; i < n_; ++i) split_[i] = diag_[i] > 0.0;
-  if ((!analysed_ || split_ != is_primal_) && !analyse(split_)) return Status::NotApplicable;
+  if ((!analysed_ || split_ != is_primal_) && !analyse(split_)) return Status::kNotApplicable;
 
   const int np = primalCount(), nd = dualCount(), ld = kd_ + 1;
   h_.resize(np);
@@ -212,16 +212,16 @@ SchurKktSolver::Status SchurKktSolver::factorize(std::span<const double> values)
     for (int j = 0; j < nd; ++j) pivot_scale_[j] = band[static_cast<std::size_t>(j) * ld];
     int info = 0;
     dpbtrf_("L", &nd, &kd_, band, &ld, &info);
-    if (info != 0) return Status::Singular;
+    if (info != 0) return Status::kSingular;
     // A pivot that kept almost nothing of its diagonal (L_jj² = S_jj − Σ L_jk²) is rounding
     // noise of a dependent row, not information: singular, as a pivoting LDLᵀ would say.
     for (int j = 0; j < nd; ++j) {
       const double l = band[static_cast<std::size_t>(j) * ld];
-      if (l * l <= kPivotFloor * pivot_scale_[j]) return Status::Singular;
+      if (l * l <= kPivotFloor * pivot_scale_[j]) return Status::kSingular;
     }
   }
   factorised_ = true;
-  return Status::Ok;
+  return Status::kOk;
 }
 
 void SchurKktSolver::solve(std::span<double> b) const {

@@ -28,9 +28,9 @@ namespace girdle {
 class SchurKktSolver {
  public:
   enum class Status {
-    Ok,             ///< factorised; inertia (|P| positive, |D| negative)
-    Singular,       ///< S is not numerically positive definite (e.g. dependent constraint rows)
-    NotApplicable,  ///< the matrix does not have the structure above (see the header)
+    kOk,             ///< factorised; inertia (|P| positive, |D| negative)
+    kSingular,       ///< S is not numerically positive definite (e.g. dependent constraint rows)
+    kNotApplicable,  ///< the matrix does not have the structure above (see the header)
   };
 
   /// The pattern of a symmetric n × n matrix as triplets (0-based; either triangle; duplicate
@@ -45,7 +45,7 @@ class SchurKktSolver {
   int dimension() const { return n_; }
   int primalCount() const { return static_cast<int>(primal_.size()); }
   int dualCount() const { return static_cast<int>(dual_.size()); }
-  int negativeEigenvalues() const { return dualCount(); }  ///< valid after Status::Ok
+  int negativeEigenvalues() const { return dualCount(); }  ///< valid after Status::kOk
   int bandwidth() const { return kd_; }                    ///< half-bandwidth of the ordered S
   /// Why the last factorisation was NotApplicable ("" otherwise).
   const std::string& reason() const { return reason_; }

@@ -13,8 +13,8 @@
 namespace girdle {
 
 SharingMode parseSharingMode(const std::string& s) {
-  if (s == "global") return SharingMode::Global;
-  if (s == "per-frame") return SharingMode::PerFrame;
+  if (s == "global") return SharingMode::kGlobal;
+  if (s == "per-frame") return SharingMode::kPerFrame;
   throw std::invalid_argument("unknown mode '" + s + "' (global, per-frame)");
 }
 
@@ -83,8 +83,8 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   for (const auto& r : a.problem.reserves) a.reserve_names.push_back(r.name);
   for (int t = 0; t < a.problem.frameCount(); ++t) {
     const FrameResult& f = a.solution.frames[t];
-    if (f.status == SolveStatus::Optimal && f.within_tolerance) continue;
-    if (f.status == SolveStatus::Acceptable && f.within_tolerance)
+    if (f.status == SolveStatus::kOptimal && f.within_tolerance) continue;
+    if (f.status == SolveStatus::kAcceptable && f.within_tolerance)
       a.acceptable_frames.push_back(t);
     else
       a.failed_frames.push_back(t);

@@ -24,8 +24,8 @@ namespace girdle {
 
 /// The options of `girdle solve` (its flags name them).
 struct AnalysisOptions {
-  SharingMode mode = SharingMode::Global;
-  ObjectiveKind objective = ObjectiveKind::Energy;
+  SharingMode mode = SharingMode::kGlobal;
+  ObjectiveKind objective = ObjectiveKind::kEnergy;
   /// p of ActivationPower (Σ a^p) and StressPower; 2 for "activation2" and "stress2", and
   /// OpenSim's activation_exponent with --opensim-setup.
   double objective_exponent = 2.0;

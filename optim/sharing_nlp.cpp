@@ -34,9 +34,9 @@ Eigen::MatrixXd actuatorMatrix(const SharingProblem& p, const SharingFrame& f) {
 
 const char* toString(SharingFormulation f) {
   switch (f) {
-    case SharingFormulation::Auto: return "auto";
-    case SharingFormulation::Full: return "full";
-    case SharingFormulation::Reduced: return "reduced";
+    case SharingFormulation::kAuto: return "auto";
+    case SharingFormulation::kFull: return "full";
+    case SharingFormulation::kReduced: return "reduced";
   }
   return "unknown";
 }
@@ -64,15 +64,15 @@ bool reducedFormulationApplies(const SharingProblem& p, int first, int count, st
 SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activation_dynamics,
                        const Eigen::VectorXd* prev, SharingFormulation formulation, const CouplingMask* coupling_mask)
     : p_(p), formulation_(formulation), first_(first), count_(count) {
-  if (formulation_ == SharingFormulation::Auto)
-    formulation_ = reducedFormulationApplies(p, first, count) ? SharingFormulation::Reduced : SharingFormulation::Full;
+  if (formulation_ == SharingFormulation::kAuto)
+    formulation_ = reducedFormulationApplies(p, first, count) ? SharingFormulation::kReduced : SharingFormulation::kFull;
   allocate();
   const EnergyCostWeights w = effectiveEnergyWeights(p);
   int row = 0;
   for (int s = 0; s < count_; ++s) {
     const SharingFrame& f = p.frames[first_ + s];
     setVariableBounds(s, activation_dynamics ? prev : nullptr);  // a⁻ bounds a_0 with activation dynamics only
-    if (formulation_ == SharingFormulation::Full) addFrameFull(s, f, row);
+    if (formulation_ == SharingFormulation::kFull) addFrameFull(s, f, row);
     else addFrameReduced(s, f, row);
     addMinMaxRows(s, row);
     setObjectiveTerms(s, w);
@@ -87,10 +87,10 @@ void SharingNlp::allocate() {
   const SharingObjective& obj = p_.objective;
   m_ = p_.muscleCount();
   k_ = p_.multiplierCount();
-  kv_ = formulation_ == SharingFormulation::Full ? k_ : 0;
+  kv_ = formulation_ == SharingFormulation::kFull ? k_ : 0;
   r_ = p_.reserveCount();
   nv_ = p_.coordinateCount();
-  has_z_ = obj.kind == ObjectiveKind::MinMaxActivation;
+  has_z_ = obj.kind == ObjectiveKind::kMinMaxActivation;
   nx_ = m_ + kv_ + r_ + (has_z_ ? 1 : 0);
   const int n = nx_ * count_;
   x_l_.assign(n, -kInf);
@@ -101,11 +101,11 @@ void SharingNlp::allocate() {
   frame_const_.assign(count_, 0.0);
   smooth_.assign(count_, 0.0);
   exponent_ = obj.exponent;
-  has_power_ = (obj.kind == ObjectiveKind::ActivationPower || obj.kind == ObjectiveKind::StressPower) &&
+  has_power_ = (obj.kind == ObjectiveKind::kActivationPower || obj.kind == ObjectiveKind::kStressPower) &&
                obj.exponent != 2.0;
   hessian_constant_ = !has_power_;
-  if (obj.kind == ObjectiveKind::StressPower) objective_scale_ = std::pow(obj.stress_reference_Pa, -obj.exponent);
-  if (formulation_ == SharingFormulation::Reduced) {
+  if (obj.kind == ObjectiveKind::kStressPower) objective_scale_ = std::pow(obj.stress_reference_Pa, -obj.exponent);
+  if (formulation_ == SharingFormulation::kReduced) {
     lambda0_.resize(count_);
     lambda1_.resize(count_);
   }
@@ -159,24 +159,24 @@ void SharingNlp::setObjectiveTerms(int s, const EnergyCostWeights& w) {
   for (int i = 0; i < m_; ++i) {
     const SharingMuscle& mu = p_.muscles[i];
     switch (obj.kind) {
-      case ObjectiveKind::Energy: {
+      case ObjectiveKind::kEnergy: {
         const QuadraticInActivation term = energyCostTerm(w, mu.volume, mu.pcsa, K[i], 0.0);
         quad_[o + i] = term.quadratic;
         lin_[o + i] = term.linear;
         frame_const_[s] += term.constant;
         break;
       }
-      case ObjectiveKind::ActivationPower:
+      case ObjectiveKind::kActivationPower:
         if (has_power_) pow_w_[o + i] = 1.0;
         else quad_[o + i] = 1.0;
         break;
-      case ObjectiveKind::StressPower: {
+      case ObjectiveKind::kStressPower: {
         const double sk = K[i] / mu.pcsa;  // Pa per unit a
         if (has_power_) pow_w_[o + i] = std::pow(sk, obj.exponent);
         else quad_[o + i] = sk * sk;
         break;
       }
-      case ObjectiveKind::MinMaxActivation:
+      case ObjectiveKind::kMinMaxActivation:
         quad_[o + i] = obj.minmax_regularisation;
         break;
     }
@@ -185,7 +185,7 @@ void SharingNlp::setObjectiveTerms(int s, const EnergyCostWeights& w) {
   for (int j = 0; j < kv_; ++j) quad_[o + m_ + j] = obj.multiplier_regularisation;
   for (int j = 0; j < r_; ++j) {
     const ReserveActuator& ra = p_.reserves[j];
-    if (ra.activation_like && obj.kind == ObjectiveKind::ActivationPower && has_power_)
+    if (ra.activation_like && obj.kind == ObjectiveKind::kActivationPower && has_power_)
       pow_w_[o + reserveOffset() + j] = ra.weight;
     else
       quad_[o + reserveOffset() + j] = ra.weight;
@@ -217,8 +217,8 @@ void SharingNlp::addCouplingRows(const CouplingMask* mask, int& row) {
     for (int i = 0; i < m_; ++i) {
       const ActivationStep st = activationStep(p_.muscles[i], dt, p_.coupling.discretisation);
       const int cur = s * nx_ + i, pre = (s - 1) * nx_ + i;
-      const bool want_act = mask == nullptr || mask->includes(s, i, ActivationBound::Activation);
-      const bool want_deact = mask == nullptr || mask->includes(s, i, ActivationBound::Deactivation);
+      const bool want_act = mask == nullptr || mask->includes(s, i, ActivationBound::kActivation);
+      const bool want_deact = mask == nullptr || mask->includes(s, i, ActivationBound::kDeactivation);
       // Each row implies the simple bound on a_t it points at (a_{t−1} within its own bounds
       // gives a_t ≤ a_max, resp. a_t ≥ a_min), so that bound is left out: the feasible set is
       // the same, and a muscle resting at a_min no longer has two active constraints on one
@@ -226,7 +226,7 @@ void SharingNlp::addCouplingRows(const CouplingMask* mask, int& row) {
       // same optimum. Not for a power objective, whose aᵖ needs a ≥ 0 at every iterate, nor
       // for a fixed activation (a disabled muscle).
       if (want_act && couplingRowNeeded(st.activation)) {
-        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::Activation)] = row;
+        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::kActivation)] = row;
         addJac(row, cur, 1.0);
         addJac(row, pre, -(1.0 - st.activation));
         g_l_.push_back(-kInf);
@@ -236,7 +236,7 @@ void SharingNlp::addCouplingRows(const CouplingMask* mask, int& row) {
         if (!has_power_ && x_l_[cur] < x_u_[cur]) x_u_[cur] = kInf;
       }
       if (want_deact && couplingRowNeeded(st.deactivation)) {
-        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::Deactivation)] = row;
+        coupling_row_of_[CouplingMask::position(m_, s, i, ActivationBound::kDeactivation)] = row;
         addJac(row, cur, 1.0);
         addJac(row, pre, -(1.0 - st.deactivation));
         g_l_.push_back(st.deactivation * p_.muscles[i].min_activation);
@@ -476,7 +476,7 @@ void SharingNlp::recover(const double* x, int s, Eigen::Ref<Eigen::VectorXd> a, 
   const int o = s * nx_;
   for (int i = 0; i < m_; ++i) a[i] = x[o + i];
   for (int j = 0; j < r_; ++j) u[j] = x[o + reserveOffset() + j];
-  if (formulation_ == SharingFormulation::Full) {
+  if (formulation_ == SharingFormulation::kFull) {
     for (int j = 0; j < k_; ++j) lambda[j] = x[o + m_ + j];
   } else if (k_ > 0) {
     Eigen::VectorXd au(m_ + r_);

@@ -44,9 +44,9 @@
 namespace girdle {
 
 enum class SharingFormulation {
-  Auto,     ///< Reduced when possible (full row rank of every Φ_v, no multiplier regularisation), else Full
-  Full,     ///< λ as variables (the paper's formulation)
-  Reduced,  ///< λ eliminated per frame (exact when Φ_v has full row rank)
+  kAuto,     ///< kReduced when possible (full row rank of every Φ_v, no multiplier regularisation), else kFull
+  kFull,     ///< λ as variables (the paper's formulation)
+  kReduced,  ///< λ eliminated per frame (exact when Φ_v has full row rank)
 };
 const char* toString(SharingFormulation f);
 
@@ -68,7 +68,7 @@ class SharingNlp {
   /// active-set strategy of the solver.
   SharingNlp(const SharingProblem& problem, int first, int count, bool activation_dynamics,
              const Eigen::VectorXd* previous_activations = nullptr,
-             SharingFormulation formulation = SharingFormulation::Full,
+             SharingFormulation formulation = SharingFormulation::kFull,
              const CouplingMask* coupling_mask = nullptr);
 
   /// Whether an activation-dynamics row with coefficient c (α or β') can ever be active:

@@ -111,9 +111,9 @@ void validateMuscles(const SharingProblem& p) {
           std::isfinite(mu.activation_time_constant) && std::isfinite(mu.deactivation_time_constant)))
       fail(-1, f, "activation and deactivation time constants must be positive and finite");
     const ObjectiveKind kind = p.objective.kind;
-    if ((kind == ObjectiveKind::Energy || kind == ObjectiveKind::StressPower) && !(mu.pcsa > 0.0 && std::isfinite(mu.pcsa)))
+    if ((kind == ObjectiveKind::kEnergy || kind == ObjectiveKind::kStressPower) && !(mu.pcsa > 0.0 && std::isfinite(mu.pcsa)))
       fail(-1, f, "the objective needs a positive PCSA (got " + std::to_string(mu.pcsa) + " m^2)");
-    if (kind == ObjectiveKind::Energy && !(mu.volume > 0.0 && std::isfinite(mu.volume)))
+    if (kind == ObjectiveKind::kEnergy && !(mu.volume > 0.0 && std::isfinite(mu.volume)))
       fail(-1, f, "the energy objective needs a positive volume (got " + std::to_string(mu.volume) + " m^3)");
   }
 }
@@ -135,13 +135,13 @@ void validateReserves(const SharingProblem& p) {
 void validateObjectiveAndLabels(const SharingProblem& p) {
   const int nv = p.coordinateCount(), k = p.multiplierCount();
   const SharingObjective& o = p.objective;
-  if ((o.kind == ObjectiveKind::ActivationPower || o.kind == ObjectiveKind::StressPower) &&
+  if ((o.kind == ObjectiveKind::kActivationPower || o.kind == ObjectiveKind::kStressPower) &&
       !(o.exponent >= 1.0 && std::isfinite(o.exponent)))
     fail(-1, "objective.exponent", "p must be >= 1 for a convex objective (got " + std::to_string(o.exponent) + ")");
-  if (o.kind == ObjectiveKind::MinMaxActivation && !(o.minmax_regularisation >= 0.0))
+  if (o.kind == ObjectiveKind::kMinMaxActivation && !(o.minmax_regularisation >= 0.0))
     fail(-1, "objective.minmax_regularisation", "must be >= 0");
   if (!(o.multiplier_regularisation >= 0.0)) fail(-1, "objective.multiplier_regularisation", "must be >= 0");
-  if (o.kind == ObjectiveKind::StressPower && !(o.stress_reference_Pa > 0.0 && std::isfinite(o.stress_reference_Pa)))
+  if (o.kind == ObjectiveKind::kStressPower && !(o.stress_reference_Pa > 0.0 && std::isfinite(o.stress_reference_Pa)))
     fail(-1, "objective.stress_reference_Pa", "must be positive and finite");
   if (o.energy_weights && !(o.energy_weights->c1 >= 0.0 && o.energy_weights->c2 >= 0.0 && o.energy_weights->c3 >= 0.0))
     fail(-1, "objective.energy_weights", "c1, c2, c3 must be >= 0");
@@ -258,7 +258,7 @@ Eigen::VectorXd equationResidual(const SharingProblem& p, int t, const Eigen::Re
 
 ActivationStep activationStep(const SharingMuscle& mu, double dt, ActivationDiscretisation d) {
   ActivationStep s;
-  if (d == ActivationDiscretisation::ForwardEuler) {
+  if (d == ActivationDiscretisation::kForwardEuler) {
     s.activation = dt / mu.activation_time_constant;
     s.deactivation = dt / mu.deactivation_time_constant;
   } else {

@@ -25,7 +25,7 @@
 //   activation   a_{t+1} ≤ a_t + α (a_max − a_t)      α = Δt/τ_act          (forward Euler)
 //   deactivation a_{t+1} ≥ a_t − β' (a_t − a_min)     β' = Δt/τ_deact       (forward Euler)
 // i.e. the DESIGN bounds a_{t+1} ≤ a_t + Δt(1 − a_t)/τ_act, a_{t+1} ≥ a_t(1 − Δt/τ_deact)
-// for the excitation range [0, 1]; with ActivationDiscretisation::Exponential,
+// for the excitation range [0, 1]; with ActivationDiscretisation::kExponential,
 // α = 1 − exp(−Δt/τ_act), β' = 1 − exp(−Δt/τ_deact): the exact reachable set of
 // τ ȧ = u − a under a constant extreme excitation. Forward Euler gives no constraint when
 // Δt ≥ τ (e.g. Δt = 50 ms against τ_act = 15 ms, τ_deact = 50 ms); the exponential form
@@ -101,7 +101,7 @@ struct ReserveActuator {
 };
 
 /// Which kind of requirement an inequality row expresses (for reports).
-enum class InequalityKind { GlenohumeralStability, GlenohumeralCompression, User };
+enum class InequalityKind { kGlenohumeralStability, kGlenohumeralCompression, kUser };
 
 /// Linear rows G [a; λ] ≤ h on one frame's activations (columns 0…m−1) and multipliers
 /// (columns m…m+k−1). Stored row by row (sorted, unique columns per row).
@@ -148,7 +148,7 @@ struct SharingFrame {
 };
 
 struct SharingObjective {
-  ObjectiveKind kind = ObjectiveKind::Energy;
+  ObjectiveKind kind = ObjectiveKind::kEnergy;
   /// Energy weights; unset: decidedEnergyCostWeights(mean muscle volume).
   std::optional<EnergyCostWeights> energy_weights;
   double exponent = 2.0;                 ///< p ≥ 1 (ActivationPower, StressPower)
@@ -159,13 +159,13 @@ struct SharingObjective {
   double multiplier_regularisation = 0.0;  ///< ε_λ (J per λ²): makes λ unique if Φ_v is rank-deficient
 };
 
-enum class ActivationDiscretisation { ForwardEuler, Exponential };
+enum class ActivationDiscretisation { kForwardEuler, kExponential };
 
 struct CouplingOptions {
   /// Activation-dynamics bounds between consecutive frames. Unset: on in global mode, off
   /// in per-frame mode (where, when on, they bound a_t by the solved a_{t−1}).
   std::optional<bool> activation_dynamics;
-  ActivationDiscretisation discretisation = ActivationDiscretisation::ForwardEuler;
+  ActivationDiscretisation discretisation = ActivationDiscretisation::kForwardEuler;
   double smoothness_weight = 0.0;  ///< w_s (J·s)
 };
 

@@ -13,23 +13,23 @@ namespace girdle {
 
 const char* toString(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Optimal: return "optimal";
-    case SolveStatus::Acceptable: return "acceptable";
-    case SolveStatus::Infeasible: return "infeasible";
-    case SolveStatus::IterationLimit: return "iteration_limit";
-    case SolveStatus::TimeLimit: return "time_limit";
-    case SolveStatus::Failed: return "failed";
-    case SolveStatus::NotSolved: return "not_solved";
+    case SolveStatus::kOptimal: return "optimal";
+    case SolveStatus::kAcceptable: return "acceptable";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kIterationLimit: return "iteration_limit";
+    case SolveStatus::kTimeLimit: return "time_limit";
+    case SolveStatus::kFailed: return "failed";
+    case SolveStatus::kNotSolved: return "not_solved";
   }
   return "unknown";
 }
 
-const char* toString(SharingMode m) { return m == SharingMode::Global ? "global" : "per-frame"; }
+const char* toString(SharingMode m) { return m == SharingMode::kGlobal ? "global" : "per-frame"; }
 
 bool SharingSolution::success() const {
-  if (status != SolveStatus::Optimal || frames.empty()) return false;
+  if (status != SolveStatus::kOptimal || frames.empty()) return false;
   return std::all_of(frames.begin(), frames.end(),
-                     [](const FrameResult& f) { return f.status == SolveStatus::Optimal && f.within_tolerance; });
+                     [](const FrameResult& f) { return f.status == SolveStatus::kOptimal && f.within_tolerance; });
 }
 
 int SharingSolution::iterations() const {
@@ -57,18 +57,18 @@ namespace {
 
 int severity(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Optimal: return 0;
-    case SolveStatus::Acceptable: return 1;
-    case SolveStatus::IterationLimit: return 2;
-    case SolveStatus::TimeLimit: return 3;
-    case SolveStatus::Infeasible: return 4;
-    case SolveStatus::Failed: return 5;
-    case SolveStatus::NotSolved: return 6;
+    case SolveStatus::kOptimal: return 0;
+    case SolveStatus::kAcceptable: return 1;
+    case SolveStatus::kIterationLimit: return 2;
+    case SolveStatus::kTimeLimit: return 3;
+    case SolveStatus::kInfeasible: return 4;
+    case SolveStatus::kFailed: return 5;
+    case SolveStatus::kNotSolved: return 6;
   }
   return 6;
 }
 
-bool usable(SolveStatus s) { return s == SolveStatus::Optimal || s == SolveStatus::Acceptable; }
+bool usable(SolveStatus s) { return s == SolveStatus::kOptimal || s == SolveStatus::kAcceptable; }
 
 /// Our own check of frame t of the solution, and the diagnostics of a bad frame.
 void checkFrame(const SharingProblem& p, const SharingSolution& sol, int t, bool dyn, const SolverOptions& opt,
@@ -122,7 +122,7 @@ void checkFrame(const SharingProblem& p, const SharingSolution& sol, int t, bool
                         fr.max_coupling_violation <= opt.feasibility_tolerance;
 
   fr.diagnostics = {};
-  if (fr.status == SolveStatus::Optimal && fr.within_tolerance) return;
+  if (fr.status == SolveStatus::kOptimal && fr.within_tolerance) return;
   FrameDiagnostics& d = fr.diagnostics;
   std::vector<int> order(res.size());
   std::iota(order.begin(), order.end(), 0);
@@ -155,11 +155,11 @@ void copyBlock(const SharingNlp& nlp, const std::vector<double>& x, int s, Shari
 /// Resolves Auto for frames [first, first + count).
 SharingFormulation chooseFormulation(const SharingProblem& p, const SolverOptions& opt, int first, int count,
                                      std::string& note) {
-  if (opt.formulation != SharingFormulation::Auto) return opt.formulation;
+  if (opt.formulation != SharingFormulation::kAuto) return opt.formulation;
   std::string reason;
-  if (reducedFormulationApplies(p, first, count, &reason)) return SharingFormulation::Reduced;
+  if (reducedFormulationApplies(p, first, count, &reason)) return SharingFormulation::kReduced;
   note = "full formulation: " + reason;
-  return SharingFormulation::Full;
+  return SharingFormulation::kFull;
 }
 
 /// Active set of the activation-dynamics rows. Marks in `mask` the left-out rows that the
@@ -186,14 +186,14 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
     auto lo = [&](int t, double prev) { return (1.0 - steps[t].deactivation) * prev + steps[t].deactivation * mu.min_activation; };
     // Violations of the current trajectory.
     for (int t = 1; t < n; ++t) {
-      if (!mask.includes(t, i, ActivationBound::Activation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
+      if (!mask.includes(t, i, ActivationBound::kActivation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
           A(i, t) - up(t, A(i, t - 1)) > opt.active_set_violation) {
-        mask.include(t, i, ActivationBound::Activation);
+        mask.include(t, i, ActivationBound::kActivation);
         violated = true;
       }
-      if (!mask.includes(t, i, ActivationBound::Deactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
+      if (!mask.includes(t, i, ActivationBound::kDeactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
           lo(t, A(i, t - 1)) - A(i, t) > opt.active_set_violation) {
-        mask.include(t, i, ActivationBound::Deactivation);
+        mask.include(t, i, ActivationBound::kDeactivation);
         violated = true;
       }
     }
@@ -204,12 +204,12 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
         // Slack relative to the change the row allows: rise α (a_max − a⁻), drop β' (a⁻ − a_min).
         const double allowed_rise = steps[t].activation * (mu.max_activation - traj[t - 1]);
         const double allowed_drop = steps[t].deactivation * (traj[t - 1] - mu.min_activation);
-        if (!mask.includes(t, i, ActivationBound::Activation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
+        if (!mask.includes(t, i, ActivationBound::kActivation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
             mu.max_activation - u > opt.active_set_violation && u - traj[t] <= opt.active_set_margin * allowed_rise)
-          mask.include(t, i, ActivationBound::Activation);
-        if (!mask.includes(t, i, ActivationBound::Deactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
+          mask.include(t, i, ActivationBound::kActivation);
+        if (!mask.includes(t, i, ActivationBound::kDeactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
             l - mu.min_activation > opt.active_set_violation && traj[t] - l <= opt.active_set_margin * allowed_drop)
-          mask.include(t, i, ActivationBound::Deactivation);
+          mask.include(t, i, ActivationBound::kDeactivation);
       }
     };
     lifted = A.row(i).transpose();
@@ -307,7 +307,7 @@ void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::Ip
 /// frame, and the sizes of the all-frames problem as written.
 SharingSolution emptySolution(const SharingProblem& p, SharingMode mode, bool dyn) {
   const int n = p.frameCount(), m = p.muscleCount(), k = p.multiplierCount(), r = p.reserveCount();
-  const bool minmax = p.objective.kind == ObjectiveKind::MinMaxActivation;
+  const bool minmax = p.objective.kind == ObjectiveKind::kMinMaxActivation;
   SharingSolution sol;
   sol.mode = mode;
   sol.activations = Eigen::MatrixXd::Zero(m, n);
@@ -349,7 +349,7 @@ int solveGlobalRounds(const SharingProblem& p, const SolverOptions& opt, detail:
   const int n = p.frameCount();
   std::string note;
   const SharingFormulation form = chooseFormulation(p, opt, 0, n, note);
-  const bool active_set = dyn && opt.coupling_strategy == CouplingStrategy::ActiveSet && n > 1;
+  const bool active_set = dyn && opt.coupling_strategy == CouplingStrategy::kActiveSet && n > 1;
   CouplingMask mask = active_set ? CouplingMask(p.muscleCount(), n) : CouplingMask();
   const bool user_start = startMatches(p, start);
   if (active_set && user_start) addCouplingRows(p, start->activations, opt, mask);
@@ -389,7 +389,7 @@ int solveGlobalRounds(const SharingProblem& p, const SolverOptions& opt, detail:
     sol.duals.push_back(std::move(d));
     if (!active_set || !usable(sol.status) || round + 1 >= opt.max_active_set_rounds) {
       if (active_set && usable(sol.status) && addCouplingRows(p, sol.activations, opt, mask))
-        sol.status = SolveStatus::IterationLimit;  // rounds exhausted with rows still violated
+        sol.status = SolveStatus::kIterationLimit;  // rounds exhausted with rows still violated
       break;
     }
     if (!addCouplingRows(p, sol.activations, opt, mask)) break;
@@ -410,7 +410,7 @@ void solveGlobal(const SharingProblem& p, const SolverOptions& opt, detail::Ipop
   if (!usable(sol.status) && opt.per_frame_fallback) {
     sol.used_fallback = true;
     SolverOptions fb = opt;
-    fb.mode = SharingMode::PerFrame;
+    fb.mode = SharingMode::kPerFrame;
     runner.on_iteration = nullptr;  // from here on, progress is counted in frames
     solvePerFrame(p, fb, runner, nullptr, dyn, true, sol, frame_done);
     // sol.status stays the failed global status.
@@ -418,7 +418,7 @@ void solveGlobal(const SharingProblem& p, const SolverOptions& opt, detail::Ipop
 }
 
 SolveStatus worstFrameStatus(const SharingSolution& sol) {
-  SolveStatus worst = SolveStatus::Optimal;
+  SolveStatus worst = SolveStatus::kOptimal;
   for (const FrameResult& f : sol.frames)
     if (severity(f.status) > severity(worst)) worst = f.status;
   return worst;
@@ -429,7 +429,7 @@ SolveStatus worstFrameStatus(const SharingSolution& sol) {
 SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
   validate(p);
   const int n = p.frameCount();
-  const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::Global);
+  const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::kGlobal);
   SharingSolution sol = emptySolution(p, opt.mode, dyn);
 
   detail::IpoptRunner runner(opt);
@@ -439,12 +439,12 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
   };
   if (opt.progress)
     runner.on_iteration = [&opt, &elapsed, n](int iteration) {
-      if (opt.mode == SharingMode::Global) opt.progress({SharingMode::Global, 0, n, iteration, elapsed()});
+      if (opt.mode == SharingMode::kGlobal) opt.progress({SharingMode::kGlobal, 0, n, iteration, elapsed()});
     };
   const auto frame_done = [&opt, &elapsed, n](int t) {
-    if (opt.progress) opt.progress({SharingMode::PerFrame, t + 1, n, 0, elapsed()});
+    if (opt.progress) opt.progress({SharingMode::kPerFrame, t + 1, n, 0, elapsed()});
   };
-  if (opt.mode == SharingMode::PerFrame) {
+  if (opt.mode == SharingMode::kPerFrame) {
     solvePerFrame(p, opt, runner, start, dyn, false, sol, frame_done);
     sol.status = worstFrameStatus(sol);
   } else {

@@ -33,16 +33,16 @@
 
 namespace girdle {
 
-enum class SharingMode { Global, PerFrame };
+enum class SharingMode { kGlobal, kPerFrame };
 
 enum class SolveStatus {
-  Optimal,        ///< Ipopt Solve_Succeeded
-  Acceptable,     ///< Ipopt Solved_To_Acceptable_Level (not optimal)
-  Infeasible,     ///< Ipopt Infeasible_Problem_Detected
-  IterationLimit, ///< Maximum_Iterations_Exceeded
-  TimeLimit,      ///< Maximum_CpuTime_Exceeded
-  Failed,         ///< any other Ipopt outcome (message gives Ipopt's name)
-  NotSolved,      ///< not attempted
+  kOptimal,        ///< Ipopt Solve_Succeeded
+  kAcceptable,     ///< Ipopt Solved_To_Acceptable_Level (not optimal)
+  kInfeasible,     ///< Ipopt Infeasible_Problem_Detected
+  kIterationLimit, ///< Maximum_Iterations_Exceeded
+  kTimeLimit,      ///< Maximum_CpuTime_Exceeded
+  kFailed,         ///< any other Ipopt outcome (message gives Ipopt's name)
+  kNotSolved,      ///< not attempted
 };
 const char* toString(SolveStatus s);
 const char* toString(SharingMode m);
@@ -113,13 +113,13 @@ enum class CouplingStrategy {
   /// left-out row is violated. For a convex problem the result
   /// is the optimum of the problem with all rows (the left-out rows hold with zero
   /// multipliers). Each round is one SolveReport.
-  ActiveSet,
-  AllRows,  ///< every row from the start (one solve; 2 m rows per interval)
+  kActiveSet,
+  kAllRows,  ///< every row from the start (one solve; 2 m rows per interval)
 };
 
 /// What a long solve reports while it runs (SolverOptions::progress).
 struct SolveProgress {
-  SharingMode mode = SharingMode::Global;
+  SharingMode mode = SharingMode::kGlobal;
   int frames_done = 0;      ///< per-frame mode: frames finished so far
   int frames = 0;           ///< frames of the problem
   int iteration = 0;        ///< global mode: Ipopt iteration of the running solve
@@ -127,13 +127,13 @@ struct SolveProgress {
 };
 
 struct SolverOptions {
-  SharingMode mode = SharingMode::Global;
+  SharingMode mode = SharingMode::kGlobal;
   /// Called after every Ipopt iteration of a global solve and after every frame of the
   /// per-frame mode (from the solving thread; keep it cheap). Empty: no reports.
   std::function<void(const SolveProgress&)> progress;
   /// Auto: the reduced formulation (λ eliminated per frame, exact) when every Φ_v has full
   /// row rank and no multiplier regularisation is set, else the full one (sharing_nlp.hpp).
-  SharingFormulation formulation = SharingFormulation::Auto;
+  SharingFormulation formulation = SharingFormulation::kAuto;
   IpoptSettings ipopt;
   /// Per-frame mode: start frame t at the solution of frame t−1 (primal; duals when
   /// `warm_start_duals` and the sizes agree). Given a start solution, it is used instead.
@@ -141,7 +141,7 @@ struct SolverOptions {
   bool warm_start_duals = false;
   double warm_start_bound_push = 1e-6;       ///< `warm_start_bound_push`, `_mult_bound_push`
   bool per_frame_fallback = true;            ///< after a failed global solve
-  CouplingStrategy coupling_strategy = CouplingStrategy::AllRows;
+  CouplingStrategy coupling_strategy = CouplingStrategy::kAllRows;
   /// A left-out row is added when the activation change uses more than (1 − margin) of
   /// the change the row allows (relative), besides the rows it violates.
   double active_set_margin = 0.5;
@@ -158,11 +158,11 @@ struct SolverOptions {
 
 /// One call of Ipopt.
 struct SolveReport {
-  SolveStatus status = SolveStatus::NotSolved;
+  SolveStatus status = SolveStatus::kNotSolved;
   int ipopt_status = 0;           ///< Ipopt::ApplicationReturnStatus
   std::string message;            ///< Ipopt's name of the status
   int first_frame = 0, frame_count = 0;
-  SharingFormulation formulation = SharingFormulation::Full;  ///< the one solved
+  SharingFormulation formulation = SharingFormulation::kFull;  ///< the one solved
   std::string formulation_note;   ///< why Auto chose Full, if it did
   int iterations = 0;
   double objective = 0.0;
@@ -193,7 +193,7 @@ struct FrameDiagnostics {
 };
 
 struct FrameResult {
-  SolveStatus status = SolveStatus::NotSolved;  ///< of the solve this frame belongs to
+  SolveStatus status = SolveStatus::kNotSolved;  ///< of the solve this frame belongs to
   int iterations = 0;
   double objective = 0.0;                       ///< this frame's objective terms (J or the objective's unit)
   double max_equation_residual = 0.0;           ///< N or N·m
@@ -212,8 +212,8 @@ struct NlpDuals {
 };
 
 struct SharingSolution {
-  SharingMode mode = SharingMode::Global;
-  SolveStatus status = SolveStatus::NotSolved;  ///< overall: the global solve's, or the worst frame's
+  SharingMode mode = SharingMode::kGlobal;
+  SolveStatus status = SolveStatus::kNotSolved;  ///< overall: the global solve's, or the worst frame's
   double objective = 0.0;                       ///< total objective
   Eigen::MatrixXd activations;                  ///< m × frames
   Eigen::MatrixXd multipliers;                  ///< k × frames

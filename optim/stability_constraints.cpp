@@ -32,14 +32,14 @@ int addGlenohumeralStability(SharingFrame& frame, int muscle_count, const Glenoh
     const Vec3 tau = t2.x() * g.zero_direction_G + t2.y() * e90;
     const Vec3 row = -sigma * (tau + spec.polygon.edgeDistance(d) * g.normal_G);
     const std::array<double, 3> vals = {row.x(), row.y(), row.z()};
-    const int idx = frame.inequalities.addRow(cols, vals, 0.0, InequalityKind::GlenohumeralStability,
+    const int idx = frame.inequalities.addRow(cols, vals, 0.0, InequalityKind::kGlenohumeralStability,
                                               spec.name + " stability edge " + std::to_string(45 * d) + "-" +
                                                   std::to_string(45 * (d + 1)) + " deg");
     if (first < 0) first = idx;
   }
   const Vec3 row = -sigma * g.normal_G;
   const std::array<double, 3> vals = {row.x(), row.y(), row.z()};
-  frame.inequalities.addRow(cols, vals, -spec.min_compression_N, InequalityKind::GlenohumeralCompression,
+  frame.inequalities.addRow(cols, vals, -spec.min_compression_N, InequalityKind::kGlenohumeralCompression,
                             spec.name + " compression");
   GlenohumeralStabilitySpec stored = spec;
   stored.glenoid = g;

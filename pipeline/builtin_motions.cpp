@@ -78,7 +78,7 @@ motion::Motion humeralElevationSweep(const Model& model, double total_deg, doubl
     const ProjectionResult p = projectPositions(model, wk, q, weights);
     m.time[k] = t;
     m.q.col(k) = p.q;
-    m.status[static_cast<std::size_t>(k)] = p.converged ? motion::FrameStatus::ok : motion::FrameStatus::unassembled;
+    m.status[static_cast<std::size_t>(k)] = p.converged ? motion::FrameStatus::kOk : motion::FrameStatus::kUnassembled;
     m.max_residual_m[k] = p.max_residual;
     setPositions(model, wk, p.q);
     m.v.col(k) = projectVelocities(model, wk, v, defaultKinematicWeights(model));

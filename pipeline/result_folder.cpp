@@ -56,7 +56,7 @@ void writeFrames(const TableWriter& write, const SharingAnalysis& a, const motio
   Eigen::MatrixXd f(static_cast<Eigen::Index>(labels.size()), mot.frames());
   for (int t = 0; t < mot.frames(); ++t) {
     const FrameResult& r = a.solution.frames[t];
-    f(0, t) = r.status == SolveStatus::Optimal && r.within_tolerance ? 1.0 : 0.0;
+    f(0, t) = r.status == SolveStatus::kOptimal && r.within_tolerance ? 1.0 : 0.0;
     f(1, t) = r.within_tolerance ? 1.0 : 0.0;
     f(2, t) = r.iterations;
     f(3, t) = r.max_equation_residual;

@@ -127,7 +127,7 @@ motion::Motion solvedMotion(const PreparedSolve& p) {
 AnalysisOptions analysisOptions(PreparedSolve& p) {
   AnalysisOptions o = p.request.analysis;
   if (p.setup && p.setup->static_optimization && !p.request.objective_given) {
-    o.objective = ObjectiveKind::ActivationPower;
+    o.objective = ObjectiveKind::kActivationPower;
     o.objective_exponent = p.setup->activation_exponent;
   }
   if (p.osim) {

@@ -87,7 +87,7 @@ py::dict frameDiagnostics(const SharingAnalysis& a) {
     residual.push_back(f.max_equation_residual);
     reserve.push_back(f.max_reserve);
     within.push_back(f.within_tolerance);
-    if (f.status == SolveStatus::Optimal && f.within_tolerance) continue;
+    if (f.status == SolveStatus::kOptimal && f.within_tolerance) continue;
     py::list rows;
     for (const ResidualRow& r : f.diagnostics.largest_residuals) rows.append(py::make_tuple(r.label, r.residual));
     py::dict d;

@@ -46,7 +46,7 @@ double medianSpacing(const std::vector<double>& t) {
 
 // The measured series at one time: linear between the bracketing samples.
 struct Interpolated {
-  FrameStatus status = FrameStatus::Compared;
+  FrameStatus status = FrameStatus::kCompared;
   double F_N = kNaN;
   std::array<double, 3> c_N{kNaN, kNaN, kNaN};
 };
@@ -55,14 +55,14 @@ Interpolated interpolate(const LoadSeries& m, double t, double gap_limit_s) {
   Interpolated out;
   const auto& ts = m.time_s;
   if (!(t >= ts.front() && t <= ts.back())) {
-    out.status = FrameStatus::OutsideMeasured;
+    out.status = FrameStatus::kOutsideMeasured;
     return out;
   }
   std::size_t hi = static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin());
   if (hi == ts.size()) hi = ts.size() - 1;  // t == the last sample
   const std::size_t lo = hi - 1;
   if (ts[hi] - ts[lo] > gap_limit_s) {
-    out.status = FrameStatus::InMeasuredGap;
+    out.status = FrameStatus::kInMeasuredGap;
     return out;
   }
   const double w = (t - ts[lo]) / (ts[hi] - ts[lo]);
@@ -73,18 +73,18 @@ Interpolated interpolate(const LoadSeries& m, double t, double gap_limit_s) {
 }
 
 FrameStatus predictedStatus(const PredictedLoad& p, std::size_t i) {
-  if (!p.kept.empty() && !p.kept[i]) return FrameStatus::NotSolved;
-  if (!std::isfinite(p.load.F_N[i])) return FrameStatus::NonFinite;
-  return FrameStatus::Compared;
+  if (!p.kept.empty() && !p.kept[i]) return FrameStatus::kNotSolved;
+  if (!std::isfinite(p.load.F_N[i])) return FrameStatus::kNonFinite;
+  return FrameStatus::kCompared;
 }
 
 // Pearson r of the resultants over the frames comparable at `offset_s` (NaN below 3 frames).
 double correlationAt(const PredictedLoad& p, const LoadSeries& m, double offset_s, double gap_limit_s) {
   std::vector<double> a, b;
   for (std::size_t i = 0; i < p.load.time_s.size(); ++i) {
-    if (predictedStatus(p, i) != FrameStatus::Compared) continue;
+    if (predictedStatus(p, i) != FrameStatus::kCompared) continue;
     const Interpolated s = interpolate(m, p.load.time_s[i] + offset_s, gap_limit_s);
-    if (s.status != FrameStatus::Compared) continue;
+    if (s.status != FrameStatus::kCompared) continue;
     a.push_back(p.load.F_N[i]);
     b.push_back(s.F_N);
   }
@@ -109,11 +109,11 @@ double elevationAt(const PredictedLoad& p, double t) {
 
 const char* frameStatusName(FrameStatus status) {
   switch (status) {
-    case FrameStatus::Compared: return "compared";
-    case FrameStatus::NotSolved: return "not_solved";
-    case FrameStatus::NonFinite: return "non_finite";
-    case FrameStatus::OutsideMeasured: return "outside_measured";
-    case FrameStatus::InMeasuredGap: return "measured_gap";
+    case FrameStatus::kCompared: return "compared";
+    case FrameStatus::kNotSolved: return "not_solved";
+    case FrameStatus::kNonFinite: return "non_finite";
+    case FrameStatus::kOutsideMeasured: return "outside_measured";
+    case FrameStatus::kInMeasuredGap: return "measured_gap";
   }
   return "?";
 }
@@ -206,14 +206,14 @@ LoadComparison compareLoads(const PredictedLoad& p, const LoadSeries& m, double 
     c.measured_F_N.push_back(s.F_N);
     if (m.hasComponents()) c.measured_components_N.push_back(s.c_N);
     FrameStatus st = predictedStatus(p, i);
-    if (st == FrameStatus::Compared) st = s.status;
+    if (st == FrameStatus::kCompared) st = s.status;
     c.status.push_back(st);
     switch (st) {
-      case FrameStatus::Compared: ++c.compared, used.push_back(i); break;
-      case FrameStatus::NotSolved: ++c.not_solved; break;
-      case FrameStatus::NonFinite: ++c.non_finite; break;
-      case FrameStatus::OutsideMeasured: ++c.outside_measured; break;
-      case FrameStatus::InMeasuredGap: ++c.in_measured_gap; break;
+      case FrameStatus::kCompared: ++c.compared, used.push_back(i); break;
+      case FrameStatus::kNotSolved: ++c.not_solved; break;
+      case FrameStatus::kNonFinite: ++c.non_finite; break;
+      case FrameStatus::kOutsideMeasured: ++c.outside_measured; break;
+      case FrameStatus::kInMeasuredGap: ++c.in_measured_gap; break;
     }
   }
   if (used.empty())

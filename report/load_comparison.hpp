@@ -68,7 +68,7 @@ struct TimeOffsetSearch {
 TimeOffsetSearch findTimeOffset(const PredictedLoad& predicted, const LoadSeries& measured,
                                 const AlignmentOptions& options = {});
 
-enum class FrameStatus { Compared, NotSolved, NonFinite, OutsideMeasured, InMeasuredGap };
+enum class FrameStatus { kCompared, kNotSolved, kNonFinite, kOutsideMeasured, kInMeasuredGap };
 /// "compared", "not_solved", "non_finite", "outside_measured", "measured_gap".
 const char* frameStatusName(FrameStatus status);
 

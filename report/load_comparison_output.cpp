@@ -184,8 +184,8 @@ std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInpu
   Series predicted_t{"predicted", p.load.time_s, {}, paletteColour(1), false};
   Series measured_e{"measured", {}, {}, paletteColour(0), false}, predicted_e{"predicted", {}, {}, paletteColour(1), false};
   for (std::size_t i = 0; i < c.status.size(); ++i) {
-    const bool kept = c.status[i] == FrameStatus::Compared;
-    predicted_t.y.push_back(c.status[i] == FrameStatus::NotSolved ? kNaN : p.load.F_N[i]);
+    const bool kept = c.status[i] == FrameStatus::kCompared;
+    predicted_t.y.push_back(c.status[i] == FrameStatus::kNotSolved ? kNaN : p.load.F_N[i]);
     if (!p.elevation_deg.empty()) {
       measured_e.x.push_back(p.elevation_deg[i]);
       predicted_e.x.push_back(p.elevation_deg[i]);

@@ -41,11 +41,11 @@ double normalQuantile(double p) {
 
 double quantile(const Distribution& d, double u) {
   switch (d.kind) {
-    case Distribution::Kind::uniform:
+    case Distribution::Kind::kUniform:
       return d.min + u * (d.max - d.min);
-    case Distribution::Kind::normal:
+    case Distribution::Kind::kNormal:
       return d.mean + d.sd * normalQuantile(u);
-    case Distribution::Kind::truncated_normal: {
+    case Distribution::Kind::kTruncatedNormal: {
       const double a = normalCdf((d.min - d.mean) / d.sd), b = normalCdf((d.max - d.mean) / d.sd);
       const double x = d.mean + d.sd * normalQuantile(a + u * (b - a));
       return std::min(d.max, std::max(d.min, x));  // rounding at the ends
@@ -59,7 +59,7 @@ std::vector<std::vector<double>> sampleInputs(const std::vector<SampledInput>& i
   std::mt19937_64 engine(seed);
   const int k = static_cast<int>(inputs.size());
   std::vector<std::vector<double>> u(count, std::vector<double>(k));
-  if (method == SamplingMethod::monte_carlo) {
+  if (method == SamplingMethod::kMonteCarlo) {
     for (int i = 0; i < count; ++i)
       for (int j = 0; j < k; ++j) u[i][j] = unitOpen(engine);
   } else {

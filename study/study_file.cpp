@@ -15,7 +15,7 @@
 namespace girdle::study {
 
 const char* toString(SamplingMethod m) {
-  return m == SamplingMethod::monte_carlo ? "monte-carlo" : "latin-hypercube";
+  return m == SamplingMethod::kMonteCarlo ? "monte-carlo" : "latin-hypercube";
 }
 
 namespace {
@@ -106,7 +106,7 @@ class Reader {
     Distribution d;
     if (kind == "uniform") {
       if (!v.IsSequence() || v.size() != 2) fail(lineOf(v), key + ".uniform", "must be [MIN, MAX]");
-      d.kind = Distribution::Kind::uniform;
+      d.kind = Distribution::Kind::kUniform;
       d.min = number(v[0], key + ".uniform");
       d.max = number(v[1], key + ".uniform");
       if (!(d.min < d.max)) fail(lineOf(v), key + ".uniform", "MIN must be below MAX");
@@ -117,7 +117,7 @@ class Reader {
       onlyKeys(v, p, trunc ? std::vector<std::string>{"mean", "sd", "min", "max"} : std::vector<std::string>{"mean", "sd"});
       for (const char* f : {"mean", "sd"})
         if (!v[f]) fail(lineOf(v), p + "." + f, "is missing");
-      d.kind = trunc ? Distribution::Kind::truncated_normal : Distribution::Kind::normal;
+      d.kind = trunc ? Distribution::Kind::kTruncatedNormal : Distribution::Kind::kNormal;
       d.mean = number(v["mean"], p + ".mean");
       d.sd = number(v["sd"], p + ".sd");
       if (!(d.sd > 0.0)) fail(lineOf(v["sd"]), p + ".sd", "must be > 0");
@@ -166,8 +166,8 @@ class Reader {
       if (!sm[f]) fail(lineOf(sm), std::string("sampling.") + f, "is missing");
     if (sm["method"]) {
       const std::string m = scalar(sm["method"], "sampling.method");
-      if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs") s.method = SamplingMethod::latin_hypercube;
-      else if (m == "monte-carlo" || m == "monte_carlo") s.method = SamplingMethod::monte_carlo;
+      if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs") s.method = SamplingMethod::kLatinHypercube;
+      else if (m == "monte-carlo" || m == "monte_carlo") s.method = SamplingMethod::kMonteCarlo;
       else fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
     }
     const double count = number(sm["count"], "sampling.count");

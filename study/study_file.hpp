@@ -26,8 +26,8 @@ class StudyError : public Error {
 using Setting = std::pair<std::string, std::string>;  // key, value as text
 
 struct Distribution {
-  enum class Kind { uniform, normal, truncated_normal };
-  Kind kind = Kind::uniform;
+  enum class Kind { kUniform, kNormal, kTruncatedNormal };
+  Kind kind = Kind::kUniform;
   double min = 0.0, max = 1.0;   ///< uniform: the interval; truncated normal: the truncation
   double mean = 0.0, sd = 1.0;   ///< normal and truncated normal
 };
@@ -38,7 +38,7 @@ struct SampledInput {
   int line = 0;  ///< in the study file, for messages
 };
 
-enum class SamplingMethod { monte_carlo, latin_hypercube };
+enum class SamplingMethod { kMonteCarlo, kLatinHypercube };
 const char* toString(SamplingMethod m);
 
 /// One subject of the list form.
@@ -55,7 +55,7 @@ struct StudySpec {
   std::vector<Setting> settings;                 ///< of every subject
   std::vector<Variant> variants;                 ///< the list form (or empty)
   // The sampled form.
-  SamplingMethod method = SamplingMethod::latin_hypercube;
+  SamplingMethod method = SamplingMethod::kLatinHypercube;
   int count = 0;
   std::uint64_t seed = 0;
   std::vector<SampledInput> inputs;

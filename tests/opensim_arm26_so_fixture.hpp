@@ -64,7 +64,7 @@ struct Arm26 {
 inline AnalysisOptions openSimStaticOptimisation(SharingMode mode) {
   AnalysisOptions o;
   o.mode = mode;
-  o.objective = ObjectiveKind::ActivationPower;  // exponent 2
+  o.objective = ObjectiveKind::kActivationPower;  // exponent 2
   o.coupling = false;
   o.stability = false;
   o.reserves = false;

@@ -112,7 +112,7 @@ TEST(BonePinRhythm, BuiltInMotionsFollowTheBonePinsInEveryPlane) {
     o.plane_deg = planes_deg[p];
     o.end_deg = 120.0;
     const Motion m = generateAbduction(model, o);
-    ASSERT_EQ(m.count(FrameStatus::ok), m.frames());
+    ASSERT_EQ(m.count(FrameStatus::kOk), m.frames());
     double worst[6] = {0, 0, 0, 0, 0, 0};
     for (double e : {30.0, 60.0, 90.0, 110.0}) {
       // The frame nearest to elevation e, and the published mean there.
@@ -165,14 +165,14 @@ TEST(BonePinRhythm, RhythmScaleScalesTheChangeFromTheReferenceElevation) {
 }
 
 TEST(BonePinRhythm, NamesAreParsed) {
-  EXPECT_EQ(parseShoulderRhythm("ludewig2009"), ShoulderRhythm::ludewig2009);
-  EXPECT_EQ(parseShoulderRhythm("degroot2001"), ShoulderRhythm::degroot2001);
-  EXPECT_EQ(rhythmName(ShoulderRhythm::ludewig2009), "ludewig2009");
+  EXPECT_EQ(parseShoulderRhythm("ludewig2009"), ShoulderRhythm::kLudewig2009);
+  EXPECT_EQ(parseShoulderRhythm("degroot2001"), ShoulderRhythm::kDegroot2001);
+  EXPECT_EQ(rhythmName(ShoulderRhythm::kLudewig2009), "ludewig2009");
   EXPECT_THROW(parseShoulderRhythm("ludewig"), MotionError);
 }
 
 // The humerus's axial rotation from the bone pins: R_TH = R_ST R_GH of the data (GH as X-Z-Y)
-// reproduces the tabulated elevation, and the motion with HumerusAxial::bonepin carries that
+// reproduces the tabulated elevation, and the motion with HumerusAxial::kBonepin carries that
 // axial rotation (ISB HT Y-X-Y, third angle) while the plane and elevation stay prescribed.
 TEST(BonePinRhythm, HumerusAxialRotationFollowsTheBonePinsWhenAskedFor) {
   const Ludewig2009Rhythm rhythm;
@@ -182,9 +182,9 @@ TEST(BonePinRhythm, HumerusAxialRotationFollowsTheBonePinsWhenAskedFor) {
   const Model& model = test::quental();
   const IsbKinematics isb(model);
   AbductionOptions o;
-  o.humerus_axial = AbductionOptions::HumerusAxial::bonepin;
+  o.humerus_axial = AbductionOptions::HumerusAxial::kBonepin;
   const Motion m = generateAbduction(model, o);
-  ASSERT_EQ(m.count(FrameStatus::ok), m.frames());
+  ASSERT_EQ(m.count(FrameStatus::kOk), m.frames());
   for (int k = 10; k < m.frames(); k += 20) {
     const IsbAngles a = isb.angles(m.q.col(k));
     // The ISB humerus frame (GH − HUC) is within 3e-5 rad of the body frame the DSEM angles use.

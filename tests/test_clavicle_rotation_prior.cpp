@@ -75,7 +75,7 @@ TEST(ClavicleRotationPrior, LandmarkFitRecoversTheAbductionsClavicle) {
   MarkerMotionOptions o;
   o.cutoff_hz = 0.0;
   const Motion with = motionFromMarkers(model, table, o).motion;
-  o.clavicle_rotation = ClavicleRotation::hold;
+  o.clavicle_rotation = ClavicleRotation::kHold;
   const Motion held = motionFromMarkers(model, table, o).motion;
   double worst_with = 0.0, worst_held = 0.0;
   for (int k = 0; k < ref.frames(); ++k) {

@@ -31,7 +31,7 @@ SharingAnalysis solve(const MusculoskeletalModel& model, SharingMode mode, doubl
       motion::openSimCoordinateMotion(readOsimFile(kModel), readStorage(kDir + "static.mot"), {}, "static.mot");
   AnalysisOptions o;
   o.mode = mode;
-  o.objective = ObjectiveKind::ActivationPower;
+  o.objective = ObjectiveKind::kActivationPower;
   o.objective_exponent = exponent;
   o.coupling = o.stability = o.reserves = o.passive = false;  // OpenSim's SO, as `girdle solve` sets it for .osim
   return analyseSharing(model, mot, o);
@@ -43,12 +43,12 @@ TEST(CoordinateActuators, ClosedFormStaticOptimisation) {
   const MusculoskeletalModel model = loadMusculoskeletalModel(kModel);
   ASSERT_EQ(model.actuatorCount(), 1);
   const double a = 24.0 * kWeightTorque / 580.0, u = 2.0 * kWeightTorque / 580.0;  // 0.20296552, 0.01691379
-  for (const SharingMode mode : {SharingMode::PerFrame, SharingMode::Global}) {
+  for (const SharingMode mode : {SharingMode::kPerFrame, SharingMode::kGlobal}) {
     const SharingAnalysis r = solve(model, mode);
     ASSERT_EQ(r.reserve_names, std::vector<std::string>{"q_actuator"});
     ASSERT_EQ(r.frames(), 5);
     for (int t = 0; t < r.frames(); ++t) {
-      EXPECT_EQ(r.solution.frames[t].status, SolveStatus::Optimal);
+      EXPECT_EQ(r.solution.frames[t].status, SolveStatus::kOptimal);
       EXPECT_NEAR(r.solution.activations(0, t), a, 1e-7) << t;
       EXPECT_NEAR(r.solution.reserves(0, t), u, 1e-7) << t;
       EXPECT_NEAR(r.reserves(0, t), 2.0 * u, 2e-7) << t;  // the actuator's force, N·m
@@ -61,7 +61,7 @@ TEST(CoordinateActuators, ClosedFormStaticOptimisation) {
 // OpenSim's exponent counts the actuator too: 3a² = 24λ, 3u² = 2λ, so u = a/√12.
 TEST(CoordinateActuators, ActivationExponentAppliesToActuators) {
   const MusculoskeletalModel model = loadMusculoskeletalModel(kModel);
-  const SharingAnalysis r = solve(model, SharingMode::PerFrame, 3.0);
+  const SharingAnalysis r = solve(model, SharingMode::kPerFrame, 3.0);
   const double a = kWeightTorque / (24.0 + 2.0 / std::sqrt(12.0));
   EXPECT_NEAR(r.solution.activations(0, 2), a, 1e-6);
   EXPECT_NEAR(r.solution.reserves(0, 2), a / std::sqrt(12.0), 1e-6);
@@ -73,13 +73,13 @@ TEST(CoordinateActuators, ControlBoundsAreTheActuatorsBounds) {
   std::vector<CoordinateActuator> actuators = base.actuators();
   actuators[0].max_control = 0.01;
   const MusculoskeletalModel model(base.skeleton(), base.segments(), actuators);
-  const SharingAnalysis r = solve(model, SharingMode::PerFrame);
+  const SharingAnalysis r = solve(model, SharingMode::kPerFrame);
   EXPECT_NEAR(r.solution.reserves(0, 1), 0.01, 1e-7);
   EXPECT_NEAR(r.solution.activations(0, 1), (kWeightTorque - 0.02) / 24.0, 1e-7);
   // And a negative-only actuator cannot help lift: the muscle lifts alone.
   actuators[0].max_control = 0.0;
   actuators[0].min_control = -1.0;
-  const SharingAnalysis neg = solve(MusculoskeletalModel(base.skeleton(), base.segments(), actuators), SharingMode::PerFrame);
+  const SharingAnalysis neg = solve(MusculoskeletalModel(base.skeleton(), base.segments(), actuators), SharingMode::kPerFrame);
   EXPECT_NEAR(neg.solution.reserves(0, 1), 0.0, 1e-6);
   EXPECT_NEAR(neg.solution.activations(0, 1), kWeightTorque / 24.0, 1e-6);
 }

@@ -86,7 +86,7 @@ TEST(ForearmHold, LandmarksWithoutTheForearmHoldTheElbowAndForearm) {
   const MarkerMotion r = motionFromMarkers(model, table, o);
   const ShoulderKinematics sk(model);
   const AngleVector& a0 = sk.referenceAngles();
-  EXPECT_EQ(r.motion.count(FrameStatus::ok), ref.frames());
+  EXPECT_EQ(r.motion.count(FrameStatus::kOk), ref.frames());
   for (int angle : {kElbowFlexion, kForearmRotation}) {
     const auto [lo, hi] = range(r.motion, angle);
     EXPECT_NEAR(lo, a0[angle], 1e-9);

@@ -250,7 +250,7 @@ TEST(HillCurvesThelen, ExplicitInverseAgreesWithNewtonOnTheForwardRelation) {
 
 TEST(HillCurvesFamily, DispatchAndNames) {
   const MuscleCurves d;  // default
-  EXPECT_EQ(d.family(), CurveFamily::DeGroote2016);
+  EXPECT_EQ(d.family(), CurveFamily::kDeGroote2016);
   ASSERT_NE(d.deGroote(), nullptr);
   EXPECT_EQ(d.thelen(), nullptr);
   EXPECT_EQ(d.activeForceLength(1.1).value, deGrooteActiveForceLength(DeGroote2016Curves{}, 1.1).value);
@@ -260,12 +260,12 @@ TEST(HillCurvesFamily, DispatchAndNames) {
   Thelen2003Curves tc;
   tc.fv_activation = 0.5;
   const MuscleCurves t = MuscleCurves::thelen2003(tc);
-  EXPECT_EQ(t.family(), CurveFamily::Thelen2003);
+  EXPECT_EQ(t.family(), CurveFamily::kThelen2003);
   ASSERT_NE(t.thelen(), nullptr);
   EXPECT_EQ(t.forceVelocity(-0.3).value, thelenForceVelocity(tc, -0.3, 0.5).value);
   EXPECT_EQ(t.passiveForceLength(1.3).value, thelenPassiveForceLength(tc, 1.3).value);
 
-  for (CurveFamily f : {CurveFamily::DeGroote2016, CurveFamily::Thelen2003})
+  for (CurveFamily f : {CurveFamily::kDeGroote2016, CurveFamily::kThelen2003})
     EXPECT_EQ(curveFamilyFromName(curveFamilyName(f)), f);
   EXPECT_FALSE(curveFamilyFromName("millard2012").has_value());
 }

@@ -122,7 +122,7 @@ TEST(IsbAngles, NamesAndOrder) {
 TEST(IsbAngles, FramesAreRightHandedAndAsDefined) {
   const Model& model = quental();
   const Eigen::VectorXd& q = shoulder().referencePose();
-  for (IsbBone b : {IsbBone::thorax, IsbBone::clavicle, IsbBone::scapula, IsbBone::humerus}) {
+  for (IsbBone b : {IsbBone::kThorax, IsbBone::kClavicle, IsbBone::kScapula, IsbBone::kHumerus}) {
     const Mat3& R = isb().frameInBody(b);
     EXPECT_LT((R.transpose() * R - Mat3::Identity()).norm(), 1e-14);
     EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
@@ -131,20 +131,20 @@ TEST(IsbAngles, FramesAreRightHandedAndAsDefined) {
     return model.landmarks()[*model.findLandmark(body, name)].p_BL_B;
   };
   // Clavicle at the reference: Z along SC → AC, X horizontal (⟂ thorax Y) and forward.
-  const Mat3 C = isb().frame(q, IsbBone::clavicle);
+  const Mat3 C = isb().frame(q, IsbBone::kClavicle);
   const int c = shoulder().bodies().clavicle;
   const Mat3 R_C = rotationMatrix(q.segment<4>(7 * c + 3));
   expectVecNear(C.col(2), (R_C * (lm("Clavicle", "AC") - lm("Clavicle", "SC"))).normalized(), 1e-14, "clavicle Z");
   EXPECT_NEAR(C.col(0).dot(Vec3::UnitY()), 0.0, 1e-14);
   EXPECT_GT(C.col(0).x(), 0.5);
   // Scapula: Z from TS to AC, X forward, in the body frame.
-  const Mat3& S = isb().frameInBody(IsbBone::scapula);
+  const Mat3& S = isb().frameInBody(IsbBone::kScapula);
   expectVecNear(S.col(2), (lm("Scapula", "AC") - lm("Scapula", "TS")).normalized(), 1e-14, "scapula Z");
   EXPECT_NEAR(S.col(0).dot(lm("Scapula", "AI") - lm("Scapula", "TS")), 0.0, 1e-14);
   const int s = shoulder().bodies().scapula;
   EXPECT_GT((rotationMatrix(q.segment<4>(7 * s + 3)) * S.col(0)).x(), 0.5);  // forward at the reference
   // Humerus: Y from HUC to GH, X the body's x made orthogonal.
-  const Mat3& H = isb().frameInBody(IsbBone::humerus);
+  const Mat3& H = isb().frameInBody(IsbBone::kHumerus);
   expectVecNear(H.col(1), (lm("Humerus", "GH") - lm("Humerus", "HUC")).normalized(), 1e-14, "humerus Y");
   EXPECT_GT(H(0, 0), 0.9999);
 }
@@ -155,22 +155,22 @@ TEST(IsbAngles, PosesBuiltFromAnglesGiveThemBack) {
   std::uniform_real_distribution<double> any(-150.0, 150.0), tilt(-70.0, 70.0), elev(-170.0, -10.0);
   for (int i = 0; i < 50; ++i) {
     Eigen::VectorXd q = shoulder().referencePose();
-    const Mat3 T = isb().frame(q, IsbBone::thorax);
+    const Mat3 T = isb().frame(q, IsbBone::kThorax);
     // Chain: SC, then AC, then GH.
     const Vec3 sc = deg(any(rng), tilt(rng), any(rng)), ac = deg(any(rng), tilt(rng), any(rng));
     const Vec3 gh = deg(any(rng), elev(rng), any(rng));
     const Mat3 C = T * rotationYXZ(sc), S = C * rotationYXZ(ac), H = S * rotationYXY(gh);
-    placeFrame(q, IsbBone::clavicle, b.clavicle, C);
-    placeFrame(q, IsbBone::scapula, b.scapula, S);
-    placeFrame(q, IsbBone::humerus, b.humerus, H);
+    placeFrame(q, IsbBone::kClavicle, b.clavicle, C);
+    placeFrame(q, IsbBone::kScapula, b.scapula, S);
+    placeFrame(q, IsbBone::kHumerus, b.humerus, H);
     const IsbAngles a = isb().angles(q);
     expectVecNear(a.sc, sc, 1e-10, "SC");
     expectVecNear(a.ac, ac, 1e-10, "AC");
     expectVecNear(a.gh, gh, 1e-10, "GH");
     // From the thorax: ST and HT.
     const Vec3 st = deg(any(rng), tilt(rng), any(rng)), ht = deg(any(rng), elev(rng), any(rng));
-    placeFrame(q, IsbBone::scapula, b.scapula, T * rotationYXZ(st));
-    placeFrame(q, IsbBone::humerus, b.humerus, T * rotationYXY(ht));
+    placeFrame(q, IsbBone::kScapula, b.scapula, T * rotationYXZ(st));
+    placeFrame(q, IsbBone::kHumerus, b.humerus, T * rotationYXY(ht));
     const IsbAngles a2 = isb().angles(q);
     expectVecNear(a2.st, st, 1e-10, "ST");
     expectVecNear(a2.ht, ht, 1e-10, "HT");
@@ -238,14 +238,14 @@ TEST(IsbAngles, AaFrameNeedsAnAaLandmark) {
   yaml.erase(aa_at, yaml.find('\n', aa_at) + 1 - aa_at);
   const Model no_aa = readModelString(yaml, "quental2012-AA");
   try {
-    const IsbKinematics k(no_aa, ScapulaFrame::aa);
+    const IsbKinematics k(no_aa, ScapulaFrame::kAA);
     FAIL() << "expected a MotionError";
   } catch (const MotionError& e) {
     EXPECT_NE(std::string(e.what()).find("Scapula/AA"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("ScapulaFrame::ac"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ScapulaFrame::kAC"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(isbAngleMatrixIfShoulder(no_aa, test::defaultAbduction().q, ScapulaFrame::aa).size() == 0);
-  EXPECT_EQ(parseScapulaFrame("aa"), ScapulaFrame::aa);
+  EXPECT_TRUE(isbAngleMatrixIfShoulder(no_aa, test::defaultAbduction().q, ScapulaFrame::kAA).size() == 0);
+  EXPECT_EQ(parseScapulaFrame("aa"), ScapulaFrame::kAA);
   EXPECT_THROW(parseScapulaFrame("AI"), MotionError);
 
   // A model with AA at AC's place gives the AC frame's angles; with AA elsewhere, other ones.
@@ -265,9 +265,9 @@ TEST(IsbAngles, AaFrameNeedsAnAaLandmark) {
   };
   const Eigen::VectorXd& q = shoulder().referencePose();
   const Model same = withAa(ac);
-  expectVecNear(IsbKinematics(same, ScapulaFrame::aa).angles(q).st, isb().angles(q).st, 1e-14, "AA = AC");
+  expectVecNear(IsbKinematics(same, ScapulaFrame::kAA).angles(q).st, isb().angles(q).st, 1e-14, "AA = AC");
   const Model other = withAa(ac + Vec3(-0.01, 0.0, 0.01));
-  const IsbAngles o = IsbKinematics(other, ScapulaFrame::aa).angles(q);
+  const IsbAngles o = IsbKinematics(other, ScapulaFrame::kAA).angles(q);
   EXPECT_GT((o.st - isb().angles(q).st).norm(), 1 * kDeg);
   expectVecNear(o.sc, isb().angles(q).sc, 1e-14, "AA leaves SC alone");
 }

@@ -168,8 +168,8 @@ TEST(LoadComparison, ExcludesUnsolvedAndOutOfSpanFramesAndCountsThem) {
   EXPECT_EQ(c.not_solved, 1);
   EXPECT_EQ(c.non_finite, 1);
   EXPECT_EQ(c.outside_measured, 1);
-  EXPECT_EQ(c.status[1], FrameStatus::NotSolved);
-  EXPECT_EQ(c.status[5], FrameStatus::OutsideMeasured);
+  EXPECT_EQ(c.status[1], FrameStatus::kNotSolved);
+  EXPECT_EQ(c.status[5], FrameStatus::kOutsideMeasured);
   // The same as comparing frames 0, 2, 3 alone: d = 0, −1, 1.
   EXPECT_DOUBLE_EQ(c.resultant.bias_N, 0.0);
   EXPECT_DOUBLE_EQ(c.resultant.rmse_N, std::sqrt(2.0 / 3.0));
@@ -185,7 +185,7 @@ TEST(LoadComparison, FramesInAGapOfTheMeasurementAreExcluded) {
     if (k <= 10 || k >= 20) t.push_back(0.1 * k), F.push_back(1.0);
   const LoadComparison c = compareLoads(predicted({0.5, 1.5, 2.5}, {1, 1, 1}), measured(t, F), 0.0);
   EXPECT_EQ(c.in_measured_gap, 1);
-  EXPECT_EQ(c.status[1], FrameStatus::InMeasuredGap);
+  EXPECT_EQ(c.status[1], FrameStatus::kInMeasuredGap);
   EXPECT_EQ(c.compared, 2);
 }
 

@@ -54,7 +54,7 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
   EXPECT_EQ(r.residuals.markers.size(), lm.size() - 3);  // PX, C7, T8 register the thorax frame only
   const Motion& m = r.motion;
   ASSERT_EQ(m.frames(), ref.frames());
-  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  EXPECT_EQ(m.count(FrameStatus::kUnassembled), 0);
   Workspace ws(model);
   const int scapula = *model.findBody("Scapula"), clavicle = *model.findBody("Clavicle"),
             humerus = *model.findBody("Humerus");
@@ -64,7 +64,7 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
   double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_clav = 0.0, out_rms = 0.0, worst_res = 0.0;
   for (int k = 0; k < m.frames(); ++k) {
     const FrameStatus s = m.status[static_cast<std::size_t>(k)];
-    EXPECT_TRUE(s == FrameStatus::ok || s == FrameStatus::interpolated || s == FrameStatus::bridged)
+    EXPECT_TRUE(s == FrameStatus::kOk || s == FrameStatus::kInterpolated || s == FrameStatus::kBridged)
         << "frame " << k << ": " << toString(s);
     const ConsistencyCheck c = checkFrame(model, ws, m, k);
     worst_res = std::max(worst_res, c.position_m);
@@ -72,7 +72,7 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
     EXPECT_LT(c.velocity, 1e-9) << "frame " << k;
     const double es = rotationError(m.q.col(k), ref.q.col(k), scapula);
     if (k >= gap0 && k <= gap1) {
-      EXPECT_NE(s, FrameStatus::ok) << "frame " << k << " lacks TS and AI";
+      EXPECT_NE(s, FrameStatus::kOk) << "frame " << k << " lacks TS and AI";
       EXPECT_TRUE(std::isnan(r.residuals.error_mm(ts_row, k)));
       EXPECT_TRUE(std::isnan(r.residuals.error_mm(ai_row, k)));
       gap_scap = std::max(gap_scap, es);
@@ -88,13 +88,13 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
       out_rms = std::max(out_rms, r.residuals.rms_mm[k]);
     }
   }
-  std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok " << m.count(FrameStatus::ok)
-            << ", interpolated " << m.count(FrameStatus::interpolated) << ", bridged " << m.count(FrameStatus::bridged)
+  std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok " << m.count(FrameStatus::kOk)
+            << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged " << m.count(FrameStatus::kBridged)
             << "; in the gap: scapula " << gap_scap * kRadToDeg << " deg, clavicle " << gap_clav * kRadToDeg
             << " deg (its SC-AC axis " << gap_clav_axis * kRadToDeg << " deg), humerus " << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present "
             << gap_rms << " mm; outside: scapula " << out_scap * kRadToDeg << " deg, largest RMS " << out_rms
             << " mm, clavicle " << out_clav * kRadToDeg << " deg; largest |Phi| " << worst_res << " m\n";
-  EXPECT_EQ(m.count(FrameStatus::ok) + m.count(FrameStatus::interpolated) + m.count(FrameStatus::bridged), m.frames());
+  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged), m.frames());
   // Bounds: about 5 times the measured values (scapula 0.0076°, humerus 0.0053°, clavicle
   // SC–AC axis 0.011°, RMS 0.015 mm in the gap; scapula 0.0011°, RMS 0.0025 mm outside it).
   // The clavicle's spin about its SC–AC axis is not seen by any marker (marker_fit.hpp): it
@@ -128,16 +128,16 @@ TEST(MarkerGap, FramesTheFitCannotFinishAreBridged) {
   o.cutoff_hz = 0.0;  // keep the displaced frames displaced
   const MarkerMotion r = motionFromMarkers(model, t, o);
   const Motion& m = r.motion;
-  const int bridged = m.count(FrameStatus::bridged);
-  std::cout << "[bridging] ok " << m.count(FrameStatus::ok) << ", bridged " << bridged << ", unassembled "
-            << m.count(FrameStatus::unassembled) << "\n";
-  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
+  const int bridged = m.count(FrameStatus::kBridged);
+  std::cout << "[bridging] ok " << m.count(FrameStatus::kOk) << ", bridged " << bridged << ", unassembled "
+            << m.count(FrameStatus::kUnassembled) << "\n";
+  EXPECT_EQ(m.count(FrameStatus::kUnassembled), 0);
   ASSERT_EQ(bridged, 5);
-  for (int k = 40; k <= 44; ++k) EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::bridged) << k;
+  for (int k = 40; k <= 44; ++k) EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::kBridged) << k;
   Workspace ws(model);
   int issues = 0;
   for (int k = 0; k < m.frames(); ++k) {
-    if (m.status[static_cast<std::size_t>(k)] != FrameStatus::bridged) continue;
+    if (m.status[static_cast<std::size_t>(k)] != FrameStatus::kBridged) continue;
     EXPECT_LT(checkFrame(model, ws, m, k).position_m, 1e-10) << "frame " << k;
     EXPECT_LT(checkFrame(model, ws, m, k).velocity, 1e-9) << "frame " << k;
     for (const FrameIssue& i : m.issues)

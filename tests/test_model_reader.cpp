@@ -416,7 +416,7 @@ TEST(ModelReader, LigamentOfFreeLengthIsAForceElement) {
   EXPECT_EQ(model.forceElementRowCount(), 1);
   EXPECT_EQ(model.nominalDegreesOfFreedom(), 6 - 3);
   const auto& strap = dynamic_cast<const LigamentConstraint&>(*model.constraints().back());
-  EXPECT_EQ(strap.lengthKind(), LigamentLength::free);
+  EXPECT_EQ(strap.lengthKind(), LigamentLength::kFree);
   EXPECT_FALSE(strap.constrainsMotion());
   EXPECT_EQ(model.kinematicRowMask(), (Eigen::VectorXd(4) << 1, 1, 1, 0).finished());
   Workspace ws(model);

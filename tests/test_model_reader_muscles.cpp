@@ -124,7 +124,7 @@ TEST(ModelReaderMuscles, BaseModelReads) {
   EXPECT_DOUBLE_EQ(p.pcsa, 0.0015);
   EXPECT_DOUBLE_EQ(p.volume, 0.00015);
   // Optional keys take the documented defaults.
-  EXPECT_EQ(p.curves.family(), CurveFamily::DeGroote2016);
+  EXPECT_EQ(p.curves.family(), CurveFamily::kDeGroote2016);
   EXPECT_DOUBLE_EQ(p.max_contraction_velocity, 10.0);
   EXPECT_DOUBLE_EQ(p.activation_time_constant, 0.015);
   EXPECT_DOUBLE_EQ(p.deactivation_time_constant, 0.050);
@@ -160,7 +160,7 @@ TEST(ModelReaderMuscles, OptionalKeysAndOtherElements) {
   // Keep the model: a reference into the temporary returned by the reader would dangle.
   const MusculoskeletalModel with_options = readMusculoskeletalModelString(yaml, "inline.yaml");
   const MuscleParameters& p = with_options.segment(0).parameters;
-  EXPECT_EQ(p.curves.family(), CurveFamily::Thelen2003);
+  EXPECT_EQ(p.curves.family(), CurveFamily::kThelen2003);
   EXPECT_DOUBLE_EQ(p.max_contraction_velocity, 12.0);
   EXPECT_DOUBLE_EQ(p.activation_time_constant, 0.01);
   EXPECT_DOUBLE_EQ(p.deactivation_time_constant, 0.04);

@@ -36,7 +36,7 @@ TEST(MotionAbduction, DefaultHas141FramesAt20HzOver7s) {
   EXPECT_NEAR(m.time[1], 0.05, 1e-15);
   EXPECT_EQ(m.q.rows(), 49);
   EXPECT_EQ(m.v.rows(), 42);
-  EXPECT_EQ(m.count(FrameStatus::ok), 141);
+  EXPECT_EQ(m.count(FrameStatus::kOk), 141);
   EXPECT_TRUE(m.issues.empty());
 }
 
@@ -122,10 +122,10 @@ TEST(MotionAbduction, ElbowAndForearmAreHeld) {
 TEST(MotionAbduction, GirdleFollowsTheRegression) {
   const Model& model = quental();
   const ShoulderKinematics sk(model);
-  for (ElevationPlane plane : {ElevationPlane::coronal, ElevationPlane::scapular, ElevationPlane::flexion}) {
+  for (ElevationPlane plane : {ElevationPlane::kCoronal, ElevationPlane::kScapular, ElevationPlane::kFlexion}) {
     AbductionOptions o;
     o.plane = plane;
-    o.rhythm = ShoulderRhythm::degroot2001;
+    o.rhythm = ShoulderRhythm::kDegroot2001;
     const Motion m = generateAbduction(model, o);
     const AbductionPath path(sk, o);
     double dev_ce = 0.0, dev_sl = 0.0, dev_cp = 0.0, dev_sp = 0.0, dev_st = 0.0;
@@ -214,7 +214,7 @@ TEST(MotionAbduction, FramesAgreeWithFiniteDifferencesAcrossFrames) {
 TEST(MotionAbduction, ProjectedPrescribedRatesAreConsistentButNotThePathDerivative) {
   const Model& model = quental();
   AbductionOptions o;
-  o.kinematics.derivatives = DerivativeMethod::projected_prescribed;
+  o.kinematics.derivatives = DerivativeMethod::kProjectedPrescribed;
   const Motion naive = generateAbduction(model, o);
   const Motion& exact = defaultAbduction();
   Workspace ws(model);
@@ -326,14 +326,14 @@ TEST(MotionShrug, UnassemblableFramesAreMarkedNotDropped) {
   o.elevation_deg = 80.0;
   const Motion m = generateShrug(model, o);
   ASSERT_EQ(m.frames(), 81);
-  const int bad = m.count(FrameStatus::unassembled);
+  const int bad = m.count(FrameStatus::kUnassembled);
   EXPECT_GT(bad, 0);
   EXPECT_LT(bad, 81);
-  EXPECT_EQ(m.status[0], FrameStatus::ok);
+  EXPECT_EQ(m.status[0], FrameStatus::kOk);
   Workspace ws(model);
   int named = 0;
   for (int k = 0; k < m.frames(); ++k) {
-    if (m.status[static_cast<std::size_t>(k)] == FrameStatus::unassembled) {
+    if (m.status[static_cast<std::size_t>(k)] == FrameStatus::kUnassembled) {
       EXPECT_GT(m.max_residual_m[k], 1e-9);
       for (const FrameIssue& i : m.issues)
         if (i.frame == k && i.message.find("frame " + std::to_string(k) + " (t = ") == 0 &&
@@ -358,7 +358,7 @@ TEST(MotionAbduction, OptionsAreChecked) {
   o.load.mass_kg = -2.0;
   EXPECT_THROW(generateAbduction(model, o), MotionError);
   EXPECT_THROW(parseElevationPlane("sideways"), MotionError);
-  EXPECT_EQ(parseElevationPlane("scapular"), ElevationPlane::scapular);
+  EXPECT_EQ(parseElevationPlane("scapular"), ElevationPlane::kScapular);
   o = {};
   o.rate_hz = 100.0;
   o.duration_s = 0.5;

@@ -75,7 +75,7 @@ TEST(MeasuredAngles, TheAbductionsAnglesGiveItsPoses) {
   o.cutoff_hz = 0.0;
   const Motion m = motionFromJointAngles(model, angleTable(ref, allAngles()), o);
   ASSERT_EQ(m.frames(), ref.frames());
-  EXPECT_EQ(m.count(FrameStatus::ok), m.frames()) << dump(m.issues);
+  EXPECT_EQ(m.count(FrameStatus::kOk), m.frames()) << dump(m.issues);
   Workspace ws(model);
   double dq = 0.0, dv = 0.0, vmax = 0.0;
   for (int k = 0; k < m.frames(); ++k) {
@@ -96,7 +96,7 @@ TEST(MeasuredAngles, TheAbductionsAnglesGiveItsPoses) {
 // the de Groot & Brand rhythm (measured angles do not use the bone-pin rhythm; docs/motions.md §5).
 TEST(MeasuredAngles, HumerusOnlyUsesTheRegressionLikeTheGenerator) {
   AbductionOptions regression;
-  regression.rhythm = ShoulderRhythm::degroot2001;
+  regression.rhythm = ShoulderRhythm::kDegroot2001;
   const Motion ref = generateAbduction(quental(), regression);
   AngleMotionOptions o;
   o.cutoff_hz = 0.0;
@@ -118,12 +118,12 @@ TEST(MeasuredAngles, NanAndNonMonotonicRowsAreFilledOrReportedNotDropped) {
   AngleMotionOptions o;
   const Motion m = motionFromJointAngles(model, t, o);
   ASSERT_EQ(m.frames(), ref.frames());  // nothing dropped
-  EXPECT_EQ(m.status[50], FrameStatus::interpolated);
-  for (int k = 80; k <= 82; ++k) EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::interpolated);
-  EXPECT_EQ(m.status[139], FrameStatus::extrapolated);
-  EXPECT_EQ(m.status[140], FrameStatus::extrapolated);
-  EXPECT_EQ(m.status[0], FrameStatus::ok);
-  EXPECT_EQ(m.count(FrameStatus::ok), ref.frames() - 6);
+  EXPECT_EQ(m.status[50], FrameStatus::kInterpolated);
+  for (int k = 80; k <= 82; ++k) EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::kInterpolated);
+  EXPECT_EQ(m.status[139], FrameStatus::kExtrapolated);
+  EXPECT_EQ(m.status[140], FrameStatus::kExtrapolated);
+  EXPECT_EQ(m.status[0], FrameStatus::kOk);
+  EXPECT_EQ(m.count(FrameStatus::kOk), ref.frames() - 6);
   bool named = false;
   for (const FrameIssue& i : m.issues)
     named = named || (i.column == "humerus_elevation" && i.message.find("no valid value after frame 138") != std::string::npos);
@@ -151,7 +151,7 @@ TEST(MeasuredAngles, ReadFromAFileWithAMissingValue) {
   const SampledTable t = readAngleText(mot.str(), "abd.mot");
   const Motion m = motionFromJointAngles(quental(), t);
   ASSERT_EQ(m.frames(), 21);
-  EXPECT_EQ(m.status[7], FrameStatus::interpolated);
+  EXPECT_EQ(m.status[7], FrameStatus::kInterpolated);
   EXPECT_NEAR(degrees(m.angles(kHumerusElevation, 7)), 34.0, 0.05);
   ASSERT_FALSE(m.issues.empty());
   EXPECT_NE(m.issues[0].message.find("abd.mot line 13 (data row 8, frame 7, t = 0.35 s), column 'humerus_elevation'"),
@@ -169,7 +169,7 @@ TEST(MeasuredMarkers, ExactLandmarksGiveThePosesBack) {
   const MarkerMotion r = motionFromMarkers(model, test::landmarkTable(model, ref, kLandmarks), o);
   const Motion& m = r.motion;
   ASSERT_EQ(m.frames(), ref.frames());
-  EXPECT_EQ(m.count(FrameStatus::ok), m.frames()) << dump(m.issues);
+  EXPECT_EQ(m.count(FrameStatus::kOk), m.frames()) << dump(m.issues);
   double rms = 0.0, worst = 0.0, rot = 0.0;
   Workspace ws(model);
   for (int k = 0; k < m.frames(); ++k) {
@@ -234,7 +234,7 @@ TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
   const Motion& m = r.motion;
   ASSERT_EQ(m.frames(), ref.frames());
   for (int k = 60; k <= 62; ++k) {
-    EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::interpolated) << dump(m.issues);
+    EXPECT_EQ(m.status[static_cast<std::size_t>(k)], FrameStatus::kInterpolated) << dump(m.issues);
     EXPECT_TRUE(std::isnan(r.residuals.error_mm(ts, k)));
     EXPECT_TRUE(std::isfinite(r.residuals.rms_mm[k]));
   }

@@ -26,22 +26,22 @@ TEST(MotionAngles, EulerRoundTripsAndSenses) {
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   for (int i = 0; i < 50; ++i) {
     const Vec3 a(u(rng), u(rng), u(rng));
-    EXPECT_LT((eulerAngles(EulerSequence::YZX, eulerMatrix(EulerSequence::YZX, a)) - a).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((eulerAngles(EulerSequence::kYZX, eulerMatrix(EulerSequence::kYZX, a)) - a).cwiseAbs().maxCoeff(), 1e-12);
     const Vec3 b(u(rng), 0.2 + std::abs(u(rng)), u(rng));
-    EXPECT_LT((eulerAngles(EulerSequence::YZY, eulerMatrix(EulerSequence::YZY, b)) - b).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((eulerAngles(EulerSequence::kYZY, eulerMatrix(EulerSequence::kYZY, b)) - b).cwiseAbs().maxCoeff(), 1e-12);
   }
   // Y-Z-Y: elevation is the angle of the bone's y axis from the thorax's y; plane 0 abducts
   // laterally (DSEM +x), plane 90° flexes forwards (DSEM −z = ISB anterior).
-  const Vec3 arm0 = -(eulerMatrix(EulerSequence::YZY, Vec3(0.0, radians(90), 0.0)) * Vec3::UnitY());
+  const Vec3 arm0 = -(eulerMatrix(EulerSequence::kYZY, Vec3(0.0, radians(90), 0.0)) * Vec3::UnitY());
   EXPECT_LT((arm0 - Vec3(1, 0, 0)).norm(), 1e-12);
-  const Vec3 arm90 = -(eulerMatrix(EulerSequence::YZY, Vec3(radians(90), radians(90), 0.0)) * Vec3::UnitY());
+  const Vec3 arm90 = -(eulerMatrix(EulerSequence::kYZY, Vec3(radians(90), radians(90), 0.0)) * Vec3::UnitY());
   EXPECT_LT((arm90 - Vec3(0, 0, -1)).norm(), 1e-12);
   // Y-Z-X clavicle: negative protraction (retraction) points the bone backwards (+z DSEM).
-  EXPECT_GT((eulerMatrix(EulerSequence::YZX, Vec3(radians(-28.6), radians(11.7), 0)) * Vec3::UnitX()).z(), 0.4);
+  EXPECT_GT((eulerMatrix(EulerSequence::kYZX, Vec3(radians(-28.6), radians(11.7), 0)) * Vec3::UnitX()).z(), 0.4);
 }
 
 TEST(MotionAngles, AngularKinematicsMatchFiniteDifferences) {
-  for (EulerSequence seq : {EulerSequence::YZX, EulerSequence::YZY}) {
+  for (EulerSequence seq : {EulerSequence::kYZX, EulerSequence::kYZY}) {
     const auto angles = [](double t) { return Vec3(0.3 + 0.4 * t * t, 0.8 - 0.2 * t + 0.1 * t * t * t, -0.5 + 0.7 * t); };
     const auto rates = [](double t) { return Vec3(0.8 * t, -0.2 + 0.3 * t * t, 0.7); };
     const auto accel = [](double t) { return Vec3(0.8, 0.6 * t, 0.0); };

@@ -53,7 +53,7 @@ TEST(MuscleEnergyCost, QuadraticInActivationWithExactGradientAndHessian) {
     for (double lmt : {0.07, 0.08, 0.09}) {
       for (double vmt : {-0.3, 0.0, 0.2}) {
         const MuscleForce f = muscleForce(p, muscleState(p, lmt, vmt));
-        ASSERT_EQ(f.status, MuscleStatus::Ok);
+        ASSERT_EQ(f.status, MuscleStatus::kOk);
         const QuadraticInActivation j = energyCostTerm(w, p, f);
         EXPECT_EQ(j.constant, 0.0);
         const double h = 1e-5;

@@ -35,7 +35,7 @@ double pathLengthFor(const MuscleParameters& p, double lt) {
 TEST(MuscleForce, ThelenAtOptimumGivesF0) {
   const MuscleParameters p = muscle(MuscleCurves::thelen2003(), 0.0);
   const MuscleForce f = muscleForce(p, muscleState(p, 0.3, 0.0));  // l̃ = 1, ṽ = 0
-  ASSERT_EQ(f.status, MuscleStatus::Ok);
+  ASSERT_EQ(f.status, MuscleStatus::kOk);
   EXPECT_DOUBLE_EQ(f.active_force_length, 1.0);
   EXPECT_DOUBLE_EQ(f.force_velocity, 1.0);
   EXPECT_EQ(f.passive_force_length, 0.0);

@@ -54,7 +54,7 @@ TEST(MuscleParameters, DefaultsAndDerivedQuantities) {
   EXPECT_EQ(p.deactivation_time_constant, 0.050);
   EXPECT_EQ(p.min_activation, 0.0);
   EXPECT_EQ(p.max_activation, 1.0);
-  EXPECT_EQ(p.curves.family(), CurveFamily::DeGroote2016);
+  EXPECT_EQ(p.curves.family(), CurveFamily::kDeGroote2016);
   EXPECT_NEAR(p.fibreWidth(), 0.0657 * std::sin(5.0 * std::numbers::pi / 180.0), 1e-16);
   EXPECT_NEAR(p.maxContractionVelocity_m_per_s(), 0.657, 1e-15);
 }

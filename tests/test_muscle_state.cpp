@@ -31,7 +31,7 @@ TEST(MuscleState, PennationIsAlpha0AtOptimalFibreLength) {
   const MuscleParameters p = pennated();
   const double a0 = p.pennation_at_optimal;
   const MuscleState s = muscleState(p, p.tendon_slack_length + p.optimal_fibre_length * std::cos(a0), 0.0);
-  ASSERT_EQ(s.status, MuscleStatus::Ok);
+  ASSERT_EQ(s.status, MuscleStatus::kOk);
   EXPECT_NEAR(s.fibre_length, p.optimal_fibre_length, 1e-15);
   EXPECT_NEAR(s.norm_fibre_length, 1.0, 1e-14);
   EXPECT_NEAR(s.pennation, a0, 1e-14);
@@ -91,7 +91,7 @@ TEST(MuscleState, SlackPathGivesStatusAndZeroForceWithoutNaN) {
     const MuscleParameters p = pennated(alpha0_deg);
     for (double lmt : {p.tendon_slack_length, p.tendon_slack_length - 0.01, 0.0, -1.0}) {
       const MuscleState s = muscleState(p, lmt, -0.5);
-      EXPECT_EQ(s.status, MuscleStatus::Slack) << lmt;
+      EXPECT_EQ(s.status, MuscleStatus::kSlack) << lmt;
       EXPECT_FALSE(s.ok());
       EXPECT_FALSE(s.isInWorkingRange());
       for (double m : {s.fibre_length, s.fibre_velocity, s.norm_fibre_length, s.norm_fibre_velocity, s.cos_pennation,
@@ -100,7 +100,7 @@ TEST(MuscleState, SlackPathGivesStatusAndZeroForceWithoutNaN) {
       EXPECT_NEAR(s.fibre_length_along_tendon, lmt - p.tendon_slack_length, 1e-16);
       EXPECT_EQ(s.fibre_velocity, 0.0);
       const MuscleForce f = muscleForce(p, s);
-      EXPECT_EQ(f.status, MuscleStatus::Slack);
+      EXPECT_EQ(f.status, MuscleStatus::kSlack);
       EXPECT_EQ(f.tendonForce(1.0), 0.0);
       EXPECT_EQ(f.fibreForce(1.0), 0.0);
       EXPECT_EQ(f.active_tendon_coefficient, 0.0);
@@ -120,9 +120,9 @@ TEST(MuscleState, NonFiniteInputsAreReported) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (auto [l, v] : {std::pair{nan, 0.0}, std::pair{0.1, nan}, std::pair{std::numeric_limits<double>::infinity(), 0.0}}) {
     const MuscleState s = muscleState(p, l, v);
-    EXPECT_EQ(s.status, MuscleStatus::NonFinite);
+    EXPECT_EQ(s.status, MuscleStatus::kNonFinite);
     EXPECT_EQ(s.fibre_length, 0.0);
     EXPECT_EQ(muscleForce(p, s).tendonForce(1.0), 0.0);
   }
-  EXPECT_EQ(muscleStatusName(MuscleStatus::Slack), "slack");
+  EXPECT_EQ(muscleStatusName(MuscleStatus::kSlack), "slack");
 }

@@ -20,11 +20,11 @@ const Arm26& arm26() {
 }  // namespace
 
 TEST(OpenSimArm26, StaticOptimizationPerFrame) {
-  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::PerFrame, "per-frame", kActivationTolerance,
+  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::kPerFrame, "per-frame", kActivationTolerance,
                            kForceTolerance);
 }
 
 TEST(OpenSimArm26, StaticOptimizationGlobal) {
-  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::Global, "global", kActivationTolerance,
+  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::kGlobal, "global", kActivationTolerance,
                            kForceTolerance);
 }

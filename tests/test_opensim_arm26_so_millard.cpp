@@ -63,22 +63,22 @@ TEST(OpenSimArm26Millard, ImportedWithTodaysDampedCurves) {
 }
 
 TEST(OpenSimArm26Millard, StaticOptimizationPerFrame) {
-  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::PerFrame, "per-frame",
+  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::kPerFrame, "per-frame",
                            kOpenSimMillardActivationTolerance, kOpenSimMillardForceTolerance);
 }
 
 TEST(OpenSimArm26Millard, StaticOptimizationGlobal) {
-  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::Global, "global", kOpenSimMillardActivationTolerance,
+  checkArm26AgainstOpenSim(arm26(), arm26().model, SharingMode::kGlobal, "global", kOpenSimMillardActivationTolerance,
                            kOpenSimMillardForceTolerance);
 }
 
 TEST(OpenSimArm26Millard, StaticOptimizationWithTheReferenceCurvesPerFrame) {
-  checkArm26AgainstOpenSim(arm26(), openSim30Model(), SharingMode::PerFrame, "OpenSim 3.0 curves, per-frame",
+  checkArm26AgainstOpenSim(arm26(), openSim30Model(), SharingMode::kPerFrame, "OpenSim 3.0 curves, per-frame",
                            kActivationTolerance, kForceTolerance);
 }
 
 TEST(OpenSimArm26Millard, StaticOptimizationWithTheReferenceCurvesGlobal) {
-  checkArm26AgainstOpenSim(arm26(), openSim30Model(), SharingMode::Global, "OpenSim 3.0 curves, global",
+  checkArm26AgainstOpenSim(arm26(), openSim30Model(), SharingMode::kGlobal, "OpenSim 3.0 curves, global",
                            kActivationTolerance, kForceTolerance);
 }
 
@@ -88,7 +88,7 @@ TEST(OpenSimArm26Millard, StaticOptimizationWithTheReferenceCurvesGlobal) {
 // OpenSim's wraps, BIClong and TRIlong, the paths' small differences show), and not with
 // today's curves, which differ from them by several per cent of F0.
 TEST(OpenSimArm26Millard, ForcePerUnitActivationIsOpenSims) {
-  const SharingAnalysis a = analyseSharing(arm26().model, arm26().motion, openSimStaticOptimisation(SharingMode::PerFrame));
+  const SharingAnalysis a = analyseSharing(arm26().model, arm26().motion, openSimStaticOptimisation(SharingMode::kPerFrame));
   const Table act = readStorage(kArm26Dir + "std_Millard2012EquilibriumMuscle_arm26_StaticOptimization_activation.sto");
   const Table force = readStorage(kArm26Dir + "std_Millard2012EquilibriumMuscle_arm26_StaticOptimization_force.sto");
   const Millard2012Curves reference = millard2012OpenSim30Curves();
@@ -123,7 +123,7 @@ TEST(OpenSimArm26Millard, ForcePerUnitActivationIsOpenSims) {
 // The comparison sees the curves: the same muscles with girdle's De Groote 2016 curves (the
 // closed-form stand-in used before) miss OpenSim's activations by more than 0.025.
 TEST(OpenSimArm26Millard, ReferenceSeesTheCurves) {
-  const WorstRms w = checkArm26AgainstOpenSim(arm26(), withCurves(MuscleCurves::deGroote2016()), SharingMode::PerFrame,
+  const WorstRms w = checkArm26AgainstOpenSim(arm26(), withCurves(MuscleCurves::deGroote2016()), SharingMode::kPerFrame,
                                               "De Groote stand-in", 0.0, 0.0, false);
   std::cout << "[ De Groote stand-in vs std_Millard2012EquilibriumMuscle ] worst RMS: activation " << w.activation
             << ", force " << w.force << " N\n";

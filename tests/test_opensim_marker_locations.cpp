@@ -178,7 +178,7 @@ TEST(OpenSimMarkerLocations, DrivesTheModelAsTheSameLandmarksDo) {
   const MarkerMotion a = motionFromMarkers(model, mem, o);
   const MarkerMotion b = motionFromMarkers(model, read, o);
   ASSERT_EQ(b.motion.frames(), ref.frames());
-  EXPECT_EQ(b.motion.count(FrameStatus::ok), ref.frames()) << dump(b.motion.issues);
+  EXPECT_EQ(b.motion.count(FrameStatus::kOk), ref.frames()) << dump(b.motion.issues);
   EXPECT_EQ(a.motion.q, b.motion.q);
   double rms = 0.0;
   for (int k = 0; k < b.motion.frames(); ++k) rms = std::max(rms, b.residuals.rms_mm[k]);

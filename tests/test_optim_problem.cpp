@@ -16,8 +16,8 @@ TEST(OptimProblem, InequalityRowsSumRepeatedColumnsAndKeepTheirOrder) {
   FrameInequalities q;
   const std::vector<int> cols = {4, 1, 4};
   const std::vector<double> vals = {1.0, 2.0, 0.5};
-  EXPECT_EQ(q.addRow(cols, vals, 3.0, InequalityKind::User, "a"), 0);
-  EXPECT_EQ(q.addRow(std::vector<int>{0}, std::vector<double>{-1.0}, 0.0, InequalityKind::User, "b"), 1);
+  EXPECT_EQ(q.addRow(cols, vals, 3.0, InequalityKind::kUser, "a"), 0);
+  EXPECT_EQ(q.addRow(std::vector<int>{0}, std::vector<double>{-1.0}, 0.0, InequalityKind::kUser, "b"), 1);
   ASSERT_EQ(q.rows(), 2);
   ASSERT_EQ(q.columns(0).size(), 2u);
   EXPECT_EQ(q.columns(0)[0], 1);
@@ -25,27 +25,27 @@ TEST(OptimProblem, InequalityRowsSumRepeatedColumnsAndKeepTheirOrder) {
   EXPECT_DOUBLE_EQ(q.values(0)[1], 1.5);
   EXPECT_EQ(q.label(1), "b");
   EXPECT_EQ(q.nonZeros(), 3);
-  EXPECT_THROW(q.addRow(std::vector<int>{-1}, std::vector<double>{1.0}, 0.0, InequalityKind::User, "c"), SharingProblemError);
-  EXPECT_THROW(q.addRow(std::vector<int>{1}, std::vector<double>{NAN}, 0.0, InequalityKind::User, "d"), SharingProblemError);
+  EXPECT_THROW(q.addRow(std::vector<int>{-1}, std::vector<double>{1.0}, 0.0, InequalityKind::kUser, "c"), SharingProblemError);
+  EXPECT_THROW(q.addRow(std::vector<int>{1}, std::vector<double>{NAN}, 0.0, InequalityKind::kUser, "d"), SharingProblemError);
 }
 
 TEST(OptimProblem, ActivationStepsOfBothDiscretisations) {
   SharingMuscle mu;
   mu.activation_time_constant = 0.015;
   mu.deactivation_time_constant = 0.05;
-  const ActivationStep e = activationStep(mu, 0.01, ActivationDiscretisation::ForwardEuler);
+  const ActivationStep e = activationStep(mu, 0.01, ActivationDiscretisation::kForwardEuler);
   EXPECT_DOUBLE_EQ(e.activation, 0.01 / 0.015);
   EXPECT_DOUBLE_EQ(e.deactivation, 0.2);
-  const ActivationStep x = activationStep(mu, 0.01, ActivationDiscretisation::Exponential);
+  const ActivationStep x = activationStep(mu, 0.01, ActivationDiscretisation::kExponential);
   EXPECT_NEAR(x.activation, 1.0 - std::exp(-0.01 / 0.015), 1e-15);
   EXPECT_NEAR(x.deactivation, 1.0 - std::exp(-0.2), 1e-15);
   // Exponential ≤ Euler (e^{-x} ≥ 1 − x), and they agree to first order for small Δt.
   EXPECT_LT(x.activation, e.activation);
-  const ActivationStep small = activationStep(mu, 1e-5, ActivationDiscretisation::Exponential);
+  const ActivationStep small = activationStep(mu, 1e-5, ActivationDiscretisation::kExponential);
   const double dx = 1e-5 / 0.05;
   EXPECT_NEAR(small.deactivation, dx - dx * dx / 2, 1e-11);
-  EXPECT_FALSE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::ForwardEuler).deactivation));
-  EXPECT_TRUE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::Exponential).deactivation));
+  EXPECT_FALSE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kForwardEuler).deactivation));
+  EXPECT_TRUE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kExponential).deactivation));
 }
 
 TEST(OptimProblem, SyntheticReferenceSolutionIsFeasible) {
@@ -79,7 +79,7 @@ TEST(OptimProblem, ReducedFormulationRecoversTheMultipliersExactly) {
   spec.reserves = true;
   const SyntheticSharingProblem sp = makeSyntheticSharingProblem(spec);
   const SharingProblem& p = sp.problem;
-  const SharingNlp nlp(p, 0, 3, false, nullptr, SharingFormulation::Reduced);
+  const SharingNlp nlp(p, 0, 3, false, nullptr, SharingFormulation::kReduced);
   EXPECT_EQ(nlp.variablesPerFrame(), 37 + 42);
   EXPECT_EQ(nlp.equalityCount(), 3 * 9);
   // At the reference activations (u = 0) the reduced rows hold and λ is recovered.
@@ -109,11 +109,11 @@ TEST(OptimProblem, NlpGradientAndHessianMatchCentralDifferences) {
   spec.duration_s = 0.02;
   SyntheticSharingProblem sp = makeSyntheticSharingProblem(spec);
   SharingProblem& p = sp.problem;
-  p.objective.kind = ObjectiveKind::StressPower;
+  p.objective.kind = ObjectiveKind::kStressPower;
   p.objective.exponent = 3.0;
   p.coupling.smoothness_weight = 0.02;
   addCoordinateReserves(p, 2.0, 5.0, {3, 9});
-  for (const SharingFormulation form : {SharingFormulation::Full, SharingFormulation::Reduced}) {
+  for (const SharingFormulation form : {SharingFormulation::kFull, SharingFormulation::kReduced}) {
     const SharingNlp nlp(p, 0, 3, true, nullptr, form);
     const int n = nlp.variableCount();
     std::vector<double> x = nlp.startingPoint(nullptr, nullptr, nullptr);

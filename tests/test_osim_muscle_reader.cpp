@@ -142,8 +142,8 @@ TEST(OsimMuscleReader, MillardMusclesComeInWithOpenSimsCurves) {
   ASSERT_EQ(millard.size(), thelen.size());
   for (std::size_t i = 0; i < millard.size(); ++i) {
     EXPECT_EQ(millard[i].name, thelen[i].name);
-    ASSERT_EQ(millard[i].parameters.curves.family(), CurveFamily::Millard2012);
-    EXPECT_EQ(thelen[i].parameters.curves.family(), CurveFamily::Thelen2003);
+    ASSERT_EQ(millard[i].parameters.curves.family(), CurveFamily::kMillard2012);
+    EXPECT_EQ(thelen[i].parameters.curves.family(), CurveFamily::kThelen2003);
     EXPECT_DOUBLE_EQ(millard[i].parameters.max_isometric_force, thelen[i].parameters.max_isometric_force);
     EXPECT_DOUBLE_EQ(millard[i].parameters.optimal_fibre_length, thelen[i].parameters.optimal_fibre_length);
     EXPECT_DOUBLE_EQ(millard[i].parameters.tendon_slack_length, thelen[i].parameters.tendon_slack_length);

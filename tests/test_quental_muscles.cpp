@@ -218,7 +218,7 @@ TEST(QuentalMuscles, ParametersFollowTheRule) {
   for (const MuscleSegment& s : mm.segments()) {
     const MuscleParameters& p = s.parameters;
     SCOPED_TRACE(s.name);
-    EXPECT_EQ(p.curves.family(), CurveFamily::DeGroote2016);
+    EXPECT_EQ(p.curves.family(), CurveFamily::kDeGroote2016);
     EXPECT_NEAR(p.pcsa, p.max_isometric_force / kDefaultSpecificTension_Pa, 1e-5 * p.pcsa);  // rule 5
     EXPECT_NEAR(p.volume, p.pcsa * p.optimal_fibre_length, 1e-5 * p.volume);
     EXPECT_DOUBLE_EQ(p.max_contraction_velocity, 10.0);  // rule 6

@@ -69,7 +69,7 @@ TEST(SchurKktSolver, SolvesLikeADenseSolverAndGivesTheInertia) {
   for (const double dual_diagonal : {0.0, 1e-3}) {
     const Kkt k = randomKkt(30, 12, 5, dual_diagonal);
     SchurKktSolver s(k.n, k.rows, k.cols);
-    ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::Ok) << s.reason();
+    ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::kOk) << s.reason();
     EXPECT_EQ(s.primalCount(), 30);
     EXPECT_EQ(s.dualCount(), 12);
     EXPECT_EQ(s.negativeEigenvalues(), negativeEigenvalues(k.dense));
@@ -88,14 +88,14 @@ TEST(SchurKktSolver, SolvesLikeADenseSolverAndGivesTheInertia) {
 TEST(SchurKktSolver, RefactorisesNewValuesOnTheSamePattern) {
   Kkt k = randomKkt(20, 8, 9);
   SchurKktSolver s(k.n, k.rows, k.cols);
-  ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::Ok);
+  ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::kOk);
   // Scale the primal diagonal (a new barrier term): same split, new numbers.
   for (std::size_t t = 0; t < k.values.size(); ++t)
     if (k.rows[t] == k.cols[t] && k.values[t] > 0.0) {
       k.dense(k.rows[t], k.rows[t]) += 9.0 * k.values[t];
       k.values[t] *= 10.0;
     }
-  ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::Ok);
+  ASSERT_EQ(s.factorize(k.values), SchurKktSolver::Status::kOk);
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(k.n, -1.0, 2.0), x = b;
   s.solve({x.data(), static_cast<std::size_t>(k.n)});
   EXPECT_LT((k.dense * x - b).lpNorm<Eigen::Infinity>(), 1e-10);
@@ -106,14 +106,14 @@ TEST(SchurKktSolver, DependentConstraintRowsAreSingularUntilRegularised) {
   const std::vector<int> rows{0, 1, 2, 2, 3, 3, 2, 3}, cols{0, 1, 0, 1, 0, 1, 2, 3};
   std::vector<double> values{1.0, 2.0, 1.0, -1.0, 1.0, -1.0, 0.0, 0.0};
   SchurKktSolver s(4, rows, cols);
-  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::Singular);
+  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::kSingular);
   values[6] = values[7] = -1e-8;  // Ipopt's δ_c
-  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::Ok);
+  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::kOk);
   EXPECT_EQ(s.negativeEigenvalues(), 2);
   // Rows equal to rounding (1e-15 apart) are dependent too, though the Cholesky runs through.
   values[6] = values[7] = 0.0;
   values[5] = -1.0 + 1e-15;
-  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::Singular);
+  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::kSingular);
 }
 
 TEST(SchurKktSolver, SaysNotApplicableForACoupledPrimalBlockOrAFreeVariable) {
@@ -121,7 +121,7 @@ TEST(SchurKktSolver, SaysNotApplicableForACoupledPrimalBlockOrAFreeVariable) {
   const std::vector<int> rows{0, 1, 1, 2, 2}, cols{0, 1, 0, 0, 1};
   const std::vector<double> values{1.0, 1.0, 0.5, 1.0, 1.0};
   SchurKktSolver s(3, rows, cols);
-  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::NotApplicable);
+  EXPECT_EQ(s.factorize(values), SchurKktSolver::Status::kNotApplicable);
   EXPECT_NE(s.reason().find("two primal"), std::string::npos) << s.reason();
 
   // Index 1 has no curvature (diagonal 0): it looks like a dual joined to dual 2. Once it has
@@ -129,10 +129,10 @@ TEST(SchurKktSolver, SaysNotApplicableForACoupledPrimalBlockOrAFreeVariable) {
   const std::vector<int> r2{0, 1, 2, 2, 2}, c2{0, 1, 0, 1, 2};
   std::vector<double> v2{1.0, 0.0, 1.0, 1.0, 0.0};
   SchurKktSolver t(3, r2, c2);
-  EXPECT_EQ(t.factorize(v2), SchurKktSolver::Status::NotApplicable);
+  EXPECT_EQ(t.factorize(v2), SchurKktSolver::Status::kNotApplicable);
   EXPECT_NE(t.reason().find("two dual"), std::string::npos) << t.reason();
   v2[1] = 1e-4;
-  ASSERT_EQ(t.factorize(v2), SchurKktSolver::Status::Ok);
+  ASSERT_EQ(t.factorize(v2), SchurKktSolver::Status::kOk);
   EXPECT_EQ(t.primalCount(), 2);
   Eigen::Matrix3d K;
   K << 1, 0, 1, 0, 1e-4, 1, 1, 1, 0;
@@ -156,7 +156,7 @@ TEST(SchurKktSolver, BlockTridiagonalPatternGetsANarrowBand) {
     if (f + 1 < frames) rows.push_back(d), cols.push_back(3 * f + 3), values.push_back(0.5);
   }
   SchurKktSolver s(np + frames, rows, cols);
-  ASSERT_EQ(s.factorize(values), SchurKktSolver::Status::Ok);
+  ASSERT_EQ(s.factorize(values), SchurKktSolver::Status::kOk);
   EXPECT_EQ(s.bandwidth(), 1);
 }
 

@@ -133,7 +133,7 @@ TEST(SharingAnalysis, BadOptionsAreNamed) {
   EXPECT_THROW(parseSharingMode("sideways"), std::invalid_argument);
   for (const char* name : {"energy", "activation2", "stress2", "minmax"})
     EXPECT_STREQ(objectiveName(parseObjectiveKind(name)), name);
-  EXPECT_EQ(parseSharingMode("per-frame"), SharingMode::PerFrame);
+  EXPECT_EQ(parseSharingMode("per-frame"), SharingMode::kPerFrame);
 }
 
 TEST(SharingAnalysis, TheObjectiveTableIsInKindOrderAndTheDocsNameEachObjective) {

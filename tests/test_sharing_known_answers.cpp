@@ -23,7 +23,7 @@ SharingProblem oneDof(const std::vector<double>& C, const std::vector<double>& r
   return p;
 }
 
-SolverOptions tight(SharingFormulation form = SharingFormulation::Auto) {
+SolverOptions tight(SharingFormulation form = SharingFormulation::kAuto) {
   SolverOptions o;
   o.ipopt.tol = 1e-10;
   o.formulation = form;
@@ -36,7 +36,7 @@ TEST(SharingKnownAnswers, SumOfSquaredActivationsClosedForm) {
   // Agonists b_i = C_i r_i > 0 and one antagonist; demand τ = 15 N·m.
   const std::vector<double> C = {500, 800, 300, 600}, r = {0.02, 0.03, 0.01, -0.02};
   SharingProblem p = oneDof(C, r, {-15.0});
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.objective.exponent = 2.0;
   const SharingSolution s = solveSharing(p, tight());
   ASSERT_TRUE(s.success()) << toString(s.status);
@@ -48,14 +48,14 @@ TEST(SharingKnownAnswers, SumOfSquaredActivationsClosedForm) {
   EXPECT_NEAR(s.objective, 15.0 * 15.0 / sb2, 1e-9);
   EXPECT_LT(s.frames[0].max_equation_residual, 1e-9);
   EXPECT_EQ(s.solves.size(), 1u);
-  EXPECT_EQ(s.solves[0].status, SolveStatus::Optimal);
+  EXPECT_EQ(s.solves[0].status, SolveStatus::kOptimal);
   EXPECT_GT(s.solves[0].iterations, 0);
 }
 
 TEST(SharingKnownAnswers, EnergyCostClosedForm) {
   const std::vector<double> C = {500, 800, 300}, r = {0.02, 0.03, 0.025};
   SharingProblem p = oneDof(C, r, {-12.0});
-  p.objective.kind = ObjectiveKind::Energy;
+  p.objective.kind = ObjectiveKind::kEnergy;
   p.objective.energy_weights = EnergyCostWeights{1.0, 1.0e5, 200.0};
   p.frames[0].active_fibre_coefficient = Eigen::Vector3d(520, 830, 310);  // K ≠ C (pennation)
   const EnergyCostWeights w = *p.objective.energy_weights;
@@ -74,7 +74,7 @@ TEST(SharingKnownAnswers, EnergyCostClosedForm) {
     ASSERT_GT(a, 0.01) << "the closed form needs every muscle active";
     ASSERT_LT(a, 0.99);
   }
-  for (const SharingFormulation form : {SharingFormulation::Full, SharingFormulation::Reduced}) {
+  for (const SharingFormulation form : {SharingFormulation::kFull, SharingFormulation::kReduced}) {
     const SharingSolution s = solveSharing(p, tight(form));
     ASSERT_TRUE(s.success()) << toString(form);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.activations(i, 0), (mu * b[i] - l[i]) / (2 * q), 1e-8) << toString(form);
@@ -101,7 +101,7 @@ TEST(SharingKnownAnswers, DefaultEnergyWeightsAreTheDecidedOnes) {
 TEST(SharingKnownAnswers, StressSquaredClosedForm) {
   const std::vector<double> C = {500, 800, 300}, r = {0.02, 0.03, 0.01};
   SharingProblem p = oneDof(C, r, {-10.0});
-  p.objective.kind = ObjectiveKind::StressPower;
+  p.objective.kind = ObjectiveKind::kStressPower;
   p.objective.exponent = 2.0;
   p.muscles[1].pcsa *= 2.0;  // a larger cross-section makes a muscle cheaper
   // min Σ w_i a_i², w_i = (K_i/PCSA_i)², s.t. Σ b_i a_i = τ: a_i = τ (b_i/w_i) / Σ b_j²/w_j.
@@ -123,7 +123,7 @@ TEST(SharingKnownAnswers, CubedActivationsClosedForm) {
   // General p with exact second derivatives: 3 a_i² = μ b_i ⇒ a_i = τ √b_i / Σ b_j^{3/2}.
   const std::vector<double> C = {500, 800, 300}, r = {0.02, 0.03, 0.01};
   SharingProblem p = oneDof(C, r, {-15.0});
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.objective.exponent = 3.0;
   double den = 0;
   for (int i = 0; i < 3; ++i) den += std::pow(C[i] * r[i], 1.5);
@@ -136,7 +136,7 @@ TEST(SharingKnownAnswers, CubedActivationsClosedForm) {
 TEST(SharingKnownAnswers, MinMaxGivesEqualActivations) {
   const std::vector<double> C = {500, 800, 300}, r = {0.02, 0.03, 0.01};
   SharingProblem p = oneDof(C, r, {-15.0});
-  p.objective.kind = ObjectiveKind::MinMaxActivation;
+  p.objective.kind = ObjectiveKind::kMinMaxActivation;
   p.objective.minmax_regularisation = 1e-6;
   const SharingSolution s = solveSharing(p, tight());
   ASSERT_TRUE(s.success());
@@ -175,12 +175,12 @@ TEST(SharingKnownAnswers, PinnedPlanarSegmentMultipliers) {
   f.active_tendon_coefficient = Eigen::Map<const Eigen::VectorXd>(C.data(), 3);
   f.passive_tendon_force = Eigen::Vector3d(1.0, 0.0, 2.0);  // passive forces enter e
   p.frames.push_back(f);
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.coupling.activation_dynamics = false;
   // θ row: −Σ a C r = e_θ = −6 + Σ P r  ⇒  Σ a C r = 6 − Σ P r.
   const double tau = 6.0 - (1.0 * r[0] + 2.0 * r[2]);
   const double sb2 = std::pow(C[0] * r[0], 2) + std::pow(C[1] * r[1], 2);
-  for (const SharingFormulation form : {SharingFormulation::Full, SharingFormulation::Reduced}) {
+  for (const SharingFormulation form : {SharingFormulation::kFull, SharingFormulation::kReduced}) {
     const SharingSolution s = solveSharing(p, tight(form));
     ASSERT_TRUE(s.success()) << toString(form);
     EXPECT_EQ(s.solves[0].formulation, form);

@@ -17,7 +17,7 @@ namespace {
 /// The 1-DOF joint of sharing_fixtures.hpp with Σ a² (closed-form optima).
 SharingProblem oneDof(const std::vector<double>& C, const std::vector<double>& r, const std::vector<double>& e, double dt) {
   SharingProblem p = test::oneDofProblem(C, r, e, dt);
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   return p;
 }
 
@@ -55,8 +55,8 @@ TEST(SharingModes, GlobalWithoutCouplingEqualsPerFrame) {
   SyntheticSharingProblem sp = smallSynthetic(12, 7.0 * 11 / 140);
   SharingProblem& p = sp.problem;
   p.coupling.activation_dynamics = false;
-  const SharingSolution g = solveSharing(p, options(SharingMode::Global));
-  const SharingSolution f = solveSharing(p, options(SharingMode::PerFrame));
+  const SharingSolution g = solveSharing(p, options(SharingMode::kGlobal));
+  const SharingSolution f = solveSharing(p, options(SharingMode::kPerFrame));
   ASSERT_TRUE(g.success());
   ASSERT_TRUE(f.success());
   EXPECT_EQ(g.solves.size(), 1u);
@@ -76,15 +76,15 @@ TEST(SharingModes, GlobalWithoutCouplingEqualsPerFrame) {
 
 TEST(SharingModes, FullAndReducedFormulationsAgree) {
   SyntheticSharingProblem sp = smallSynthetic(6, 0.06);
-  sp.problem.coupling.discretisation = ActivationDiscretisation::Exponential;
-  SolverOptions full = options(SharingMode::Global), reduced = full;
-  full.formulation = SharingFormulation::Full;
-  reduced.formulation = SharingFormulation::Reduced;
+  sp.problem.coupling.discretisation = ActivationDiscretisation::kExponential;
+  SolverOptions full = options(SharingMode::kGlobal), reduced = full;
+  full.formulation = SharingFormulation::kFull;
+  reduced.formulation = SharingFormulation::kReduced;
   const SharingSolution a = solveSharing(sp.problem, full), b = solveSharing(sp.problem, reduced);
   ASSERT_TRUE(a.success());
   ASSERT_TRUE(b.success());
-  EXPECT_EQ(a.solves[0].formulation, SharingFormulation::Full);
-  EXPECT_EQ(b.solves[0].formulation, SharingFormulation::Reduced);
+  EXPECT_EQ(a.solves[0].formulation, SharingFormulation::kFull);
+  EXPECT_EQ(b.solves[0].formulation, SharingFormulation::kReduced);
   EXPECT_LT(a.solves[0].variables, 0 + 6 * 71);
   EXPECT_EQ(b.solves[0].variables, 6 * 37);
   EXPECT_EQ(b.solves[0].equality_constraints, 6 * (42 - 33));
@@ -92,18 +92,18 @@ TEST(SharingModes, FullAndReducedFormulationsAgree) {
   EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / a.multipliers.lpNorm<Eigen::Infinity>(), 1e-5);
   EXPECT_NEAR(a.objective, b.objective, 1e-8 * a.objective);
   // Auto picks the reduced one (full row rank), the full one with a multiplier regularisation.
-  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::Global)).solves[0].formulation, SharingFormulation::Reduced);
+  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::kGlobal)).solves[0].formulation, SharingFormulation::kReduced);
   sp.problem.objective.multiplier_regularisation = 1e-9;
-  const SharingSolution c = solveSharing(sp.problem, options(SharingMode::Global));
-  EXPECT_EQ(c.solves[0].formulation, SharingFormulation::Full);
+  const SharingSolution c = solveSharing(sp.problem, options(SharingMode::kGlobal));
+  EXPECT_EQ(c.solves[0].formulation, SharingFormulation::kFull);
   EXPECT_FALSE(c.solves[0].formulation_note.empty());
 }
 
 TEST(SharingModes, SchurAndMumpsLinearSolversGiveTheSameOptimum) {
   // Coupled (exponential activation dynamics, active at Δt = 10 ms), GH and ST rows on.
   SyntheticSharingProblem sp = smallSynthetic(15, 0.14);
-  sp.problem.coupling.discretisation = ActivationDiscretisation::Exponential;
-  for (const SharingMode mode : {SharingMode::Global, SharingMode::PerFrame}) {
+  sp.problem.coupling.discretisation = ActivationDiscretisation::kExponential;
+  for (const SharingMode mode : {SharingMode::kGlobal, SharingMode::kPerFrame}) {
     SolverOptions schur = options(mode), mumps = schur;
     schur.ipopt.linear_solver = "schur";
     mumps.ipopt.linear_solver = "mumps";
@@ -118,14 +118,14 @@ TEST(SharingModes, SchurAndMumpsLinearSolversGiveTheSameOptimum) {
     EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / b.multipliers.lpNorm<Eigen::Infinity>(), 1e-6);
   }
   // "auto" (the default) takes it for the reduced formulation.
-  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::Global)).solves[0].linear_solver, "schur");
+  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::kGlobal)).solves[0].linear_solver, "schur");
 }
 
 TEST(SharingModes, SchurFallsBackToMumpsWhereItDoesNotApply) {
   // The full formulation has free multipliers without curvature: no diagonal primal block.
   SyntheticSharingProblem sp = smallSynthetic(4, 0.03);
-  SolverOptions o = options(SharingMode::Global);
-  o.formulation = SharingFormulation::Full;
+  SolverOptions o = options(SharingMode::kGlobal);
+  o.formulation = SharingFormulation::kFull;
   EXPECT_EQ(solveSharing(sp.problem, o).solves[0].linear_solver, "mumps");  // auto knows
   o.ipopt.linear_solver = "schur";                                             // forced
   const SharingSolution s = solveSharing(sp.problem, o);
@@ -133,8 +133,8 @@ TEST(SharingModes, SchurFallsBackToMumpsWhereItDoesNotApply) {
   EXPECT_EQ(s.solves[0].linear_solver, "mumps");
   EXPECT_NE(s.solves[0].linear_solver_note.find("schur does not apply"), std::string::npos)
       << s.solves[0].linear_solver_note;
-  SolverOptions m = options(SharingMode::Global);
-  m.formulation = SharingFormulation::Full;
+  SolverOptions m = options(SharingMode::kGlobal);
+  m.formulation = SharingFormulation::kFull;
   m.ipopt.linear_solver = "mumps";
   EXPECT_NEAR(s.objective, solveSharing(sp.problem, m).objective, 1e-9 * std::abs(s.objective));
 }
@@ -143,7 +143,7 @@ TEST(SharingModes, ThreeStartingPointsGiveTheSameOptimum) {
   // Coupled (exponential activation dynamics, Δt = 10 ms, active here), GH and ST on.
   SyntheticSharingProblem sp = smallSynthetic(15, 0.14);
   SharingProblem& p = sp.problem;
-  p.coupling.discretisation = ActivationDiscretisation::Exponential;
+  p.coupling.discretisation = ActivationDiscretisation::kExponential;
   const int m = p.muscleCount(), k = p.multiplierCount(), n = p.frameCount();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0), big(-500.0, 500.0);
@@ -154,8 +154,8 @@ TEST(SharingModes, ThreeStartingPointsGiveTheSameOptimum) {
   }
   const SharingSolution start_high = startingPoint(Eigen::MatrixXd::Constant(m, n, 0.9));
   const SharingSolution start_random = startingPoint(A_random, L_random);
-  for (const SharingFormulation form : {SharingFormulation::Reduced, SharingFormulation::Full}) {
-    SolverOptions o = options(SharingMode::Global, 1e-11);
+  for (const SharingFormulation form : {SharingFormulation::kReduced, SharingFormulation::kFull}) {
+    SolverOptions o = options(SharingMode::kGlobal, 1e-11);
     o.formulation = form;
     const SharingSolution s0 = solveSharing(p, o);
     const SharingSolution s1 = solveSharing(p, o, &start_high);
@@ -170,8 +170,8 @@ TEST(SharingModes, ThreeStartingPointsGiveTheSameOptimum) {
   // The coupling is active here: the uncoupled optimum is cheaper and violates it.
   SharingProblem free = p;
   free.coupling.activation_dynamics = false;
-  const SharingSolution u = solveSharing(free, options(SharingMode::Global));
-  const SharingSolution c = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution u = solveSharing(free, options(SharingMode::kGlobal));
+  const SharingSolution c = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(u.success());
   EXPECT_LT(u.objective, c.objective);
   EXPECT_GT(couplingViolation(p, u.activations), 1e-3);
@@ -187,13 +187,13 @@ TEST(SharingModes, ActivationDynamicsBoundsActiveAtAStepChange) {
   // and drops back at once, where only 10 % may go per step.
   SharingProblem free = p;
   free.coupling.activation_dynamics = false;
-  const SharingSolution u = solveSharing(free, options(SharingMode::Global));
+  const SharingSolution u = solveSharing(free, options(SharingMode::kGlobal));
   ASSERT_TRUE(u.success());
   EXPECT_NEAR(u.activations(0, 8), 20.0 * 50 / 2600, 1e-7);
   EXPECT_GT(couplingViolation(p, u.activations), 0.1);
 
   // Global mode (coupling on by default there).
-  const SharingSolution g = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution g = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(g.success());
   EXPECT_GT(g.solves[0].coupling_rows, 0);
   EXPECT_LT(couplingViolation(p, g.activations), 1e-8);
@@ -210,8 +210,8 @@ TEST(SharingModes, ActivationDynamicsBoundsActiveAtAStepChange) {
   for (const FrameResult& fr : g.frames) EXPECT_LT(fr.max_coupling_violation, 1e-8);
 
   // The active-set strategy finds the same optimum.
-  SolverOptions as = options(SharingMode::Global);
-  as.coupling_strategy = CouplingStrategy::ActiveSet;
+  SolverOptions as = options(SharingMode::kGlobal);
+  as.coupling_strategy = CouplingStrategy::kActiveSet;
   const SharingSolution a = solveSharing(p, as);
   ASSERT_TRUE(a.success());
   EXPECT_GT(a.solves.size(), 1u);
@@ -222,12 +222,12 @@ TEST(SharingModes, ActivationDynamicsBoundsActiveAtAStepChange) {
   // for the coupled problem, so no better than the global optimum.
   SharingProblem seq = p;
   seq.coupling.activation_dynamics = true;
-  const SharingSolution f = solveSharing(seq, options(SharingMode::PerFrame));
+  const SharingSolution f = solveSharing(seq, options(SharingMode::kPerFrame));
   ASSERT_TRUE(f.success());
   EXPECT_LT(couplingViolation(p, f.activations), 1e-8);
   EXPECT_GE(f.objective, g.objective - 1e-9 * g.objective);
   // Per-frame mode's default is no coupling: it reproduces the uncoupled optimum.
-  const SharingSolution f0 = solveSharing(p, options(SharingMode::PerFrame));
+  const SharingSolution f0 = solveSharing(p, options(SharingMode::kPerFrame));
   EXPECT_LT((f0.activations - u.activations).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
@@ -235,11 +235,11 @@ TEST(SharingModes, ForwardEulerBoundsAreLeftOutWhenTheStepExceedsTheTimeConstant
   // Δt = 50 ms ≥ τ_act = 15 ms and = τ_deact = 50 ms: the Euler bounds are implied by
   // 0 ≤ a ≤ 1, so the NLP carries no coupling rows; the exponential ones remain.
   SharingProblem p = oneDof({1000, 200, 1000}, {0.05, 0.05, -0.05}, {-2, -20, -2}, 0.05);
-  const SharingSolution euler = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution euler = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(euler.success());
   EXPECT_EQ(euler.solves[0].coupling_rows, 0);
-  p.coupling.discretisation = ActivationDiscretisation::Exponential;
-  const SharingSolution ex = solveSharing(p, options(SharingMode::Global));
+  p.coupling.discretisation = ActivationDiscretisation::kExponential;
+  const SharingSolution ex = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(ex.success()) << toString(ex.status);
   EXPECT_EQ(ex.solves[0].coupling_rows, 2 * 3 * 2);  // 2 intervals × 3 muscles × 2 rows
   EXPECT_LT(couplingViolation(p, ex.activations), 1e-8);
@@ -251,9 +251,9 @@ TEST(SharingModes, SmoothnessPenaltyCouplesFramesAndPerFrameFollowsIt) {
   SharingProblem p = oneDof({1000, 200}, {0.05, 0.05}, {-2, -20, -2, -20}, 0.01);
   p.objective.exponent = 3.0;
   p.coupling.activation_dynamics = false;
-  const SharingSolution plain = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution plain = solveSharing(p, options(SharingMode::kGlobal));
   p.coupling.smoothness_weight = 0.05;
-  const SharingSolution smooth = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution smooth = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(plain.success());
   ASSERT_TRUE(smooth.success());
   auto roughness = [](const Eigen::MatrixXd& A) {
@@ -272,7 +272,7 @@ TEST(SharingModes, ReservesPickUpAnInfeasibleFrameAndAreReported) {
   addCoordinateReserves(p, 1.0, 1e6);
   ASSERT_EQ(p.reserves.size(), 1u);
   EXPECT_EQ(p.reserves[0].name, "elbow_reserve");
-  for (const SharingMode mode : {SharingMode::Global, SharingMode::PerFrame}) {
+  for (const SharingMode mode : {SharingMode::kGlobal, SharingMode::kPerFrame}) {
     const SharingSolution s = solveSharing(p, options(mode));
     ASSERT_TRUE(s.success()) << toString(mode);
     const Eigen::MatrixXd R = reserveForces(p, s);
@@ -291,13 +291,13 @@ TEST(SharingModes, InfeasibleFrameIsReportedAndTheOthersKept) {
   p.coupling.activation_dynamics = false;
   const double a_ok[2] = {30.0 * 50 / 2600, 30.0 * 10 / 2600};  // Σa² closed form at 30 N·m
 
-  const SharingSolution f = solveSharing(p, options(SharingMode::PerFrame));
+  const SharingSolution f = solveSharing(p, options(SharingMode::kPerFrame));
   EXPECT_FALSE(f.success());
-  EXPECT_EQ(f.status, SolveStatus::Infeasible);
-  EXPECT_EQ(f.frames[1].status, SolveStatus::Infeasible);
+  EXPECT_EQ(f.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(f.frames[1].status, SolveStatus::kInfeasible);
   EXPECT_TRUE(f.solves[1].retried_without_mehrotra);
   for (const int t : {0, 2}) {
-    EXPECT_EQ(f.frames[t].status, SolveStatus::Optimal) << t;
+    EXPECT_EQ(f.frames[t].status, SolveStatus::kOptimal) << t;
     EXPECT_TRUE(f.frames[t].within_tolerance);
     EXPECT_NEAR(f.activations(0, t), a_ok[0], 1e-7);
     EXPECT_NEAR(f.activations(1, t), a_ok[1], 1e-7);
@@ -311,23 +311,23 @@ TEST(SharingModes, InfeasibleFrameIsReportedAndTheOthersKept) {
 
   // Global mode: one NLP, infeasible as a whole; the per-frame fallback locates the frame
   // and keeps the others, and the overall status stays the failure.
-  const SharingSolution g = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution g = solveSharing(p, options(SharingMode::kGlobal));
   EXPECT_FALSE(g.success());
-  EXPECT_EQ(g.status, SolveStatus::Infeasible);
+  EXPECT_EQ(g.status, SolveStatus::kInfeasible);
   EXPECT_TRUE(g.used_fallback);
-  EXPECT_EQ(g.frames[1].status, SolveStatus::Infeasible);
-  EXPECT_EQ(g.frames[0].status, SolveStatus::Optimal);
+  EXPECT_EQ(g.frames[1].status, SolveStatus::kInfeasible);
+  EXPECT_EQ(g.frames[0].status, SolveStatus::kOptimal);
   EXPECT_TRUE(g.frames[0].from_fallback);
   EXPECT_NEAR(g.activations(0, 2), a_ok[0], 1e-7);
 
   // An iteration limit is not a success either.
   SharingProblem ok = oneDof({1000, 200}, {0.05, 0.05}, {-30, -30}, 0.01);
-  SolverOptions o = options(SharingMode::Global);
+  SolverOptions o = options(SharingMode::kGlobal);
   o.ipopt.max_iter = 1;
   o.ipopt.retry_without_mehrotra = false;
   o.per_frame_fallback = false;
   const SharingSolution l = solveSharing(ok, o);
-  EXPECT_EQ(l.status, SolveStatus::IterationLimit);
+  EXPECT_EQ(l.status, SolveStatus::kIterationLimit);
   EXPECT_FALSE(l.success());
   EXPECT_EQ(l.solves[0].message, "Maximum_Iterations_Exceeded");
 }
@@ -337,19 +337,19 @@ TEST(SharingModes, IpoptDerivativeCheckerFindsNoErrors) {
   // constraints, multiplier regularisation (full formulation) …
   SyntheticSharingProblem sp = smallSynthetic(2, 0.01);
   SharingProblem& p = sp.problem;
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.objective.exponent = 3.0;
   p.objective.multiplier_regularisation = 1e-6;
   p.coupling.smoothness_weight = 0.01;
   addCoordinateReserves(p, 1.0, 10.0, {0, 7, 41});
-  for (const SharingFormulation form : {SharingFormulation::Full, SharingFormulation::Reduced}) {
-    if (form == SharingFormulation::Reduced) {
+  for (const SharingFormulation form : {SharingFormulation::kFull, SharingFormulation::kReduced}) {
+    if (form == SharingFormulation::kReduced) {
       // … and the energy and stress objectives in the reduced formulation.
       p.objective.multiplier_regularisation = 0.0;
-      p.objective.kind = ObjectiveKind::StressPower;
+      p.objective.kind = ObjectiveKind::kStressPower;
       p.objective.exponent = 2.5;
     }
-    SolverOptions o = options(SharingMode::Global, 1e-8);
+    SolverOptions o = options(SharingMode::kGlobal, 1e-8);
     o.formulation = form;
     o.ipopt.derivative_test = "second-order";
     o.ipopt.capture_log = true;
@@ -385,7 +385,7 @@ TEST(SharingModes, InvalidProblemsAreRejectedNamingTheField) {
   bad.objective.exponent = 0.5;
   EXPECT_THROW(solveSharing(bad), SharingProblemError);
   bad = p;
-  bad.objective.kind = ObjectiveKind::Energy;
+  bad.objective.kind = ObjectiveKind::kEnergy;
   bad.muscles[0].volume = 0.0;
   EXPECT_THROW(solveSharing(bad), SharingProblemError);
   SolverOptions o;
@@ -401,7 +401,7 @@ TEST(SharingModes, InvalidProblemsAreRejectedNamingTheField) {
 TEST(SharingModes, ProgressIsReportedPerIterationAndPerFrame) {
   SharingProblem p = oneDof({1000, 200}, {0.05, 0.05}, {-2, -20, -2}, 0.01);
   p.coupling.activation_dynamics = false;
-  for (const SharingMode mode : {SharingMode::Global, SharingMode::PerFrame}) {
+  for (const SharingMode mode : {SharingMode::kGlobal, SharingMode::kPerFrame}) {
     std::vector<SolveProgress> seen;
     SolverOptions o = options(mode);
     o.progress = [&seen](const SolveProgress& r) { seen.push_back(r); };
@@ -409,7 +409,7 @@ TEST(SharingModes, ProgressIsReportedPerIterationAndPerFrame) {
     ASSERT_TRUE(s.success());
     ASSERT_FALSE(seen.empty());
     for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].elapsed_s, seen[i - 1].elapsed_s);
-    if (mode == SharingMode::PerFrame) {
+    if (mode == SharingMode::kPerFrame) {
       ASSERT_EQ(seen.size(), 3u);  // one report per frame
       for (int t = 0; t < 3; ++t) EXPECT_EQ(seen[t].frames_done, t + 1);
     } else {

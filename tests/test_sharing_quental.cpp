@@ -42,7 +42,7 @@ TEST(SharingQuental, DefaultAbductionIsOptimalAndFeasibleEverywhere) {
   ASSERT_EQ(p.frameCount(), 141);
   ASSERT_EQ(p.muscleCount(), 37);
   ASSERT_EQ(p.multiplierCount(), 34);  // the paper's 33 and the conoid ligament
-  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution s = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(s.success()) << toString(s.status);
   EXPECT_FALSE(s.used_fallback);
   const SharingSummary sum = summarise(p, s);
@@ -63,7 +63,7 @@ TEST(SharingQuental, DefaultAbductionNeedsNoReserve) {
   // the problem without reserves was infeasible.
   SharingProblem p = abductionProblem().problem;
   p.reserves.clear();
-  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution s = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(s.success()) << toString(s.status);
   EXPECT_LT(summarise(p, s).max_equation_residual, 1e-6);
 }
@@ -73,7 +73,7 @@ TEST(SharingQuental, ConoidLigamentOnlyPulls) {
   const int conoid = *model.skeleton().findConstraint("CONOID");
   const int row = model.skeleton().rowOffset(conoid);
   const SharingProblem& p = abductionProblem().problem;
-  const SharingSolution s = solveSharing(p, options(SharingMode::Global));
+  const SharingSolution s = solveSharing(p, options(SharingMode::kGlobal));
   ASSERT_TRUE(s.success());
   // λ is the tension (multibody/ligament_constraint.hpp): never negative, and carrying load.
   EXPECT_GT(s.multipliers.row(row).minCoeff(), -1e-7);
@@ -83,8 +83,8 @@ TEST(SharingQuental, ConoidLigamentOnlyPulls) {
 TEST(SharingQuental, GlobalWithoutCouplingEqualsPerFrame) {
   SharingProblem p = abductionProblem().problem;
   p.coupling.activation_dynamics = false;
-  const SharingSolution g = solveSharing(p, options(SharingMode::Global));
-  const SharingSolution f = solveSharing(p, options(SharingMode::PerFrame));
+  const SharingSolution g = solveSharing(p, options(SharingMode::kGlobal));
+  const SharingSolution f = solveSharing(p, options(SharingMode::kPerFrame));
   ASSERT_TRUE(g.success());
   ASSERT_TRUE(f.success());
   EXPECT_LT((g.activations - f.activations).lpNorm<Eigen::Infinity>(), 1e-5);
@@ -98,9 +98,9 @@ TEST(SharingQuental, ThreeStartingPointsReachOneOptimum) {
   Eigen::MatrixXd ramp(m, n);
   for (int i = 0; i < m; ++i) ramp.row(i).setConstant((i + 1.0) / (m + 1.0));
   const SharingSolution ramped = startingPoint(ramp);
-  const SharingSolution s0 = solveSharing(p, options(SharingMode::Global));
-  const SharingSolution s1 = solveSharing(p, options(SharingMode::Global), &high);
-  const SharingSolution s2 = solveSharing(p, options(SharingMode::Global), &ramped);
+  const SharingSolution s0 = solveSharing(p, options(SharingMode::kGlobal));
+  const SharingSolution s1 = solveSharing(p, options(SharingMode::kGlobal), &high);
+  const SharingSolution s2 = solveSharing(p, options(SharingMode::kGlobal), &ramped);
   for (const SharingSolution* s : {&s0, &s1, &s2}) ASSERT_TRUE(s->success());
   EXPECT_NEAR(s1.objective, s0.objective, 1e-8 * std::abs(s0.objective));
   EXPECT_NEAR(s2.objective, s0.objective, 1e-8 * std::abs(s0.objective));

@@ -121,7 +121,7 @@ TEST(GlenohumeralStability, RowsAreTheLinearFormOfThePolygon) {
   const int first = addGlenohumeralStability(f, 2, spec);
   EXPECT_EQ(first, 0);
   ASSERT_EQ(f.inequalities.rows(), 9);
-  EXPECT_EQ(f.inequalities.kind(8), InequalityKind::GlenohumeralCompression);
+  EXPECT_EQ(f.inequalities.kind(8), InequalityKind::kGlenohumeralCompression);
   ASSERT_EQ(f.glenohumeral.size(), 1u);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
@@ -192,7 +192,7 @@ SharingProblem headOnGlenoid(double theta_rad, bool stability) {
     f.glenohumeral.push_back(spec);
   }
   p.frames.push_back(f);
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.coupling.activation_dynamics = false;
   return p;
 }
@@ -252,7 +252,7 @@ SharingProblem staticProblem(const Model& model) {
   f.active_tendon_coefficient.resize(0);
   f.passive_tendon_force.resize(0);
   p.frames.push_back(f);
-  p.objective.kind = ObjectiveKind::ActivationPower;
+  p.objective.kind = ObjectiveKind::kActivationPower;
   p.coupling.activation_dynamics = false;
   addCoordinateReserves(p, 1.0, 1.0);
   return p;

@@ -42,13 +42,13 @@ timeout_s: 60
   EXPECT_EQ(s.motions[0], "abduction");
   ASSERT_EQ(s.settings.size(), 2u);
   EXPECT_EQ(s.settings[1], (Setting{"--disable", "SUPR,INFR"}));
-  EXPECT_EQ(s.method, SamplingMethod::monte_carlo);
+  EXPECT_EQ(s.method, SamplingMethod::kMonteCarlo);
   EXPECT_EQ(s.count, 12);
   EXPECT_EQ(s.seed, 7u);
   ASSERT_EQ(s.inputs.size(), 3u);
-  EXPECT_EQ(s.inputs[0].distribution.kind, Distribution::Kind::uniform);
+  EXPECT_EQ(s.inputs[0].distribution.kind, Distribution::Kind::kUniform);
   EXPECT_EQ(s.inputs[0].distribution.max, 2.0);
-  EXPECT_EQ(s.inputs[2].distribution.kind, Distribution::Kind::truncated_normal);
+  EXPECT_EQ(s.inputs[2].distribution.kind, Distribution::Kind::kTruncatedNormal);
   EXPECT_EQ(s.inputs[2].distribution.max, 25.0);
   EXPECT_EQ(s.inputs[1].line, 11);  // rhythm_scale's line
   EXPECT_EQ(s.curves.size(), 2u);

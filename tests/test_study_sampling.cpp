@@ -21,7 +21,7 @@ TEST(StudySampling, NormalQuantileInvertsTheCdf) {
 
 TEST(StudySampling, TruncatedNormalStaysInsideAndMatchesItsCdf) {
   Distribution d;
-  d.kind = Distribution::Kind::truncated_normal;
+  d.kind = Distribution::Kind::kTruncatedNormal;
   d.mean = 10, d.sd = 5, d.min = 0, d.max = 25;
   const double a = normalCdf(-2.0), b = normalCdf(3.0);
   for (double u : {1e-9, 0.1, 0.5, 0.9, 1 - 1e-9}) {
@@ -34,11 +34,11 @@ TEST(StudySampling, TruncatedNormalStaysInsideAndMatchesItsCdf) {
 
 TEST(StudySampling, LatinHypercubePutsOneSubjectInEachStratum) {
   std::vector<SampledInput> in(3);
-  in[0].distribution = {Distribution::Kind::uniform, 1.4, 2.0, 0, 1};
-  in[1].distribution = {Distribution::Kind::uniform, 0.0, 25.0, 0, 1};
-  in[2].distribution = {Distribution::Kind::normal, 0, 0, 79.0, 10.0};
+  in[0].distribution = {Distribution::Kind::kUniform, 1.4, 2.0, 0, 1};
+  in[1].distribution = {Distribution::Kind::kUniform, 0.0, 25.0, 0, 1};
+  in[2].distribution = {Distribution::Kind::kNormal, 0, 0, 79.0, 10.0};
   const int n = 50;
-  const auto x = sampleInputs(in, SamplingMethod::latin_hypercube, n, 2);
+  const auto x = sampleInputs(in, SamplingMethod::kLatinHypercube, n, 2);
   ASSERT_EQ(x.size(), static_cast<std::size_t>(n));
   for (int j = 0; j < 3; ++j) {
     std::set<int> strata;
@@ -60,9 +60,9 @@ TEST(StudySampling, LatinHypercubePutsOneSubjectInEachStratum) {
 
 TEST(StudySampling, SameSeedSameSubjectsOtherSeedOthers) {
   std::vector<SampledInput> in(2);
-  in[0].distribution = {Distribution::Kind::uniform, 0.0, 1.0, 0, 1};
-  in[1].distribution = {Distribution::Kind::uniform, 20.0, 37.0, 0, 1};
-  for (auto m : {SamplingMethod::monte_carlo, SamplingMethod::latin_hypercube}) {
+  in[0].distribution = {Distribution::Kind::kUniform, 0.0, 1.0, 0, 1};
+  in[1].distribution = {Distribution::Kind::kUniform, 20.0, 37.0, 0, 1};
+  for (auto m : {SamplingMethod::kMonteCarlo, SamplingMethod::kLatinHypercube}) {
     const auto a = sampleInputs(in, m, 20, 11), b = sampleInputs(in, m, 20, 11), c = sampleInputs(in, m, 20, 12);
     EXPECT_EQ(a, b);
     EXPECT_NE(a, c);
@@ -74,7 +74,7 @@ TEST(StudySampling, SameSeedSameSubjectsOtherSeedOthers) {
     }
   }
   // Monte Carlo: the mean of many uniform draws is near the middle (4 standard errors).
-  const auto many = sampleInputs(in, SamplingMethod::monte_carlo, 4000, 3);
+  const auto many = sampleInputs(in, SamplingMethod::kMonteCarlo, 4000, 3);
   double mean = 0.0;
   for (const auto& r : many) mean += r[0] / 4000.0;
   EXPECT_NEAR(mean, 0.5, 4 * std::sqrt(1.0 / 12.0 / 4000.0));

@@ -316,8 +316,8 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   const MarkerMotion mm = motionFromMarkers(subject_model, trial, ik);
   const Motion& m = mm.motion;
   ASSERT_EQ(m.frames(), trial.frames());
-  EXPECT_EQ(m.count(FrameStatus::unassembled), 0);
-  EXPECT_EQ(m.count(FrameStatus::ok) + m.count(FrameStatus::interpolated) + m.count(FrameStatus::bridged), m.frames());
+  EXPECT_EQ(m.count(FrameStatus::kUnassembled), 0);
+  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged), m.frames());
   Workspace ws(subject_model);
   double worst_residual = 0.0;
   for (int k = 0; k < m.frames(); ++k) worst_residual = std::max(worst_residual, checkFrame(subject_model, ws, m, k).position_m);
@@ -326,8 +326,8 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   for (Eigen::Index k = 0; k < mm.residuals.rms_mm.size(); ++k) rms.push_back(mm.residuals.rms_mm[k]);
   std::sort(rms.begin(), rms.end());
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "[S8R] motion on the subject model (" << elapsed << " s in all): ok " << m.count(FrameStatus::ok)
-            << ", interpolated " << m.count(FrameStatus::interpolated) << ", bridged " << m.count(FrameStatus::bridged)
+  std::cout << "[S8R] motion on the subject model (" << elapsed << " s in all): ok " << m.count(FrameStatus::kOk)
+            << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged " << m.count(FrameStatus::kBridged)
             << "; marker RMS median " << med << " mm, 90th percentile " << rms[rms.size() * 9 / 10] << " mm, largest "
             << rms.back() << " mm; largest |Phi| " << worst_residual << " m\n";
   EXPECT_LT(worst_residual, 1e-9);

@@ -184,7 +184,7 @@ TEST(Variants, ScaledModelAssemblesAlongTheAbduction) {
   motion::AbductionOptions o;
   o.rate_hz = 2.0;
   const motion::Motion m = motion::generateAbduction(v.model.skeleton(), o);
-  EXPECT_EQ(m.count(motion::FrameStatus::unassembled), 0);
+  EXPECT_EQ(m.count(motion::FrameStatus::kUnassembled), 0);
 }
 
 TEST(Variants, WeakenAndRemove) {
