@@ -82,9 +82,9 @@ BENCHMARK(BM_OneFrameProjection)->Unit(benchmark::kMicrosecond);
 
 MarkerTable abductionMarkers() {
   const Motion m = generateAbduction(model(), AbductionOptions{});
-  const std::vector<std::pair<std::string, std::string>> lm{
-      {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
-      {"Humerus", "GH"}, {"Humerus", "HUC"}, {"Ulna", "US"}, {"Radius", "RS"}};
+  const std::vector<std::pair<std::string, std::string>> lm{{"Thorax", "IJ"},   {"Clavicle", "SC"}, {"Scapula", "AC"},
+                                                            {"Scapula", "TS"},  {"Scapula", "AI"},  {"Humerus", "GH"},
+                                                            {"Humerus", "HUC"}, {"Ulna", "US"},     {"Radius", "RS"}};
   MarkerTable t;
   t.source = "bench";
   t.time = m.time;

@@ -135,8 +135,10 @@ BENCHMARK(BM_AllSegments_FiniteDifferenceBaseline)->Unit(benchmark::kMicrosecond
 
 const int kRegistered = [] {
   for (const std::string& name : kRepresentative) {
-    benchmark::RegisterBenchmark(("BM_Path_LengthAndForce/" + name).c_str(), analytic, name)->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_Path_LengthOnly/" + name).c_str(), lengthOnly, name)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_Path_LengthAndForce/" + name).c_str(), analytic, name)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_Path_LengthOnly/" + name).c_str(), lengthOnly, name)
+        ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_Path_FiniteDifferenceBaseline/" + name).c_str(), baseline, name)
         ->Unit(benchmark::kMicrosecond);
   }

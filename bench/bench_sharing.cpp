@@ -161,7 +161,9 @@ void runModes(benchmark::State& state, SharingProblem p) {
 
 void BM_SharingModes(benchmark::State& state) { runModes(state, problemOf(static_cast<int>(state.range(0)))); }
 /// The same on the real model and motion (argument: sampling rate, Hz).
-void BM_SharingQuentalModes(benchmark::State& state) { runModes(state, quentalProblemAt(static_cast<int>(state.range(0)))); }
+void BM_SharingQuentalModes(benchmark::State& state) {
+  runModes(state, quentalProblemAt(static_cast<int>(state.range(0))));
+}
 
 /// Growth with the number of frames at a fixed rate: the coupled 100 Hz abduction cut to its
 /// first `range(0)` frames (every coupling row kept inside the cut).

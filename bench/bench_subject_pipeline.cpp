@@ -24,7 +24,8 @@ using namespace girdle;
 
 const motion::MarkerTable& trial() {
   static const motion::MarkerTable t = [] {
-    motion::MarkerTable m = motion::readMarkerFile(std::string(GIRDLE_BENCH_DATA) + "/orthoload-s8r/transformed_MSffkg1.trc");
+    motion::MarkerTable m =
+        motion::readMarkerFile(std::string(GIRDLE_BENCH_DATA) + "/orthoload-s8r/transformed_MSffkg1.trc");
     motion::renameMarkers(m, motion::parseMarkerMap("US2=US,RS2=RS"));
     return m;
   }();

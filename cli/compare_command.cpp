@@ -56,15 +56,18 @@ void printSummary(const report::LoadComparison& c, const report::LoadComparisonI
             << (in.measured_resultant_computed ? ", resultant computed from Fx, Fy, Fz" : "") << ")\n"
             << "time offset      " << num(c.offset_s, 4) << " s (t_measured = t_predicted + offset; ";
   if (in.offset_method == "auto")
-    std::cout << "auto: largest correlation " << num(in.search->correlation, 3) << " over offsets "
-              << num(in.search->range_lo_s, 3) << " to " << num(in.search->range_hi_s, 3) << " s, step "
-              << num(in.search->fine_step_s, 4) << " s)\n"
-              << (in.search->at_range_edge ? "                 (at an end of the range: the best match may need less overlap; check the plot)\n" : "");
+    std::cout
+        << "auto: largest correlation " << num(in.search->correlation, 3) << " over offsets "
+        << num(in.search->range_lo_s, 3) << " to " << num(in.search->range_hi_s, 3) << " s, step "
+        << num(in.search->fine_step_s, 4) << " s)\n"
+        << (in.search->at_range_edge
+                ? "                 (at an end of the range: the best match may need less overlap; check the plot)\n"
+                : "");
   else
     std::cout << (in.offset_method == "given" ? "given by --time-offset)\n" : "default 0; --time-offset S|auto)\n");
-  std::cout << "frames compared  " << c.compared << " of " << c.frames << " (excluded: " << c.not_solved << " not solved, "
-            << c.non_finite << " non-finite, " << c.outside_measured << " outside the measured span, "
-            << c.in_measured_gap << " in a measured gap)\n\n";
+  std::cout << "frames compared  " << c.compared << " of " << c.frames << " (excluded: " << c.not_solved
+            << " not solved, " << c.non_finite << " non-finite, " << c.outside_measured
+            << " outside the measured span, " << c.in_measured_gap << " in a measured gap)\n\n";
   std::cout << "resultant                 measured   predicted\n"
             << "  peak (N)              " << std::setw(10) << num(c.measured_peak.F_N) << std::setw(12)
             << num(c.predicted_peak.F_N) << "\n"
@@ -73,14 +76,15 @@ void printSummary(const report::LoadComparison& c, const report::LoadComparisonI
   if (c.has_elevation)
     std::cout << "  elevation at peak (°) " << std::setw(10) << num(c.measured_peak.elevation_deg) << std::setw(12)
               << num(c.predicted_peak.elevation_deg) << "\n";
-  std::cout << "  RMSE " << num(c.resultant.rmse_N) << " N (" << num(c.rmse_percent_of_measured_peak) << " % of the measured peak)"
+  std::cout << "  RMSE " << num(c.resultant.rmse_N) << " N (" << num(c.rmse_percent_of_measured_peak)
+            << " % of the measured peak)"
             << ", bias " << num(c.resultant.bias_N) << " N, r " << num(c.resultant.correlation, 3) << "\n";
   if (c.has_components) {
     std::cout << "\ncomponents, " << in.components_source << "\n            RMSE (N)   bias (N)       r\n";
     const char* names[3] = {"Fx", "Fy", "Fz"};
     for (int k = 0; k < 3; ++k)
-      std::cout << "  " << names[k] << std::setw(16) << num(c.components[k].rmse_N) << std::setw(11) << num(c.components[k].bias_N)
-                << std::setw(8) << num(c.components[k].correlation, 3) << "\n";
+      std::cout << "  " << names[k] << std::setw(16) << num(c.components[k].rmse_N) << std::setw(11)
+                << num(c.components[k].bias_N) << std::setw(8) << num(c.components[k].correlation, 3) << "\n";
   }
   if (!c.elevation_bands.empty()) {
     std::cout << "\nby humeral elevation (°)  frames  measured (N)  predicted (N)  RMSE (N)  bias (N)       r\n";
@@ -102,7 +106,8 @@ int runCompareLoads(const CompareLoadsOptions& o) {
   if (!measured.skipped_lines.empty()) {
     std::cerr << "girdle: warning: " << measured.skipped_lines.size() << " row(s) of " << o.measured
               << " with an empty or nan value skipped as gaps (line";
-    for (std::size_t k = 0; k < measured.skipped_lines.size() && k < 10; ++k) std::cerr << ' ' << measured.skipped_lines[k];
+    for (std::size_t k = 0; k < measured.skipped_lines.size() && k < 10; ++k)
+      std::cerr << ' ' << measured.skipped_lines[k];
     std::cerr << (measured.skipped_lines.size() > 10 ? " ...)\n" : ")\n");
   }
   const fs::path out = o.out.empty() ? fs::path(o.results) / ("compare_" + o.joint) : fs::path(o.out);
@@ -135,8 +140,10 @@ int runCompareLoads(const CompareLoadsOptions& o) {
   writeFileAtomically(out / "load_comparison.json", j.dump(2) + "\n");
   writeFileAtomically(out / "load_comparison.csv", report::loadComparisonCsv(c, predicted.predicted));
   writeFileAtomically(out / "load_comparison.html", report::loadComparisonHtml(c, in, predicted.predicted, m));
-  if (o.json) std::cout << j.dump(2) << "\n";
-  else printSummary(c, in, measured, out);
+  if (o.json)
+    std::cout << j.dump(2) << "\n";
+  else
+    printSummary(c, in, measured, out);
   return 0;
 }
 
@@ -149,10 +156,13 @@ void addCompareCommands(CLI::App& app) {
   CLI::App* loads = compare->add_subcommand(
       "loads", "a solve's joint force against a measured one (OrthoLoad text or CSV time,Fx,Fy,Fz[,F])");
   loads->add_option("results", o->results, "folder written by girdle solve")->required();
-  loads->add_option("measured", o->measured, "measured load: OrthoLoad text file or CSV")->required()->check(CLI::ExistingFile);
+  loads->add_option("measured", o->measured, "measured load: OrthoLoad text file or CSV")
+      ->required()
+      ->check(CLI::ExistingFile);
   loads->add_option("--joint", o->joint, "joint of reactions_N.csv (default GH)");
-  loads->add_option("--time-offset", o->offset,
-                    "t_measured = t_predicted + S (s), or 'auto': the offset of the largest correlation (default 0)")
+  loads
+      ->add_option("--time-offset", o->offset,
+                   "t_measured = t_predicted + S (s), or 'auto': the offset of the largest correlation (default 0)")
       ->check(offsetValue());
   loads->add_option("--out", o->out, "folder for load_comparison.{json,csv,html} (default RESULT_DIR/compare_<joint>)");
   loads->add_flag("--json", o->json, "print the JSON instead of the summary");

@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
 
-#include "io/result_files.hpp"
 #include "cli/commands.hpp"
 #include "emg/emg_compare.hpp"
 #include "emg/emg_onoff.hpp"
 #include "emg/emg_table.hpp"
 #include "io/output_file.hpp"
+#include "io/result_files.hpp"
 #include "io/storage.hpp"
 #include "io/table_files.hpp"
 
@@ -86,8 +86,8 @@ int runOnOff(EmgOptions& o) {
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const std::string label = storageLabel(channels[c].channel);
       if (std::find(env.labels.begin(), env.labels.end(), label) != env.labels.end())
-        throw std::invalid_argument("emg onoff --out: channels '" + channels[c].channel + "' and another one both read '" +
-                                    label + "' in envelopes.sto; rename one");
+        throw std::invalid_argument("emg onoff --out: channels '" + channels[c].channel +
+                                    "' and another one both read '" + label + "' in envelopes.sto; rename one");
       env.labels.push_back(label);
       env.data.col(static_cast<Eigen::Index>(c) + 1) = channels[c].envelope;
       csv_labels.push_back(channels[c].channel);
@@ -109,7 +109,8 @@ int runOnOff(EmgOptions& o) {
     for (const auto& c : channels) {
       std::cout << std::left << std::setw(28) << c.channel << std::right;
       if (c.intervals.empty()) std::cout << " off throughout";
-      for (const auto& i : c.intervals) std::cout << std::fixed << std::setprecision(3) << " [" << i.on_s << ", " << i.off_s << "]";
+      for (const auto& i : c.intervals)
+        std::cout << std::fixed << std::setprecision(3) << " [" << i.on_s << ", " << i.off_s << "]";
       std::cout << "\n";
     }
   }
@@ -117,17 +118,22 @@ int runOnOff(EmgOptions& o) {
 }
 
 int runCompare(EmgOptions& o) {
-  const emg::EmgTable results = emg::readEmgTable((std::filesystem::path(o.results) / result_files::csv(result_files::kActivations)).string());
+  const emg::EmgTable results =
+      emg::readEmgTable((std::filesystem::path(o.results) / result_files::csv(result_files::kActivations)).string());
   const emg::EmgTable t = emg::readEmgTable(o.file);
   const std::vector<emg::ChannelOnOff> channels = detectAll(t, o);
   const auto map = emg::readChannelMap(o.map);
   const auto rows = emg::compareWithEmg(results.time, results.data, results.channels, map, t.time, channels, o.compare);
   nlohmann::json j = nlohmann::json::object();
   for (const auto& r : rows) {
-    const auto& c = *std::find_if(channels.begin(), channels.end(), [&](const auto& x) { return x.channel == r.channel; });
-    j[r.channel] = {{"segments", r.segments},         {"agreement", r.agreement},
-                    {"onset_diff_s", number(r.onset_diff_s)}, {"offset_diff_s", number(r.offset_diff_s)},
-                    {"mae", number(r.mae)},           {"emg_intervals", intervalsJson(c.intervals)},
+    const auto& c =
+        *std::find_if(channels.begin(), channels.end(), [&](const auto& x) { return x.channel == r.channel; });
+    j[r.channel] = {{"segments", r.segments},
+                    {"agreement", r.agreement},
+                    {"onset_diff_s", number(r.onset_diff_s)},
+                    {"offset_diff_s", number(r.offset_diff_s)},
+                    {"mae", number(r.mae)},
+                    {"emg_intervals", intervalsJson(c.intervals)},
                     {"model_intervals", intervalsJson(r.model_intervals)}};
   }
   writeFileAtomically(std::filesystem::path(o.results) / result_files::kEmgCompare, j.dump(2) + "\n");
@@ -135,11 +141,12 @@ int runCompare(EmgOptions& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << std::left << std::setw(28) << "channel" << std::right << std::setw(10) << "agree" << std::setw(11)
-              << "onset Δs" << std::setw(11) << "offset Δs" << std::setw(8) << "MAE" << "\n";
+              << "onset Δs" << std::setw(11) << "offset Δs" << std::setw(8) << "MAE"
+              << "\n";
     for (const auto& r : rows)
-      std::cout << std::left << std::setw(28) << r.channel << std::right << std::fixed << std::setprecision(2) << std::setw(9)
-                << 100.0 * r.agreement << "%" << std::setw(11) << r.onset_diff_s << std::setw(11) << r.offset_diff_s
-                << std::setw(8) << r.mae << "\n";
+      std::cout << std::left << std::setw(28) << r.channel << std::right << std::fixed << std::setprecision(2)
+                << std::setw(9) << 100.0 * r.agreement << "%" << std::setw(11) << r.onset_diff_s << std::setw(11)
+                << r.offset_diff_s << std::setw(8) << r.mae << "\n";
   }
   return 0;
 }

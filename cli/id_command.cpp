@@ -26,10 +26,12 @@ struct IdOptions {
 
 int runId(IdOptions o) {
   if (o.lowpass_given) o.request.lowpass_hz = o.lowpass_hz;
-  if (o.out.empty() && o.request.setup.empty()) throw std::invalid_argument("--out DIR is required (or --setup with a results_directory)");
+  if (o.out.empty() && o.request.setup.empty())
+    throw std::invalid_argument("--out DIR is required (or --setup with a results_directory)");
   if (!o.out.empty()) requireWritableFolder(o.out);
   const motion::InverseDynamicsRun run = motion::runInverseDynamics(o.request);
-  const std::filesystem::path dir = !o.out.empty() ? std::filesystem::path(o.out) : std::filesystem::path(run.results_directory);
+  const std::filesystem::path dir =
+      !o.out.empty() ? std::filesystem::path(o.out) : std::filesystem::path(run.results_directory);
   if (dir.empty()) throw std::invalid_argument("--out DIR is required: the setup has no results_directory");
   if (o.out.empty()) requireWritableFolder(dir);  // the setup's folder, known only now
   const std::string name = run.output_name.empty() ? "inverse_dynamics" : run.output_name;
@@ -68,7 +70,8 @@ void addInverseDynamicsCommand(CLI::App& app) {
   cmd->add_option("--format", o->format, "both (default), sto or csv")->check(CLI::IsMember({"both", "sto", "csv"}));
   cmd->add_option("--lowpass-hz", o->lowpass_hz, ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none)")
       ->each([o](const std::string&) { o->lowpass_given = true; });
-  cmd->add_option("--time-range", o->request.time_range, "first and last time (s) of the frames (.osim: OpenSim's frame rule)")
+  cmd->add_option("--time-range", o->request.time_range,
+                  "first and last time (s) of the frames (.osim: OpenSim's frame rule)")
       ->expected(2);
   registerAction(cmd, [o] { return runId(*o); });
 }

@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "pipeline/named_inputs.hpp"
 #include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
 #include "multibody/model_summary.hpp"
+#include "pipeline/named_inputs.hpp"
 
 namespace girdle::cli {
 
@@ -25,8 +25,11 @@ nlohmann::json jointCoordinatesJson(const JointCoordinates& joints) {
   nlohmann::json out = nlohmann::json::array();
   for (const JointCoordinate& c : joints.coordinates) {
     const TreeJoint& j = joints.joints[static_cast<std::size_t>(c.joint)];
-    out.push_back({{"name", c.name}, {"joint", j.name}, {"joint_kind", j.kind},
-                   {"motion_type", c.rotational ? "rotational" : "translational"}, {"locked", c.locked},
+    out.push_back({{"name", c.name},
+                   {"joint", j.name},
+                   {"joint_kind", j.kind},
+                   {"motion_type", c.rotational ? "rotational" : "translational"},
+                   {"locked", c.locked},
                    {"default_value", c.default_value}});
   }
   return out;
@@ -41,7 +44,8 @@ void printJointCoordinates(const JointCoordinates& joints, std::ostream& os) {
     const TreeJoint& j = joints.joints[static_cast<std::size_t>(c.joint)];
     os << "    " << std::left << std::setw(22) << c.name << std::setw(18) << j.name << std::setw(16) << j.kind
        << std::setw(14) << (c.rotational ? "rotational" : "translational") << std::right << std::defaultfloat
-       << std::setprecision(6) << c.default_value << (c.rotational ? " rad" : " m") << (c.locked ? "  locked" : "") << "\n";
+       << std::setprecision(6) << c.default_value << (c.rotational ? " rad" : " m") << (c.locked ? "  locked" : "")
+       << "\n";
   }
 }
 
@@ -83,10 +87,9 @@ int runCheck(const CheckOptions& o) {
     for (std::size_t i = 0; i < s.force_elements.size(); ++i) std::cout << (i ? ", " : "") << s.force_elements[i];
     std::cout << ": ligaments of free length, tension >= 0 in the sharing problem, no kinematic constraint)\n";
   }
-  std::cout
-            << "  total mass             " << s.total_mass_kg << " kg\n"
-            << std::scientific << std::setprecision(2)
-            << "  reference residual     " << s.reference_residual_m << " m (largest |Φ| at the reference pose)\n";
+  std::cout << "  total mass             " << s.total_mass_kg << " kg\n"
+            << std::scientific << std::setprecision(2) << "  reference residual     " << s.reference_residual_m
+            << " m (largest |Φ| at the reference pose)\n";
   std::cout << "  joints at the reference pose:\n";
   for (const auto& g : s.gaps)
     std::cout << "    " << std::left << std::setw(24) << g.name << std::setw(20) << g.kind << g.max_residual << "\n";

@@ -4,7 +4,8 @@
 //                            --hand-mass-kg M --derivatives fitted|projected] [--out FILE]
 //   girdle motion shrug     [--elevation-deg 20 --duration 4 --rate 20 --arm-deg --hand-mass-kg] [--out FILE]
 //   girdle motion angles    FILE (.mot/.sto/.csv) [--cutoff-hz 6 --csv-radians] [--out FILE]
-//   girdle motion markers   FILE (.trc/.csv/.sto) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map A=B,...
+//   girdle motion markers   FILE (.trc/.csv/.sto) [--cutoff-hz 6 --csv-units mm --weight NAME=W ... --marker-map
+//   A=B,...
 //                           --no-thorax --clavicle-rotation ludewig2009|hold --elbow-deg E --forearm-deg F]
 //                           [--out FILE --residuals FILE.csv]
 //   girdle motion check     FILE [--model M --marker-locations OUT.sto]: reads a motion file back
@@ -23,7 +24,6 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "pipeline/named_inputs.hpp"
 #include "cli/option_checks.hpp"
 #include "io/builtin_models.hpp"
 #include "io/csv.hpp"
@@ -35,6 +35,7 @@
 #include "motion/measured_motion.hpp"
 #include "motion/motion_file.hpp"
 #include "motion/opensim_motion.hpp"
+#include "pipeline/named_inputs.hpp"
 
 namespace girdle::cli {
 
@@ -71,15 +72,17 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
   for (FrameStatus s : {FrameStatus::kOk, FrameStatus::kInterpolated, FrameStatus::kExtrapolated, FrameStatus::kBridged,
                         FrameStatus::kUnassembled})
     os << toString(s) << " " << m.count(s) << "  ";
-  os << "\n" << std::scientific << std::setprecision(2)
-     << "  max |Phi|              " << worst.position_m << " m   (consistent frames)\n"
+  os << "\n"
+     << std::scientific << std::setprecision(2) << "  max |Phi|              " << worst.position_m
+     << " m   (consistent frames)\n"
      << "  max |Phi_v v|          " << worst.velocity << "\n"
      << "  max |Phi_v vdot - gam| " << worst.acceleration << "\n"
      << std::defaultfloat << std::setprecision(6);
   if (m.angles.rows() == kJointAngleCount && m.frames() > 0) {
     const auto range = [&](const char* name, int i) {
       os << "  " << name << degrees(m.angles.row(i).minCoeff()) << " to " << degrees(m.angles.row(i).maxCoeff())
-         << " deg (first frame " << degrees(m.angles(i, 0)) << ", last " << degrees(m.angles(i, m.frames() - 1)) << ")\n";
+         << " deg (first frame " << degrees(m.angles(i, 0)) << ", last " << degrees(m.angles(i, m.frames() - 1))
+         << ")\n";
     };
     range("humeral elevation      ", kHumerusElevation);
     range("scapular lat. rotation ", kScapulaLateralRotation);
@@ -97,8 +100,8 @@ int report(const Model& model, const Motion& m, const Common& c, std::ostream& o
          << degrees(isb(i, 0)) << ", last " << degrees(isb(i, m.frames() - 1)) << ")\n";
   }
   for (const PointMass& l : m.loads)
-    os << "  load                   " << l.name << ": " << l.mass_kg << " kg on " << l.body << " at (" << l.p_B.transpose()
-       << ") m\n";
+    os << "  load                   " << l.name << ": " << l.mass_kg << " kg on " << l.body << " at ("
+       << l.p_B.transpose() << ") m\n";
   if (!m.issues.empty()) {
     os << "  issues                 " << m.issues.size() << "\n";
     int shown = 0;
@@ -180,7 +183,8 @@ void addMotionCommands(CLI::App& app) {
 
   // abduction
   auto ab = std::make_shared<AbductionCli>();
-  CLI::App* abd = motion->add_subcommand("abduction", "arm elevation (abduction, scapular plane or flexion) with a shoulder rhythm");
+  CLI::App* abd = motion->add_subcommand("abduction",
+                                         "arm elevation (abduction, scapular plane or flexion) with a shoulder rhythm");
   addCommon(abd, ab->c);
   abd->add_option("--start-deg", ab->o.start_deg, "humeral elevation at the start (default 13)");
   abd->add_option("--end-deg", ab->o.end_deg, "humeral elevation at the end (default 109)");
@@ -198,7 +202,8 @@ void addMotionCommands(CLI::App& app) {
   abd->add_option("--elbow-deg", ab->elbow_deg, "elbow flexion in deg (default: the reference pose's, 85.2)");
   abd->add_option("--forearm-deg", ab->forearm_deg, "forearm rotation in deg (default: the reference pose's)");
   abd->add_option("--hand-mass-kg", ab->hand_mass_kg, "mass held in the hand (kg, default 0)");
-  abd->add_option("--derivatives", ab->derivatives, "fitted (default: derivatives of the delivered poses) or projected");
+  abd->add_option("--derivatives", ab->derivatives,
+                  "fitted (default: derivatives of the delivered poses) or projected");
   registerAction(abd, [ab] {
     pipeline::requireKnownModel(ab->c.model);
     const Model model = loadModel(ab->c.model);
@@ -254,7 +259,8 @@ void addMotionCommands(CLI::App& app) {
 
   // measured markers
   auto mk = std::make_shared<MarkersCli>();
-  CLI::App* mar = motion->add_subcommand("markers", "a motion from landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)");
+  CLI::App* mar = motion->add_subcommand(
+      "markers", "a motion from landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)");
   addCommon(mar, mk->c);
   mar->add_option("FILE", mk->file, "marker trajectories")->required();
   mar->add_option("--cutoff-hz", mk->o.cutoff_hz, "zero-lag Butterworth low-pass cut-off (Hz, default 6; 0 = none)");
@@ -325,7 +331,8 @@ void addMotionCommands(CLI::App& app) {
     const bool osim = std::filesystem::path(c.model).extension() == ".osim";
     const OsimModel imported = osim ? readOsimFile(c.model) : OsimModel{};
     const Model model = osim ? imported.model : loadModel(c.model);
-    const Motion m = osim ? openSimCoordinateMotion(imported, readStorage(ck->file), {}, ck->file) : readMotion(ck->file, model);
+    const Motion m =
+        osim ? openSimCoordinateMotion(imported, readStorage(ck->file), {}, ck->file) : readMotion(ck->file, model);
     const int code = report(model, m, c, std::cout);
     if (!ck->marker_locations.empty()) {
       writeStorage(ck->marker_locations, markerLocations(model, m), "marker locations of " + model.name());

@@ -29,22 +29,22 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
-#include "pipeline/named_inputs.hpp"
-#include "cli/option_checks.hpp"
 #include "cli/obstacle_status.hpp"
-#include "pipeline/builtin_motions.hpp"
+#include "cli/option_checks.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
-#include "io/osim_reader.hpp"
-#include "io/table_files.hpp"
-#include "io/storage.hpp"
 #include "io/csv.hpp"
-#include "multibody/assembly.hpp"
+#include "io/osim_reader.hpp"
+#include "io/storage.hpp"
+#include "io/table_files.hpp"
 #include "motion/model_coordinates.hpp"
 #include "motion/opensim_motion.hpp"
+#include "multibody/assembly.hpp"
 #include "muscles/moment_arms.hpp"
 #include "muscles/muscle_state.hpp"
 #include "muscles/musculoskeletal_model.hpp"
+#include "pipeline/builtin_motions.hpp"
+#include "pipeline/named_inputs.hpp"
 
 namespace girdle::cli {
 
@@ -72,13 +72,16 @@ int runPaths(const PathsOptions& o) {
   const bool osim = std::filesystem::path(o.model).extension() == ".osim";
   if (osim && (o.motion == "abduction" || o.motion == "sweep" || o.motion == "elbow"))
     throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto)");
-  const motion::Motion m = osim ? motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), {}, o.motion)
-                                : pipeline::pathMotion(model, o.motion);
+  const motion::Motion m =
+      osim ? motion::openSimCoordinateMotion(readOsimFile(o.model), readStorage(o.motion), {}, o.motion)
+           : pipeline::pathMotion(model, o.motion);
   std::unique_ptr<GeneralisedCoordinates> coordinates;
   if (o.moment_arms) {
     std::string why;
     coordinates = motion::modelCoordinates(o.model, model, &why);
-    if (!coordinates) throw std::invalid_argument("--moment-arms: model " + model.name() + " has no coordinates to take them about: " + why);
+    if (!coordinates)
+      throw std::invalid_argument("--moment-arms: model " + model.name() +
+                                  " has no coordinates to take them about: " + why);
   }
   const int frames = m.frames();
 

@@ -16,9 +16,12 @@ void printRecord(const nlohmann::json& j) {
 }  // namespace
 
 ProgressReporter::ProgressReporter(const std::string& style) {
-  if (style == "jsonl") jsonl_ = true;
-  else if (style == "auto") terminal_ = isatty(STDERR_FILENO) != 0;
-  else if (style != "none") throw std::invalid_argument("--progress must be auto, jsonl or none, got '" + style + "'");
+  if (style == "jsonl")
+    jsonl_ = true;
+  else if (style == "auto")
+    terminal_ = isatty(STDERR_FILENO) != 0;
+  else if (style != "none")
+    throw std::invalid_argument("--progress must be auto, jsonl or none, got '" + style + "'");
 }
 
 ProgressReporter::~ProgressReporter() { endLine(); }

@@ -5,10 +5,10 @@
 // engine), its straight-line length (origin → via points → insertion, for the generator's
 // staleness check), the obstacle statuses there, and the range of the path length over
 // motions (default: the default abduction and the elbow and forearm ranges, pipeline/builtin_motions.hpp:
-// the elbow muscles must work over the elbow's range, not only at the reference angle). The generator scripts/make_quental2012_model.py
-// reads the CSV to set L0 and LTs (rule 3 of reference/muscle-parameters.md, "Decided").
-// The parameters of the model do not enter this file, only its skeleton and paths; the output
-// has no time stamp, so rerunning on an unchanged model reproduces it byte for byte.
+// the elbow muscles must work over the elbow's range, not only at the reference angle). The generator
+// scripts/make_quental2012_model.py reads the CSV to set L0 and LTs (rule 3 of reference/muscle-parameters.md,
+// "Decided"). The parameters of the model do not enter this file, only its skeleton and paths; the output has no time
+// stamp, so rerunning on an unchanged model reproduces it byte for byte.
 #include <algorithm>
 #include <iostream>
 #include <limits>
@@ -18,18 +18,18 @@
 #include <variant>
 
 #include "cli/commands.hpp"
-#include "pipeline/named_inputs.hpp"
-#include "cli/option_checks.hpp"
 #include "cli/obstacle_status.hpp"
-#include "pipeline/builtin_motions.hpp"
-#include "motion/elbow_range.hpp"
+#include "cli/option_checks.hpp"
 #include "geometry/path_evaluation.hpp"
 #include "io/builtin_models.hpp"
 #include "io/csv.hpp"
+#include "motion/elbow_range.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "muscles/musculoskeletal_model.hpp"
 #include "muscles/path_length_range.hpp"
+#include "pipeline/builtin_motions.hpp"
+#include "pipeline/named_inputs.hpp"
 
 namespace girdle::cli {
 
@@ -98,8 +98,8 @@ int runReferenceLengths(const ReferenceLengthsOptions& o) {
       << "# reference = the model's reference pose; motion = " << description << "; " << used << " of " << frames
       << " frames assembled and used\n";
   CsvWriter csv(fixedDecimals(9));
-  csv.record({"segment", "muscle", "straight_length_m", "reference_length_m", "reference_statuses", "motion_min_length_m",
-              "motion_max_length_m", "motion_frames"});
+  csv.record({"segment", "muscle", "straight_length_m", "reference_length_m", "reference_statuses",
+              "motion_min_length_m", "motion_max_length_m", "motion_frames"});
   for (int i = 0; i < n; ++i) {
     const MuscleSegment& s = mm.segment(i);
     const std::size_t u = static_cast<std::size_t>(i);

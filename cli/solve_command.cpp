@@ -110,16 +110,20 @@ int runSolve(const SolveOptions& o) {
   const bool quiet_text = o.quiet || o.json;  // plain-text remarks on stderr are off
   pipeline::PreparedSolve prepared = pipeline::prepareSolve(request);
   for (const std::string& note : prepared.notes) reporter.note(note, quiet_text);
-  if (reporter.jsonl()) reporter.start(prepared.motion.frames(), o.mode);
-  else if (!quiet_text) std::cerr << "solving " << prepared.motion.frames() << " frames (" << o.mode << ") ...\n";
+  if (reporter.jsonl())
+    reporter.start(prepared.motion.frames(), o.mode);
+  else if (!quiet_text)
+    std::cerr << "solving " << prepared.motion.frames() << " frames (" << o.mode << ") ...\n";
   prepared.options.progress = reporter.callback();
   const pipeline::SolveRun run = pipeline::solvePrepared(std::move(prepared));
   reporter.endLine();  // before the results are printed
   new_folder.keep();
   const pipeline::WrittenResults written = pipeline::writeResultFolder(dir, run, {!o.no_report, !o.no_variant_paths});
   for (const std::string& note : written.notes) reporter.note(note, false);
-  if (o.json) std::cout << written.summary.dump(2) << "\n";
-  else if (!o.quiet) printSolveResults(std::cout, run, written, dir.string());
+  if (o.json)
+    std::cout << written.summary.dump(2) << "\n";
+  else if (!o.quiet)
+    printSolveResults(std::cout, run, written, dir.string());
   // 0: a result on every frame (optimal, or within tolerance at Ipopt's acceptable level;
   // summary.json's status says which); 3: some frame failed.
   const SharingAnalysis& a = run.analysis;
@@ -137,12 +141,15 @@ void addSolveCommands(CLI::App& app) {
   CLI::App* solve = app.add_subcommand("solve", "muscle forces, activations and joint reactions along a motion");
   solve->add_option("--model", o->model, "model file or built-in model (default quental2012)")
       ->each([o](const std::string&) { o->model_given = true; });
-  solve->add_option("--motion", o->motion,
-                    "a built-in motion (" + pipeline::joinNames(pipeline::solvableBuiltinMotions()) + ", default abduction) or a motion file from "
-                    "`girdle motion`; with an .osim model, an OpenSim coordinates file (.mot/.sto)")
+  solve
+      ->add_option("--motion", o->motion,
+                   "a built-in motion (" + pipeline::joinNames(pipeline::solvableBuiltinMotions()) +
+                       ", default abduction) or a motion file from "
+                       "`girdle motion`; with an .osim model, an OpenSim coordinates file (.mot/.sto)")
       ->each([o](const std::string&) { o->motion_given = true; });
-  solve->add_option("--rhythm", o->rhythm,
-                    "shoulder rhythm of the built-in abduction: ludewig2009 (default, bone pins) or degroot2001")
+  solve
+      ->add_option("--rhythm", o->rhythm,
+                   "shoulder rhythm of the built-in abduction: ludewig2009 (default, bone pins) or degroot2001")
       ->each([o](const std::string&) { o->rhythm_given = true; });
   solve->add_option("--out", o->out,
                     "output folder (default results/MOTION-MODEL, e.g. results/abduction-quental2012; a folder "
@@ -150,9 +157,10 @@ void addSolveCommands(CLI::App& app) {
   solve->add_flag("--force,--overwrite", o->force, "write into --out even if it holds another run's solve");
   solve->add_option("--mode", o->mode, "global (one NLP, default) or per-frame")
       ->check(CLI::IsMember({"global", "per-frame"}));
-  solve->add_option("--linear-solver", o->linear_solver,
-                    "Ipopt's KKT solver: auto (the structured band solver where it applies, else MUMPS; default), "
-                    "schur or mumps")
+  solve
+      ->add_option("--linear-solver", o->linear_solver,
+                   "Ipopt's KKT solver: auto (the structured band solver where it applies, else MUMPS; default), "
+                   "schur or mumps")
       ->check(CLI::IsMember({"auto", "schur", "mumps"}));
   std::vector<std::pair<std::string, std::string>> objectives;
   for (const ObjectiveChoice& c : objectiveChoices()) objectives.emplace_back(c.name, c.summary);
@@ -164,11 +172,13 @@ void addSolveCommands(CLI::App& app) {
   solve->add_option("--opensim-setup", o->opensim_setup,
                     "an OpenSim AnalyzeTool (StaticOptimization) or InverseDynamicsTool setup XML: model, coordinates, "
                     "time range, low-pass cut-off and activation exponent (explicit options win)");
-  solve->add_option("--lowpass-hz", o->lowpass_hz,
-                    ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none, the default)")
+  solve
+      ->add_option("--lowpass-hz", o->lowpass_hz,
+                   ".osim models: OpenSim's low-pass of the coordinates (Hz; <= 0 none, the default)")
       ->each([o](const std::string&) { o->lowpass_given = true; });
-  solve->add_option("--time-range", o->time_range,
-                    "first and last time (s) of the frames to solve (.osim models: OpenSim's frame rule)")
+  solve
+      ->add_option("--time-range", o->time_range,
+                   "first and last time (s) of the frames to solve (.osim models: OpenSim's frame rule)")
       ->expected(2);
   solve->add_flag("--no-coupling", o->no_coupling, "no activation-dynamics bounds between frames");
   solve->add_flag("--no-stability", o->no_stability, "drop the GH stability and ST compression constraints");
@@ -177,31 +187,38 @@ void addSolveCommands(CLI::App& app) {
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");
   solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e8)")
       ->check(positiveNumber());
-  solve->add_flag("--no-passive", o->no_passive, "leave out the passive muscle force (as OpenSim's static optimisation)");
-  solve->add_option("--body-mass-kg", o->body_mass_kg,
-                    "subject mass for % body weight (default 77.5, the Quental 2012 subject; an .osim model has no "
-                    "default, and without this option its reactions are in N only)")
+  solve->add_flag("--no-passive", o->no_passive,
+                  "leave out the passive muscle force (as OpenSim's static optimisation)");
+  solve
+      ->add_option("--body-mass-kg", o->body_mass_kg,
+                   "subject mass for % body weight (default 77.5, the Quental 2012 subject; an .osim model has no "
+                   "default, and without this option its reactions are in N only)")
       ->check(positiveNumber())
       ->each([o](const std::string&) { o->body_mass_given = true; });
-  solve->add_option("--glenoid-version-deg", o->glenoid_version_deg,
-                    "glenoid version in the scapula, deg, > 0 retroversion (default 1.23, Churchill et al. 2001; "
-                    "docs/sharing-problem.md section 4)")
+  solve
+      ->add_option("--glenoid-version-deg", o->glenoid_version_deg,
+                   "glenoid version in the scapula, deg, > 0 retroversion (default 1.23, Churchill et al. 2001; "
+                   "docs/sharing-problem.md section 4)")
       ->check(CLI::Range(-89.0, 89.0));
-  solve->add_option("--glenoid-inclination-deg", o->glenoid_inclination_deg,
-                    "glenoid inclination in the scapula, deg, > 0 superior tilt (default 4.2, Churchill et al. 2001)")
+  solve
+      ->add_option("--glenoid-inclination-deg", o->glenoid_inclination_deg,
+                   "glenoid inclination in the scapula, deg, > 0 superior tilt (default 4.2, Churchill et al. 2001)")
       ->check(CLI::Range(-89.0, 89.0));
   solve->add_option("--disable", o->disable, "muscle segments that carry no force, e.g. SUPR,INFR (as if removed)")
       ->delimiter(',');
   solve->add_option("--variant", o->variant_file, "YAML variant file (KEY: VALUE, comments allowed; docs/variants.md)");
   solve->add_option("--set", o->set,
                     "a variant key, KEY=VALUE (repeatable, after --variant's keys; docs/variants.md), e.g. "
-                    "rsa=grammont; keys:" + choiceLines(variants::variantKeyHelp()));
+                    "rsa=grammont; keys:" +
+                        choiceLines(variants::variantKeyHelp()));
   solve->add_flag("--no-variant-paths", o->no_variant_paths,
                   "with a variant, skip variant_paths.csv (the base model's path lengths along the same motion)");
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");
-  solve->add_option("--progress", o->progress, "auto (a line on a terminal, default), jsonl (JSON lines on stderr) or none")
+  solve
+      ->add_option("--progress", o->progress,
+                   "auto (a line on a terminal, default), jsonl (JSON lines on stderr) or none")
       ->check(CLI::IsMember({"auto", "jsonl", "none"}));
   registerAction(solve, [o] { return runSolve(*o); });
 }

@@ -60,8 +60,8 @@ void printImpingement(std::ostream& os, const nlohmann::json& summary) {
   const auto times = imp.value("impinged_times_s", std::vector<double>{});
   os << std::fixed << std::setprecision(2) << "impingement ";
   if (times.empty())
-    os << "none: smallest implant-scapula clearance " << imp.value("min_distance_mm", 0.0) << " mm at t = "
-       << imp.value("min_distance_time_s", 0.0) << " s";
+    os << "none: smallest implant-scapula clearance " << imp.value("min_distance_mm", 0.0)
+       << " mm at t = " << imp.value("min_distance_time_s", 0.0) << " s";
   else
     os << times.size() << " of " << summary.value("frames", 0) << " frames at 0 mm clearance (humeral component on the "
        << "scapular neck or pillar), t = " << *std::min_element(times.begin(), times.end()) << " to "

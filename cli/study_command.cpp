@@ -85,15 +85,15 @@ void addStudyCommands(CLI::App& app) {
   m->add_option("RUN", *merge, "run folder")->required();
   registerAction(m, [merge] {
     const study::MergeCounts c = study::mergeStudy(*merge);
-    std::cout << "merged " << c.subjects << " subjects: ok " << c.ok << ", acceptable " << c.acceptable << ", infeasible "
-              << c.infeasible << ", failed "
-              << c.failed << ", timeout " << c.timeout << ", missing " << c.missing << " -> "
-              << (std::filesystem::path(*merge) / "merged").string() << "\n";
+    std::cout << "merged " << c.subjects << " subjects: ok " << c.ok << ", acceptable " << c.acceptable
+              << ", infeasible " << c.infeasible << ", failed " << c.failed << ", timeout " << c.timeout << ", missing "
+              << c.missing << " -> " << (std::filesystem::path(*merge) / "merged").string() << "\n";
     return 0;
   });
 
   auto slurm = std::make_shared<SlurmOptionsCli>();
-  CLI::App* s = study->add_subcommand("slurm", "write the sbatch scripts of a job array and its merge job (RUN/slurm/)");
+  CLI::App* s =
+      study->add_subcommand("slurm", "write the sbatch scripts of a job array and its merge job (RUN/slurm/)");
   s->add_option("RUN", slurm->run, "run folder")->required();
   s->add_option("--subjects-per-task", slurm->o.subjects_per_task, "subjects per array task (default 10)");
   s->add_option("--cpus-per-task", slurm->o.cpus_per_task, "workers per array task (default 1)");
@@ -111,7 +111,8 @@ void addStudyCommands(CLI::App& app) {
   });
 
   auto sens = std::make_shared<SensitivityOptions>();
-  CLI::App* se = study->add_subcommand("sensitivity", "regress an output on the sampled inputs (standardised coefficients, R²)");
+  CLI::App* se =
+      study->add_subcommand("sensitivity", "regress an output on the sampled inputs (standardised coefficients, R²)");
   se->add_option("RUN", sens->run, "merged run folder")->required();
   se->add_option("--output", sens->output,
                  "a column of merged/subjects.csv, or a curve asked at elevations (default reactions_N.GH_f)");

@@ -1,9 +1,10 @@
 // `girdle subject fit TRIAL [--static STATIC] --body-mass-kg M [--marker-map A=B,...] [--model BASE]
-//  [--cutoff-hz 6] [--gh-max-shift-mm 20] [--elbow-deg E --forearm-deg F] --out subject.yaml [--json]`: a personalised model file from ISB landmarks (subject/subject_fit.hpp).
+//  [--cutoff-hz 6] [--gh-max-shift-mm 20] [--elbow-deg E --forearm-deg F] --out subject.yaml [--json]`: a personalised
+//  model file from ISB landmarks (subject/subject_fit.hpp).
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -32,7 +33,8 @@ nlohmann::json toJson(const subject::SubjectFit& f, const std::string& out) {
   j["mass_factor"] = f.mass_factor;
   j["frames_used"] = f.frames_used;
   for (const auto& s : f.scales)
-    j["scale_factors"][s.segment] = {{"factor", s.factor}, {"bodies", s.bodies}, {"measured", s.measured}, {"from", s.from}};
+    j["scale_factors"][s.segment] = {
+        {"factor", s.factor}, {"bodies", s.bodies}, {"measured", s.measured}, {"from", s.from}};
   j["gh_centre"] = {{"source", f.gh_source}, {"shift_mm", f.gh_shift_mm}};
   j["sc_joint_shift_mm"] = f.sc_shift_mm;
   j["scapula_reshape_mm"] = f.scapula_reshape_mm;
@@ -46,8 +48,11 @@ nlohmann::json toJson(const subject::SubjectFit& f, const std::string& out) {
                     {"converged", f.ellipsoid.converged}};
   j["registered_landmarks"] = nlohmann::json::array();
   for (const auto& r : f.registered)
-    j["registered_landmarks"].push_back(
-        {{"body", r.body}, {"name", r.name}, {"p_B_m", vec(r.p_B)}, {"frames", r.frames}, {"replaced", r.replaced_estimate}});
+    j["registered_landmarks"].push_back({{"body", r.body},
+                                         {"name", r.name},
+                                         {"p_B_m", vec(r.p_B)},
+                                         {"frames", r.frames},
+                                         {"replaced", r.replaced_estimate}});
   j["muscles_adjusted"] = f.muscles_adjusted;
   j["marker_rms_mm"] = {{"base_model", f.rms_before_mm}, {"subject_model", f.rms_after_mm}};
   j["notes"] = f.notes;
@@ -83,8 +88,11 @@ void addSubjectCommands(CLI::App& app) {
   subject->require_subcommand(1);
   auto c = std::make_shared<SubjectCli>();
   CLI::App* fit = subject->add_subcommand("fit", "scale a model to a subject's ISB landmarks and write it");
-  fit->add_option("TRIAL", c->trial, "landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)")->required()->check(CLI::ExistingFile);
-  fit->add_option("--static", c->static_trial, "static trial for the dimensions (default: the trial)")->check(CLI::ExistingFile);
+  fit->add_option("TRIAL", c->trial, "landmark trajectories (.trc, .csv, OpenSim marker-locations .sto)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit->add_option("--static", c->static_trial, "static trial for the dimensions (default: the trial)")
+      ->check(CLI::ExistingFile);
   fit->add_option("--body-mass-kg", c->o.body_mass_kg, "the subject's body mass (kg)")->required();
   fit->add_option("--marker-map", c->marker_map, "rename markers OLD=NEW,... (e.g. US2=US,RS2=RS)");
   fit->add_option("--model", c->o.base_model, "base model (default quental2012)");

@@ -43,7 +43,8 @@ std::string optionName(const std::string& word) {
 std::optional<std::string> unknownOption(const CLI::App& app, const std::string& path, const std::string& word) {
   const std::string name = optionName(word);
   if (name.empty() || app.get_option_no_throw(name)) return std::nullopt;
-  return path + ": unknown option '" + name + "'" + pipeline::didYouMean(name, optionNames(app)) + "; see " + path + " --help";
+  return path + ": unknown option '" + name + "'" + pipeline::didYouMean(name, optionNames(app)) + "; see " + path +
+         " --help";
 }
 
 }  // namespace
@@ -64,8 +65,8 @@ std::optional<std::string> describeUnknownArgument(const CLI::App& app, const st
     for (const CLI::App* s : subcommandsOf(*level))
       if (s->get_name() == args[i]) next = s;
     if (!next)
-      return path + ": unknown command '" + args[i] + "'" + pipeline::didYouMean(args[i], names) + "; commands: " +
-             pipeline::joinNames(names);
+      return path + ": unknown command '" + args[i] + "'" + pipeline::didYouMean(args[i], names) +
+             "; commands: " + pipeline::joinNames(names);
     level = next;
     path += " " + args[i++];
   }

@@ -12,12 +12,12 @@
 #include <memory>
 #include <stdexcept>
 
-#include "io/result_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
-#include "pipeline/builtin_motions.hpp"
 #include "io/builtin_models.hpp"
 #include "io/output_file.hpp"
+#include "io/result_files.hpp"
+#include "pipeline/builtin_motions.hpp"
 #include "report/result_tables.hpp"
 #include "report/view_geometry.hpp"
 #include "report/view_page.hpp"
@@ -43,7 +43,9 @@ Eigen::MatrixXd segmentColumns(const report::ResultTable& t, const Musculoskelet
   Eigen::MatrixXd m(model.segmentCount(), static_cast<Eigen::Index>(rows.size()));
   for (int s = 0; s < model.segmentCount(); ++s) {
     const auto c = t.find(model.segment(s).name);
-    if (!c) throw std::runtime_error(t.path + ": no column for segment " + model.segment(s).name + " of model " + model.name());
+    if (!c)
+      throw std::runtime_error(t.path + ": no column for segment " + model.segment(s).name + " of model " +
+                               model.name());
     for (std::size_t k = 0; k < rows.size(); ++k) m(s, static_cast<Eigen::Index>(k)) = t.columns[*c][rows[k]];
   }
   return m;
@@ -57,8 +59,10 @@ int runView(const ViewOptions& o) {
       throw std::invalid_argument("--model and --results apply to a motion; " + o.input + " is a result folder");
     const fs::path p = in / result_files::kView;
     if (!fs::exists(p))
-      throw std::runtime_error(o.input + ": no view.json (a solve with --no-report or of an older girdle); give the "
-                               "motion instead: girdle view MOTION --model M --results " + o.input + " --out FILE");
+      throw std::runtime_error(o.input +
+                               ": no view.json (a solve with --no-report or of an older girdle); give the "
+                               "motion instead: girdle view MOTION --model M --results " +
+                               o.input + " --out FILE");
     std::ifstream f(p);
     geometry = nlohmann::json::parse(f);
   } else {
@@ -68,7 +72,8 @@ int runView(const ViewOptions& o) {
     values.title = "model " + model.name() + ", motion " + o.input;
     if (!o.results.empty()) {
       const fs::path dir(o.results);
-      const report::ResultTable act = report::readResultTable((dir / result_files::csv(result_files::kActivations)).string());
+      const report::ResultTable act =
+          report::readResultTable((dir / result_files::csv(result_files::kActivations)).string());
       // The solve may have left frames out (--time-range, unassembled frames): keep the motion
       // frames it solved, each matched to its row by time.
       std::vector<int> frames, rows;
@@ -85,14 +90,16 @@ int runView(const ViewOptions& o) {
       mot = mot.selectFrames(frames);
       values.activations = segmentColumns(act, model, rows);
       if (fs::exists(dir / result_files::csv(result_files::kForces)))
-        values.forces_N = segmentColumns(report::readResultTable((dir / result_files::csv(result_files::kForces)).string()), model, rows);
+        values.forces_N = segmentColumns(
+            report::readResultTable((dir / result_files::csv(result_files::kForces)).string()), model, rows);
       if (fs::exists(dir / "reactions_N.csv")) {
         const report::ResultTable r = report::readResultTable((dir / "reactions_N.csv").string());
         const auto fx = r.find("GH_fx"), fy = r.find("GH_fy"), fz = r.find("GH_fz");
         if (fx && fy && fz) {
           Eigen::MatrixXd f(3, static_cast<Eigen::Index>(rows.size()));
           for (std::size_t k = 0; k < rows.size(); ++k)
-            f.col(static_cast<Eigen::Index>(k)) << r.columns[*fx][rows[k]], r.columns[*fy][rows[k]], r.columns[*fz][rows[k]];
+            f.col(static_cast<Eigen::Index>(k)) << r.columns[*fx][rows[k]], r.columns[*fy][rows[k]],
+                r.columns[*fz][rows[k]];
           values.gh_on_glenoid_N = report::ghLoadOnGlenoid(model.skeleton(), f);
         }
       }
@@ -112,7 +119,8 @@ int runView(const ViewOptions& o) {
 
 void addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
-  CLI::App* view = app.add_subcommand("view", "a self-contained HTML page with a 3-D view of a motion or of a solve's results");
+  CLI::App* view =
+      app.add_subcommand("view", "a self-contained HTML page with a 3-D view of a motion or of a solve's results");
   view->add_option("input", o->input,
                    "a result folder of `girdle solve`, or a motion: abduction, sweep, elbow or a motion file")
       ->required();

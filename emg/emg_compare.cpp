@@ -55,7 +55,8 @@ std::vector<ChannelMap> parseChannelMap(const std::string& text, const std::stri
     if (m.segments.empty()) throw EmgError(where + ": channel '" + m.channel + "' maps to no segment");
     for (const ChannelMap& seen : out)
       if (seen.channel == m.channel)
-        throw EmgError(where + ": channel '" + m.channel + "' is mapped twice (also line " + std::to_string(seen.line) + ")");
+        throw EmgError(where + ": channel '" + m.channel + "' is mapped twice (also line " + std::to_string(seen.line) +
+                       ")");
     out.push_back(m);
   }
   if (out.empty()) throw EmgError(source + ": the map names no channel");
@@ -80,7 +81,8 @@ std::vector<ChannelAgreement> compareWithEmg(const Eigen::VectorXd& time, const 
     throw EmgError("activations must be frames x segments");
   std::vector<ChannelAgreement> out;
   for (const ChannelMap& m : map) {
-    const auto channel = std::find_if(emg.begin(), emg.end(), [&](const ChannelOnOff& c) { return c.channel == m.channel; });
+    const auto channel =
+        std::find_if(emg.begin(), emg.end(), [&](const ChannelOnOff& c) { return c.channel == m.channel; });
     if (channel == emg.end())
       throw EmgError("map line " + std::to_string(m.line) + ": the EMG file has no channel '" + m.channel + "'");
     Eigen::VectorXd a = Eigen::VectorXd::Zero(frames);

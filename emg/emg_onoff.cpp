@@ -45,7 +45,8 @@ ChannelOnOff detectOnOff(const Eigen::VectorXd& time, const Eigen::VectorXd& sig
   if (n < 3) throw EmgError(who + ": fewer than 3 samples");
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(time[i]) || !std::isfinite(signal[i]))
-      throw EmgError(who + ": sample " + std::to_string(i + 1) + " (t = " + std::to_string(time[i]) + " s) is not finite");
+      throw EmgError(who + ": sample " + std::to_string(i + 1) + " (t = " + std::to_string(time[i]) +
+                     " s) is not finite");
     if (i > 0 && !(time[i] > time[i - 1]))
       throw EmgError(who + ": time does not increase at sample " + std::to_string(i + 1));
   }
@@ -53,8 +54,8 @@ ChannelOnOff detectOnOff(const Eigen::VectorXd& time, const Eigen::VectorXd& sig
   for (Eigen::Index i = 0; i < n; ++i)
     if (time[i] >= o.rest_start_s && time[i] <= o.rest_end_s) rest.push_back(i);
   if (rest.size() < 3)
-    throw EmgError(who + ": the resting interval " + std::to_string(o.rest_start_s) + "-" + std::to_string(o.rest_end_s) +
-                   " s holds fewer than 3 samples");
+    throw EmgError(who + ": the resting interval " + std::to_string(o.rest_start_s) + "-" +
+                   std::to_string(o.rest_end_s) + " s holds fewer than 3 samples");
 
   ChannelOnOff out;
   out.channel = channel;
@@ -89,8 +90,10 @@ ChannelOnOff detectOnOff(const Eigen::VectorXd& time, const Eigen::VectorXd& sig
   for (const Interval& r : raw)
     if (r.off_s - r.on_s >= o.min_on_s) kept.push_back(r);
   for (const Interval& k : kept) {
-    if (!out.intervals.empty() && k.on_s - out.intervals.back().off_s < o.min_off_s) out.intervals.back().off_s = k.off_s;
-    else out.intervals.push_back(k);
+    if (!out.intervals.empty() && k.on_s - out.intervals.back().off_s < o.min_off_s)
+      out.intervals.back().off_s = k.off_s;
+    else
+      out.intervals.push_back(k);
   }
   return out;
 }

@@ -30,9 +30,9 @@ class EmgError : public Error {
 
 struct OnOffOptions {
   double rms_window_s = 0.1;
-  double rest_start_s = 0.0;   ///< resting interval for the baseline
+  double rest_start_s = 0.0;  ///< resting interval for the baseline
   double rest_end_s = 0.5;
-  double k_sd = 3.0;           ///< threshold in baseline standard deviations
+  double k_sd = 3.0;  ///< threshold in baseline standard deviations
   double min_on_s = 0.05;
   double min_off_s = 0.05;
   bool envelope_input = false;
@@ -45,7 +45,7 @@ struct Interval {
 
 struct ChannelOnOff {
   std::string channel;
-  Eigen::VectorXd envelope;    ///< per sample (same units as the input)
+  Eigen::VectorXd envelope;  ///< per sample (same units as the input)
   double baseline_mean = 0.0;
   double baseline_sd = 0.0;
   double threshold = 0.0;

@@ -3,13 +3,13 @@
 // as a whole file; an error the reader throws (std::exception) is the expected answer to a bad
 // file, and anything else — a crash, a sanitizer report, a hang past -timeout, memory past
 // -rss_limit_mb — is a finding. scripts/fuzz.sh builds and runs them.
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "emg/emg_table.hpp"
 #include "io/measured_load_reader.hpp"

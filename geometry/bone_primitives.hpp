@@ -46,8 +46,8 @@ struct BonePrimitive {
 struct ShoulderPrimitiveSizes {
   double humeral_head_radius = 0.022;  // Quental's BICl sphere, 24.25 mm, includes the tendon
   double humeral_shaft_radius = 0.011;
-  double shaft_start = 0.25;           // fraction of GH → HUC where the shaft capsule starts
-  double shaft_end = 0.92;             // ... and ends
+  double shaft_start = 0.25;  // fraction of GH → HUC where the shaft capsule starts
+  double shaft_end = 0.92;    // ... and ends
 };
 
 /// Default primitives for a model with Quental's landmark names: the humeral head (sphere at

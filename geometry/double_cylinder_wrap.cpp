@@ -22,7 +22,12 @@ Vec3 toGlobal(const CylinderPlacement& c, const Vec3& p_O) { return c.origin_G +
 class Coupled {
  public:
   Coupled(const Vec3& a_U, const Vec3& b_V, const CylinderPlacement& u, const CylinderPlacement& v)
-      : a_(a_U), b_V_(b_V), R_U_(u.radius), s_U_(u.sense >= 0 ? 1.0 : -1.0), R_V_(v.radius), s_V_(v.sense >= 0 ? 1 : -1) {
+      : a_(a_U),
+        b_V_(b_V),
+        R_U_(u.radius),
+        s_U_(u.sense >= 0 ? 1.0 : -1.0),
+        R_V_(v.radius),
+        s_V_(v.sense >= 0 ? 1 : -1) {
     const double d = std::hypot(a_.x(), a_.y());
     double alpha = 0.0;
     wrap::tangentFrom(d, R_U_, &t_a_, &alpha);

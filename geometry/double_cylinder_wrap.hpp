@@ -43,7 +43,7 @@ struct CylinderPlacement {
   Vec3 origin_G = Vec3::Zero();  // a point of the axis (the printed centre)
   Mat3 R_GO = Mat3::Identity();  // obstacle axes in G (column z = the cylinder axis)
   double radius = 0.0;
-  int sense = 1;                 // sign of the diameter
+  int sense = 1;  // sign of the diameter
 };
 
 struct DoubleCylinderWrap {

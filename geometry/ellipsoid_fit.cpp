@@ -74,7 +74,8 @@ EllipsoidFit fitEllipsoid(const Eigen::Matrix3Xd& points, const Vec3& centre0, c
     if (!stepped) out.converged = true;  // no descent left: a minimum to round-off
     if (out.converged) break;
   }
-  if (!out.converged) out.message = "the ellipsoid fit did not converge in " + std::to_string(o.max_iterations) + " iterations";
+  if (!out.converged)
+    out.message = "the ellipsoid fit did not converge in " + std::to_string(o.max_iterations) + " iterations";
   out.centre = x.head<3>();
   out.semi_axes = x.tail<3>();
   if (points.cols() > 0) {

@@ -60,8 +60,8 @@ void addMovingPointTerms(const PathDefinition& path, const std::vector<JointCoor
       length += dl;
       if (from.body != to.body) force += dl;
     };
-    if (at != state.points.begin()) segment(*(at - 1), *at, +1.0);        // into the point: grows as it moves along
-    if (at + 1 != state.points.end()) segment(*at, *(at + 1), -1.0);      // out of it: shrinks
+    if (at != state.points.begin()) segment(*(at - 1), *at, +1.0);    // into the point: grows as it moves along
+    if (at + 1 != state.points.end()) segment(*at, *(at + 1), -1.0);  // out of it: shrinks
     auto [it, inserted] = terms.try_emplace({mp.source, mp.coordinate});
     CoordinateLengthTerm& t = it->second;
     if (inserted) {

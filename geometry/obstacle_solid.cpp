@@ -32,7 +32,8 @@ const char* toString(ObstacleSolid::Shape shape) {
 std::vector<ObstacleSolid> obstacleSolids(const PathElement& element, const BodyPoses& poses) {
   using Shape = ObstacleSolid::Shape;
   auto solid = [&](Shape shape, int part, int body, const Vec3& p_BO_B, const Mat3& R_BO, double diameter) {
-    return ObstacleSolid{shape, part, poses.toGlobal(body, p_BO_B), poses.pose(body).R * R_BO, 0.5 * std::abs(diameter)};
+    return ObstacleSolid{shape, part, poses.toGlobal(body, p_BO_B), poses.pose(body).R * R_BO,
+                         0.5 * std::abs(diameter)};
   };
   auto cylinder = [&](const CylinderObstacle& c, int part) {
     return solid(Shape::kCylinder, part, c.body, c.p_BO_B, c.R_BO, c.diameter);
@@ -43,7 +44,9 @@ std::vector<ObstacleSolid> obstacleSolids(const PathElement& element, const Body
                    return std::vector{solid(Shape::kSphere, 0, s.body, s.p_BO_B, Mat3::Identity(), s.diameter)};
                  },
                  [&](const CylinderObstacle& c) { return std::vector{cylinder(c, 0)}; },
-                 [&](const DoubleCylinderObstacle& d) { return std::vector{cylinder(d.first, 0), cylinder(d.second, 1)}; },
+                 [&](const DoubleCylinderObstacle& d) {
+                   return std::vector{cylinder(d.first, 0), cylinder(d.second, 1)};
+                 },
                  [&](const StubObstacle& s) {
                    return std::vector{solid(Shape::kStub, 0, s.body, s.p_BO_B, s.R_BO, s.diameter)};
                  }},

@@ -246,7 +246,8 @@ OsimSegmentWrap wrapEllipsoidSegment(const OsimWrapObject& o, const Vec3& p1, co
 bool parseOsimQuadrant(const std::string& text, int& axis, int& sign) {
   std::string t;
   for (char c : text)
-    if (!std::isspace(static_cast<unsigned char>(c))) t.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    if (!std::isspace(static_cast<unsigned char>(c)))
+      t.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
   if (t == "all" || t.empty()) {
     axis = -1;
     sign = 0;

@@ -57,11 +57,11 @@ struct OsimWrapObject {
   int body = kGround;
   Vec3 p_BO_B = Vec3::Zero();
   Mat3 R_BO = Mat3::Identity();
-  double radius = 0.0;              ///< cylinder, sphere (m)
-  double length = 0.0;              ///< cylinder (m)
-  Vec3 radii = Vec3::Zero();        ///< ellipsoid semi-axes (m)
-  int quadrant_axis = -1;           ///< 0, 1, 2 for x, y, z; −1: "all" (unconstrained)
-  int quadrant_sign = 0;            ///< +1 or −1 with an axis
+  double radius = 0.0;        ///< cylinder, sphere (m)
+  double length = 0.0;        ///< cylinder (m)
+  Vec3 radii = Vec3::Zero();  ///< ellipsoid semi-axes (m)
+  int quadrant_axis = -1;     ///< 0, 1, 2 for x, y, z; −1: "all" (unconstrained)
+  int quadrant_sign = 0;      ///< +1 or −1 with an axis
 };
 
 /// OpenSim's WrapAction values, in the order OpenSim ranks them.
@@ -69,9 +69,9 @@ enum class OsimWrapAction { kNoWrap, kInside, kWrapped, kMandatory };
 
 struct OsimSegmentWrap {
   OsimWrapAction action = OsimWrapAction::kNoWrap;
-  Vec3 r1 = Vec3::Zero();         ///< first tangent point (nearest p1), O frame
-  Vec3 r2 = Vec3::Zero();         ///< last tangent point (nearest p2)
-  double surface_length = 0.0;    ///< along the surface from r1 to r2 (m)
+  Vec3 r1 = Vec3::Zero();       ///< first tangent point (nearest p1), O frame
+  Vec3 r2 = Vec3::Zero();       ///< last tangent point (nearest p2)
+  double surface_length = 0.0;  ///< along the surface from r1 to r2 (m)
   /// Whether the segment is bent (kWrapped or kMandatory): r1, r2, surface_length are set.
   bool bent() const { return action == OsimWrapAction::kWrapped || action == OsimWrapAction::kMandatory; }
   /// |p1 − r1| + surface_length + |r2 − p2| for a bent segment (m).

@@ -15,7 +15,6 @@ namespace {
 constexpr int kMaxPasses = 8;
 constexpr double kLengthConvergence = 0.0005;  // m, between passes
 
-
 struct Node {
   int body = kGround;
   Vec3 p_G = Vec3::Zero();
@@ -35,8 +34,7 @@ ObstacleKind kindOf(OsimWrapShape s) {
 
 class OsimEvaluator {
  public:
-  OsimEvaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
-      : path_(path), poses_(frames) {}
+  OsimEvaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames) : path_(path), poses_(frames) {}
 
   PathState run() {
     for (std::size_t k = 0; k < path_.elements.size(); ++k) {
@@ -63,7 +61,6 @@ class OsimEvaluator {
   }
 
  private:
-
   int position(int fixed) const {
     for (std::size_t j = 0; j < nodes_.size(); ++j)
       if (nodes_[j].fixed == fixed) return static_cast<int>(j);
@@ -73,7 +70,8 @@ class OsimEvaluator {
   void applyWrap(int i) {
     const OsimPathWrap& pw = path_.opensim_wraps[i];
     const OsimWrapObject& o = pw.object;
-    nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(), [&](const Node& n) { return n.wrap == i; }), nodes_.end());
+    nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(), [&](const Node& n) { return n.wrap == i; }),
+                 nodes_.end());
     surface_[i] = 0.0;
     action_[i] = OsimWrapAction::kNoWrap;
     const int n_fixed = static_cast<int>(path_.elements.size());
@@ -129,7 +127,8 @@ class OsimEvaluator {
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
       const Node& n = nodes_[j];
       PathPoint p;
-      p.kind = n.wrap < 0 ? PathPointKind::kFixed : (n.first ? PathPointKind::kContactFirst : PathPointKind::kContactLast);
+      p.kind =
+          n.wrap < 0 ? PathPointKind::kFixed : (n.first ? PathPointKind::kContactFirst : PathPointKind::kContactLast);
       p.element = n.wrap < 0 ? n.fixed : n.wrap;
       p.body = n.body;
       p.p_GP_G = n.p_G;
@@ -155,7 +154,8 @@ class OsimEvaluator {
       o.surface_length = surface_[i];
       for (std::size_t j = 1; j + 2 < nodes_.size(); ++j)
         if (nodes_[j].wrap == static_cast<int>(i) && nodes_[j].first)
-          o.length = (nodes_[j].p_G - nodes_[j - 1].p_G).norm() + surface_[i] + (nodes_[j + 2].p_G - nodes_[j + 1].p_G).norm();
+          o.length =
+              (nodes_[j].p_G - nodes_[j - 1].p_G).norm() + surface_[i] + (nodes_[j + 2].p_G - nodes_[j + 1].p_G).norm();
       s.obstacles.push_back(o);
     }
     return s;

@@ -145,7 +145,8 @@ Hit collide(const Geometry& g1, const fcl::Transform3d& t1, const Geometry& g2, 
 
 bool joinedOverSurface(const PathPoint& a, const PathPoint& b) {
   if (a.element != b.element || a.part != b.part) return false;
-  if (a.kind == PathPointKind::kContactFirst) return b.kind == PathPointKind::kContactLast || b.kind == PathPointKind::kSeam;
+  if (a.kind == PathPointKind::kContactFirst)
+    return b.kind == PathPointKind::kContactLast || b.kind == PathPointKind::kSeam;
   return a.kind == PathPointKind::kSeam && b.kind == PathPointKind::kContactLast;
 }
 
@@ -172,14 +173,14 @@ std::vector<PathIntersection> findPathIntersections(const PathDefinition& path, 
       for (ObstacleSolid o : obstacleSolids(path.elements[k], poses)) {
         o.radius -= options.obstacle_shrink;
         if (o.radius > 0.0)
-          solids.push_back({obstacleSolid(o, options), PathIntersection::Target::kOwnObstacle, static_cast<int>(k),
-                            o.part, name});
+          solids.push_back(
+              {obstacleSolid(o, options), PathIntersection::Target::kOwnObstacle, static_cast<int>(k), o.part, name});
       }
     }
   }
   for (std::size_t i = 0; i < primitives.size(); ++i)
-    solids.push_back({primitiveSolid(primitives[i], poses), PathIntersection::Target::kPrimitive,
-                      static_cast<int>(i), 0, primitives[i].name});
+    solids.push_back({primitiveSolid(primitives[i], poses), PathIntersection::Target::kPrimitive, static_cast<int>(i),
+                      0, primitives[i].name});
 
   std::vector<PathIntersection> out;
   for (std::size_t i = 0; i + 1 < state.points.size(); ++i) {

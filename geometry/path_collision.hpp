@@ -34,22 +34,22 @@
 namespace girdle {
 
 struct CollisionCheckOptions {
-  double segment_radius = 1e-6;    // thickness given to a straight segment (m)
-  double obstacle_shrink = 1e-5;   // own obstacles are tested with radius − this (m)
-  double cylinder_length = 0.6;    // length of the finite stand-in for an infinite cylinder (m)
-  double stub_length = 0.6;        // length of the stub's cylinder part (m)
+  double segment_radius = 1e-6;   // thickness given to a straight segment (m)
+  double obstacle_shrink = 1e-5;  // own obstacles are tested with radius − this (m)
+  double cylinder_length = 0.6;   // length of the finite stand-in for an infinite cylinder (m)
+  double stub_length = 0.6;       // length of the stub's cylinder part (m)
   bool check_own_obstacles = true;
 };
 
 struct PathIntersection {
   enum class Target { kOwnObstacle, kPrimitive };
-  int segment = 0;          // the straight segment PathState::points[segment] → [segment + 1]
+  int segment = 0;  // the straight segment PathState::points[segment] → [segment + 1]
   Target target = Target::kPrimitive;
-  int index = 0;            // element index (own obstacle) or primitive index
-  int part = 0;             // double cylinder: 0 first, 1 second
-  std::string name;         // primitive name, or "element k (kind)"
-  double depth = 0.0;       // penetration depth (m)
-  Vec3 point_G = Vec3::Zero();  // a contact point
+  int index = 0;                                  // element index (own obstacle) or primitive index
+  int part = 0;                                   // double cylinder: 0 first, 1 second
+  std::string name;                               // primitive name, or "element k (kind)"
+  double depth = 0.0;                             // penetration depth (m)
+  Vec3 point_G = Vec3::Zero();                    // a contact point
   bool start_inside = false, end_inside = false;  // segment ends inside the solid
 };
 

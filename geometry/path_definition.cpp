@@ -10,7 +10,9 @@ namespace girdle {
 
 namespace {
 
-std::string pathName(const PathDefinition& path) { return "path " + (path.name.empty() ? std::string("(unnamed)") : path.name); }
+std::string pathName(const PathDefinition& path) {
+  return "path " + (path.name.empty() ? std::string("(unnamed)") : path.name);
+}
 
 std::string elementName(const PathDefinition& path, std::size_t k) {
   std::string s = pathName(path) + ", ";
@@ -52,7 +54,8 @@ void validateMovingPoints(const PathDefinition& path, int body_count) {
   auto isFixed = [&](std::size_t k) { return std::holds_alternative<FixedPoint>(path.elements[k]); };
   for (const MovingPoint& mp : path.moving_points) {
     if (mp.element < 0 || mp.element >= points || !isFixed(static_cast<std::size_t>(mp.element)))
-      throw ModelError(whole, "moving point", "element " + std::to_string(mp.element) + " is not a fixed point of the path");
+      throw ModelError(whole, "moving point",
+                       "element " + std::to_string(mp.element) + " is not a fixed point of the path");
     const std::string name = elementName(path, static_cast<std::size_t>(mp.element));
     if (mp.source < 0 || mp.source >= static_cast<int>(path.coordinate_sources.size()))
       throw ModelError(name, "coordinate", "names no joint of the path's coordinate sources");

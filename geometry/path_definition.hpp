@@ -85,16 +85,16 @@ struct OsimPathWrap {
 /// readers that take a path's points without a pose.
 struct MovingPoint {
   int element = 0;
-  std::array<CoordinateFunction, 3> location;      ///< OpenSim body-frame coordinates (m)
-  std::array<bool, 3> follows{true, true, true};   ///< false: the axis follows no coordinate
-  Vec3 shift = Vec3::Zero();                       ///< OpenSim body frame → girdle's (−mass_center)
-  int source = 0;       ///< index into PathDefinition::coordinate_sources (the coordinate's joint)
-  int coordinate = 0;   ///< the coordinate (index into the source's coordinate vector)
-  double range_min = -1e300, range_max = 1e300;    ///< the coordinate's range (the clamp)
+  std::array<CoordinateFunction, 3> location;     ///< OpenSim body-frame coordinates (m)
+  std::array<bool, 3> follows{true, true, true};  ///< false: the axis follows no coordinate
+  Vec3 shift = Vec3::Zero();                      ///< OpenSim body frame → girdle's (−mass_center)
+  int source = 0;      ///< index into PathDefinition::coordinate_sources (the coordinate's joint)
+  int coordinate = 0;  ///< the coordinate (index into the source's coordinate vector)
+  double range_min = -1e300, range_max = 1e300;  ///< the coordinate's range (the clamp)
 };
 
 struct PathDefinition {
-  std::string name;                     // e.g. "DLTa"; used in error messages
+  std::string name;  // e.g. "DLTa"; used in error messages
   std::vector<PathElement> elements;
   /// OpenSim wrap objects, in the file's PathWrapSet order. When present, every element
   /// must be a FixedPoint and the path is evaluated by OpenSim's rules

@@ -17,11 +17,9 @@ namespace girdle {
 
 namespace {
 
-
 class Evaluator {
  public:
-  Evaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames)
-      : path_(path), poses_(frames) {}
+  Evaluator(const PathDefinition& path, const std::vector<BodyFrame>& frames) : path_(path), poses_(frames) {}
 
   PathState run() {
     const auto& el = path_.elements;
@@ -37,7 +35,6 @@ class Evaluator {
   }
 
  private:
-
   const FixedPoint& fixed(int k) const { return std::get<FixedPoint>(path_.elements[k]); }
 
   void addTerm(int body, const Vec3& p_G, const Vec3& g_G) { poses_.addGradientTerm(state_.gradient, body, p_G, g_G); }

@@ -73,8 +73,10 @@ struct ArcSampler {
     const Mat3 R_GO = poses.pose(o.body).R * o.R_BO;
     const double tol = 1e-9;
     const bool on_cylinder = (R_GO.transpose() * (a - c)).z() <= tol && (R_GO.transpose() * (b - c)).z() <= tol;
-    if (on_cylinder) helixArc(c, R_GO, senseOf(o.diameter), a, b, max_step, out);
-    else sphereArc(c, a, b, max_step, out);
+    if (on_cylinder)
+      helixArc(c, R_GO, senseOf(o.diameter), a, b, max_step, out);
+    else
+      sphereArc(c, a, b, max_step, out);
   }
 };
 

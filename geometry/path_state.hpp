@@ -32,9 +32,9 @@ enum class PathPointKind {
 
 struct PathPoint {
   PathPointKind kind = PathPointKind::kFixed;
-  int element = 0;      // index in PathDefinition::elements
-  int part = 0;         // double cylinder: 0 = first (U), 1 = second (V)
-  int body = kGround;   // the body the point is fixed to (for contact points: the obstacle's body)
+  int element = 0;     // index in PathDefinition::elements
+  int part = 0;        // double cylinder: 0 = first (U), 1 = second (V)
+  int body = kGround;  // the body the point is fixed to (for contact points: the obstacle's body)
   Vec3 p_BP_B = Vec3::Zero();
   Vec3 p_GP_G = Vec3::Zero();
 };
@@ -55,10 +55,10 @@ struct ObstacleState {
   /// Per part: [0] the obstacle (or cylinder U), [1] cylinder V (double cylinder only).
   std::array<ObstacleStatus, 2> part_status{ObstacleStatus::kNoContact, ObstacleStatus::kNoContact};
   StubContact stub_contact = StubContact::kNone;  // stub only
-  double length = 0.0;          // between the two bounding fixed points (m)
-  double surface_length = 0.0;  // the part on the surface(s) (m)
-  std::array<double, 2> wrap_angle{0.0, 0.0};  // rad: about the axis (cylinders), arc angle (sphere)
-  int iterations = 0;           // stub seam search / double-cylinder Newton iterations
+  double length = 0.0;                            // between the two bounding fixed points (m)
+  double surface_length = 0.0;                    // the part on the surface(s) (m)
+  std::array<double, 2> wrap_angle{0.0, 0.0};     // rad: about the axis (cylinders), arc angle (sphere)
+  int iterations = 0;                             // stub seam search / double-cylinder Newton iterations
 };
 
 struct LengthGradientTerm {

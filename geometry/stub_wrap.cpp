@@ -85,8 +85,8 @@ bool cylinderThenCap(const Vec3& lo, const Vec3& hi, double R, double s, Surface
     if (prev.slope < 0.0 && next.slope >= 0.0) {
       int n = 0;
       const double root = next.slope == 0.0 ? x1
-                          : wrap::brentRoot([&](double x) { return eval(x).slope; }, x0, x1, prev.slope,
-                                            next.slope, 1e-15, 200, &n);
+                                            : wrap::brentRoot([&](double x) { return eval(x).slope; }, x0, x1,
+                                                              prev.slope, next.slope, 1e-15, 200, &n);
       evaluations += n;
       const Eval e = eval(root);
       if (!e.visible && root > 0.0 && root < wrap::kPi && e.length < best_length) {

@@ -41,7 +41,7 @@ struct SurfaceWrap {
   Vec3 t_last = Vec3::Zero();   // unit tangent at the last contact point
   double wrap_angle = 0.0;      // cylinder: angle swept about the axis; sphere: arc angle (rad)
   StubContact stub_contact = StubContact::kNone;
-  int iterations = 0;           // iterative solves (stub, double cylinder) only
+  int iterations = 0;  // iterative solves (stub, double cylinder) only
 };
 
 /// The straight segment a → b as a SurfaceWrap with the given status (no contact points).

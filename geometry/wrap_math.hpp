@@ -59,9 +59,9 @@ inline void tangentFrom(double d, double radius, double* t, double* alpha) {
 /// An end point moved onto the obstacle surface when it lies inside.
 struct EndProjection {
   bool inside = false;
-  Vec3 point = Vec3::Zero();  // a′ (= a when outside)
-  double depth = 0.0;         // |a − a′|
-  Vec3 normal = Vec3::Zero(); // outward unit normal at a′
+  Vec3 point = Vec3::Zero();         // a′ (= a when outside)
+  double depth = 0.0;                // |a − a′|
+  Vec3 normal = Vec3::Zero();        // outward unit normal at a′
   Mat3 jacobian = Mat3::Identity();  // ∂a′/∂a
 };
 
@@ -76,8 +76,7 @@ void applyEndProjections(SurfaceWrap& w, const EndProjection& pa, const EndProje
 /// bisection safeguarding secant and inverse quadratic steps). Stops when the bracket is
 /// narrower than tol or f vanishes; counts the evaluations in *evaluations.
 template <class F>
-double brentRoot(F&& f, double x0, double x1, double f0, double f1, double tol, int max_evaluations,
-                 int* evaluations) {
+double brentRoot(F&& f, double x0, double x1, double f0, double f1, double tol, int max_evaluations, int* evaluations) {
   double a = x0, b = x1, fa = f0, fb = f1;
   double c = a, fc = fa, d = b - a, e = d;
   int n = 0;
@@ -88,8 +87,12 @@ double brentRoot(F&& f, double x0, double x1, double f0, double f1, double tol, 
       d = e = b - a;
     }
     if (std::abs(fc) < std::abs(fb)) {
-      a = b; b = c; c = a;
-      fa = fb; fb = fc; fc = fa;
+      a = b;
+      b = c;
+      c = a;
+      fa = fb;
+      fb = fc;
+      fc = fa;
     }
     const double tol1 = 2.0 * 2.2e-16 * std::abs(b) + 0.5 * tol;
     const double xm = 0.5 * (c - b);

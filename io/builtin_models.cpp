@@ -28,7 +28,8 @@ std::optional<std::string> builtinModelText(const std::string& name) {
 
 Model loadModel(const std::string& path_or_name) {
   if (!std::filesystem::exists(path_or_name))
-    if (const auto text = builtinModelText(path_or_name)) return readModelString(*text, "built-in model " + path_or_name);
+    if (const auto text = builtinModelText(path_or_name))
+      return readModelString(*text, "built-in model " + path_or_name);
   if (isOsim(path_or_name)) return readOsimFile(path_or_name).model;
   return readModelFile(path_or_name);
 }

@@ -19,15 +19,22 @@ std::vector<CsvRecord> readCsvRecords(const std::string& text, const std::string
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_quotes) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') in_quotes = false;
-      else field += c, line += c == '\n';
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        in_quotes = false;
+      else
+        field += c, line += c == '\n';
       continue;
     }
-    if (c == '"') in_quotes = true, any = true;
-    else if (c == separator) record.fields.push_back(field), field.clear(), any = true;
-    else if (c == '\n') ++line, endRecord();
-    else if (c != '\r') field += c, any = true;
+    if (c == '"')
+      in_quotes = true, any = true;
+    else if (c == separator)
+      record.fields.push_back(field), field.clear(), any = true;
+    else if (c == '\n')
+      ++line, endRecord();
+    else if (c != '\r')
+      field += c, any = true;
   }
   if (in_quotes) throw CsvError(source + " line " + std::to_string(record.line) + ": unterminated quoted field");
   if (any) endRecord();

@@ -11,7 +11,8 @@ namespace girdle {
 
 namespace {
 
-std::optional<std::size_t> findColumn(const std::vector<std::string>& labels, std::initializer_list<const char*> names) {
+std::optional<std::size_t> findColumn(const std::vector<std::string>& labels,
+                                      std::initializer_list<const char*> names) {
   for (const char* name : names)
     for (std::size_t c = 0; c < labels.size(); ++c)
       if (lower(labels[c]) == name) return c;
@@ -75,11 +76,14 @@ void readRows(const std::vector<CsvRecord>& rows, const std::vector<std::string>
     bool gap = false;
     for (std::size_t k : used) {
       const Field f = parseField(fields[k], v[k]);
-      if (f == Field::kBad) throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) + "' is not a number");
+      if (f == Field::kBad)
+        throw MeasuredLoadError(at + ", column '" + labels[k] + "': '" + clipForMessage(fields[k]) +
+                                "' is not a number");
       if (f == Field::kGap || !std::isfinite(v[k])) gap = true;
       // No joint load (N) or trial time (s) comes near 1e7: a damaged value, not a gap.
       else if (std::abs(v[k]) > kLargestValue)
-        throw MeasuredLoadError(at + ", column '" + labels[k] + "': " + clipForMessage(fields[k]) + " is implausibly large");
+        throw MeasuredLoadError(at + ", column '" + labels[k] + "': " + clipForMessage(fields[k]) +
+                                " is implausibly large");
     }
     if (gap) {
       out.skipped_lines.push_back(line_no);
@@ -93,8 +97,10 @@ void readRows(const std::vector<CsvRecord>& rows, const std::vector<std::string>
       out.Fy_N.push_back(v[*c.fy]);
       out.Fz_N.push_back(v[*c.fz]);
     }
-    if (c.f) out.F_N.push_back(v[*c.f]);
-    else out.F_N.push_back(std::sqrt(v[*c.fx] * v[*c.fx] + v[*c.fy] * v[*c.fy] + v[*c.fz] * v[*c.fz]));
+    if (c.f)
+      out.F_N.push_back(v[*c.f]);
+    else
+      out.F_N.push_back(std::sqrt(v[*c.fx] * v[*c.fx] + v[*c.fy] * v[*c.fy] + v[*c.fz] * v[*c.fz]));
   }
   out.resultant_computed = !c.f.has_value();
 }

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -22,9 +22,9 @@
 #include "geometry/overloaded.hpp"
 #include "geometry/path_definition.hpp"
 #include "io/obstacle_schema.hpp"
-#include "muscles/muscle_curves.hpp"
-#include "io/text_file.hpp"
 #include "io/text.hpp"
+#include "io/text_file.hpp"
+#include "muscles/muscle_curves.hpp"
 
 namespace girdle {
 
@@ -35,7 +35,7 @@ constexpr int kFormatVersion = 1;
 // axis by axis so that the error can point at the line of the faulty axis.
 constexpr double kAxesTolerance = 1e-5;
 
-const std::vector<std::string_view> kTopKeys = {"format_version", "name",   "gravity", "joint_tolerance_m",
+const std::vector<std::string_view> kTopKeys = {"format_version", "name",   "gravity",  "joint_tolerance_m",
                                                 "bodies",         "joints", "contacts", "muscles"};
 const std::vector<std::string_view> kBodyKeys = {"name", "mass_kg", "inertia", "position_m", "axes", "landmarks"};
 const std::vector<std::string_view> kInertiaKeys = {"principal", "matrix"};
@@ -56,7 +56,8 @@ const std::vector<JointTypeRow> kJointTypes = {
      {"parent_point", "child_point", "parent_axis", "child_axis", "parent_axis_point", "child_axis_point"}},
     {JointType::kWeld, "weld", {}},
     {JointType::kLigament, "ligament", {"parent_point", "child_point", "length"}}};
-const std::vector<std::string_view> kContactKeys = {"name", "type", "ellipsoid_body", "ellipsoid", "point_body", "point"};
+const std::vector<std::string_view> kContactKeys = {"name",      "type",       "ellipsoid_body",
+                                                    "ellipsoid", "point_body", "point"};
 const std::vector<std::string_view> kEllipsoidKeys = {"centre_m", "semi_axes_m", "axes"};
 const std::vector<std::string_view> kMuscleKeys = {"name",
                                                    "muscle",
@@ -140,7 +141,8 @@ int lineOf(const YAML::Node& node, int fallback) {
 
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 /// A value of the file and the line to blame for it: the line of its key for a map entry,
@@ -225,13 +227,13 @@ class Reader {
   }
 
   std::string source_;
-  std::map<std::string, int> body_lines_;                    // body name -> line of its entry
-  std::vector<std::string> body_order_;                      // as declared
+  std::map<std::string, int> body_lines_;                      // body name -> line of its entry
+  std::vector<std::string> body_order_;                        // as declared
   std::map<std::string, std::vector<std::string>> landmarks_;  // body -> its landmark names
-  std::map<std::string, std::string> constraint_names_;      // name -> "joint at line N"
-  std::set<std::string> connected_;                          // bodies used by a joint or contact
-  std::optional<Item> muscles_item_;                         // the `muscles:` list, if any
-  mutable std::map<std::string, int> segment_lines_;         // segment name -> line of its entry
+  std::map<std::string, std::string> constraint_names_;        // name -> "joint at line N"
+  std::set<std::string> connected_;                            // bodies used by a joint or contact
+  std::optional<Item> muscles_item_;                           // the `muscles:` list, if any
+  mutable std::map<std::string, int> segment_lines_;           // segment name -> line of its entry
 };
 
 /// A YAML map checked for duplicate and unknown keys, with its entries in file order.
@@ -239,8 +241,7 @@ class Reader::MapView {
  public:
   MapView(const Reader& reader, const Element& e, const std::string& field, const Item& item)
       : reader_(reader), line_(item.line), prefix_(field.empty() ? std::string() : field + ".") {
-    if (!item.node.IsMap())
-      reader.fail(e, field, item.line, "expected a map of keys, got " + kindOf(item.node));
+    if (!item.node.IsMap()) reader.fail(e, field, item.line, "expected a map of keys, got " + kindOf(item.node));
     for (auto it = item.node.begin(); it != item.node.end(); ++it) {
       const int key_line = lineOf(it->first, item.line);
       if (!it->first.IsScalar() || it->first.Scalar().empty())
@@ -256,9 +257,9 @@ class Reader::MapView {
       const auto& [key, entry] = entries_[i];
       for (std::size_t j = 0; j < i; ++j)
         if (entries_[j].first == key)
-          reader_.fail(e, prefix_ + key, entry.key_line,
-                       "key '" + key + "' appears twice (first at line " + std::to_string(entries_[j].second.key_line) +
-                           ")");
+          reader_.fail(
+              e, prefix_ + key, entry.key_line,
+              "key '" + key + "' appears twice (first at line " + std::to_string(entries_[j].second.key_line) + ")");
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end())
         reader_.fail(e, prefix_ + key, entry.key_line,
                      "unknown key '" + key + "'" + suggestion(key, allowed) + " (allowed here: " + join(allowed) + ")");
@@ -322,7 +323,8 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
   // No quantity of a musculoskeletal model in SI units comes near 1e9 (a typo or a damaged
   // file does, and would pass as a model that assembles and solves).
   if (std::abs(value) > kLargestModelValue)
-    fail(e, field, line, prefix + "implausibly large: " + clipForMessage(s) + " (no model value in SI units exceeds 1e9)");
+    fail(e, field, line,
+         prefix + "implausibly large: " + clipForMessage(s) + " (no model value in SI units exceeds 1e9)");
   return value;
 }
 
@@ -331,15 +333,16 @@ double Reader::number(const Element& e, const std::string& field, const Item& it
 }
 
 Vec3 Reader::vec3(const Element& e, const std::string& field, const Item& item) const {
-  if (!item.node.IsSequence()) fail(e, field, item.line, "expected a list of 3 numbers [x, y, z], got " + kindOf(item.node));
+  if (!item.node.IsSequence())
+    fail(e, field, item.line, "expected a list of 3 numbers [x, y, z], got " + kindOf(item.node));
   if (item.node.size() != 3)
     fail(e, field, item.line, "expected a list of 3 numbers [x, y, z], got " + std::to_string(item.node.size()));
   Vec3 v;
   static constexpr std::array<const char*, 3> kNames = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
     const YAML::Node component = item.node[i];
-    v[static_cast<int>(i)] = numberAt(e, field, component, lineOf(component, item.line),
-                                      std::string("component ") + kNames[i]);
+    v[static_cast<int>(i)] =
+        numberAt(e, field, component, lineOf(component, item.line), std::string("component ") + kNames[i]);
   }
   return v;
 }
@@ -349,8 +352,9 @@ std::string Reader::text(const Element& e, const std::string& field, const Item&
   if (!item.node.IsScalar()) fail(e, field, item.line, "expected a name, got " + kindOf(item.node));
   // Names and texts end up in every message, table header and file name.
   if (item.node.Scalar().size() > kLongestText)
-    fail(e, field, item.line, "a text of " + std::to_string(item.node.Scalar().size()) + " characters (at most " +
-                                  std::to_string(kLongestText) + ")");
+    fail(e, field, item.line,
+         "a text of " + std::to_string(item.node.Scalar().size()) + " characters (at most " +
+             std::to_string(kLongestText) + ")");
   return item.node.Scalar();
 }
 
@@ -496,8 +500,7 @@ std::pair<Mat3, std::string> Reader::readInertia(const Element& e, const Item& i
   m.checkKeys(e, kInertiaKeys);
   const auto principal = m.find("principal");
   const auto matrix = m.find("matrix");
-  if (principal && matrix)
-    fail(e, "inertia.matrix", matrix->line, "give either 'principal' or 'matrix', not both");
+  if (principal && matrix) fail(e, "inertia.matrix", matrix->line, "give either 'principal' or 'matrix', not both");
   if (principal) {
     const Vec3 moments = vec3(e, "inertia.principal", *principal);
     for (int i = 0; i < 3; ++i)
@@ -535,7 +538,8 @@ Mat3 Reader::readAxes(const Element& e, const std::string& field, const Item& it
     for (int i = 0; i < j; ++i) {
       const double dot = R.col(i).dot(R.col(j));
       if (std::abs(dot) > kAxesTolerance) {
-        const double angle_deg = std::acos(std::clamp(dot / (R.col(i).norm() * R.col(j).norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+        const double angle_deg =
+            std::acos(std::clamp(dot / (R.col(i).norm() * R.col(j).norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
         fail(e, m.field(kAxesKeys[static_cast<std::size_t>(j)]), lines[static_cast<std::size_t>(j)],
              "must be perpendicular to " + m.field(kAxesKeys[static_cast<std::size_t>(i)]) + " (dot product " +
                  fmt(dot) + ", angle " + fmt(angle_deg) + " deg)");
@@ -576,8 +580,8 @@ Vec3 Reader::point(const ModelBuilder& builder, const Element& e, const std::str
   if (std::find(names.begin(), names.end(), name) == names.end()) {
     const std::vector<std::string_view> candidates(names.begin(), names.end());
     fail(e, field, item.line,
-         "body " + body + " has no landmark '" + name + "'" + suggestion(name, candidates) + " (its landmarks: " +
-             (names.empty() ? std::string("none") : join(names)) + ")");
+         "body " + body + " has no landmark '" + name + "'" + suggestion(name, candidates) +
+             " (its landmarks: " + (names.empty() ? std::string("none") : join(names)) + ")");
   }
   Vec3 p;
   located([&] { p = builder.landmark(e.name, body, name); }, {{"landmark", field, item.line}}, item.line);
@@ -585,8 +589,8 @@ Vec3 Reader::point(const ModelBuilder& builder, const Element& e, const std::str
 }
 
 void Reader::claimConstraintName(const Element& e, const std::string& name, int line) {
-  const auto [it, inserted] = constraint_names_.emplace(name, e.name.substr(0, e.name.find(' ')) + " at line " +
-                                                                  std::to_string(line));
+  const auto [it, inserted] =
+      constraint_names_.emplace(name, e.name.substr(0, e.name.find(' ')) + " at line " + std::to_string(line));
   if (!inserted) fail(e, "name", line, "duplicate name (already used by the " + it->second + ")");
 }
 
@@ -611,7 +615,9 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
       std::string expected;
       for (std::size_t k = 0; k < kJointTypes.size(); ++k) {
         names.push_back(kJointTypes[k].name);
-        expected += std::string(k == 0 ? "" : k + 1 == kJointTypes.size() ? " or " : ", ") +
+        expected += std::string(k == 0                        ? ""
+                                : k + 1 == kJointTypes.size() ? " or "
+                                                              : ", ") +
                     std::string(kJointTypes[k].name);
       }
       fail(e, "type", type_item->line,
@@ -666,10 +672,12 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
         else if (value != "constant")
           fail(e, "length", length_item->line,
                "must be 'constant' (a rigid link of the reference length) or 'free' (a tension-only force element "
-               "that follows the motion), got '" + value + "'");
+               "that follows the motion), got '" +
+                   value + "'");
       }
       located([&] { builder.addLigament(name, parent, p.s_A, child, p.s_B, kind); },
-              {{"parent", "parent", parent_item.line}, {"child", "child", child_item.line},
+              {{"parent", "parent", parent_item.line},
+               {"child", "child", child_item.line},
                {"child_point", "child_point", p.child_item.line}},
               item.line);
       return;
@@ -686,7 +694,8 @@ void Reader::readJoint(ModelBuilder& builder, const Item& item, int index) {
         const auto vector = m.find(side + "_axis");
         const auto second = m.find(side + "_axis_point");
         if (vector && second)
-          fail(e, side + "_axis_point", second->line, "give either " + side + "_axis or " + side + "_axis_point, not both");
+          fail(e, side + "_axis_point", second->line,
+               "give either " + side + "_axis or " + side + "_axis_point, not both");
         if (vector) return Axis{vec3(e, side + "_axis", *vector), side + "_axis", vector->line};
         if (second)
           return Axis{point(builder, e, side + "_axis_point", *second, body) - s, side + "_axis_point", second->line};
@@ -884,8 +893,9 @@ int Reader::pathBody(const Model& model, const Element& e, const std::string& fi
   if (const auto index = model.findBody(body)) return *index;
   std::vector<std::string_view> candidates(body_order_.begin(), body_order_.end());
   candidates.push_back("ground");
-  fail(e, field, item.line,
-       "unknown body '" + body + "'" + suggestion(body, candidates) + " (bodies: " + join(body_order_) + "; or ground)");
+  fail(
+      e, field, item.line,
+      "unknown body '" + body + "'" + suggestion(body, candidates) + " (bodies: " + join(body_order_) + "; or ground)");
 }
 
 double Reader::diameter(const Element& e, const std::string& field, const Item& item, bool signed_allowed) const {
@@ -899,8 +909,8 @@ double Reader::diameter(const Element& e, const std::string& field, const Item& 
   return d;
 }
 
-CylinderObstacle Reader::readCylinder(const Model& model, const Element& e, const std::string& prefix,
-                                      const Item& item, const std::vector<std::string_view>& keys) const {
+CylinderObstacle Reader::readCylinder(const Model& model, const Element& e, const std::string& prefix, const Item& item,
+                                      const std::vector<std::string_view>& keys) const {
   const MapView m(*this, e, prefix, item);
   m.checkKeys(e, keys);
   CylinderObstacle c;
@@ -943,29 +953,29 @@ PathElement Reader::readPathElement(const Model& model, const Element& segment, 
          "only the last element can be the insertion (use 'via' for a point on the way)");
 
   // One reader per alternative of PathElement: std::visit does not compile without each.
-  std::visit(Overloaded{[&](FixedPoint& p) { p = readFixedPoint(model, e, m); },
-                        [&](SphereObstacle& s) {
-                          m.checkKeys(e, schema::PathElementSchema<SphereObstacle>::keys);
-                          s.body = pathBody(model, e, schema::kBody, m.require(e, schema::kBody));
-                          s.p_BO_B = vec3(e, schema::kCentre, m.require(e, schema::kCentre));
-                          s.diameter = diameter(e, schema::kDiameter, m.require(e, schema::kDiameter), false);
-                        },
-                        [&](CylinderObstacle& c) {
-                          c = readCylinder(model, e, "", item, schema::PathElementSchema<CylinderObstacle>::keys);
-                        },
-                        [&](DoubleCylinderObstacle& d) {
-                          m.checkKeys(e, schema::PathElementSchema<DoubleCylinderObstacle>::keys);
-                          const auto& [first_key, second_key] = schema::kCylinderParts;
-                          d.first = readCylinder(model, e, first_key, m.require(e, first_key), schema::kCylinderPartKeys);
-                          d.second =
-                              readCylinder(model, e, second_key, m.require(e, second_key), schema::kCylinderPartKeys);
-                        },
-                        [&](StubObstacle& s) {
-                          const CylinderObstacle c =
-                              readCylinder(model, e, "", item, schema::PathElementSchema<StubObstacle>::keys);
-                          s = StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
-                        }},
-             *element);
+  std::visit(
+      Overloaded{[&](FixedPoint& p) { p = readFixedPoint(model, e, m); },
+                 [&](SphereObstacle& s) {
+                   m.checkKeys(e, schema::PathElementSchema<SphereObstacle>::keys);
+                   s.body = pathBody(model, e, schema::kBody, m.require(e, schema::kBody));
+                   s.p_BO_B = vec3(e, schema::kCentre, m.require(e, schema::kCentre));
+                   s.diameter = diameter(e, schema::kDiameter, m.require(e, schema::kDiameter), false);
+                 },
+                 [&](CylinderObstacle& c) {
+                   c = readCylinder(model, e, "", item, schema::PathElementSchema<CylinderObstacle>::keys);
+                 },
+                 [&](DoubleCylinderObstacle& d) {
+                   m.checkKeys(e, schema::PathElementSchema<DoubleCylinderObstacle>::keys);
+                   const auto& [first_key, second_key] = schema::kCylinderParts;
+                   d.first = readCylinder(model, e, first_key, m.require(e, first_key), schema::kCylinderPartKeys);
+                   d.second = readCylinder(model, e, second_key, m.require(e, second_key), schema::kCylinderPartKeys);
+                 },
+                 [&](StubObstacle& s) {
+                   const CylinderObstacle c =
+                       readCylinder(model, e, "", item, schema::PathElementSchema<StubObstacle>::keys);
+                   s = StubObstacle{c.body, c.p_BO_B, c.R_BO, c.diameter};
+                 }},
+      *element);
   return *element;
 }
 
@@ -1018,9 +1028,7 @@ class DocumentCounter final : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
-    note(mark);
-  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { note(mark); }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
     note(mark);
   }
@@ -1091,7 +1099,8 @@ YAML::Node loadSingleDocument(const std::string& yaml, const std::string& source
   }
   if (root.IsNull()) {
     const int line = firstContentLine(yaml);
-    if (line == 0) throw ModelError(file.name, "", "the file holds no model (it is empty or only comments)").at(source_name, 1);
+    if (line == 0)
+      throw ModelError(file.name, "", "the file holds no model (it is empty or only comments)").at(source_name, 1);
     throw ModelError(file.name, "",
                      "the file holds no model: YAML reads an empty document, the content from this line on is not a "
                      "map of keys (a character out of place?)")

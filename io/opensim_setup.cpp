@@ -1,8 +1,8 @@
 #include "io/opensim_setup.hpp"
 
-#include <pugixml.hpp>
 #include <cmath>
 #include <filesystem>
+#include <pugixml.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -123,12 +123,15 @@ OpenSimSetup readSetupFields(const Setup& s, const std::string& path, OpenSimJob
              "is false; girdle's muscles always use their force-length-velocity physiology: set it to true");
   }
   if (job == OpenSimJob::kStaticOptimization && !out.static_optimization)
-    throw std::runtime_error(path + ": the AnalyzeTool has no active <StaticOptimization> analysis, the only one "
-                                    "girdle solve runs" +
-                             std::string(out.inverse_dynamics ? " (it has an InverseDynamics analysis: run girdle id --setup)" : ""));
+    throw std::runtime_error(
+        path +
+        ": the AnalyzeTool has no active <StaticOptimization> analysis, the only one "
+        "girdle solve runs" +
+        std::string(out.inverse_dynamics ? " (it has an InverseDynamics analysis: run girdle id --setup)" : ""));
   if (job == OpenSimJob::kInverseDynamics && !out.inverse_dynamics)
-    throw std::runtime_error(path + ": the AnalyzeTool has no active <InverseDynamics> analysis for girdle id" +
-                             std::string(out.static_optimization ? " (it has a StaticOptimization: run girdle solve --opensim-setup)" : ""));
+    throw std::runtime_error(
+        path + ": the AnalyzeTool has no active <InverseDynamics> analysis for girdle id" +
+        std::string(out.static_optimization ? " (it has a StaticOptimization: run girdle solve --opensim-setup)" : ""));
   return out;
 }
 

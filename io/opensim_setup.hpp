@@ -26,18 +26,18 @@ namespace girdle {
 enum class OpenSimJob { kStaticOptimization, kInverseDynamics };
 
 struct OpenSimSetup {
-  std::string tool;              ///< "AnalyzeTool" or "InverseDynamicsTool"
-  std::string name;              ///< the tool's name attribute
-  std::string model_file;        ///< resolved path, or empty
-  std::string coordinates_file;  ///< resolved path, or empty
+  std::string tool;                                ///< "AnalyzeTool" or "InverseDynamicsTool"
+  std::string name;                                ///< the tool's name attribute
+  std::string model_file;                          ///< resolved path, or empty
+  std::string coordinates_file;                    ///< resolved path, or empty
   std::optional<double> initial_time, final_time;  ///< s
   double lowpass_hz = -1.0;
-  bool static_optimization = false;                ///< an active StaticOptimization analysis
-  double activation_exponent = 2.0;                ///< StaticOptimization's p in Σ a^p
-  bool inverse_dynamics = false;                   ///< an InverseDynamicsTool, or an active InverseDynamics analysis
-  bool excludes_muscles = false;                   ///< muscle forces left out of the inverse dynamics
-  std::string results_directory;                   ///< resolved path, or empty
-  std::string output_file;                         ///< InverseDynamicsTool output_gen_force_file (a name), or empty
+  bool static_optimization = false;  ///< an active StaticOptimization analysis
+  double activation_exponent = 2.0;  ///< StaticOptimization's p in Σ a^p
+  bool inverse_dynamics = false;     ///< an InverseDynamicsTool, or an active InverseDynamics analysis
+  bool excludes_muscles = false;     ///< muscle forces left out of the inverse dynamics
+  std::string results_directory;     ///< resolved path, or empty
+  std::string output_file;           ///< InverseDynamicsTool output_gen_force_file (a name), or empty
 };
 
 /// Throws std::runtime_error naming the file, element and what to do.

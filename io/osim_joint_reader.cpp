@@ -40,7 +40,8 @@ std::vector<RawCoordinate> readCoordinates(const Source& src, const pugi::xml_no
   // 3.x: CoordinateSet/objects/Coordinate; 4.x: coordinates/Coordinate.
   for (const pugi::xml_node& c : joint.child("CoordinateSet").child("objects").children("Coordinate"))
     out.push_back(readCoordinate(src, joint, c));
-  for (const pugi::xml_node& c : joint.child("coordinates").children("Coordinate")) out.push_back(readCoordinate(src, joint, c));
+  for (const pugi::xml_node& c : joint.child("coordinates").children("Coordinate"))
+    out.push_back(readCoordinate(src, joint, c));
   return out;
 }
 
@@ -80,8 +81,9 @@ bool readFunction(const Source& src, const std::string& element, const std::stri
     return true;
   }
   src.unsupported(f, element, field,
-                  "has a " + type + " function; girdle imports Constant, LinearFunction and MultiplierFunction of "
-                  "these on joint axes (a spline would couple the joint's motion to a coordinate nonlinearly)");
+                  "has a " + type +
+                      " function; girdle imports Constant, LinearFunction and MultiplierFunction of "
+                      "these on joint axes (a spline would couple the joint's motion to a coordinate nonlinearly)");
   return false;
 }
 
@@ -103,8 +105,9 @@ void customJointChain(const Source& src, RawJoint& j, JointChain& chain) {
     std::vector<std::string> coords;
     for (std::string w; names >> w;) coords.push_back(w);
     if (coords.size() > 1) {
-      src.unsupported(ax, element, field, "is a function of " + std::to_string(coords.size()) +
-                                              " coordinates; girdle imports axes of one coordinate at most");
+      src.unsupported(ax, element, field,
+                      "is a function of " + std::to_string(coords.size()) +
+                          " coordinates; girdle imports axes of one coordinate at most");
       continue;
     }
     AxisFunction f;
@@ -121,7 +124,8 @@ void customJointChain(const Source& src, RawJoint& j, JointChain& chain) {
       int index = -1;
       for (std::size_t i = 0; i < j.coordinates.size(); ++i)
         if (j.coordinates[i].name == coords[0]) index = static_cast<int>(i);
-      if (index < 0) src.fail(ax, element, "coordinates", "names '" + coords[0] + "', which is not a coordinate of this joint");
+      if (index < 0)
+        src.fail(ax, element, "coordinates", "names '" + coords[0] + "', which is not a coordinate of this joint");
       step.coordinate = index;
       step.slope = f.slope;
       ++uses[static_cast<std::size_t>(index)];
@@ -142,9 +146,11 @@ void customJointChain(const Source& src, RawJoint& j, JointChain& chain) {
 void scapulothoracicChain(const Source& src, RawJoint& j, JointChain& chain) {
   const std::string element = j.type + " " + j.name;
   if (j.coordinates.size() != 4)
-    src.fail(j.node, element, "coordinates", "a ScapulothoracicJoint needs 4 coordinates, has " + std::to_string(j.coordinates.size()));
+    src.fail(j.node, element, "coordinates",
+             "a ScapulothoracicJoint needs 4 coordinates, has " + std::to_string(j.coordinates.size()));
   const Vec3 radii = vec3Of(src, j.node, "thoracic_ellipsoid_radii_x_y_z", true);
-  if (!(radii.minCoeff() > 0.0)) src.fail(j.node, element, "thoracic_ellipsoid_radii_x_y_z", "must be three positive lengths");
+  if (!(radii.minCoeff() > 0.0))
+    src.fail(j.node, element, "thoracic_ellipsoid_radii_x_y_z", "must be three positive lengths");
   const std::vector<double> zero2{0.0, 0.0}, zero1{0.0};
   const std::vector<double> origin = numbersOf(src, j.node, "scapula_winging_axis_origin", 2, &zero2);
   const double delta = numbersOf(src, j.node, "scapula_winging_axis_direction", 1, &zero1)[0];
@@ -153,7 +159,8 @@ void scapulothoracicChain(const Source& src, RawJoint& j, JointChain& chain) {
                     "is not (0, 0); girdle imports a winging axis through the glide point only");
   for (const RawCoordinate& c : j.coordinates)
     if (c.locked)
-      src.unsupported(c.node, element, "Coordinate " + c.name, "is locked; girdle does not lock scapulothoracic coordinates");
+      src.unsupported(c.node, element, "Coordinate " + c.name,
+                      "is locked; girdle does not lock scapulothoracic coordinates");
   const double quarter = M_PI / 2;
   chain.frame_turn = rotationAbout(Vec3::UnitZ(), quarter);
   using K = JointStep::Kind;
@@ -216,7 +223,8 @@ JointChain readJointChain(const Source& src, RawJoint& j) {
   const auto needCoordinates = [&](std::size_t n) {
     if (j.coordinates.size() != n)
       src.fail(j.node, element, "coordinates",
-               "a " + j.type + " needs " + std::to_string(n) + " coordinate(s), has " + std::to_string(j.coordinates.size()));
+               "a " + j.type + " needs " + std::to_string(n) + " coordinate(s), has " +
+                   std::to_string(j.coordinates.size()));
   };
   JointChain chain;
   using K = JointStep::Kind;
@@ -238,7 +246,8 @@ JointChain readJointChain(const Source& src, RawJoint& j) {
                     "ScapulothoracicJoint");
   }
   if (boolOf(src, j.node, "reverse"))
-    src.unsupported(j.node, element, "reverse", "is true; girdle imports joints in the parent-to-child sense only: set it to false");
+    src.unsupported(j.node, element, "reverse",
+                    "is true; girdle imports joints in the parent-to-child sense only: set it to false");
   for (const RawCoordinate& c : j.coordinates) {
     const std::string derived = c.rotational ? "rotational" : "translational";
     if (!c.declared_motion_type.empty() && c.declared_motion_type != derived &&
@@ -275,7 +284,8 @@ JointConstraintSpec jointConstraint(const Source& src, const RawJoint& raw, cons
       case JointStep::Kind::kTranslation: ++free_translations; break;
       case JointStep::Kind::kRotation: free_rotations.push_back(i); break;
       case JointStep::Kind::kEllipsoidOrigin:
-        throw std::logic_error(raw.type + " " + raw.name + ": only a ScapulothoracicJoint has an ellipsoid-origin step");
+        throw std::logic_error(raw.type + " " + raw.name +
+                               ": only a ScapulothoracicJoint has an ellipsoid-origin step");
     }
   }
   const std::string element = raw.type + " " + raw.name;
@@ -303,7 +313,9 @@ JointConstraintSpec jointConstraint(const Source& src, const RawJoint& raw, cons
     return R;
   };
   const auto axisInF = [&](std::size_t i) { return Vec3(chainRotation(0, i) * t.steps[i].axis); };
-  const auto axisInM = [&](std::size_t i) { return Vec3(chainRotation(i + 1, t.steps.size()).transpose() * t.steps[i].axis); };
+  const auto axisInM = [&](std::size_t i) {
+    return Vec3(chainRotation(i + 1, t.steps.size()).transpose() * t.steps[i].axis);
+  };
   spec.s_P = t.s_PF + t.R_PF * jointPose(t, x0).p;  // fixed translations move the centre in F
   static const char* kinds[] = {"weld", "revolute", "universal", "spherical"};
   spec.kind = kinds[free_rotations.size()];

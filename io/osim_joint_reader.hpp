@@ -61,11 +61,11 @@ JointChain readJointChain(const Source& src, RawJoint& joint);
 
 /// How the Cartesian model holds a tree joint, in girdle body frames (centre of mass origin).
 struct JointConstraintSpec {
-  std::string kind;                  // "free", "weld", "revolute", "universal", "spherical", "scapulothoracic"
-  Vec3 s_P = Vec3::Zero(), s_C = Vec3::Zero();      // joint centre on parent and child
+  std::string kind;  // "free", "weld", "revolute", "universal", "spherical", "scapulothoracic"
+  Vec3 s_P = Vec3::Zero(), s_C = Vec3::Zero();          // joint centre on parent and child
   Vec3 axis_P = Vec3::UnitZ(), axis_C = Vec3::UnitZ();  // revolute: the hinge; universal: first and second axis
-  Ellipsoid ellipsoid;               // scapulothoracic, on the parent
-  Vec3 winging_C = Vec3::UnitY();    // scapulothoracic, on the child
+  Ellipsoid ellipsoid;                                  // scapulothoracic, on the parent
+  Vec3 winging_C = Vec3::UnitY();                       // scapulothoracic, on the child
 };
 /// `x0`: all coordinates' default values (global indices, as the joint's steps use).
 JointConstraintSpec jointConstraint(const Source& src, const RawJoint& raw, const TreeJoint& joint,

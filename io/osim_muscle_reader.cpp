@@ -1,6 +1,5 @@
 #include "io/osim_muscle_reader.hpp"
 
-#include <pugixml.hpp>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -8,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <pugixml.hpp>
 #include <set>
 
 #include "geometry/moving_points.hpp"
@@ -84,15 +84,16 @@ Millard2012CurveParameters readMillardCurves(const Reader& r, const pugi::xml_no
                       {"max_eccentric_velocity_force_multiplier", &V::max_eccentric_velocity_force_multiplier},
                       {"concentric_curviness", &V::concentric_curviness},
                       {"eccentric_curviness", &V::eccentric_curviness}});
-  readCurveObject<P>(r, f, element, "FiberForceLengthCurve", c.fiber_force_length,
-                     {{"strain_at_zero_force", &P::strain_at_zero_force},
-                      {"strain_at_one_norm_force", &P::strain_at_one_norm_force}});
+  readCurveObject<P>(
+      r, f, element, "FiberForceLengthCurve", c.fiber_force_length,
+      {{"strain_at_zero_force", &P::strain_at_zero_force}, {"strain_at_one_norm_force", &P::strain_at_one_norm_force}});
   // The three optional properties stay unset when absent (OpenSim then fits all three).
   const pugi::xml_node passive = f.child("FiberForceLengthCurve");
   for (const auto& [field, member] : {std::pair{"stiffness_at_low_force", &P::stiffness_at_low_force},
                                       std::pair{"stiffness_at_one_norm_force", &P::stiffness_at_one_norm_force},
                                       std::pair{"curviness", &P::curviness}})
-    if (passive.child(field)) c.fiber_force_length.*member = r.number(passive, element + " FiberForceLengthCurve", field, 0.0);
+    if (passive.child(field))
+      c.fiber_force_length.*member = r.number(passive, element + " FiberForceLengthCurve", field, 0.0);
   return c;
 }
 
@@ -145,9 +146,12 @@ std::map<std::string, WrapEntry> readWrapObjects(const Reader& r, const pugi::xm
       const std::string element = type + " " + name;
       e.object.name = name;
       e.object.body = body;
-      if (type == "WrapCylinder") e.object.shape = OsimWrapShape::kCylinder;
-      else if (type == "WrapSphere") e.object.shape = OsimWrapShape::kSphere;
-      else if (type == "WrapEllipsoid") e.object.shape = OsimWrapShape::kEllipsoid;
+      if (type == "WrapCylinder")
+        e.object.shape = OsimWrapShape::kCylinder;
+      else if (type == "WrapSphere")
+        e.object.shape = OsimWrapShape::kSphere;
+      else if (type == "WrapEllipsoid")
+        e.object.shape = OsimWrapShape::kEllipsoid;
       else {
         e.unsupported = type;
         out[name] = e;
@@ -195,7 +199,8 @@ std::map<std::string, std::string> jointTypes(const pugi::xml_node& model) {
 }
 
 /// A number that may be written Inf or -Inf (OpenSim's control bounds).
-double boundOf(const Reader& r, const pugi::xml_node& owner, const std::string& element, const char* field, double fallback) {
+double boundOf(const Reader& r, const pugi::xml_node& owner, const std::string& element, const char* field,
+               double fallback) {
   const pugi::xml_node n = owner.child(field);
   if (!n) return fallback;
   const std::string t = trim(n.text().get());
@@ -224,7 +229,7 @@ NamedCoordinate namedCoordinate(const OsimModel& osim, const std::map<std::strin
   const std::string& joint = osim.joints.joints[static_cast<std::size_t>(out.joint)].name;
   const auto t = types.find(joint);
   const std::string type = t == types.end() ? "" : t->second;
-  static const std::set<std::string> rate_speeds = {"CustomJoint", "PinJoint",    "SliderJoint",
+  static const std::set<std::string> rate_speeds = {"CustomJoint",    "PinJoint",    "SliderJoint",
                                                     "UniversalJoint", "GimbalJoint", "ScapulothoracicJoint"};
   if (!rate_speeds.count(type))
     out.problem = "its coordinate " + name + " belongs to " + (type.empty() ? "joint" : type) + " " + joint +
@@ -247,7 +252,8 @@ std::optional<CoordinateFunction> coordinateFunction(const Reader& r, const osim
     std::vector<double> x, y;
     for (const char* which : {"x", "y"}) {
       NumberList list = readNumberList(f.child(which).text().get());
-      if (list.bad_word) r.fail(f, element, field + " SimmSpline " + which, "'" + *list.bad_word + "' is not a finite number");
+      if (list.bad_word)
+        r.fail(f, element, field + " SimmSpline " + which, "'" + *list.bad_word + "' is not a finite number");
       (which[0] == 'x' ? x : y) = std::move(list.values);
     }
     try {
@@ -271,7 +277,8 @@ std::optional<CoordinateFunction> coordinateFunction(const Reader& r, const osim
 
 /// A MovingPathPoint (3.x MovingMusclePoint) of a path; false after noting it as unsupported.
 bool readMovingPoint(const Reader& r, const osim::Source& src, const pugi::xml_node& pt, const std::string& element,
-                     const OsimModel& osim, const std::map<std::string, std::string>& types, int body, PathDefinition& def) {
+                     const OsimModel& osim, const std::map<std::string, std::string>& types, int body,
+                     PathDefinition& def) {
   const std::string name = std::string(pt.name()) + " " + pt.attribute("name").value();
   MovingPoint mp;
   mp.element = static_cast<int>(def.elements.size());
@@ -284,12 +291,13 @@ bool readMovingPoint(const Reader& r, const osim::Source& src, const pugi::xml_n
   for (int a = 0; a < 3; ++a) {
     pugi::xml_node loc = pt.child(axes[a][0]);
     if (!loc) loc = pt.child(axes[a][1]);
-    const pugi::xml_node fn =
-        loc.find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
+    const pugi::xml_node fn = loc.find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
     if (!fn) r.fail(pt, element, name + " " + axes[a][0], "is missing or holds no function");
     const std::optional<CoordinateFunction> f = coordinateFunction(r, src, fn, element, name + " " + axes[a][0]);
-    if (!f) ok = false;
-    else mp.location[static_cast<std::size_t>(a)] = *f;
+    if (!f)
+      ok = false;
+    else
+      mp.location[static_cast<std::size_t>(a)] = *f;
     std::string c = trim(pt.child(axes[a][2]).text().get());
     if (c.empty()) c = trim(pt.child(axes[a][3]).text().get());
     c = osim::lastComponent(c);
@@ -317,10 +325,13 @@ bool readMovingPoint(const Reader& r, const osim::Source& src, const pugi::xml_n
     mp.coordinate = nc.coordinate;
     mp.range_min = jc.range_min;
     mp.range_max = jc.range_max;
-    const auto known = std::find_if(def.coordinate_sources.begin(), def.coordinate_sources.end(),
-                                    [&](const JointCoordinateInverse& s) { return s.joint.name == osim.joints.joints[static_cast<std::size_t>(nc.joint)].name; });
+    const auto known = std::find_if(
+        def.coordinate_sources.begin(), def.coordinate_sources.end(), [&](const JointCoordinateInverse& s) {
+          return s.joint.name == osim.joints.joints[static_cast<std::size_t>(nc.joint)].name;
+        });
     mp.source = static_cast<int>(known - def.coordinate_sources.begin());
-    if (known == def.coordinate_sources.end()) def.coordinate_sources.push_back(jointCoordinateInverse(osim.joints, nc.joint));
+    if (known == def.coordinate_sources.end())
+      def.coordinate_sources.push_back(jointCoordinateInverse(osim.joints, nc.joint));
     at_reference = movingPointLocation(mp, jc.default_value);
   }
   def.elements.push_back(FixedPoint{body, at_reference});
@@ -330,8 +341,9 @@ bool readMovingPoint(const Reader& r, const osim::Source& src, const pugi::xml_n
 }
 
 /// A CoordinateActuator; std::nullopt after noting it as unsupported.
-std::optional<CoordinateActuator> readCoordinateActuator(const Reader& r, const osim::Source& src, const pugi::xml_node& f,
-                                                         const std::string& element, const OsimModel& osim,
+std::optional<CoordinateActuator> readCoordinateActuator(const Reader& r, const osim::Source& src,
+                                                         const pugi::xml_node& f, const std::string& element,
+                                                         const OsimModel& osim,
                                                          const std::map<std::string, std::string>& types) {
   CoordinateActuator a;
   a.name = f.attribute("name").value();
@@ -411,7 +423,9 @@ bool readPathPoints(const Reader& r, const osim::Source& src, const pugi::xml_no
     int b = kGround;
     if (body != "ground") {
       const auto found = osim.model.findBody(body);
-      if (!found) r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()), "names '" + body + "', which is not a body");
+      if (!found)
+        r.fail(pt, element, "PathPoint " + std::string(pt.attribute("name").value()),
+               "names '" + body + "', which is not a body");
       b = *found;
     }
     if (moving) {
@@ -441,12 +455,14 @@ void readPathWraps(const Reader& r, const pugi::xml_node& path, const std::strin
     }
     const auto found = wraps.find(wrap);
     if (found == wraps.end())
-      r.fail(w, element, "PathWrap", "names wrap object '" + wrap + "', which no body's WrapObjectSet holds: fix the name");
+      r.fail(w, element, "PathWrap",
+             "names wrap object '" + wrap + "', which no body's WrapObjectSet holds: fix the name");
     const WrapEntry& e = found->second;
     if (!e.unsupported.empty())
       r.fail(e.node, e.unsupported + " " + wrap, "type",
-             "is not supported (used by " + element + "); girdle imports WrapCylinder, WrapSphere and WrapEllipsoid: "
-             "replace it by one of those, or read with drop_wrap_objects to inspect the path without it");
+             "is not supported (used by " + element +
+                 "); girdle imports WrapCylinder, WrapSphere and WrapEllipsoid: "
+                 "replace it by one of those, or read with drop_wrap_objects to inspect the path without it");
     if (!e.active) {
       warnings.push_back(element + ": wrap object " + wrap + " is not active and was not applied");
       continue;
@@ -465,7 +481,8 @@ void readPathWraps(const Reader& r, const pugi::xml_node& path, const std::strin
       auto index = [&](double v) { return v < 1.0 ? -1 : static_cast<int>(std::lround(v)) - 1; };
       pw.range_first = index(range[0]);
       pw.range_last = index(range[1]);
-      const int first = pw.range_first < 0 ? 0 : pw.range_first, last = pw.range_last < 0 ? n_points - 1 : pw.range_last;
+      const int first = pw.range_first < 0 ? 0 : pw.range_first,
+                last = pw.range_last < 0 ? n_points - 1 : pw.range_last;
       if (first >= n_points || last >= n_points || first >= last)
         r.fail(w, element, "PathWrap " + wrap + " range",
                "must name two points of the path's " + std::to_string(n_points) + ", the first before the last");
@@ -481,7 +498,8 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
   const osim::Source src(source_name, xml);
   const Reader r(src);
   pugi::xml_document doc;
-  if (!doc.load_buffer(xml.data(), xml.size())) throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
+  if (!doc.load_buffer(xml.data(), xml.size()))
+    throw ModelError("OpenSimDocument", "XML", "cannot be parsed", source_name, 0);
   const pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
   const pugi::xml_node forces = model.child("ForceSet").child("objects");
   const std::map<std::string, WrapEntry> wraps = readWrapObjects(r, model, osim);
@@ -531,8 +549,9 @@ OsimForceSet readOsimForceSet(const std::string& xml, const std::string& source_
   return force_set;
 }
 
-std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
-                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings) {
+std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name,
+                                           const OsimModel& osim, const OsimMuscleOptions& options,
+                                           std::vector<std::string>& warnings) {
   OsimForceSet f = readOsimForceSet(xml, source_name, osim, options, warnings);
   if (!f.actuators.empty())
     warnings.push_back(std::to_string(f.actuators.size()) +

@@ -70,8 +70,9 @@ OsimForceSet readOsimForceSetFile(const std::string& path, const OsimModel& osim
 
 /// Muscle segments of the ForceSet (readOsimForceSet's muscles; a warning counts actuators
 /// left out); disabled forces are skipped with a warning.
-std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name, const OsimModel& osim,
-                                           const OsimMuscleOptions& options, std::vector<std::string>& warnings);
+std::vector<MuscleSegment> readOsimMuscles(const std::string& xml, const std::string& source_name,
+                                           const OsimModel& osim, const OsimMuscleOptions& options,
+                                           std::vector<std::string>& warnings);
 std::vector<MuscleSegment> readOsimMusclesFile(const std::string& path, const OsimModel& osim,
                                                const OsimMuscleOptions& options, std::vector<std::string>& warnings);
 

@@ -1,17 +1,17 @@
 #include "io/osim_reader.hpp"
 
 #include <Eigen/Geometry>
-#include <pugixml.hpp>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <pugixml.hpp>
 #include <sstream>
 
 #include "io/osim_joint_reader.hpp"
 #include "io/osim_xml.hpp"
-#include "io/text_file.hpp"
 #include "io/text.hpp"
+#include "io/text_file.hpp"
 #include "multibody/coordinate_assembly.hpp"
 #include "multibody/spherical_joint.hpp"
 
@@ -79,8 +79,9 @@ std::vector<RawPointConstraint> readConstraintSet(const Source& src, const pugi:
     const bool off = (c.child("isEnforced") && !boolOf(src, c, "isEnforced")) || boolOf(src, c, "isDisabled");
     if (off) continue;  // not enforced: no part of the mechanism
     if (std::string(c.name()) != "PointConstraint") {
-      src.unsupported(c, element, "ConstraintSet",
-                      "girdle imports PointConstraint only (a " + std::string(c.name()) + " would move the model differently)");
+      src.unsupported(
+          c, element, "ConstraintSet",
+          "girdle imports PointConstraint only (a " + std::string(c.name()) + " would move the model differently)");
       continue;
     }
     RawPointConstraint p;
@@ -110,7 +111,8 @@ std::vector<RawMarker> readMarkerSet(const Source& src, const pugi::xml_node& mo
   for (const pugi::xml_node& k : model.child("MarkerSet").child("objects").children("Marker")) {
     RawMarker r{k, k.attribute("name").value(), {}, vec3Of(src, k, "location")};
     // 4.x: socket_parent_frame (a body path); 3.x: body.
-    r.body = lastComponent((k.child("socket_parent_frame") ? k.child("socket_parent_frame") : k.child("body")).text().get());
+    r.body =
+        lastComponent((k.child("socket_parent_frame") ? k.child("socket_parent_frame") : k.child("body")).text().get());
     if (r.name.empty()) src.fail(k, "Marker", "name", "a marker needs a name");
     if (r.body.empty()) src.fail(k, "Marker " + r.name, "socket_parent_frame", "is missing");
     out.push_back(r);
@@ -174,8 +176,11 @@ void treePoses(const JointCoordinates& joints, const Eigen::VectorXd& x, std::ve
 pugi::xml_node modelElement(const pugi::xml_document& doc, const pugi::xml_parse_result& parsed, const Source& src,
                             const std::string& xml, const std::string& source_name) {
   if (!parsed) {
-    throw ModelError("OpenSimDocument", "XML", parsed.description(), source_name,
-                     1 + static_cast<int>(std::count(xml.begin(), xml.begin() + std::min<std::ptrdiff_t>(parsed.offset, static_cast<std::ptrdiff_t>(xml.size())), '\n')));
+    throw ModelError(
+        "OpenSimDocument", "XML", parsed.description(), source_name,
+        1 + static_cast<int>(std::count(
+                xml.begin(),
+                xml.begin() + std::min<std::ptrdiff_t>(parsed.offset, static_cast<std::ptrdiff_t>(xml.size())), '\n')));
   }
   const pugi::xml_node document = doc.child("OpenSimDocument");
   if (!document) throw ModelError("OpenSimDocument", "root", "the file is not an OpenSim document", source_name, 1);
@@ -201,7 +206,9 @@ struct RawModel {
     return body == ground ? Vec3::Zero().eval() : bodies[static_cast<std::size_t>(body_index.at(body))].mass_center;
   }
   int bodyOf(const std::string& body) const { return body == ground ? kGround : body_index.at(body); }
-  std::string nameOf(int body) const { return body == kGround ? std::string("ground") : bodies[static_cast<std::size_t>(body)].name; }
+  std::string nameOf(int body) const {
+    return body == kGround ? std::string("ground") : bodies[static_cast<std::size_t>(body)].name;
+  }
 };
 
 RawModel readRawModel(const Source& src, const pugi::xml_node& m, std::vector<std::string>& warnings) {
@@ -211,7 +218,8 @@ RawModel readRawModel(const Source& src, const pugi::xml_node& m, std::vector<st
   const bool joint_set = hasObjects(m.child("JointSet"));
   if (const pugi::xml_node g = m.child("Ground")) raw.ground = g.attribute("name").value();
   for (const pugi::xml_node& b : m.child("BodySet").child("objects").children("Body")) {
-    const pugi::xml_node jn = b.child("Joint").find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
+    const pugi::xml_node jn =
+        b.child("Joint").find_child([](const pugi::xml_node& n) { return n.type() == pugi::node_element; });
     const std::string name = b.attribute("name").value();
     if (!joint_set && !jn && !m.child("Ground") && name == "ground") continue;  // the old ground body
     raw.bodies.push_back(readBody(src, b));
@@ -273,16 +281,17 @@ void checkBodyNames(const Source& src, const RawModel& raw) {
 std::vector<std::shared_ptr<const Constraint>> closureRows(const RawModel& raw) {
   std::vector<std::shared_ptr<const Constraint>> rows;
   for (const RawPointConstraint& p : raw.closures)
-    rows.push_back(std::make_shared<SphericalJoint>(p.name, raw.bodyOf(p.body_1), p.location_1 - raw.massCenter(p.body_1),
-                                                    raw.bodyOf(p.body_2), p.location_2 - raw.massCenter(p.body_2)));
+    rows.push_back(std::make_shared<SphericalJoint>(p.name, raw.bodyOf(p.body_1),
+                                                    p.location_1 - raw.massCenter(p.body_1), raw.bodyOf(p.body_2),
+                                                    p.location_2 - raw.massCenter(p.body_2)));
   return rows;
 }
 
 /// The default coordinate values assembled onto the loop closures (the tree holds its own
 /// joints at any values; a closure holds only where the coordinates agree), written back as
 /// the coordinates' defaults.
-void assembleDefaults(const Source& src, const RawModel& raw, const std::vector<std::shared_ptr<const Constraint>>& closures,
-                      OsimModel& out) {
+void assembleDefaults(const Source& src, const RawModel& raw,
+                      const std::vector<std::shared_ptr<const Constraint>>& closures, OsimModel& out) {
   if (closures.empty()) return;
   const Eigen::VectorXd x0 = out.joints.defaultValues();
   std::vector<Mat3> R(raw.bodies.size(), Mat3::Identity());
@@ -301,8 +310,9 @@ void assembleDefaults(const Source& src, const RawModel& raw, const std::vector<
   const Eigen::VectorXd& x_ref = assembled.values;
   const double moved = (x_ref - x0).cwiseAbs().maxCoeff();
   if (moved > 1e-9)
-    out.warnings.push_back("the default coordinate values were assembled onto the model's constraints (largest change " +
-                           std::to_string(moved) + ")");
+    out.warnings.push_back(
+        "the default coordinate values were assembled onto the model's constraints (largest change " +
+        std::to_string(moved) + ")");
   for (std::size_t c = 0; c < out.joints.coordinates.size(); ++c)
     out.joints.coordinates[c].default_value = x_ref[static_cast<Eigen::Index>(c)];
 }
@@ -345,8 +355,10 @@ void addJoints(const Source& src, const RawModel& raw, const std::vector<osim::J
     const std::string parent = raw.nameOf(t.parent), child = raw.nameOf(t.child);
     try {
       if (spec.kind == "free") continue;
-      if (spec.kind == "weld") builder.addWeldJoint(t.name, parent, child);
-      else if (spec.kind == "spherical") builder.addSphericalJoint(t.name, parent, spec.s_P, child, spec.s_C);
+      if (spec.kind == "weld")
+        builder.addWeldJoint(t.name, parent, child);
+      else if (spec.kind == "spherical")
+        builder.addSphericalJoint(t.name, parent, spec.s_P, child, spec.s_C);
       else if (spec.kind == "revolute")
         builder.addRevoluteJoint(t.name, parent, spec.s_P, spec.axis_P, child, spec.s_C, spec.axis_C);
       else if (spec.kind == "universal")

@@ -25,11 +25,11 @@
 namespace girdle {
 
 struct OsimModel {
-  Model model;                           // bodies, joints as constraints, gravity
-  JointCoordinates joints;               // the joint tree and its coordinates
-  std::vector<Vec3> mass_center;         // per body: the OpenSim mass_center (OpenSim body frame)
-  int version = 0;                       // the file's OpenSimDocument Version
-  std::vector<std::string> warnings;     // what was read but not imported (e.g. the forces)
+  Model model;                        // bodies, joints as constraints, gravity
+  JointCoordinates joints;            // the joint tree and its coordinates
+  std::vector<Vec3> mass_center;      // per body: the OpenSim mass_center (OpenSim body frame)
+  int version = 0;                    // the file's OpenSimDocument Version
+  std::vector<std::string> warnings;  // what was read but not imported (e.g. the forces)
 
   /// The OpenSim frame of body i (origin at the OpenSim body origin) at the cached pose.
   BodyFrame opensimBodyFrame(const BodyFrame& girdle_frame, int body) const;

@@ -52,8 +52,9 @@ std::vector<double> numbersOf(const Source& src, const pugi::xml_node& owner, co
   if (list.bad_word) src.fail(n, element, field, "'" + *list.bad_word + "' is not a finite number");
   const std::vector<double>& v = list.values;
   if (v.size() != count)
-    src.fail(n, element, field,
-             "needs " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", has " + std::to_string(v.size()));
+    src.fail(
+        n, element, field,
+        "needs " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", has " + std::to_string(v.size()));
   return v;
 }
 

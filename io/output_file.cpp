@@ -20,7 +20,8 @@ void probe(const fs::path& dir, const fs::path& shown) {
   bool ok = static_cast<bool>(std::ofstream(p));
   std::error_code ec;
   fs::remove(p, ec);
-  if (!ok) throw OutputError("cannot write " + shown.string() + ": the folder " + dir.string() + " does not accept files");
+  if (!ok)
+    throw OutputError("cannot write " + shown.string() + ": the folder " + dir.string() + " does not accept files");
 }
 
 /// Fault injection for the resume test (tests/study/run_study_tests.sh): with

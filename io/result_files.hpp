@@ -47,9 +47,9 @@ struct ResultFile {
 inline const std::vector<ResultFile>& resultFiles() {
   static const std::vector<ResultFile> files = [] {
     std::vector<ResultFile> f;
-    for (const char* t : {kActivations, kForces, kForcesActive, kForcesPassive, kFrames, kMuscleLengths,
-                          kMuscleVelocities, kMomentArms, kIsbAngles, kReserves, kReserveControls, kReactionsN,
-                          kReactionsBW, kReactionsBodyFrame, kGhStability})
+    for (const char* t :
+         {kActivations, kForces, kForcesActive, kForcesPassive, kFrames, kMuscleLengths, kMuscleVelocities, kMomentArms,
+          kIsbAngles, kReserves, kReserveControls, kReactionsN, kReactionsBW, kReactionsBodyFrame, kGhStability})
       f.push_back({t, true});
     for (const char* n : {kMuscleWork, kVariantPaths, kImpingement, kSummary, kView, kReport, kEmgCompare})
       f.push_back({n, false});

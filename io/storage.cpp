@@ -24,9 +24,7 @@ std::string compose(const std::string& file, int line, int data_row, const std::
 
 constexpr const char* kWhitespace = " \t\r\n\f\v";
 
-bool endsWithMot(const std::string& path) {
-  return path.size() >= 4 && lower(path.substr(path.size() - 4)) == ".mot";
-}
+bool endsWithMot(const std::string& path) { return path.size() >= 4 && lower(path.substr(path.size() - 4)) == ".mot"; }
 
 /// Tab-separated fields, each trimmed; trailing empty fields (a line padded with tabs) dropped.
 std::vector<std::string> splitTabs(const std::string& s) {
@@ -122,7 +120,8 @@ void readKeyValue(const std::string& line, std::size_t eq, int line_no, const st
   } else if (k == "indegrees") {
     counts.in_degrees_text = value;
   } else if (k == "datatype" && lower(value) != "double") {
-    throw StorageError(source, line_no, 0, "", "DataType=" + value + " is not supported (only tables of plain numbers)");
+    throw StorageError(source, line_no, 0, "",
+                       "DataType=" + value + " is not supported (only tables of plain numbers)");
   }
 }
 
@@ -160,8 +159,10 @@ std::size_t readHeader(const std::vector<std::string>& lines, const std::string&
     double dummy = 0.0;
     if (first_data_like_line == 0 && parseDouble(splitWhitespace(line).front(), dummy) != Parsed::kNotANumber)
       first_data_like_line = static_cast<int>(li) + 1;
-    if (key_value) readKeyValue(line, eq, static_cast<int>(li) + 1, source, table, counts);
-    else readDescriptionLine(line, table, counts);
+    if (key_value)
+      readKeyValue(line, eq, static_cast<int>(li) + 1, source, table, counts);
+    else
+      readDescriptionLine(line, table, counts);
   }
   std::string problem = "no 'endheader' line";
   if (first_data_like_line > 0)
@@ -208,7 +209,8 @@ LabelLine readLabels(const std::vector<std::string>& lines, std::size_t& li, con
     labels.front() = "time";
   }
   for (std::size_t c = 1; c < labels.size(); ++c)
-    if (std::find(labels.begin(), labels.begin() + static_cast<long>(c), labels[c]) != labels.begin() + static_cast<long>(c))
+    if (std::find(labels.begin(), labels.begin() + static_cast<long>(c), labels[c]) !=
+        labels.begin() + static_cast<long>(c))
       table.warnings.push_back("label '" + labels[c] + "' appears more than once; column() finds the first");
   if (counts.declared_columns && *counts.declared_columns != static_cast<int>(labels.size()))
     table.warnings.push_back("the header says " + std::to_string(*counts.declared_columns) +
@@ -238,14 +240,14 @@ DataRows readRows(const std::vector<std::string>& lines, std::size_t li, const s
     std::vector<double> row(file_columns);
     for (std::size_t c = 0; c < file_columns; ++c) {
       switch (parseDouble(tokens[c], row[c])) {
-        case Parsed::kOk:
-          break;
+        case Parsed::kOk: break;
         case Parsed::kNotANumber:
-          throw StorageError(source, line_no, data_row, labels[c], "'" + clipForMessage(tokens[c]) + "' is not a number");
-        case Parsed::kNonFinite:
           throw StorageError(source, line_no, data_row, labels[c],
-                             std::string("value is ") + (std::isnan(row[c]) ? "NaN" : "infinite") + " ('" + tokens[c] +
-                                 "')");
+                             "'" + clipForMessage(tokens[c]) + "' is not a number");
+        case Parsed::kNonFinite:
+          throw StorageError(
+              source, line_no, data_row, labels[c],
+              std::string("value is ") + (std::isnan(row[c]) ? "NaN" : "infinite") + " ('" + tokens[c] + "')");
       }
     }
     rows.values.push_back(std::move(row));
@@ -280,7 +282,8 @@ void checkTimeIncreases(const DataRows& rows, const std::string& source, const S
     const double t1 = table.data(static_cast<Eigen::Index>(r), 0);
     if (t1 > t0) continue;
     const std::string problem = "time does not increase: " + formatNumber(t1) + " s after " + formatNumber(t0) +
-                                " s (data row " + std::to_string(r) + ", line " + std::to_string(rows.lines[r - 1]) + ")";
+                                " s (data row " + std::to_string(r) + ", line " + std::to_string(rows.lines[r - 1]) +
+                                ")";
     if (!options.allow_non_increasing_time)
       throw StorageError(source, rows.lines[r], static_cast<int>(r) + 1, "time", problem);
     table.warnings.push_back("line " + std::to_string(rows.lines[r]) + ": " + problem);
@@ -324,8 +327,8 @@ std::string formatStorage(const Table& table, const std::string& name) {
     throw fail("", "the name '" + name + "' would read back as a header entry");
   if (table.labels.empty() || table.labels.front() != "time") throw fail("", "the first label must be 'time'");
   if (static_cast<Eigen::Index>(table.labels.size()) != table.data.cols())
-    throw fail("", std::to_string(table.labels.size()) + " labels for " + std::to_string(table.data.cols()) +
-                       " data columns");
+    throw fail(
+        "", std::to_string(table.labels.size()) + " labels for " + std::to_string(table.data.cols()) + " data columns");
   for (const auto& label : table.labels)
     if (label.empty() || label.find_first_of(kWhitespace) != std::string::npos)
       throw fail(label, "labels must be non-empty and contain no whitespace");
@@ -343,7 +346,8 @@ std::string formatStorage(const Table& table, const std::string& name) {
   for (const auto& [key, value] : table.header) {
     const std::string k = lower(key);
     if (k == "version" || k == "indegrees" || isRowCountKey(k) || isColumnCountKey(k)) continue;
-    if (key.empty() || key.find_first_of(" \t=\r\n") != std::string::npos || value.find_first_of("\r\n") != std::string::npos)
+    if (key.empty() || key.find_first_of(" \t=\r\n") != std::string::npos ||
+        value.find_first_of("\r\n") != std::string::npos)
       throw fail("", "header entry '" + key + "' cannot be written as one key=value line");
     out += key + "=" + value + "\n";
   }

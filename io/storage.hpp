@@ -52,14 +52,14 @@ namespace girdle {
 
 /// A table read from or written to a .sto/.mot file. Column 0 is time (labelled "time").
 struct Table {
-  std::string name;                          // the free-text name line ("" if none)
-  std::vector<std::string> labels;           // one per column of data, labels[0] == "time"
-  Eigen::MatrixXd data;                      // rows × labels.size()
-  bool in_degrees = false;                   // rotational coordinate columns in degrees
-  int version = 0;                           // the `version=` line (0 when absent)
-  std::map<std::string, std::string> header; // every `key=value` header line, as written
-  std::vector<std::string> description;      // other non-empty header lines, trimmed
-  std::vector<std::string> warnings;         // things a user should know (nRows mismatch, ...)
+  std::string name;                           // the free-text name line ("" if none)
+  std::vector<std::string> labels;            // one per column of data, labels[0] == "time"
+  Eigen::MatrixXd data;                       // rows × labels.size()
+  bool in_degrees = false;                    // rotational coordinate columns in degrees
+  int version = 0;                            // the `version=` line (0 when absent)
+  std::map<std::string, std::string> header;  // every `key=value` header line, as written
+  std::vector<std::string> description;       // other non-empty header lines, trimmed
+  std::vector<std::string> warnings;          // things a user should know (nRows mismatch, ...)
 
   int rows() const { return static_cast<int>(data.rows()); }
   int columns() const { return static_cast<int>(labels.size()); }

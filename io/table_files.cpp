@@ -26,7 +26,8 @@ std::string csvText(const Table& t) {
   return csv.text();
 }
 
-void writeTableFiles(const std::filesystem::path& base, const Table& table, const std::string& name, bool sto, bool csv) {
+void writeTableFiles(const std::filesystem::path& base, const Table& table, const std::string& name, bool sto,
+                     bool csv) {
   if (sto) writeStorage(base.string() + ".sto", table, name);
   if (csv) writeFileAtomically(base.string() + ".csv", csvText(table));
 }

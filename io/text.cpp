@@ -1,8 +1,8 @@
 #include "io/text.hpp"
 
 #include <cctype>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -94,12 +94,8 @@ std::string formatNumber(double x, NumberFormat format) {
       const auto r = std::to_chars(buf, buf + sizeof buf, x);
       return std::string(buf, r.ptr);
     }
-    case NumberFormat::Style::kSignificant:
-      std::snprintf(buf, sizeof buf, "%.*g", format.digits, x);
-      return buf;
-    case NumberFormat::Style::kDecimals:
-      std::snprintf(buf, sizeof buf, "%.*f", format.digits, x);
-      return buf;
+    case NumberFormat::Style::kSignificant: std::snprintf(buf, sizeof buf, "%.*g", format.digits, x); return buf;
+    case NumberFormat::Style::kDecimals: std::snprintf(buf, sizeof buf, "%.*f", format.digits, x); return buf;
   }
   return {};
 }

@@ -12,12 +12,9 @@ namespace girdle::motion {
 
 double planeOfElevation(ElevationPlane plane) {
   switch (plane) {
-    case ElevationPlane::kCoronal:
-      return 0.0;
-    case ElevationPlane::kScapular:
-      return radians(35.0);
-    case ElevationPlane::kFlexion:
-      return radians(90.0);
+    case ElevationPlane::kCoronal: return 0.0;
+    case ElevationPlane::kScapular: return radians(35.0);
+    case ElevationPlane::kFlexion: return radians(90.0);
   }
   return 0.0;
 }
@@ -32,16 +29,15 @@ ElevationPlane parseElevationPlane(const std::string& text) {
 ShoulderRhythm parseShoulderRhythm(const std::string& text) {
   if (text == "ludewig2009") return ShoulderRhythm::kLudewig2009;
   if (text == "degroot2001") return ShoulderRhythm::kDegroot2001;
-  throw MotionError("unknown shoulder rhythm '" + text + "' (ludewig2009: bone-pin means of Ludewig et al. 2009; "
+  throw MotionError("unknown shoulder rhythm '" + text +
+                    "' (ludewig2009: bone-pin means of Ludewig et al. 2009; "
                     "degroot2001: the de Groot & Brand 2001 regression)");
 }
 
 std::string rhythmName(ShoulderRhythm rhythm) {
   switch (rhythm) {
-    case ShoulderRhythm::kLudewig2009:
-      return "ludewig2009";
-    case ShoulderRhythm::kDegroot2001:
-      return "degroot2001";
+    case ShoulderRhythm::kLudewig2009: return "ludewig2009";
+    case ShoulderRhythm::kDegroot2001: return "degroot2001";
   }
   throw MotionError("unknown shoulder rhythm");
 }
@@ -116,8 +112,9 @@ template <class AnglePath, class Options>
 Motion sampledMotion(const Model& model, const ShoulderKinematics& sk, const AnglePath& path, const Options& o) {
   Motion m;
   m.loads = handLoads(model, o.load);
-  computeMotion(model, [&path](double t) { return path(t); }, frameTimes(o.duration_s, o.rate_hz),
-                shoulderWeights(sk, weightsOf(o)), o.kinematics, m);
+  computeMotion(
+      model, [&path](double t) { return path(t); }, frameTimes(o.duration_s, o.rate_hz),
+      shoulderWeights(sk, weightsOf(o)), o.kinematics, m);
   m.angles.resize(kJointAngleCount, m.frames());
   for (int k = 0; k < m.frames(); ++k) m.angles.col(k) = sk.angles(m.q.col(k));
   return m;
@@ -131,10 +128,13 @@ AbductionPath::AbductionPath(const ShoulderKinematics& sk, const AbductionOption
   if (!(o.duration_s > 0.0)) throw MotionError("abduction: the duration must be positive");
   if (!std::isfinite(o.start_deg) || !std::isfinite(o.end_deg) || o.start_deg < 1.0 || o.end_deg < 1.0 ||
       o.start_deg > 179.0 || o.end_deg > 179.0)
-    throw MotionError("abduction: humeral elevation must stay within 1° to 179° (the Y-Z-Y angles are singular at 0 "
-                      "and 180°), got " + std::to_string(o.start_deg) + "° to " + std::to_string(o.end_deg) + "°");
+    throw MotionError(
+        "abduction: humeral elevation must stay within 1° to 179° (the Y-Z-Y angles are singular at 0 "
+        "and 180°), got " +
+        std::to_string(o.start_deg) + "° to " + std::to_string(o.end_deg) + "°");
   if (!std::isfinite(o.rhythm_scale) || o.rhythm_scale < 0.0)
-    throw MotionError("abduction: the rhythm scale must be a non-negative number, got " + std::to_string(o.rhythm_scale));
+    throw MotionError("abduction: the rhythm scale must be a non-negative number, got " +
+                      std::to_string(o.rhythm_scale));
   const AngleVector& ref = sk.referenceAngles();
   plane_ = o.plane_deg ? radians(*o.plane_deg) : planeOfElevation(o.plane);
   axial_ = ref[kHumerusPlane] + ref[kHumerusAxial] - plane_ + radians(o.humerus_axial_offset_deg);
@@ -184,8 +184,7 @@ AngleVector AbductionPath::elevationDependent(double elevation) const {
   a[kHumerusAxial] = axial_;
   if (o_.humerus_axial == AbductionOptions::HumerusAxial::kBonepin) {
     // ISB thorax → humerus Y-X-Y (plane, −elevation, axial) → body → DSEM Y-Z-Y.
-    const Vec3 ht(plane_, -elevation,
-                  ludewig_.humerusAxial(plane_, elevation) + radians(o_.humerus_axial_offset_deg));
+    const Vec3 ht(plane_, -elevation, ludewig_.humerusAxial(plane_, elevation) + radians(o_.humerus_axial_offset_deg));
     const Mat3& P = isbToDsem();
     const Mat3 R_humerus = eulerMatrix(EulerSequence::kYXY, ht) * R_humerus_isb_B_.transpose();
     a.segment<3>(kHumerusPlane) = eulerAngles(EulerSequence::kYZY, P * R_humerus * P.transpose());

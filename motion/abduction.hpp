@@ -147,17 +147,17 @@ class AbductionPath {
   double plane_, axial_, elbow_, forearm_, hz_ref_;
   GirdleAngles g_rest_;
   Ludewig2009Rhythm ludewig_;
-  IsbGirdleAngles ludewig_ref_;   // the bone-pin girdle at the reference elevation
+  IsbGirdleAngles ludewig_ref_;                                // the bone-pin girdle at the reference elevation
   Mat3 R_clavicle_isb_B_, R_scapula_isb_B_, R_humerus_isb_B_;  // ISB frames in the bodies
 };
 
 Motion generateAbduction(const Model& model, const AbductionOptions& options);
 
 struct ShrugOptions {
-  double elevation_deg = 20.0;     // rise of the clavicle elevation (deg)
+  double elevation_deg = 20.0;  // rise of the clavicle elevation (deg)
   double duration_s = 4.0;
   double rate_hz = 20.0;
-  double rise_fraction = 0.4;      // of the duration; the return takes as long, the rest is a hold
+  double rise_fraction = 0.4;               // of the duration; the return takes as long, the rest is a hold
   std::optional<double> arm_elevation_deg;  // coronal plane; default: the reference humerus
   std::optional<double> elbow_deg;
   std::optional<double> forearm_deg;

@@ -14,7 +14,9 @@ Vec3 originOf(const Eigen::VectorXd& q, int body) { return q.segment<3>(7 * body
 
 Vec3 landmark(const Model& model, const std::string& body, const std::string& name) {
   const auto i = model.findLandmark(body, name);
-  if (!i) throw MotionError("model '" + model.name() + "' has no landmark " + body + "/" + name + " for the arm's coordinates");
+  if (!i)
+    throw MotionError("model '" + model.name() + "' has no landmark " + body + "/" + name +
+                      " for the arm's coordinates");
   return model.landmarks()[static_cast<std::size_t>(*i)].p_BL_B;
 }
 
@@ -55,7 +57,9 @@ ArmCoordinates::Turn ArmCoordinates::turnOf(const Eigen::VectorXd& q, int c) con
     const Vec3 abc = isb_.angles(q).gh;
     const Mat3 Ra = Eigen::AngleAxisd(abc[0], Vec3::UnitY()).toRotationMatrix();
     const Mat3 Rb = Eigen::AngleAxisd(abc[1], Vec3::UnitX()).toRotationMatrix();
-    const Vec3 axis_S = c == kGhPlane ? Vec3::UnitY() : c == kGhElevation ? Vec3(-(Ra * Vec3::UnitX())) : Vec3(Ra * Rb * Vec3::UnitY());
+    const Vec3 axis_S = c == kGhPlane       ? Vec3::UnitY()
+                        : c == kGhElevation ? Vec3(-(Ra * Vec3::UnitX()))
+                                            : Vec3(Ra * Rb * Vec3::UnitY());
     t.axis_G = R_GS * axis_S;
     t.centre_G = originOf(q, scapula_) + rotationOf(q, scapula_) * gh_S_;
     t.bodies = {humerus_, ulna_, radius_};

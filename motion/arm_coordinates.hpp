@@ -15,10 +15,10 @@
 // A GH coordinate turns humerus, ulna and radius rigidly about the GH centre about its Euler
 // axis (a: the scapula frame's y; b: x after the first rotation; c: y after the first two),
 // the elbow turns ulna and radius about the HU axis through HUC, the forearm the radius about
-// the RU axis through RUC (HUC→PHUC, RUC→PRUC: the senses in which the hinge angles grow). These are motions the spherical and hinge joints allow, so each
-// tangent satisfies Φ_v T = 0 and each displaced pose is on the constraints exactly.
-// Where b = 0 (the humerus along the scapula's y axis) a and c turn about the same axis; the
-// tangents stay defined, only the angles of a pose lose their split (euler_angles.hpp).
+// the RU axis through RUC (HUC→PHUC, RUC→PRUC: the senses in which the hinge angles grow). These are motions the
+// spherical and hinge joints allow, so each tangent satisfies Φ_v T = 0 and each displaced pose is on the constraints
+// exactly. Where b = 0 (the humerus along the scapula's y axis) a and c turn about the same axis; the tangents stay
+// defined, only the angles of a pose lose their split (euler_angles.hpp).
 #pragma once
 
 #include <array>

@@ -11,8 +11,10 @@ namespace girdle::motion {
 ClavicleRotation parseClavicleRotation(const std::string& text) {
   if (text == "ludewig2009") return ClavicleRotation::kLudewig2009;
   if (text == "hold") return ClavicleRotation::kHold;
-  throw MotionError("clavicle rotation must be 'ludewig2009' (the bone-pin mean at the frame's elevation) or 'hold' "
-                    "(kept where the previous frame had it), got '" + text + "'");
+  throw MotionError(
+      "clavicle rotation must be 'ludewig2009' (the bone-pin mean at the frame's elevation) or 'hold' "
+      "(kept where the previous frame had it), got '" +
+      text + "'");
 }
 
 const char* toString(ClavicleRotation c) { return c == ClavicleRotation::kHold ? "hold" : "ludewig2009"; }
@@ -29,11 +31,12 @@ double ClavicleRotationPrior::targetAt(const Mat3& T, const Mat3& H) const {
 }
 
 double ClavicleRotationPrior::residual(const Workspace& ws, const Eigen::VectorXd& q, Eigen::VectorXd& gradient) const {
-  const Mat3 T = isb_.frame(q, IsbBone::kThorax), C = isb_.frame(q, IsbBone::kClavicle), H = isb_.frame(q, IsbBone::kHumerus);
+  const Mat3 T = isb_.frame(q, IsbBone::kThorax), C = isb_.frame(q, IsbBone::kClavicle),
+             H = isb_.frame(q, IsbBone::kHumerus);
   const Vec3 sc = anglesYXZ(T.transpose() * C);
   const double b = sc[1], c = sc[2];
   const Vec3 dc_domega(std::tan(b) * std::sin(c), std::tan(b) * std::cos(c), 1.0);  // ċ per ω' (ISB axes)
-  const Vec3 row_G = C * dc_domega;                                                  // per global ω
+  const Vec3 row_G = C * dc_domega;                                                 // per global ω
   const int clavicle = isb_.body(IsbBone::kClavicle), thorax = isb_.body(IsbBone::kThorax);
   const int humerus = isb_.body(IsbBone::kHumerus);
   const Mat3& R_T = ws.frames[static_cast<std::size_t>(thorax)].R_GB;

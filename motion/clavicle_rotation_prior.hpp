@@ -12,12 +12,11 @@
 // the bone-pin mean of Ludewig et al. (2009) at the frame's own humerothoracic plane and
 // elevation (motion/bonepin_rhythm.hpp), the same curve the built-in abduction follows. As a
 // PoseTarget of the marker fit: r = c − c_ref(plane, elevation); c_ref's gradient (through
-// the humerus and thorax rotations) by central differences, and the rate of c from the relative angular velocity ω' (clavicle ISB axes) of
-// R = R_y(a) R_x(b) R_z(c):  ċ = ω'_z + tan b (sin c ω'_x + cos c ω'_y),
-// ω' = C_Gᵀ (R_C ω'_C − R_T ω'_T) (C_G the clavicle's ISB frame in ground; R_C, R_T the body
-// rotations; ω' of each body in its own axes, as the velocity coordinates hold them).
-// Weight 1e-4 m²/rad²: 10° costs as much as a 1.7 mm marker error, so a model whose markers do
-// see the spin (a clavicle marker, or a conoid of constant length) keeps what they say.
+// the humerus and thorax rotations) by central differences, and the rate of c from the relative angular velocity ω'
+// (clavicle ISB axes) of R = R_y(a) R_x(b) R_z(c):  ċ = ω'_z + tan b (sin c ω'_x + cos c ω'_y), ω' = C_Gᵀ (R_C ω'_C −
+// R_T ω'_T) (C_G the clavicle's ISB frame in ground; R_C, R_T the body rotations; ω' of each body in its own axes, as
+// the velocity coordinates hold them). Weight 1e-4 m²/rad²: 10° costs as much as a 1.7 mm marker error, so a model
+// whose markers do see the spin (a clavicle marker, or a conoid of constant length) keeps what they say.
 #pragma once
 
 #include "motion/bonepin_rhythm.hpp"

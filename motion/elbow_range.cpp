@@ -42,7 +42,8 @@ Motion elbowRangeMotion(const Model& model, const Eigen::VectorXd& shoulder_pose
   }
   std::ostringstream d;
   d << "elbow range: elbow flexion 0 to 120 deg (forearm " << forearm_ref << " deg), then forearm rotation +-50 deg "
-    << "about " << forearm_ref << " deg (elbow " << elbow_ref << " deg), 2 deg a frame, the shoulder at the calibration "
+    << "about " << forearm_ref << " deg (elbow " << elbow_ref
+    << " deg), 2 deg a frame, the shoulder at the calibration "
     << "motion's first pose";
   m.description = d.str();
   return m;

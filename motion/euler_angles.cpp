@@ -33,9 +33,7 @@ const Mat3& isbToDsem() {
   return P;
 }
 
-Mat3 axisRotation(int axis, double angle) {
-  return Eigen::AngleAxisd(angle, Vec3::Unit(axis)).toRotationMatrix();
-}
+Mat3 axisRotation(int axis, double angle) { return Eigen::AngleAxisd(angle, Vec3::Unit(axis)).toRotationMatrix(); }
 
 Mat3 rotationAbout(const Vec3& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();

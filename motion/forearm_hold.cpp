@@ -44,8 +44,8 @@ std::vector<std::shared_ptr<const HingeAngleHold>> forearmHold(const Model& mode
   const AngleVector& ref = sk->referenceAngles();
   return {std::make_shared<const HingeAngleHold>(sk, kElbowFlexion,
                                                  std::isnan(elbow_flexion) ? ref[kElbowFlexion] : elbow_flexion),
-          std::make_shared<const HingeAngleHold>(sk, kForearmRotation,
-                                                 std::isnan(forearm_rotation) ? ref[kForearmRotation] : forearm_rotation)};
+          std::make_shared<const HingeAngleHold>(
+              sk, kForearmRotation, std::isnan(forearm_rotation) ? ref[kForearmRotation] : forearm_rotation)};
 }
 
 }  // namespace girdle::motion

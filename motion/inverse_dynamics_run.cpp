@@ -26,7 +26,8 @@ Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates,
                   const std::vector<double>& time_range, std::vector<std::string>& notes) {
   std::vector<std::string> labels = {"time"};
   for (int c = 0; c < coordinates.count(); ++c)
-    labels.push_back(coordinates.names()[static_cast<std::size_t>(c)] + (coordinates.isRotation(c) ? "_moment" : "_force"));
+    labels.push_back(coordinates.names()[static_cast<std::size_t>(c)] +
+                     (coordinates.isRotation(c) ? "_moment" : "_force"));
   std::vector<int> frames;
   for (int k = 0; k < m.frames(); ++k) {
     if (!time_range.empty() && (m.time[k] < time_range[0] || m.time[k] > time_range[1])) continue;
@@ -38,7 +39,8 @@ Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates,
     }
     frames.push_back(k);
   }
-  if (frames.empty()) throw MotionError("inverse dynamics: no frame to compute (outside the time range or unassembled)");
+  if (frames.empty())
+    throw MotionError("inverse dynamics: no frame to compute (outside the time range or unassembled)");
   Table t;
   t.labels = labels;
   t.data.resize(static_cast<Eigen::Index>(frames.size()), static_cast<Eigen::Index>(labels.size()));
@@ -60,8 +62,7 @@ Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates,
 /// coordinate rates: with those speeds u = P q̇ (P: the rows of W = ∂ω/∂q̇ that each entry's
 /// speed takes), τ_u = P⁻ᵀ τ_q. Rewrites those columns so that the table is OpenSim's
 /// (docs/osim-import.md).
-void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& coordinates, const Motion& m,
-                     Table& t) {
+void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& coordinates, const Motion& m, Table& t) {
   const int nc = static_cast<int>(joints.coordinates.size());
   for (std::size_t ji = 0; ji < joints.joints.size(); ++ji) {
     const JointCoordinateInverse inverse = jointCoordinateInverse(joints, static_cast<int>(ji));
@@ -80,7 +81,8 @@ void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& c
       Eigen::MatrixXd P(k, k);
       for (Eigen::Index j = 0; j < k; ++j) {
         const Vec3 w = jointMotion(joints.joints[ji], x, Eigen::VectorXd::Unit(nc, c[static_cast<std::size_t>(j)]),
-                                   Eigen::VectorXd::Zero(nc)).w;
+                                   Eigen::VectorXd::Zero(nc))
+                           .w;
         for (Eigen::Index i = 0; i < k; ++i) P(i, j) = w[component[static_cast<std::size_t>(i)]];
       }
       Eigen::VectorXd tau_q(k);
@@ -96,10 +98,10 @@ void toOpenSimSpeeds(const JointCoordinates& joints, const JointCoordinateSet& c
 InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
   std::optional<OpenSimSetup> setup;
   if (!request.setup.empty()) setup = readOpenSimSetup(request.setup, OpenSimJob::kInverseDynamics);
-  const std::string model_spec = !request.model.empty() ? request.model
+  const std::string model_spec = !request.model.empty()                ? request.model
                                  : setup && !setup->model_file.empty() ? setup->model_file
                                                                        : "quental2012";
-  const std::string motion_spec = !request.motion.empty() ? request.motion
+  const std::string motion_spec = !request.motion.empty()                     ? request.motion
                                   : setup && !setup->coordinates_file.empty() ? setup->coordinates_file
                                                                               : "abduction";
   if (setup && !isOsim(model_spec))
@@ -139,7 +141,8 @@ InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
     toOpenSimSpeeds(osim.joints, coordinates, m, run.forces);
     return run;
   }
-  if (request.lowpass_hz) throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
+  if (request.lowpass_hz)
+    throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
   const Model model = loadModel(model_spec);
   std::unique_ptr<ArmCoordinates> coordinates;
   try {
@@ -147,9 +150,11 @@ InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
   } catch (const MotionError& e) {
     throw MotionError("inverse dynamics of model " + model.name() +
                       ": girdle gives the generalised forces of an .osim model's coordinates or of a shoulder "
-                      "model's arm (GH, elbow, forearm); this model is neither (" + std::string(e.what()) + ")");
+                      "model's arm (GH, elbow, forearm); this model is neither (" +
+                      std::string(e.what()) + ")");
   }
-  const Motion m = motion_spec == "abduction" ? generateAbduction(model, AbductionOptions{}) : readMotion(motion_spec, model);
+  const Motion m =
+      motion_spec == "abduction" ? generateAbduction(model, AbductionOptions{}) : readMotion(motion_spec, model);
   run.model_name = model.name();
   run.motion_description = m.description;
   run.forces = forcesAlong(model, *coordinates, m, request.time_range, run.notes);

@@ -22,9 +22,9 @@
 namespace girdle::motion {
 
 struct InverseDynamicsRequest {
-  std::string model;           ///< empty: the setup's, else quental2012
-  std::string motion;          ///< empty: the setup's, else abduction
-  std::string setup;           ///< OpenSim setup file, or empty
+  std::string model;                 ///< empty: the setup's, else quental2012
+  std::string motion;                ///< empty: the setup's, else abduction
+  std::string setup;                 ///< OpenSim setup file, or empty
   std::optional<double> lowpass_hz;  ///< .osim models: overrides the setup's cut-off
   std::vector<double> time_range;    ///< {t0, t1} or empty
 };
@@ -32,10 +32,10 @@ struct InverseDynamicsRequest {
 struct InverseDynamicsRun {
   std::string model_name;
   std::string motion_description;
-  Table forces;                       ///< time, then one column per coordinate (N m or N)
-  std::vector<std::string> notes;     ///< frames left out, with their cause
-  std::string results_directory;      ///< the setup's (resolved), or empty
-  std::string output_name;            ///< the setup's output file name without extension, or empty
+  Table forces;                    ///< time, then one column per coordinate (N m or N)
+  std::vector<std::string> notes;  ///< frames left out, with their cause
+  std::string results_directory;   ///< the setup's (resolved), or empty
+  std::string output_name;         ///< the setup's output file name without extension, or empty
 };
 
 /// Throws std::runtime_error (or MotionError, ModelError) naming what is wrong.

@@ -43,8 +43,8 @@ ScapulaFrame parseScapulaFrame(const std::string& s) {
 
 const std::array<std::string, kIsbAngleCount>& isbAngleNames() {
   static const std::array<std::string, kIsbAngleCount> names{
-      "isb_sc_y",  "isb_sc_x", "isb_sc_z",  "isb_ac_y",  "isb_ac_x", "isb_ac_z",  "isb_st_y",  "isb_st_x",
-      "isb_st_z",  "isb_ht_y1", "isb_ht_x", "isb_ht_y2", "isb_gh_y1", "isb_gh_x", "isb_gh_y2"};
+      "isb_sc_y", "isb_sc_x",  "isb_sc_z", "isb_ac_y",  "isb_ac_x",  "isb_ac_z", "isb_st_y", "isb_st_x",
+      "isb_st_z", "isb_ht_y1", "isb_ht_x", "isb_ht_y2", "isb_gh_y1", "isb_gh_x", "isb_gh_y2"};
   return names;
 }
 

@@ -13,10 +13,10 @@ namespace girdle::motion {
 
 const std::vector<IsbMarkerBody>& isbMarkerBodies() {
   static const std::vector<IsbMarkerBody> table = {
-      {"IJ", "Thorax", "IJ"},    {"PX", "Thorax", "PX"},   {"C7", "Thorax", "C7"},   {"T8", "Thorax", "T8"},
-      {"SC", "Clavicle", "SC"},  {"AC", "Scapula", "AC"},  {"AA", "Scapula", "AA"},  {"TS", "Scapula", "TS"},
-      {"AI", "Scapula", "AI"},   {"PC", "Scapula", "PC"},  {"GH", "Humerus", "GH"},  {"EL", "Humerus", "EL"},
-      {"EM", "Humerus", "EM"},   {"US", "Ulna", "US"},     {"RS", "Radius", "RS"},   {"EJC", "Humerus", "HUC"},
+      {"IJ", "Thorax", "IJ"},    {"PX", "Thorax", "PX"},     {"C7", "Thorax", "C7"},  {"T8", "Thorax", "T8"},
+      {"SC", "Clavicle", "SC"},  {"AC", "Scapula", "AC"},    {"AA", "Scapula", "AA"}, {"TS", "Scapula", "TS"},
+      {"AI", "Scapula", "AI"},   {"PC", "Scapula", "PC"},    {"GH", "Humerus", "GH"}, {"EL", "Humerus", "EL"},
+      {"EM", "Humerus", "EM"},   {"US", "Ulna", "US"},       {"RS", "Radius", "RS"},  {"EJC", "Humerus", "HUC"},
       {"HUC", "Humerus", "HUC"}, {"EL_EM", "Humerus", "HUC"}};
   return table;
 }
@@ -52,8 +52,7 @@ std::vector<ModelMarker> defaultModelMarkers(const Model& model) {
 }
 
 MarkerFitResult fitMarkers(const Model& model, Workspace& ws, const std::vector<ModelMarker>& markers,
-                           const Eigen::VectorXd& targets, const Eigen::VectorXd& q_start,
-                           const MarkerFitOptions& o) {
+                           const Eigen::VectorXd& targets, const Eigen::VectorXd& q_start, const MarkerFitOptions& o) {
   const int nv = model.velocityCoordinateCount();
   const int nc = model.velocityConstraintCount();
   const int nm = static_cast<int>(markers.size());

@@ -17,8 +17,8 @@
 // can fail in directions no marker sees, where round-off keeps the step from vanishing; the
 // second weighs those by their curvature, and relative to the objective because measured
 // markers never fit exactly: with residuals of centimetres Gauss–Newton converges only
-// linearly, and an absolute test would wait for steps far below any physical meaning). The dense KKT system (6n + rows) is
-// solved by LU; it is small (75 for the Quental model).
+// linearly, and an absolute test would wait for steps far below any physical meaning). The dense KKT system (6n + rows)
+// is solved by LU; it is small (75 for the Quental model).
 //
 // Default markers: the model's landmarks named as the ISB landmarks (Wu et al. 2005), each on
 // the body that carries its ISB meaning (isbMarkerBodies: IJ, PX, C7, T8 on the Thorax; SC on
@@ -39,7 +39,7 @@
 namespace girdle::motion {
 
 struct ModelMarker {
-  std::string name;   // as in the measured data
+  std::string name;  // as in the measured data
   int body = 0;
   Vec3 p_B = Vec3::Zero();
   double weight = 1.0;
@@ -79,8 +79,8 @@ class PoseTarget {
 struct MarkerFitOptions {
   std::vector<std::shared_ptr<const PoseTarget>> pose_targets;
   double damping = 1e-6;
-  double step_tolerance = 1e-13;        // |δ|∞
-  double decrement_tolerance = 1e-26;   // δᵀ(H + μD)δ (m², weighted): ~1e-13 m of marker motion
+  double step_tolerance = 1e-13;                // |δ|∞
+  double decrement_tolerance = 1e-26;           // δᵀ(H + μD)δ (m², weighted): ~1e-13 m of marker motion
   double relative_decrement_tolerance = 1e-14;  // × the objective Σ w|e|² (m²)
   double constraint_tolerance_m = 1e-12;
   int max_iterations = 100;
@@ -90,9 +90,9 @@ struct MarkerFitResult {
   Eigen::VectorXd q;
   bool converged = false;
   int iterations = 0;
-  double max_residual_m = 0.0;   // |Φ|∞
-  double objective_m2 = 0.0;     // Σ w_m |e_m|² at q
-  Eigen::VectorXd error_m;       // |marker error| per marker (NaN: not measured)
+  double max_residual_m = 0.0;  // |Φ|∞
+  double objective_m2 = 0.0;    // Σ w_m |e_m|² at q
+  Eigen::VectorXd error_m;      // |marker error| per marker (NaN: not measured)
   std::string message;
 };
 

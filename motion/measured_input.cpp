@@ -5,8 +5,8 @@
 
 #include "io/csv.hpp"
 #include "io/storage.hpp"
-#include "io/text_file.hpp"
 #include "io/text.hpp"
+#include "io/text_file.hpp"
 #include "motion/measured_rows.hpp"
 #include "motion/opensim_marker_locations.hpp"
 
@@ -52,8 +52,8 @@ bool isComment(const std::string& line) {
 /// first is the label line, whose first ',', ';' or tab is the separator of the whole table.
 std::vector<CsvRecord> labCsvRecords(const std::string& text, const std::string& source) {
   const std::vector<std::string> lines = splitLines(text);
-  const auto label_line = std::find_if(lines.begin(), lines.end(),
-                                       [](const std::string& l) { return !trim(l).empty() && !isComment(l); });
+  const auto label_line =
+      std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return !trim(l).empty() && !isComment(l); });
   if (label_line == lines.end()) throw MotionError(source + ": empty file (no label line)");
   std::vector<CsvRecord> records;
   try {
@@ -144,7 +144,8 @@ SampledTable readAngleFile(const std::string& path, const AngleReadOptions& opti
 namespace {
 
 MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& source) {
-  if (lines.size() < 5) throw MotionError(source + ": a .trc file needs 5 header lines, it has " + std::to_string(lines.size()));
+  if (lines.size() < 5)
+    throw MotionError(source + ": a .trc file needs 5 header lines, it has " + std::to_string(lines.size()));
   const auto keys = splitFields(lines[1], '\t');
   const auto vals = splitFields(lines[2], '\t');
   std::map<std::string, std::string> header;
@@ -162,7 +163,8 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
   for (std::size_t i = 2; i < names_line.size(); ++i)
     if (!names_line[i].empty()) out.markers.push_back(names_line[i]);
   if (out.markers.empty()) throw MotionError(source + " line 4: no marker names");
-  if (const auto nm = header.find("nummarkers"); nm != header.end() && trim(nm->second) != std::to_string(out.markers.size()))
+  if (const auto nm = header.find("nummarkers");
+      nm != header.end() && trim(nm->second) != std::to_string(out.markers.size()))
     out.warnings.push_back(source + ": the header says NumMarkers " + trim(nm->second) + ", line 4 names " +
                            std::to_string(out.markers.size()));
   std::vector<std::string> columns;
@@ -178,8 +180,8 @@ MarkerTable readTrc(const std::vector<std::string>& lines, const std::string& so
     if (f.size() < 2)
       problem = "the row has no time";
     else if (f.size() > columns.size() + 2)
-      problem = "the row has " + std::to_string(f.size() - 2) + " coordinates for " + std::to_string(out.markers.size()) +
-                " markers";
+      problem = "the row has " + std::to_string(f.size() - 2) + " coordinates for " +
+                std::to_string(out.markers.size()) + " markers";
     const std::string time_token = f.size() >= 2 ? f[1] : std::string();
     std::vector<std::string> values(f.size() > 2 ? f.begin() + 2 : f.end(), f.end());
     values.resize(columns.size());  // trailing missing markers are empty fields
@@ -210,14 +212,17 @@ MarkerTable readMarkerCsv(const std::string& text, const std::string& source, do
       const std::string& l = labels[c + static_cast<std::size_t>(a)];
       const std::string low = lower(l);
       const char axis = "xyz"[a];
-      const bool ok = low.size() > 2 && low.back() == axis && (low[low.size() - 2] == '_' || low[low.size() - 2] == '.');
+      const bool ok =
+          low.size() > 2 && low.back() == axis && (low[low.size() - 2] == '_' || low[low.size() - 2] == '.');
       if (!ok)
-        throw MotionError(source + " line " + std::to_string(li + 1) + ", column " + std::to_string(c + a + 1) + " '" + l +
-                          "': expected <marker>_" + axis + " (x, y, z columns per marker)");
+        throw MotionError(source + " line " + std::to_string(li + 1) + ", column " + std::to_string(c + a + 1) + " '" +
+                          l + "': expected <marker>_" + axis + " (x, y, z columns per marker)");
       const std::string stem = l.substr(0, l.size() - 2);
-      if (a == 0) name = stem;
+      if (a == 0)
+        name = stem;
       else if (stem != name)
-        throw MotionError(source + " line " + std::to_string(li + 1) + ", column '" + l + "': expected " + name + "_" + axis);
+        throw MotionError(source + " line " + std::to_string(li + 1) + ", column '" + l + "': expected " + name + "_" +
+                          axis);
     }
     out.markers.push_back(name);
   }
@@ -235,7 +240,8 @@ MarkerTable readMarkerText(const std::string& text, const std::string& source, c
   const auto lines = splitLines(text);
   if (!lines.empty() && lower(trim(lines[0])).rfind("pathfiletype", 0) == 0) return readTrc(lines, source);
   if (extension(source) == ".sto") return readOpenSimMarkerLocations(text, source);
-  throw MotionError(source + ": not a .trc file (line 1 must start with 'PathFileType'), a .csv file nor an OpenSim "
+  throw MotionError(source +
+                    ": not a .trc file (line 1 must start with 'PathFileType'), a .csv file nor an OpenSim "
                     "marker-locations .sto");
 }
 
@@ -245,14 +251,16 @@ MarkerTable readMarkerFile(const std::string& path, const MarkerReadOptions& opt
 
 int MarkerTable::find(const std::string& name, bool with_values) const {
   for (std::size_t i = 0; i < markers.size(); ++i)
-    if (lower(markers[i]) == lower(name) && (!with_values || hasValues(static_cast<int>(i)))) return static_cast<int>(i);
+    if (lower(markers[i]) == lower(name) && (!with_values || hasValues(static_cast<int>(i))))
+      return static_cast<int>(i);
   return -1;
 }
 
 void renameMarkers(MarkerTable& table, const std::vector<std::pair<std::string, std::string>>& renames) {
   for (const auto& [from, to] : renames) {
     const int i = table.find(from);
-    if (i < 0) throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file has no marker '" + from + "'");
+    if (i < 0)
+      throw MotionError(table.source + ": marker map " + from + "=" + to + ": the file has no marker '" + from + "'");
     const int j = table.find(to);
     if (j >= 0 && j != i) {
       if (table.hasValues(j))

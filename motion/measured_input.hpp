@@ -52,7 +52,7 @@ struct SampledTable {
   std::vector<int> lines;            // 1-based line in the file, per kept row
   bool in_degrees = false;           // angle tables: rotational columns in degrees
   std::vector<FrameIssue> issues;
-  std::vector<std::string> warnings; // header-level notes (e.g. from io/storage)
+  std::vector<std::string> warnings;  // header-level notes (e.g. from io/storage)
 };
 
 struct AngleReadOptions {
@@ -69,7 +69,7 @@ struct MarkerTable {
   std::string source;
   std::vector<std::string> markers;
   Eigen::VectorXd time;
-  Eigen::MatrixXd xyz;               // kept rows × 3·markers (m); NaN = missing
+  Eigen::MatrixXd xyz;  // kept rows × 3·markers (m); NaN = missing
   std::vector<int> data_rows, lines;
   std::vector<FrameIssue> issues;
   std::vector<std::string> warnings;

@@ -9,12 +9,12 @@
 #include <limits>
 #include <sstream>
 
+#include "io/text.hpp"
 #include "motion/euler_angles.hpp"
 #include "motion/forearm_hold.hpp"
 #include "motion/signal.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
-#include "io/text.hpp"
 
 namespace girdle::motion {
 
@@ -74,16 +74,17 @@ bool canFilter(const Eigen::VectorXd& t, double cutoff_hz, const std::string& so
   }
   if (cutoff_hz >= 0.5 * rate) {
     issues.push_back({-1, -1, 0.0, "time",
-                      source + ": the low-pass cut-off " + fmt(cutoff_hz) + " Hz is not below half the sampling rate (" +
-                          fmt(0.5 * rate) + " Hz): no low-pass filter applied (choose a lower cut-off to filter)"});
+                      source + ": the low-pass cut-off " + fmt(cutoff_hz) +
+                          " Hz is not below half the sampling rate (" + fmt(0.5 * rate) +
+                          " Hz): no low-pass filter applied (choose a lower cut-off to filter)"});
     return false;
   }
   return true;
 }
 
 /// Smooths column x (NaN = missing) of time t. Throws MotionError if no sample is valid.
-Smoothed smoothColumn(const Eigen::VectorXd& t, const Eigen::VectorXd& x, double cutoff_hz, bool filter,
-                      double rate, const std::string& source, const std::string& column) {
+Smoothed smoothColumn(const Eigen::VectorXd& t, const Eigen::VectorXd& x, double cutoff_hz, bool filter, double rate,
+                      const std::string& source, const std::string& column) {
   Smoothed s;
   const int n = static_cast<int>(x.size());
   s.valid.resize(static_cast<std::size_t>(n));
@@ -110,7 +111,8 @@ void markFrames(const Eigen::VectorXd& t, const std::vector<const Smoothed*>& co
     for (const Smoothed* c : cols) {
       if (c->valid[static_cast<std::size_t>(k)]) continue;
       FrameStatus& s = status[static_cast<std::size_t>(k)];
-      const FrameStatus here = (t[k] < c->t_lo || t[k] > c->t_hi) ? FrameStatus::kExtrapolated : FrameStatus::kInterpolated;
+      const FrameStatus here =
+          (t[k] < c->t_lo || t[k] > c->t_hi) ? FrameStatus::kExtrapolated : FrameStatus::kInterpolated;
       if (static_cast<int>(here) > static_cast<int>(s)) s = here;
     }
 }
@@ -121,8 +123,10 @@ void unwrap(Eigen::VectorXd& x) {
     if (!std::isfinite(x[k])) continue;
     if (std::isfinite(prev)) {
       const double d = x[k] + offset - prev;
-      if (d > kPi) offset -= 2.0 * kPi * std::round(d / (2.0 * kPi));
-      else if (d < -kPi) offset += 2.0 * kPi * std::round(-d / (2.0 * kPi));
+      if (d > kPi)
+        offset -= 2.0 * kPi * std::round(d / (2.0 * kPi));
+      else if (d < -kPi)
+        offset += 2.0 * kPi * std::round(-d / (2.0 * kPi));
     }
     x[k] += offset;
     prev = x[k];
@@ -168,11 +172,12 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
     while (before >= 0 && !ok(before)) --before;
     while (after < n && !ok(after)) ++after;
     const double t = table.time[k];
-    std::string where = table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) + " s): " +
-                        fits[static_cast<std::size_t>(k)].message;
+    std::string where = table.source + " frame " + std::to_string(k) + " (t = " + fmt(t) +
+                        " s): " + fits[static_cast<std::size_t>(k)].message;
     if (before < 0 && after >= n) {
       mo.status[static_cast<std::size_t>(k)] = FrameStatus::kUnassembled;
-      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; no frame of the motion could be fitted"});
+      issues.push_back(
+          {k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; no frame of the motion could be fitted"});
       continue;
     }
     Eigen::VectorXd guess;
@@ -188,7 +193,8 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
     mo.max_residual_m[k] = p.max_residual;
     if (!p.converged) {
       mo.status[static_cast<std::size_t>(k)] = FrameStatus::kUnassembled;
-      issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; bridging failed too: " + p.message});
+      issues.push_back(
+          {k, table.data_rows[static_cast<std::size_t>(k)], t, "", where + "; bridging failed too: " + p.message});
       continue;
     }
     bridged[static_cast<std::size_t>(k)] = true;
@@ -196,8 +202,8 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
     issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], t, "",
                       where + "; bridged: pose " +
                           (before < 0 || after >= n ? "held at frame " + std::to_string(before < 0 ? after : before)
-                                                    : "interpolated between frames " + std::to_string(before) + " and " +
-                                                          std::to_string(after)) +
+                                                    : "interpolated between frames " + std::to_string(before) +
+                                                          " and " + std::to_string(after)) +
                           ", put on the constraints (status bridged)"});
   }
   const Eigen::VectorXd W = defaultKinematicWeights(model);
@@ -225,7 +231,8 @@ void bridgeFrames(const Model& model, Workspace& ws, const MarkerTable& table, c
 namespace {
 
 /// The file's header notes first, then its per-value issues.
-std::vector<FrameIssue> fileIssues(const std::vector<std::string>& warnings, const std::vector<FrameIssue>& value_issues) {
+std::vector<FrameIssue> fileIssues(const std::vector<std::string>& warnings,
+                                   const std::vector<FrameIssue>& value_issues) {
   std::vector<FrameIssue> issues;
   for (const std::string& w : warnings) issues.push_back({-1, -1, 0.0, "", w});
   issues.insert(issues.end(), value_issues.begin(), value_issues.end());
@@ -301,8 +308,14 @@ class JointAnglePath {
  public:
   JointAnglePath(const ShoulderKinematics& sk, const std::array<int, kJointAngleCount>& col,
                  const std::array<Smoothed, kJointAngleCount>& smoothed, const RhythmRest& rest, double margin)
-      : sk_(sk), col_(col), smoothed_(smoothed), rest_(rest), margin_(margin), ref_(sk.referenceAngles()),
-        g_rest_(deGrootBrand2001(0.0, ref_[kHumerusElevation], rest)), slopes_(deGrootBrand2001Slopes()) {}
+      : sk_(sk),
+        col_(col),
+        smoothed_(smoothed),
+        rest_(rest),
+        margin_(margin),
+        ref_(sk.referenceAngles()),
+        g_rest_(deGrootBrand2001(0.0, ref_[kHumerusElevation], rest)),
+        slopes_(deGrootBrand2001Slopes()) {}
 
   /// Whether a clavicle or scapula angle comes from the rhythm.
   bool usesRhythm() const {
@@ -374,7 +387,8 @@ Motion motionFromJointAngles(const Model& model, const SampledTable& table, cons
                                      "humerus angles"});
 
   Motion m;
-  computeMotion(model, [&path](double t) { return path(t); }, table.time, shoulderWeights(sk, o.weights), o.kinematics, m);
+  computeMotion(
+      model, [&path](double t) { return path(t); }, table.time, shoulderWeights(sk, o.weights), o.kinematics, m);
   mergeStatus(m.status, sm.input_status);
   m.angles.resize(kJointAngleCount, n);
   for (int k = 0; k < n; ++k) m.angles.col(k) = sk.angles(m.q.col(k));
@@ -408,16 +422,18 @@ MarkerTable inThoraxFrame(const MarkerTable& table, bool& registered) {
   registered = iIJ >= 0 && iPX >= 0 && iC7 >= 0 && iT8 >= 0;
   if (!registered) {
     out.issues.push_back({-1, -1, 0.0, "",
-                          table.source + ": not all of IJ, PX, C7, T8 are present: marker positions are taken as given, in "
-                                         "the model's thorax frame (origin IJ, X anterior, Y superior, Z right)"});
+                          table.source +
+                              ": not all of IJ, PX, C7, T8 are present: marker positions are taken as given, in "
+                              "the model's thorax frame (origin IJ, X anterior, Y superior, Z right)"});
     return out;
   }
   for (int k = 0; k < table.frames(); ++k) {
     if (!(table.present(k, iIJ) && table.present(k, iPX) && table.present(k, iC7) && table.present(k, iT8))) {
-      out.issues.push_back({k, table.data_rows[static_cast<std::size_t>(k)], table.time[k], "",
-                            table.source + " frame " + std::to_string(k) + " (t = " + fmt(table.time[k]) +
-                                " s): a thorax marker (IJ, PX, C7, T8) is missing: the frame's markers cannot be put in "
-                                "the thorax frame and are treated as missing"});
+      out.issues.push_back(
+          {k, table.data_rows[static_cast<std::size_t>(k)], table.time[k], "",
+           table.source + " frame " + std::to_string(k) + " (t = " + fmt(table.time[k]) +
+               " s): a thorax marker (IJ, PX, C7, T8) is missing: the frame's markers cannot be put in "
+               "the thorax frame and are treated as missing"});
       out.xyz.row(k).setConstant(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
@@ -464,7 +480,8 @@ Eigen::MatrixXd markerPositions(const MarkerTable& table, bool thorax_from_marke
     return table.xyz;
   }
   const MarkerTable registered = inThoraxFrame(table, thorax);
-  issues.insert(issues.end(), registered.issues.begin() + static_cast<long>(table.issues.size()), registered.issues.end());
+  issues.insert(issues.end(), registered.issues.begin() + static_cast<long>(table.issues.size()),
+                registered.issues.end());
   return registered.xyz;
 }
 
@@ -472,9 +489,12 @@ Eigen::MatrixXd markerPositions(const MarkerTable& table, bool thorax_from_marke
 std::vector<ModelMarker> candidateMarkers(const Model& model, const std::vector<ModelMarker>& extra) {
   std::vector<ModelMarker> candidates = defaultModelMarkers(model);
   for (const ModelMarker& e : extra) {
-    auto it = std::find_if(candidates.begin(), candidates.end(), [&](const ModelMarker& c) { return lower(c.name) == lower(e.name); });
-    if (it != candidates.end()) *it = e;
-    else candidates.push_back(e);
+    auto it = std::find_if(candidates.begin(), candidates.end(),
+                           [&](const ModelMarker& c) { return lower(c.name) == lower(e.name); });
+    if (it != candidates.end())
+      *it = e;
+    else
+      candidates.push_back(e);
   }
   return candidates;
 }
@@ -493,16 +513,18 @@ struct FittedMarkers {
   std::vector<Eigen::MatrixXd> columns;
 
   bool uses(const std::string& name) const {
-    return std::any_of(markers.begin(), markers.end(), [&](const ModelMarker& m) { return lower(m.name) == lower(name); });
+    return std::any_of(markers.begin(), markers.end(),
+                       [&](const ModelMarker& m) { return lower(m.name) == lower(name); });
   }
 };
 
 /// Model markers present in the table: direct ones first, then composites (a marker the file
 /// lacks, as the midpoint of points it has and the model does not). Every table marker used
 /// is marked in `used_table`.
-FittedMarkers selectMarkers(const std::vector<ModelMarker>& candidates, const MarkerTable& table, const Eigen::MatrixXd& xyz,
-                            const std::vector<bool>& empty, bool thorax, const MarkerMotionOptions& o,
-                            std::vector<bool>& used_table, std::vector<FrameIssue>& issues) {
+FittedMarkers selectMarkers(const std::vector<ModelMarker>& candidates, const MarkerTable& table,
+                            const Eigen::MatrixXd& xyz, const std::vector<bool>& empty, bool thorax,
+                            const MarkerMotionOptions& o, std::vector<bool>& used_table,
+                            std::vector<FrameIssue>& issues) {
   const int n = table.frames();
   FittedMarkers out;
   std::vector<const ModelMarker*> composite_targets;
@@ -556,8 +578,9 @@ void reportUnusedMarkers(const MarkerTable& table, const std::vector<ModelMarker
     if (used_table[i] || empty[i]) continue;
     if (thorax && definesThoraxFrame(table.markers[i])) continue;
     issues.push_back({-1, -1, 0.0, table.markers[i],
-                      table.source + ", marker '" + table.markers[i] + "': no model landmark of that name, ignored (the model's ISB markers: " +
-                          model_names + "; rename with a marker map, or let `girdle subject fit` register it)"});
+                      table.source + ", marker '" + table.markers[i] +
+                          "': no model landmark of that name, ignored (the model's ISB markers: " + model_names +
+                          "; rename with a marker map, or let `girdle subject fit` register it)"});
   }
 }
 
@@ -630,16 +653,18 @@ MarkerFitSetup markerFitSetup(const Model& model, const std::vector<ModelMarker>
     if (hold.size() == 2) {
       setup.fit.pose_targets.insert(setup.fit.pose_targets.end(), hold.begin(), hold.end());
       setup.forearm_held = true;
-      issues.push_back({-1, -1, 0.0, "",
-                        table.source + ": no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at " +
-                            fmt(hold[0]->value() * 180.0 / M_PI) + " deg and the forearm rotation at " +
-                            fmt(hold[1]->value() * 180.0 / M_PI) + " deg" +
-                            (std::isnan(o.elbow_hold) && std::isnan(o.forearm_hold) ? " (the model's reference pose)" : "")});
+      issues.push_back(
+          {-1, -1, 0.0, "",
+           table.source + ": no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at " +
+               fmt(hold[0]->value() * 180.0 / M_PI) + " deg and the forearm rotation at " +
+               fmt(hold[1]->value() * 180.0 / M_PI) + " deg" +
+               (std::isnan(o.elbow_hold) && std::isnan(o.forearm_hold) ? " (the model's reference pose)" : "")});
     }
   } else if (!std::isnan(o.elbow_hold) || !std::isnan(o.forearm_hold)) {
     issues.push_back({-1, -1, 0.0, "",
-                      table.source + ": the file has landmarks on the forearm: the elbow and forearm angles to hold are "
-                                     "not used"});
+                      table.source +
+                          ": the file has landmarks on the forearm: the elbow and forearm angles to hold are "
+                          "not used"});
   }
   return setup;
 }
@@ -706,7 +731,8 @@ MarkerResiduals markerResiduals(const Model& model, Workspace& ws, const Motion&
   const int n = mo.frames();
   MarkerResiduals res;
   for (const auto& mk : markers) res.markers.push_back(mk.name);
-  res.error_mm = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
+  res.error_mm =
+      Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(markers.size()), n, std::numeric_limits<double>::quiet_NaN());
   res.rms_mm = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   res.worst_mm = res.rms_mm;
   res.worst_marker.assign(static_cast<std::size_t>(n), -1);
@@ -771,8 +797,7 @@ MarkerMotion motionFromMarkers(const Model& model, const MarkerTable& table, con
   mo.issues = issues;
   std::ostringstream d;
   d << "markers from " << table.source << " (" << markers.size() << " model markers), low-pass "
-    << (sm.filtered ? fmt(o.cutoff_hz) + " Hz" : "none")
-    << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "")
+    << (sm.filtered ? fmt(o.cutoff_hz) + " Hz" : "none") << (thorax ? ", thorax frame from IJ, PX, C7, T8" : "")
     << (setup.clavicle_prior ? ", clavicle axial rotation from Ludewig et al. 2009" : "")
     << (setup.forearm_held ? ", elbow and forearm held (no forearm landmark)" : "");
   mo.description = d.str();

@@ -32,23 +32,19 @@ Token parseToken(const std::string& raw, double& x) {
 
 const char* describe(Token t) {
   switch (t) {
-    case Token::kEmpty:
-      return "is empty";
-    case Token::kNan:
-      return "is NaN";
-    case Token::kInfinite:
-      return "is infinite";
-    case Token::kNotANumber:
-      return "is not a number";
-    case Token::kOk:
-      break;
+    case Token::kEmpty: return "is empty";
+    case Token::kNan: return "is NaN";
+    case Token::kInfinite: return "is infinite";
+    case Token::kNotANumber: return "is not a number";
+    case Token::kOk: break;
   }
   return "";
 }
 
 }  // namespace
 
-StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind) {
+StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source,
+                                const std::string& kind) {
   int end = -1;
   for (int i = 0; i < static_cast<int>(lines.size()); ++i)
     if (lower(unquote(lines[i])) == "endheader") {
@@ -59,15 +55,18 @@ StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std
   StorageHeader out;
   out.label_line = end + 1;
   while (out.label_line < static_cast<int>(lines.size()) && trim(lines[out.label_line]).empty()) ++out.label_line;
-  if (out.label_line >= static_cast<int>(lines.size())) throw MotionError(source + ": no column labels after 'endheader'");
+  if (out.label_line >= static_cast<int>(lines.size()))
+    throw MotionError(source + ": no column labels after 'endheader'");
   std::string header;
   for (int i = 0; i <= out.label_line; ++i) header += lines[i] + "\n";
   out.table = readStorageString(header, source);  // header and labels only
   std::vector<std::string>& w = out.table.warnings;
-  if (std::any_of(w.begin(), w.end(), [](const std::string& x) { return x.find("no time column") != std::string::npos; }))
-    throw MotionError(source + " line " + std::to_string(out.label_line + 1) + ": the first column must be 'time' (got '" +
-                      out.table.labels[1] + "')");
-  w.erase(std::remove_if(w.begin(), w.end(), [](const std::string& x) { return x.find(" rows, the file has ") != std::string::npos; }),
+  if (std::any_of(w.begin(), w.end(),
+                  [](const std::string& x) { return x.find("no time column") != std::string::npos; }))
+    throw MotionError(source + " line " + std::to_string(out.label_line + 1) +
+                      ": the first column must be 'time' (got '" + out.table.labels[1] + "')");
+  w.erase(std::remove_if(w.begin(), w.end(),
+                         [](const std::string& x) { return x.find(" rows, the file has ") != std::string::npos; }),
           w.end());
   return out;
 }
@@ -100,8 +99,8 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
   }
   if (!time_.empty() && !(t > time_.back())) {
     issues_.push_back({-1, data_row, t, "time",
-                       at + "), column 'time': time " + formatNumber(t) + " s is not after " + formatNumber(time_.back()) +
-                           " s of data row " + std::to_string(data_rows_.back()) +
+                       at + "), column 'time': time " + formatNumber(t) + " s is not after " +
+                           formatNumber(time_.back()) + " s of data row " + std::to_string(data_rows_.back()) +
                            " (time must increase): the row is not used as a frame"});
     return;
   }
@@ -109,14 +108,16 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
   const std::string where = at + ", frame " + std::to_string(frame) + ", t = " + formatNumber(t) + " s)";
   std::vector<double> v(columns_.size(), kNaN);
   if (!count_problem.empty()) {
-    issues_.push_back({frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
+    issues_.push_back(
+        {frame, data_row, t, "", where + ": " + count_problem + ": all its values are treated as missing"});
   } else {
     for (std::size_t c = 0; c < columns_.size(); ++c) {
       const Token k = c < values.size() ? parseToken(values[c], v[c]) : Token::kEmpty;
       if (k == Token::kOk && std::abs(v[c]) > limit_) {
         issues_.push_back({frame, data_row, t, columns_[c],
-                           where + ", column '" + columns_[c] + "': " + formatNumber(v[c]) + " is not plausible (beyond ±" +
-                               formatNumber(limit_) + " " + unit_ + "): treated as missing"});
+                           where + ", column '" + columns_[c] + "': " + formatNumber(v[c]) +
+                               " is not plausible (beyond ±" + formatNumber(limit_) + " " + unit_ +
+                               "): treated as missing"});
         v[c] = kNaN;
         continue;
       }
@@ -126,7 +127,7 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
         issues_.push_back({frame, data_row, t, columns_[c],
                            where + ", column '" + columns_[c] + "': " +
                                (shown.empty() || k == Token::kEmpty ? std::string("value ") + describe(k)
-                                                                   : "'" + shown + "' " + describe(k)) +
+                                                                    : "'" + shown + "' " + describe(k)) +
                                ": treated as missing"});
       }
     }
@@ -136,7 +137,6 @@ void MeasuredRows::row(int line, const std::string& time_token, const std::vecto
   data_rows_.push_back(data_row);
   lines_.push_back(line);
 }
-
 
 void MeasuredRows::finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::vector<int>& data_rows,
                           std::vector<int>& lines, std::vector<FrameIssue>& issues) {
@@ -150,7 +150,6 @@ void MeasuredRows::finish(Eigen::VectorXd& time, Eigen::MatrixXd& values, std::v
   issues.insert(issues.end(), issues_.begin(), issues_.end());
 }
 
-
 double markerUnitScale(const std::string& units, const std::string& where) {
   const std::string u = lower(trim(units));
   if (u == "mm" || u == "millimeters" || u == "millimetres") return 1e-3;
@@ -158,7 +157,6 @@ double markerUnitScale(const std::string& units, const std::string& where) {
   if (u == "m" || u == "meters" || u == "metres") return 1.0;
   throw MotionError(where + ": unknown units '" + units + "' (mm, cm or m)");
 }
-
 
 void finishMarkerTable(MarkerTable& out, MeasuredRows& rows, double scale) {
   Eigen::MatrixXd v;
@@ -170,10 +168,12 @@ void finishMarkerTable(MarkerTable& out, MeasuredRows& rows, double scale) {
     if (out.hasValues(static_cast<int>(i))) continue;
     const std::string& m = out.markers[i];
     const auto first = rows.columns().begin() + static_cast<std::ptrdiff_t>(3 * i);
-    out.issues.erase(std::remove_if(out.issues.begin(), out.issues.end(),
-                                    [&](const FrameIssue& f) { return std::find(first, first + 3, f.column) != first + 3; }),
-                     out.issues.end());
-    out.issues.push_back({-1, -1, 0.0, m, out.source + ", marker '" + m + "': declared but has no value in any frame, ignored"});
+    out.issues.erase(
+        std::remove_if(out.issues.begin(), out.issues.end(),
+                       [&](const FrameIssue& f) { return std::find(first, first + 3, f.column) != first + 3; }),
+        out.issues.end());
+    out.issues.push_back(
+        {-1, -1, 0.0, m, out.source + ", marker '" + m + "': declared but has no value in any frame, ignored"});
   }
 }
 

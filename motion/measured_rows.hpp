@@ -70,6 +70,7 @@ struct StorageHeader {
   Table table;
   int label_line = 0;
 };
-StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source, const std::string& kind);
+StorageHeader readStorageHeader(const std::vector<std::string>& lines, const std::string& source,
+                                const std::string& kind);
 
 }  // namespace girdle::motion

@@ -6,16 +6,11 @@ namespace girdle::motion {
 
 const char* toString(FrameStatus s) {
   switch (s) {
-    case FrameStatus::kOk:
-      return "ok";
-    case FrameStatus::kInterpolated:
-      return "interpolated";
-    case FrameStatus::kExtrapolated:
-      return "extrapolated";
-    case FrameStatus::kUnassembled:
-      return "unassembled";
-    case FrameStatus::kBridged:
-      return "bridged";
+    case FrameStatus::kOk: return "ok";
+    case FrameStatus::kInterpolated: return "interpolated";
+    case FrameStatus::kExtrapolated: return "extrapolated";
+    case FrameStatus::kUnassembled: return "unassembled";
+    case FrameStatus::kBridged: return "bridged";
   }
   return "unknown";
 }

@@ -32,7 +32,7 @@ enum class FrameStatus : int {
   kExtrapolated = 2,  // input missing at the start or end; held at the nearest valid frame, assembled
   kUnassembled = 3,   // the pose could not be put on the constraints: q, v, v̇ are not consistent
   kBridged = 4,       // the input could not be fitted (markers); the pose kInterpolated between fitted
-                     // neighbours and put on the constraints: consistent, but not a fit of this frame
+                      // neighbours and put on the constraints: consistent, but not a fit of this frame
 };
 const char* toString(FrameStatus s);
 /// True for statuses whose q, v, v̇ satisfy the constraints.
@@ -40,11 +40,11 @@ inline bool isConsistent(FrameStatus s) { return s != FrameStatus::kUnassembled;
 
 /// A problem found in the input or while building a frame.
 struct FrameIssue {
-  int frame = -1;          // 0-based frame index of the motion (−1: not one frame)
-  int input_row = -1;      // 1-based data row of the input file (−1: none)
-  double time = 0.0;       // s
-  std::string column;      // the input column or marker, if one
-  std::string message;     // complete, human-readable
+  int frame = -1;       // 0-based frame index of the motion (−1: not one frame)
+  int input_row = -1;   // 1-based data row of the input file (−1: none)
+  double time = 0.0;    // s
+  std::string column;   // the input column or marker, if one
+  std::string message;  // complete, human-readable
 };
 
 /// A point mass carried by a body (e.g. a 2 kg mass held in the hand).
@@ -57,15 +57,15 @@ struct PointMass {
 
 struct Motion {
   std::string model_name;
-  std::string description;     // how the motion was made (generator and its options, or the source file)
-  Eigen::VectorXd time;        // s, strictly increasing
-  Eigen::MatrixXd q;           // 7·bodies × frames (one column per frame)
-  Eigen::MatrixXd v;           // 6·bodies × frames
-  Eigen::MatrixXd vdot;        // 6·bodies × frames
+  std::string description;  // how the motion was made (generator and its options, or the source file)
+  Eigen::VectorXd time;     // s, strictly increasing
+  Eigen::MatrixXd q;        // 7·bodies × frames (one column per frame)
+  Eigen::MatrixXd v;        // 6·bodies × frames
+  Eigen::MatrixXd vdot;     // 6·bodies × frames
   std::vector<FrameStatus> status;
   Eigen::VectorXd max_residual_m;  // |Φ(q_k)|∞ per frame
   /// Joint angles of the delivered poses (rad, AngleIndex order), if computed.
-  Eigen::MatrixXd angles;      // kJointAngleCount × frames, or empty
+  Eigen::MatrixXd angles;  // kJointAngleCount × frames, or empty
   std::vector<PointMass> loads;
   std::vector<FrameIssue> issues;
 
@@ -84,9 +84,9 @@ struct Motion {
 /// Per-frame marker residuals of a landmark-driven motion (mm).
 struct MarkerResiduals {
   std::vector<std::string> markers;
-  Eigen::MatrixXd error_mm;    // markers × frames, NaN where the marker was missing
-  Eigen::VectorXd rms_mm;      // per frame, over the markers present with a positive weight
-  Eigen::VectorXd worst_mm;    // per frame
+  Eigen::MatrixXd error_mm;       // markers × frames, NaN where the marker was missing
+  Eigen::VectorXd rms_mm;         // per frame, over the markers present with a positive weight
+  Eigen::VectorXd worst_mm;       // per frame
   std::vector<int> worst_marker;  // per frame, index into markers (−1: none)
 };
 

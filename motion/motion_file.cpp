@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <map>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -49,9 +49,7 @@ bool validLoadName(const std::string& n) {
 
 std::vector<std::string> poseLabels(const Model& model) { return withSuffixes(model, kPoseSuffix, 7); }
 std::vector<std::string> velocityLabels(const Model& model) { return withSuffixes(model, kVelocitySuffix, 6); }
-std::vector<std::string> accelerationLabels(const Model& model) {
-  return withSuffixes(model, kAccelerationSuffix, 6);
-}
+std::vector<std::string> accelerationLabels(const Model& model) { return withSuffixes(model, kAccelerationSuffix, 6); }
 
 Table motionToTable(const Model& model, const Motion& m) {
   const int n = m.frames();
@@ -69,8 +67,9 @@ Table motionToTable(const Model& model, const Motion& m) {
   for (char& c : d)
     if (c == '\n' || c == '\r') c = ' ';
   if (!d.empty()) t.header["description"] = d;
-  t.header["units"] = "SI (m, s, rad); q = r and Euler parameters per body; v = rdot (global) and omega' (body "
-                      "frame); vdot = rddot (global) and omega'dot (body frame)";
+  t.header["units"] =
+      "SI (m, s, rad); q = r and Euler parameters per body; v = rdot (global) and omega' (body "
+      "frame); vdot = rddot (global) and omega'dot (body frame)";
   t.header["status_codes"] = "0 ok, 1 interpolated, 2 extrapolated, 3 unassembled, 4 bridged";
   t.header["frames_not_ok"] = std::to_string(n - m.count(FrameStatus::kOk));
   std::set<std::string> names;
@@ -84,7 +83,9 @@ Table motionToTable(const Model& model, const Motion& m) {
   }
 
   t.labels.push_back("time");
-  const auto add = [&](const std::vector<std::string>& labels) { t.labels.insert(t.labels.end(), labels.begin(), labels.end()); };
+  const auto add = [&](const std::vector<std::string>& labels) {
+    t.labels.insert(t.labels.end(), labels.begin(), labels.end());
+  };
   add(poseLabels(model));
   add(velocityLabels(model));
   add(accelerationLabels(model));
@@ -95,8 +96,9 @@ Table motionToTable(const Model& model, const Motion& m) {
   const bool has_isb = isb.rows() == kIsbAngleCount;
   if (has_isb) {
     add({isbAngleNames().begin(), isbAngleNames().end()});
-    t.header["isb_angles"] = "rad; Wu et al. 2005: SC, AC, ST Euler Y-X-Z, HT, GH Y-X-Y; scapula frame AC-TS-AI "
-                             "(Ludewig et al. 2009); girdle docs/motions.md, ISB angles";
+    t.header["isb_angles"] =
+        "rad; Wu et al. 2005: SC, AC, ST Euler Y-X-Z, HT, GH Y-X-Y; scapula frame AC-TS-AI "
+        "(Ludewig et al. 2009); girdle docs/motions.md, ISB angles";
   }
   t.labels.push_back("status");
   t.labels.push_back("max_residual_m");
@@ -130,16 +132,17 @@ namespace {
 void requireTimeColumn(const Table& t, const std::string& source) {
   for (const std::string& w : t.warnings)
     if (w.find("no time column") != std::string::npos)
-      throw MotionError(source + ": no time column (the first column must be 'time'); a motion file needs the time of "
-                                 "every frame");
+      throw MotionError(source +
+                        ": no time column (the first column must be 'time'); a motion file needs the time of "
+                        "every frame");
 }
 
 /// The header's model name (a note if it is another model's file) and description.
 void readHeaderNotes(const Model& model, const Table& t, const std::string& source, Motion& m) {
   if (const auto it = t.header.find("model"); it != t.header.end() && it->second != model.name())
-    m.issues.push_back({-1, -1, 0.0, "",
-                        source + ": the file was written for model '" + it->second + "', read with model '" +
-                            model.name() + "'"});
+    m.issues.push_back(
+        {-1, -1, 0.0, "",
+         source + ": the file was written for model '" + it->second + "', read with model '" + model.name() + "'"});
   if (const auto it = t.header.find("description"); it != t.header.end()) m.description = it->second;
 }
 
@@ -155,7 +158,8 @@ void readPoses(const Model& model, const Table& t, const std::string& source, Mo
 }
 
 /// The columns `labels` into the rows of `out`, if all are present; false if none is.
-bool readBlock(const Table& t, const std::string& source, const std::vector<std::string>& labels, Eigen::MatrixXd& out) {
+bool readBlock(const Table& t, const std::string& source, const std::vector<std::string>& labels,
+               Eigen::MatrixXd& out) {
   std::vector<int> cols;
   for (const auto& l : labels)
     if (const auto c = t.findColumn(l)) cols.push_back(*c);
@@ -192,7 +196,8 @@ std::vector<PointMass> readLoads(const Model& model, const Table& t, const std::
     l.name = name;
     if (field == "body") {
       if (!model.findBody(value))
-        throw MotionError(source + ": header entry '" + key + "': model '" + model.name() + "' has no body '" + value + "'");
+        throw MotionError(source + ": header entry '" + key + "': model '" + model.name() + "' has no body '" + value +
+                          "'");
       l.body = value;
     } else if (field == "mass_kg") {
       l.mass_kg = headerNumber(value, source, key);

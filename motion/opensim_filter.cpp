@@ -47,7 +47,8 @@ Eigen::VectorXd openSimLowpassIIR(const Eigen::VectorXd& x, double dt_s, double 
   const double c = 1.0 / std::tan(std::numbers::pi * fc_hz * dt_s);
   const Poly minus{1.0, -1.0}, plus{1.0, 1.0};
   Poly b = power(plus, 3), a(4, 0.0);
-  const Poly t3 = power(minus, 3), t2 = multiply(power(minus, 2), plus), t1 = multiply(minus, power(plus, 2)), t0 = power(plus, 3);
+  const Poly t3 = power(minus, 3), t2 = multiply(power(minus, 2), plus), t1 = multiply(minus, power(plus, 2)),
+             t0 = power(plus, 3);
   for (int k = 0; k < 4; ++k) a[k] = c * c * c * t3[k] + 2.0 * c * c * t2[k] + 2.0 * c * t1[k] + t0[k];
   const double a0 = a[0];
   for (int k = 0; k < 4; ++k) {

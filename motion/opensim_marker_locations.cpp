@@ -53,7 +53,8 @@ MarkerTable readOpenSimMarkerLocations(const std::string& text, const std::strin
   MeasuredRows rows(source, columns, kMaxMarkerCoordinate_m / scale, unit);
   rows.storageRows(lines, label_line + 1, t.labels.size());
   finishMarkerTable(out, rows, scale);
-  if (out.frames() == 0) throw MotionError(source + ": no data rows after the labels (line " + std::to_string(label_line + 1) + ")");
+  if (out.frames() == 0)
+    throw MotionError(source + ": no data rows after the labels (line " + std::to_string(label_line + 1) + ")");
   return out;
 }
 

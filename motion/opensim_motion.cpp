@@ -1,8 +1,8 @@
 #include "motion/opensim_motion.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <numbers>
+#include <sstream>
 
 #include "motion/opensim_filter.hpp"
 #include "motion/signal.hpp"
@@ -15,12 +15,14 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
   const auto& coords = osim.joints.coordinates;
   const int nc = static_cast<int>(coords.size());
   if (coordinates.rows() < 4)
-    throw MotionError(source_name + ": " + std::to_string(coordinates.rows()) + " rows; at least 4 are needed for splines");
+    throw MotionError(source_name + ": " + std::to_string(coordinates.rows()) +
+                      " rows; at least 4 are needed for splines");
   const Eigen::VectorXd defaults = osim.joints.defaultValues();
   // OpenSim converts the rotational coordinates only; translations stay in metres.
   Eigen::VectorXd to_si(nc);
   for (int c = 0; c < nc; ++c)
-    to_si[c] = coordinates.in_degrees && coords[static_cast<std::size_t>(c)].rotational ? std::numbers::pi / 180.0 : 1.0;
+    to_si[c] =
+        coordinates.in_degrees && coords[static_cast<std::size_t>(c)].rotational ? std::numbers::pi / 180.0 : 1.0;
   Eigen::MatrixXd raw(coordinates.rows(), nc);
   for (int c = 0; c < nc; ++c) {
     const double to_rad = to_si[c];
@@ -36,9 +38,11 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
       for (Eigen::Index r = 0; r < raw.rows(); ++r)
         if (std::abs(raw(r, c) * to_rad) > 1e3) {
           std::ostringstream m;
-          m << source_name << ", column '" << coords[static_cast<std::size_t>(c)].name << "' at t = "
-            << coordinates.time()[r] << " s: " << raw(r, c)
-            << (!coords[static_cast<std::size_t>(c)].rotational ? " m" : coordinates.in_degrees ? " deg" : " rad")
+          m << source_name << ", column '" << coords[static_cast<std::size_t>(c)].name
+            << "' at t = " << coordinates.time()[r] << " s: " << raw(r, c)
+            << (!coords[static_cast<std::size_t>(c)].rotational ? " m"
+                : coordinates.in_degrees                        ? " deg"
+                                                                : " rad")
             << " is not a joint coordinate";
           throw MotionError(m.str());
         }
@@ -71,9 +75,10 @@ Motion openSimCoordinateMotion(const OsimModel& osim, const Table& coordinates, 
   Motion m;
   const Model& model = osim.model;
   m.resize(model, static_cast<int>(last - first + 1));
-  m.description = "OpenSim coordinates " + source_name +
-                  (options.lowpass_hz > 0.0 ? ", low-pass " + std::to_string(options.lowpass_hz) + " Hz (OpenSim's filter)"
-                                            : ", unfiltered");
+  m.description =
+      "OpenSim coordinates " + source_name +
+      (options.lowpass_hz > 0.0 ? ", low-pass " + std::to_string(options.lowpass_hz) + " Hz (OpenSim's filter)"
+                                : ", unfiltered");
   Workspace ws(model);
   for (Eigen::Index k = first; k <= last; ++k) {
     Eigen::VectorXd q(nc), qd(nc), qdd(nc);

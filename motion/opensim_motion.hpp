@@ -26,9 +26,9 @@
 namespace girdle::motion {
 
 struct OpenSimMotionOptions {
-  double lowpass_hz = -1.0;             ///< ≤ 0: no filtering (OpenSim's default −1)
-  std::optional<double> initial_time;   ///< s
-  std::optional<double> final_time;     ///< s
+  double lowpass_hz = -1.0;            ///< ≤ 0: no filtering (OpenSim's default −1)
+  std::optional<double> initial_time;  ///< s
+  std::optional<double> final_time;    ///< s
 };
 
 /// Throws MotionError for a missing coordinate column, a time range outside the file, or

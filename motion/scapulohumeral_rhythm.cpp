@@ -20,8 +20,7 @@ GirdleAngles deGrootBrand2001(double plane_rad, double elevation_rad, const Rhyt
 }
 
 RhythmSlopes deGrootBrand2001Slopes() {
-  return {Vec3(0.120, -0.046, 0.0), Vec3(-0.242, 0.123, 0.0), Vec3(0.140, -0.079, -0.028),
-          Vec3(-0.049, 0.396, 0.184)};
+  return {Vec3(0.120, -0.046, 0.0), Vec3(-0.242, 0.123, 0.0), Vec3(0.140, -0.079, -0.028), Vec3(-0.049, 0.396, 0.184)};
 }
 
 }  // namespace girdle::motion

@@ -25,8 +25,8 @@
 namespace girdle::motion {
 
 struct RhythmRest {
-  Vec3 clavicle_deg{-28.573, 11.680, 7.482};   // C0 (y, z, x)
-  Vec3 scapula_deg{32.047, 10.669, -10.320};   // S0 (y, z, x)
+  Vec3 clavicle_deg{-28.573, 11.680, 7.482};  // C0 (y, z, x)
+  Vec3 scapula_deg{32.047, 10.669, -10.320};  // S0 (y, z, x)
 };
 
 /// Clavicle and scapula angles predicted by the regression (rad, sequence order a, b, c:

@@ -42,9 +42,10 @@ const Mat3& clavicleOrHumerusMap() { return isbToDsem(); }
 
 const std::array<std::string, kJointAngleCount>& jointAngleNames() {
   static const std::array<std::string, kJointAngleCount> names{
-      "clavicle_protraction", "clavicle_elevation",       "clavicle_axial", "scapula_protraction",
-      "scapula_lateral_rotation", "scapula_tilt",         "humerus_plane",  "humerus_elevation",
-      "humerus_axial",        "elbow_flexion",            "forearm_rotation"};
+      "clavicle_protraction", "clavicle_elevation",       "clavicle_axial",
+      "scapula_protraction",  "scapula_lateral_rotation", "scapula_tilt",
+      "humerus_plane",        "humerus_elevation",        "humerus_axial",
+      "elbow_flexion",        "forearm_rotation"};
   return names;
 }
 
@@ -72,7 +73,8 @@ ShoulderKinematics::ShoulderKinematics(const Model& model) : model_(&model) {
   Workspace ws(model);
   ProjectionOptions opt;
   opt.tolerance_m = 1e-13;
-  const ProjectionResult ref = projectPositions(model, ws, model.referencePositions(), defaultKinematicWeights(model), opt);
+  const ProjectionResult ref =
+      projectPositions(model, ws, model.referencePositions(), defaultKinematicWeights(model), opt);
   if (!ref.converged)
     throw MotionError("model '" + model.name() + "': the reference pose cannot be assembled (" + ref.message + ")");
   q_ref_ = ref.q;
@@ -131,7 +133,8 @@ void ShoulderKinematics::bodyRates(const AngleVector& a, const AngleVector& da, 
   vdot = Eigen::VectorXd::Zero(kVelocityCoordinatesPerBody * n);
   // Global angular velocity and acceleration of the bones given by Euler angles.
   const auto euler = [&](EulerSequence seq, int first, const Mat3& bone_map, int body, Vec3& w, Vec3& al) {
-    const AngularKinematics k = eulerAngularKinematics(seq, a.segment<3>(first), da.segment<3>(first), dda.segment<3>(first));
+    const AngularKinematics k =
+        eulerAngularKinematics(seq, a.segment<3>(first), da.segment<3>(first), dda.segment<3>(first));
     // ω' in DSEM bone axes → model body axes → global.
     const Mat3 R = rotationOf(q, body);
     w = R * (bone_map.transpose() * k.w_B);

@@ -16,7 +16,7 @@ inline constexpr int kVelocityCoordinatesPerBody = 6;
 
 /// Pose of a body frame B in the global frame G, with its rotation matrix cached.
 struct BodyFrame {
-  Vec3 r_GB_G = Vec3::Zero();           // origin of B, global frame (m)
+  Vec3 r_GB_G = Vec3::Zero();            // origin of B, global frame (m)
   Vec4 p_GB = Vec4(1.0, 0.0, 0.0, 0.0);  // Euler parameters
   Mat3 R_GB = Mat3::Identity();          // rotation matrix A(p)
 

@@ -15,8 +15,8 @@ void pointsCoincideJacobian(const BodyFrame& a, const Vec3& s_A, const BodyFrame
   jb.block<3, 3>(row, 3) = b.R_GB * skew(s_B);
 }
 
-void pointsCoincideGamma(const BodyFrame& a, const Vec3& s_A, const BodyFrame& b, const Vec3& s_B,
-                         const BodyTwist& va, const BodyTwist& vb, double* out) {
+void pointsCoincideGamma(const BodyFrame& a, const Vec3& s_A, const BodyFrame& b, const Vec3& s_B, const BodyTwist& va,
+                         const BodyTwist& vb, double* out) {
   const Vec3& wa = va.w_GB_B;
   const Vec3& wb = vb.w_GB_B;
   Eigen::Map<Vec3>{out} = -a.R_GB * wa.cross(wa.cross(s_A)) + b.R_GB * wb.cross(wb.cross(s_B));
@@ -37,8 +37,8 @@ void perpendicularJacobian(const BodyFrame& a, const Vec3& u_A, const BodyFrame&
   jb.block<1, 3>(row, 3) = u_B.cross(other_in_B).transpose();
 }
 
-double perpendicularGamma(const BodyFrame& a, const Vec3& u_A, const BodyFrame& b, const Vec3& u_B,
-                          const BodyTwist& va, const BodyTwist& vb) {
+double perpendicularGamma(const BodyFrame& a, const Vec3& u_A, const BodyFrame& b, const Vec3& u_B, const BodyTwist& va,
+                          const BodyTwist& vb) {
   const Vec3& wa = va.w_GB_B;
   const Vec3& wb = vb.w_GB_B;
   const Vec3 ua_G = a.R_GB * u_A;

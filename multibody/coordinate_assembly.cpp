@@ -36,7 +36,8 @@ Eigen::VectorXd residualsAt(const std::vector<BodyFrame>& frames,
 }  // namespace
 
 double constraintResidualAt(const Model& model, const JointCoordinates& joints,
-                            const std::vector<std::shared_ptr<const Constraint>>& constraints, const Eigen::VectorXd& x) {
+                            const std::vector<std::shared_ptr<const Constraint>>& constraints,
+                            const Eigen::VectorXd& x) {
   const Eigen::VectorXd phi = residualsAt(framesAt(model, joints, x), constraints);
   return phi.size() == 0 ? 0.0 : phi.cwiseAbs().maxCoeff();
 }

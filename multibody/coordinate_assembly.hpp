@@ -32,6 +32,7 @@ CoordinateAssembly assembleCoordinates(const Model& model, const JointCoordinate
 
 /// The largest |Φ| of `constraints` at the given coordinate values.
 double constraintResidualAt(const Model& model, const JointCoordinates& joints,
-                            const std::vector<std::shared_ptr<const Constraint>>& constraints, const Eigen::VectorXd& x);
+                            const std::vector<std::shared_ptr<const Constraint>>& constraints,
+                            const Eigen::VectorXd& x);
 
 }  // namespace girdle

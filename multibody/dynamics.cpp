@@ -22,8 +22,7 @@ Eigen::SparseMatrix<double> massMatrix(const Model& model) {
   return M;
 }
 
-void appliedForces(const Model& model, const Workspace& ws, const std::vector<PointLoad>& loads,
-                   Eigen::VectorXd& g) {
+void appliedForces(const Model& model, const Workspace& ws, const std::vector<PointLoad>& loads, Eigen::VectorXd& g) {
   g.setZero(model.velocityCoordinateCount());
   for (int i = 0; i < model.bodyCount(); ++i) {
     const Body& b = model.body(i);

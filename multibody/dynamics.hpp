@@ -19,15 +19,14 @@ namespace girdle {
 /// A force applied at a point fixed to a body (e.g. a hand-held mass at the hand).
 struct PointLoad {
   int body = 0;
-  Vec3 p_BP_B = Vec3::Zero();  // point of application in the body frame (m)
-  Vec3 force_G = Vec3::Zero(); // N, global frame
+  Vec3 p_BP_B = Vec3::Zero();   // point of application in the body frame (m)
+  Vec3 force_G = Vec3::Zero();  // N, global frame
 };
 
 /// The constant block-diagonal mass matrix (6n × 6n).
 Eigen::SparseMatrix<double> massMatrix(const Model& model);
 /// g(q, v): gravity, gyroscopic terms and point loads, at the cached positions and velocities.
-void appliedForces(const Model& model, const Workspace& ws, const std::vector<PointLoad>& loads,
-                   Eigen::VectorXd& g);
+void appliedForces(const Model& model, const Workspace& ws, const std::vector<PointLoad>& loads, Eigen::VectorXd& g);
 
 struct ForwardDynamicsResult {
   Eigen::VectorXd acceleration;  // v̇ (6n)
@@ -40,9 +39,9 @@ struct ForwardDynamicsResult {
 ForwardDynamicsResult forwardDynamics(const Model& model, Workspace& ws, const std::vector<PointLoad>& loads);
 
 struct MultiplierFit {
-  Eigen::VectorXd multipliers;   // λ minimising |M v̇ + Φ_vᵀ λ − g|
-  Eigen::VectorXd residual;      // M v̇ + Φ_vᵀ λ − g: the generalised force the joints cannot
-                                 // supply (zero when the motion is passive-consistent)
+  Eigen::VectorXd multipliers;  // λ minimising |M v̇ + Φ_vᵀ λ − g|
+  Eigen::VectorXd residual;     // M v̇ + Φ_vᵀ λ − g: the generalised force the joints cannot
+                                // supply (zero when the motion is passive-consistent)
 };
 
 /// Least-squares multipliers for a given consistent acceleration (inverse dynamics

@@ -6,9 +6,7 @@ namespace girdle {
 
 Mat3 skew(const Vec3& a) {
   Mat3 m;
-  m << 0.0, -a.z(), a.y(),
-       a.z(), 0.0, -a.x(),
-       -a.y(), a.x(), 0.0;
+  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
   return m;
 }
 
@@ -110,7 +108,8 @@ Vec4 integrateRotation(const Vec4& p, const Vec3& delta_w_body) {
 }
 
 bool isRotationMatrix(const Mat3& R, double tol) {
-  return (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff() <= tol && std::abs(R.determinant() - 1.0) <= 3 * tol;
+  return (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff() <= tol &&
+         std::abs(R.determinant() - 1.0) <= 3 * tol;
 }
 
 }  // namespace girdle

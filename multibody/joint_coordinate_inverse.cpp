@@ -2,9 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -129,7 +129,7 @@ struct Branch {
   int side = 0;
 };
 std::optional<std::array<Branch, 2>> rotationChainBranches(const JointCoordinateInverse& inv, const Pose& target,
-                                                            int* reference_side) {
+                                                           int* reference_side) {
   const auto isFree = [&](int c) {
     return std::find(inv.coordinates.begin(), inv.coordinates.end(), c) != inv.coordinates.end();
   };
@@ -153,8 +153,10 @@ std::optional<std::array<Branch, 2>> rotationChainBranches(const JointCoordinate
           if (free || value(s) != 0.0) return std::nullopt;  // a translation after a rotation
           break;
         }
-        if (free) translations.push_back(&s);
-        else fixed_p += s.axis * value(s);
+        if (free)
+          translations.push_back(&s);
+        else
+          fixed_p += s.axis * value(s);
         break;
       case JointStep::Kind::kRotation:
         if (free) {
@@ -177,7 +179,8 @@ std::optional<std::array<Branch, 2>> rotationChainBranches(const JointCoordinate
       rhs -= translations[i]->axis * translations[i]->offset;
     }
     const Eigen::VectorXd z = A.completeOrthogonalDecomposition().solve(rhs);
-    for (std::size_t i = 0; i < translations.size(); ++i) x[translations[i]->coordinate] = z[static_cast<Eigen::Index>(i)];
+    for (std::size_t i = 0; i < translations.size(); ++i)
+      x[translations[i]->coordinate] = z[static_cast<Eigen::Index>(i)];
   }
   const Mat3 C1 = constants[1], C12 = constants[1] * constants[2];
   const Vec3 n1 = rotations[0]->axis, n2 = C1 * rotations[1]->axis, n3 = C12 * rotations[2]->axis;
@@ -218,7 +221,8 @@ JointCoordinateInverse jointCoordinateInverse(const JointCoordinates& joints, in
   bool before_ellipsoid = true;
   std::vector<int> first_rotation_component;  // per step: the ω component of an ellipsoid rotation, or −1
   bool has_ellipsoid = false;
-  for (const JointStep& s : inv.joint.steps) has_ellipsoid = has_ellipsoid || s.kind == JointStep::Kind::kEllipsoidOrigin;
+  for (const JointStep& s : inv.joint.steps)
+    has_ellipsoid = has_ellipsoid || s.kind == JointStep::Kind::kEllipsoidOrigin;
   for (const JointStep& s : inv.joint.steps) {
     if (s.kind == JointStep::Kind::kEllipsoidOrigin) before_ellipsoid = false;
     const bool ellipsoid_rotation = has_ellipsoid && before_ellipsoid && s.kind == JointStep::Kind::kRotation;

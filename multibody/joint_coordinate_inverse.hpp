@@ -62,17 +62,17 @@ struct JointCoordinateInverse {
   /// Per entry: −1 when OpenSim's speed is the rate; 0, 1, 2 when it is that component of
   /// ω_FM in F (the rotations of an ellipsoid mobilizer, in chain order).
   std::vector<int> angular_velocity_component;
-  Eigen::VectorXd reference;                 ///< all coordinates: the defaults (locked ones stay there)
+  Eigen::VectorXd reference;  ///< all coordinates: the defaults (locked ones stay there)
 };
 
 /// The inverse of joint `joint` of `joints`. Throws std::out_of_range for a bad index.
 JointCoordinateInverse jointCoordinateInverse(const JointCoordinates& joints, int joint);
 
 struct JointCoordinateFit {
-  Eigen::VectorXd x;      ///< all coordinates: the joint's solved, the others from the reference
-  double residual = 0.0;  ///< |e| at the solution (m and rad mixed); ~1e-15 for a pose the joint reaches
+  Eigen::VectorXd x;             ///< all coordinates: the joint's solved, the others from the reference
+  double residual = 0.0;         ///< |e| at the solution (m and rad mixed); ~1e-15 for a pose the joint reaches
   double range_violation = 0.0;  ///< Σ of the distances outside the ranges (0: all in range)
-  int iterations = 0;     ///< Gauss–Newton steps over all starts
+  int iterations = 0;            ///< Gauss–Newton steps over all starts
   int starts = 1;
 };
 

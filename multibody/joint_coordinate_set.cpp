@@ -60,7 +60,8 @@ Eigen::VectorXd JointCoordinateSet::values(const Eigen::VectorXd& q) const {
   // from the defaults does).
   std::vector<BodyFrame> frames(static_cast<std::size_t>(model_->bodyCount()));
   for (int i = 0; i < model_->bodyCount(); ++i)
-    frames[static_cast<std::size_t>(i)] = BodyFrame::fromPose(q.segment<3>(7 * i), q.segment<4>(7 * i + 3).normalized());
+    frames[static_cast<std::size_t>(i)] =
+        BodyFrame::fromPose(q.segment<3>(7 * i), q.segment<4>(7 * i + 3).normalized());
   Eigen::VectorXd start = joints_.defaultValues();
   for (std::size_t j = 0; j < joints_.joints.size(); ++j) {
     const JointCoordinateInverse inverse = jointCoordinateInverse(joints_, static_cast<int>(j));

@@ -23,7 +23,9 @@ class JointCoordinateSet : public GeneralisedCoordinates {
   JointCoordinateSet(const Model& model, JointCoordinates joints);
 
   const std::vector<std::string>& names() const override { return names_; }
-  bool isRotation(int coordinate) const override { return joints_.coordinates.at(static_cast<std::size_t>(coordinate)).rotational; }
+  bool isRotation(int coordinate) const override {
+    return joints_.coordinates.at(static_cast<std::size_t>(coordinate)).rotational;
+  }
   Eigen::VectorXd values(const Eigen::VectorXd& q) const override;
   Eigen::MatrixXd tangents(const Eigen::VectorXd& q) const override;
   Eigen::VectorXd displaced(const Eigen::VectorXd& q, int coordinate, double delta) const override;

@@ -30,7 +30,9 @@ namespace {
 double valueOf(const JointStep& s, const Eigen::VectorXd& x) {
   return s.coordinate < 0 ? s.offset : s.slope * x[s.coordinate] + s.offset;
 }
-double rateOf(const JointStep& s, const Eigen::VectorXd& x) { return s.coordinate < 0 ? 0.0 : s.slope * x[s.coordinate]; }
+double rateOf(const JointStep& s, const Eigen::VectorXd& x) {
+  return s.coordinate < 0 ? 0.0 : s.slope * x[s.coordinate];
+}
 
 }  // namespace
 
@@ -170,7 +172,8 @@ Eigen::MatrixXd coordinateDriverRows(const Model& model, const Workspace& ws, co
     const JointDriverRows rows = jointDriverRows(j, coords, x, ws.frames);
     for (std::size_t k = 0; k < coords.size(); ++k) {
       D.block<1, 6>(coords[k], 6 * j.child) = rows.block<1, 6>(static_cast<Eigen::Index>(k), 0);
-      if (j.parent != kGround) D.block<1, 6>(coords[k], 6 * j.parent) = rows.block<1, 6>(static_cast<Eigen::Index>(k), 6);
+      if (j.parent != kGround)
+        D.block<1, 6>(coords[k], 6 * j.parent) = rows.block<1, 6>(static_cast<Eigen::Index>(k), 6);
     }
   }
   return D;

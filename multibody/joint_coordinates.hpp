@@ -53,24 +53,24 @@ struct JointStep {
 
 struct TreeJoint {
   std::string name;
-  std::string kind;           // the Model constraint's kind ("weld", "revolute", "spherical", ...), or "free"
-  int constraint = -1;        // index of the joint's constraint in the Model; -1 for a free joint
-  int parent = kGround;       // body indices
+  std::string kind;      // the Model constraint's kind ("weld", "revolute", "spherical", ...), or "free"
+  int constraint = -1;   // index of the joint's constraint in the Model; -1 for a free joint
+  int parent = kGround;  // body indices
   int child = 0;
-  Vec3 s_PF = Vec3::Zero();   // F's origin in the parent's (centre-of-mass) frame
+  Vec3 s_PF = Vec3::Zero();  // F's origin in the parent's (centre-of-mass) frame
   Mat3 R_PF = Mat3::Identity();
-  Vec3 s_CM = Vec3::Zero();   // M's origin in the child's (centre-of-mass) frame
+  Vec3 s_CM = Vec3::Zero();  // M's origin in the child's (centre-of-mass) frame
   Mat3 R_CM = Mat3::Identity();
   std::vector<JointStep> steps;
 };
 
 struct JointCoordinate {
   std::string name;
-  int joint = 0;              // index into JointCoordinates::joints
-  double default_value = 0.0; // rad, or m for a translation
+  int joint = 0;               // index into JointCoordinates::joints
+  double default_value = 0.0;  // rad, or m for a translation
   double range_min = -1e300, range_max = 1e300;
   bool locked = false;
-  bool rotational = true;     // false: a translation (metres in motion files, never converted from degrees)
+  bool rotational = true;  // false: a translation (metres in motion files, never converted from degrees)
 };
 
 /// The joints in parent-before-child order and their coordinates.

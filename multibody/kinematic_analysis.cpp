@@ -88,8 +88,8 @@ ProjectionResult projectPositions(const Model& model, Workspace& ws, const Eigen
     if (!leastNormSolve(model, ws, weights, -phi, dx)) out.rank_deficient = true;
     integratePositions(model, out.q, dx);
   }
-  out.message = "could not assemble the pose: max constraint residual " + std::to_string(out.max_residual) +
-                " after " + std::to_string(out.iterations) + " Newton iterations";
+  out.message = "could not assemble the pose: max constraint residual " + std::to_string(out.max_residual) + " after " +
+                std::to_string(out.iterations) + " Newton iterations";
   return out;
 }
 
@@ -137,12 +137,14 @@ int constraintJacobianRank(const Model& model, Workspace& ws, double relative_to
   Eigen::VectorXd norm = Eigen::VectorXd::Zero(J.rows());
   for (int k = 0; k < Jr.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Jr, k); it; ++it) norm[it.row()] += it.value() * it.value();
-  for (Eigen::Index i = 0; i < norm.size(); ++i) norm[i] = norm[i] > 0.0 ? 1.0 / std::sqrt(norm[i]) : 0.0;  // a zero row: rank 0
+  for (Eigen::Index i = 0; i < norm.size(); ++i)
+    norm[i] = norm[i] > 0.0 ? 1.0 / std::sqrt(norm[i]) : 0.0;  // a zero row: rank 0
   Jr = norm.asDiagonal() * Jr;
   Eigen::SparseMatrix<double> G = Jr * Jr.transpose();
   for (Eigen::Index i = 0; i < G.rows(); ++i) G.coeffRef(i, i) += kGramShift;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(G);
-  if (ldlt.info() != Eigen::Success) throw std::runtime_error("constraint Jacobian rank: the Gram factorisation failed");
+  if (ldlt.info() != Eigen::Success)
+    throw std::runtime_error("constraint Jacobian rank: the Gram factorisation failed");
   int rank = 0;
   for (Eigen::Index i = 0; i < ldlt.vectorD().size(); ++i) rank += ldlt.vectorD()[i] > kGramPivotTolerance;
   return rank;

@@ -30,7 +30,7 @@ struct ProjectionOptions {
 };
 
 struct ProjectionResult {
-  Eigen::VectorXd q;            // projected positions (unit Euler parameters)
+  Eigen::VectorXd q;  // projected positions (unit Euler parameters)
   bool converged = false;
   int iterations = 0;
   double max_residual = 0.0;    // max |Φ| at q

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "multibody/ligament_constraint.hpp"
 #include "multibody/revolute_joint.hpp"
 #include "multibody/scapulothoracic_joint.hpp"
-#include "multibody/universal_joint.hpp"
-#include "multibody/ligament_constraint.hpp"
 #include "multibody/spherical_joint.hpp"
+#include "multibody/universal_joint.hpp"
 #include "multibody/weld_joint.hpp"
 
 namespace girdle {
@@ -159,7 +159,7 @@ void ModelBuilder::addConstraint(std::shared_ptr<const Constraint> c) {
 }
 
 ModelBuilder::NewJoint ModelBuilder::newJoint(const std::string& name, const std::string& body_a,
-                                             const std::string& body_b) const {
+                                              const std::string& body_b) const {
   checkNewConstraintName("joint", name);
   const std::string element = "joint " + name;
   const int a = bodyIndex(element, "parent", body_a);
@@ -177,8 +177,9 @@ void ModelBuilder::addSphericalJoint(const std::string& name, const std::string&
   const auto [element, a, b] = newJoint(name, body_a, body_b);
   const double gap = referenceDistance(a, s_A, b, s_B);
   if (!(gap <= joint_tolerance_m_))
-    throw ModelError(element, "child", "the two joint points are " + mm(gap) + " apart at the reference pose (tolerance " +
-                                           mm(joint_tolerance_m_) + ")");
+    throw ModelError(element, "child",
+                     "the two joint points are " + mm(gap) + " apart at the reference pose (tolerance " +
+                         mm(joint_tolerance_m_) + ")");
   addConstraint(std::make_shared<SphericalJoint>(name, a, s_A, b, s_B));
 }
 
@@ -190,13 +191,14 @@ void ModelBuilder::addRevoluteJoint(const std::string& name, const std::string& 
   const BodyFrame fa = referenceFrame(a), fb = referenceFrame(b);
   const double gap = (fa.pointToGlobal(s_A) - fb.pointToGlobal(s_B)).norm();
   if (!(gap <= joint_tolerance_m_))
-    throw ModelError(element, "child", "the two joint centres are " + mm(gap) + " apart at the reference pose (tolerance " +
-                                           mm(joint_tolerance_m_) + ")");
+    throw ModelError(element, "child",
+                     "the two joint centres are " + mm(gap) + " apart at the reference pose (tolerance " +
+                         mm(joint_tolerance_m_) + ")");
   const double angle = std::acos(std::clamp((fa.R_GB * h_A.normalized()).dot(fb.R_GB * h_B.normalized()), -1.0, 1.0));
   // An axis misalignment of `angle` moves a point 0.1 m along the axis by 0.1·angle.
   if (!(0.1 * angle <= joint_tolerance_m_))
-    throw ModelError(element, "child axis", "the two hinge axes differ by " + number(angle * 180 / M_PI) +
-                                                " deg at the reference pose");
+    throw ModelError(element, "child axis",
+                     "the two hinge axes differ by " + number(angle * 180 / M_PI) + " deg at the reference pose");
   addConstraint(std::make_shared<RevoluteJoint>(name, a, s_A, h_A, b, s_B, h_B));
 }
 
@@ -205,8 +207,8 @@ void ModelBuilder::addLigament(const std::string& name, const std::string& body_
   const auto [element, a, b] = newJoint(name, body_a, body_b);
   const double length = referenceDistance(a, s_A, b, s_B);
   if (!(length >= 1e-3))
-    throw ModelError(element, "child_point", "the ligament is " + mm(length) +
-                                                 " long at the reference pose (a ligament needs at least 1 mm)");
+    throw ModelError(element, "child_point",
+                     "the ligament is " + mm(length) + " long at the reference pose (a ligament needs at least 1 mm)");
   addConstraint(std::make_shared<LigamentConstraint>(name, a, s_A, b, s_B, length, kind));
 }
 
@@ -215,8 +217,9 @@ void ModelBuilder::checkReferenceResidual(const std::string& element, const Cons
   c.residual(referenceFrame(c.bodyA()), referenceFrame(c.bodyB()), phi.data());
   const double worst = phi.cwiseAbs().maxCoeff();
   if (!(worst <= joint_tolerance_m_))
-    throw ModelError(element, "child", "the joint is " + mm(worst) + " (largest row) from closed at the reference pose (tolerance " +
-                                           mm(joint_tolerance_m_) + ")");
+    throw ModelError(element, "child",
+                     "the joint is " + mm(worst) + " (largest row) from closed at the reference pose (tolerance " +
+                         mm(joint_tolerance_m_) + ")");
 }
 
 void ModelBuilder::addUniversalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
@@ -261,14 +264,16 @@ void ModelBuilder::addPointOnEllipsoid(const std::string& name, const std::strin
   if (a == b) throw ModelError(element, "point body", "the point and the ellipsoid are on the same body");
   if (!ellipsoid.semi_axes.allFinite() || ellipsoid.semi_axes.minCoeff() <= 0.0)
     throw ModelError(element, "semi_axes", "must be three positive lengths");
-  if (!isRotationMatrix(ellipsoid.axes_A, 1e-5)) throw ModelError(element, "axes", "must be orthonormal and right-handed");
+  if (!isRotationMatrix(ellipsoid.axes_A, 1e-5))
+    throw ModelError(element, "axes", "must be orthonormal and right-handed");
   const PointOnEllipsoid c(name, a, ellipsoid, b, s_B);
   double phi = 0.0;
   c.residual(referenceFrame(a), referenceFrame(b), &phi);
   if (!(std::abs(phi) <= joint_tolerance_m_))
-    throw ModelError(element, "point", "the point is " + mm(std::abs(phi)) +
-                                           " (scaled residual) off the ellipsoid at the reference pose (tolerance " +
-                                           mm(joint_tolerance_m_) + ")");
+    throw ModelError(element, "point",
+                     "the point is " + mm(std::abs(phi)) +
+                         " (scaled residual) off the ellipsoid at the reference pose (tolerance " +
+                         mm(joint_tolerance_m_) + ")");
   addConstraint(std::make_shared<PointOnEllipsoid>(c));
 }
 

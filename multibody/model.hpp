@@ -106,8 +106,8 @@ class ModelBuilder {
 
   /// Joints name their two sides by body name ("ground" for the global frame) and landmark
   /// or explicit point. They check that both sides meet at the reference pose to `tolerance_m`.
-  void addSphericalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A,
-                         const std::string& body_b, const Vec3& s_B);
+  void addSphericalJoint(const std::string& name, const std::string& body_a, const Vec3& s_A, const std::string& body_b,
+                         const Vec3& s_B);
   void addRevoluteJoint(const std::string& name, const std::string& body_a, const Vec3& s_A, const Vec3& h_A,
                         const std::string& body_b, const Vec3& s_B, const Vec3& h_B);
   /// A taut ligament (ligament_constraint.hpp) from s_A on body_a to s_B on body_b, at least

@@ -35,7 +35,8 @@ ModelSummary summariseModel(const Model& model) {
   s.reference_residual_m = std::max(phi.size() ? phi.cwiseAbs().maxCoeff() : 0.0, norm.cwiseAbs().maxCoeff());
   for (int k = 0; k < static_cast<int>(model.constraints().size()); ++k) {
     const Constraint& c = model.constraint(k);
-    s.gaps.push_back({c.name(), std::string(c.kind()), phi.segment(model.rowOffset(k), c.rows()).cwiseAbs().maxCoeff()});
+    s.gaps.push_back(
+        {c.name(), std::string(c.kind()), phi.segment(model.rowOffset(k), c.rows()).cwiseAbs().maxCoeff()});
   }
   return s;
 }

@@ -19,13 +19,13 @@ struct ConstraintGap {
 struct ModelSummary {
   std::string name;
   int bodies = 0;
-  int coordinates = 0;            // 7 per body
-  int constraints = 0;            // position-level, normalisation included, force elements not
-  int velocity_constraints = 0;   // rows of Φ_v that constrain the motion
-  int force_element_rows = 0;     // rows of force elements (a ligament of free length): not constraints
+  int coordinates = 0;                      // 7 per body
+  int constraints = 0;                      // position-level, normalisation included, force elements not
+  int velocity_constraints = 0;             // rows of Φ_v that constrain the motion
+  int force_element_rows = 0;               // rows of force elements (a ligament of free length): not constraints
   std::vector<std::string> force_elements;  // their names
   int jacobian_rank = 0;
-  int dof = 0;                    // coordinates − constraints, using the rank (so redundancy shows)
+  int dof = 0;                        // coordinates − constraints, using the rank (so redundancy shows)
   double reference_residual_m = 0.0;  // max |Φ| at the reference pose, normalisation included
   double total_mass_kg = 0.0;
   std::vector<ConstraintGap> gaps;

@@ -15,12 +15,12 @@
 namespace girdle {
 
 struct Ellipsoid {
-  Vec3 centre_A = Vec3::Zero();        // in the frame of the body that carries it (m)
-  Mat3 axes_A = Mat3::Identity();      // columns: the ellipsoid's principal axes in that frame
-  Vec3 semi_axes = Vec3::Ones();       // a, b, c along those axes (m)
+  Vec3 centre_A = Vec3::Zero();    // in the frame of the body that carries it (m)
+  Mat3 axes_A = Mat3::Identity();  // columns: the ellipsoid's principal axes in that frame
+  Vec3 semi_axes = Vec3::Ones();   // a, b, c along those axes (m)
 
-  Mat3 shapeMatrix() const;            // M
-  double lengthScale() const;          // ρ
+  Mat3 shapeMatrix() const;    // M
+  double lengthScale() const;  // ρ
   /// dᵀ M d − 1 for a point given in the carrying body's frame (0 on the surface).
   double implicitValue(const Vec3& u_A) const;
 };

@@ -16,9 +16,9 @@
 namespace girdle {
 
 struct ReactionWrench {
-  Vec3 force_G = Vec3::Zero();    // N
-  Vec3 moment_G = Vec3::Zero();   // N m, about point_G
-  Vec3 point_G = Vec3::Zero();    // m
+  Vec3 force_G = Vec3::Zero();   // N
+  Vec3 moment_G = Vec3::Zero();  // N m, about point_G
+  Vec3 point_G = Vec3::Zero();   // m
 
   /// The same wrench with its vectors expressed in frame F (rotation only; the point is
   /// measured from F's origin in F's axes).

@@ -5,7 +5,11 @@
 namespace girdle {
 
 RevoluteJoint::RevoluteJoint(std::string name, int body_a, Vec3 s_A, Vec3 h_A, int body_b, Vec3 s_B, Vec3 h_B)
-    : Constraint(std::move(name), body_a, body_b), s_A_(s_A), h_A_(h_A.normalized()), s_B_(s_B), h_B_(h_B.normalized()) {
+    : Constraint(std::move(name), body_a, body_b),
+      s_A_(s_A),
+      h_A_(h_A.normalized()),
+      s_B_(s_B),
+      h_B_(h_B.normalized()) {
   // Any unit vector not parallel to h_B seeds the perpendicular pair.
   const Vec3 seed = std::abs(h_B_.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
   f_B_ = h_B_.cross(seed).normalized();

@@ -8,20 +8,22 @@
 namespace girdle {
 
 namespace {
-constexpr double kTinySpacing = 1e-7;   // OpenSim's TINY_NUMBER
-constexpr double kAtKnot = 2e-13;       // OpenSim's ROUNDOFF_ERROR (EQUAL_WITHIN_ERROR)
+constexpr double kTinySpacing = 1e-7;  // OpenSim's TINY_NUMBER
+constexpr double kAtKnot = 2e-13;      // OpenSim's ROUNDOFF_ERROR (EQUAL_WITHIN_ERROR)
 }  // namespace
 
 SimmSpline::SimmSpline(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
   const std::size_t n = x_.size();
   if (n != y_.size())
-    throw std::invalid_argument("SimmSpline: " + std::to_string(n) + " knots but " + std::to_string(y_.size()) + " values");
+    throw std::invalid_argument("SimmSpline: " + std::to_string(n) + " knots but " + std::to_string(y_.size()) +
+                                " values");
   if (n < 2) throw std::invalid_argument("SimmSpline: needs at least 2 points, has " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x_[i]) || !std::isfinite(y_[i])) throw std::invalid_argument("SimmSpline: a knot or value is not finite");
+    if (!std::isfinite(x_[i]) || !std::isfinite(y_[i]))
+      throw std::invalid_argument("SimmSpline: a knot or value is not finite");
     if (i > 0 && !(x_[i] > x_[i - 1]))
-      throw std::invalid_argument("SimmSpline: the knots must increase strictly (x[" + std::to_string(i) + "] = " +
-                                  std::to_string(x_[i]) + " after " + std::to_string(x_[i - 1]) + ")");
+      throw std::invalid_argument("SimmSpline: the knots must increase strictly (x[" + std::to_string(i) +
+                                  "] = " + std::to_string(x_[i]) + " after " + std::to_string(x_[i - 1]) + ")");
   }
   b_.assign(n, 0.0);
   c_.assign(n, 0.0);

@@ -52,11 +52,10 @@ bool SparseCholesky::factorize(const Eigen::SparseMatrix<double>& K) {
   s.upper = K.triangularView<Eigen::Upper>();
   s.upper.makeCompressed();
   const int n = static_cast<int>(K.rows());
-  const bool same_pattern =
-      s.factor && n == s.n &&
-      std::equal(s.outer.begin(), s.outer.end(), s.upper.outerIndexPtr()) &&
-      static_cast<int>(s.inner.size()) == s.upper.nonZeros() &&
-      std::equal(s.inner.begin(), s.inner.end(), s.upper.innerIndexPtr());
+  const bool same_pattern = s.factor && n == s.n &&
+                            std::equal(s.outer.begin(), s.outer.end(), s.upper.outerIndexPtr()) &&
+                            static_cast<int>(s.inner.size()) == s.upper.nonZeros() &&
+                            std::equal(s.inner.begin(), s.inner.end(), s.upper.innerIndexPtr());
   cholmod_sparse a = s.view();
   if (!same_pattern) {
     if (s.factor) cholmod_free_factor(&s.factor, &s.common);

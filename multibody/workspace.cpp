@@ -2,8 +2,7 @@
 
 namespace girdle {
 
-Workspace::Workspace(const Model& model)
-    : frames(model.bodyCount()), twists(model.bodyCount()) {
+Workspace::Workspace(const Model& model) : frames(model.bodyCount()), twists(model.bodyCount()) {
   const int nc = static_cast<int>(model.constraints().size());
   block_a.resize(nc);
   block_b.resize(nc);

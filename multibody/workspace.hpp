@@ -15,8 +15,8 @@ class Workspace {
  public:
   explicit Workspace(const Model& model);
 
-  std::vector<BodyFrame> frames;   // from the last setPositions
-  std::vector<BodyTwist> twists;   // from the last setVelocities
+  std::vector<BodyFrame> frames;  // from the last setPositions
+  std::vector<BodyTwist> twists;  // from the last setVelocities
   /// Φ_v (velocity-space constraint Jacobian): pattern fixed at construction, values
   /// written by constraintJacobian.
   Eigen::SparseMatrix<double> jacobian;

@@ -27,7 +27,7 @@ struct CoordinateActuator {
   JointCoordinateInverse joint;  ///< the joint of the coordinate
   int coordinate = 0;            ///< index into the model's coordinates (joint.reference)
   std::string coordinate_name;
-  double optimal_force = 1.0;    ///< N·m (or N) per unit control
+  double optimal_force = 1.0;  ///< N·m (or N) per unit control
   double min_control = -std::numeric_limits<double>::infinity();
   double max_control = std::numeric_limits<double>::infinity();
 };

@@ -44,8 +44,7 @@ struct DeGroote2016Curves {
       {0.1, 1.0, 0.35355339059327373, 0.0},  // b33 = 0.5·sqrt(0.5)
   }};
   /// {d1, d2, d3, d4} of the force–velocity curve.
-  std::array<double, 4> force_velocity{-0.318323436899127, -8.149156043475250, -0.374121508647863,
-                                       0.885644059915004};
+  std::array<double, 4> force_velocity{-0.318323436899127, -8.149156043475250, -0.374121508647863, 0.885644059915004};
   double passive_shape = 4.0;          ///< kPE (dimensionless)
   double passive_strain_at_one = 0.6;  ///< e0: fibre strain at which f_PE = 1
 

@@ -84,7 +84,7 @@ struct Millard2012CurveParameters {
   struct FiberForceLength {
     double strain_at_zero_force = 0.0;
     double strain_at_one_norm_force = 0.7;
-    std::optional<double> stiffness_at_low_force;       ///< all three optional values given, or none
+    std::optional<double> stiffness_at_low_force;  ///< all three optional values given, or none
     std::optional<double> stiffness_at_one_norm_force;
     std::optional<double> curviness;
     double stiffnessAtLowForceInUse() const { return stiffness_at_low_force.value_or(0.2); }

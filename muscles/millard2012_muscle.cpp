@@ -30,7 +30,8 @@ Millard2012MuscleInUse millard2012MuscleInUse(const Millard2012MuscleProperties&
   out.curves = in.curves;
   out.minimum_activation = in.minimum_activation;
   if (!std::isfinite(in.fiber_damping) || in.fiber_damping < 0.0)
-    throw ModelError(element, "fiber_damping", "must be finite and non-negative (got " + number(in.fiber_damping) + ")");
+    throw ModelError(element, "fiber_damping",
+                     "must be finite and non-negative (got " + number(in.fiber_damping) + ")");
   const bool damping = in.fiber_damping >= kMillardMinNonzeroDamping;
   out.damped = damping || in.ignore_tendon_compliance;
   auto& fal = out.curves.active_force_length;
@@ -39,7 +40,8 @@ Millard2012MuscleInUse millard2012MuscleInUse(const Millard2012MuscleProperties&
     if (!(in.minimum_activation >= 0.01))
       throw ModelError(element, "minimum_activation",
                        "must be at least 0.01 for the classic (undamped, elastic-tendon) model, whose fibre velocity "
-                       "is singular at zero activation (got " + number(in.minimum_activation) + ")");
+                       "is singular at zero activation (got " +
+                           number(in.minimum_activation) + ")");
     if (fal.minimum_value < 0.1) change(fal.minimum_value, 0.1, "ActiveForceLengthCurve minimum_value", out.changes);
     if (fv.concentric_slope_at_vmax < 0.5 * fv.concentric_slope_near_vmax)
       change(fv.concentric_slope_at_vmax, 0.5 * fv.concentric_slope_near_vmax,
@@ -49,7 +51,8 @@ Millard2012MuscleInUse millard2012MuscleInUse(const Millard2012MuscleProperties&
              "ForceVelocityCurve eccentric_slope_at_vmax", out.changes);
   } else {
     if (!(in.minimum_activation >= 0.0))
-      throw ModelError(element, "minimum_activation", "must not be negative (got " + number(in.minimum_activation) + ")");
+      throw ModelError(element, "minimum_activation",
+                       "must not be negative (got " + number(in.minimum_activation) + ")");
     if (in.minimum_activation > 1.0) change(out.minimum_activation, 1.0, "minimum_activation", out.changes);
     if (fal.minimum_value > 0.0) change(fal.minimum_value, 0.0, "ActiveForceLengthCurve minimum_value", out.changes);
     if (fv.concentric_slope_at_vmax > 0.0)

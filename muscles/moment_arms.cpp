@@ -13,8 +13,8 @@ Eigen::MatrixXd momentArms(const std::vector<PathState>& states, const Eigen::Ma
   return r;
 }
 
-std::vector<Eigen::MatrixXd> momentArmsAlong(const MusculoskeletalModel& model, const GeneralisedCoordinates& coordinates,
-                                             const Eigen::MatrixXd& q) {
+std::vector<Eigen::MatrixXd> momentArmsAlong(const MusculoskeletalModel& model,
+                                             const GeneralisedCoordinates& coordinates, const Eigen::MatrixXd& q) {
   const Model& skel = model.skeleton();
   std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(coordinates.count()),
                                    Eigen::MatrixXd(model.segmentCount(), q.cols()));

@@ -27,8 +27,8 @@ Eigen::MatrixXd momentArms(const std::vector<PathState>& states, const Eigen::Ma
 
 /// Moment arms along poses (one column of q per frame): one segments × frames matrix per
 /// coordinate, in the set's order.
-std::vector<Eigen::MatrixXd> momentArmsAlong(const MusculoskeletalModel& model, const GeneralisedCoordinates& coordinates,
-                                             const Eigen::MatrixXd& q);
+std::vector<Eigen::MatrixXd> momentArmsAlong(const MusculoskeletalModel& model,
+                                             const GeneralisedCoordinates& coordinates, const Eigen::MatrixXd& q);
 
 /// Column labels "<segment>_<coordinate>" and the rows (labels × frames) of one table of
 /// every segment's moment arm about every coordinate, coordinate by coordinate.

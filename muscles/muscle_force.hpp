@@ -30,11 +30,11 @@ namespace girdle {
 
 struct MuscleForce {
   MuscleStatus status = MuscleStatus::kNonFinite;
-  bool velocity_beyond_vmax = false;    ///< f_V was negative and has been set to 0
-  double active_force_length = 0.0;     ///< f_L(l̃)
-  double force_velocity = 0.0;          ///< f_V(ṽ), ≥ 0
-  double passive_force_length = 0.0;    ///< f_PE(l̃)
-  double cos_pennation = 0.0;           ///< cos α
+  bool velocity_beyond_vmax = false;       ///< f_V was negative and has been set to 0
+  double active_force_length = 0.0;        ///< f_L(l̃)
+  double force_velocity = 0.0;             ///< f_V(ṽ), ≥ 0
+  double passive_force_length = 0.0;       ///< f_PE(l̃)
+  double cos_pennation = 0.0;              ///< cos α
   double active_fibre_coefficient = 0.0;   ///< F0 f_L f_V (N per unit a)
   double passive_fibre_force = 0.0;        ///< F0 f_PE (N)
   double active_tendon_coefficient = 0.0;  ///< F0 f_L f_V cos α (N per unit a)
@@ -45,9 +45,7 @@ struct MuscleForce {
   /// Fibre force F_M(a) (N).
   double fibreForce(double activation) const { return activation * active_fibre_coefficient + passive_fibre_force; }
   /// Tendon (musculotendon) force F_T(a) = F_M(a) cos α (N).
-  double tendonForce(double activation) const {
-    return activation * active_tendon_coefficient + passive_tendon_force;
-  }
+  double tendonForce(double activation) const { return activation * active_tendon_coefficient + passive_tendon_force; }
 };
 
 /// The force terms of muscle p in fibre state s (s from muscleState(p, …)).

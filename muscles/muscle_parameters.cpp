@@ -22,7 +22,8 @@ std::string describe(double x, const char* unit) {
 
 class Checker {
  public:
-  explicit Checker(const MuscleParameters& p) : element_("muscle " + (p.name.empty() ? std::string("<unnamed>") : p.name)) {}
+  explicit Checker(const MuscleParameters& p)
+      : element_("muscle " + (p.name.empty() ? std::string("<unnamed>") : p.name)) {}
 
   void positive(double x, const char* field, const char* symbol, const char* unit) const {
     if (!(std::isfinite(x) && x > 0.0))
@@ -91,9 +92,8 @@ void validate(const MuscleParameters& p) {
   if (!(std::isfinite(p.min_activation) && p.min_activation >= 0.0 && p.min_activation < 1.0))
     check.fail("min_activation", "a_min must lie in [0, 1) (" + describe(p.min_activation, "") + ")");
   if (!(std::isfinite(p.max_activation) && p.max_activation > p.min_activation && p.max_activation <= 1.0))
-    check.fail("max_activation",
-               "a_max must lie in (a_min, 1] = (" + std::to_string(p.min_activation) + ", 1] (" +
-                   describe(p.max_activation, "") + ")");
+    check.fail("max_activation", "a_max must lie in (a_min, 1] = (" + std::to_string(p.min_activation) + ", 1] (" +
+                                     describe(p.max_activation, "") + ")");
   validateCurves(check, p.curves);
 }
 

@@ -37,18 +37,18 @@ inline constexpr double kDefaultSpecificTension_Pa = 0.33e6;
 
 struct MuscleParameters {
   std::string name;
-  double max_isometric_force = 0.0;          ///< F0 (N)
-  double optimal_fibre_length = 0.0;         ///< L0 (m)
-  double tendon_slack_length = 0.0;          ///< LTs (m)
-  double pennation_at_optimal = 0.0;         ///< α0 (rad)
-  double max_contraction_velocity = 10.0;    ///< vmax (L0/s)
-  double pcsa = 0.0;                         ///< PCSA (m²)
-  double volume = 0.0;                       ///< V (m³)
-  double activation_time_constant = 0.015;   ///< τact (s)
-  double deactivation_time_constant = 0.050; ///< τdeact (s)
-  double min_activation = 0.0;               ///< a_min
-  double max_activation = 1.0;               ///< a_max
-  MuscleCurves curves{};                     ///< default De Groote 2016
+  double max_isometric_force = 0.0;           ///< F0 (N)
+  double optimal_fibre_length = 0.0;          ///< L0 (m)
+  double tendon_slack_length = 0.0;           ///< LTs (m)
+  double pennation_at_optimal = 0.0;          ///< α0 (rad)
+  double max_contraction_velocity = 10.0;     ///< vmax (L0/s)
+  double pcsa = 0.0;                          ///< PCSA (m²)
+  double volume = 0.0;                        ///< V (m³)
+  double activation_time_constant = 0.015;    ///< τact (s)
+  double deactivation_time_constant = 0.050;  ///< τdeact (s)
+  double min_activation = 0.0;                ///< a_min
+  double max_activation = 1.0;                ///< a_max
+  MuscleCurves curves{};                      ///< default De Groote 2016
 
   /// w = L0 sin α0 (m), the constant fibre width of the pennation model.
   double fibreWidth() const;

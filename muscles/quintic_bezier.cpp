@@ -22,8 +22,8 @@ void bernstein(const std::array<double, 6>& p, double u, double& value, double& 
   const double v = 1.0 - u;
   const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
   const double v2 = v * v, v3 = v2 * v, v4 = v3 * v, v5 = v4 * v;
-  value = v5 * p[0] + 5.0 * v4 * u * p[1] + 10.0 * v3 * u2 * p[2] + 10.0 * v2 * u3 * p[3] + 5.0 * v * u4 * p[4] +
-          u5 * p[5];
+  value =
+      v5 * p[0] + 5.0 * v4 * u * p[1] + 10.0 * v3 * u2 * p[2] + 10.0 * v2 * u3 * p[3] + 5.0 * v * u4 * p[4] + u5 * p[5];
   d1 = 5.0 * (v4 * (p[1] - p[0]) + 4.0 * v3 * u * (p[2] - p[1]) + 6.0 * v2 * u2 * (p[3] - p[2]) +
               4.0 * v * u3 * (p[4] - p[3]) + u4 * (p[5] - p[4]));
   d2 = 20.0 * (v3 * (p[2] - 2.0 * p[1] + p[0]) + 3.0 * v2 * u * (p[3] - 2.0 * p[2] + p[1]) +
@@ -37,7 +37,8 @@ QuinticBezierSegment quinticBezierCorner(double x0, double y0, double dydx0, dou
   if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(dydx0) && std::isfinite(x1) && std::isfinite(y1) &&
         std::isfinite(dydx1)))
     throw std::invalid_argument("corner points and slopes must be finite");
-  if (!(x1 > x0)) throw std::invalid_argument("corner end x " + std::to_string(x1) + " is not after start x " + std::to_string(x0));
+  if (!(x1 > x0))
+    throw std::invalid_argument("corner end x " + std::to_string(x1) + " is not after start x " + std::to_string(x0));
   if (!(c > 0.0 && c <= 1.0)) throw std::invalid_argument("corner curviness must lie in (0, 1]");
   // Where the two tangent lines meet.
   const double xc = std::abs(dydx0 - dydx1) > std::sqrt(std::numeric_limits<double>::epsilon())
@@ -75,7 +76,8 @@ QuinticBezierCurve::QuinticBezierCurve(const QuinticBezierSegment* segments, std
     segments_[i] = segments[i];
     const QuinticBezierSegment& s = segments[i];
     for (int k = 1; k < 6; ++k)
-      if (!(s.x[k] >= s.x[k - 1])) throw std::invalid_argument("segment " + std::to_string(i) + ": x control points must not decrease");
+      if (!(s.x[k] >= s.x[k - 1]))
+        throw std::invalid_argument("segment " + std::to_string(i) + ": x control points must not decrease");
     if (!(s.x[5] > s.x[0])) throw std::invalid_argument("segment " + std::to_string(i) + " has no extent in x");
     if (i > 0) {
       const QuinticBezierSegment& prev = segments[i - 1];
@@ -107,8 +109,10 @@ double QuinticBezierCurve::parameterOf(std::size_t segment, double x) const {
     bernstein(s.x, u, xu, dxu, ddxu);
     const double f = xu - x;
     if (f == 0.0) return u;
-    if (f > 0.0) hi = u;
-    else lo = u;
+    if (f > 0.0)
+      hi = u;
+    else
+      lo = u;
     double next = dxu > 0.0 ? u - f / dxu : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::abs(next - u);

@@ -64,10 +64,10 @@ struct Thelen2003Curves {
   static Thelen2003Curves openSim4() { return {}; }
 
   // Derived constants of the force–velocity curve (see the header comment).
-  double eccentricShape() const { return 2.0 + 2.0 / af; }                 ///< c = 2 + 2/Af
+  double eccentricShape() const { return 2.0 + 2.0 / af; }                         ///< c = 2 + 2/Af
   double extrapolationForce() const { return fv_linear_extrap_threshold * flen; }  ///< F̂*
-  double extrapolationVelocity() const;  ///< u* = u(F̂*)
-  double extrapolationSlope() const;     ///< s* = du/dF̂ at F̂*
+  double extrapolationVelocity() const;                                            ///< u* = u(F̂*)
+  double extrapolationSlope() const;                                               ///< s* = du/dF̂ at F̂*
 };
 
 CurveValue thelenActiveForceLength(const Thelen2003Curves& c, double norm_fibre_length);

@@ -23,7 +23,9 @@ WorkingRangeChange applyWorkingRange(MuscleParameters& p, double L_min, double L
     const double a = rigidTendonFibreLength(L_min, L0, LTs, alpha), b = rigidTendonFibreLength(L_max, L0, LTs, alpha);
     return std::pair<double, double>(std::min(a, b), std::max(a, b));
   };
-  const auto inside = [&](const std::pair<double, double>& r) { return r.first >= w.low - kSlack && r.second <= w.high + kSlack; };
+  const auto inside = [&](const std::pair<double, double>& r) {
+    return r.first >= w.low - kSlack && r.second <= w.high + kSlack;
+  };
   // The tendon length that puts l̃ = bound at the path length L (−1: none does).
   const auto tendonFor = [&](double bound, double L, double L0) {
     const double along = (bound * L0) * (bound * L0) - std::pow(L0 * std::sin(alpha), 2);

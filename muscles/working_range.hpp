@@ -32,10 +32,10 @@ double rigidTendonFibreLength(double L, double L0, double LTs, double pennation_
 
 struct WorkingRangeChange {
   bool changed = false;
-  int steps = 0;              // 2 % steps of rule 3
+  int steps = 0;  // 2 % steps of rule 3
   double lo_before = 0.0, hi_before = 0.0, lo_after = 0.0, hi_after = 0.0;
-  bool reached = true;        // false: still outside after 60 steps
-  bool upper_only = false;    // then: only the upper bound enforced (below)
+  bool reached = true;      // false: still outside after 60 steps
+  bool upper_only = false;  // then: only the upper bound enforced (below)
 };
 
 /// Applies the rule to `p` (L0, LTs and volume = PCSA·L0 change).

@@ -27,7 +27,8 @@ class CouplingMask {
   }
   /// Position of the row of muscle `muscle` bounding frame `frame` of the range by frame − 1.
   static std::size_t position(int muscles, int frame, int muscle, ActivationBound bound) {
-    return 2 * (static_cast<std::size_t>(frame - 1) * static_cast<std::size_t>(muscles) + static_cast<std::size_t>(muscle)) +
+    return 2 * (static_cast<std::size_t>(frame - 1) * static_cast<std::size_t>(muscles) +
+                static_cast<std::size_t>(muscle)) +
            static_cast<std::size_t>(bound);
   }
 
@@ -35,7 +36,9 @@ class CouplingMask {
   bool includes(int frame, int muscle, ActivationBound bound) const {
     return included_[position(muscles_, frame, muscle, bound)] != 0;
   }
-  void include(int frame, int muscle, ActivationBound bound) { included_[position(muscles_, frame, muscle, bound)] = 1; }
+  void include(int frame, int muscle, ActivationBound bound) {
+    included_[position(muscles_, frame, muscle, bound)] = 1;
+  }
 
  private:
   int muscles_ = 0;

@@ -16,8 +16,8 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 void checkAngle(const char* what, double deg) {
   if (!std::isfinite(deg) || std::abs(deg) >= 90.0)
-    throw std::invalid_argument(std::string("glenoid frame: ") + what + " must be finite and within (-90, 90) deg (got " +
-                                std::to_string(deg) + ")");
+    throw std::invalid_argument(std::string("glenoid frame: ") + what +
+                                " must be finite and within (-90, 90) deg (got " + std::to_string(deg) + ")");
 }
 
 }  // namespace
@@ -90,12 +90,13 @@ ScapularGlenoidFrame scapularGlenoidFrame(const MusculoskeletalModel& model, con
                                           const std::string& gh_joint, const GlenoidFrameOptions& o) {
   const Model& skel = model.skeleton();
   const auto scapula = skel.findBody(scapula_body);
-  if (!scapula) throw SharingProblemError("model " + skel.name() + ": no body '" + scapula_body + "' for the glenoid frame");
+  if (!scapula)
+    throw SharingProblemError("model " + skel.name() + ": no body '" + scapula_body + "' for the glenoid frame");
   auto landmark = [&](const std::string& name) {
     const auto k = skel.findLandmark(scapula_body, name);
     if (!k)
-      throw SharingProblemError("model " + skel.name() + ": the glenoid frame needs landmark " + scapula_body + "/" + name +
-                                " (GlenoidFrameOptions names AC, TS, AI and GH on the scapula)");
+      throw SharingProblemError("model " + skel.name() + ": the glenoid frame needs landmark " + scapula_body + "/" +
+                                name + " (GlenoidFrameOptions names AC, TS, AI and GH on the scapula)");
     return skel.landmarks()[*k].p_BL_B;
   };
   const Vec3 ac = landmark(o.acromioclavicular), ts = landmark(o.trigonum_spinae), ai = landmark(o.angulus_inferior),

@@ -54,7 +54,7 @@ inline constexpr double kChurchillGlenoidInclination_deg = 4.2;
 
 /// How the glenoid frame is built from the scapula.
 struct GlenoidFrameOptions {
-  double version_deg = kChurchillGlenoidRetroversion_deg;      ///< > 0: retroversion (face turned posteriorly)
+  double version_deg = kChurchillGlenoidRetroversion_deg;     ///< > 0: retroversion (face turned posteriorly)
   double inclination_deg = kChurchillGlenoidInclination_deg;  ///< > 0: superior tilt of the face
   bool left_shoulder = false;  ///< the scapula is a left one (the plane normal flips to stay anterior)
   /// Landmark names on the scapula body.

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <sys/resource.h>
 #include <IpRegOptions.hpp>
 #include <IpSolveStatistics.hpp>
-#include <sys/resource.h>
 
 #include "optim/heap_retention.hpp"
 #include "optim/ipopt_schur_bridge.hpp"
@@ -81,8 +81,7 @@ void setOption(Ipopt::IpoptApplication& app, const std::string& name, const std:
         ok = used == value.size() && o.SetNumericValue(name, v);
         break;
       }
-      default:
-        ok = o.SetStringValue(name, value);
+      default: ok = o.SetStringValue(name, value);
     }
   } catch (const std::exception&) {
     ok = false;
@@ -147,8 +146,8 @@ bool IpoptSharingAdapter::get_constraints_linearity(Ipopt::Index m, LinearityTyp
 }
 
 bool IpoptSharingAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                                             Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
-                                             bool init_lambda, Ipopt::Number* lambda) {
+                                             Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                                             Ipopt::Number* lambda) {
   if (init_x) std::copy(x0_.begin(), x0_.end(), x);
   if (init_z || init_lambda) {
     if (duals_in_ == nullptr || duals_in_->bound_lower.size() != n || duals_in_->bound_upper.size() != n ||
@@ -222,7 +221,8 @@ void IpoptSharingAdapter::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n,
   finalized_ = true;
 }
 
-IpoptRunner::IpoptRunner(const SolverOptions& opts) : options(opts), primary(makeApp(opts, opts.ipopt.mehrotra_algorithm)) {}
+IpoptRunner::IpoptRunner(const SolverOptions& opts)
+    : options(opts), primary(makeApp(opts, opts.ipopt.mehrotra_algorithm)) {}
 
 IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) {
   const std::string& solver = opts.ipopt.linear_solver;
@@ -274,7 +274,8 @@ IpoptRunner::App IpoptRunner::makeApp(const SolverOptions& opts, bool mehrotra) 
     app->Jnlst()->AddJournal(Ipopt::GetRawPtr(a.journal));
   }
   const Ipopt::ApplicationReturnStatus st = app->Initialize();
-  if (st != Ipopt::Solve_Succeeded) throw std::runtime_error(std::string("Ipopt initialisation failed: ") + ipoptStatusName(st));
+  if (st != Ipopt::Solve_Succeeded)
+    throw std::runtime_error(std::string("Ipopt initialisation failed: ") + ipoptStatusName(st));
   return a;
 }
 
@@ -300,8 +301,7 @@ std::string IpoptRunner::linearSolverFor(const SharingNlp& nlp, std::string& not
 }
 
 SolveReport IpoptRunner::runWithFallback(App& a, const SharingNlp& nlp, const std::vector<double>& x0,
-                                         const NlpDuals* warm_duals, std::vector<double>& x_out,
-                                         NlpDuals& duals_out) {
+                                         const NlpDuals* warm_duals, std::vector<double>& x_out, NlpDuals& duals_out) {
   std::string note;
   const std::string solver = linearSolverFor(nlp, note);
   SolveReport rep = runOnce(a, nlp, x0, warm_duals, x_out, duals_out, solver);
@@ -328,8 +328,9 @@ SolveReport IpoptRunner::run(const SharingNlp& nlp, std::vector<double> x0, cons
   return again;
 }
 
-SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vector<double>& x0, const NlpDuals* warm_duals,
-                                 std::vector<double>& x_out, NlpDuals& duals_out, const std::string& linear_solver) {
+SolveReport IpoptRunner::runOnce(App& a, const SharingNlp& nlp, const std::vector<double>& x0,
+                                 const NlpDuals* warm_duals, std::vector<double>& x_out, NlpDuals& duals_out,
+                                 const std::string& linear_solver) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = a.app;
   Ipopt::SmartPtr<StringJournal>& journal = a.journal;
   SolveReport rep;

@@ -12,9 +12,9 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
-#include <functional>
 #include <vector>
 
 #include "optim/sharing_nlp.hpp"
@@ -92,8 +92,8 @@ class StringJournal final : public Ipopt::Journal {
 struct IpoptRunner {
   explicit IpoptRunner(const SolverOptions& options);
   /// Solves one NLP; fills the report (status, iterations, objective, time, sizes, log).
-  SolveReport run(const SharingNlp& nlp, std::vector<double> x0, const NlpDuals* warm_duals,
-                  std::vector<double>& x_out, NlpDuals& duals_out);
+  SolveReport run(const SharingNlp& nlp, std::vector<double> x0, const NlpDuals* warm_duals, std::vector<double>& x_out,
+                  NlpDuals& duals_out);
 
   SolverOptions options;
   /// Passed to each solve's adapter (IpoptSharingAdapter::on_iteration); may be empty.

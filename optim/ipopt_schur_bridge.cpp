@@ -61,9 +61,7 @@ void factorise(ipfint*, ipfint* nz, const ipfint*, const ipfint*, double* a, ipf
   }
   iw[0] = ikeep[0];
   switch (s->factorize({a, static_cast<std::size_t>(*nz)})) {
-    case SchurKktSolver::Status::kOk:
-      info[14] = s->negativeEigenvalues();
-      break;
+    case SchurKktSolver::Status::kOk: info[14] = s->negativeEigenvalues(); break;
     case SchurKktSolver::Status::kSingular:
       info[0] = kSingular;
       info[1] = s->dimension() - 1;  // rank (an estimate; Ipopt only needs "singular")

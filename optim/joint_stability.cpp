@@ -43,8 +43,8 @@ Vec3 GlenoidFrame::direction_G(double theta) const {
 StabilityPolygon::StabilityPolygon(const std::array<double, 8>& ratios) : ratios_(ratios) {
   for (int d = 0; d < 8; ++d)
     if (!std::isfinite(ratios[d]) || ratios[d] <= 0.0)
-      throw std::invalid_argument("stability polygon: ratio " + std::to_string(d) + " (at " +
-                                  std::to_string(45 * d) + " deg) must be positive and finite");
+      throw std::invalid_argument("stability polygon: ratio " + std::to_string(d) + " (at " + std::to_string(45 * d) +
+                                  " deg) must be positive and finite");
   for (int d = 0; d < 8; ++d) {
     const Eigen::Vector2d a = vertex(ratios_, d), b = vertex(ratios_, d + 1);
     const Eigen::Vector2d e = b - a;
@@ -59,8 +59,8 @@ StabilityPolygon::StabilityPolygon(const std::array<double, 8>& ratios) : ratios
       if (j == d || j == (d + 1) % 8) continue;
       if (normals_[d].dot(vertex(ratios_, j)) >= distances_[d] - 1e-12)
         throw std::invalid_argument("stability polygon: the ratios do not give a strictly convex polygon (vertex " +
-                                    std::to_string(45 * j) + " deg lies outside edge " + std::to_string(45 * d) +
-                                    "-" + std::to_string(45 * (d + 1)) + " deg)");
+                                    std::to_string(45 * j) + " deg lies outside edge " + std::to_string(45 * d) + "-" +
+                                    std::to_string(45 * (d + 1)) + " deg)");
     }
 }
 
@@ -107,7 +107,8 @@ StabilityPolygon reverseConePolygon(double half_angle) {
 
 double glenohumeralReactionSign(bool humerus_is_body_b) { return humerus_is_body_b ? 1.0 : -1.0; }
 
-GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec, const Eigen::Ref<const Eigen::VectorXd>& lambda) {
+GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec,
+                                    const Eigen::Ref<const Eigen::VectorXd>& lambda) {
   if (spec.multiplier_offset < 0 || spec.multiplier_offset + 3 > lambda.size())
     throw std::invalid_argument("glenohumeral state '" + spec.name + "': multiplier offset out of range");
   const GlenoidFrame g = spec.glenoid.orthonormalised();
@@ -129,7 +130,8 @@ GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec, const
   const Vec3& rn = r.normal_G;
   s.load_on_glenoid_N = Vec3(load.dot(r.ninetyDirection_G()), load.dot(r.zero_direction_G), load.dot(rn));
   // Into the glenoid (along −n) and across it.
-  s.load_angle_from_normal_deg = std::atan2((load - load.dot(rn) * rn).norm(), -load.dot(rn)) * 180.0 / std::numbers::pi;
+  s.load_angle_from_normal_deg =
+      std::atan2((load - load.dot(rn) * rn).norm(), -load.dot(rn)) * 180.0 / std::numbers::pi;
   s.limit_ratio = spec.polygon.limitAt(s.direction_deg * std::numbers::pi / 180.0);
   if (s.compression_N > 0.0) {
     s.ratio = shear2 / s.compression_N;

@@ -137,14 +137,14 @@ StabilityPolygon reverseConePolygon(double half_angle_rad);
 /// Where the GH multipliers sit and how to read them.
 struct GlenohumeralStabilitySpec {
   std::string name = "GH";
-  int multiplier_offset = -1;     ///< first of the 3 GH multipliers within λ (row offset of the joint in Φ_v)
-  double reaction_sign = +1.0;    ///< σ: force of the glenoid on the humerus = σ λ_GH
+  int multiplier_offset = -1;   ///< first of the 3 GH multipliers within λ (row offset of the joint in Φ_v)
+  double reaction_sign = +1.0;  ///< σ: force of the glenoid on the humerus = σ λ_GH
   GlenoidFrame glenoid{};
   /// The frame of the reported load components (GlenohumeralState::load_on_glenoid_N);
   /// empty: `glenoid`. Set when `glenoid` is not the scapula's glenoid (a reverse prosthesis).
   std::optional<GlenoidFrame> reporting_glenoid;
   StabilityPolygon polygon{};
-  double min_compression_N = 0.0; ///< c ≥ this (N)
+  double min_compression_N = 0.0;  ///< c ≥ this (N)
 };
 
 /// σ for a spherical GH joint: +1 if the humerus is the joint's body B (child), −1 if A.
@@ -152,15 +152,15 @@ double glenohumeralReactionSign(bool humerus_is_body_b);
 
 /// The GH force at one frame seen in the glenoid frame.
 struct GlenohumeralState {
-  Vec3 force_on_humerus_G = Vec3::Zero();  ///< R = σ λ_GH (N)
-  double compression_N = 0.0;              ///< c = R·n
-  double shear_N = 0.0;                    ///< |s|
+  Vec3 force_on_humerus_G = Vec3::Zero();           ///< R = σ λ_GH (N)
+  double compression_N = 0.0;                       ///< c = R·n
+  double shear_N = 0.0;                             ///< |s|
   Eigen::Vector2d ratio = Eigen::Vector2d::Zero();  ///< s/c in (e0, e90) components
-  double ratio_magnitude = 0.0;            ///< |s|/c
-  double direction_deg = 0.0;              ///< θ of s in [0, 360) (0 when s = 0)
-  double limit_ratio = 0.0;                ///< polygon radius in that direction
-  double margin = 0.0;                     ///< polygon margin of s/c (> 0 inside); −∞ if c ≤ 0
-  double utilisation = 0.0;                ///< |s/c| / limit (≤ 1 admissible); +∞ if c ≤ 0
+  double ratio_magnitude = 0.0;                     ///< |s|/c
+  double direction_deg = 0.0;                       ///< θ of s in [0, 360) (0 when s = 0)
+  double limit_ratio = 0.0;                         ///< polygon radius in that direction
+  double margin = 0.0;                              ///< polygon margin of s/c (> 0 inside); −∞ if c ≤ 0
+  double utilisation = 0.0;                         ///< |s/c| / limit (≤ 1 admissible); +∞ if c ≤ 0
   /// L = −R in the reporting frame: (L·e90, L·e0, L·n) = (X anterior, Y superior, Z lateral)
   /// for the anatomical glenoid (N), as the OrthoLoad implants report the contact force.
   Vec3 load_on_glenoid_N = Vec3::Zero();
@@ -169,14 +169,15 @@ struct GlenohumeralState {
 };
 
 /// Evaluates the GH force of multipliers λ (the whole λ vector of the frame).
-GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec, const Eigen::Ref<const Eigen::VectorXd>& lambda);
+GlenohumeralState glenohumeralState(const GlenohumeralStabilitySpec& spec,
+                                    const Eigen::Ref<const Eigen::VectorXd>& lambda);
 
 /// One scapulothoracic contact point (a point-on-ellipsoid constraint).
 struct ScapulothoracicContactSpec {
   std::string name = "ST";
-  int multiplier_row = -1;                ///< its multiplier within λ (row offset in Φ_v)
-  double force_per_unit_multiplier = 1.0; ///< s = ρ|M d| > 0: |reaction| = s |λ| (N per unit λ)
-  double min_compression_N = 0.0;         ///< N ≥ this
+  int multiplier_row = -1;                 ///< its multiplier within λ (row offset in Φ_v)
+  double force_per_unit_multiplier = 1.0;  ///< s = ρ|M d| > 0: |reaction| = s |λ| (N per unit λ)
+  double min_compression_N = 0.0;          ///< N ≥ this
 };
 
 /// Compression N = −s λ (N; > 0 admissible).

@@ -12,7 +12,9 @@ namespace girdle {
 
 namespace {
 
-std::string frameLabel(int t, double time) { return "frame " + std::to_string(t) + " (t = " + std::to_string(time) + " s)"; }
+std::string frameLabel(int t, double time) {
+  return "frame " + std::to_string(t) + " (t = " + std::to_string(time) + " s)";
+}
 
 int requireConstraint(const Model& m, const std::string& name, const std::string& what) {
   const auto k = m.findConstraint(name);
@@ -27,7 +29,9 @@ std::vector<bool> addMuscles(const MusculoskeletalModel& model, const ModelProbl
   std::vector<bool> disabled(model.segmentCount(), false);
   for (const std::string& name : options.disabled_segments) {
     const auto i = model.findSegment(name);
-    if (!i) throw SharingProblemError("model " + model.skeleton().name() + ": no muscle segment named '" + name + "' to disable");
+    if (!i)
+      throw SharingProblemError("model " + model.skeleton().name() + ": no muscle segment named '" + name +
+                                "' to disable");
     disabled[*i] = true;
     p.muscles[*i].min_activation = p.muscles[*i].max_activation = 0.0;
   }
@@ -45,8 +49,8 @@ void addBodyRowsAndReserves(const Model& skel, const ModelProblemOptions& option
     for (const char* axis : {"x", "y", "z"}) p.coordinate_labels.push_back(body + "_m" + axis);
     if (options.reserves && skel.body(i).mass_kg > 0.0)
       for (int j = 0; j < 3; ++j)
-        p.reserves.push_back({body + "_reserve_m" + std::string(1, "xyz"[j]), 6 * i + 3 + j, options.reserve_strength_Nm,
-                              options.reserve_weight, kUnbounded});
+        p.reserves.push_back({body + "_reserve_m" + std::string(1, "xyz"[j]), 6 * i + 3 + j,
+                              options.reserve_strength_Nm, options.reserve_weight, kUnbounded});
   }
 }
 
@@ -114,8 +118,8 @@ StabilityGeometry stabilityGeometry(const MusculoskeletalModel& model, const Mod
 }
 
 /// Φ_v, M v̇ and g of frame t (the workspace left at the frame's pose and velocities).
-void setFrameDynamics(const Model& skel, Workspace& ws, const Eigen::SparseMatrix<double>& M, const MotionFrames& motion,
-                      int t, SharingFrame& f) {
+void setFrameDynamics(const Model& skel, Workspace& ws, const Eigen::SparseMatrix<double>& M,
+                      const MotionFrames& motion, int t, SharingFrame& f) {
   const std::string where = frameLabel(t, motion.time[t]);
   if (!motion.q.col(t).allFinite() || !motion.v.col(t).allFinite() || !motion.vdot.col(t).allFinite())
     throw SharingProblemError(where + ": the motion has NaN or infinite coordinates");

@@ -31,10 +31,10 @@ namespace girdle {
 
 /// The kinematics of a motion as the builder needs them (one column per frame).
 struct MotionFrames {
-  Eigen::VectorXd time;   // s
-  Eigen::MatrixXd q;      // 7 per body
-  Eigen::MatrixXd v;      // 6 per body
-  Eigen::MatrixXd vdot;   // 6 per body
+  Eigen::VectorXd time;                       // s
+  Eigen::MatrixXd q;                          // 7 per body
+  Eigen::MatrixXd v;                          // 6 per body
+  Eigen::MatrixXd vdot;                       // 6 per body
   std::vector<std::vector<PointLoad>> loads;  // per frame (may be empty)
 };
 
@@ -77,8 +77,8 @@ struct ModelProblemOptions {
 
 struct ModelSharingProblem {
   SharingProblem problem;
-  std::vector<std::vector<PathState>> paths;    // [frame][segment]
-  std::vector<std::vector<MuscleState>> states; // [frame][segment]
+  std::vector<std::vector<PathState>> paths;     // [frame][segment]
+  std::vector<std::vector<MuscleState>> states;  // [frame][segment]
   /// The glenoid frame in the scapula (with GH stability on; also under a reverse prosthesis,
   /// where it is the frame of the reported force components only).
   std::optional<ScapularGlenoidFrame> glenoid;

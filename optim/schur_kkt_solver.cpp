@@ -153,8 +153,8 @@ bool SchurKktSolver::analyse(const std::vector<char>& is_primal) {
     band_pos_ = std::move(rcm_pos);
   }
   if (static_cast<double>(kd_ + 1) * nd > max_band_doubles_) {
-    reason_ = "the ordered Schur complement has half-bandwidth " + std::to_string(kd_) + " for " +
-              std::to_string(nd) + " duals (band storage over the limit)";
+    reason_ = "the ordered Schur complement has half-bandwidth " + std::to_string(kd_) + " for " + std::to_string(nd) +
+              " duals (band storage over the limit)";
     return false;
   }
 

@@ -70,12 +70,12 @@ class SchurKktSolver {
   std::string reason_;
 
   // Factorisation.
-  std::vector<double> diag_;         // diagonal of K
-  std::vector<char> split_;          // diag_ > 0
-  std::vector<double> h_;            // primal diagonal
-  std::vector<double> a_;            // A entries, CSC by primal column (same layout as col_dual_)
-  mutable std::vector<double> band_; // Cholesky factor of S in LAPACK lower band storage
-  std::vector<double> pivot_scale_;  // S_jj before the factorisation
+  std::vector<double> diag_;          // diagonal of K
+  std::vector<char> split_;           // diag_ > 0
+  std::vector<double> h_;             // primal diagonal
+  std::vector<double> a_;             // A entries, CSC by primal column (same layout as col_dual_)
+  mutable std::vector<double> band_;  // Cholesky factor of S in LAPACK lower band storage
+  std::vector<double> pivot_scale_;   // S_jj before the factorisation
   mutable std::vector<double> work_;
   bool factorised_ = false;
 };

@@ -24,8 +24,7 @@ Eigen::VectorXd SharingAnalysis::reactionMagnitude(int joint) const {
   return n;
 }
 
-SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::Motion& mot,
-                               const AnalysisOptions& o) {
+SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::Motion& mot, const AnalysisOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   // Checked before the (long) build so that a bad option fails at once.
   if (!(o.body_mass_kg > 0.0) || !std::isfinite(o.body_mass_kg))
@@ -75,8 +74,10 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
       a.musculotendon_velocity_m_s(i, t) = built.states[t][i].musculotendon_velocity;
     }
   for (int i = 0; i < m; ++i) {
-    const Eigen::VectorXd force = a.forces.tendon.row(i).transpose(), velocity = a.musculotendon_velocity_m_s.row(i).transpose();
-    a.work.push_back(muscleWork({a.time.data(), static_cast<std::size_t>(n)}, {force.data(), static_cast<std::size_t>(n)},
+    const Eigen::VectorXd force = a.forces.tendon.row(i).transpose(),
+                          velocity = a.musculotendon_velocity_m_s.row(i).transpose();
+    a.work.push_back(muscleWork({a.time.data(), static_cast<std::size_t>(n)},
+                                {force.data(), static_cast<std::size_t>(n)},
                                 {velocity.data(), static_cast<std::size_t>(n)}, model.segments()[i].name));
   }
   for (const auto& s : model.segments()) a.segment_names.push_back(s.name), a.segment_muscles.push_back(s.muscle);
@@ -161,12 +162,9 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
     // The glenoid frame in the scapula body (optim/glenoid_frame.hpp), unit vectors and m.
     const ScapularGlenoidFrame& g = *a.glenoid;
     auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
-    j["glenoid_frame"] = {{"version_deg", g.version_deg},
-                          {"inclination_deg", g.inclination_deg},
-                          {"normal_scapula", vec(g.normal_B)},
-                          {"superior_scapula", vec(g.superior_B)},
-                          {"anterior_scapula", vec(g.anterior_B)},
-                          {"centre_scapula_m", vec(g.centre_B)},
+    j["glenoid_frame"] = {{"version_deg", g.version_deg},          {"inclination_deg", g.inclination_deg},
+                          {"normal_scapula", vec(g.normal_B)},     {"superior_scapula", vec(g.superior_B)},
+                          {"anterior_scapula", vec(g.anterior_B)}, {"centre_scapula_m", vec(g.centre_B)},
                           {"head_radius_m", g.head_radius_m}};
   }
   for (std::size_t i = 0; i < a.segment_names.size(); ++i)
@@ -174,7 +172,8 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   for (std::size_t i = 0; i < a.work.size(); ++i)
     j["muscle_work_J"][a.segment_names[i]] = {
         {"positive", a.work[i].positive}, {"negative", a.work[i].negative}, {"net", a.work[i].net}};
-  for (std::size_t i = 0; i < a.segment_muscles.size(); ++i) j["segment_muscle"][a.segment_names[i]] = a.segment_muscles[i];
+  for (std::size_t i = 0; i < a.segment_muscles.size(); ++i)
+    j["segment_muscle"][a.segment_names[i]] = a.segment_muscles[i];
   j["body_mass_kg"] = a.options.body_mass_kg;
   for (std::size_t k = 0; k < a.joint_names.size(); ++k) {
     const double peak_N = a.reactionMagnitude(static_cast<int>(k)).maxCoeff();

@@ -7,8 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,15 +29,15 @@ struct AnalysisOptions {
   /// p of ActivationPower (Σ a^p) and StressPower; 2 for "activation2" and "stress2", and
   /// OpenSim's activation_exponent with --opensim-setup.
   double objective_exponent = 2.0;
-  bool coupling = true;       ///< activation dynamics between frames
-  bool stability = true;      ///< GH stability polygon and ST compression (false: neither)
-  bool gh_stability = true;   ///< with `stability`: the GH stability rows
-  bool st_compression = true; ///< with `stability`: the ST compression rows
+  bool coupling = true;        ///< activation dynamics between frames
+  bool stability = true;       ///< GH stability polygon and ST compression (false: neither)
+  bool gh_stability = true;    ///< with `stability`: the GH stability rows
+  bool st_compression = true;  ///< with `stability`: the ST compression rows
   bool reserves = true;
   double reserve_weight = ModelProblemOptions{}.reserve_weight;
   /// The model's coordinate actuators (ModelProblemOptions::model_actuators).
   bool model_actuators = true;
-  bool passive = true;        ///< the passive muscle force
+  bool passive = true;  ///< the passive muscle force
   /// Quental et al. do not state the subject's mass; their Table 1 segment masses match
   /// 75–80 kg with common segment-mass ratios (reference/validation-data.md).
   double body_mass_kg = 77.5;
@@ -71,26 +71,26 @@ struct SharingAnalysis {
   std::optional<ScapularGlenoidFrame> glenoid;
   SharingSolution solution;
   SharingSummary summary;
-  MuscleForceSeries forces;                  ///< m × frames
-  Eigen::MatrixXd musculotendon_length_m;    ///< l_MT, m × frames
-  Eigen::MatrixXd musculotendon_velocity_m_s;///< v_MT (lengthening positive), m × frames
+  MuscleForceSeries forces;                    ///< m × frames
+  Eigen::MatrixXd musculotendon_length_m;      ///< l_MT, m × frames
+  Eigen::MatrixXd musculotendon_velocity_m_s;  ///< v_MT (lengthening positive), m × frames
   /// Work of each segment's tendon force on the skeleton over the motion (muscle_work.hpp:
   /// P = −F_T v_MT, positive when shortening under load), J.
   std::vector<WorkSummary> work;
-  Eigen::MatrixXd reserves;                  ///< r × frames (N·m)
-  Eigen::MatrixXd reaction_force_N;          ///< 3 per joint × frames
-  Eigen::MatrixXd reaction_moment_Nm;        ///< 3 per joint × frames
+  Eigen::MatrixXd reserves;            ///< r × frames (N·m)
+  Eigen::MatrixXd reaction_force_N;    ///< 3 per joint × frames
+  Eigen::MatrixXd reaction_moment_Nm;  ///< 3 per joint × frames
   /// The same wrenches in the axes of each joint's body B (the joint's own frame in the
   /// Quental model, whose joints are defined on the body axes); global axes if B is ground.
-  Eigen::MatrixXd reaction_force_B_N;        ///< 3 per joint × frames
-  Eigen::MatrixXd reaction_moment_B_Nm;      ///< 3 per joint × frames
+  Eigen::MatrixXd reaction_force_B_N;    ///< 3 per joint × frames
+  Eigen::MatrixXd reaction_moment_B_Nm;  ///< 3 per joint × frames
   double body_weight_N = 0.0;
-  std::vector<int> failed_frames;            ///< not within tolerance, or Ipopt found no usable point
+  std::vector<int> failed_frames;  ///< not within tolerance, or Ipopt found no usable point
   /// Within tolerance (equations, bounds, inequalities, coupling) at an Ipopt point of the
   /// acceptable level only: usable results whose optimality is proven to Ipopt's acceptable
   /// tolerances, not to its tol. In a global solve every frame shares the NLP's status.
   std::vector<int> acceptable_frames;
-  double seconds = 0.0;                      ///< wall time of the analysis (build, solve, post-processing)
+  double seconds = 0.0;  ///< wall time of the analysis (build, solve, post-processing)
 
   int frames() const { return static_cast<int>(time.size()); }
   /// |reaction force| of joint k per frame (N).

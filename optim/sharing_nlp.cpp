@@ -53,8 +53,9 @@ bool reducedFormulationApplies(const SharingProblem& p, int first, int count, st
     qr.setThreshold(tol);
     qr.compute(denseTranspose(p.frames[t].constraint_jacobian));
     if (qr.rank() < k) {
-      if (reason) *reason = "frame " + std::to_string(t) + ": the constraint Jacobian has rank " + std::to_string(qr.rank()) +
-                            " < " + std::to_string(k) + " (redundant constraints: the multipliers are not unique)";
+      if (reason)
+        *reason = "frame " + std::to_string(t) + ": the constraint Jacobian has rank " + std::to_string(qr.rank()) +
+                  " < " + std::to_string(k) + " (redundant constraints: the multipliers are not unique)";
       return false;
     }
   }
@@ -65,15 +66,18 @@ SharingNlp::SharingNlp(const SharingProblem& p, int first, int count, bool activ
                        const Eigen::VectorXd* prev, SharingFormulation formulation, const CouplingMask* coupling_mask)
     : p_(p), formulation_(formulation), first_(first), count_(count) {
   if (formulation_ == SharingFormulation::kAuto)
-    formulation_ = reducedFormulationApplies(p, first, count) ? SharingFormulation::kReduced : SharingFormulation::kFull;
+    formulation_ =
+        reducedFormulationApplies(p, first, count) ? SharingFormulation::kReduced : SharingFormulation::kFull;
   allocate();
   const EnergyCostWeights w = effectiveEnergyWeights(p);
   int row = 0;
   for (int s = 0; s < count_; ++s) {
     const SharingFrame& f = p.frames[first_ + s];
     setVariableBounds(s, activation_dynamics ? prev : nullptr);  // a⁻ bounds a_0 with activation dynamics only
-    if (formulation_ == SharingFormulation::kFull) addFrameFull(s, f, row);
-    else addFrameReduced(s, f, row);
+    if (formulation_ == SharingFormulation::kFull)
+      addFrameFull(s, f, row);
+    else
+      addFrameReduced(s, f, row);
     addMinMaxRows(s, row);
     setObjectiveTerms(s, w);
     setSmoothness(s, prev);
@@ -101,8 +105,8 @@ void SharingNlp::allocate() {
   frame_const_.assign(count_, 0.0);
   smooth_.assign(count_, 0.0);
   exponent_ = obj.exponent;
-  has_power_ = (obj.kind == ObjectiveKind::kActivationPower || obj.kind == ObjectiveKind::kStressPower) &&
-               obj.exponent != 2.0;
+  has_power_ =
+      (obj.kind == ObjectiveKind::kActivationPower || obj.kind == ObjectiveKind::kStressPower) && obj.exponent != 2.0;
   hessian_constant_ = !has_power_;
   if (obj.kind == ObjectiveKind::kStressPower) objective_scale_ = std::pow(obj.stress_reference_Pa, -obj.exponent);
   if (formulation_ == SharingFormulation::kReduced) {
@@ -155,7 +159,8 @@ void SharingNlp::setObjectiveTerms(int s, const EnergyCostWeights& w) {
   const SharingObjective& obj = p_.objective;
   const SharingFrame& f = p_.frames[first_ + s];
   const int o = s * nx_;
-  const Eigen::VectorXd& K = f.active_fibre_coefficient.size() == m_ ? f.active_fibre_coefficient : f.active_tendon_coefficient;
+  const Eigen::VectorXd& K =
+      f.active_fibre_coefficient.size() == m_ ? f.active_fibre_coefficient : f.active_tendon_coefficient;
   for (int i = 0; i < m_; ++i) {
     const SharingMuscle& mu = p_.muscles[i];
     switch (obj.kind) {
@@ -167,18 +172,20 @@ void SharingNlp::setObjectiveTerms(int s, const EnergyCostWeights& w) {
         break;
       }
       case ObjectiveKind::kActivationPower:
-        if (has_power_) pow_w_[o + i] = 1.0;
-        else quad_[o + i] = 1.0;
+        if (has_power_)
+          pow_w_[o + i] = 1.0;
+        else
+          quad_[o + i] = 1.0;
         break;
       case ObjectiveKind::kStressPower: {
         const double sk = K[i] / mu.pcsa;  // Pa per unit a
-        if (has_power_) pow_w_[o + i] = std::pow(sk, obj.exponent);
-        else quad_[o + i] = sk * sk;
+        if (has_power_)
+          pow_w_[o + i] = std::pow(sk, obj.exponent);
+        else
+          quad_[o + i] = sk * sk;
         break;
       }
-      case ObjectiveKind::kMinMaxActivation:
-        quad_[o + i] = obj.minmax_regularisation;
-        break;
+      case ObjectiveKind::kMinMaxActivation: quad_[o + i] = obj.minmax_regularisation; break;
     }
   }
   if (has_z_) lin_[o + boundOffset()] = 1.0;
@@ -196,7 +203,8 @@ void SharingNlp::setSmoothness(int s, const Eigen::VectorXd* prev) {
   const int t = first_ + s;
   const int o = s * nx_;
   const double ws = p_.coupling.smoothness_weight;
-  if (ws > 0.0 && t > 0 && (s > 0 || prev != nullptr)) smooth_[s] = ws / (p_.frames[t].time_s - p_.frames[t - 1].time_s);
+  if (ws > 0.0 && t > 0 && (s > 0 || prev != nullptr))
+    smooth_[s] = ws / (p_.frames[t].time_s - p_.frames[t - 1].time_s);
   if (s == 0 && smooth_[0] > 0.0) {
     // w (a − a⁻)² = w a² − 2 w a⁻ a + w a⁻²: folded into the frame's own terms.
     for (int i = 0; i < m_; ++i) {
@@ -486,7 +494,8 @@ void SharingNlp::recover(const double* x, int s, Eigen::Ref<Eigen::VectorXd> a, 
 }
 
 void SharingNlp::setFrame(std::vector<double>& x, int s, const Eigen::Ref<const Eigen::VectorXd>& a,
-                          const Eigen::Ref<const Eigen::VectorXd>& lambda, const Eigen::Ref<const Eigen::VectorXd>& u) const {
+                          const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                          const Eigen::Ref<const Eigen::VectorXd>& u) const {
   const int o = s * nx_;
   double amax = 0.0;
   for (int i = 0; i < m_; ++i) {
@@ -512,8 +521,9 @@ std::vector<double> SharingNlp::startingPoint(const Eigen::MatrixXd* A, const Ei
     const int t = first_ + s;
     for (int i = 0; i < m_; ++i) {
       const SharingMuscle& mu = p_.muscles[i];
-      a[i] = (A && A->rows() == m_ && A->cols() == nframes) ? (*A)(i, t)
-                                                            : mu.min_activation + 0.05 * (mu.max_activation - mu.min_activation);
+      a[i] = (A && A->rows() == m_ && A->cols() == nframes)
+                 ? (*A)(i, t)
+                 : mu.min_activation + 0.05 * (mu.max_activation - mu.min_activation);
     }
     lam.setZero();
     if (L && L->rows() == k_ && L->cols() == nframes) lam = L->col(t);

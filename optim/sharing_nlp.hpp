@@ -68,8 +68,7 @@ class SharingNlp {
   /// active-set strategy of the solver.
   SharingNlp(const SharingProblem& problem, int first, int count, bool activation_dynamics,
              const Eigen::VectorXd* previous_activations = nullptr,
-             SharingFormulation formulation = SharingFormulation::kFull,
-             const CouplingMask* coupling_mask = nullptr);
+             SharingFormulation formulation = SharingFormulation::kFull, const CouplingMask* coupling_mask = nullptr);
 
   /// Whether an activation-dynamics row with coefficient c (α or β') can ever be active:
   /// false when the bounds imply it to within 1e-12 (c ≥ 1 − 1e-12).

@@ -11,8 +11,10 @@ namespace {
 
 [[noreturn]] void fail(int frame, const std::string& field, const std::string& problem) {
   std::ostringstream os;
-  if (frame >= 0) os << "sharing problem, frame " << frame << ", field '" << field << "': " << problem;
-  else os << "sharing problem, field '" << field << "': " << problem;
+  if (frame >= 0)
+    os << "sharing problem, frame " << frame << ", field '" << field << "': " << problem;
+  else
+    os << "sharing problem, field '" << field << "': " << problem;
   throw SharingProblemError(os.str());
 }
 
@@ -25,8 +27,10 @@ Eigen::VectorXd reserveGeneralisedForce(const SharingProblem& p, int t, int j) {
   const ReserveActuator& ra = p.reserves.at(j);
   const int nv = p.coordinateCount();
   Eigen::VectorXd d = Eigen::VectorXd::Zero(nv);
-  if (ra.coordinate >= 0) d[ra.coordinate] = 1.0;
-  else d = p.frames.at(t).reserve_directions.col(j);
+  if (ra.coordinate >= 0)
+    d[ra.coordinate] = 1.0;
+  else
+    d = p.frames.at(t).reserve_directions.col(j);
   return ra.strength * d;
 }
 
@@ -105,13 +109,15 @@ void validateMuscles(const SharingProblem& p) {
     const std::string f = "muscles[" + std::to_string(i) + "] (" + mu.name + ")";
     if (!(std::isfinite(mu.min_activation) && std::isfinite(mu.max_activation) && mu.min_activation >= 0.0 &&
           mu.min_activation <= mu.max_activation))
-      fail(-1, f, "activation bounds must satisfy 0 <= a_min <= a_max (got [" + std::to_string(mu.min_activation) +
-                      ", " + std::to_string(mu.max_activation) + "])");
+      fail(-1, f,
+           "activation bounds must satisfy 0 <= a_min <= a_max (got [" + std::to_string(mu.min_activation) + ", " +
+               std::to_string(mu.max_activation) + "])");
     if (!(mu.activation_time_constant > 0.0 && mu.deactivation_time_constant > 0.0 &&
           std::isfinite(mu.activation_time_constant) && std::isfinite(mu.deactivation_time_constant)))
       fail(-1, f, "activation and deactivation time constants must be positive and finite");
     const ObjectiveKind kind = p.objective.kind;
-    if ((kind == ObjectiveKind::kEnergy || kind == ObjectiveKind::kStressPower) && !(mu.pcsa > 0.0 && std::isfinite(mu.pcsa)))
+    if ((kind == ObjectiveKind::kEnergy || kind == ObjectiveKind::kStressPower) &&
+        !(mu.pcsa > 0.0 && std::isfinite(mu.pcsa)))
       fail(-1, f, "the objective needs a positive PCSA (got " + std::to_string(mu.pcsa) + " m^2)");
     if (kind == ObjectiveKind::kEnergy && !(mu.volume > 0.0 && std::isfinite(mu.volume)))
       fail(-1, f, "the energy objective needs a positive volume (got " + std::to_string(mu.volume) + " m^3)");
@@ -147,11 +153,11 @@ void validateObjectiveAndLabels(const SharingProblem& p) {
     fail(-1, "objective.energy_weights", "c1, c2, c3 must be >= 0");
   if (!(p.coupling.smoothness_weight >= 0.0)) fail(-1, "coupling.smoothness_weight", "must be >= 0");
   if (!p.coordinate_labels.empty() && static_cast<int>(p.coordinate_labels.size()) != nv)
-    fail(-1, "coordinate_labels", "has " + std::to_string(p.coordinate_labels.size()) + " labels for " +
-                                      std::to_string(nv) + " coordinates");
+    fail(-1, "coordinate_labels",
+         "has " + std::to_string(p.coordinate_labels.size()) + " labels for " + std::to_string(nv) + " coordinates");
   if (!p.multiplier_labels.empty() && static_cast<int>(p.multiplier_labels.size()) != k)
-    fail(-1, "multiplier_labels", "has " + std::to_string(p.multiplier_labels.size()) + " labels for " +
-                                      std::to_string(k) + " multipliers");
+    fail(-1, "multiplier_labels",
+         "has " + std::to_string(p.multiplier_labels.size()) + " labels for " + std::to_string(k) + " multipliers");
 }
 
 /// Frame t's time and sizes against frame 0's and the problem's counts.
@@ -160,18 +166,24 @@ void validateFrameSizes(const SharingProblem& p, int t) {
   const SharingFrame& f = p.frames[t];
   if (!std::isfinite(f.time_s)) fail(t, "time_s", "is not finite");
   if (t > 0 && !(f.time_s > p.frames[t - 1].time_s))
-    fail(t, "time_s", "times must increase strictly (" + std::to_string(p.frames[t - 1].time_s) + " then " +
-                          std::to_string(f.time_s) + " s)");
+    fail(t, "time_s",
+         "times must increase strictly (" + std::to_string(p.frames[t - 1].time_s) + " then " +
+             std::to_string(f.time_s) + " s)");
   if (f.constraint_jacobian.rows() != k || f.constraint_jacobian.cols() != nv)
-    fail(t, "constraint_jacobian", "is " + sizeText(f.constraint_jacobian.rows(), f.constraint_jacobian.cols()) +
-                                       ", expected " + sizeText(k, nv) + " (as frame 0)");
-  if (f.inertial_force.size() != nv) fail(t, "inertial_force", "size " + std::to_string(f.inertial_force.size()) + ", expected " + std::to_string(nv));
-  if (f.applied_force.size() != nv) fail(t, "applied_force", "size " + std::to_string(f.applied_force.size()) + ", expected " + std::to_string(nv));
+    fail(t, "constraint_jacobian",
+         "is " + sizeText(f.constraint_jacobian.rows(), f.constraint_jacobian.cols()) + ", expected " +
+             sizeText(k, nv) + " (as frame 0)");
+  if (f.inertial_force.size() != nv)
+    fail(t, "inertial_force", "size " + std::to_string(f.inertial_force.size()) + ", expected " + std::to_string(nv));
+  if (f.applied_force.size() != nv)
+    fail(t, "applied_force", "size " + std::to_string(f.applied_force.size()) + ", expected " + std::to_string(nv));
   if (f.unit_tension_force.rows() != nv || f.unit_tension_force.cols() != m)
-    fail(t, "unit_tension_force", "is " + sizeText(f.unit_tension_force.rows(), f.unit_tension_force.cols()) +
-                                      ", expected " + sizeText(nv, m));
-  if (f.active_tendon_coefficient.size() != m) fail(t, "active_tendon_coefficient", "size must be the muscle count " + std::to_string(m));
-  if (f.passive_tendon_force.size() != m) fail(t, "passive_tendon_force", "size must be the muscle count " + std::to_string(m));
+    fail(t, "unit_tension_force",
+         "is " + sizeText(f.unit_tension_force.rows(), f.unit_tension_force.cols()) + ", expected " + sizeText(nv, m));
+  if (f.active_tendon_coefficient.size() != m)
+    fail(t, "active_tendon_coefficient", "size must be the muscle count " + std::to_string(m));
+  if (f.passive_tendon_force.size() != m)
+    fail(t, "passive_tendon_force", "size must be the muscle count " + std::to_string(m));
   if (f.active_fibre_coefficient.size() != 0 && f.active_fibre_coefficient.size() != m)
     fail(t, "active_fibre_coefficient", "size must be 0 or the muscle count " + std::to_string(m));
 }
@@ -187,7 +199,8 @@ void validateFrameValues(const SharingProblem& p, int t) {
            "must be finite and >= 0 (a muscle cannot push)");
     if (f.active_fibre_coefficient.size() == m &&
         !(f.active_fibre_coefficient[i] >= 0.0 && std::isfinite(f.active_fibre_coefficient[i])))
-      fail(t, "active_fibre_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite and >= 0");
+      fail(t, "active_fibre_coefficient[" + std::to_string(i) + "] (" + p.muscles[i].name + ")",
+           "must be finite and >= 0");
     if (!std::isfinite(f.passive_tendon_force[i]))
       fail(t, "passive_tendon_force[" + std::to_string(i) + "] (" + p.muscles[i].name + ")", "must be finite");
   }
@@ -198,14 +211,18 @@ void validateFrameValues(const SharingProblem& p, int t) {
       if (!std::isfinite(it.value())) fail(t, "constraint_jacobian", "contains a non-finite value");
   for (int c = 0; c < f.unit_tension_force.outerSize(); ++c)
     for (Eigen::SparseMatrix<double>::InnerIterator it(f.unit_tension_force, c); it; ++it)
-      if (!std::isfinite(it.value())) fail(t, "unit_tension_force", "contains a non-finite value (muscle " + p.muscles[c].name + ")");
-  const bool needs_directions = std::any_of(p.reserves.begin(), p.reserves.end(), [](const ReserveActuator& a) { return a.coordinate < 0; });
+      if (!std::isfinite(it.value()))
+        fail(t, "unit_tension_force", "contains a non-finite value (muscle " + p.muscles[c].name + ")");
+  const bool needs_directions =
+      std::any_of(p.reserves.begin(), p.reserves.end(), [](const ReserveActuator& a) { return a.coordinate < 0; });
   if (needs_directions && (f.reserve_directions.rows() != nv || f.reserve_directions.cols() != r))
-    fail(t, "reserve_directions", "is " + sizeText(f.reserve_directions.rows(), f.reserve_directions.cols()) +
-                                      ", expected " + sizeText(nv, r) + " (a reserve has coordinate -1)");
+    fail(t, "reserve_directions",
+         "is " + sizeText(f.reserve_directions.rows(), f.reserve_directions.cols()) + ", expected " + sizeText(nv, r) +
+             " (a reserve has coordinate -1)");
   for (const auto* bounds : {&f.multiplier_lower, &f.multiplier_upper})
     if (bounds->size() != 0 && bounds->size() != k)
-      fail(t, bounds == &f.multiplier_lower ? "multiplier_lower" : "multiplier_upper", "size must be 0 or " + std::to_string(k));
+      fail(t, bounds == &f.multiplier_lower ? "multiplier_lower" : "multiplier_upper",
+           "size must be 0 or " + std::to_string(k));
   if (f.multiplier_lower.size() == k && f.multiplier_upper.size() == k)
     for (int j = 0; j < k; ++j)
       if (!(f.multiplier_lower[j] <= f.multiplier_upper[j]))
@@ -213,8 +230,9 @@ void validateFrameValues(const SharingProblem& p, int t) {
   for (int row = 0; row < f.inequalities.rows(); ++row)
     for (int c : f.inequalities.columns(row))
       if (c >= m + k)
-        fail(t, "inequalities", "row " + std::to_string(row) + " ('" + f.inequalities.label(row) + "') has column " +
-                                    std::to_string(c) + " beyond [a; lambda] (" + std::to_string(m + k) + ")");
+        fail(t, "inequalities",
+             "row " + std::to_string(row) + " ('" + f.inequalities.label(row) + "') has column " + std::to_string(c) +
+                 " beyond [a; lambda] (" + std::to_string(m + k) + ")");
 }
 
 }  // namespace
@@ -246,7 +264,8 @@ Eigen::VectorXd equationRightHandSide(const SharingFrame& f) {
 }
 
 Eigen::VectorXd equationResidual(const SharingProblem& p, int t, const Eigen::Ref<const Eigen::VectorXd>& a,
-                                 const Eigen::Ref<const Eigen::VectorXd>& lambda, const Eigen::Ref<const Eigen::VectorXd>& u) {
+                                 const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u) {
   const SharingFrame& f = p.frames.at(t);
   Eigen::VectorXd res = f.constraint_jacobian.transpose() * lambda;
   res -= f.unit_tension_force * a.cwiseProduct(f.active_tendon_coefficient);

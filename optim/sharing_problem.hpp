@@ -71,10 +71,10 @@ struct SharingMuscle {
   std::string name;
   double min_activation = 0.0;
   double max_activation = 1.0;
-  double pcsa = 0.0;                           ///< m² (energy and stress objectives)
-  double volume = 0.0;                         ///< m³ (energy objective)
-  double activation_time_constant = 0.015;     ///< τ_act (s)
-  double deactivation_time_constant = 0.050;   ///< τ_deact (s)
+  double pcsa = 0.0;                          ///< m² (energy and stress objectives)
+  double volume = 0.0;                        ///< m³ (energy objective)
+  double activation_time_constant = 0.015;    ///< τ_act (s)
+  double deactivation_time_constant = 0.050;  ///< τ_deact (s)
 };
 
 /// The sharing constants of muscle p (bounds, PCSA, volume, time constants).
@@ -83,9 +83,9 @@ SharingMuscle sharingMuscle(const MuscleParameters& p);
 /// A reserve actuator: a generalised force u · S · d added to the equations of motion.
 struct ReserveActuator {
   std::string name;
-  int coordinate = -1;          ///< d = unit vector of this velocity coordinate; −1: d from SharingFrame::reserve_directions
-  double strength = 1.0;        ///< S (N or N·m per unit u)
-  double weight = 1.0;          ///< cost w u² (J)
+  int coordinate = -1;  ///< d = unit vector of this velocity coordinate; −1: d from SharingFrame::reserve_directions
+  double strength = 1.0;              ///< S (N or N·m per unit u)
+  double weight = 1.0;                ///< cost w u² (J)
   double max_magnitude = kUnbounded;  ///< |u| ≤ this
   /// One-sided bounds besides |u| ≤ max_magnitude (an OpenSim actuator's min_control and
   /// max_control): min_value ≤ u ≤ max_value.
@@ -139,23 +139,24 @@ struct SharingFrame {
   Eigen::VectorXd active_tendon_coefficient;        ///< C (m), N per unit a, ≥ 0
   Eigen::VectorXd passive_tendon_force;             ///< P (m), N
   Eigen::VectorXd active_fibre_coefficient;         ///< K (m), N per unit a; empty: K = C
-  Eigen::SparseMatrix<double> reserve_directions;   ///< n_v × r: column j = d_j for reserves with coordinate −1 (else ignored; may be empty)
-  Eigen::VectorXd multiplier_lower;                 ///< k, or empty (free)
-  Eigen::VectorXd multiplier_upper;                 ///< k, or empty (free)
+  Eigen::SparseMatrix<double>
+      reserve_directions;  ///< n_v × r: column j = d_j for reserves with coordinate −1 (else ignored; may be empty)
+  Eigen::VectorXd multiplier_lower;  ///< k, or empty (free)
+  Eigen::VectorXd multiplier_upper;  ///< k, or empty (free)
   FrameInequalities inequalities;
-  std::vector<GlenohumeralStabilitySpec> glenohumeral;     ///< recorded by addGlenohumeralStability
-  std::vector<ScapulothoracicContactSpec> scapulothoracic; ///< recorded by addScapulothoracicCompression
+  std::vector<GlenohumeralStabilitySpec> glenohumeral;      ///< recorded by addGlenohumeralStability
+  std::vector<ScapulothoracicContactSpec> scapulothoracic;  ///< recorded by addScapulothoracicCompression
 };
 
 struct SharingObjective {
   ObjectiveKind kind = ObjectiveKind::kEnergy;
   /// Energy weights; unset: decidedEnergyCostWeights(mean muscle volume).
   std::optional<EnergyCostWeights> energy_weights;
-  double exponent = 2.0;                 ///< p ≥ 1 (ActivationPower, StressPower)
+  double exponent = 2.0;  ///< p ≥ 1 (ActivationPower, StressPower)
   /// StressPower: the NLP minimises Σ (F/(PCSA σ_ref))^p (same optimum, objective of order
   /// one for Ipopt's tolerances); reported objectives are in Pa^p.
   double stress_reference_Pa = kDefaultSpecificTension_Pa;
-  double minmax_regularisation = 1e-3;   ///< ε of the min–max objective (per unit a²)
+  double minmax_regularisation = 1e-3;     ///< ε of the min–max objective (per unit a²)
   double multiplier_regularisation = 0.0;  ///< ε_λ (J per λ²): makes λ unique if Φ_v is rank-deficient
 };
 
@@ -172,7 +173,7 @@ struct CouplingOptions {
 struct SharingProblem {
   std::vector<SharingMuscle> muscles;
   std::vector<ReserveActuator> reserves;
-  std::vector<SharingFrame> frames;      ///< strictly increasing time_s
+  std::vector<SharingFrame> frames;            ///< strictly increasing time_s
   std::vector<std::string> coordinate_labels;  ///< n_v labels of the equation rows (optional)
   std::vector<std::string> multiplier_labels;  ///< k labels (optional)
   SharingObjective objective;

@@ -15,7 +15,8 @@ MuscleForceSeries muscleForces(const SharingProblem& p, const SharingSolution& s
   out.contractile.resize(m, n);
   for (int t = 0; t < n; ++t) {
     const SharingFrame& f = p.frames[t];
-    const Eigen::VectorXd& K = f.active_fibre_coefficient.size() == m ? f.active_fibre_coefficient : f.active_tendon_coefficient;
+    const Eigen::VectorXd& K =
+        f.active_fibre_coefficient.size() == m ? f.active_fibre_coefficient : f.active_tendon_coefficient;
     out.active_tendon.col(t) = s.activations.col(t).cwiseProduct(f.active_tendon_coefficient);
     out.passive_tendon.col(t) = f.passive_tendon_force;
     out.contractile.col(t) = s.activations.col(t).cwiseProduct(K);
@@ -63,7 +64,8 @@ double frameObjective(const SharingProblem& p, const SharingSolution& s, int t) 
   for (int i = 0; i < m; ++i) x[nlp.activationOffset() + i] = s.activations(i, t);
   for (int j = 0; j < k; ++j) x[nlp.multiplierOffset() + j] = s.multipliers(j, t);
   for (int j = 0; j < r; ++j) x[nlp.reserveOffset() + j] = s.reserves(j, t);
-  if (nlp.hasBoundVariable()) x[nlp.boundOffset()] = s.minmax_bound.size() ? s.minmax_bound[t] : s.activations.col(t).maxCoeff();
+  if (nlp.hasBoundVariable())
+    x[nlp.boundOffset()] = s.minmax_bound.size() ? s.minmax_bound[t] : s.activations.col(t).maxCoeff();
   return nlp.frameObjective(x.data(), 0);
 }
 
@@ -80,7 +82,8 @@ SharingSummary summarise(const SharingProblem& p, const SharingSolution& s) {
     for (double c : frame) out.min_st_compression_N = std::min(out.min_st_compression_N, c);
   out.max_reserve = s.reserves.size() ? s.reserves.lpNorm<Eigen::Infinity>() : 0.0;
   const MuscleForceSeries f = muscleForces(p, s);
-  out.peak_tendon_force_N = f.tendon.size() ? Eigen::VectorXd(f.tendon.rowwise().maxCoeff()) : Eigen::VectorXd::Zero(p.muscleCount());
+  out.peak_tendon_force_N =
+      f.tendon.size() ? Eigen::VectorXd(f.tendon.rowwise().maxCoeff()) : Eigen::VectorXd::Zero(p.muscleCount());
   return out;
 }
 

@@ -44,12 +44,12 @@ double frameObjective(const SharingProblem& problem, const SharingSolution& solu
 
 /// Summary numbers over all frames.
 struct SharingSummary {
-  double max_equation_residual = 0.0;     ///< N or N·m
-  double min_gh_stability_margin = kUnbounded;   ///< ratio units (+∞ without GH specs)
+  double max_equation_residual = 0.0;           ///< N or N·m
+  double min_gh_stability_margin = kUnbounded;  ///< ratio units (+∞ without GH specs)
   double max_gh_utilisation = 0.0;
-  double min_st_compression_N = kUnbounded;      ///< (+∞ without ST specs)
-  double max_reserve = 0.0;               ///< max |u|
-  Eigen::VectorXd peak_tendon_force_N;    ///< per muscle
+  double min_st_compression_N = kUnbounded;  ///< (+∞ without ST specs)
+  double max_reserve = 0.0;                  ///< max |u|
+  Eigen::VectorXd peak_tendon_force_N;       ///< per muscle
 };
 SharingSummary summarise(const SharingProblem& problem, const SharingSolution& solution);
 

@@ -37,7 +37,8 @@ int SharingSolution::iterations() const {
 }
 
 double SharingSolution::seconds() const {
-  return std::accumulate(solves.begin(), solves.end(), 0.0, [](double s, const SolveReport& r) { return s + r.seconds; });
+  return std::accumulate(solves.begin(), solves.end(), 0.0,
+                         [](double s, const SolveReport& r) { return s + r.seconds; });
 }
 
 double SharingSolution::cpuSeconds() const {
@@ -116,10 +117,9 @@ void checkFrame(const SharingProblem& p, const SharingSolution& sol, int t, bool
     }
   }
   fr.max_reserve = r ? u.lpNorm<Eigen::Infinity>() : 0.0;
-  fr.within_tolerance = fr.max_equation_residual <= opt.residual_tolerance &&
-                        fr.max_inequality_violation <= opt.feasibility_tolerance &&
-                        fr.max_bound_violation <= opt.feasibility_tolerance &&
-                        fr.max_coupling_violation <= opt.feasibility_tolerance;
+  fr.within_tolerance =
+      fr.max_equation_residual <= opt.residual_tolerance && fr.max_inequality_violation <= opt.feasibility_tolerance &&
+      fr.max_bound_violation <= opt.feasibility_tolerance && fr.max_coupling_violation <= opt.feasibility_tolerance;
 
   fr.diagnostics = {};
   if (fr.status == SolveStatus::kOptimal && fr.within_tolerance) return;
@@ -182,8 +182,12 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
     const SharingMuscle& mu = p.muscles[i];
     for (int t = 1; t < n; ++t)
       steps[t] = activationStep(mu, p.frames[t].time_s - p.frames[t - 1].time_s, p.coupling.discretisation);
-    auto up = [&](int t, double prev) { return (1.0 - steps[t].activation) * prev + steps[t].activation * mu.max_activation; };
-    auto lo = [&](int t, double prev) { return (1.0 - steps[t].deactivation) * prev + steps[t].deactivation * mu.min_activation; };
+    auto up = [&](int t, double prev) {
+      return (1.0 - steps[t].activation) * prev + steps[t].activation * mu.max_activation;
+    };
+    auto lo = [&](int t, double prev) {
+      return (1.0 - steps[t].deactivation) * prev + steps[t].deactivation * mu.min_activation;
+    };
     // Violations of the current trajectory.
     for (int t = 1; t < n; ++t) {
       if (!mask.includes(t, i, ActivationBound::kActivation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
@@ -191,7 +195,8 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
         mask.include(t, i, ActivationBound::kActivation);
         violated = true;
       }
-      if (!mask.includes(t, i, ActivationBound::kDeactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
+      if (!mask.includes(t, i, ActivationBound::kDeactivation) &&
+          SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
           lo(t, A(i, t - 1)) - A(i, t) > opt.active_set_violation) {
         mask.include(t, i, ActivationBound::kDeactivation);
         violated = true;
@@ -207,8 +212,9 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
         if (!mask.includes(t, i, ActivationBound::kActivation) && SharingNlp::couplingRowNeeded(steps[t].activation) &&
             mu.max_activation - u > opt.active_set_violation && u - traj[t] <= opt.active_set_margin * allowed_rise)
           mask.include(t, i, ActivationBound::kActivation);
-        if (!mask.includes(t, i, ActivationBound::kDeactivation) && SharingNlp::couplingRowNeeded(steps[t].deactivation) &&
-            l - mu.min_activation > opt.active_set_violation && traj[t] - l <= opt.active_set_margin * allowed_drop)
+        if (!mask.includes(t, i, ActivationBound::kDeactivation) &&
+            SharingNlp::couplingRowNeeded(steps[t].deactivation) && l - mu.min_activation > opt.active_set_violation &&
+            traj[t] - l <= opt.active_set_margin * allowed_drop)
           mask.include(t, i, ActivationBound::kDeactivation);
       }
     };
@@ -221,8 +227,8 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
       }
       for (int t = n - 1; t >= 1; --t) {
         if (!SharingNlp::couplingRowNeeded(steps[t].activation)) continue;
-        const double need = std::min(mu.max_activation,
-                                     (lifted[t] - steps[t].activation * mu.max_activation) / (1.0 - steps[t].activation));
+        const double need = std::min(
+            mu.max_activation, (lifted[t] - steps[t].activation * mu.max_activation) / (1.0 - steps[t].activation));
         if (need > lifted[t - 1]) lifted[t - 1] = need, changed = true;
       }
       if (!changed) break;
@@ -237,8 +243,8 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
       }
       for (int t = n - 1; t >= 1; --t) {
         if (!SharingNlp::couplingRowNeeded(steps[t].deactivation)) continue;
-        const double cap = std::max(mu.min_activation, (lifted[t] - steps[t].deactivation * mu.min_activation) /
-                                                           (1.0 - steps[t].deactivation));
+        const double cap = std::max(
+            mu.min_activation, (lifted[t] - steps[t].deactivation * mu.min_activation) / (1.0 - steps[t].deactivation));
         if (cap < lifted[t - 1]) lifted[t - 1] = cap, changed = true;
       }
       if (!changed) break;
@@ -249,7 +255,8 @@ bool addCouplingRows(const SharingProblem& p, const Eigen::MatrixXd& A, const So
 }
 
 bool startMatches(const SharingProblem& p, const SharingSolution* start) {
-  return start != nullptr && start->activations.rows() == p.muscleCount() && start->activations.cols() == p.frameCount();
+  return start != nullptr && start->activations.rows() == p.muscleCount() &&
+         start->activations.cols() == p.frameCount();
 }
 
 void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::IpoptRunner& runner,
@@ -278,8 +285,10 @@ void solvePerFrame(const SharingProblem& p, const SolverOptions& opt, detail::Ip
     }
     const NlpDuals* duals = nullptr;
     if (opt.warm_start_duals) {
-      if (user_start && static_cast<int>(start->duals.size()) == n) duals = &start->duals[t];
-      else if (have_prev_duals) duals = &prev_duals;
+      if (user_start && static_cast<int>(start->duals.size()) == n)
+        duals = &start->duals[t];
+      else if (have_prev_duals)
+        duals = &prev_duals;
     }
     std::vector<double> x;
     NlpDuals d;
@@ -399,7 +408,8 @@ int solveGlobalRounds(const SharingProblem& p, const SolverOptions& opt, detail:
 
 /// The global solve, the check of its frames and, if it failed, the per-frame fallback.
 void solveGlobal(const SharingProblem& p, const SolverOptions& opt, detail::IpoptRunner& runner,
-                 const SharingSolution* start, bool dyn, SharingSolution& sol, const std::function<void(int)>& frame_done) {
+                 const SharingSolution* start, bool dyn, SharingSolution& sol,
+                 const std::function<void(int)>& frame_done) {
   const int total_iterations = solveGlobalRounds(p, opt, runner, start, dyn, sol);
   for (int t = 0; t < p.frameCount(); ++t) {
     FrameResult& fr = sol.frames[t];

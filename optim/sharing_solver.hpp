@@ -36,54 +36,54 @@ namespace girdle {
 enum class SharingMode { kGlobal, kPerFrame };
 
 enum class SolveStatus {
-  kOptimal,        ///< Ipopt Solve_Succeeded
-  kAcceptable,     ///< Ipopt Solved_To_Acceptable_Level (not optimal)
-  kInfeasible,     ///< Ipopt Infeasible_Problem_Detected
-  kIterationLimit, ///< Maximum_Iterations_Exceeded
-  kTimeLimit,      ///< Maximum_CpuTime_Exceeded
-  kFailed,         ///< any other Ipopt outcome (message gives Ipopt's name)
-  kNotSolved,      ///< not attempted
+  kOptimal,         ///< Ipopt Solve_Succeeded
+  kAcceptable,      ///< Ipopt Solved_To_Acceptable_Level (not optimal)
+  kInfeasible,      ///< Ipopt Infeasible_Problem_Detected
+  kIterationLimit,  ///< Maximum_Iterations_Exceeded
+  kTimeLimit,       ///< Maximum_CpuTime_Exceeded
+  kFailed,          ///< any other Ipopt outcome (message gives Ipopt's name)
+  kNotSolved,       ///< not attempted
 };
 const char* toString(SolveStatus s);
 const char* toString(SharingMode m);
 
 /// The Ipopt options exposed to users.
 struct IpoptSettings {
-  double tol = 1e-9;                         ///< Ipopt `tol` (scaled NLP error)
-  double constraint_violation_tol = 1e-9;    ///< `constr_viol_tol`, absolute (N, N·m)
-  double dual_infeasibility_tol = 1e-6;      ///< `dual_inf_tol`
-  double complementarity_tol = 1e-8;         ///< `compl_inf_tol`
+  double tol = 1e-9;                       ///< Ipopt `tol` (scaled NLP error)
+  double constraint_violation_tol = 1e-9;  ///< `constr_viol_tol`, absolute (N, N·m)
+  double dual_infeasibility_tol = 1e-6;    ///< `dual_inf_tol`
+  double complementarity_tol = 1e-8;       ///< `compl_inf_tol`
   int max_iter = 1000;
   double max_cpu_time_s = 1e6;
-  int print_level = 0;                       ///< console output (0: none; the library does not print)
+  int print_level = 0;  ///< console output (0: none; the library does not print)
   /// Ipopt's linear solver. "auto": SchurKktSolver (optim/schur_kkt_solver.hpp) when the
   /// NLP's primal block is diagonal (SharingNlp::diagonalPositivePrimalBlock: the reduced
   /// formulation without smoothness, the default), else MUMPS. "schur" or "mumps" force one;
   /// a schur solve that fails is repeated with MUMPS (SolveReport::linear_solver_note).
   /// Any other value: std::invalid_argument.
   std::string linear_solver = "auto";
-  double mumps_pivtol = 1e-6;                ///< `mumps_pivtol`
-  int mumps_mem_percent = 100;               ///< `mumps_mem_percent` (Ipopt raises it if MUMPS needs more)
-  int mumps_permuting_scaling = 7;           ///< `mumps_permuting_scaling`
+  double mumps_pivtol = 1e-6;       ///< `mumps_pivtol`
+  int mumps_mem_percent = 100;      ///< `mumps_mem_percent` (Ipopt raises it if MUMPS needs more)
+  int mumps_permuting_scaling = 7;  ///< `mumps_permuting_scaling`
   /// `mumps_pivot_order`: 0 = AMD. Measured on the coupled 100 Hz abduction (701 frames, same
   /// iterations): AMD 21.6 s, QAMD 22.0 s, PORD 29.9 s, METIS and automatic 36.8 s of CPU;
   /// no difference at 141 frames.
   int mumps_pivot_order = 0;
-  int mumps_scaling = 77;                    ///< `mumps_scaling`
+  int mumps_scaling = 77;  ///< `mumps_scaling`
   /// Declare constant Jacobians and (for a quadratic objective) a constant Hessian.
   bool declare_constant_derivatives = true;
-  bool mehrotra_algorithm = true;            ///< Ipopt's Mehrotra predictor–corrector (LP/QP)
+  bool mehrotra_algorithm = true;  ///< Ipopt's Mehrotra predictor–corrector (LP/QP)
   /// Repeat an unusable Mehrotra solve without Mehrotra (which cannot detect infeasibility).
   bool retry_without_mehrotra = true;
   /// Iteration limit of the Mehrotra attempt when a retry follows (a stalled Mehrotra run
   /// would otherwise spend max_iter iterations before the retry).
   int mehrotra_max_iter = 200;
-  std::string mu_strategy = "";              ///< "" = Ipopt's choice ("adaptive" with Mehrotra)
+  std::string mu_strategy = "";  ///< "" = Ipopt's choice ("adaptive" with Mehrotra)
   std::string nlp_scaling_method = "gradient-based";
   /// `nlp_scaling_max_gradient` (Ipopt: 100). 1 and bound_push 0.1 take the coupled 100 Hz
   /// abduction from 39 to 23 iterations and the uncoupled one from 33 to 20 (measured).
   double nlp_scaling_max_gradient = 1.0;
-  double bound_push = 0.1;                   ///< `bound_push` and `bound_frac` (cold start; Ipopt: 0.01)
+  double bound_push = 0.1;  ///< `bound_push` and `bound_frac` (cold start; Ipopt: 0.01)
   /// `min_refinement_steps` (Ipopt: 1). The KKT systems of these QPs are solved accurately
   /// (by MUMPS, where this was measured, and by SchurKktSolver, same iterations and optimum);
   /// the compulsory refinement step took a third of MUMPS's back-solve time at 701 frames.
@@ -93,14 +93,14 @@ struct IpoptSettings {
   /// result back (honor_original_bounds), which leaves equation residuals of order
   /// 1e-8 × |C Q| ≈ 1e-5 N; 0 keeps the iterates inside the true bounds.
   double bound_relax_factor = 0.0;
-  std::string derivative_test = "none";      ///< "none", "first-order", "second-order"
+  std::string derivative_test = "none";  ///< "none", "first-order", "second-order"
   double derivative_test_perturbation = 1e-8;
   double derivative_test_tol = 1e-4;
   /// Keep the heap between MUMPS factorisations (heap_retention.hpp): a process-wide glibc
   /// setting, made once, with the unused memory handed back after each solve.
   bool retain_heap = true;
-  bool capture_log = false;                  ///< collect Ipopt's output in SolveReport::log
-  int log_level = 5;                         ///< print level of the captured log
+  bool capture_log = false;  ///< collect Ipopt's output in SolveReport::log
+  int log_level = 5;         ///< print level of the captured log
   /// Further options, set after the ones above (name, value as text, converted to the type
   /// Ipopt registered for the option; an unknown option or a bad value throws).
   std::vector<std::pair<std::string, std::string>> extra;
@@ -120,10 +120,10 @@ enum class CouplingStrategy {
 /// What a long solve reports while it runs (SolverOptions::progress).
 struct SolveProgress {
   SharingMode mode = SharingMode::kGlobal;
-  int frames_done = 0;      ///< per-frame mode: frames finished so far
-  int frames = 0;           ///< frames of the problem
-  int iteration = 0;        ///< global mode: Ipopt iteration of the running solve
-  double elapsed_s = 0.0;   ///< wall time since solveSharing started
+  int frames_done = 0;     ///< per-frame mode: frames finished so far
+  int frames = 0;          ///< frames of the problem
+  int iteration = 0;       ///< global mode: Ipopt iteration of the running solve
+  double elapsed_s = 0.0;  ///< wall time since solveSharing started
 };
 
 struct SolverOptions {
@@ -139,38 +139,38 @@ struct SolverOptions {
   /// `warm_start_duals` and the sizes agree). Given a start solution, it is used instead.
   bool warm_start = true;
   bool warm_start_duals = false;
-  double warm_start_bound_push = 1e-6;       ///< `warm_start_bound_push`, `_mult_bound_push`
-  bool per_frame_fallback = true;            ///< after a failed global solve
+  double warm_start_bound_push = 1e-6;  ///< `warm_start_bound_push`, `_mult_bound_push`
+  bool per_frame_fallback = true;       ///< after a failed global solve
   CouplingStrategy coupling_strategy = CouplingStrategy::kAllRows;
   /// A left-out row is added when the activation change uses more than (1 − margin) of
   /// the change the row allows (relative), besides the rows it violates.
   double active_set_margin = 0.5;
-  double active_set_violation = 1e-9;        ///< a left-out row violated by more is added
+  double active_set_violation = 1e-9;  ///< a left-out row violated by more is added
   int max_active_set_rounds = 30;
   /// Start each round at the previous one's primal and duals (measured: an interior-point
   /// warm start from an optimal point took up to 10× the iterations of a cold start).
   bool active_set_warm_start = false;
   /// Tolerances of our own check after the solve (N or N·m; activation units).
   double residual_tolerance = 1e-6;
-  double feasibility_tolerance = 1e-7;       ///< inequality rows, bounds (in their units)
-  int diagnostic_rows = 5;                   ///< largest residual rows reported for a bad frame
+  double feasibility_tolerance = 1e-7;  ///< inequality rows, bounds (in their units)
+  int diagnostic_rows = 5;              ///< largest residual rows reported for a bad frame
 };
 
 /// One call of Ipopt.
 struct SolveReport {
   SolveStatus status = SolveStatus::kNotSolved;
-  int ipopt_status = 0;           ///< Ipopt::ApplicationReturnStatus
-  std::string message;            ///< Ipopt's name of the status
+  int ipopt_status = 0;  ///< Ipopt::ApplicationReturnStatus
+  std::string message;   ///< Ipopt's name of the status
   int first_frame = 0, frame_count = 0;
   SharingFormulation formulation = SharingFormulation::kFull;  ///< the one solved
-  std::string formulation_note;   ///< why Auto chose Full, if it did
+  std::string formulation_note;                                ///< why Auto chose Full, if it did
   int iterations = 0;
   double objective = 0.0;
-  double seconds = 0.0;           ///< wall time of this solve
-  double cpu_seconds = 0.0;       ///< process CPU time of this solve (user + system)
-  int coupling_rows = 0;          ///< activation-dynamics rows kept (the others are implied by bounds)
+  double seconds = 0.0;      ///< wall time of this solve
+  double cpu_seconds = 0.0;  ///< process CPU time of this solve (user + system)
+  int coupling_rows = 0;     ///< activation-dynamics rows kept (the others are implied by bounds)
   int variables = 0, equality_constraints = 0, inequality_constraints = 0;
-  std::string log;                ///< Ipopt's output if IpoptSettings::capture_log
+  std::string log;                        ///< Ipopt's output if IpoptSettings::capture_log
   bool retried_without_mehrotra = false;  ///< the status is the retry's (iterations and times summed)
   std::string linear_solver;              ///< the one that produced the result: "schur", "mumps", …
   std::string linear_solver_note;         ///< why schur was not used or was replaced, if it was
@@ -178,32 +178,32 @@ struct SolveReport {
 };
 
 struct ResidualRow {
-  int row = 0;                    ///< velocity coordinate
-  std::string label;              ///< SharingProblem::coordinate_labels[row] or "q<row>"
-  double residual = 0.0;          ///< N or N·m
+  int row = 0;            ///< velocity coordinate
+  std::string label;      ///< SharingProblem::coordinate_labels[row] or "q<row>"
+  double residual = 0.0;  ///< N or N·m
 };
 
 /// What went wrong in a frame.
 struct FrameDiagnostics {
-  std::vector<ResidualRow> largest_residuals;   ///< largest |residual| rows, descending
+  std::vector<ResidualRow> largest_residuals;           ///< largest |residual| rows, descending
   std::vector<int> muscles_at_lower, muscles_at_upper;  ///< within 1e-6 of their bounds
-  std::vector<int> violated_inequalities;       ///< rows of SharingFrame::inequalities
-  std::vector<int> violated_coupling;           ///< muscles whose coupling to frame t−1 is violated
-  std::vector<int> active_reserves;             ///< |u| > 1e-6
+  std::vector<int> violated_inequalities;               ///< rows of SharingFrame::inequalities
+  std::vector<int> violated_coupling;                   ///< muscles whose coupling to frame t−1 is violated
+  std::vector<int> active_reserves;                     ///< |u| > 1e-6
 };
 
 struct FrameResult {
   SolveStatus status = SolveStatus::kNotSolved;  ///< of the solve this frame belongs to
   int iterations = 0;
-  double objective = 0.0;                       ///< this frame's objective terms (J or the objective's unit)
-  double max_equation_residual = 0.0;           ///< N or N·m
-  double max_inequality_violation = 0.0;        ///< of the frame's rows (N), > 0 if violated
+  double objective = 0.0;                 ///< this frame's objective terms (J or the objective's unit)
+  double max_equation_residual = 0.0;     ///< N or N·m
+  double max_inequality_violation = 0.0;  ///< of the frame's rows (N), > 0 if violated
   double max_bound_violation = 0.0;
-  double max_coupling_violation = 0.0;          ///< coupling to frame t−1 (activation units)
-  double max_reserve = 0.0;                     ///< max |u|
-  bool within_tolerance = false;                ///< residual, rows and bounds within SolverOptions' tolerances
-  bool from_fallback = false;                   ///< solved per frame after a failed global solve
-  FrameDiagnostics diagnostics;                 ///< filled when not Optimal or not within tolerance
+  double max_coupling_violation = 0.0;  ///< coupling to frame t−1 (activation units)
+  double max_reserve = 0.0;             ///< max |u|
+  bool within_tolerance = false;        ///< residual, rows and bounds within SolverOptions' tolerances
+  bool from_fallback = false;           ///< solved per frame after a failed global solve
+  FrameDiagnostics diagnostics;         ///< filled when not Optimal or not within tolerance
 };
 
 /// The NLP duals of one solve (for warm starts).
@@ -214,22 +214,22 @@ struct NlpDuals {
 struct SharingSolution {
   SharingMode mode = SharingMode::kGlobal;
   SolveStatus status = SolveStatus::kNotSolved;  ///< overall: the global solve's, or the worst frame's
-  double objective = 0.0;                       ///< total objective
-  Eigen::MatrixXd activations;                  ///< m × frames
-  Eigen::MatrixXd multipliers;                  ///< k × frames
-  Eigen::MatrixXd reserves;                     ///< r × frames (u, dimensionless)
-  Eigen::VectorXd minmax_bound;                 ///< z_t (MinMaxActivation only)
+  double objective = 0.0;                        ///< total objective
+  Eigen::MatrixXd activations;                   ///< m × frames
+  Eigen::MatrixXd multipliers;                   ///< k × frames
+  Eigen::MatrixXd reserves;                      ///< r × frames (u, dimensionless)
+  Eigen::VectorXd minmax_bound;                  ///< z_t (MinMaxActivation only)
   std::vector<FrameResult> frames;
-  std::vector<SolveReport> solves;              ///< 1 (global) or one per frame
-  std::vector<NlpDuals> duals;                  ///< per solve
+  std::vector<SolveReport> solves;                                          ///< 1 (global) or one per frame
+  std::vector<NlpDuals> duals;                                              ///< per solve
   int variables = 0, equality_constraints = 0, inequality_constraints = 0;  ///< of the all-frames problem
   bool used_fallback = false;
 
   /// Optimal and every frame within tolerance.
   bool success() const;
-  int iterations() const;       ///< summed over solves
-  double seconds() const;       ///< wall time summed over solves
-  double cpuSeconds() const;    ///< CPU time summed over solves
+  int iterations() const;     ///< summed over solves
+  double seconds() const;     ///< wall time summed over solves
+  double cpuSeconds() const;  ///< CPU time summed over solves
 };
 
 /// Solves the problem (validated first; throws SharingProblemError if invalid). `start`

@@ -10,8 +10,8 @@ int addGlenohumeralStability(SharingFrame& frame, int muscle_count, const Glenoh
   const int k = static_cast<int>(frame.constraint_jacobian.rows());
   if (spec.multiplier_offset < 0 || spec.multiplier_offset + 3 > k)
     throw SharingProblemError("glenohumeral stability '" + spec.name + "': multiplier offset " +
-                              std::to_string(spec.multiplier_offset) + " leaves no room for 3 multipliers (k = " +
-                              std::to_string(k) + ")");
+                              std::to_string(spec.multiplier_offset) +
+                              " leaves no room for 3 multipliers (k = " + std::to_string(k) + ")");
   if (spec.reaction_sign != 1.0 && spec.reaction_sign != -1.0)
     throw SharingProblemError("glenohumeral stability '" + spec.name + "': reaction_sign must be +1 or -1");
   if (!(spec.min_compression_N >= 0.0 && std::isfinite(spec.min_compression_N)))
@@ -32,9 +32,9 @@ int addGlenohumeralStability(SharingFrame& frame, int muscle_count, const Glenoh
     const Vec3 tau = t2.x() * g.zero_direction_G + t2.y() * e90;
     const Vec3 row = -sigma * (tau + spec.polygon.edgeDistance(d) * g.normal_G);
     const std::array<double, 3> vals = {row.x(), row.y(), row.z()};
-    const int idx = frame.inequalities.addRow(cols, vals, 0.0, InequalityKind::kGlenohumeralStability,
-                                              spec.name + " stability edge " + std::to_string(45 * d) + "-" +
-                                                  std::to_string(45 * (d + 1)) + " deg");
+    const int idx = frame.inequalities.addRow(
+        cols, vals, 0.0, InequalityKind::kGlenohumeralStability,
+        spec.name + " stability edge " + std::to_string(45 * d) + "-" + std::to_string(45 * (d + 1)) + " deg");
     if (first < 0) first = idx;
   }
   const Vec3 row = -sigma * g.normal_G;
@@ -64,7 +64,8 @@ void addScapulothoracicCompression(SharingFrame& frame, const ScapulothoracicCon
   if (!(spec.force_per_unit_multiplier > 0.0 && std::isfinite(spec.force_per_unit_multiplier)))
     throw SharingProblemError("scapulothoracic compression '" + spec.name + "': force_per_unit_multiplier must be > 0");
   if (!(spec.min_compression_N >= 0.0 && std::isfinite(spec.min_compression_N)))
-    throw SharingProblemError("scapulothoracic compression '" + spec.name + "': min_compression_N must be finite and >= 0");
+    throw SharingProblemError("scapulothoracic compression '" + spec.name +
+                              "': min_compression_N must be finite and >= 0");
   ensureMultiplierBounds(frame);
   const double bound = -spec.min_compression_N / spec.force_per_unit_multiplier;
   double& up = frame.multiplier_upper[spec.multiplier_row];

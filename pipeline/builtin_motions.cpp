@@ -8,13 +8,13 @@
 #include <numbers>
 #include <sstream>
 
-#include "pipeline/named_inputs.hpp"
 #include "motion/abduction.hpp"
 #include "motion/elbow_range.hpp"
 #include "motion/motion_file.hpp"
 #include "multibody/assembly.hpp"
 #include "multibody/kinematic_analysis.hpp"
 #include "multibody/workspace.hpp"
+#include "pipeline/named_inputs.hpp"
 
 namespace girdle::pipeline {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "pipeline/nearest_name.hpp"
 #include "io/builtin_models.hpp"
 #include "motion/shoulder_kinematics.hpp"
 #include "multibody/model_error.hpp"
+#include "pipeline/nearest_name.hpp"
 
 namespace girdle::pipeline {
 
@@ -24,8 +24,9 @@ bool looksLikeName(const std::string& spec) {
 void requireKnownModel(const std::string& spec) {
   const std::vector<std::string> names = builtinModelNames();
   if (std::filesystem::exists(spec) || isOneOf(spec, names) || !looksLikeName(spec)) return;
-  throw ModelError("model '" + spec + "'", "", "neither a model file nor a built-in model" + didYouMean(spec, names) +
-                   "; built-in models: " + joinNames(names));
+  throw ModelError(
+      "model '" + spec + "'", "",
+      "neither a model file nor a built-in model" + didYouMean(spec, names) + "; built-in models: " + joinNames(names));
 }
 
 void requireKnownMotion(const std::string& spec, const std::vector<std::string>& builtin) {

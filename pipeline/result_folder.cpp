@@ -89,8 +89,12 @@ void writeMuscleWork(const std::filesystem::path& dir, const SharingAnalysis& a)
   CsvWriter f(significantDigits(10));
   f.record({"segment", "muscle", "positive_J", "negative_J", "net_J"});
   for (std::size_t i = 0; i < a.work.size(); ++i)
-    f.field(a.segment_names[i]).field(a.segment_muscles[i]).field(a.work[i].positive).field(a.work[i].negative)
-        .field(a.work[i].net).endRecord();
+    f.field(a.segment_names[i])
+        .field(a.segment_muscles[i])
+        .field(a.work[i].positive)
+        .field(a.work[i].negative)
+        .field(a.work[i].net)
+        .endRecord();
   writeFileAtomically(dir / rf::kMuscleWork, f.text());
 }
 
@@ -136,20 +140,27 @@ void writeGlenohumeralStability(const TableWriter& write, const SharingAnalysis&
     g.col(t) << s.compression_N, s.shear_N, c ? s.ratio(0) : nan, c ? s.ratio(1) : nan, s.direction_deg, s.limit_ratio,
         s.margin, s.utilisation, F.x(), F.y(), F.z(), s.load_angle_from_normal_deg;
   }
-  const std::vector<std::string> labels = {"compression_N",         "shear_N",
-                                           "ratio_e0",              "ratio_e90",
-                                           "direction_deg",         "limit",
-                                           "margin",                "utilisation",
-                                           "glenoid_Fx_anterior_N", "glenoid_Fy_superior_N",
-                                           "glenoid_Fz_lateral_N",  "glenoid_force_angle_deg"};
+  const std::vector<std::string> labels = {"compression_N",
+                                           "shear_N",
+                                           "ratio_e0",
+                                           "ratio_e90",
+                                           "direction_deg",
+                                           "limit",
+                                           "margin",
+                                           "utilisation",
+                                           "glenoid_Fx_anterior_N",
+                                           "glenoid_Fy_superior_N",
+                                           "glenoid_Fz_lateral_N",
+                                           "glenoid_force_angle_deg"};
   if (g.allFinite()) {
     write(rf::kGhStability, labels, g);
     return;
   }
   // .sto files hold finite numbers only; the CSV keeps nan/inf for the frames without compression.
   writeTableFiles(write.dir() / rf::kGhStability, tableOfFrames(a.time, labels, g), rf::kGhStability, false, true);
-  notes.push_back("note: some frames have no GH compression; gh_stability.csv has nan/inf there and "
-                  "gh_stability.sto is not written");
+  notes.push_back(
+      "note: some frames have no GH compression; gh_stability.csv has nan/inf there and "
+      "gh_stability.sto is not written");
 }
 
 /// How each segment's length and moment arms changed against the base model on the same
@@ -175,8 +186,8 @@ void writeVariantFiles(const std::filesystem::path& dir, const PreparedSolve& p,
 /// report, a view of the files just written.
 std::string writeViewAndReport(const std::filesystem::path& dir, const SolveRun& run) {
   const MusculoskeletalModel& model = run.prepared.variant.model;
-  const auto values =
-      report::solvedViewValues(model, run.analysis, "model " + model.name() + ", motion " + run.prepared.request.motion);
+  const auto values = report::solvedViewValues(model, run.analysis,
+                                               "model " + model.name() + ", motion " + run.prepared.request.motion);
   writeFileAtomically(dir / rf::kView, report::viewGeometry(model, run.prepared.motion, values).dump() + "\n");
   return report::writeReport(dir).string();
 }

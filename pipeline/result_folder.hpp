@@ -18,8 +18,8 @@ struct ResultFolderOptions {
 };
 
 struct WrittenResults {
-  nlohmann::json summary;  ///< as written to summary.json
-  std::string report_path; ///< empty if no report was written
+  nlohmann::json summary;   ///< as written to summary.json
+  std::string report_path;  ///< empty if no report was written
   /// Remarks for the user (a table written as CSV only, a report that could not be written).
   std::vector<std::string> notes;
 };

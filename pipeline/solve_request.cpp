@@ -34,8 +34,10 @@ void checkMotionName(const SolveRequest& r, bool osim) {
   if (osim || r.loaded_motion) return;
   const std::vector<std::string> solvable = solvableBuiltinMotions();
   if (isBuiltinMotion(r.motion) && std::find(solvable.begin(), solvable.end(), r.motion) == solvable.end())
-    throw std::invalid_argument("--motion: '" + r.motion + "' is a motion of `girdle paths` only (it has no accelerations); "
-                                "solve's built-in motions: " + joinNames(solvable));
+    throw std::invalid_argument("--motion: '" + r.motion +
+                                "' is a motion of `girdle paths` only (it has no accelerations); "
+                                "solve's built-in motions: " +
+                                joinNames(solvable));
   requireKnownMotion(r.motion, solvable);
 }
 
@@ -43,8 +45,9 @@ void checkMotionName(const SolveRequest& r, bool osim) {
 motion::Motion openSimMotion(const PreparedSolve& p) {
   const SolveRequest& r = p.request;
   if (r.motion == "abduction")
-    throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto), e.g. "
-                                "the inverse-kinematics result");
+    throw std::invalid_argument(
+        "--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto), e.g. "
+        "the inverse-kinematics result");
   motion::OpenSimMotionOptions mo;
   if (p.setup) {
     mo.lowpass_hz = p.setup->lowpass_hz;
@@ -104,7 +107,8 @@ variants::VariantModel variantModel(const SolveRequest& r, bool osim, const vari
 void checkDisabledSegments(const MusculoskeletalModel& model, const std::vector<std::string>& disabled) {
   for (const std::string& name : disabled)
     if (!model.findSegment(name))
-      throw SharingProblemError("--disable: model " + model.name() + ": no muscle segment named '" + name + "' to disable");
+      throw SharingProblemError("--disable: model " + model.name() + ": no muscle segment named '" + name +
+                                "' to disable");
 }
 
 /// A motion object must be of the model's skeleton (a Python Motion of another model).
@@ -136,12 +140,13 @@ AnalysisOptions analysisOptions(PreparedSolve& p) {
     // part as OpenSim's do), the passive fibre force left out.
     o.coupling = o.stability = o.reserves = o.passive = false;
     const int actuators = p.variant.model.actuatorCount();
-    p.notes.push_back("OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, girdle reserves or "
-                      "passive force" +
-                      (actuators == 0 ? std::string()
-                                      : "; its " + std::to_string(actuators) +
-                                            " CoordinateActuators are solved for as OpenSim's are, in reserves") +
-                      ")");
+    p.notes.push_back(
+        "OpenSim model: static optimisation as OpenSim's (no coupling, stability rows, girdle reserves or "
+        "passive force" +
+        (actuators == 0 ? std::string()
+                        : "; its " + std::to_string(actuators) +
+                              " CoordinateActuators are solved for as OpenSim's are, in reserves") +
+        ")");
   }
   variants::applyToAnalysis(p.variant, o);
   return o;
@@ -155,7 +160,8 @@ SolveRequest resolveRequest(const SolveRequest& given) {
   if (r.model.empty()) r.model = r.loaded_model ? r.loaded_model->name() : "quental2012";
   if (r.motion.empty()) r.motion = r.loaded_motion ? std::string("(a Motion object)") : "abduction";
   const bool osim = isOsimModel(r.model);
-  if (!osim && r.lowpass_hz) throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
+  if (!osim && r.lowpass_hz)
+    throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
   if (r.time_range && !((*r.time_range)[0] <= (*r.time_range)[1]))
     throw std::invalid_argument("--time-range: the first time must not exceed the second");
   // Everything that can be checked is checked before the motion is made and the NLP solved.
@@ -191,7 +197,8 @@ PreparedSolve prepareSolve(const SolveRequest& resolved) {
   checkDisabledSegments(p.variant.model, r.analysis.disabled_segments);
   p.abduction.rhythm = motion::parseShoulderRhythm(r.rhythm.empty() ? "ludewig2009" : r.rhythm);
   if (!r.rhythm.empty() && (p.osim || r.motion != "abduction" || r.loaded_motion))
-    throw std::invalid_argument("--rhythm: applies to the built-in abduction only (--motion abduction), not to " + r.motion);
+    throw std::invalid_argument("--rhythm: applies to the built-in abduction only (--motion abduction), not to " +
+                                r.motion);
   variants::applyToAbduction(p.spec, p.abduction);
   p.motion = solvedMotion(p);
   p.dropped = keepSolvableFrames(p.motion, p.osim ? std::nullopt : r.time_range, r.motion);
@@ -227,7 +234,8 @@ nlohmann::json runSummary(const SolveRun& run) {
   }
   if (!p.spec.empty()) j["variant"] = variants::variantSummary(p.variant);
   for (const DroppedFrame& d : p.dropped)
-    if (!d.outside_time_range) j["frames_left_out"].push_back({{"frame", d.frame}, {"time", d.time}, {"reason", d.message}});
+    if (!d.outside_time_range)
+      j["frames_left_out"].push_back({{"frame", d.frame}, {"time", d.time}, {"reason", d.message}});
   if (p.request.time_range && !p.osim) j["time_range"] = *p.request.time_range;
   j["run"] = runRecord(p.request, p.spec);
   // The total includes loading the model and making the motion.

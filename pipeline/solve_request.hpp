@@ -53,8 +53,8 @@ struct SolveRequest {
   std::vector<std::string> variant_assignments;
   /// An OpenSim AnalyzeTool or InverseDynamicsTool setup XML (needs an .osim model).
   std::string opensim_setup;
-  std::optional<double> lowpass_hz;                ///< .osim models only
-  std::optional<std::array<double, 2>> time_range; ///< first and last time solved (s)
+  std::optional<double> lowpass_hz;                 ///< .osim models only
+  std::optional<std::array<double, 2>> time_range;  ///< first and last time solved (s)
   /// Everything else `girdle solve` takes (mode, objective, stability, reserves, ...).
   AnalysisOptions analysis;
   bool objective_given = false;  ///< `analysis.objective` was chosen (a setup file's does not override it)

@@ -167,10 +167,14 @@ py::dict solve(const ModelArg& model, const MotionArg& mot, const std::string& m
                double glenoid_version_deg, double glenoid_inclination_deg, std::optional<std::string> out,
                bool report) {
   pipeline::SolveRequest r;
-  if (const auto* name = std::get_if<std::string>(&model)) r.model = *name;
-  else r.loaded_model = std::get<std::shared_ptr<MusculoskeletalModel>>(model);
-  if (const auto* name = std::get_if<std::string>(&mot)) r.motion = *name;
-  else r.loaded_motion = std::get<motion::Motion>(mot);
+  if (const auto* name = std::get_if<std::string>(&model))
+    r.model = *name;
+  else
+    r.loaded_model = std::get<std::shared_ptr<MusculoskeletalModel>>(model);
+  if (const auto* name = std::get_if<std::string>(&mot))
+    r.motion = *name;
+  else
+    r.loaded_motion = std::get<motion::Motion>(mot);
   r.rhythm = rhythm;
   r.variant_assignments = variant;
   r.time_range = time_range;
@@ -312,7 +316,10 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("path_or_name"), py::arg("assignments"), py::arg("base_body_mass_kg"));
   m.def(
-      "read_motion", [](const std::string& path, const MusculoskeletalModel& model) { return motion::readMotion(path, model.skeleton()); },
+      "read_motion",
+      [](const std::string& path, const MusculoskeletalModel& model) {
+        return motion::readMotion(path, model.skeleton());
+      },
       py::arg("path"), py::arg("model"));
   // An OpenSim coordinates file (.mot/.sto, e.g. an IK result) prepared as OpenSim's tools do
   // (pad, resample, optional low-pass), as `girdle solve --model X.osim --motion FILE`.

@@ -75,11 +75,15 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
     // Anchored away from the polygon so the text never sits on an edge.
     const double lr = r + 0.04 * extent, sn = std::sin(th);
     const char* anchor = sn > 0.1 ? "start" : sn < -0.1 ? "end" : "middle";
-    svg << "<text x=\"" << px(lr * sn) << "\" y=\"" << py(lr * std::cos(th)) << "\" class=\"tk\" text-anchor=\"" << anchor
-        << "\" dy=\"" << (std::cos(th) > 0.1 ? "-0.2em" : std::cos(th) < -0.1 ? "0.9em" : "0.32em") << "\">" << d * 45
-        << "°: " << plotNumber(r, 2) << "</text>\n";
+    svg << "<text x=\"" << px(lr * sn) << "\" y=\"" << py(lr * std::cos(th)) << "\" class=\"tk\" text-anchor=\""
+        << anchor << "\" dy=\""
+        << (std::cos(th) > 0.1    ? "-0.2em"
+            : std::cos(th) < -0.1 ? "0.9em"
+                                  : "0.32em")
+        << "\">" << d * 45 << "°: " << plotNumber(r, 2) << "</text>\n";
   }
-  svg << "<polygon points=\"" << poly << "\" fill=\"#e8f3e8\" fill-opacity=\"0.6\" stroke=\"#2a7a2a\" stroke-width=\"1.5\">"
+  svg << "<polygon points=\"" << poly
+      << "\" fill=\"#e8f3e8\" fill-opacity=\"0.6\" stroke=\"#2a7a2a\" stroke-width=\"1.5\">"
       << "<title>" << escapeXml(polygon_title) << "</title></polygon>\n";
   // Path in time order, then the points on top.
   std::vector<double> xs, ys;
@@ -94,8 +98,8 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
   }
   // Axis labels: the glenoid directions, so no one has to remember the frame convention.
   svg << "<text x=\"" << plotNumber(margin + plot / 2) << "\" y=\"" << top + plot + 28
-      << "\" class=\"lbl\" text-anchor=\"middle\">← 270° " << escapeXml(two_seventy_label) << "   ratio along e90   90° "
-      << escapeXml(ninety_label) << " →</text>\n";
+      << "\" class=\"lbl\" text-anchor=\"middle\">← 270° " << escapeXml(two_seventy_label)
+      << "   ratio along e90   90° " << escapeXml(ninety_label) << " →</text>\n";
   const std::string cy = plotNumber(top + plot / 2);
   svg << "<text x=\"13\" y=\"" << cy << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << cy
       << ")\">← 180° inferior   ratio along e0   0° superior →</text>\n";
@@ -103,11 +107,12 @@ std::string glenoidPlot(const std::array<double, 8>& ratios, const std::vector<G
   if (any) {
     const double ky = top + plot + 44;
     for (int i = 0; i <= 10; ++i)
-      svg << "<rect x=\"" << plotNumber(margin + 60 + i * 12.0) << "\" y=\"" << ky << "\" width=\"12\" height=\"8\" fill=\""
-          << timeColour(i / 10.0) << "\"/>\n";
-    svg << "<text x=\"" << margin + 56 << "\" y=\"" << ky + 7 << "\" class=\"tk\" text-anchor=\"end\">t = "
-        << plotNumber(tmin, 3) << " s</text><text x=\"" << margin + 60 + 11 * 12 + 4 << "\" y=\"" << ky + 7
-        << "\" class=\"tk\">" << plotNumber(tmax, 3) << " s</text>\n";
+      svg << "<rect x=\"" << plotNumber(margin + 60 + i * 12.0) << "\" y=\"" << ky
+          << "\" width=\"12\" height=\"8\" fill=\"" << timeColour(i / 10.0) << "\"/>\n";
+    svg << "<text x=\"" << margin + 56 << "\" y=\"" << ky + 7
+        << "\" class=\"tk\" text-anchor=\"end\">t = " << plotNumber(tmin, 3) << " s</text><text x=\""
+        << margin + 60 + 11 * 12 + 4 << "\" y=\"" << ky + 7 << "\" class=\"tk\">" << plotNumber(tmax, 3)
+        << " s</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();

@@ -1,5 +1,5 @@
-#include "io/result_files.hpp"
 #include "report/html_report.hpp"
+#include "io/result_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +98,8 @@ std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, 
   for (const auto& [group, cols] : segmentGroups(t, summary)) {
     std::vector<Series> series;
     std::string title = prettyMuscle(group);
-    if (cols.size() > 1 || t.labels[cols[0]] != group) title += " (" + std::to_string(cols.size()) + " segment" + (cols.size() > 1 ? "s" : "") + ")";
+    if (cols.size() > 1 || t.labels[cols[0]] != group)
+      title += " (" + std::to_string(cols.size()) + " segment" + (cols.size() > 1 ? "s" : "") + ")";
     for (std::size_t c : cols) series.push_back({t.labels[c], *x.values, column(t, c), "", false});
     PlotOptions o;
     o.title = title;
@@ -106,8 +107,10 @@ std::string smallMultiples(const ResultTable& t, const nlohmann::json& summary, 
     o.y_label = y_label;
     o.y_from_zero = true;
     o.legend = true;
-    if (activation) o.fixed_y = true, o.y_min = 0.0, o.y_max = 1.0;
-    else o.min_y_span = 1.0;  // N
+    if (activation)
+      o.fixed_y = true, o.y_min = 0.0, o.y_max = 1.0;
+    else
+      o.min_y_span = 1.0;  // N
     // One segment: its name in the legend like the others, so every plot area of the grid
     // has the same size and the rows line up.
     if (series.size() == 1) o.title = prettyMuscle(group);
@@ -121,8 +124,9 @@ std::string summarySection(const nlohmann::json& s) {
   std::ostringstream h;
   h << "<section id=\"summary\"><h2>Solve summary</h2>\n";
   const bool ok = s.value("success", false);
-  h << "<p>Status <span class=\"" << (ok ? "good" : "bad") << "\">" << escapeXml(s.value("status", std::string("unknown")))
-    << (ok ? "" : " (not every frame met the tolerances)") << "</span></p>\n<table class=\"kv\">\n";
+  h << "<p>Status <span class=\"" << (ok ? "good" : "bad") << "\">"
+    << escapeXml(s.value("status", std::string("unknown"))) << (ok ? "" : " (not every frame met the tolerances)")
+    << "</span></p>\n<table class=\"kv\">\n";
   const std::vector<std::pair<const char*, const char*>> rows = {
       {"mode", "solver mode"},
       {"objective_kind", "objective"},
@@ -147,7 +151,8 @@ std::string summarySection(const nlohmann::json& s) {
   // A model variant (docs/variants.md): its keys and what each edit did.
   if (s.contains("variant") && s["variant"].is_object()) {
     const nlohmann::json& v = s["variant"];
-    h << "<p>Model variant <code>" << escapeXml(v.value("description", std::string())) << "</code></p>\n<ul class=\"note\">\n";
+    h << "<p>Model variant <code>" << escapeXml(v.value("description", std::string()))
+      << "</code></p>\n<ul class=\"note\">\n";
     if (v.contains("notes"))
       for (const auto& n : v["notes"]) h << "<li>" << escapeXml(n.get<std::string>()) << "</li>\n";
     h << "</ul>\n";
@@ -165,7 +170,8 @@ std::string summarySection(const nlohmann::json& s) {
       if (peaks.contains(k)) keys.push_back(k);
     if (keys.empty())
       for (const auto& [k, v] : peaks.items()) keys.push_back(k);
-    h << "<p class=\"note\">Peak joint reactions (" << (per_bw ? "% body weight" : "N") << "):</p><table class=\"kv\"><tr>";
+    h << "<p class=\"note\">Peak joint reactions (" << (per_bw ? "% body weight" : "N")
+      << "):</p><table class=\"kv\"><tr>";
     for (const auto& k : keys) h << "<th>" << escapeXml(k) << "</th>";
     h << "</tr><tr>";
     for (const auto& k : keys) h << "<td class=\"num\">" << numberCell(peaks[k]) << "</td>";
@@ -189,8 +195,9 @@ std::vector<std::string> reactionJoints(const ResultTable& bw) {
 
 /// `bw`: reactions_BW.csv (per_bw) or, without a body mass, reactions_N.csv.
 std::string reactionsSection(const ResultTable& bw, bool per_bw) {
-  std::string h = std::string("<section id=\"reactions\"><h2>Joint reaction magnitudes</h2>\n"
-                              "<p class=\"note\">Magnitude of each joint's reaction force on its child body, ") +
+  std::string h = std::string(
+                      "<section id=\"reactions\"><h2>Joint reaction magnitudes</h2>\n"
+                      "<p class=\"note\">Magnitude of each joint's reaction force on its child body, ") +
                   (per_bw ? "in % of body weight." : "in N (the model gives no body mass, so no % of body weight).") +
                   (bw.find("TS_proj_f") ? " TS_proj and AI_proj are the scapulothoracic contacts (trigonum spinae, "
                                           "angulus inferior)."
@@ -212,8 +219,9 @@ std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
   std::string h = "<section id=\"glenoid\"><h2>Glenohumeral stability</h2>\n";
   const fs::path p = dir / result_files::csv(result_files::kGhStability);
   if (!fs::exists(p))
-    return h + "<p class=\"note\">No gh_stability.csv in this folder (a solve without the GH stability constraint, or an "
-               "older solve): nothing to show.</p></section>\n";
+    return h +
+           "<p class=\"note\">No gh_stability.csv in this folder (a solve without the GH stability constraint, or an "
+           "older solve): nothing to show.</p></section>\n";
   const ResultTable g = readResultTable(p.string());
   for (const char* c : {"compression_N", "shear_N", "ratio_e0", "ratio_e90", "utilisation"})
     if (!g.find(c)) throw ReportError(p.string() + ": no column '" + c + "'");
@@ -241,7 +249,8 @@ std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
          "directional limits of Lippitt &amp; Matsen (1993). A dot outside the polygon is a potentially dislocating "
          "load. In the built-in Quental 2012 model 90° is anterior (docs/sharing-problem.md §4).";
   }
-  if (no_compression) h += " " + std::to_string(no_compression) + " frame(s) without compression have no ratio and are not drawn.";
+  if (no_compression)
+    h += " " + std::to_string(no_compression) + " frame(s) without compression have no ratio and are not drawn.";
   h += "</p>\n<div class=\"grid-plots\">\n";
   h += figure(reverse ? glenoidPlot(ratios, pts, "(90°)", "(270°)", 440, "reverse cone about the cup axis")
                       : glenoidPlot(ratios, pts, "(anterior)", "(posterior)"));
@@ -271,9 +280,10 @@ std::string glenoidSection(const fs::path& dir, const nlohmann::json& summary) {
 }
 
 std::string scapulothoracicSection(const ResultTable& n) {
-  std::string h = "<section id=\"scapulothoracic\"><h2>Scapulothoracic contact forces</h2>\n"
-                  "<p class=\"note\">Force of the rib cage on the scapula at the two contact points (TS: trigonum spinae, "
-                  "AI: angulus inferior), normal to the rib-cage ellipsoid; the solve only admits compression.</p>\n";
+  std::string h =
+      "<section id=\"scapulothoracic\"><h2>Scapulothoracic contact forces</h2>\n"
+      "<p class=\"note\">Force of the rib cage on the scapula at the two contact points (TS: trigonum spinae, "
+      "AI: angulus inferior), normal to the rib-cage ellipsoid; the solve only admits compression.</p>\n";
   std::vector<Series> s;
   for (const char* j : {"TS_proj", "AI_proj"})
     if (auto c = n.find(std::string(j) + "_f")) s.push_back({j, n.time, column(n, *c), "", false});
@@ -295,7 +305,9 @@ std::string reservesSection(const fs::path& dir, const nlohmann::json& summary) 
   if (!fs::exists(p)) return h + "<p class=\"note\">The solve had no reserves.</p></section>\n";
   const ResultTable r = readResultTable(p.string());
   h += "<p class=\"note\">Reserves are not muscles: non-zero values mark where the muscles alone could not balance "
-       "the motion. Largest |u|: " + numberCell(summary.value("reserves_max", nlohmann::json(nullptr))) + ".</p>\n"
+       "the motion. Largest |u|: " +
+       numberCell(summary.value("reserves_max", nlohmann::json(nullptr))) +
+       ".</p>\n"
        "<div class=\"grid-plots\">\n";
   // One plot per body: labels are BODY_reserve_mx etc.
   std::vector<std::pair<std::string, std::vector<std::size_t>>> groups;
@@ -330,7 +342,8 @@ std::string diagnosticsSection(const std::optional<ResultTable>& frames) {
   if (!frames) return h + "<p class=\"note\">No frames.csv (a solve of an older girdle).</p></section>\n";
   const ResultTable& f = *frames;
   const auto ok = f.find("ok"), residual = f.find("max_equation_residual"), reserve = f.find("max_reserve");
-  if (!ok || !residual || !reserve) throw ReportError(f.path + ": needs the columns ok, max_equation_residual, max_reserve");
+  if (!ok || !residual || !reserve)
+    throw ReportError(f.path + ": needs the columns ok, max_equation_residual, max_reserve");
   std::vector<std::string> bad;
   for (std::size_t k = 0; k < f.time.size(); ++k)
     if (f.columns[*ok][k] != 1.0) bad.push_back(plotNumber(f.time[k], 4));
@@ -370,16 +383,19 @@ std::string workSection(const nlohmann::json& summary) {
   std::stable_sort(rows.begin(), rows.end(), [](const WorkRow& a, const WorkRow& b) {
     return a.positive_J - a.negative_J > b.positive_J - b.negative_J;
   });
-  return h + "<p class=\"note\">Work of each segment's musculotendon force on the skeleton, P = −F·dl/dt integrated "
-             "over the motion (trapezoidal, split where P changes sign); positive while the segment shortens under load. "
-             "Also in muscle_work.csv.</p>\n" + figure(workChart(rows)) + "</section>\n";
+  return h +
+         "<p class=\"note\">Work of each segment's musculotendon force on the skeleton, P = −F·dl/dt integrated "
+         "over the motion (trapezoidal, split where P changes sign); positive while the segment shortens under load. "
+         "Also in muscle_work.csv.</p>\n" +
+         figure(workChart(rows)) + "</section>\n";
 }
 
 std::vector<std::pair<double, double>> intervals(const nlohmann::json& j) {
   std::vector<std::pair<double, double>> out;
   if (!j.is_array()) return out;
   for (const auto& i : j)
-    if (i.is_array() && i.size() == 2 && i[0].is_number() && i[1].is_number()) out.push_back({i[0].get<double>(), i[1].get<double>()});
+    if (i.is_array() && i.size() == 2 && i[0].is_number() && i[1].is_number())
+      out.push_back({i[0].get<double>(), i[1].get<double>()});
   return out;
 }
 
@@ -411,7 +427,8 @@ std::string emgSection(const fs::path& dir, double t0, double t1) {
   }
   return "<section id=\"emg\"><h2>EMG on/off against the model</h2>\n<p class=\"note\">From emg_compare.json "
          "(`girdle emg compare`): per channel, when the EMG is on (grey) and when the largest activation of its model "
-         "segments is above the threshold (blue); under each name the fraction of frames on which they agree and the onset difference, model − EMG.</p>\n<div class=\"grid-plots\">" +
+         "segments is above the threshold (blue); under each name the fraction of frames on which they agree and the "
+         "onset difference, model − EMG.</p>\n<div class=\"grid-plots\">" +
          figure(intervalChart(rows, t0, t1)) + "</div></section>\n";
 }
 
@@ -440,8 +457,8 @@ std::string impingementSection(const nlohmann::json& summary) {
   std::string h = "<section id=\"impingement\"><h2>Implant impingement</h2>\n<p class=\"note\">";
   if (times.empty()) {
     h += "The humeral component does not touch the scapula in any frame; smallest clearance " +
-         plotNumber(imp.value("min_distance_mm", 0.0), 3) + " mm at t = " +
-         plotNumber(imp.value("min_distance_time_s", 0.0), 3) + " s.";
+         plotNumber(imp.value("min_distance_mm", 0.0), 3) +
+         " mm at t = " + plotNumber(imp.value("min_distance_time_s", 0.0), 3) + " s.";
   } else {
     h += "<span class=\"bad\">" + std::to_string(times.size()) + " of " + std::to_string(summary.value("frames", 0)) +
          " frames at 0 mm clearance</span>: the humeral cup or stem touches the scapular neck or the inferior glenoid "
@@ -484,7 +501,8 @@ std::string buildReport(const fs::path& dir) {
   if (!summary.contains("body_weight_N") || !summary["body_weight_N"].is_null())
     rbw = readResultTable(need(dir, "reactions_BW.csv").string());
   std::optional<ResultTable> frames;  // per-frame solver state and humeral elevation
-  if (fs::exists(dir / result_files::csv(result_files::kFrames))) frames = readResultTable((dir / result_files::csv(result_files::kFrames)).string());
+  if (fs::exists(dir / result_files::csv(result_files::kFrames)))
+    frames = readResultTable((dir / result_files::csv(result_files::kFrames)).string());
   const double t0 = act.time.empty() ? 0.0 : act.time.front(), t1 = act.time.empty() ? 1.0 : act.time.back();
 
   // The sections this folder has, in page order; the contents links are made from the same
@@ -498,13 +516,15 @@ std::string buildReport(const fs::path& dir) {
   const std::string impingement = impingementSection(summary);
   if (!impingement.empty()) sections.push_back({"impingement", impingement});
   const Abscissa by_time{&act.time, "time (s)"};
-  sections.push_back({"activations", "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">"
-                                     "Activation of each segment (0 = none, 1 = maximal), one plot per muscle.</p>\n" +
-                                         smallMultiples(act, summary, "activation (–)", true, by_time) + "</section>\n"});
-  sections.push_back({"muscle forces", "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon "
-                                       "force of each segment (active + passive), one plot per muscle; scales differ "
-                                       "between plots.</p>\n" +
-                                           smallMultiples(force, summary, "force (N)", false, by_time) + "</section>\n"});
+  sections.push_back({"activations",
+                      "<section id=\"activations\"><h2>Muscle activations</h2>\n<p class=\"note\">"
+                      "Activation of each segment (0 = none, 1 = maximal), one plot per muscle.</p>\n" +
+                          smallMultiples(act, summary, "activation (–)", true, by_time) + "</section>\n"});
+  sections.push_back({"muscle forces",
+                      "<section id=\"forces\"><h2>Muscle forces</h2>\n<p class=\"note\">Musculotendon "
+                      "force of each segment (active + passive), one plot per muscle; scales differ "
+                      "between plots.</p>\n" +
+                          smallMultiples(force, summary, "force (N)", false, by_time) + "</section>\n"});
   // Against humeral elevation, when the motion has it (frames.csv of a shoulder model).
   if (frames && frames->find("humerus_elevation_deg") && frames->time.size() == act.time.size()) {
     const Abscissa by_elevation{&frames->columns[*frames->find("humerus_elevation_deg")], "humeral elevation (°)"};
@@ -521,7 +541,8 @@ std::string buildReport(const fs::path& dir) {
     sections.push_back({"GH stability", glenoidSection(dir, summary)});
     sections.push_back({"scapulothoracic contact", scapulothoracicSection(rn)});
   }
-  if (shoulder || fs::exists(dir / result_files::csv(result_files::kReserves))) sections.push_back({"reserves", reservesSection(dir, summary)});
+  if (shoulder || fs::exists(dir / result_files::csv(result_files::kReserves)))
+    sections.push_back({"reserves", reservesSection(dir, summary)});
   sections.push_back({"solver diagnostics", diagnosticsSection(frames)});
   const std::string emg = emgSection(dir, t0, t1);
   if (!emg.empty()) sections.push_back({"EMG", emg});

@@ -20,12 +20,14 @@ std::string intervalChart(const std::vector<IntervalRow>& rows, double t0, doubl
       << "<title>EMG and model on/off</title>\n"
       << "<text x=\"" << left << "\" y=\"15\" class=\"ttl\">on intervals: EMG (grey) and model (blue)</text>\n"
       << "<rect x=\"" << left << "\" y=\"22\" width=\"14\" height=\"8\" fill=\"#888\"/><text x=\"" << left + 18
-      << "\" y=\"30\" class=\"leg\">EMG on</text><rect x=\"" << left + 80 << "\" y=\"22\" width=\"14\" height=\"8\" fill=\"#0072B2\"/>"
+      << "\" y=\"30\" class=\"leg\">EMG on</text><rect x=\"" << left + 80
+      << "\" y=\"22\" width=\"14\" height=\"8\" fill=\"#0072B2\"/>"
       << "<text x=\"" << left + 98 << "\" y=\"30\" class=\"leg\">model on (activation above threshold)</text>\n";
   for (double t : niceTicks(t0, t1, 8)) {
     const std::string x = plotNumber(sx(t), 6);
-    svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << bottom_y << "\" class=\"grid\"/><text x=\""
-        << x << "\" y=\"" << bottom_y + 13 << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(t, 3) << "</text>\n";
+    svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << bottom_y
+        << "\" class=\"grid\"/><text x=\"" << x << "\" y=\"" << bottom_y + 13
+        << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(t, 3) << "</text>\n";
   }
   auto bars = [&](const std::vector<std::pair<double, double>>& iv, double y, const char* colour) {
     for (const auto& [on, off] : iv) {
@@ -40,14 +42,15 @@ std::string intervalChart(const std::vector<IntervalRow>& rows, double t0, doubl
     svg << "<text x=\"" << left - 6 << "\" y=\"" << y + 13 << "\" class=\"leg\" text-anchor=\"end\">"
         << escapeXml(rows[r].channel) << "</text>\n";
     if (!rows[r].note.empty())
-      svg << "<text x=\"" << left - 6 << "\" y=\"" << y + 25 << "\" class=\"tk\" text-anchor=\"end\">" << escapeXml(rows[r].note)
-          << "</text>\n";
+      svg << "<text x=\"" << left - 6 << "\" y=\"" << y + 25 << "\" class=\"tk\" text-anchor=\"end\">"
+          << escapeXml(rows[r].note) << "</text>\n";
     bars(rows[r].emg_on, y + 3, "#888");
     bars(rows[r].model_on, y + 16, "#0072B2");
-    svg << "<line x1=\"" << left << "\" y1=\"" << y + row_h - 2 << "\" x2=\"" << left + pw << "\" y2=\"" << y + row_h - 2
-        << "\" stroke=\"#ddd\"/>\n";
+    svg << "<line x1=\"" << left << "\" y1=\"" << y + row_h - 2 << "\" x2=\"" << left + pw << "\" y2=\""
+        << y + row_h - 2 << "\" stroke=\"#ddd\"/>\n";
   }
-  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << height - 8 << "\" class=\"lbl\" text-anchor=\"middle\">time (s)</text>\n"
+  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << height - 8
+      << "\" class=\"lbl\" text-anchor=\"middle\">time (s)</text>\n"
       << "</svg>\n";
   return svg.str();
 }

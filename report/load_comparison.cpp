@@ -30,7 +30,8 @@ void checkInputs(const PredictedLoad& p, const LoadSeries& m) {
   const std::size_t n = p.load.time_s.size();
   if (!p.elevation_deg.empty() && p.elevation_deg.size() != n)
     throw std::invalid_argument("predicted load: elevation differs in length from time");
-  if (!p.kept.empty() && p.kept.size() != n) throw std::invalid_argument("predicted load: kept differs in length from time");
+  if (!p.kept.empty() && p.kept.size() != n)
+    throw std::invalid_argument("predicted load: kept differs in length from time");
   if (n < 1) throw std::invalid_argument("predicted load: no frames");
   if (m.time_s.size() < 2) throw std::invalid_argument("measured load: fewer than 2 samples");
   for (std::size_t i = 1; i < m.time_s.size(); ++i)
@@ -233,11 +234,14 @@ LoadComparison compareLoads(const PredictedLoad& p, const LoadSeries& m, double 
   c.predicted_peak.F_N = -std::numeric_limits<double>::infinity();
   c.measured_peak.F_N = -std::numeric_limits<double>::infinity();
   for (std::size_t i : used) {
-    if (p.load.F_N[i] > c.predicted_peak.F_N) c.predicted_peak.F_N = p.load.F_N[i], c.predicted_peak.time_s = p.load.time_s[i];
-    if (c.measured_F_N[i] > c.measured_peak.F_N) c.measured_peak.F_N = c.measured_F_N[i], c.measured_peak.time_s = p.load.time_s[i];
+    if (p.load.F_N[i] > c.predicted_peak.F_N)
+      c.predicted_peak.F_N = p.load.F_N[i], c.predicted_peak.time_s = p.load.time_s[i];
+    if (c.measured_F_N[i] > c.measured_peak.F_N)
+      c.measured_peak.F_N = c.measured_F_N[i], c.measured_peak.time_s = p.load.time_s[i];
   }
   for (std::size_t j = 0; j < m.time_s.size(); ++j)
-    if (m.time_s[j] >= c.measured_time_s[first] && m.time_s[j] <= c.measured_time_s[last] && m.F_N[j] > c.measured_peak.F_N)
+    if (m.time_s[j] >= c.measured_time_s[first] && m.time_s[j] <= c.measured_time_s[last] &&
+        m.F_N[j] > c.measured_peak.F_N)
       c.measured_peak.F_N = m.F_N[j], c.measured_peak.time_s = m.time_s[j] - offset_s;
   for (LoadPeak* peak : {&c.predicted_peak, &c.measured_peak}) {
     peak->measured_time_s = peak->time_s + offset_s;
@@ -258,7 +262,8 @@ LoadComparison compareLoads(const PredictedLoad& p, const LoadSeries& m, double 
   if (c.has_elevation && elevation_band_deg > 0.0) {
     std::map<long, std::vector<std::size_t>> bands;
     for (std::size_t i : used)
-      if (std::isfinite(p.elevation_deg[i])) bands[std::lround(std::floor(p.elevation_deg[i] / elevation_band_deg))].push_back(i);
+      if (std::isfinite(p.elevation_deg[i]))
+        bands[std::lround(std::floor(p.elevation_deg[i] / elevation_band_deg))].push_back(i);
     for (const auto& [k, frames] : bands) {
       ElevationBand b;
       b.from_deg = k * elevation_band_deg;
@@ -266,7 +271,8 @@ LoadComparison compareLoads(const PredictedLoad& p, const LoadSeries& m, double 
       std::vector<double> a, mm;
       for (std::size_t i : frames) a.push_back(p.load.F_N[i]), mm.push_back(c.measured_F_N[i]);
       b.metrics = errorMetrics(a, mm);
-      for (std::size_t i = 0; i < a.size(); ++i) b.mean_predicted_N += a[i] / a.size(), b.mean_measured_N += mm[i] / a.size();
+      for (std::size_t i = 0; i < a.size(); ++i)
+        b.mean_predicted_N += a[i] / a.size(), b.mean_measured_N += mm[i] / a.size();
       c.elevation_bands.push_back(b);
     }
   }

@@ -54,10 +54,10 @@ struct AlignmentOptions {
 
 struct TimeOffsetSearch {
   double offset_s = 0.0;
-  double correlation = 0.0;              ///< of the resultants at offset_s
+  double correlation = 0.0;                   ///< of the resultants at offset_s
   double range_lo_s = 0.0, range_hi_s = 0.0;  ///< offsets searched
   double coarse_step_s = 0.0, fine_step_s = 0.0;
-  int evaluated = 0;                     ///< offsets tried
+  int evaluated = 0;  ///< offsets tried
   /// The best offset is an end of the range: the true optimum may lie outside it (too little
   /// overlap there), so look at the plot before trusting it.
   bool at_range_edge = false;
@@ -94,8 +94,8 @@ struct LoadComparison {
   double offset_s = 0.0;
   // Per predicted frame (same order as the input):
   std::vector<FrameStatus> status;
-  std::vector<double> measured_time_s;          ///< t_pred + offset
-  std::vector<double> measured_F_N;             ///< interpolated; NaN outside/in a gap
+  std::vector<double> measured_time_s;                       ///< t_pred + offset
+  std::vector<double> measured_F_N;                          ///< interpolated; NaN outside/in a gap
   std::vector<std::array<double, 3>> measured_components_N;  ///< empty without components
   // Counts:
   int frames = 0, compared = 0, not_solved = 0, non_finite = 0, outside_measured = 0, in_measured_gap = 0;

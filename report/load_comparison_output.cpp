@@ -17,7 +17,8 @@ const char* kAxes[3] = {"Fx", "Fy", "Fz"};
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 nlohmann::json metricsJson(const ErrorMetrics& e) {
-  return {{"n", e.n}, {"rmse_N", number(e.rmse_N)}, {"bias_N", number(e.bias_N)}, {"correlation", number(e.correlation)}};
+  return {
+      {"n", e.n}, {"rmse_N", number(e.rmse_N)}, {"bias_N", number(e.bias_N)}, {"correlation", number(e.correlation)}};
 }
 
 nlohmann::json peakJson(const LoadPeak& p) {
@@ -51,8 +52,10 @@ nlohmann::json loadComparisonJson(const LoadComparison& c, const LoadComparisonI
                  {"measured_components", m.hasComponents()},
                  {"predicted_frames", c.frames},
                  {"predicted_time_range_s", {p.load.time_s.front(), p.load.time_s.back()}},
-                 {"predicted_components", in.components_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.components_source)}};
-  nlohmann::json a = {{"convention", "t_measured = t_predicted + offset_s"}, {"offset_s", c.offset_s}, {"method", in.offset_method}};
+                 {"predicted_components",
+                  in.components_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.components_source)}};
+  nlohmann::json a = {
+      {"convention", "t_measured = t_predicted + offset_s"}, {"offset_s", c.offset_s}, {"method", in.offset_method}};
   if (in.search)
     a["search"] = {{"criterion", "largest Pearson correlation of the resultants over the overlap"},
                    {"correlation", number(in.search->correlation)},
@@ -127,9 +130,12 @@ std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInpu
     << " load, predicted against measured</title>\n<style>\n"
        "body { font-family: \"DejaVu Sans\", Arial, sans-serif; margin: 20px 28px; color: #222; max-width: 1400px; }\n"
        "h1 { font-size: 22px; } h2 { font-size: 17px; margin-top: 24px; border-bottom: 1px solid #ccc; }\n"
-       "p.note { font-size: 13px; color: #444; max-width: 1000px; } .plots { display: flex; flex-wrap: wrap; gap: 10px; }\n"
-       "table.kv { border-collapse: collapse; font-size: 13px; } table.kv td, table.kv th { border: 1px solid #ccc; padding: 3px 8px; }\n"
-       "table.kv th { background: #f3f3f3; text-align: left; } td.num { text-align: right; font-variant-numeric: tabular-nums; }\n"
+       "p.note { font-size: 13px; color: #444; max-width: 1000px; } .plots { display: flex; flex-wrap: wrap; gap: "
+       "10px; }\n"
+       "table.kv { border-collapse: collapse; font-size: 13px; } table.kv td, table.kv th { border: 1px solid #ccc; "
+       "padding: 3px 8px; }\n"
+       "table.kv th { background: #f3f3f3; text-align: left; } td.num { text-align: right; font-variant-numeric: "
+       "tabular-nums; }\n"
        "svg text { font-family: \"DejaVu Sans\", Arial, sans-serif; fill: #222; }\n"
        "svg .ttl { font-size: 12px; font-weight: bold; } svg .tk { font-size: 10px; fill: #444; }\n"
        "svg .lbl { font-size: 11px; } svg .leg { font-size: 10px; }\n"
@@ -138,9 +144,10 @@ std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInpu
   h << "<h1>" << escapeXml(in.joint) << " load: predicted against measured</h1>\n<p class=\"note\">Predicted <code>"
     << escapeXml(in.result_dir) << "</code>, measured <code>" << escapeXml(in.measured_file) << "</code> ("
     << escapeXml(in.measured_format) << ", " << m.time_s.size() << " samples). Time offset " << fmt(c.offset_s, 6)
-    << " s (" << escapeXml(in.offset_method) << "): t<sub>measured</sub> = t<sub>predicted</sub> + offset. " << c.compared
-    << " of " << c.frames << " frames compared (" << c.not_solved << " not solved, " << c.non_finite << " non-finite, "
-    << c.outside_measured << " outside the measured time span, " << c.in_measured_gap << " in a measured gap).</p>\n";
+    << " s (" << escapeXml(in.offset_method) << "): t<sub>measured</sub> = t<sub>predicted</sub> + offset. "
+    << c.compared << " of " << c.frames << " frames compared (" << c.not_solved << " not solved, " << c.non_finite
+    << " non-finite, " << c.outside_measured << " outside the measured time span, " << c.in_measured_gap
+    << " in a measured gap).</p>\n";
 
   h << "<h2>Resultant</h2>\n<table class=\"kv\">\n<tr><th></th><th>measured</th><th>predicted</th></tr>\n"
     << "<tr><td>peak (N)</td><td class=\"num\">" << fmt(c.measured_peak.F_N) << "</td><td class=\"num\">"
@@ -148,22 +155,25 @@ std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInpu
     << fmt(c.measured_peak.time_s) << "</td><td class=\"num\">" << fmt(c.predicted_peak.time_s)
     << "</td></tr>\n<tr><td>elevation at peak (°)</td><td class=\"num\">" << fmt(c.measured_peak.elevation_deg)
     << "</td><td class=\"num\">" << fmt(c.predicted_peak.elevation_deg) << "</td></tr>\n</table>\n"
-    << "<p></p><table class=\"kv\">\n<tr><th>RMSE (N)</th><th>RMSE (% of measured peak)</th><th>bias (N, predicted − measured)</th>"
+    << "<p></p><table class=\"kv\">\n<tr><th>RMSE (N)</th><th>RMSE (% of measured peak)</th><th>bias (N, predicted − "
+       "measured)</th>"
        "<th>Pearson r</th><th>frames</th></tr>\n<tr><td class=\"num\">"
     << fmt(c.resultant.rmse_N) << "</td><td class=\"num\">" << fmt(c.rmse_percent_of_measured_peak, 3)
-    << "</td><td class=\"num\">" << fmt(c.resultant.bias_N) << "</td><td class=\"num\">" << fmt(c.resultant.correlation, 3)
-    << "</td><td class=\"num\">" << c.resultant.n << "</td></tr>\n</table>\n";
+    << "</td><td class=\"num\">" << fmt(c.resultant.bias_N) << "</td><td class=\"num\">"
+    << fmt(c.resultant.correlation, 3) << "</td><td class=\"num\">" << c.resultant.n << "</td></tr>\n</table>\n";
   if (c.has_components) {
     h << "<h2>Components</h2>\n<p class=\"note\">" << escapeXml(in.components_source)
       << "; the measured components as the file gives them (the implant's sign convention).</p>\n<table class=\"kv\">\n"
          "<tr><th>component</th><th>RMSE (N)</th><th>bias (N)</th><th>Pearson r</th></tr>\n";
     for (int k = 0; k < 3; ++k)
-      h << "<tr><td>" << kAxes[k] << "</td><td class=\"num\">" << fmt(c.components[k].rmse_N) << "</td><td class=\"num\">"
-        << fmt(c.components[k].bias_N) << "</td><td class=\"num\">" << fmt(c.components[k].correlation, 3) << "</td></tr>\n";
+      h << "<tr><td>" << kAxes[k] << "</td><td class=\"num\">" << fmt(c.components[k].rmse_N)
+        << "</td><td class=\"num\">" << fmt(c.components[k].bias_N) << "</td><td class=\"num\">"
+        << fmt(c.components[k].correlation, 3) << "</td></tr>\n";
     h << "</table>\n";
   }
   if (!c.elevation_bands.empty()) {
-    h << "<h2>By humeral elevation</h2>\n<table class=\"kv\">\n<tr><th>elevation (°)</th><th>frames</th><th>mean measured (N)</th>"
+    h << "<h2>By humeral elevation</h2>\n<table class=\"kv\">\n<tr><th>elevation (°)</th><th>frames</th><th>mean "
+         "measured (N)</th>"
          "<th>mean predicted (N)</th><th>RMSE (N)</th><th>bias (N)</th><th>Pearson r</th></tr>\n";
     for (const ElevationBand& b : c.elevation_bands)
       h << "<tr><td>" << fmt(b.from_deg) << "–" << fmt(b.to_deg) << "</td><td class=\"num\">" << b.metrics.n
@@ -182,7 +192,8 @@ std::string loadComparisonHtml(const LoadComparison& c, const LoadComparisonInpu
     if (t >= tp0 && t <= tp1) measured_t.x.push_back(t), measured_t.y.push_back(m.F_N[j]);
   }
   Series predicted_t{"predicted", p.load.time_s, {}, paletteColour(1), false};
-  Series measured_e{"measured", {}, {}, paletteColour(0), false}, predicted_e{"predicted", {}, {}, paletteColour(1), false};
+  Series measured_e{"measured", {}, {}, paletteColour(0), false},
+      predicted_e{"predicted", {}, {}, paletteColour(1), false};
   for (std::size_t i = 0; i < c.status.size(); ++i) {
     const bool kept = c.status[i] == FrameStatus::kCompared;
     predicted_t.y.push_back(c.status[i] == FrameStatus::kNotSolved ? kNaN : p.load.F_N[i]);

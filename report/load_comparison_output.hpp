@@ -27,12 +27,12 @@ struct LoadComparisonInputs {
   std::string joint;
   std::string result_dir;
   std::string measured_file;
-  std::string measured_format;            ///< "orthoload" or "csv"
+  std::string measured_format;  ///< "orthoload" or "csv"
   bool measured_resultant_computed = false;
   std::vector<int> measured_skipped_lines;  ///< gap rows the reader skipped
-  std::string components_source;          ///< empty: the prediction has no components
-  std::string offset_method;              ///< "default" (0), "given" or "auto"
-  std::optional<TimeOffsetSearch> search;  ///< with "auto"
+  std::string components_source;            ///< empty: the prediction has no components
+  std::string offset_method;                ///< "default" (0), "given" or "auto"
+  std::optional<TimeOffsetSearch> search;   ///< with "auto"
   double min_overlap_fraction = 0.5;
 };
 

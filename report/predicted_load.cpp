@@ -1,5 +1,5 @@
-#include "io/result_files.hpp"
 #include "report/predicted_load.hpp"
+#include "io/result_files.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -23,7 +23,7 @@ namespace girdle::report {
 
 struct PredictedJointLoad {
   PredictedLoad predicted;
-  std::string components_source;  ///< "gh_stability.csv (glenoid frame)" or empty
+  std::string components_source;    ///< "gh_stability.csv (glenoid frame)" or empty
   std::vector<std::string> joints;  ///< every joint reactions_N.csv has
 };
 

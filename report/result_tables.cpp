@@ -39,8 +39,10 @@ ResultTable readResultTable(const std::string& path) {
       // parseNumber reads "nan", "inf" and "-inf", which the solve writes for undefined values.
       const auto v = parseNumber(record.fields[c]);
       if (!v) throw ReportError(at + ", column '" + header[c] + "': '" + record.fields[c] + "' is not a number");
-      if (c == 0) t.time.push_back(*v);
-      else t.columns[c - 1].push_back(*v);
+      if (c == 0)
+        t.time.push_back(*v);
+      else
+        t.columns[c - 1].push_back(*v);
     }
   }
   return t;

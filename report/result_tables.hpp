@@ -18,8 +18,8 @@ struct ReportError : Error {
 
 struct ResultTable {
   std::string path;
-  std::vector<std::string> labels;          ///< column labels without "time"
-  std::vector<double> time;                 ///< s
+  std::vector<std::string> labels;           ///< column labels without "time"
+  std::vector<double> time;                  ///< s
   std::vector<std::vector<double>> columns;  ///< columns[c][row]
 
   /// Index of a column by label, or nullopt.

@@ -28,7 +28,8 @@ std::string escapeXml(std::string_view text) {
 
 std::string plotNumber(double value, int digits) {
   if (!std::isfinite(value) || std::abs(value) < 1e-12) return "0";
-  return formatNumber(value, significantDigits(digits));  // an exponent only for |x| ≥ 10^digits or < 1e-4, which SVG accepts
+  return formatNumber(value,
+                      significantDigits(digits));  // an exponent only for |x| ≥ 10^digits or < 1e-4, which SVG accepts
 }
 
 double LinearScale::operator()(double value) const {
@@ -94,7 +95,8 @@ std::vector<std::string> polylinePoints(const std::vector<double>& x, const std:
 }
 
 std::string paletteColour(int index) {
-  static const char* colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+  static const char* colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                  "#E69F00", "#56B4E9", "#000000", "#F0E442"};
   return colours[((index % 8) + 8) % 8];
 }
 
@@ -113,9 +115,12 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
   if (xhi == xlo) xhi = xlo + 1.0;
   if (o.y_from_zero) ylo = std::min(ylo, 0.0), yhi = std::max(yhi, 0.0);
   if (yhi - ylo < o.min_y_span) {
-    if (ylo >= 0.0) yhi = ylo + o.min_y_span;
-    else if (yhi <= 0.0) ylo = yhi - o.min_y_span;
-    else ylo = 0.5 * (ylo + yhi - o.min_y_span), yhi = ylo + o.min_y_span;
+    if (ylo >= 0.0)
+      yhi = ylo + o.min_y_span;
+    else if (yhi <= 0.0)
+      ylo = yhi - o.min_y_span;
+    else
+      ylo = 0.5 * (ylo + yhi - o.min_y_span), yhi = ylo + o.min_y_span;
   }
   // Same tick target as the labels below, so the axis ends on a labelled tick.
   std::pair<double, double> yd = o.fixed_y ? std::make_pair(o.y_min, o.y_max) : niceDomain(ylo, yhi, 4);
@@ -151,29 +156,30 @@ std::string linePlot(const PlotOptions& o, const std::vector<Series>& series) {
     const double lx = left + slots[i].first, ly = 30 + 13.0 * slots[i].second;
     const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;
     svg << "<line x1=\"" << plotNumber(lx) << "\" y1=\"" << ly - 3 << "\" x2=\"" << plotNumber(lx + 14) << "\" y2=\""
-        << ly - 3 << "\" stroke=\"" << c << "\" stroke-width=\"2\"" << (series[i].dashed ? " stroke-dasharray=\"4 2\"" : "")
-        << "/><text x=\"" << plotNumber(lx + 17) << "\" y=\"" << ly << "\" class=\"leg\">" << escapeXml(series[i].name)
-        << "</text>\n";
+        << ly - 3 << "\" stroke=\"" << c << "\" stroke-width=\"2\""
+        << (series[i].dashed ? " stroke-dasharray=\"4 2\"" : "") << "/><text x=\"" << plotNumber(lx + 17) << "\" y=\""
+        << ly << "\" class=\"leg\">" << escapeXml(series[i].name) << "</text>\n";
   }
   // Grid and tick labels.
   for (double t : niceTicks(yd.first, yd.second, 4)) {
     const std::string py = plotNumber(sy(t), 6);
     svg << "<line x1=\"" << left << "\" y1=\"" << py << "\" x2=\"" << left + pw << "\" y2=\"" << py
-        << "\" class=\"grid\"/><text x=\"" << left - 4 << "\" y=\"" << py << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">"
-        << plotNumber(t, 6) << "</text>\n";
+        << "\" class=\"grid\"/><text x=\"" << left - 4 << "\" y=\"" << py
+        << "\" class=\"tk\" text-anchor=\"end\" dy=\"0.32em\">" << plotNumber(t, 6) << "</text>\n";
   }
   for (double t : niceTicks(xlo, xhi, 5)) {
     const std::string px = plotNumber(sx(t), 6);
     svg << "<line x1=\"" << px << "\" y1=\"" << top << "\" x2=\"" << px << "\" y2=\"" << top + ph
-        << "\" class=\"grid\"/><text x=\"" << px << "\" y=\"" << top + ph + 13 << "\" class=\"tk\" text-anchor=\"middle\">"
-        << plotNumber(t, 6) << "</text>\n";
+        << "\" class=\"grid\"/><text x=\"" << px << "\" y=\"" << top + ph + 13
+        << "\" class=\"tk\" text-anchor=\"middle\">" << plotNumber(t, 6) << "</text>\n";
   }
-  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" class=\"frame\"/>\n";
-  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << o.height - 6 << "\" class=\"lbl\" text-anchor=\"middle\">"
-      << escapeXml(o.x_label) << "</text>\n";
+  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
+      << "\" class=\"frame\"/>\n";
+  svg << "<text x=\"" << plotNumber(left + pw / 2) << "\" y=\"" << o.height - 6
+      << "\" class=\"lbl\" text-anchor=\"middle\">" << escapeXml(o.x_label) << "</text>\n";
   const std::string ly = plotNumber(top + ph / 2);
-  svg << "<text x=\"13\" y=\"" << ly << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << ly << ")\">"
-      << escapeXml(o.y_label) << "</text>\n";
+  svg << "<text x=\"13\" y=\"" << ly << "\" class=\"lbl\" text-anchor=\"middle\" transform=\"rotate(-90 13 " << ly
+      << ")\">" << escapeXml(o.y_label) << "</text>\n";
   // Series last, on top of the grid.
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string c = series[i].colour.empty() ? paletteColour(static_cast<int>(i)) : series[i].colour;

@@ -51,16 +51,16 @@ std::string paletteColour(int index);
 
 struct PlotOptions {
   std::string title;
-  std::string x_label;  ///< with unit, e.g. "time (s)"
-  std::string y_label;  ///< with unit, e.g. "force (N)"
+  std::string x_label;            ///< with unit, e.g. "time (s)"
+  std::string y_label;            ///< with unit, e.g. "force (N)"
   int width = 320, height = 210;  // four to a row in a 1400-px window
-  bool fixed_y = false;  ///< use y_min..y_max as given instead of the data range
+  bool fixed_y = false;           ///< use y_min..y_max as given instead of the data range
   double y_min = 0.0, y_max = 1.0;
   bool y_from_zero = false;  ///< include 0 in the y range (forces, magnitudes)
   /// Smallest y range shown: a segment that carries 1e-9 N of solver noise should look flat,
   /// not fill its plot like a real force.
   double min_y_span = 0.0;
-  bool legend = true;        ///< name the series above the plot area (when more than one)
+  bool legend = true;           ///< name the series above the plot area (when more than one)
   bool legend_for_one = false;  ///< ... also a single series: small multiples then keep equal plot areas
 };
 

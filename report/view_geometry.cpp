@@ -8,8 +8,8 @@
 #include "geometry/path_state.hpp"
 #include "motion/shoulder_kinematics.hpp"
 #include "multibody/assembly.hpp"
-#include "multibody/point_on_ellipsoid.hpp"
 #include "multibody/model.hpp"
+#include "multibody/point_on_ellipsoid.hpp"
 #include "multibody/workspace.hpp"
 #include "optim/joint_stability.hpp"
 
@@ -40,11 +40,16 @@ struct Chain {
 };
 const std::vector<Chain>& knownChains() {
   static const std::vector<Chain> chains = {
-      {"Thorax", {"IJ", "PX", "T8", "C7"}, true}, {"Thorax", {"IJ", "SC"}, false},
-      {"Clavicle", {"SC", "CT", "AC"}, false},    {"Scapula", {"AC", "TS", "AI", "GH"}, true},
-      {"Scapula", {"AC", "AA"}, false},           {"Scapula", {"GH", "CB"}, false},
-      {"Humerus", {"GH", "HUC"}, false},          {"Humerus", {"EL", "HUC", "EM"}, false},
-      {"Ulna", {"EJC", "US"}, false},             {"Radius", {"RUC", "RS"}, false},
+      {"Thorax", {"IJ", "PX", "T8", "C7"}, true},
+      {"Thorax", {"IJ", "SC"}, false},
+      {"Clavicle", {"SC", "CT", "AC"}, false},
+      {"Scapula", {"AC", "TS", "AI", "GH"}, true},
+      {"Scapula", {"AC", "AA"}, false},
+      {"Scapula", {"GH", "CB"}, false},
+      {"Humerus", {"GH", "HUC"}, false},
+      {"Humerus", {"EL", "HUC", "EM"}, false},
+      {"Ulna", {"EJC", "US"}, false},
+      {"Radius", {"RUC", "RS"}, false},
   };
   return chains;
 }
@@ -118,13 +123,15 @@ nlohmann::json ellipsoids(const Model& skel) {
     const auto* e = dynamic_cast<const PointOnEllipsoid*>(c.get());
     if (!e) continue;
     const Ellipsoid& el = e->ellipsoid();
-    const std::vector<long long> key = {tenthMm(el.centre_A.x()), tenthMm(el.centre_A.y()), tenthMm(el.centre_A.z()),
-                                        tenthMm(el.semi_axes.x()), tenthMm(el.semi_axes.y()), tenthMm(el.semi_axes.z())};
+    const std::vector<long long> key = {tenthMm(el.centre_A.x()),  tenthMm(el.centre_A.y()),
+                                        tenthMm(el.centre_A.z()),  tenthMm(el.semi_axes.x()),
+                                        tenthMm(el.semi_axes.y()), tenthMm(el.semi_axes.z())};
     if (!seen.insert({e->bodyA(), key}).second) continue;
     nlohmann::json axes = nlohmann::json::array();
     for (int col = 0; col < 3; ++col)
       for (const auto& v : unitVector(el.axes_A.col(col))) axes.push_back(v);
-    out.push_back({{"body", e->bodyA()}, {"centre", point(el.centre_A)}, {"axes", axes}, {"semi_axes", point(el.semi_axes)}});
+    out.push_back(
+        {{"body", e->bodyA()}, {"centre", point(el.centre_A)}, {"axes", axes}, {"semi_axes", point(el.semi_axes)}});
   }
   return out;
 }
@@ -152,22 +159,29 @@ void addTimes(const motion::Motion& motion, nlohmann::json& j) {
   j["time"] = time;
   if (motion.angles.rows() == motion::kJointAngleCount && motion.angles.cols() == n) {
     nlohmann::json e = nlohmann::json::array();
-    for (int k = 0; k < n; ++k) e.push_back(std::round(motion.angles(motion::kHumerusElevation, k) * 1800.0 / M_PI) / 10.0);
+    for (int k = 0; k < n; ++k)
+      e.push_back(std::round(motion.angles(motion::kHumerusElevation, k) * 1800.0 / M_PI) / 10.0);
     j["elevation_deg"] = e;
   }
 }
 
 /// The glenoid to draw (given, or the model's default if asked), in the scapula.
 void addGlenoid(const MusculoskeletalModel& model, const ViewValues& values, nlohmann::json& j) {
-  const std::optional<ScapularGlenoidFrame> g =
-      values.glenoid ? values.glenoid : values.default_glenoid ? defaultGlenoid(model) : std::nullopt;
+  const std::optional<ScapularGlenoidFrame> g = values.glenoid           ? values.glenoid
+                                                : values.default_glenoid ? defaultGlenoid(model)
+                                                                         : std::nullopt;
   const std::optional<int> scapula = model.skeleton().findBody("Scapula");
   if (!g || !scapula) return;
   nlohmann::json ratios = nlohmann::json::array();
   for (double r : kLippittMatsenRatios) ratios.push_back(r);
-  j["glenoid"] = {{"body", *scapula},       {"head", point(g->head_centre_B)}, {"centre", point(g->centre_B)},
-                  {"normal", unitVector(g->normal_B)}, {"e0", unitVector(g->superior_B)},
-                  {"e90", unitVector(g->anterior_B)},  {"radius", tenthMm(g->head_radius_m)}, {"ratios", ratios}};
+  j["glenoid"] = {{"body", *scapula},
+                  {"head", point(g->head_centre_B)},
+                  {"centre", point(g->centre_B)},
+                  {"normal", unitVector(g->normal_B)},
+                  {"e0", unitVector(g->superior_B)},
+                  {"e90", unitVector(g->anterior_B)},
+                  {"radius", tenthMm(g->head_radius_m)},
+                  {"ratios", ratios}};
 }
 
 /// Every body's origin and rotation (scaled as the paths see it) at the workspace's pose.
@@ -294,7 +308,8 @@ ViewValues solvedViewValues(const MusculoskeletalModel& model, const SharingAnal
   v.title = std::move(title);
   for (std::size_t k = 0; k < a.joint_names.size(); ++k)
     if (a.joint_names[k] == "GH")
-      v.gh_on_glenoid_N = ghLoadOnGlenoid(model.skeleton(), a.reaction_force_N.middleRows(3 * static_cast<Eigen::Index>(k), 3));
+      v.gh_on_glenoid_N =
+          ghLoadOnGlenoid(model.skeleton(), a.reaction_force_N.middleRows(3 * static_cast<Eigen::Index>(k), 3));
   return v;
 }
 

@@ -36,14 +36,14 @@ namespace girdle::report {
 
 /// What the view colours the muscles with and the GH force it draws; empty = not shown.
 struct ViewValues {
-  Eigen::MatrixXd activations;       ///< segments × frames, 0…1
-  Eigen::MatrixXd forces_N;          ///< segments × frames (musculotendon force)
-  Eigen::MatrixXd gh_on_glenoid_N;   ///< 3 × frames: the force of the humerus on the scapula, ground axes
+  Eigen::MatrixXd activations;      ///< segments × frames, 0…1
+  Eigen::MatrixXd forces_N;         ///< segments × frames (musculotendon force)
+  Eigen::MatrixXd gh_on_glenoid_N;  ///< 3 × frames: the force of the humerus on the scapula, ground axes
   /// The glenoid frame of the solve; when absent and default_glenoid is set, the model's default
   /// frame is used if it has one.
   std::optional<ScapularGlenoidFrame> glenoid;
   bool default_glenoid = true;
-  std::string title;                 ///< shown above the view (model, motion)
+  std::string title;  ///< shown above the view (model, motion)
 };
 
 /// The view's JSON for every frame of `motion` (poses q; frames that are not assembled are

@@ -27,8 +27,10 @@ std::string scriptSafeJson(const nlohmann::json& j) {
   std::string out;
   out.reserve(s.size() + 16);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') out += "<\\";
-    else out += s[i];
+    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/')
+      out += "<\\";
+    else
+      out += s[i];
   }
   return out;
 }
@@ -60,7 +62,8 @@ std::string viewSection(const nlohmann::json& g) {
   else
     h << "Muscles are drawn in one colour (a motion without a solve). ";
   if (g.contains("glenoid"))
-    h << "Green polygon on the glenoid: the directional limits of the GH shear/compression ratio (Lippitt &amp; Matsen), "
+    h << "Green polygon on the glenoid: the directional limits of the GH shear/compression ratio (Lippitt &amp; "
+         "Matsen), "
          "drawn one humeral-head radius from the head centre, so that a force line through the head centre that "
          "meets the glenoid inside it is stable. ";
   if (gh && !g.contains("glenoid"))

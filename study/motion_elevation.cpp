@@ -35,7 +35,8 @@ std::optional<ElevationCurve> humeralElevation(const std::string& model_name, co
                                                       : motion::readMotion(motion_name, model);
   ElevationCurve c;
   for (int k = 0; k < m.frames(); ++k) {
-    const double e = m.angles.size() ? m.angles(motion::kHumerusElevation, k) : sk->angles(m.q.col(k))(motion::kHumerusElevation);
+    const double e =
+        m.angles.size() ? m.angles(motion::kHumerusElevation, k) : sk->angles(m.q.col(k))(motion::kHumerusElevation);
     c.time_s.push_back(m.time[k]);
     c.elevation_deg.push_back(std::abs(e) * 180.0 / std::numbers::pi);
   }

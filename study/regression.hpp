@@ -10,10 +10,10 @@
 namespace girdle::study {
 
 struct Regression {
-  int n = 0;                          ///< observations
+  int n = 0;  ///< observations
   double intercept = 0.0;
-  std::vector<double> coefficient;    ///< β_j in the inputs' units
-  std::vector<double> standardised;   ///< β*_j
+  std::vector<double> coefficient;      ///< β_j in the inputs' units
+  std::vector<double> standardised;     ///< β*_j
   std::vector<double> ci_low, ci_high;  ///< 95 % interval of β*_j
   double r2 = 0.0, adjusted_r2 = 0.0;
 };

@@ -41,10 +41,8 @@ double normalQuantile(double p) {
 
 double quantile(const Distribution& d, double u) {
   switch (d.kind) {
-    case Distribution::Kind::kUniform:
-      return d.min + u * (d.max - d.min);
-    case Distribution::Kind::kNormal:
-      return d.mean + d.sd * normalQuantile(u);
+    case Distribution::Kind::kUniform: return d.min + u * (d.max - d.min);
+    case Distribution::Kind::kNormal: return d.mean + d.sd * normalQuantile(u);
     case Distribution::Kind::kTruncatedNormal: {
       const double a = normalCdf((d.min - d.mean) / d.sd), b = normalCdf((d.max - d.mean) / d.sd);
       const double x = d.mean + d.sd * normalQuantile(a + u * (b - a));
@@ -54,8 +52,8 @@ double quantile(const Distribution& d, double u) {
   return NAN;
 }
 
-std::vector<std::vector<double>> sampleInputs(const std::vector<SampledInput>& inputs, SamplingMethod method,
-                                              int count, std::uint64_t seed) {
+std::vector<std::vector<double>> sampleInputs(const std::vector<SampledInput>& inputs, SamplingMethod method, int count,
+                                              std::uint64_t seed) {
   std::mt19937_64 engine(seed);
   const int k = static_cast<int>(inputs.size());
   std::vector<std::vector<double>> u(count, std::vector<double>(k));

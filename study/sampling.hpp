@@ -24,7 +24,7 @@ double normalQuantile(double p);
 double quantile(const Distribution& d, double u);
 
 /// count × inputs.size() values: row i is subject i, column j input j.
-std::vector<std::vector<double>> sampleInputs(const std::vector<SampledInput>& inputs, SamplingMethod method,
-                                              int count, std::uint64_t seed);
+std::vector<std::vector<double>> sampleInputs(const std::vector<SampledInput>& inputs, SamplingMethod method, int count,
+                                              std::uint64_t seed);
 
 }  // namespace girdle::study

@@ -43,11 +43,13 @@ std::vector<int> inputColumns(const TextTable& t, const std::vector<std::string>
 }
 
 /// The output columns: OUTPUT itself (elevation NaN), or OUTPUT@Edeg for each elevation E.
-std::vector<std::pair<int, double>> outputColumns(const TextTable& t, const std::string& output, const fs::path& merged) {
+std::vector<std::pair<int, double>> outputColumns(const TextTable& t, const std::string& output,
+                                                  const fs::path& merged) {
   std::vector<std::pair<int, double>> out_cols;
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     const std::string& h = t.header[c];
-    if (h == output) out_cols.emplace_back(static_cast<int>(c), NAN);
+    if (h == output)
+      out_cols.emplace_back(static_cast<int>(c), NAN);
     else if (h.rfind(output + "@", 0) == 0 && h.size() > output.size() + 4 && h.substr(h.size() - 3) == "deg")
       out_cols.emplace_back(static_cast<int>(c), std::stod(h.substr(output.size() + 1)));
   }
@@ -74,7 +76,8 @@ Regression regressColumn(const TextTable& t, int col, const std::vector<int>& in
   Eigen::VectorXd y(static_cast<Eigen::Index>(ys.size()));
   for (std::size_t i = 0; i < xs.size(); ++i) {
     y[static_cast<Eigen::Index>(i)] = ys[i];
-    for (std::size_t j = 0; j < in_cols.size(); ++j) x(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = xs[i][j];
+    for (std::size_t j = 0; j < in_cols.size(); ++j)
+      x(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = xs[i][j];
   }
   try {
     return linearRegression(x, y);
@@ -90,16 +93,19 @@ void writeRegressions(const fs::path& dir, const std::string& stem, const std::s
   j["output"] = output;
   j["inputs"] = inputs;
   TextTable csv;
-  csv.header = {"output", "elevation_deg", "n", "r2", "adjusted_r2", "input", "coefficient", "standardised",
-                "ci95_low", "ci95_high"};
+  csv.header = {"output",      "elevation_deg", "n",        "r2",       "adjusted_r2", "input",
+                "coefficient", "standardised",  "ci95_low", "ci95_high"};
   for (const auto& r : s.rows) {
-    nlohmann::json jr = {{"column", r.output}, {"n", r.regression.n}, {"r2", r.regression.r2},
-                         {"adjusted_r2", r.regression.adjusted_r2}, {"intercept", r.regression.intercept}};
+    nlohmann::json jr = {{"column", r.output},
+                         {"n", r.regression.n},
+                         {"r2", r.regression.r2},
+                         {"adjusted_r2", r.regression.adjusted_r2},
+                         {"intercept", r.regression.intercept}};
     jr["elevation_deg"] = std::isfinite(r.elevation_deg) ? nlohmann::json(r.elevation_deg) : nlohmann::json(nullptr);
     for (std::size_t k = 0; k < inputs.size(); ++k) {
       jr["coefficients"][inputs[k]] = {{"coefficient", r.regression.coefficient[k]},
-                                        {"standardised", r.regression.standardised[k]},
-                                        {"ci95", {r.regression.ci_low[k], r.regression.ci_high[k]}}};
+                                       {"standardised", r.regression.standardised[k]},
+                                       {"ci95", {r.regression.ci_low[k], r.regression.ci_high[k]}}};
       csv.rows.push_back({r.output, std::isfinite(r.elevation_deg) ? formatValue(r.elevation_deg) : "",
                           std::to_string(r.regression.n), formatValue(r.regression.r2),
                           formatValue(r.regression.adjusted_r2), inputs[k], formatValue(r.regression.coefficient[k]),
@@ -140,9 +146,10 @@ std::string sensitivityPlot(const std::string& output, const Sensitivity& s) {
   // A file of its own needs the styles the HTML report otherwise supplies.
   std::string svg = report::linePlot(po, series);
   const auto head_end = svg.find('>') + 1;
-  svg.insert(head_end, "\n<style>.ttl{font:bold 12px sans-serif}.tk{font:10px sans-serif;fill:#444}"
-                       ".lbl{font:11px sans-serif}.leg{font:10px sans-serif}.grid{stroke:#e6e6e6}"
-                       ".frame{fill:none;stroke:#555}</style>");
+  svg.insert(head_end,
+             "\n<style>.ttl{font:bold 12px sans-serif}.tk{font:10px sans-serif;fill:#444}"
+             ".lbl{font:11px sans-serif}.leg{font:10px sans-serif}.grid{stroke:#e6e6e6}"
+             ".frame{fill:none;stroke:#555}</style>");
   return svg;
 }
 
@@ -179,7 +186,8 @@ std::string sensitivityPage(const std::string& run_dir, const std::string& outpu
 Sensitivity studySensitivity(const std::string& run_dir, const std::string& output, std::vector<std::string> inputs) {
   const nlohmann::json manifest = readManifest(run_dir);
   const fs::path merged = fs::path(run_dir) / "merged" / "subjects.csv";
-  if (!fs::exists(merged)) throw StudyError(run_dir + ": no merged/subjects.csv; run `girdle study merge " + run_dir + "` first");
+  if (!fs::exists(merged))
+    throw StudyError(run_dir + ": no merged/subjects.csv; run `girdle study merge " + run_dir + "` first");
   const TextTable t = readCsv(merged.string());
   if (inputs.empty()) inputs = manifest.value("inputs", std::vector<std::string>{});
   if (inputs.empty()) throw StudyError("the study samples no inputs; name them with --inputs KEY,...");
@@ -188,7 +196,8 @@ Sensitivity studySensitivity(const std::string& run_dir, const std::string& outp
 
   Sensitivity s;
   s.inputs = inputs;
-  for (const auto& [col, elevation] : out_cols) s.rows.push_back({t.header[col], elevation, regressColumn(t, col, in_cols)});
+  for (const auto& [col, elevation] : out_cols)
+    s.rows.push_back({t.header[col], elevation, regressColumn(t, col, in_cols)});
   std::sort(s.rows.begin(), s.rows.end(),
             [](const SensitivityRow& a, const SensitivityRow& b) { return a.elevation_deg < b.elevation_deg; });
 

@@ -16,7 +16,7 @@
 namespace girdle::study {
 
 struct SensitivityRow {
-  std::string output;  ///< the column regressed
+  std::string output;          ///< the column regressed
   double elevation_deg = 0.0;  ///< NaN for a scalar output
   Regression regression;
 };

@@ -45,7 +45,8 @@ SlurmScripts writeSlurmScripts(const std::string& run_dir, const SlurmOptions& o
   if (time_limit.empty()) {
     // Every subject of a task at its full timeout, shared among the task's workers, plus 5 min.
     const double per_worker = std::ceil(double(s.subjects_per_task) / o.cpus_per_task);
-    time_limit = std::to_string(static_cast<long>(std::ceil(per_worker * manifest.value("timeout_s", 600.0) / 60.0)) + 5);
+    time_limit =
+        std::to_string(static_cast<long>(std::ceil(per_worker * manifest.value("timeout_s", 600.0) / 60.0)) + 5);
   }
   const auto header = [&](std::ostringstream& f, const std::string& job, const std::string& log) {
     f << "#!/bin/bash\n"
@@ -63,8 +64,9 @@ SlurmScripts writeSlurmScripts(const std::string& run_dir, const SlurmOptions& o
         << "#SBATCH --time=" << time_limit << "\n"
         << "# " << n << " subjects, " << s.subjects_per_task << " per task (the last tasks may have one fewer)\n"
         << "set -u\n"
-        << shellQuoted(o.girdle_exe) << " study run " << shellQuoted(run.string()) << " --shard \"$SLURM_ARRAY_TASK_ID\" --shards "
-        << s.tasks << " --workers \"${SLURM_CPUS_PER_TASK:-1}\" --progress none\n"
+        << shellQuoted(o.girdle_exe) << " study run " << shellQuoted(run.string())
+        << " --shard \"$SLURM_ARRAY_TASK_ID\" --shards " << s.tasks
+        << " --workers \"${SLURM_CPUS_PER_TASK:-1}\" --progress none\n"
         << "rc=$?\n"
         << "# 4: the shard ran, some subjects failed or timed out (see status-shard-K.csv); the merge still runs.\n"
         << "if [ \"$rc\" -eq 4 ]; then exit 0; fi\n"

@@ -13,12 +13,12 @@
 namespace girdle::study {
 
 struct SlurmOptions {
-  std::string girdle_exe;          ///< absolute path of the girdle binary on the cluster
+  std::string girdle_exe;  ///< absolute path of the girdle binary on the cluster
   int subjects_per_task = 10;
-  int cpus_per_task = 1;           ///< the workers of each task
-  int max_array_size = 1001;       ///< the cluster's MaxArraySize
-  std::string partition;           ///< empty: the cluster's default
-  std::string time_limit;          ///< per task, Slurm syntax; empty: from the subject timeout
+  int cpus_per_task = 1;                    ///< the workers of each task
+  int max_array_size = 1001;                ///< the cluster's MaxArraySize
+  std::string partition;                    ///< empty: the cluster's default
+  std::string time_limit;                   ///< per task, Slurm syntax; empty: from the subject timeout
   std::vector<std::string> sbatch_options;  ///< more #SBATCH lines, e.g. "--account=abc"
 };
 

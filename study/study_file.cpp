@@ -1,5 +1,5 @@
-#include "io/result_files.hpp"
 #include "study/study_file.hpp"
+#include "io/result_files.hpp"
 #include "io/text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -14,9 +14,7 @@
 
 namespace girdle::study {
 
-const char* toString(SamplingMethod m) {
-  return m == SamplingMethod::kMonteCarlo ? "monte-carlo" : "latin-hypercube";
-}
+const char* toString(SamplingMethod m) { return m == SamplingMethod::kMonteCarlo ? "monte-carlo" : "latin-hypercube"; }
 
 namespace {
 
@@ -69,7 +67,8 @@ class Reader {
     return v;
   }
 
-  std::vector<Setting> settings(const YAML::Node& map, const std::string& path, std::set<std::string> reserved = {}) const {
+  std::vector<Setting> settings(const YAML::Node& map, const std::string& path,
+                                std::set<std::string> reserved = {}) const {
     if (!map.IsMap()) fail(lineOf(map), path, "must be a mapping of KEY: VALUE");
     std::vector<Setting> out;
     for (const auto& kv : map) {
@@ -98,8 +97,9 @@ class Reader {
 
   Distribution distribution(const YAML::Node& n, const std::string& key) const {
     if (!n.IsMap() || n.size() != 1)
-      fail(lineOf(n), key, "must be one of {uniform: [MIN, MAX]}, {normal: {mean: M, sd: S}}, "
-                           "{truncated_normal: {mean: M, sd: S, min: A, max: B}}");
+      fail(lineOf(n), key,
+           "must be one of {uniform: [MIN, MAX]}, {normal: {mean: M, sd: S}}, "
+           "{truncated_normal: {mean: M, sd: S, min: A, max: B}}");
     const auto kv = *n.begin();
     const std::string kind = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
@@ -114,7 +114,8 @@ class Reader {
       const bool trunc = kind == "truncated_normal";
       const std::string p = key + "." + kind;
       if (!v.IsMap()) fail(lineOf(v), p, "must be a mapping");
-      onlyKeys(v, p, trunc ? std::vector<std::string>{"mean", "sd", "min", "max"} : std::vector<std::string>{"mean", "sd"});
+      onlyKeys(v, p,
+               trunc ? std::vector<std::string>{"mean", "sd", "min", "max"} : std::vector<std::string>{"mean", "sd"});
       for (const char* f : {"mean", "sd"})
         if (!v[f]) fail(lineOf(v), p + "." + f, "is missing");
       d.kind = trunc ? Distribution::Kind::kTruncatedNormal : Distribution::Kind::kNormal;
@@ -157,7 +158,8 @@ class Reader {
 
   /// The sampling method, count and seed, and the sampled inputs' distributions.
   void readSampling(const YAML::Node& root, StudySpec& s) const {
-    if (!root["sampling"]) fail(lineOf(root["inputs"]), "sampling", "sampled inputs need sampling: {method:, count:, seed:}");
+    if (!root["sampling"])
+      fail(lineOf(root["inputs"]), "sampling", "sampled inputs need sampling: {method:, count:, seed:}");
     if (!root["inputs"]) fail(lineOf(root["sampling"]), "inputs", "sampling needs inputs: {KEY: DISTRIBUTION, ...}");
     const YAML::Node sm = root["sampling"];
     if (!sm.IsMap()) fail(lineOf(sm), "sampling", "must be a mapping {method:, count:, seed:}");
@@ -166,9 +168,12 @@ class Reader {
       if (!sm[f]) fail(lineOf(sm), std::string("sampling.") + f, "is missing");
     if (sm["method"]) {
       const std::string m = scalar(sm["method"], "sampling.method");
-      if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs") s.method = SamplingMethod::kLatinHypercube;
-      else if (m == "monte-carlo" || m == "monte_carlo") s.method = SamplingMethod::kMonteCarlo;
-      else fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
+      if (m == "latin-hypercube" || m == "latin_hypercube" || m == "lhs")
+        s.method = SamplingMethod::kLatinHypercube;
+      else if (m == "monte-carlo" || m == "monte_carlo")
+        s.method = SamplingMethod::kMonteCarlo;
+      else
+        fail(lineOf(sm["method"]), "sampling.method", "'" + m + "': expected latin-hypercube or monte-carlo");
     }
     const double count = number(sm["count"], "sampling.count");
     // 10^6 subjects plan in about 1 GB and 9 s; 10^7 took 10 GB (issue 18). A larger
@@ -194,14 +199,16 @@ class Reader {
 
   StudySpec read(const YAML::Node& root) const {
     if (!root.IsMap()) fail(1, "(top level)", "a study file is a mapping (name:, model:, motion:, ...)");
-    onlyKeys(root, "", {"name", "model", "motion", "settings", "subjects", "sampling", "inputs", "outputs", "timeout_s"});
+    onlyKeys(root, "",
+             {"name", "model", "motion", "settings", "subjects", "sampling", "inputs", "outputs", "timeout_s"});
     StudySpec s;
     s.source = source_;
     if (root["name"]) s.name = scalar(root["name"], "name");
     if (root["model"]) {
       s.model = scalar(root["model"], "model");
       // A built-in name has no path separator or extension; anything else is a file.
-      if (s.model.find('/') != std::string::npos || s.model.find('.') != std::string::npos) s.model = resolvePath(s.model);
+      if (s.model.find('/') != std::string::npos || s.model.find('.') != std::string::npos)
+        s.model = resolvePath(s.model);
     }
     if (const YAML::Node m = root["motion"]) {
       s.motions.clear();
@@ -224,9 +231,12 @@ class Reader {
     const bool listed = bool(root["subjects"]), sampled = bool(root["inputs"]) || bool(root["sampling"]);
     if (listed && sampled)
       fail(lineOf(root["subjects"]), "subjects", "give either a subjects list or sampling + inputs, not both");
-    if (!listed && !sampled) fail(1, "subjects", "the study has no subjects: give a subjects list or sampling + inputs");
-    if (listed) readSubjects(root["subjects"], s);
-    else readSampling(root, s);
+    if (!listed && !sampled)
+      fail(1, "subjects", "the study has no subjects: give a subjects list or sampling + inputs");
+    if (listed)
+      readSubjects(root["subjects"], s);
+    else
+      readSampling(root, s);
     if (const YAML::Node out = root["outputs"]) {
       if (!out.IsMap()) fail(lineOf(out), "outputs", "must be a mapping {curves: [...], at_elevation_deg: [...]}");
       onlyKeys(out, "outputs", {"curves", "at_elevation_deg"});
@@ -250,7 +260,8 @@ class Reader {
           if (std::find(kTables.begin(), kTables.end(), table) == kTables.end()) {
             std::string known;
             for (const auto& t : kTables) known += (known.empty() ? "" : ", ") + t;
-            fail(lineOf(item), "outputs.curves", "'" + name + "': no table '" + table + "' (girdle solve writes " + known + ")");
+            fail(lineOf(item), "outputs.curves",
+                 "'" + name + "': no table '" + table + "' (girdle solve writes " + known + ")");
           }
           s.curves.push_back(name);
         }

@@ -28,8 +28,8 @@ using Setting = std::pair<std::string, std::string>;  // key, value as text
 struct Distribution {
   enum class Kind { kUniform, kNormal, kTruncatedNormal };
   Kind kind = Kind::kUniform;
-  double min = 0.0, max = 1.0;   ///< uniform: the interval; truncated normal: the truncation
-  double mean = 0.0, sd = 1.0;   ///< normal and truncated normal
+  double min = 0.0, max = 1.0;  ///< uniform: the interval; truncated normal: the truncation
+  double mean = 0.0, sd = 1.0;  ///< normal and truncated normal
 };
 
 struct SampledInput {
@@ -48,12 +48,12 @@ struct Variant {
 };
 
 struct StudySpec {
-  std::string source;                            ///< the study file's path
+  std::string source;  ///< the study file's path
   std::string name;
-  std::string model = "quental2012";             ///< built-in name or path (resolved against the study file)
-  std::vector<std::string> motions{"abduction"}; ///< "abduction" or motion files (resolved)
-  std::vector<Setting> settings;                 ///< of every subject
-  std::vector<Variant> variants;                 ///< the list form (or empty)
+  std::string model = "quental2012";              ///< built-in name or path (resolved against the study file)
+  std::vector<std::string> motions{"abduction"};  ///< "abduction" or motion files (resolved)
+  std::vector<Setting> settings;                  ///< of every subject
+  std::vector<Variant> variants;                  ///< the list form (or empty)
   // The sampled form.
   SamplingMethod method = SamplingMethod::kLatinHypercube;
   int count = 0;

@@ -81,10 +81,11 @@ MergeCounts mergeStudy(const std::string& run_dir) {
     std::vector<std::string> row = plan.rows[i];
     row.push_back(r.value("status", "missing"));
     row.push_back(r.value("message", ""));
-    for (const auto& k : outputs) row.push_back(r.contains("outputs") && r["outputs"].contains(k) ? cell(r["outputs"][k]) : "");
+    for (const auto& k : outputs)
+      row.push_back(r.contains("outputs") && r["outputs"].contains(k) ? cell(r["outputs"][k]) : "");
     table.rows.push_back(std::move(row));
-    status.rows.push_back({subjects[i].id, r.value("status", "missing"), r.contains("exit_code") ? cell(r["exit_code"]) : "",
-                           r.value("message", "")});
+    status.rows.push_back({subjects[i].id, r.value("status", "missing"),
+                           r.contains("exit_code") ? cell(r["exit_code"]) : "", r.value("message", "")});
     if (!r.contains("curves") || !r["curves"].contains("time")) continue;
     const nlohmann::json& c = r["curves"];
     const auto e = elevation.find(subjects[i].motion);

@@ -1,5 +1,5 @@
-#include "io/result_files.hpp"
 #include "study/study_plan.hpp"
+#include "io/result_files.hpp"
 
 #include <algorithm>
 
@@ -116,9 +116,10 @@ auto inStudy(const StudySpec& spec, const std::string& what, F&& f) {
 /// The columns of the curves whose names come from the model: segments in the muscle tables,
 /// joints in the reaction tables (a misspelt one would give every subject an empty curve).
 void checkCurveColumns(const StudySpec& spec) {
-  const MusculoskeletalModel model = inStudy(spec, "model " + spec.model, [&] { return loadMusculoskeletalModel(spec.model); });
+  const MusculoskeletalModel model =
+      inStudy(spec, "model " + spec.model, [&] { return loadMusculoskeletalModel(spec.model); });
   namespace rf = result_files;
-  static const std::vector<std::string> kMuscleTables = {rf::kActivations,   rf::kForces,         rf::kForcesActive,
+  static const std::vector<std::string> kMuscleTables = {rf::kActivations,   rf::kForces,        rf::kForcesActive,
                                                          rf::kForcesPassive, rf::kMuscleLengths, rf::kMuscleVelocities};
   static const std::vector<std::string> kReactionSuffixes = {"_fx", "_fy", "_fz", "_f"};
   for (const std::string& curve : spec.curves) {
@@ -133,8 +134,8 @@ void checkCurveColumns(const StudySpec& spec) {
       continue;  // columns fixed by girdle itself
     }
     if (std::find(known.begin(), known.end(), column) == known.end())
-      throw StudyError(spec.source + ": outputs.curves: '" + curve + "': the model " + spec.model + " gives table " + table +
-                       " no column '" + column + "' (" + std::to_string(known.size()) + " columns, e.g. " +
+      throw StudyError(spec.source + ": outputs.curves: '" + curve + "': the model " + spec.model + " gives table " +
+                       table + " no column '" + column + "' (" + std::to_string(known.size()) + " columns, e.g. " +
                        (known.empty() ? std::string("none") : known.front()) + ")");
   }
 }
@@ -172,8 +173,8 @@ void writePlan(const StudySpec& spec, const std::string& run_dir, const std::str
     }
     for (double e : spec.at_elevation_deg)
       if (!curve->timeAt(e))
-        throw StudyError(spec.source + ": outputs.at_elevation_deg: motion " + m + " never reaches " +
-                         formatValue(e) + "° of humeral elevation");
+        throw StudyError(spec.source + ": outputs.at_elevation_deg: motion " + m + " never reaches " + formatValue(e) +
+                         "° of humeral elevation");
     motions[m] = {{"time_s", curve->time_s}, {"elevation_deg", curve->elevation_deg}};
   }
   fs::create_directories(dir);
@@ -210,7 +211,8 @@ void writePlan(const StudySpec& spec, const std::string& run_dir, const std::str
 nlohmann::json readManifest(const std::string& run_dir) {
   const fs::path path = fs::path(run_dir) / "manifest.json";
   std::ifstream f(path);
-  if (!f) throw StudyError(run_dir + " is not a study run folder (no manifest.json; make one with `girdle study plan`)");
+  if (!f)
+    throw StudyError(run_dir + " is not a study run folder (no manifest.json; make one with `girdle study plan`)");
   nlohmann::json j;
   try {
     f >> j;

@@ -45,9 +45,12 @@ std::string duration(double s) {
   if (!std::isfinite(s)) return "?";
   const long t = std::lround(s);
   char buf[32];
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", t);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", t);
   return buf;
 }
 
@@ -63,7 +66,8 @@ void writeStatus(const fs::path& path, const std::vector<Subject>& subjects, int
   t.header = {"subject", "status", "seconds", "exit_code", "message"};
   for (int i = first; i < last; ++i) {
     const auto it = rows.find(subjects[i].id);
-    if (it == rows.end()) t.rows.push_back({subjects[i].id, "pending", "", "", ""});
+    if (it == rows.end())
+      t.rows.push_back({subjects[i].id, "pending", "", "", ""});
     else
       t.rows.push_back({subjects[i].id, it->second.status, formatValue(std::round(it->second.seconds * 1000) / 1000),
                         std::to_string(it->second.exit_code), it->second.message});
@@ -116,13 +120,14 @@ std::optional<StatusRow> earlierResult(const fs::path& result) {
 
 /// The `girdle solve` of one subject, in a fresh folder per attempt (this process's pid in its
 /// name): nothing left over from an earlier, interrupted attempt can mix into it.
-ProcessJob solveJob(const Subject& s, const RunOptions& o, const std::string& model, const fs::path& work, double timeout) {
+ProcessJob solveJob(const Subject& s, const RunOptions& o, const std::string& model, const fs::path& work,
+                    double timeout) {
   const fs::path out = work / (s.id + "." + std::to_string(getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
   ProcessJob job;
   job.id = s.id;
-  job.argv = {o.girdle_exe, "solve", "--model", model, "--motion", s.motion, "--out", (out / "solve").string(),
+  job.argv = {o.girdle_exe,  "solve",   "--model",    model, "--motion", s.motion, "--out", (out / "solve").string(),
               "--no-report", "--quiet", "--progress", "none"};
   for (auto& a : solveArguments(s.settings)) job.argv.push_back(std::move(a));
   job.log_path = (out / "log.txt").string();
@@ -190,10 +195,9 @@ class ProgressLine {
     const double eta = done > 0 ? elapsed / done * left : NAN;
     char head[96];
     std::snprintf(head, sizeof head, "study: %d/%zu solved", done, jobs);
-    log_ << (terminal_ ? "\r" : "") << head << " (ok " << counts.ok << ", acceptable " << counts.acceptable << ", infeasible "
-         << counts.infeasible << ", failed "
-         << counts.failed << ", timeout " << counts.timeout << "; " << counts.skipped << " done before), elapsed "
-         << duration(elapsed);
+    log_ << (terminal_ ? "\r" : "") << head << " (ok " << counts.ok << ", acceptable " << counts.acceptable
+         << ", infeasible " << counts.infeasible << ", failed " << counts.failed << ", timeout " << counts.timeout
+         << "; " << counts.skipped << " done before), elapsed " << duration(elapsed);
     if (left > 0) log_ << ", about " << duration(eta) << " left";
     log_ << (terminal_ && !final ? "   " : "\n") << std::flush;
   }

@@ -21,8 +21,8 @@ namespace girdle::study {
 struct RunOptions {
   int workers = 1;
   int shard = 0, shards = 1;
-  std::string girdle_exe;      ///< the `girdle` binary the workers run
-  double timeout_s = 0.0;      ///< per subject; 0: the manifest's
+  std::string girdle_exe;         ///< the `girdle` binary the workers run
+  double timeout_s = 0.0;         ///< per subject; 0: the manifest's
   std::string progress = "auto";  ///< auto (a line on a terminal, lines every few s otherwise), none
 };
 

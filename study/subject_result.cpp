@@ -1,5 +1,5 @@
-#include "io/result_files.hpp"
 #include "study/subject_result.hpp"
+#include "io/result_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +88,8 @@ nlohmann::json reduceSolveOutput(const fs::path& dir, const std::vector<std::str
       for (std::size_t r = 0; r < forces.rows.size(); ++r) sum[r] += number(forces.rows[r][c]);
     }
     for (const auto& [muscle, sum] : total)
-      out["peak_muscle_force_N." + muscle] = sum.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::max_element(sum.begin(), sum.end()));
+      out["peak_muscle_force_N." + muscle] =
+          sum.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::max_element(sum.begin(), sum.end()));
   }
 
   // The curves, table by table (a table is read once however many of its columns are asked for).
@@ -134,7 +135,8 @@ nlohmann::json reduceSolveOutput(const fs::path& dir, const std::vector<std::str
   return {{"outputs", out}, {"curves", c}};
 }
 
-SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, const fs::path& dir, const fs::path& log) {
+SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, const fs::path& dir,
+                             const fs::path& log) {
   SubjectOutcome o;
   o.exit_code = exit_code;
   if (timed_out) {
@@ -146,7 +148,8 @@ SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, co
     // A result on every frame; "acceptable" when Ipopt stopped at its acceptable level and
     // girdle's own checks (equations, bounds, rows, coupling) pass on every frame.
     o.status = "ok";
-    if (fs::exists(dir / result_files::kSummary) && readJson(dir / result_files::kSummary).value("status", "") == "acceptable") {
+    if (fs::exists(dir / result_files::kSummary) &&
+        readJson(dir / result_files::kSummary).value("status", "") == "acceptable") {
       o.status = "acceptable";
       o.message = "within tolerance at Ipopt's acceptable level (girdle's checks pass on every frame)";
     }
@@ -161,7 +164,8 @@ SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, co
     return o;
   }
   o.status = "failed";
-  o.message = exit_code < 0 ? "killed by signal " + std::to_string(-exit_code) : "exit code " + std::to_string(exit_code);
+  o.message =
+      exit_code < 0 ? "killed by signal " + std::to_string(-exit_code) : "exit code " + std::to_string(exit_code);
   const std::string tail = lastLines(log, 300);
   if (!tail.empty()) o.message += ": " + tail;
   return o;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "io/text.hpp"
 #include "motion/abduction.hpp"
 #include "motion/elbow_range.hpp"
 #include "multibody/assembly.hpp"
@@ -15,7 +16,6 @@
 #include "muscles/path_length_range.hpp"
 #include "muscles/working_range.hpp"
 #include "variants/anthropometric_scaling.hpp"
-#include "io/text.hpp"
 
 namespace girdle::subject {
 
@@ -100,10 +100,17 @@ class ModelPoints {
   }
   std::optional<Vec3> get(const std::string& name) const {
     static const std::vector<std::pair<std::string, std::vector<std::pair<const char*, const char*>>>> table = {
-        {"IJ", {{"Thorax", "IJ"}}},      {"PX", {{"Thorax", "PX"}}},   {"C7", {{"Thorax", "C7"}}},
-        {"T8", {{"Thorax", "T8"}}},      {"SC", {{"Clavicle", "SC"}}}, {"AC", {{"Scapula", "AC"}}},
-        {"TS", {{"Scapula", "TS"}}},     {"AI", {{"Scapula", "AI"}}},  {"GH", {{"Humerus", "GH"}}},
-        {"EJC", {{"Humerus", "HUC"}}},   {"SJC", {{"Ulna", "US"}, {"Radius", "RS"}}}};
+        {"IJ", {{"Thorax", "IJ"}}},
+        {"PX", {{"Thorax", "PX"}}},
+        {"C7", {{"Thorax", "C7"}}},
+        {"T8", {{"Thorax", "T8"}}},
+        {"SC", {{"Clavicle", "SC"}}},
+        {"AC", {{"Scapula", "AC"}}},
+        {"TS", {{"Scapula", "TS"}}},
+        {"AI", {{"Scapula", "AI"}}},
+        {"GH", {{"Humerus", "GH"}}},
+        {"EJC", {{"Humerus", "HUC"}}},
+        {"SJC", {{"Ulna", "US"}, {"Radius", "RS"}}}};
     for (const auto& [n, parts] : table) {
       if (n != name) continue;
       Vec3 sum = Vec3::Zero();
@@ -131,7 +138,9 @@ struct SegmentSpec {
 
 const std::vector<SegmentSpec>& segmentSpecs() {
   static const std::vector<SegmentSpec> specs = {
-      {"thorax", {"Thorax", "RibCage"}, {{"IJ", "PX"}, {"IJ", "C7"}, {"IJ", "T8"}, {"PX", "C7"}, {"PX", "T8"}, {"C7", "T8"}}},
+      {"thorax",
+       {"Thorax", "RibCage"},
+       {{"IJ", "PX"}, {"IJ", "C7"}, {"IJ", "T8"}, {"PX", "C7"}, {"PX", "T8"}, {"C7", "T8"}}},
       {"clavicle", {"Clavicle"}, {{"SC", "AC"}}},
       {"scapula", {"Scapula"}, {{"AC", "TS"}, {"AC", "AI"}, {"TS", "AI"}}},
       {"humerus", {"Humerus"}, {{"GH", "EJC"}}},
@@ -139,7 +148,8 @@ const std::vector<SegmentSpec>& segmentSpecs() {
   return specs;
 }
 
-std::vector<SegmentScale> measureScales(const Tracks& tracks, const ModelPoints& model, std::vector<std::string>& notes) {
+std::vector<SegmentScale> measureScales(const Tracks& tracks, const ModelPoints& model,
+                                        std::vector<std::string>& notes) {
   std::vector<SegmentScale> out;
   double log_sum = 0.0;
   int measured = 0;
@@ -169,8 +179,9 @@ std::vector<SegmentScale> measureScales(const Tracks& tracks, const ModelPoints&
     if (!s.measured) {
       s.factor = mean;
       s.from = "the file lacks its landmarks: the geometric mean of the measured factors";
-      notes.push_back("segment " + s.segment + ": the file has none of its landmark pairs; scaled by the geometric mean " +
-                      num(mean) + " of the measured segments");
+      notes.push_back("segment " + s.segment +
+                      ": the file has none of its landmark pairs; scaled by the geometric mean " + num(mean) +
+                      " of the measured segments");
     }
   return out;
 }
@@ -268,8 +279,9 @@ void placeGlenohumeralCentre(ModelDocument& doc, const Tracks& tracks, double ma
   scatter = std::sqrt(scatter / static_cast<double>(locals.size()));
   const Vec3 gh_B = doc.landmark("Scapula", "AC") + modelTriangle(doc) * local;
   const double shift = (gh_B - doc.landmark("Scapula", "GH")).norm();
-  const std::string figures = "median over " + std::to_string(locals.size()) + " frames, in the scapula's AC-TS-AI frame: " +
-                              num(1e3 * shift) + " mm from the scaled model's GH, scatter " + num(1e3 * scatter) + " mm RMS";
+  const std::string figures = "median over " + std::to_string(locals.size()) +
+                              " frames, in the scapula's AC-TS-AI frame: " + num(1e3 * shift) +
+                              " mm from the scaled model's GH, scatter " + num(1e3 * scatter) + " mm RMS";
   // A GH marker is an estimate itself (a regression or a functional fit in the lab's software):
   // it moves the joint only if it is fixed in the scapula and near where anatomy puts it.
   if (shift > max_shift_m || scatter > kMaxGhScatter_m) {
@@ -307,7 +319,8 @@ void refitEllipsoid(ModelDocument& doc, const Tracks& trial, const EllipsoidFitO
   if (const YAML::Node ax = first["ellipsoid"]["axes"])
     E << variants::readVec3(ax["x"]), variants::readVec3(ax["y"]), variants::readVec3(ax["z"]);
   for (const YAML::Node& c : contacts)
-    if (c["ellipsoid_body"].as<std::string>() != body || (variants::readVec3(c["ellipsoid"]["centre_m"]) - c0).norm() > 1e-12 ||
+    if (c["ellipsoid_body"].as<std::string>() != body ||
+        (variants::readVec3(c["ellipsoid"]["centre_m"]) - c0).norm() > 1e-12 ||
         (variants::readVec3(c["ellipsoid"]["semi_axes_m"]) - a0).norm() > 1e-12)
       throw MotionError("subject fit: the model's contacts are on different ellipsoids; refitting needs one");
   // Contact points in the model's scapula triangle frame, carried by the measured triangles.
@@ -353,7 +366,8 @@ void seatReferencePose(ModelDocument& doc, std::vector<std::string>& notes) {
   const Model& sk = m.skeleton();
   Workspace ws(sk);
   const ProjectionResult p = projectPositions(sk, ws, sk.referencePositions());
-  if (!p.converged) throw MotionError("subject fit: the scaled model's reference pose cannot be assembled: " + p.message);
+  if (!p.converged)
+    throw MotionError("subject fit: the scaled model's reference pose cannot be assembled: " + p.message);
   setPositions(sk, ws, sk.referencePositions());
   std::vector<Vec3> before;
   for (int i = 0; i < sk.bodyCount(); ++i) before.push_back(ws.frames[static_cast<std::size_t>(i)].r_GB_G);
@@ -369,8 +383,8 @@ void seatReferencePose(ModelDocument& doc, std::vector<std::string>& notes) {
     variants::writeVec3(axes["y"], f.R_GB.col(1));
     variants::writeVec3(axes["z"], f.R_GB.col(2));
   }
-  notes.push_back("reference pose re-assembled on the subject's constraints (bodies moved by up to " + num(1e3 * moved) +
-                  " mm)");
+  notes.push_back("reference pose re-assembled on the subject's constraints (bodies moved by up to " +
+                  num(1e3 * moved) + " mm)");
 }
 
 void writeMuscleLengths(ModelDocument& doc, const MusculoskeletalModel& rescaled) {
@@ -421,7 +435,8 @@ void registerMarkers(ModelDocument& doc, const MarkerTable& table, const MarkerT
     if (!b) continue;
     std::vector<Vec3> in_body;
     for (int k = 0; k < local.frames(); ++k) {
-      if (!motion::isConsistent(mm.motion.status[static_cast<std::size_t>(k)]) || !local.present(k, static_cast<int>(i)))
+      if (!motion::isConsistent(mm.motion.status[static_cast<std::size_t>(k)]) ||
+          !local.present(k, static_cast<int>(i)))
         continue;
       setPositions(sk, ws, mm.motion.q.col(k));
       const BodyFrame& f = ws.frames[static_cast<std::size_t>(*b)];
@@ -460,8 +475,9 @@ void calibrateMuscles(ModelDocument& doc, const motion::Motion& trial_motion, Su
     node["tendon_slack_length_m"] = p.tendon_slack_length;
     if (node["volume_m3"]) node["volume_m3"] = p.volume;
     std::ostringstream d;
-    d << m.segment(*i).name << " l~ " << num(c.lo_before, 3) << "-" << num(c.hi_before, 3) << " -> " << num(c.lo_after, 3)
-      << "-" << num(c.hi_after, 3) << (c.steps ? " (tendon shift and " + std::to_string(c.steps) + " steps of 2 %)" : " (tendon shift)")
+    d << m.segment(*i).name << " l~ " << num(c.lo_before, 3) << "-" << num(c.hi_before, 3) << " -> "
+      << num(c.lo_after, 3) << "-" << num(c.hi_after, 3)
+      << (c.steps ? " (tendon shift and " + std::to_string(c.steps) + " steps of 2 %)" : " (tendon shift)")
       << (c.upper_only ? ", the range is wider than the window: only its upper bound enforced" : "");
     fit.muscles_adjusted.push_back(d.str());
   }
@@ -526,7 +542,8 @@ std::string subjectModelText(const SubjectFit& fit, const std::string& trial_sou
   std::ostringstream s;
   s << "# Subject model written by `girdle subject fit` from " << trial_source << "\n"
     << "# base model " << fit.model.sourceName() << "; mass factor " << num(fit.mass_factor) << "\n";
-  for (const SegmentScale& sc : fit.scales) s << "# scale " << sc.segment << " " << num(sc.factor) << ": " << sc.from << "\n";
+  for (const SegmentScale& sc : fit.scales)
+    s << "# scale " << sc.segment << " " << num(sc.factor) << ": " << sc.from << "\n";
   s << "# GH centre: " << fit.gh_source << "\n";
   if (fit.ellipsoid.points > 0)
     s << "# rib-cage ellipsoid refitted to " << fit.ellipsoid.points << " contact-point positions: RMS "

@@ -57,8 +57,8 @@ namespace girdle::subject {
 
 struct SubjectFitOptions {
   std::string base_model = "quental2012";
-  double body_mass_kg = 0.0;       // required (> 0)
-  double base_body_mass_kg = 77.5; // M0 of the base model (the analysis default)
+  double body_mass_kg = 0.0;        // required (> 0)
+  double base_body_mass_kg = 77.5;  // M0 of the base model (the analysis default)
   /// A GH marker farther than this from the scaled model's GH (in the scapula's AC-TS-AI
   /// frame) is not taken as the centre (step 3); a model's own joint centre, exactly fixed in
   /// the scapula but of another scapula's shape, may need more.
@@ -91,13 +91,13 @@ struct SubjectFit {
   double gh_shift_mm = 0.0;
   double sc_shift_mm = 0.0;         // SC joint moved to the measured SC
   double scapula_reshape_mm = 0.0;  // largest move of TS or AI to the subject's triangle
-  EllipsoidFit ellipsoid;          // in the ellipsoid's frame
+  EllipsoidFit ellipsoid;           // in the ellipsoid's frame
   Vec3 ellipsoid_centre0 = Vec3::Zero(), ellipsoid_semi_axes0 = Vec3::Zero();
   std::vector<RegisteredMarker> registered;
   std::vector<std::string> muscles_adjusted;  // by the working-range rule, with l~ before and after
   double rms_before_mm = 0.0, rms_after_mm = 0.0;
   int frames_used = 0;
-  std::vector<std::string> notes;  // every missing landmark and what was done instead
+  std::vector<std::string> notes;                // every missing landmark and what was done instead
   std::map<std::string, double> marker_weights;  // to use for this subject's trials (e.g. GH 0)
 };
 

@@ -23,8 +23,8 @@ inline Model makeChainModel() {
 
   b.addWeldJoint("fix", "ground", "base");
   b.addSphericalJoint("shoulder", "base", shoulder, "arm", Vec3(0, 0.15, 0));
-  b.addRevoluteJoint("elbow", "arm", Vec3(0, -0.15, 0), Vec3::UnitZ(), "forearm", R_fore.transpose() * (elbow - fore_com),
-                     R_fore.transpose() * R_arm * Vec3::UnitZ());
+  b.addRevoluteJoint("elbow", "arm", Vec3(0, -0.15, 0), Vec3::UnitZ(), "forearm",
+                     R_fore.transpose() * (elbow - fore_com), R_fore.transpose() * R_arm * Vec3::UnitZ());
   // An ellipsoid on the base passing through an arm point: semi-axes chosen, centre solved.
   Ellipsoid e;
   e.semi_axes = Vec3(0.1, 0.15, 0.2);

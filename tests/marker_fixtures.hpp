@@ -17,8 +17,8 @@ namespace girdle::test {
 /// as the marker EJC (the elbow centre's ISB name).
 inline motion::MarkerTable landmarkTable(const Model& model, const motion::Motion& m,
                                          const std::vector<std::pair<std::string, std::string>>& lm,
-                                         const std::string& source = "synthetic.trc", const Mat3& R_lab = Mat3::Identity(),
-                                         const Vec3& o_lab = Vec3::Zero()) {
+                                         const std::string& source = "synthetic.trc",
+                                         const Mat3& R_lab = Mat3::Identity(), const Vec3& o_lab = Vec3::Zero()) {
   motion::MarkerTable t;
   t.source = source;
   t.time = m.time;

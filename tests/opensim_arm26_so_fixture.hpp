@@ -50,8 +50,8 @@ struct Arm26 {
   std::string muscle_class;
   OsimModel osim = readOsimFile(kArm26Dir + "arm26.osim");
   MusculoskeletalModel model;
-  motion::Motion motion = motion::openSimCoordinateMotion(
-      osim, readStorage(kArm26Dir + "arm26_InverseKinematics.mot"), {6.0, 0.25, 0.75}, "arm26_InverseKinematics.mot");
+  motion::Motion motion = motion::openSimCoordinateMotion(osim, readStorage(kArm26Dir + "arm26_InverseKinematics.mot"),
+                                                          {6.0, 0.25, 0.75}, "arm26_InverseKinematics.mot");
 
   explicit Arm26(const std::string& cls) : muscle_class(cls), model(osim.model, segments(cls, osim)) {}
 
@@ -90,8 +90,8 @@ struct WorstRms {
 /// std_<class>_arm26_StaticOptimization_{activation,force}.sto; checks each column against the
 /// tolerances when `check` is set, and returns the worst column RMS.
 inline WorstRms checkArm26AgainstOpenSim(const Arm26& arm, const MusculoskeletalModel& model, SharingMode mode,
-                                         const std::string& name, double activation_tolerance,
-                                         double force_tolerance, bool check = true) {
+                                         const std::string& name, double activation_tolerance, double force_tolerance,
+                                         bool check = true) {
   EXPECT_EQ(arm.motion.frames(), 61);  // k = 90 ... 150 of OpenSim's grid
   EXPECT_NEAR(arm.motion.time[0], 0.2499997, 1e-6);
   const SharingAnalysis a = analyseSharing(model, arm.motion, openSimStaticOptimisation(mode));

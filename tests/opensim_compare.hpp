@@ -73,7 +73,8 @@ inline double reportAndCheck(const std::string& what, const std::vector<ColumnRm
 /// The named columns of a table (times `scale`), one matrix column each.
 inline Eigen::MatrixXd columns(const Table& t, const std::vector<std::string>& labels, double scale = 1.0) {
   Eigen::MatrixXd m(t.rows(), static_cast<Eigen::Index>(labels.size()));
-  for (std::size_t j = 0; j < labels.size(); ++j) m.col(static_cast<Eigen::Index>(j)) = scale * t.data.col(t.column(labels[j]));
+  for (std::size_t j = 0; j < labels.size(); ++j)
+    m.col(static_cast<Eigen::Index>(j)) = scale * t.data.col(t.column(labels[j]));
   return m;
 }
 

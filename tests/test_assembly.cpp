@@ -161,7 +161,8 @@ TEST(KinematicAnalysis, RedundantConstraintIsDetected) {
 
 // The rank of a long chain (a thousand bodies, 6000 velocity coordinates) comes from the
 // shifted Gram LDLᵀ (issue 18: the dense QR of a 3000-body chain took 4.3 GB and 30 s, Eigen's
-// sparse QR 14 s for 1000 bodies), a short one from the dense QR; both see the redundant rows. The time is printed, not asserted (bench/ measures).
+// sparse QR 14 s for 1000 bodies), a short one from the dense QR; both see the redundant rows. The time is printed, not
+// asserted (bench/ measures).
 TEST(Assembly, RankOfLongChainsIsSparse) {
   const auto chain = [](int n, bool redundant) {
     ModelBuilder b("long chain");
@@ -170,8 +171,8 @@ TEST(Assembly, RankOfLongChainsIsSparse) {
                 Mat3::Identity());
     b.addWeldJoint("fix", "ground", "b0");
     for (int i = 1; i < n; ++i)
-      b.addSphericalJoint("j" + std::to_string(i), "b" + std::to_string(i - 1), Vec3(0.05, 0, 0), "b" + std::to_string(i),
-                          Vec3(-0.05, 0, 0));
+      b.addSphericalJoint("j" + std::to_string(i), "b" + std::to_string(i - 1), Vec3(0.05, 0, 0),
+                          "b" + std::to_string(i), Vec3(-0.05, 0, 0));
     // A second weld of the last body to the one before it: 3 of its 6 rows repeat the
     // spherical joint's (redundant constraints must not count).
     if (redundant) b.addWeldJoint("extra", "b" + std::to_string(n - 2), "b" + std::to_string(n - 1));
@@ -184,8 +185,8 @@ TEST(Assembly, RankOfLongChainsIsSparse) {
     const auto t0 = std::chrono::steady_clock::now();
     const int rank = constraintJacobianRank(m, ws);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "[rank] " << n << " bodies, " << m.velocityCoordinateCount() << " columns: rank " << rank << " in " << s
-              << " s\n";
+    std::cout << "[rank] " << n << " bodies, " << m.velocityCoordinateCount() << " columns: rank " << rank << " in "
+              << s << " s\n";
     EXPECT_EQ(rank, 6 + 3 * (n - 1) + 3) << n;  // weld, spherical joints, the extra weld's 3 new rows
   }
 }

@@ -22,7 +22,7 @@ using namespace girdle::motion;
 namespace {
 
 const char* kPlaneFiles[] = {"Frontal", "Scapular", "Sagittal"};
-const char* kAngleFiles[] = {"SC_protraction", "SC_elevation", "SC_rotation",
+const char* kAngleFiles[] = {"SC_protraction", "SC_elevation",   "SC_rotation",
                              "ST_protraction", "ST_medRotation", "ST_tilt"};
 
 /// (elevation, angle) rows of one data file of models/quental2012/source/bonepin-ludewig2009/.
@@ -129,7 +129,8 @@ TEST(BonePinRhythm, BuiltInMotionsFollowTheBonePinsInEveryPlane) {
         // The mean at e_k (linear between the samples around it).
         const int k2 = e_k >= e ? std::min(k + 1, 18) : std::max(k - 1, 0);
         const double w = (e_k - e) / (5.0 * (k2 - k));
-        const double ref = (1 - w) * Ludewig2009Rhythm::publishedDeg(p, i, k) + w * Ludewig2009Rhythm::publishedDeg(p, i, k2);
+        const double ref =
+            (1 - w) * Ludewig2009Rhythm::publishedDeg(p, i, k) + w * Ludewig2009Rhythm::publishedDeg(p, i, k2);
         const double ours = degrees(i < 3 ? a.sc[i] : a.st[i - 3]);
         worst[i] = std::max(worst[i], std::abs(ours - ref));
         EXPECT_LT(std::abs(ours - ref), i == 2 ? 10.0 : 5.0)
@@ -156,8 +157,8 @@ TEST(BonePinRhythm, RhythmScaleScalesTheChangeFromTheReferenceElevation) {
   const AbductionPath path_half(sk, half), path1(sk, AbductionOptions{});
   const double hz_ref = sk.referenceAngles()[kHumerusElevation];
   // The scapula's upward rotation (its DSEM lateral rotation) changes half as much.
-  const double full = path1.girdleAngles(radians(100.0))[kScapulaLateralRotation] -
-                      path1.girdleAngles(hz_ref)[kScapulaLateralRotation];
+  const double full =
+      path1.girdleAngles(radians(100.0))[kScapulaLateralRotation] - path1.girdleAngles(hz_ref)[kScapulaLateralRotation];
   const double halved = path_half.girdleAngles(radians(100.0))[kScapulaLateralRotation] -
                         path_half.girdleAngles(hz_ref)[kScapulaLateralRotation];
   EXPECT_GT(full, radians(20.0));

@@ -21,8 +21,8 @@ using namespace girdle::motion;
 namespace {
 
 const std::vector<std::pair<std::string, std::string>> kLandmarks{
-    {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
-    {"Humerus", "GH"}, {"Humerus", "HUC"}, {"Ulna", "US"}, {"Radius", "RS"}};
+    {"Thorax", "IJ"},  {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
+    {"Humerus", "GH"}, {"Humerus", "HUC"}, {"Ulna", "US"},    {"Radius", "RS"}};
 
 double clavicleSpinError(const Model& model, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const IsbKinematics isb(model);

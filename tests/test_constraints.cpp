@@ -46,8 +46,8 @@ Eigen::VectorXd residualOf(const Constraint& c, const BodyFrame& a, const BodyFr
 
 struct Case {
   const char* label;
-  double norm;   // scale of the Euler parameters
-  bool ground;   // body A is ground
+  double norm;  // scale of the Euler parameters
+  bool ground;  // body A is ground
 };
 
 void checkJacobianAndGamma(const Case& cs) {
@@ -114,7 +114,8 @@ TEST(ConstraintResiduals, VanishWhenSatisfiedAndMeasureTheGap) {
 
   // A revolute joint's axis rows vanish for any rotation about the common axis.
   const Vec3 h_A = a.R_GB.transpose() * Vec3(0, 0, 1);
-  const BodyFrame hinge_child = BodyFrame::fromPose(a.pointToGlobal(s_A), eulerParametersFromRotationVector(Vec3(0, 0, 0.7)));
+  const BodyFrame hinge_child =
+      BodyFrame::fromPose(a.pointToGlobal(s_A), eulerParametersFromRotationVector(Vec3(0, 0, 0.7)));
   RevoluteJoint hinge("hinge", 0, s_A, h_A, 1, Vec3::Zero(), hinge_child.R_GB.transpose() * Vec3(0, 0, 1));
   EXPECT_LT(residualOf(hinge, a, hinge_child).cwiseAbs().maxCoeff(), 1e-14);
 }
@@ -143,7 +144,7 @@ TEST(ConstraintResiduals, LigamentMeasuresTheStretchAndPullsAlongItself) {
   RowBlock ja = RowBlock::Zero(1, 6), jb = RowBlock::Zero(1, 6);
   c.jacobian(BodyFrame{}, b, ja, jb);
   const Eigen::Matrix<double, 6, 1> force_on_b = -jb.row(0).transpose() * 1.0;  // λ = 1 N
-  EXPECT_NEAR(force_on_b[1], -0.025 / 0.020, 1e-12);  // towards A, |d|/L N per unit λ
+  EXPECT_NEAR(force_on_b[1], -0.025 / 0.020, 1e-12);                            // towards A, |d|/L N per unit λ
   EXPECT_NEAR(force_on_b[0], 0.0, 1e-15);
   EXPECT_NEAR(force_on_b.tail<3>().norm(), 0.0, 1e-15);  // B's point is straight below its origin
 }

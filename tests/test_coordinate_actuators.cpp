@@ -79,7 +79,8 @@ TEST(CoordinateActuators, ControlBoundsAreTheActuatorsBounds) {
   // And a negative-only actuator cannot help lift: the muscle lifts alone.
   actuators[0].max_control = 0.0;
   actuators[0].min_control = -1.0;
-  const SharingAnalysis neg = solve(MusculoskeletalModel(base.skeleton(), base.segments(), actuators), SharingMode::kPerFrame);
+  const SharingAnalysis neg =
+      solve(MusculoskeletalModel(base.skeleton(), base.segments(), actuators), SharingMode::kPerFrame);
   EXPECT_NEAR(neg.solution.reserves(0, 1), 0.0, 1e-6);
   EXPECT_NEAR(neg.solution.activations(0, 1), kWeightTorque / 24.0, 1e-6);
 }
@@ -103,7 +104,8 @@ TEST(CoordinateActuators, ThoracoscapularDirectionsAreOpenSimsSpeeds) {
   const int abd = *osim.joints.findCoordinate("scapula_abduction");
   const Mat3 Rx = Eigen::AngleAxisd(x[abd], Vec3::UnitX()).toRotationMatrix();
   const Mat3 Ry = Eigen::AngleAxisd(x[abd + 1], Vec3::UnitY()).toRotationMatrix();
-  const Vec3 w_F = xd[abd] * Vec3::UnitX() + xd[abd + 1] * (Rx * Vec3::UnitY()) + xd[abd + 2] * (Rx * Ry * Vec3::UnitZ());
+  const Vec3 w_F =
+      xd[abd] * Vec3::UnitX() + xd[abd + 1] * (Rx * Vec3::UnitY()) + xd[abd + 2] * (Rx * Ry * Vec3::UnitZ());
   for (const CoordinateActuator& a : model.actuators()) {
     const ActuatorDirection d = actuatorDirection(a, ws.frames);
     double power = d.force.head<6>().dot(s.v.segment<6>(6 * d.child));

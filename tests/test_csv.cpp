@@ -77,7 +77,8 @@ TEST(Csv, WriterQuotesOnlyWhereItMust) {
 }
 
 TEST(Csv, StudyTableNamesTheRowWithTheWrongFieldCount) {
-  EXPECT_EQ(messageOf([] { study::parseCsv("a,b\n1,2\n\"x\ny\",2,3\n", "s.csv"); }), "s.csv line 3: 3 fields, the header has 2");
+  EXPECT_EQ(messageOf([] { study::parseCsv("a,b\n1,2\n\"x\ny\",2,3\n", "s.csv"); }),
+            "s.csv line 3: 3 fields, the header has 2");
   EXPECT_EQ(messageOf([] { study::parseCsv("a,b\n\"1,2\n", "s.csv"); }), "s.csv line 2: unterminated quoted field");
 }
 
@@ -110,6 +111,7 @@ TEST(Csv, LabAngleTableUnquotesLabelsAndNamesTheLineOfABadValue) {
   EXPECT_EQ(t.columns, (Fields{"elev deg"}));
   ASSERT_EQ(t.time.size(), 2);  // "0,1" is not a time: that row is no frame
   ASSERT_EQ(t.issues.size(), 1u);
-  EXPECT_NE(t.issues[0].message.find("a.csv line 5 (data row 2), column 'time': '0,1' is not a number"), std::string::npos)
+  EXPECT_NE(t.issues[0].message.find("a.csv line 5 (data row 2), column 'time': '0,1' is not a number"),
+            std::string::npos)
       << t.issues[0].message;
 }

@@ -34,7 +34,8 @@ void setPendulumState(const Model& m, Workspace& ws, double theta, double omega)
   setVelocities(m, ws, v);
 }
 
-Vec3 sumOfReactionsOnBody(const Model& m, const Workspace& ws, int body, const Eigen::VectorXd& lambda, Vec3& moment_about_com_G) {
+Vec3 sumOfReactionsOnBody(const Model& m, const Workspace& ws, int body, const Eigen::VectorXd& lambda,
+                          Vec3& moment_about_com_G) {
   Vec3 force = Vec3::Zero();
   moment_about_com_G.setZero();
   for (int k = 0; k < static_cast<int>(m.constraints().size()); ++k) {
@@ -64,8 +65,8 @@ TEST(Dynamics, PendulumMatchesItsFreeBodyDiagram) {
       const Vec3 a_com = dw.cross(r) + w.cross(w.cross(r));
       const ReactionWrench on_rod = reactionOnBody(m, ws, 0, 0, fd.multipliers);
       EXPECT_LT((on_rod.force_G - kMass * (a_com - m.gravity_G())).norm(), 1e-12);
-      EXPECT_LT(on_rod.point_G.norm(), 1e-15);       // reported at the pivot
-      EXPECT_LT(on_rod.moment_G.norm(), 1e-12);      // a frictionless pin carries no moment about z
+      EXPECT_LT(on_rod.point_G.norm(), 1e-15);   // reported at the pivot
+      EXPECT_LT(on_rod.moment_G.norm(), 1e-12);  // a frictionless pin carries no moment about z
       EXPECT_NEAR(on_rod.moment_G.z(), 0.0, 1e-12);
       // Expressed in the rod frame it is the same vector rotated.
       const ReactionWrench in_rod = on_rod.expressedIn(ws.frames[0]);

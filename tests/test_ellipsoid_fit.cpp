@@ -80,8 +80,8 @@ TEST(EllipsoidFit, BroadPatchWithNoiseRecoversCentreAndSemiAxes) {
   const EllipsoidFit f = fitEllipsoid(pts, c0, a0, o);
   const double dc = (f.centre - kCentre).norm(), da = (f.semi_axes - kSemiAxes).cwiseAbs().maxCoeff();
   std::cout << "[ellipsoid, broad patch, 1 mm noise, no prior] " << f.points << " points, " << f.iterations
-            << " iterations: centre error " << 1e3 * dc << " mm, largest semi-axis error " << 1e3 * da
-            << " mm, RMS " << 1e3 * f.rms_m << " mm, largest " << 1e3 * f.max_m << " mm\n";
+            << " iterations: centre error " << 1e3 * dc << " mm, largest semi-axis error " << 1e3 * da << " mm, RMS "
+            << 1e3 * f.rms_m << " mm, largest " << 1e3 * f.max_m << " mm\n";
   EXPECT_TRUE(f.converged) << f.message;
   EXPECT_EQ(f.points, 41 * 27);
   EXPECT_LT(dc, 0.001);
@@ -94,7 +94,8 @@ TEST(EllipsoidFit, BroadPatchWithNoiseRecoversCentreAndSemiAxes) {
   for (Eigen::Index i = 0; i < pts.cols(); ++i) ss += std::pow(radialDistance(pts.col(i), f.centre, f.semi_axes), 2);
   EXPECT_NEAR(f.rms_m, std::sqrt(ss / static_cast<double>(pts.cols())), 1e-12);
   // Noise-free points: recovered to round-off.
-  const EllipsoidFit exact = fitEllipsoid(surfacePoints(rad(-120), rad(120), rad(-65), rad(65), 21, 15, 0.0, 7), c0, a0, o);
+  const EllipsoidFit exact =
+      fitEllipsoid(surfacePoints(rad(-120), rad(120), rad(-65), rad(65), 21, 15, 0.0, 7), c0, a0, o);
   std::cout << "[ellipsoid, broad patch, exact points] centre error " << 1e3 * (exact.centre - kCentre).norm()
             << " mm, semi-axes error " << 1e3 * (exact.semi_axes - kSemiAxes).cwiseAbs().maxCoeff() << " mm, RMS "
             << 1e3 * exact.rms_m << " mm\n";

@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "emg/emg_compare.hpp"
-#include "emg/emg_table.hpp"
 #include "emg/emg_onoff.hpp"
+#include "emg/emg_table.hpp"
 
 using namespace girdle::emg;
 
@@ -20,8 +20,8 @@ constexpr double kRate = 1000.0;  // Hz
 
 /// Raw EMG: zero-mean Gaussian noise of amplitude `rest_sd` at rest and `burst_sd` inside the
 /// bursts, plus a constant electrode offset.
-Eigen::VectorXd synthesise(const Eigen::VectorXd& t, const std::vector<Interval>& bursts, double rest_sd, double burst_sd,
-                           double offset, unsigned seed) {
+Eigen::VectorXd synthesise(const Eigen::VectorXd& t, const std::vector<Interval>& bursts, double rest_sd,
+                           double burst_sd, double offset, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::VectorXd x(t.size());

@@ -29,7 +29,9 @@ TEST(EulerParameters, BodyAndGlobalAngularVelocityFromRates) {
     const Vec3 w_body = test::randomVec3(rng);
     // ṗ = ½ Lᵀ ω' and the rate of A is A ω̃'.
     const Vec4 p_rate = 0.5 * matrixL(p).transpose() * w_body;
-    const Mat3 A_rate = (rotationMatrix(integrateRotation(p, h * w_body)) - rotationMatrix(integrateRotation(p, -h * w_body))) / (2 * h);
+    const Mat3 A_rate =
+        (rotationMatrix(integrateRotation(p, h * w_body)) - rotationMatrix(integrateRotation(p, -h * w_body))) /
+        (2 * h);
     EXPECT_LT((A_rate - rotationMatrix(p) * skew(w_body)).norm(), 1e-8);
     EXPECT_LT((2.0 * matrixL(p) * p_rate - w_body).norm(), 1e-12);
     EXPECT_LT((2.0 * matrixG(p) * p_rate - rotationMatrix(p) * w_body).norm(), 1e-12);
@@ -56,7 +58,8 @@ TEST(EulerParameters, RotationVectorRoundTripAndSmallAngles) {
   std::mt19937 rng(4);
   for (double scale : {1e-10, 1e-6, 0.3, 2.5}) {
     const Vec3 phi = test::randomVec3(rng).normalized() * scale;
-    EXPECT_LT((rotationVectorFromEulerParameters(eulerParametersFromRotationVector(phi)) - phi).norm(), 1e-12 * std::max(1.0, scale));
+    EXPECT_LT((rotationVectorFromEulerParameters(eulerParametersFromRotationVector(phi)) - phi).norm(),
+              1e-12 * std::max(1.0, scale));
   }
   // A rotation of π/2 about z maps x to y.
   const Mat3 A = rotationMatrix(eulerParametersFromRotationVector(Vec3(0, 0, M_PI / 2)));

@@ -19,8 +19,8 @@ using namespace girdle::motion;
 namespace {
 
 const std::vector<std::pair<std::string, std::string>> kArmless{
-    {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"},
-    {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"}, {"Humerus", "EM"}};
+    {"Thorax", "IJ"},  {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"},
+    {"Scapula", "AI"}, {"Humerus", "GH"},  {"Humerus", "EL"}, {"Humerus", "EM"}};
 
 bool hasIssue(const Motion& m, const std::string& text) {
   for (const auto& i : m.issues)
@@ -49,7 +49,8 @@ TEST(ForearmHold, GradientIsTheHingeRateOnTheHinge) {
     int parent;
     std::vector<int> distal;  // the child and the bodies beyond it
     Vec3 axis_P;
-  } cases[] = {{hold[0].get(), humerus, {ulna, radius}, sk.elbowAxis_H()}, {hold[1].get(), ulna, {radius}, sk.forearmAxis_U()}};
+  } cases[] = {{hold[0].get(), humerus, {ulna, radius}, sk.elbowAxis_H()},
+               {hold[1].get(), ulna, {radius}, sk.forearmAxis_U()}};
   for (const Case& c : cases) {
     Eigen::VectorXd g(model.velocityCoordinateCount());
     const double r0 = c.hold->residual(ws, q, g);
@@ -92,7 +93,8 @@ TEST(ForearmHold, LandmarksWithoutTheForearmHoldTheElbowAndForearm) {
     EXPECT_NEAR(lo, a0[angle], 1e-9);
     EXPECT_NEAR(hi, a0[angle], 1e-9);
   }
-  EXPECT_TRUE(hasIssue(r.motion, "armless.trc: no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at"));
+  EXPECT_TRUE(
+      hasIssue(r.motion, "armless.trc: no landmark on the Ulna or the Radius (US, RS): the elbow flexion is held at"));
   EXPECT_NE(r.motion.description.find("elbow and forearm held"), std::string::npos);
   // Other angles to hold: reached on every frame, and the girdle and humerus are not moved by them.
   MarkerMotionOptions straight = o;
@@ -127,7 +129,8 @@ TEST(ForearmHold, NotAppliedWhenAForearmLandmarkIsFitted) {
   o.elbow_hold = 0.0;
   const MarkerMotion r = motionFromMarkers(model, test::landmarkTable(model, ref, lm, "arm.trc"), o);
   EXPECT_FALSE(hasIssue(r.motion, "no landmark on the Ulna or the Radius"));
-  EXPECT_TRUE(hasIssue(r.motion, "arm.trc: the file has landmarks on the forearm: the elbow and forearm angles to hold are not used"));
+  EXPECT_TRUE(hasIssue(
+      r.motion, "arm.trc: the file has landmarks on the forearm: the elbow and forearm angles to hold are not used"));
   // The landmarks put the elbow where the abduction has it (its reference flexion), not at 0.
   EXPECT_NEAR(range(r.motion, kElbowFlexion).first, ref.angles(kElbowFlexion, 0), 1e-6);
   // A forearm landmark of weight 0 is not fitted: the hold applies.

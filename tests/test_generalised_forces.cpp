@@ -10,17 +10,17 @@
 #include <random>
 #include <sstream>
 
+#include "chain_model.hpp"
 #include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
 #include "motion/abduction.hpp"
 #include "motion/arm_coordinates.hpp"
 #include "motion/inverse_dynamics_run.hpp"
+#include "motion/model_coordinates.hpp"
 #include "multibody/generalised_forces.hpp"
 #include "multibody/inverse_dynamics.hpp"
 #include "multibody/joint_coordinate_set.hpp"
 #include "muscles/moment_arms.hpp"
-#include "chain_model.hpp"
-#include "motion/model_coordinates.hpp"
 #include "opensim_compare.hpp"
 #include "optim/sharing_analysis.hpp"
 
@@ -100,7 +100,8 @@ TEST(GeneralisedForces, Arm26AnalyzeToolSetupWithoutOpenSimDocumentRunsAndMatche
 
 TEST(GeneralisedForces, SetupsGirdleWouldNotHonourAreRefused) {
   motion::InverseDynamicsRequest r;
-  r.setup = copyWith(kDir + "arm26_Setup_InverseDynamics.xml", "<use_model_force_set> false", "<use_model_force_set> true");
+  r.setup =
+      copyWith(kDir + "arm26_Setup_InverseDynamics.xml", "<use_model_force_set> false", "<use_model_force_set> true");
   EXPECT_NE(errorOf(r).find("<use_model_force_set> is true"), std::string::npos) << errorOf(r);
   r.setup = copyWith(kDir + "arm26_Setup_InverseDynamics.xml", "<on> true </on>", "<on> false </on>");
   EXPECT_NE(errorOf(r).find("no active <InverseDynamics>"), std::string::npos) << errorOf(r);

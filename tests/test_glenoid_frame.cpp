@@ -40,7 +40,8 @@ ScapularGlenoidFrame quentalFrame(double version_deg, double inclination_deg) {
   GlenoidFrameOptions o;
   o.version_deg = version_deg;
   o.inclination_deg = inclination_deg;
-  return scapularGlenoidFrame(scapulaLandmark("AC"), scapulaLandmark("TS"), scapulaLandmark("AI"), scapulaLandmark("GH"), o);
+  return scapularGlenoidFrame(scapulaLandmark("AC"), scapulaLandmark("TS"), scapulaLandmark("AI"),
+                              scapulaLandmark("GH"), o);
 }
 
 void expectOrthonormalRightHanded(const ScapularGlenoidFrame& f) {
@@ -67,7 +68,8 @@ TEST(GlenoidFrame, AxesAreOrthonormalAndRightHanded) {
 }
 
 TEST(GlenoidFrame, WithoutVersionAndInclinationTheNormalIsTheTransverseAxis) {
-  const Vec3 ac = scapulaLandmark("AC"), ts = scapulaLandmark("TS"), ai = scapulaLandmark("AI"), gh = scapulaLandmark("GH");
+  const Vec3 ac = scapulaLandmark("AC"), ts = scapulaLandmark("TS"), ai = scapulaLandmark("AI"),
+             gh = scapulaLandmark("GH");
   const ScapularGlenoidFrame f = quentalFrame(0.0, 0.0);
   const Vec3 p = (ac - ts).cross(ai - ts).normalized();
   const Vec3 d = gh - ts;
@@ -75,9 +77,9 @@ TEST(GlenoidFrame, WithoutVersionAndInclinationTheNormalIsTheTransverseAxis) {
   EXPECT_TRUE(f.plane_normal_B.isApprox(p, 1e-14));
   EXPECT_TRUE(f.normal_B.isApprox(t, 1e-14));
   EXPECT_TRUE(f.anterior_B.isApprox(p, 1e-14));
-  EXPECT_NEAR(f.superior_B.dot(p), 0.0, 1e-14);                // in the scapular plane
-  EXPECT_GT(f.superior_B.dot(ac - ai), 0.0);                   // AC is above AI
-  EXPECT_GT(f.normal_B.dot(gh - ts), 0.0);                     // towards the head, laterally
+  EXPECT_NEAR(f.superior_B.dot(p), 0.0, 1e-14);  // in the scapular plane
+  EXPECT_GT(f.superior_B.dot(ac - ai), 0.0);     // AC is above AI
+  EXPECT_GT(f.normal_B.dot(gh - ts), 0.0);       // towards the head, laterally
 }
 
 TEST(GlenoidFrame, InclinationTurnsTheNormalSuperiorlyAndVersionPosteriorly) {
@@ -85,7 +87,7 @@ TEST(GlenoidFrame, InclinationTurnsTheNormalSuperiorlyAndVersionPosteriorly) {
   const ScapularGlenoidFrame up = quentalFrame(0.0, 10.0);
   EXPECT_NEAR(angleDeg(up.normal_B, zero.normal_B), 10.0, 1e-12);
   EXPECT_NEAR(up.normal_B.dot(zero.superior_B), std::sin(10.0 * kDeg), 1e-14);  // superiorly
-  EXPECT_NEAR(up.normal_B.dot(zero.plane_normal_B), 0.0, 1e-14);                 // still in the scapular plane
+  EXPECT_NEAR(up.normal_B.dot(zero.plane_normal_B), 0.0, 1e-14);                // still in the scapular plane
   const ScapularGlenoidFrame down = quentalFrame(0.0, -10.0);
   EXPECT_NEAR(down.normal_B.dot(zero.superior_B), -std::sin(10.0 * kDeg), 1e-14);
 
@@ -132,8 +134,8 @@ TEST(GlenoidFrame, HeadRadiusPlacesTheGlenoidCentreAndDefaultsAreChurchills) {
   EXPECT_TRUE(f.head_centre_B.isApprox(scapulaLandmark("GH"), 1e-15));
   EXPECT_TRUE((f.head_centre_B - f.centre_B).isApprox(f.head_radius_m * f.normal_B, 1e-15));
   // Without a head sphere the centre is GH.
-  const ScapularGlenoidFrame bare = scapularGlenoidFrame(scapulaLandmark("AC"), scapulaLandmark("TS"),
-                                                         scapulaLandmark("AI"), scapulaLandmark("GH"));
+  const ScapularGlenoidFrame bare =
+      scapularGlenoidFrame(scapulaLandmark("AC"), scapulaLandmark("TS"), scapulaLandmark("AI"), scapulaLandmark("GH"));
   EXPECT_TRUE(bare.centre_B.isApprox(bare.head_centre_B, 1e-15));
 }
 
@@ -155,7 +157,7 @@ TEST(GlenoidFrame, LeftScapulaIsTheMirrorImage) {
 
 TEST(GlenoidFrame, RejectsDegenerateInput) {
   const Vec3 ts(0, 0, 0), ac(0.1, 0, 0), gh(0.1, -0.02, 0);
-  EXPECT_THROW(scapularGlenoidFrame(ac, ts, Vec3(0.2, 0, 0), gh), std::invalid_argument);  // collinear
+  EXPECT_THROW(scapularGlenoidFrame(ac, ts, Vec3(0.2, 0, 0), gh), std::invalid_argument);                 // collinear
   EXPECT_THROW(scapularGlenoidFrame(ac, ts, Vec3(0, -0.1, 0), Vec3(0, 0, 0.05)), std::invalid_argument);  // GH over TS
   GlenoidFrameOptions o;
   o.version_deg = 90.0;

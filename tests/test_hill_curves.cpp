@@ -185,8 +185,8 @@ TEST(HillCurvesThelen, DerivativesMatchCentralDifferencesAwayFromKinks) {
   for (double a : {1.0, 0.5, 0.05}) {
     const double scale = 0.25 + 0.75 * a;
     // Kinks of f_V at u = −1 and u = 0; C1 (so no gap needed) at u*.
-    expectDerivativeMatches([&](double v) { return thelenForceVelocity(c, v, a); }, grid(-1.5 * scale, 1.5 * scale, 151),
-                            {-scale, 0.0});
+    expectDerivativeMatches([&](double v) { return thelenForceVelocity(c, v, a); },
+                            grid(-1.5 * scale, 1.5 * scale, 151), {-scale, 0.0});
     expectDerivativeMatches([&](double f) { return thelenFibreVelocityFromMultiplier(c, f, a); }, grid(-0.5, 2.0, 101),
                             {0.0, 1.0});
   }

@@ -69,7 +69,8 @@ TEST(InverseDynamics, VirtualPowerBall) {
       <translation>0.1 0.2 0</translation><orientation>0.3 -0.2 0.5</orientation></PhysicalOffsetFrame></frames>
   </BallJoint></objects></JointSet></Model></OpenSimDocument>)";
   const OsimModel m = readOsimString(xml, "ball.osim");
-  expectVirtualPower(m, Eigen::Vector3d(0.3, -0.5, 0.8), Eigen::Vector3d(1.0, 0.5, -2.0), Eigen::Vector3d(-1.0, 3.0, 0.5));
+  expectVirtualPower(m, Eigen::Vector3d(0.3, -0.5, 0.8), Eigen::Vector3d(1.0, 0.5, -2.0),
+                     Eigen::Vector3d(-1.0, 3.0, 0.5));
 }
 
 TEST(InverseDynamics, PassiveMotionNeedsNoGeneralisedForce) {

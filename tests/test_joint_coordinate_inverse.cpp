@@ -23,7 +23,7 @@ using namespace girdle;
 namespace {
 
 const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";  // the 100 Hz motions
-const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";     // the subject models
+const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";      // the subject models
 
 const OsimModel& tsm() {
   static const OsimModel m = readOsimFile(kModels + "TSM_subject_noWeight.osim");
@@ -106,7 +106,11 @@ TEST(JointCoordinateInverse, RecoversTheThoracoscapularCoordinatesAlongMeasuredM
     }
     EXPECT_LT(worst, 1e-9) << file << ": " << worst_coordinate << " at frame " << worst_frame;
     EXPECT_LT(worst_residual, 1e-12) << file;
-    { std::ostringstream v; v << worst; RecordProperty(std::string(file) + "_max_error_rad", v.str()); }
+    {
+      std::ostringstream v;
+      v << worst;
+      RecordProperty(std::string(file) + "_max_error_rad", v.str());
+    }
     RecordProperty(std::string(file) + "_max_starts", std::to_string(max_starts));
   }
 }
@@ -182,7 +186,8 @@ TEST(JointCoordinateInverse, SpeedRowsGiveOpenSimsGeneralisedSpeeds) {
           const Vec3 w = xd[a] * Vec3::UnitX() + xd[b] * (Rx * Vec3::UnitY()) + xd[cc] * (Rx * Ry * Vec3::UnitZ());
           expected = w[inv.angular_velocity_component[c]];
         }
-        EXPECT_NEAR(u, expected, 1e-9) << tj.name << " " << osim.joints.coordinates[static_cast<std::size_t>(inv.coordinates[c])].name;
+        EXPECT_NEAR(u, expected, 1e-9) << tj.name << " "
+                                       << osim.joints.coordinates[static_cast<std::size_t>(inv.coordinates[c])].name;
       }
     }
   }

@@ -3,10 +3,10 @@
 // exclusion, the automatic time offset, and the reading of a solve's folder.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "io/measured_load_reader.hpp"
 #include "report/load_comparison.hpp"
@@ -49,7 +49,8 @@ LoadSeries measured(std::vector<double> t, std::vector<double> F) { return {std:
 
 // A folder with reactions_N.csv (joints GH and SC), frames.csv and optionally gh_stability.csv.
 std::filesystem::path resultDir(const std::string& name, const std::string& frames_csv) {
-  const auto dir = std::filesystem::temp_directory_path() / ("girdle_load_cmp_" + std::to_string(::getpid()) + "_" + name);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("girdle_load_cmp_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "reactions_N.csv") << "time,SC_fx,SC_fy,SC_fz,SC_f,GH_fx,GH_fy,GH_fz,GH_f\n"
                                             "0,1,0,0,1,3,4,0,5\n0.1,1,0,0,1,0,6,8,10\n0.2,1,0,0,1,0,0,7,7\n";
@@ -109,7 +110,8 @@ TEST(MeasuredLoadReader, GapRowsAreSkippedAndTheirLinesKept) {
 }
 
 TEST(MeasuredLoadReader, MalformedFilesNameFileLineAndColumn) {
-  EXPECT_TRUE(contains(parseError("time,Fx,Fy,Fz\n0,1,2,3\n0.1,1,x2,3\n"), "m.csv line 3, column 'Fy': 'x2' is not a number"));
+  EXPECT_TRUE(
+      contains(parseError("time,Fx,Fy,Fz\n0,1,2,3\n0.1,1,x2,3\n"), "m.csv line 3, column 'Fy': 'x2' is not a number"));
   EXPECT_TRUE(contains(parseError("time,Fx,Fy,Fz\n0,1,2,3\n0.1,1,2\n"), "m.csv line 3: 3 fields, the header has 4"));
   EXPECT_TRUE(contains(parseError("time,Fx,Fy,Fz\n0,1,2,3\n0,1,2,3\n"), "m.csv line 3: time 0 does not increase"));
   EXPECT_TRUE(contains(parseError("time,Fx,Fy\n0,1,2\n0.1,1,2\n"), "column Fz missing"));
@@ -134,7 +136,8 @@ TEST(MeasuredLoadReader, MalformedFilesNameFileLineAndColumn) {
 TEST(LoadComparison, MetricsMatchHandComputedValues) {
   // d = predicted − measured = 0, 1, −1, 1: bias 1/4, RMSE sqrt(3/4);
   // r = Σ dp·dm / sqrt(Σ dp² Σ dm²) = 4.5 / sqrt(5 · 6.75).
-  const LoadComparison c = compareLoads(predicted({0, 1, 2, 3}, {1, 2, 3, 4}), measured({0, 1, 2, 3}, {1, 1, 4, 3}), 0.0);
+  const LoadComparison c =
+      compareLoads(predicted({0, 1, 2, 3}, {1, 2, 3, 4}), measured({0, 1, 2, 3}, {1, 1, 4, 3}), 0.0);
   EXPECT_EQ(c.compared, 4);
   EXPECT_DOUBLE_EQ(c.resultant.bias_N, 0.25);
   EXPECT_DOUBLE_EQ(c.resultant.rmse_N, std::sqrt(0.75));
@@ -263,7 +266,8 @@ TEST(LoadComparison, AutoOffsetRecoversAKnownShiftWithinOneSample) {
 
 TEST(PredictedJointLoad, ReadsTheJointAndDropsUnsolvedFrames) {
   // Frame 1 is neither ok nor within tolerance (excluded); frame 2 is within tolerance (kept).
-  const auto dir = resultDir("frames", "time,ok,within_tolerance,humerus_elevation_deg\n0,1,1,10\n0.1,0,0,20\n0.2,0,1,30\n");
+  const auto dir =
+      resultDir("frames", "time,ok,within_tolerance,humerus_elevation_deg\n0,1,1,10\n0.1,0,0,20\n0.2,0,1,30\n");
   std::ofstream(dir / "gh_stability.csv") << "time,glenoid_Fx_anterior_N,glenoid_Fy_superior_N,glenoid_Fz_lateral_N\n"
                                              "0,1,2,3\n0.1,4,5,6\n0.2,7,8,9\n";
   const PredictedJointLoad gh = readPredictedJointLoad(dir, "GH");
@@ -294,9 +298,11 @@ TEST(PredictedJointLoad, ErrorsNameTheJointsTheFileAndTheColumn) {
     }
     return "";
   };
-  EXPECT_TRUE(contains(message("ELBOW"), "unknown joint 'ELBOW': " + (dir / "reactions_N.csv").string() + " has SC, GH"))
+  EXPECT_TRUE(
+      contains(message("ELBOW"), "unknown joint 'ELBOW': " + (dir / "reactions_N.csv").string() + " has SC, GH"))
       << message("ELBOW");
-  EXPECT_TRUE(contains(message("GH"), (dir / "frames.csv").string() + ": no column 'within_tolerance'")) << message("GH");
+  EXPECT_TRUE(contains(message("GH"), (dir / "frames.csv").string() + ": no column 'within_tolerance'"))
+      << message("GH");
   std::filesystem::remove(dir / "frames.csv");
   EXPECT_TRUE(contains(message("GH"), "missing " + (dir / "frames.csv").string())) << message("GH");
   std::filesystem::remove_all(dir);

@@ -19,7 +19,6 @@ using namespace girdle::motion;
 
 namespace {
 
-
 double rotationError(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int body) {
   return relativeRotationVector(a.segment<4>(7 * body + 3), b.segment<4>(7 * body + 3)).norm();
 }
@@ -32,9 +31,9 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
   const Model& model = test::quental();
   const Motion& ref = test::defaultAbduction();  // 141 frames, 20 Hz, 13° → 109°
   const std::vector<std::pair<std::string, std::string>> lm{
-      {"Thorax", "IJ"},  {"Thorax", "PX"},   {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
-      {"Scapula", "AC"}, {"Scapula", "TS"},  {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
-      {"Humerus", "EM"}, {"Ulna", "US"},     {"Radius", "RS"}};
+      {"Thorax", "IJ"},  {"Thorax", "PX"},  {"Thorax", "C7"},  {"Thorax", "T8"},  {"Clavicle", "SC"},
+      {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"}, {"Humerus", "GH"}, {"Humerus", "EL"},
+      {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
   MarkerTable t = test::landmarkTable(model, ref, lm, "gap.trc");
   const int ts = 6, ai = 7;
   const int gap0 = 60, gap1 = 69;  // t = 3.0 s to 3.45 s, mid-elevation where the scapula moves fastest
@@ -59,9 +58,11 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
   const int scapula = *model.findBody("Scapula"), clavicle = *model.findBody("Clavicle"),
             humerus = *model.findBody("Humerus");
   const Vec3 clav_axis_B = (model.landmarks()[*model.findLandmark("Clavicle", "AC")].p_BL_B -
-                            model.landmarks()[*model.findLandmark("Clavicle", "SC")].p_BL_B).normalized();
+                            model.landmarks()[*model.findLandmark("Clavicle", "SC")].p_BL_B)
+                               .normalized();
   double gap_clav_axis = 0.0;
-  double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_clav = 0.0, out_rms = 0.0, worst_res = 0.0;
+  double gap_scap = 0.0, gap_clav = 0.0, gap_hum = 0.0, gap_rms = 0.0, out_scap = 0.0, out_clav = 0.0, out_rms = 0.0,
+         worst_res = 0.0;
   for (int k = 0; k < m.frames(); ++k) {
     const FrameStatus s = m.status[static_cast<std::size_t>(k)];
     EXPECT_TRUE(s == FrameStatus::kOk || s == FrameStatus::kInterpolated || s == FrameStatus::kBridged)
@@ -88,13 +89,15 @@ TEST(MarkerGap, TenFramesWithoutTsAndAiStayConsistentAndClose) {
       out_rms = std::max(out_rms, r.residuals.rms_mm[k]);
     }
   }
-  std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok " << m.count(FrameStatus::kOk)
-            << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged " << m.count(FrameStatus::kBridged)
-            << "; in the gap: scapula " << gap_scap * kRadToDeg << " deg, clavicle " << gap_clav * kRadToDeg
-            << " deg (its SC-AC axis " << gap_clav_axis * kRadToDeg << " deg), humerus " << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present "
-            << gap_rms << " mm; outside: scapula " << out_scap * kRadToDeg << " deg, largest RMS " << out_rms
-            << " mm, clavicle " << out_clav * kRadToDeg << " deg; largest |Phi| " << worst_res << " m\n";
-  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged), m.frames());
+  std::cout << "[marker gap, TS+AI lost in frames " << gap0 << "-" << gap1 << "] statuses: ok "
+            << m.count(FrameStatus::kOk) << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged "
+            << m.count(FrameStatus::kBridged) << "; in the gap: scapula " << gap_scap * kRadToDeg << " deg, clavicle "
+            << gap_clav * kRadToDeg << " deg (its SC-AC axis " << gap_clav_axis * kRadToDeg << " deg), humerus "
+            << gap_hum * kRadToDeg << " deg from the truth, largest RMS of the markers present " << gap_rms
+            << " mm; outside: scapula " << out_scap * kRadToDeg << " deg, largest RMS " << out_rms << " mm, clavicle "
+            << out_clav * kRadToDeg << " deg; largest |Phi| " << worst_res << " m\n";
+  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged),
+            m.frames());
   // Bounds: about 5 times the measured values (scapula 0.0076°, humerus 0.0053°, clavicle
   // SC–AC axis 0.011°, RMS 0.015 mm in the gap; scapula 0.0011°, RMS 0.0025 mm outside it).
   // The clavicle's spin about its SC–AC axis is not seen by any marker (marker_fit.hpp): it
@@ -117,8 +120,8 @@ TEST(MarkerGap, FramesTheFitCannotFinishAreBridged) {
   const Model& model = test::quental();
   const Motion& ref = test::defaultAbduction();
   const std::vector<std::pair<std::string, std::string>> lm{
-      {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
-      {"Humerus", "GH"}, {"Humerus", "EL"}, {"Humerus", "EM"}, {"Ulna", "US"},   {"Radius", "RS"}};
+      {"Thorax", "IJ"},  {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
+      {"Humerus", "GH"}, {"Humerus", "EL"},  {"Humerus", "EM"}, {"Ulna", "US"},    {"Radius", "RS"}};
   MarkerTable t = test::landmarkTable(model, ref, lm, "gap.trc");
   // Markers of frames 40-44 moved 0.3 m away.
   for (int k = 40; k <= 44; ++k)
@@ -145,8 +148,8 @@ TEST(MarkerGap, FramesTheFitCannotFinishAreBridged) {
     // A bridged frame lies between its neighbours: the humerus within their rotation of each other.
     const int h = *model.findBody("Humerus");
     if (k > 0 && k + 1 < m.frames())
-      EXPECT_LE(rotationError(m.q.col(k), m.q.col(k - 1), h),
-                rotationError(m.q.col(k + 1), m.q.col(k - 1), h) + 0.02) << "frame " << k;
+      EXPECT_LE(rotationError(m.q.col(k), m.q.col(k - 1), h), rotationError(m.q.col(k + 1), m.q.col(k - 1), h) + 0.02)
+          << "frame " << k;
   }
   EXPECT_EQ(issues, bridged);
 }

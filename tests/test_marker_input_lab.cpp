@@ -1,7 +1,7 @@
 // Landmark files as labs write them (motion/measured_input.hpp): declared but empty marker
 // columns, lab-specific names (US2, RS2), and the marker map that renames them.
-#include <algorithm>
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <string>
@@ -91,7 +91,7 @@ TEST(MarkerInputLab, RenamingOntoAnEmptyColumnDropsIt) {
   const Eigen::MatrixXd us2 = t.xyz.middleCols(3 * markerIndex(t, "US2"), 3);
   const Eigen::MatrixXd ij = t.xyz.middleCols(3 * markerIndex(t, "IJ"), 3);
   renameMarkers(t, parseMarkerMap("us2=US, RS2=RS"));  // OLD matched without regard to case
-  ASSERT_EQ(t.markers.size(), 4u);  // the empty US and RS are gone
+  ASSERT_EQ(t.markers.size(), 4u);                     // the empty US and RS are gone
   EXPECT_EQ(t.xyz.cols(), 12);
   EXPECT_EQ(markerIndex(t, "US2"), -1);
   EXPECT_EQ(markerIndex(t, "RS2"), -1);
@@ -116,7 +116,8 @@ TEST(MarkerInputLab, MarkerMapErrorsNameTheEntry) {
   EXPECT_NE(missing.find("lab.trc: marker map XYZ=GH: the file has no marker 'XYZ'"), std::string::npos) << missing;
   // NEW already a marker with values.
   const std::string taken = errorOf([&] { renameMarkers(t, {{"US2", "IJ"}}); });
-  EXPECT_NE(taken.find("marker map US2=IJ: the file already has a marker 'IJ' with values"), std::string::npos) << taken;
+  EXPECT_NE(taken.find("marker map US2=IJ: the file already has a marker 'IJ' with values"), std::string::npos)
+      << taken;
   // The failed renames left the table as it was.
   EXPECT_GE(markerIndex(t, "US2"), 0);
   EXPECT_EQ(t.markers.size(), 6u);
@@ -176,7 +177,8 @@ TEST(MarkerInputLab, HeaderCountsThatContradictTheDataAreNoted) {
   trc.replace(at, counts.size(), "50.0\t50.0\t30\t7\tmm");
   const MarkerTable t = readMarkerText(trc, "lab.trc");
   const auto noted = [&](const std::string& text) {
-    return std::any_of(t.warnings.begin(), t.warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+    return std::any_of(t.warnings.begin(), t.warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
   };
   EXPECT_TRUE(noted("the header says NumFrames 30, the file has 3 frames")) << ::testing::PrintToString(t.warnings);
   EXPECT_TRUE(noted("the header says NumMarkers 7, line 4 names 6")) << ::testing::PrintToString(t.warnings);

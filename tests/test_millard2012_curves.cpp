@@ -40,7 +40,8 @@ void expectDerivativesMatch(const Curve& f, const QuinticBezierCurve& bezier, do
     const double fd = (f(x + h).value - f(x - h).value) / (2 * h);
     EXPECT_NEAR(f(x).derivative, fd, 2e-7 * std::max(1.0, std::abs(fd))) << "at " << x;
     bool near_join = false;
-    for (std::size_t i = 0; i <= bezier.segmentCount(); ++i) near_join = near_join || std::abs(x - joinX(bezier, i)) < 2 * h;
+    for (std::size_t i = 0; i <= bezier.segmentCount(); ++i)
+      near_join = near_join || std::abs(x - joinX(bezier, i)) < 2 * h;
     if (near_join) continue;
     const double fd2 = (f(x + h).derivative - f(x - h).derivative) / (2 * h);
     EXPECT_NEAR(bezier.secondDerivative(x), fd2, 2e-5 * std::max(1.0, std::abs(fd2))) << "at " << x;
@@ -77,11 +78,11 @@ TEST(Millard2012Curves, ActiveForceLengthCornerValues) {
       EXPECT_NEAR(c.activeForceLength(l).derivative, 0.0, 1e-12) << l;
     }
     // The join points: y1 = 1 − 0.8616 (0.95 − 0.73) = 0.810448.
-    EXPECT_NEAR(c.activeForceLength(0.58705).value, 0.405224, 1e-14);                   // B = (l0 + l1)/2
+    EXPECT_NEAR(c.activeForceLength(0.58705).value, 0.405224, 1e-14);  // B = (l0 + l1)/2
     EXPECT_NEAR(c.activeForceLength(0.58705).derivative, 1.25 * 0.810448 / 0.2859, 1e-11);
-    EXPECT_NEAR(c.activeForceLength(0.84).value, 0.905224, 1e-14);                      // Cp
+    EXPECT_NEAR(c.activeForceLength(0.84).value, 0.905224, 1e-14);  // Cp
     EXPECT_NEAR(c.activeForceLength(0.84).derivative, 0.8616, 1e-11);
-    EXPECT_NEAR(c.activeForceLength(1.43115).value, 0.5, 1e-14);                        // E
+    EXPECT_NEAR(c.activeForceLength(1.43115).value, 0.5, 1e-14);  // E
     EXPECT_NEAR(c.activeForceLength(1.43115).derivative, -1.0 / 0.7123, 1e-11);
   }
 }
@@ -230,7 +231,8 @@ TEST(Millard2012Curves, RefusesParametersOpenSimRefuses) {
   EXPECT_EQ(fieldOf([](auto& p) { p.force_velocity.max_eccentric_velocity_force_multiplier = 1.0; }),
             "ForceVelocityCurve.max_eccentric_velocity_force_multiplier");
   EXPECT_EQ(fieldOf([](auto& p) { p.force_velocity.isometric_slope = 0.9; }), "ForceVelocityCurve.isometric_slope");
-  EXPECT_EQ(fieldOf([](auto& p) { p.force_velocity.eccentric_curviness = 1.2; }), "ForceVelocityCurve.eccentric_curviness");
+  EXPECT_EQ(fieldOf([](auto& p) { p.force_velocity.eccentric_curviness = 1.2; }),
+            "ForceVelocityCurve.eccentric_curviness");
   EXPECT_EQ(fieldOf([](auto& p) { p.fiber_force_length.strain_at_one_norm_force = -0.1; }),
             "FiberForceLengthCurve.strain_at_one_norm_force");
   EXPECT_EQ(fieldOf([](auto& p) { p.fiber_force_length.stiffness_at_low_force = 0.2; }), "FiberForceLengthCurve");

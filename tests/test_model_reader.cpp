@@ -66,7 +66,7 @@ TEST(QuentalModel, LoadsWithThePapersCounts) {
   EXPECT_EQ(paper.nominalDegreesOfFreedom(), 9);
   EXPECT_EQ(paper.forceElementRowCount(), 0);
   EXPECT_EQ(paper.constraints().size(), 9u);  // no ligament
-  EXPECT_EQ(paper.landmarks().size(), 27u);  // Table 6's 21 and six ISB landmarks (estimated)
+  EXPECT_EQ(paper.landmarks().size(), 27u);   // Table 6's 21 and six ISB landmarks (estimated)
 }
 
 TEST(QuentalModel, MassesAndInertiaOfTable1) {
@@ -165,26 +165,26 @@ TEST(QuentalModel, FileSaysItIsGenerated) {
 
 // A small valid model; the tests below change one line at a time, so line numbers are fixed.
 const std::vector<std::string> kTiny = {
-    "name: tiny",                                  // 1
-    "bodies:",                                     // 2
-    "  - name: Arm",                               // 3
-    "    mass_kg: 1.5",                            // 4
+    "name: tiny",                                     // 1
+    "bodies:",                                        // 2
+    "  - name: Arm",                                  // 3
+    "    mass_kg: 1.5",                               // 4
     "    inertia: {principal: [0.01, 0.01, 0.002]}",  // 5
-    "    position_m: [0, -0.2, 0]",                // 6
-    "    axes:",                                   // 7
-    "      x: [1, 0, 0]",                          // 8
-    "      y: [0, 1, 0]",                          // 9
-    "      z: [0, 0, 1]",                          // 10
-    "    landmarks:",                              // 11
-    "      top: [0, 0.2, 0]",                      // 12
-    "      bottom: [0, -0.2, 0]",                  // 13
-    "joints:",                                     // 14
-    "  - name: shoulder",                          // 15
-    "    type: spherical",                         // 16
-    "    parent: ground",                          // 17
-    "    parent_point: [0, 0, 0]",                 // 18
-    "    child: Arm",                              // 19
-    "    child_point: top",                        // 20
+    "    position_m: [0, -0.2, 0]",                   // 6
+    "    axes:",                                      // 7
+    "      x: [1, 0, 0]",                             // 8
+    "      y: [0, 1, 0]",                             // 9
+    "      z: [0, 0, 1]",                             // 10
+    "    landmarks:",                                 // 11
+    "      top: [0, 0.2, 0]",                         // 12
+    "      bottom: [0, -0.2, 0]",                     // 13
+    "joints:",                                        // 14
+    "  - name: shoulder",                             // 15
+    "    type: spherical",                            // 16
+    "    parent: ground",                             // 17
+    "    parent_point: [0, 0, 0]",                    // 18
+    "    child: Arm",                                 // 19
+    "    child_point: top",                           // 20
 };
 
 std::string text(const std::vector<std::string>& lines) {
@@ -296,7 +296,8 @@ TEST(ModelReader, UnknownBody) {
 
 TEST(ModelReader, UnknownLandmark) {
   expectError(tinyWith(20, "    child_point: tip"), "joint shoulder", "child_point", 20, "has no landmark 'tip'");
-  expectError(tinyWith(18, "    parent_point: origin"), "joint shoulder", "parent_point", 18, "ground has no landmarks");
+  expectError(tinyWith(18, "    parent_point: origin"), "joint shoulder", "parent_point", 18,
+              "ground has no landmarks");
 }
 
 TEST(ModelReader, NonOrthonormalAxes) {
@@ -346,11 +347,11 @@ TEST(ModelReader, InvalidNames) {
 }
 
 const std::vector<std::string> kHinge = {
-    "  - name: Hand",                                // 14
-    "    mass_kg: 0.5",                              // 15
-    "    inertia: {principal: [0.001, 0.001, 0.001]}",  // 16
-    "    position_m: [0, -0.5, 0]",                  // 17
-    "    axes: {x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1]}",  // 18
+    "  - name: Hand",                                                  // 14
+    "    mass_kg: 0.5",                                                // 15
+    "    inertia: {principal: [0.001, 0.001, 0.001]}",                 // 16
+    "    position_m: [0, -0.5, 0]",                                    // 17
+    "    axes: {x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1]}",            // 18
     "    landmarks: {wrist: [0, 0.1, 0], wrist_axis: [0, 0.1, 0.1]}",  // 19
 };
 
@@ -359,14 +360,14 @@ std::string tinyWithHinge(const std::string& child_axis_line) {
   lines.insert(lines.begin() + 13, kHinge.begin(), kHinge.end());  // the joints start at line 20 now
   // The hand hangs from the arm's bottom (0, -0.4, 0) by a hinge about global z.
   const std::vector<std::string> joint = {
-      "  - name: wrist",                   // 27
-      "    type: revolute",                // 28
-      "    parent: Arm",                   // 29
-      "    parent_point: bottom",          // 30
-      "    parent_axis: [0, 0, 1]",        // 31
-      "    child: Hand",                   // 32
-      "    child_point: wrist",            // 33
-      child_axis_line,                     // 34
+      "  - name: wrist",             // 27
+      "    type: revolute",          // 28
+      "    parent: Arm",             // 29
+      "    parent_point: bottom",    // 30
+      "    parent_axis: [0, 0, 1]",  // 31
+      "    child: Hand",             // 32
+      "    child_point: wrist",      // 33
+      child_axis_line,               // 34
   };
   lines.insert(lines.end(), joint.begin(), joint.end());
   return text(lines);
@@ -385,12 +386,12 @@ TEST(ModelReader, RevoluteJoints) {
 
 std::string tinyWithLigament(const std::string& parent_point, const std::string& type = "ligament") {
   return tinyPlus({
-      "  - name: strap",                  // 21
-      "    type: " + type,                // 22
-      "    parent: ground",               // 23
+      "  - name: strap",                    // 21
+      "    type: " + type,                  // 22
+      "    parent: ground",                 // 23
       "    parent_point: " + parent_point,  // 24
-      "    child: Arm",                   // 25
-      "    child_point: bottom",          // 26
+      "    child: Arm",                     // 25
+      "    child_point: bottom",            // 26
   });
 }
 
@@ -411,7 +412,7 @@ TEST(ModelReader, Ligaments) {
 TEST(ModelReader, LigamentOfFreeLengthIsAForceElement) {
   std::string text = tinyWithLigament("[0.1, -0.4, 0]") + "    length: free\n";  // line 27
   const Model model = readModelString(text, "inline.yaml");
-  EXPECT_EQ(model.velocityConstraintCount(), 4);    // 3 spherical + 1 strap row
+  EXPECT_EQ(model.velocityConstraintCount(), 4);  // 3 spherical + 1 strap row
   EXPECT_EQ(model.kinematicConstraintCount(), 3);
   EXPECT_EQ(model.forceElementRowCount(), 1);
   EXPECT_EQ(model.nominalDegreesOfFreedom(), 6 - 3);
@@ -448,15 +449,15 @@ TEST(ModelReader, LigamentOfFreeLengthIsAForceElement) {
 
 std::string tinyWithContact(const std::string& semi_axes, const std::string& point) {
   return tinyPlus({
-      "contacts:",                                       // 21
-      "  - name: glide",                                 // 22
-      "    type: point_on_ellipsoid",                    // 23
-      "    ellipsoid_body: ground",                      // 24
-      "    ellipsoid:",                                  // 25
-      "      centre_m: [0, -0.2, 0]",                    // 26
-      "      semi_axes_m: " + semi_axes,                 // 27
-      "    point_body: Arm",                             // 28
-      "    point: " + point,                             // 29
+      "contacts:",                        // 21
+      "  - name: glide",                  // 22
+      "    type: point_on_ellipsoid",     // 23
+      "    ellipsoid_body: ground",       // 24
+      "    ellipsoid:",                   // 25
+      "      centre_m: [0, -0.2, 0]",     // 26
+      "      semi_axes_m: " + semi_axes,  // 27
+      "    point_body: Arm",              // 28
+      "    point: " + point,              // 29
   });
 }
 

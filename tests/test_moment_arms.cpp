@@ -30,9 +30,9 @@ using namespace girdle;
 
 namespace {
 
-constexpr double kStep = 1e-5;        // rad
-constexpr double kFloor = 1e-3;       // m: denominator floor for tiny moment arms
-constexpr double kTolerance = 1e-6;   // relative
+constexpr double kStep = 1e-5;       // rad
+constexpr double kFloor = 1e-3;      // m: denominator floor for tiny moment arms
+constexpr double kTolerance = 1e-6;  // relative
 
 std::vector<double> lengthsAt(const MusculoskeletalModel& mm, Workspace& ws, const Eigen::VectorXd& q) {
   setPositions(mm.skeleton(), ws, q);
@@ -159,8 +159,8 @@ TEST(MomentArms, Arm26HasOpenSimsSignsAndMatchesCentralDifferences) {
               m.frames(), worst.error, worst.where.c_str());
   EXPECT_LT(worst.error, kTolerance) << worst.where;
   const Worst ellipsoid = compareWithDifferences(mm, coords, m.q, true);
-  std::printf("  arm26, BIClong and TRIlong (OpenSim ellipsoid wraps): max relative error %.2e (%s)\n",
-              ellipsoid.error, ellipsoid.where.c_str());
+  std::printf("  arm26, BIClong and TRIlong (OpenSim ellipsoid wraps): max relative error %.2e (%s)\n", ellipsoid.error,
+              ellipsoid.where.c_str());
   EXPECT_LT(ellipsoid.error, kEllipsoidTolerance) << ellipsoid.where;
   // The coordinates read back from the Cartesian poses are the file's (rad).
   const Table ik = readStorage(dir + "arm26_InverseKinematics.mot");

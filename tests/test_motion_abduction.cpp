@@ -142,7 +142,8 @@ TEST(MotionAbduction, GirdleFollowsTheRegression) {
     const double dH = m.angles(kHumerusElevation, last) - m.angles(kHumerusElevation, 0);
     const double st_ratio = (m.angles(kScapulaLateralRotation, last) - m.angles(kScapulaLateralRotation, 0)) / dH;
     const double ce_ratio = (m.angles(kClavicleElevation, last) - m.angles(kClavicleElevation, 0)) / dH;
-    std::cout << "[abduction plane " << degrees(planeOfElevation(plane)) << " deg] max deviation from the regression (deg): "
+    std::cout << "[abduction plane " << degrees(planeOfElevation(plane))
+              << " deg] max deviation from the regression (deg): "
               << "clavicle elevation " << dev_ce << ", clavicle protraction " << dev_cp << ", scapula lateral rotation "
               << dev_sl << ", scapula protraction " << dev_sp << ", scapula tilt " << dev_st
               << "; ratios to humeral elevation: scapula lateral rotation " << st_ratio << ", clavicle elevation "
@@ -175,15 +176,17 @@ TEST(MotionAbduction, VelocitiesAndAccelerationsAgreeWithFiniteDifferencesOfTheP
     ASSERT_TRUE(f.assembled);
     const auto fit = [&](double s) { return fitPose(model, ws, path(s).q, W, o.kinematics).q; };
     const double h = 1e-4, H = 1e-2;
-    const Eigen::VectorXd v_fd = (poseDifference(model, f.q, fit(t + h)) - poseDifference(model, f.q, fit(t - h))) / (2 * h);
-    const Eigen::VectorXd a_fd = (poseDifference(model, f.q, fit(t + H)) + poseDifference(model, f.q, fit(t - H))) / (H * H);
+    const Eigen::VectorXd v_fd =
+        (poseDifference(model, f.q, fit(t + h)) - poseDifference(model, f.q, fit(t - h))) / (2 * h);
+    const Eigen::VectorXd a_fd =
+        (poseDifference(model, f.q, fit(t + H)) + poseDifference(model, f.q, fit(t - H))) / (H * H);
     dv = std::max(dv, (f.v - v_fd).cwiseAbs().maxCoeff());
     da = std::max(da, (f.vdot - a_fd).cwiseAbs().maxCoeff());
     vmax = std::max(vmax, v_fd.cwiseAbs().maxCoeff());
     amax = std::max(amax, a_fd.cwiseAbs().maxCoeff());
   }
-  std::cout << "[abduction] |v - FD| " << dv << " (largest |v| " << vmax << "), |vdot - FD| " << da << " (largest |vdot| "
-            << amax << ")\n";
+  std::cout << "[abduction] |v - FD| " << dv << " (largest |v| " << vmax << "), |vdot - FD| " << da
+            << " (largest |vdot| " << amax << ")\n";
   EXPECT_LT(dv, 1e-6 * vmax);
   EXPECT_LT(da, 1e-4 * amax);
 }
@@ -203,8 +206,8 @@ TEST(MotionAbduction, FramesAgreeWithFiniteDifferencesAcrossFrames) {
     vmax = std::max(vmax, m.v.col(k).cwiseAbs().maxCoeff());
     amax = std::max(amax, m.vdot.col(k).cwiseAbs().maxCoeff());
   }
-  std::cout << "[abduction frames] |v - FD(dt)| " << dv << " of " << vmax << ", |vdot - FD(dt)| " << da << " of " << amax
-            << "\n";
+  std::cout << "[abduction frames] |v - FD(dt)| " << dv << " of " << vmax << ", |vdot - FD(dt)| " << da << " of "
+            << amax << "\n";
   EXPECT_LT(dv, 2e-3 * vmax);
   EXPECT_LT(da, 5e-3 * amax);
 }

@@ -243,7 +243,8 @@ TEST(MeasuredInput, BadValuesAreMissingWithFrameAndColumn) {
   EXPECT_EQ(t.values(2, 0), 1.2);
   EXPECT_TRUE(std::isnan(t.values(2, 1)));
 
-  const FrameIssue* nan = findIssue(t.issues, {"bad.mot line 10 (data row 3, frame 2, t = 0.02 s), column 'b'", "is NaN"});
+  const FrameIssue* nan =
+      findIssue(t.issues, {"bad.mot line 10 (data row 3, frame 2, t = 0.02 s), column 'b'", "is NaN"});
   ASSERT_TRUE(nan) << dump(t.issues);
   EXPECT_EQ(nan->frame, 2);
   EXPECT_EQ(nan->column, "b");
@@ -256,7 +257,8 @@ TEST(MeasuredInput, BadValuesAreMissingWithFrameAndColumn) {
   EXPECT_TRUE(findIssue(t.issues, {"line 12 (data row 5, frame 3", "2 values for 3 columns", "treated as missing"}))
       << dump(t.issues);
   EXPECT_TRUE(std::isnan(t.values(3, 0)) && std::isnan(t.values(3, 1)));
-  EXPECT_TRUE(findIssue(t.issues, {"line 13 (data row 6, frame 4", "column 'a': 'abc' is not a number"})) << dump(t.issues);
+  EXPECT_TRUE(findIssue(t.issues, {"line 13 (data row 6, frame 4", "column 'a': 'abc' is not a number"}))
+      << dump(t.issues);
   EXPECT_TRUE(findIssue(t.issues, {"line 13 (data row 6, frame 4", "column 'b': 'inf' is infinite"})) << dump(t.issues);
   EXPECT_EQ(t.issues.size(), 5u) << dump(t.issues);
 }
@@ -273,7 +275,8 @@ TEST(MeasuredInput, CsvAnglesWithEmptyFields) {
   ASSERT_EQ(t.time.size(), 3);
   EXPECT_EQ(t.values(2, 1), 24.0);
   EXPECT_TRUE(std::isnan(t.values(1, 1)));
-  EXPECT_TRUE(findIssue(t.issues, {"a.csv line 4 (data row 2, frame 1, t = 0.1 s), column 'humerus_elevation': value is empty"}))
+  EXPECT_TRUE(findIssue(t.issues,
+                        {"a.csv line 4 (data row 2, frame 1, t = 0.1 s), column 'humerus_elevation': value is empty"}))
       << dump(t.issues);
   EXPECT_THROW(readAngleText("x,y\n1,2\n", "b.csv"), MotionError);  // no time column
   AngleReadOptions rad;
@@ -290,8 +293,8 @@ TEST(MeasuredInput, TrcMarkersInMillimetresWithGaps) {
       "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n"
       "\n"
       "1\t0.00\t10\t20\t30\t40\t50\t60\n"
-      "2\t0.01\t11\t21\t31\t\t\t\n"          // GH missing (empty fields)
-      "3\t0.02\t12\t22\t32\n";               // GH missing (short row)
+      "2\t0.01\t11\t21\t31\t\t\t\n"  // GH missing (empty fields)
+      "3\t0.02\t12\t22\t32\n";       // GH missing (short row)
   const MarkerTable t = readMarkerText(trc, "t.trc");
   ASSERT_EQ(t.markers, (std::vector<std::string>{"AC", "GH"}));
   ASSERT_EQ(t.frames(), 3);

@@ -49,10 +49,9 @@ std::vector<int> allAngles() {
   return a;
 }
 
-
 const std::vector<std::pair<std::string, std::string>> kLandmarks{
-    {"Thorax", "IJ"}, {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
-    {"Humerus", "GH"}, {"Humerus", "HUC"}, {"Ulna", "US"}, {"Radius", "RS"}};
+    {"Thorax", "IJ"},  {"Clavicle", "SC"}, {"Scapula", "AC"}, {"Scapula", "TS"}, {"Scapula", "AI"},
+    {"Humerus", "GH"}, {"Humerus", "HUC"}, {"Ulna", "US"},    {"Radius", "RS"}};
 
 std::string dump(const std::vector<FrameIssue>& issues) {
   std::string s;
@@ -126,7 +125,8 @@ TEST(MeasuredAngles, NanAndNonMonotonicRowsAreFilledOrReportedNotDropped) {
   EXPECT_EQ(m.count(FrameStatus::kOk), ref.frames() - 6);
   bool named = false;
   for (const FrameIssue& i : m.issues)
-    named = named || (i.column == "humerus_elevation" && i.message.find("no valid value after frame 138") != std::string::npos);
+    named = named ||
+            (i.column == "humerus_elevation" && i.message.find("no valid value after frame 138") != std::string::npos);
   EXPECT_TRUE(named) << dump(m.issues);
   // Filled frames are consistent and close to the truth (a smooth 7 s motion, 6 Hz low-pass).
   Workspace ws(model);
@@ -144,8 +144,10 @@ TEST(MeasuredAngles, ReadFromAFileWithAMissingValue) {
   mot << "abd\nversion=1\ninDegrees=yes\nendheader\ntime\thumerus_plane\thumerus_elevation\n";
   for (int k = 0; k <= 20; ++k) {
     mot << 0.05 * k << "\t0\t";
-    if (k == 7) mot << "nan";
-    else mot << 20.0 + 2.0 * k;
+    if (k == 7)
+      mot << "nan";
+    else
+      mot << 20.0 + 2.0 * k;
     mot << "\n";
   }
   const SampledTable t = readAngleText(mot.str(), "abd.mot");
@@ -239,7 +241,8 @@ TEST(MeasuredMarkers, ThoraxRegistrationNoiseAndGaps) {
     EXPECT_TRUE(std::isfinite(r.residuals.rms_mm[k]));
   }
   bool aa = false;
-  for (const FrameIssue& i : m.issues) aa = aa || (i.column == "MCP2" && i.message.find("no model landmark") != std::string::npos);
+  for (const FrameIssue& i : m.issues)
+    aa = aa || (i.column == "MCP2" && i.message.find("no model landmark") != std::string::npos);
   EXPECT_TRUE(aa) << dump(m.issues);
   double rms = 0.0, worst = 0.0, rot = 0.0;
   for (int k = 0; k < m.frames(); ++k) {

@@ -42,7 +42,9 @@ TEST(MotionAngles, EulerRoundTripsAndSenses) {
 
 TEST(MotionAngles, AngularKinematicsMatchFiniteDifferences) {
   for (EulerSequence seq : {EulerSequence::kYZX, EulerSequence::kYZY}) {
-    const auto angles = [](double t) { return Vec3(0.3 + 0.4 * t * t, 0.8 - 0.2 * t + 0.1 * t * t * t, -0.5 + 0.7 * t); };
+    const auto angles = [](double t) {
+      return Vec3(0.3 + 0.4 * t * t, 0.8 - 0.2 * t + 0.1 * t * t * t, -0.5 + 0.7 * t);
+    };
     const auto rates = [](double t) { return Vec3(0.8 * t, -0.2 + 0.3 * t * t, 0.7); };
     const auto accel = [](double t) { return Vec3(0.8, 0.6 * t, 0.0); };
     const double t = 0.6, h = 1e-5;

@@ -38,7 +38,7 @@ using namespace girdle;
 namespace {
 
 const std::string kDir = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular-forces/";  // the 100 Hz motions
-const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";     // the subject models
+const std::string kModels = std::string(GIRDLE_TEST_DATA) + "/thoracoscapular/";      // the subject models
 
 // Spline of B's x location: four knots, so the spline is their cubic.
 const std::vector<double> kKnots = {-1.0, 0.0, 1.0, 2.0};
@@ -46,7 +46,8 @@ const std::vector<double> kValues = {-0.05, 0.0, 0.02, 0.01};
 
 std::string path(const std::string& name, const std::string& points) {
   return R"(
-      <Thelen2003Muscle name=")" + name + R"(">
+      <Thelen2003Muscle name=")" +
+         name + R"(">
         <max_isometric_force>100</max_isometric_force>
         <optimal_fiber_length>0.1</optimal_fiber_length>
         <tendon_slack_length>0.2</tendon_slack_length>
@@ -60,11 +61,13 @@ std::string movingPoint(const std::string& name) {
   for (double x : kKnots) k << x << ' ';
   for (double y : kValues) v << y << ' ';
   return R"(
-          <MovingPathPoint name=")" + name + R"(">
+          <MovingPathPoint name=")" +
+         name + R"(">
             <socket_parent_frame>/ground</socket_parent_frame>
             <socket_x_coordinate>/jointset/shoulder/q</socket_x_coordinate>
             <socket_y_coordinate>/jointset/shoulder/q</socket_y_coordinate>
-            <x_location><SimmSpline><x>)" + k.str() + "</x><y>" + v.str() + R"(</y></SimmSpline></x_location>
+            <x_location><SimmSpline><x>)" +
+         k.str() + "</x><y>" + v.str() + R"(</y></SimmSpline></x_location>
             <y_location><MultiplierFunction><function><LinearFunction><coefficients>0.02 0.15</coefficients></LinearFunction></function><scale>2</scale></MultiplierFunction></y_location>
             <z_location><Constant><value>0.01</value></Constant></z_location>
           </MovingPathPoint>)";
@@ -95,11 +98,11 @@ const std::string kModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
       </PinJoint>
     </objects></JointSet>
     <ForceSet name="forceset"><objects>)" +
-                             path("ground_moving_arm", fixedPoint("A", "/ground", "-0.1 0.2 0") + movingPoint("B") +
-                                                           fixedPoint("C", "/bodyset/arm", "0.3 0 0")) +
-                             path("arm_moving_arm", fixedPoint("D", "/bodyset/arm", "0.2 0.05 0") + movingPoint("E") +
-                                                        fixedPoint("F", "/bodyset/arm", "0.35 -0.02 0")) +
-                             R"(
+                           path("ground_moving_arm", fixedPoint("A", "/ground", "-0.1 0.2 0") + movingPoint("B") +
+                                                         fixedPoint("C", "/bodyset/arm", "0.3 0 0")) +
+                           path("arm_moving_arm", fixedPoint("D", "/bodyset/arm", "0.2 0.05 0") + movingPoint("E") +
+                                                      fixedPoint("F", "/bodyset/arm", "0.35 -0.02 0")) +
+                           R"(
     </objects></ForceSet>
   </Model>
 </OpenSimDocument>
@@ -135,8 +138,8 @@ Vec3 armPoint(const Vec3& p, double q) { return Eigen::AngleAxisd(q, Vec3::UnitZ
 
 struct Evaluated {
   PathState state;
-  double moment_arm = 0.0;       // Q · T_q: OpenSim's moment arm
-  double lengthening = 0.0;      // L̇ at q̇ = 0.7
+  double moment_arm = 0.0;   // Q · T_q: OpenSim's moment arm
+  double lengthening = 0.0;  // L̇ at q̇ = 0.7
 };
 
 Evaluated evaluate(int muscle, double q) {
@@ -156,7 +159,9 @@ Evaluated evaluate(int muscle, double q) {
 }
 
 double length(int muscle, double q) { return evaluate(muscle, q).state.length; }
-double dLdq(int muscle, double q, double h = 1e-6) { return (length(muscle, q + h) - length(muscle, q - h)) / (2.0 * h); }
+double dLdq(int muscle, double q, double h = 1e-6) {
+  return (length(muscle, q + h) - length(muscle, q - h)) / (2.0 * h);
+}
 
 std::string fileText(const std::string& path) {
   std::ifstream in(path);
@@ -183,7 +188,8 @@ TEST(MovingPathPoint, MomentArmIsOpenSimsGeneralisedForceAndDiffersFromMinusDLdq
   for (const double q : {-0.3, 0.0, 0.3, 0.9, 1.4}) {
     const Evaluated e = evaluate(0, q);
     const double h = 1e-6;
-    const double dBC = ((armPoint(C0, q + h) - handB(q + h)).norm() - (armPoint(C0, q - h) - handB(q - h)).norm()) / (2 * h);
+    const double dBC =
+        ((armPoint(C0, q + h) - handB(q + h)).norm() - (armPoint(C0, q - h) - handB(q - h)).norm()) / (2 * h);
     EXPECT_NEAR(e.moment_arm, -dBC, 1e-8) << q;
     const Vec3 u_AB = (handB(q) - A).normalized();
     const double skipped = u_AB.dot(handBDerivative(q));
@@ -250,7 +256,8 @@ TEST(OsimForceSet, UnsupportedElementsAreListedTogether) {
   } catch (const ModelError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("4 element(s) girdle does not import"), std::string::npos) << m;
-    for (const char* part : {"PathActuator pa", "ConditionalPathPoint c2", "NaturalCubicSpline", "ExpressionBasedCoordinateForce spring"})
+    for (const char* part :
+         {"PathActuator pa", "ConditionalPathPoint c2", "NaturalCubicSpline", "ExpressionBasedCoordinateForce spring"})
       EXPECT_NE(m.find(part), std::string::npos) << part << "\n" << m;
     // Lines: the PathActuator is on the line after the inserted newline's first line.
     std::istringstream in(xml);

@@ -36,7 +36,7 @@ TEST(MuscleEnergyCost, DecidedDefaultWeights) {
   const double vbar = 2.5e-4;  // m³
   const EnergyCostWeights w = decidedEnergyCostWeights(vbar);
   EXPECT_EQ(w.c1, 1.0);
-  EXPECT_NEAR(w.c2, 0.11e6, 1e-6);        // σ/3 = 0.33 MPa/3
+  EXPECT_NEAR(w.c2, 0.11e6, 1e-6);  // σ/3 = 0.33 MPa/3
   EXPECT_NEAR(w.c3, 0.01 * 0.33e6 * vbar, 1e-12);
   // The reason for c2: at a = 1, f_L = f_V = 1 calcium pumping is 25 % of the total.
   const double V = 1e-4, F0 = 330.0, pcsa = F0 / 0.33e6;

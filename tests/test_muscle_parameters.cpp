@@ -131,7 +131,8 @@ TEST(MuscleParameters, InvalidCurveConstantsAreNamed) {
       p.curves = MuscleCurves::deGroote2016(c);
     };
   };
-  expectRejected(degroote([](DeGroote2016Curves& c) { c.passive_strain_at_one = 0.0; }), "curves.passive_strain_at_one");
+  expectRejected(degroote([](DeGroote2016Curves& c) { c.passive_strain_at_one = 0.0; }),
+                 "curves.passive_strain_at_one");
   expectRejected(degroote([](DeGroote2016Curves& c) { c.force_velocity[0] = 0.3; }), "curves.force_velocity");
   expectRejected(degroote([](DeGroote2016Curves& c) { c.active[1][2] = std::numeric_limits<double>::quiet_NaN(); }),
                  "curves.active[1][2]");

@@ -47,8 +47,8 @@ TEST(MuscleState, ConstantThicknessGeometry) {
     const MuscleState s = muscleState(p, p.tendon_slack_length + x, 0.0);
     ASSERT_TRUE(s.ok());
     EXPECT_NEAR(s.fibre_length, std::sqrt(x * x + w * w), 1e-15);
-    EXPECT_NEAR(s.fibre_length * s.sin_pennation, w, 1e-15);                 // constant width
-    EXPECT_NEAR(s.fibre_length * s.cos_pennation, x, 1e-15);                 // rigid tendon
+    EXPECT_NEAR(s.fibre_length * s.sin_pennation, w, 1e-15);  // constant width
+    EXPECT_NEAR(s.fibre_length * s.cos_pennation, x, 1e-15);  // rigid tendon
     EXPECT_NEAR(s.fibre_length_along_tendon, x, 1e-15);
     EXPECT_NEAR(s.cos_pennation * s.cos_pennation + s.sin_pennation * s.sin_pennation, 1.0, 1e-15);
   }
@@ -118,7 +118,8 @@ TEST(MuscleState, SlackPathGivesStatusAndZeroForceWithoutNaN) {
 TEST(MuscleState, NonFiniteInputsAreReported) {
   const MuscleParameters p = pennated();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (auto [l, v] : {std::pair{nan, 0.0}, std::pair{0.1, nan}, std::pair{std::numeric_limits<double>::infinity(), 0.0}}) {
+  for (auto [l, v] :
+       {std::pair{nan, 0.0}, std::pair{0.1, nan}, std::pair{std::numeric_limits<double>::infinity(), 0.0}}) {
     const MuscleState s = muscleState(p, l, v);
     EXPECT_EQ(s.status, MuscleStatus::kNonFinite);
     EXPECT_EQ(s.fibre_length, 0.0);

@@ -32,8 +32,8 @@ Series sinusoid(double F, double A, double omega, double T, int n) {
 }  // namespace
 
 TEST(MuscleWork, PowerIsPositiveWhenShortening) {
-  EXPECT_EQ(musclePower(100.0, -0.2), 20.0);   // concentric
-  EXPECT_EQ(musclePower(100.0, 0.2), -20.0);   // eccentric
+  EXPECT_EQ(musclePower(100.0, -0.2), 20.0);  // concentric
+  EXPECT_EQ(musclePower(100.0, 0.2), -20.0);  // eccentric
   EXPECT_EQ(musclePower(100.0, 0.0), 0.0);
 }
 
@@ -51,7 +51,7 @@ TEST(MuscleWork, SinusoidAtConstantForceMatchesAnalyticWork) {
   const Series part = sinusoid(F, A, omega, T, 5000);
   const WorkSummary wp = muscleWork(part.t, part.force, part.velocity);
   EXPECT_NEAR(wp.net, -F * A * std::sin(omega * T), 1e-6 * A * F);
-  EXPECT_NEAR(wp.negative, -F * A, 1e-6 * A * F);                              // l̄ → l̄ + A
+  EXPECT_NEAR(wp.negative, -F * A, 1e-6 * A * F);                             // l̄ → l̄ + A
   EXPECT_NEAR(wp.positive, F * (A - A * std::sin(omega * T)), 1e-6 * A * F);  // l̄ + A → l(T)
   // Trapezoidal error is O(h²): halving the step divides it by about four.
   auto netError = [&](int n) {

@@ -50,12 +50,11 @@ TEST(ObstacleSolid, SurfaceDistanceOfEachShape) {
   EXPECT_NEAR(cyl.surfaceDistance(at(Vec3(0.0, 0.0, -3.0))), -0.02, 1e-14);
 
   const ObstacleSolid stub = only(StubObstacle{0, kCentre_B, Mat3::Identity(), 0.04});
-  EXPECT_NEAR(stub.surfaceDistance(at(Vec3(0.0, 0.0, 0.05))), 0.03, 1e-14);    // the cap side: the sphere
-  EXPECT_NEAR(stub.surfaceDistance(at(Vec3(0.05, 0.0, -0.3))), 0.03, 1e-14);   // below: the cylinder
+  EXPECT_NEAR(stub.surfaceDistance(at(Vec3(0.0, 0.0, 0.05))), 0.03, 1e-14);   // the cap side: the sphere
+  EXPECT_NEAR(stub.surfaceDistance(at(Vec3(0.05, 0.0, -0.3))), 0.03, 1e-14);  // below: the cylinder
   EXPECT_NEAR(stub.surfaceDistance(at(Vec3(0.0, 0.0, -0.3))), -0.02, 1e-14);
 
-  const std::vector<ObstacleSolid> two =
-      obstacleSolids(DoubleCylinderObstacle{cylinder(0.04), cylinder(0.02)}, poses);
+  const std::vector<ObstacleSolid> two = obstacleSolids(DoubleCylinderObstacle{cylinder(0.04), cylinder(0.02)}, poses);
   ASSERT_EQ(two.size(), 2u);
   EXPECT_EQ(two[0].part, 0);
   EXPECT_EQ(two[1].part, 1);

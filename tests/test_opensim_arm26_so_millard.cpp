@@ -27,8 +27,8 @@ using namespace girdle::test;
 
 namespace {
 
-constexpr double kActivationTolerance = 0.025;        // testStaticOptimization, Thelen2003Muscle
-constexpr double kForceTolerance = 4.0;               // N
+constexpr double kActivationTolerance = 0.025;               // testStaticOptimization, Thelen2003Muscle
+constexpr double kForceTolerance = 4.0;                      // N
 constexpr double kOpenSimMillardActivationTolerance = 0.04;  // testStaticOptimization, Millard2012EquilibriumMuscle
 constexpr double kOpenSimMillardForceTolerance = 5.0;        // N
 
@@ -88,7 +88,8 @@ TEST(OpenSimArm26Millard, StaticOptimizationWithTheReferenceCurvesGlobal) {
 // OpenSim's wraps, BIClong and TRIlong, the paths' small differences show), and not with
 // today's curves, which differ from them by several per cent of F0.
 TEST(OpenSimArm26Millard, ForcePerUnitActivationIsOpenSims) {
-  const SharingAnalysis a = analyseSharing(arm26().model, arm26().motion, openSimStaticOptimisation(SharingMode::kPerFrame));
+  const SharingAnalysis a =
+      analyseSharing(arm26().model, arm26().motion, openSimStaticOptimisation(SharingMode::kPerFrame));
   const Table act = readStorage(kArm26Dir + "std_Millard2012EquilibriumMuscle_arm26_StaticOptimization_activation.sto");
   const Table force = readStorage(kArm26Dir + "std_Millard2012EquilibriumMuscle_arm26_StaticOptimization_force.sto");
   const Millard2012Curves reference = millard2012OpenSim30Curves();

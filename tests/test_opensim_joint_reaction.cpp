@@ -79,9 +79,9 @@ struct PinGeometry {
   int constraint = 0;
   int parent = kGround;
   int child = 0;
-  Vec3 s_P = Vec3::Zero();  // pivot in the parent frame
-  Vec3 s_C = Vec3::Zero();  // pivot in the child frame (origin of OpenSim's child joint frame)
-  Vec3 h_P = Vec3::UnitZ(); // axis in the parent frame (unit)
+  Vec3 s_P = Vec3::Zero();   // pivot in the parent frame
+  Vec3 s_C = Vec3::Zero();   // pivot in the child frame (origin of OpenSim's child joint frame)
+  Vec3 h_P = Vec3::UnitZ();  // axis in the parent frame (unit)
   Mat3 R_PC0 = Mat3::Identity();
 };
 
@@ -132,8 +132,8 @@ State chainState(const Model& model, const std::vector<PinGeometry>& pins, const
     const int c = g.child;
     R[c] = R_P * Eigen::AngleAxisd(angle[j], g.h_P).toRotationMatrix() * g.R_PC0;
     w[c] = w_P + rate[j] * (R_P * g.h_P);
-    const Vec3 arm_P = R_P * g.s_P;  // parent origin → pivot
-    const Vec3 arm_C = R[c] * g.s_C; // child origin → pivot
+    const Vec3 arm_P = R_P * g.s_P;   // parent origin → pivot
+    const Vec3 arm_C = R[c] * g.s_C;  // child origin → pivot
     r[c] = r_P + arm_P - arm_C;
     rdot[c] = v_P + w_P.cross(arm_P) - w[c].cross(arm_C);
   }
@@ -156,7 +156,8 @@ struct Output {
 
 /// The JointReaction table girdle computes for the given per-frame angles and rates.
 Table computeReactions(const Model& model, const std::vector<Pin>& pin_names, const Eigen::VectorXd& time,
-                       const Eigen::MatrixXd& angles, const Eigen::MatrixXd& rates, const std::vector<Output>& outputs) {
+                       const Eigen::MatrixXd& angles, const Eigen::MatrixXd& rates,
+                       const std::vector<Output>& outputs) {
   std::vector<PinGeometry> pins;
   for (const Pin& p : pin_names) pins.push_back(pinGeometry(model, p.joint));
   const auto geometryOf = [&](const std::string& joint) -> const PinGeometry& {
@@ -229,9 +230,9 @@ TEST(OpenSimJointReaction, SinglePin) {
   ASSERT_EQ(states.rows(), 302);
 
   // The SinglePin setup: joint pin1 three times, on the child, in rod1, pin1/rod1_offset, ground.
-  const Table ours = computeReactions(model, {{"pin1", "r1_z"}}, states.time(), columns(states, {"r1_z"}),
-                                      columns(states, {"r1_z_u"}),
-                                      {{"pin1", "rod1"}, {"pin1", "rod1_offset"}, {"pin1", "ground"}});
+  const Table ours =
+      computeReactions(model, {{"pin1", "r1_z"}}, states.time(), columns(states, {"r1_z"}), columns(states, {"r1_z_u"}),
+                       {{"pin1", "rod1"}, {"pin1", "rod1_offset"}, {"pin1", "ground"}});
   writeStorage(::testing::TempDir() + "girdle_SinglePin_JointReaction_ReactionLoads.sto", ours, "Joint Reaction Loads");
 
   // The first frame by hand (peer README): r1_z = 1 rad at rest, COM 0.5 m from the pivot.
@@ -298,7 +299,8 @@ const std::vector<Output> kDoublePendulumOutputs = {{"pin1", "rod1"}, {"pin2", "
 
 TEST(OpenSimJointReaction, DoublePendulum3D) {
   const DoublePendulumInputs in = doublePendulumInputs();
-  const Table ours = computeReactions(in.model, kDoublePendulumPins, in.time, in.angles, in.rates, kDoublePendulumOutputs);
+  const Table ours =
+      computeReactions(in.model, kDoublePendulumPins, in.time, in.angles, in.rates, kDoublePendulumOutputs);
   writeStorage(::testing::TempDir() + "girdle_DoublePendulum3D_JointReaction_ReactionLoads.sto", ours,
                "Joint Reaction Loads");
   // All frames: the last few carry OpenSim's spline-speed artefact (see the top of this file).
@@ -325,7 +327,8 @@ TEST(OpenSimJointReaction, DoublePendulum3DSpeedsImpliedByStandard) {
       const Table o = computeReactions(in.model, kDoublePendulumPins, in.time.segment(f, 1), in.angles.row(f), u,
                                        kDoublePendulumOutputs);
       Eigen::VectorXd d(standard.columns() - 1);
-      for (int c = 1; c < standard.columns(); ++c) d[c - 1] = o.data(0, o.column(standard.labels[c])) - standard.data(row, c);
+      for (int c = 1; c < standard.columns(); ++c)
+        d[c - 1] = o.data(0, o.column(standard.labels[c])) - standard.data(row, c);
       return d;
     };
     Eigen::MatrixXd u = in.rates.row(f);
@@ -355,8 +358,8 @@ TEST(OpenSimJointReaction, DoublePendulum3DSpeedsImpliedByStandard) {
     // spline through the coordinates need not return them exactly), hence 1e-8.
     EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-8) << "t = " << in.time[f];
   }
-  std::cout << "[ DoublePendulum3D ] with the speeds implied by the standard, worst |girdle - std| = "
-            << worst_residual << " N at t = " << worst_residual_t << " s; largest implied speed offset " << worst_offset << " rad/s at t = " << worst_offset_t
-            << " s\n";
+  std::cout << "[ DoublePendulum3D ] with the speeds implied by the standard, worst |girdle - std| = " << worst_residual
+            << " N at t = " << worst_residual_t << " s; largest implied speed offset " << worst_offset
+            << " rad/s at t = " << worst_offset_t << " s\n";
   EXPECT_LT(worst_offset, 1e-3);
 }

@@ -61,10 +61,14 @@ Table reactions(const OsimModel& osim, const Eigen::VectorXd& time, const Eigen:
       const Vec3 origin_G = child.pointToGlobal(j.s_CM);
       BodyFrame in;
       const std::string& name = model.body(j.child).name;
-      if (o.frame == name) in = osim.opensimBodyFrame(child, j.child);
-      else if (o.frame == name + "_offset") in = BodyFrame{origin_G, child.p_GB, child.R_GB * j.R_CM};
-      else if (o.frame != "ground") throw std::runtime_error("unknown frame " + o.frame);
-      const ReactionWrench w = reactionOnBody(model, ws, j.constraint, j.child, fd.multipliers).about(origin_G).expressedIn(in);
+      if (o.frame == name)
+        in = osim.opensimBodyFrame(child, j.child);
+      else if (o.frame == name + "_offset")
+        in = BodyFrame{origin_G, child.p_GB, child.R_GB * j.R_CM};
+      else if (o.frame != "ground")
+        throw std::runtime_error("unknown frame " + o.frame);
+      const ReactionWrench w =
+          reactionOnBody(model, ws, j.constraint, j.child, fd.multipliers).about(origin_G).expressedIn(in);
       out.data.block<1, 3>(f, col) = w.force_G.transpose();
       out.data.block<1, 3>(f, col + 3) = w.moment_G.transpose();
       out.data.block<1, 3>(f, col + 6) = w.point_G.transpose();
@@ -90,9 +94,10 @@ TEST(OpenSimJointReactionOsim, SinglePinImported) {
                  kOpenSimTolerance);
   const Table fk = reactions(osim, states.time(), columns(states, {"r1_z"}), columns(states, {"r1_z_u"}),
                              {{"pin1", "rod1"}, {"pin1", "ground"}});
-  reportAndCheck("std_SinglePin_JointReaction_ReactionLoads_FrameKeyword.sto (imported .osim)",
-                 compareWithStandard(fk, readStorage(kDir + "std_SinglePin_JointReaction_ReactionLoads_FrameKeyword.sto")),
-                 kOpenSimTolerance);
+  reportAndCheck(
+      "std_SinglePin_JointReaction_ReactionLoads_FrameKeyword.sto (imported .osim)",
+      compareWithStandard(fk, readStorage(kDir + "std_SinglePin_JointReaction_ReactionLoads_FrameKeyword.sto")),
+      kOpenSimTolerance);
 }
 
 TEST(OpenSimJointReactionOsim, DoublePendulum3DImported) {

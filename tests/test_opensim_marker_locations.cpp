@@ -29,9 +29,12 @@ std::string ikTable() {
          "inDegrees=no\n"
          "endheader\n"
          "time\tij_tx\tij_ty\tij_tz\tEpL_tx\tEpL_ty\tEpL_tz\n"
-         "      0.00000000\t     -0.00052625\t     -0.00056307\t      0.00201645\t      0.10000000\t     -0.30000000\t      0.20000000\n"
-         "      0.01000000\t     -0.00052000\t     -0.00056000\t      0.00201000\t      0.10100000\t     -0.30100000\t      0.20100000\n"
-         "      0.02000000\t     -0.00051000\t     -0.00055000\t      0.00200000\t      0.10200000\t     -0.30200000\t      0.20200000\n";
+         "      0.00000000\t     -0.00052625\t     -0.00056307\t      0.00201645\t      0.10000000\t     -0.30000000\t "
+         "     0.20000000\n"
+         "      0.01000000\t     -0.00052000\t     -0.00056000\t      0.00201000\t      0.10100000\t     -0.30100000\t "
+         "     0.20100000\n"
+         "      0.02000000\t     -0.00051000\t     -0.00055000\t      0.00200000\t      0.10200000\t     -0.30200000\t "
+         "     0.20200000\n";
 }
 
 template <class F>
@@ -119,9 +122,12 @@ TEST(OpenSimMarkerLocations, BadValuesAreMissingWithLineFrameAndColumn) {
       << dump(f.issues);
   // A marker declared but never filled: one issue.
   std::string empty = ikTable();
-  for (const char* v : {"      0.10000000", "      0.10100000", "      0.10200000"}) empty.replace(empty.find(v), 16, "nan");
-  for (const char* v : {"     -0.30000000", "     -0.30100000", "     -0.30200000"}) empty.replace(empty.find(v), 16, "nan");
-  for (const char* v : {"      0.20000000", "      0.20100000", "      0.20200000"}) empty.replace(empty.find(v), 16, "nan");
+  for (const char* v : {"      0.10000000", "      0.10100000", "      0.10200000"})
+    empty.replace(empty.find(v), 16, "nan");
+  for (const char* v : {"     -0.30000000", "     -0.30100000", "     -0.30200000"})
+    empty.replace(empty.find(v), 16, "nan");
+  for (const char* v : {"      0.20000000", "      0.20100000", "      0.20200000"})
+    empty.replace(empty.find(v), 16, "nan");
   const MarkerTable e = readMarkerText(empty, "empty.sto");
   ASSERT_EQ(e.issues.size(), 1u) << dump(e.issues);
   EXPECT_EQ(e.issues[0].message, "empty.sto, marker 'EpL': declared but has no value in any frame, ignored");
@@ -139,16 +145,20 @@ TEST(OpenSimMarkerLocations, LabelsThatAreNotTriplesAreNamed) {
             std::string::npos);
   s = ikTable();
   s.replace(s.find("\tEpL_tz"), 7, "");
-  EXPECT_NE(errorOf([&] { readMarkerText(s, "x.sto"); }).find("x.sto line 7: 5 coordinate columns is not a multiple of 3"),
-            std::string::npos);
-  EXPECT_NE(errorOf([&] { readMarkerText("name\nversion=1\ntime\tij_tx\n", "x.sto"); }).find("x.sto: no 'endheader' line"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { readMarkerText(s, "x.sto"); }).find("x.sto line 7: 5 coordinate columns is not a multiple of 3"),
+      std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { readMarkerText("name\nversion=1\ntime\tij_tx\n", "x.sto"); }).find("x.sto: no 'endheader' line"),
+      std::string::npos);
   EXPECT_NE(errorOf([&] { readMarkerText("name\nversion=1\nendheader\n", "x.sto"); }).find("no column labels"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { readMarkerText("n\nendheader\ntime\ta_tx\ta_ty\ta_tz\n", "x.sto"); }).find("x.sto: no data rows"),
-            std::string::npos);
-  EXPECT_NE(errorOf([&] { readMarkerText("n\nversion=1\nendheader\nframe\ta_tx\ta_ty\ta_tz\n0\t1\t2\t3\n", "x.sto"); })
-                .find("x.sto line 4: the first column must be 'time'"),
+  EXPECT_NE(
+      errorOf([&] { readMarkerText("n\nendheader\ntime\ta_tx\ta_ty\ta_tz\n", "x.sto"); }).find("x.sto: no data rows"),
+      std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              readMarkerText("n\nversion=1\nendheader\nframe\ta_tx\ta_ty\ta_tz\n0\t1\t2\t3\n", "x.sto");
+            }).find("x.sto line 4: the first column must be 'time'"),
             std::string::npos);
 }
 
@@ -157,9 +167,9 @@ TEST(OpenSimMarkerLocations, LabelsThatAreNotTriplesAreNamed) {
 TEST(OpenSimMarkerLocations, DrivesTheModelAsTheSameLandmarksDo) {
   const Model& model = test::quental();
   const Motion& ref = test::defaultAbduction();
-  const std::vector<std::pair<std::string, std::string>> lm{
-      {"Thorax", "IJ"},  {"Clavicle", "SC"}, {"Scapula", "AC"},   {"Scapula", "TS"},
-      {"Scapula", "AI"}, {"Humerus", "GH"},  {"Humerus", "HUC"}, {"Ulna", "US"}, {"Radius", "RS"}};
+  const std::vector<std::pair<std::string, std::string>> lm{{"Thorax", "IJ"},   {"Clavicle", "SC"}, {"Scapula", "AC"},
+                                                            {"Scapula", "TS"},  {"Scapula", "AI"},  {"Humerus", "GH"},
+                                                            {"Humerus", "HUC"}, {"Ulna", "US"},     {"Radius", "RS"}};
   const MarkerTable mem = test::landmarkTable(model, ref, lm);
   Table sto;
   sto.labels = {"time"};

@@ -62,7 +62,8 @@ TEST(OpenSimSetup, InverseDynamicsTool) {
 
 TEST(OpenSimSetup, WhatGirdleWouldNotHonourIsRefusedByName) {
   const std::string so = text(kDir + "arm26_Setup_StaticOptimization.xml");
-  std::string m = errorOfSetup(so, "<external_loads_file>  </external_loads_file>", "<external_loads_file>x.xml</external_loads_file>");
+  std::string m = errorOfSetup(so, "<external_loads_file>  </external_loads_file>",
+                               "<external_loads_file>x.xml</external_loads_file>");
   EXPECT_NE(m.find("<external_loads_file> is set"), std::string::npos) << m;
   m = errorOfSetup(so, "<use_muscle_physiology> true", "<use_muscle_physiology> false");
   EXPECT_NE(m.find("<use_muscle_physiology> is false"), std::string::npos) << m;
@@ -91,6 +92,7 @@ TEST(OpenSimMotion, FrameRuleAndMissingCoordinate) {
     motion::openSimCoordinateMotion(osim, no_elbow, {}, "ik.mot");
     FAIL() << "no error";
   } catch (const motion::MotionError& e) {
-    EXPECT_NE(std::string(e.what()).find("ik.mot: no column for coordinate 'r_elbow_flex'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ik.mot: no column for coordinate 'r_elbow_flex'"), std::string::npos)
+        << e.what();
   }
 }

@@ -244,7 +244,8 @@ TEST(OsimWrap, Arm26LengthsContinuousAndMomentArmsAreMinusDLdq) {
     }
   }
   // The triceps wrap the TRI cylinder over part of the sweep.
-  for (int m : {1, 2}) EXPECT_GT(wrapped[static_cast<std::size_t>(m)], 0) << a.segments[static_cast<std::size_t>(m)].name;
+  for (int m : {1, 2})
+    EXPECT_GT(wrapped[static_cast<std::size_t>(m)], 0) << a.segments[static_cast<std::size_t>(m)].name;
 }
 
 TEST(OsimWrap, RangeLimitsTheSegmentsAWrapIsTriedOn) {
@@ -302,6 +303,5 @@ TEST(OsimWrap, TwoWrapsOnOneSegmentAreIteratedToAConsistentPath) {
   EXPECT_GT(s.length, 0.2);
   // Every point is on or outside both cylinders.
   for (const PathPoint& p : s.points)
-    for (const Vec3& c : {a.object.p_BO_B, b.object.p_BO_B})
-      EXPECT_GT((p.p_GP_G - c).head<2>().norm(), 0.01 - 1e-9);
+    for (const Vec3& c : {a.object.p_BO_B, b.object.p_BO_B}) EXPECT_GT((p.p_GP_G - c).head<2>().norm(), 0.01 - 1e-9);
 }

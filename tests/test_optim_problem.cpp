@@ -25,8 +25,10 @@ TEST(OptimProblem, InequalityRowsSumRepeatedColumnsAndKeepTheirOrder) {
   EXPECT_DOUBLE_EQ(q.values(0)[1], 1.5);
   EXPECT_EQ(q.label(1), "b");
   EXPECT_EQ(q.nonZeros(), 3);
-  EXPECT_THROW(q.addRow(std::vector<int>{-1}, std::vector<double>{1.0}, 0.0, InequalityKind::kUser, "c"), SharingProblemError);
-  EXPECT_THROW(q.addRow(std::vector<int>{1}, std::vector<double>{NAN}, 0.0, InequalityKind::kUser, "d"), SharingProblemError);
+  EXPECT_THROW(q.addRow(std::vector<int>{-1}, std::vector<double>{1.0}, 0.0, InequalityKind::kUser, "c"),
+               SharingProblemError);
+  EXPECT_THROW(q.addRow(std::vector<int>{1}, std::vector<double>{NAN}, 0.0, InequalityKind::kUser, "d"),
+               SharingProblemError);
 }
 
 TEST(OptimProblem, ActivationStepsOfBothDiscretisations) {
@@ -44,8 +46,10 @@ TEST(OptimProblem, ActivationStepsOfBothDiscretisations) {
   const ActivationStep small = activationStep(mu, 1e-5, ActivationDiscretisation::kExponential);
   const double dx = 1e-5 / 0.05;
   EXPECT_NEAR(small.deactivation, dx - dx * dx / 2, 1e-11);
-  EXPECT_FALSE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kForwardEuler).deactivation));
-  EXPECT_TRUE(SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kExponential).deactivation));
+  EXPECT_FALSE(
+      SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kForwardEuler).deactivation));
+  EXPECT_TRUE(
+      SharingNlp::couplingRowNeeded(activationStep(mu, 0.05, ActivationDiscretisation::kExponential).deactivation));
 }
 
 TEST(OptimProblem, SyntheticReferenceSolutionIsFeasible) {
@@ -57,8 +61,8 @@ TEST(OptimProblem, SyntheticReferenceSolutionIsFeasible) {
   EXPECT_EQ(p.coordinateCount(), 42);
   EXPECT_EQ(p.multiplierCount(), 33);
   EXPECT_EQ(p.muscleCount(), 37);
-  SharingSolution ref = startingPoint(sp.reference_activations, sp.reference_multipliers,
-                                      Eigen::MatrixXd::Zero(0, p.frameCount()));
+  SharingSolution ref =
+      startingPoint(sp.reference_activations, sp.reference_multipliers, Eigen::MatrixXd::Zero(0, p.frameCount()));
   ref.reserves.resize(0, p.frameCount());
   EXPECT_LT(equationResiduals(p, ref).lpNorm<Eigen::Infinity>(), 1e-9);
   for (const auto& frame : glenohumeralStates(p, ref)) {
@@ -99,7 +103,8 @@ TEST(OptimProblem, ReducedFormulationRecoversTheMultipliersExactly) {
   Eigen::VectorXd a(37), lambda(33), u(42);
   for (int t = 0; t < 3; ++t) {
     nlp.recover(x.data(), t, a, lambda, u);
-    EXPECT_LT((lambda - sp.reference_multipliers.col(t)).lpNorm<Eigen::Infinity>(), 1e-8 * sp.reference_multipliers.lpNorm<Eigen::Infinity>());
+    EXPECT_LT((lambda - sp.reference_multipliers.col(t)).lpNorm<Eigen::Infinity>(),
+              1e-8 * sp.reference_multipliers.lpNorm<Eigen::Infinity>());
   }
 }
 

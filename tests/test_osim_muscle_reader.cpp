@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "io/osim_muscle_reader.hpp"
-#include "multibody/model_error.hpp"
 #include "multibody/assembly.hpp"
+#include "multibody/model_error.hpp"
 #include "multibody/workspace.hpp"
 
 using namespace girdle;
@@ -61,8 +61,9 @@ TEST(OsimMuscleReader, Arm26WrapObjectsAreImported) {
   EXPECT_NEAR(tri.p_BO_B.y(), -0.2919 + 0.180496, 1e-12);
   EXPECT_LT((tri.R_BO - osimBodyFixedXYZ(Vec3(-0.14015, -0.00628319, 0.154985))).norm(), 1e-15);
   // hybrid ellipsoids are approximated by the midpoint rule, and say so.
-  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
-                          [](const std::string& w) { return w.find("BIClonghh uses the 'hybrid' method") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("BIClonghh uses the 'hybrid' method") != std::string::npos;
+  }));
 }
 
 TEST(OsimMuscleReader, UnsupportedWrapsAreRefusedByName) {
@@ -75,7 +76,8 @@ TEST(OsimMuscleReader, UnsupportedWrapsAreRefusedByName) {
   EXPECT_NE(m.find("used by Thelen2003Muscle TRIlong"), std::string::npos) << m;
   EXPECT_NE(m.find("drop_wrap_objects"), std::string::npos) << m;
 
-  const std::string missing = errorOf(replaced(text, "<wrap_object>BIClonghh</wrap_object>", "<wrap_object>BIC</wrap_object>"));
+  const std::string missing =
+      errorOf(replaced(text, "<wrap_object>BIClonghh</wrap_object>", "<wrap_object>BIC</wrap_object>"));
   EXPECT_NE(missing.find("Thelen2003Muscle BIClong"), std::string::npos) << missing;
   EXPECT_NE(missing.find("'BIC'"), std::string::npos) << missing;
 
@@ -115,10 +117,10 @@ TEST(OsimMuscleReader, Arm26WithoutWrapping) {
   evaluateMusclePaths(mm, ws.frames, states);
   // TRIlong: P1 on ground, P2-P4 on r_humerus, P5 on r_ulna_radius_hand (arm26.osim).
   const BodyFrame hum = osim.opensimBodyFrame(ws.frames[0], 0), ulna = osim.opensimBodyFrame(ws.frames[1], 1);
-  const std::vector<Vec3> pts = {Vec3(-0.05365, -0.01373, 0.14723), hum.pointToGlobal(Vec3(-0.02714, -0.11441, -0.00664)),
-                                 hum.pointToGlobal(Vec3(-0.03184, -0.22637, -0.01217)),
-                                 hum.pointToGlobal(Vec3(-0.01743, -0.26757, -0.01208)),
-                                 ulna.pointToGlobal(Vec3(-0.0219, 0.01046, -0.00078))};
+  const std::vector<Vec3> pts = {
+      Vec3(-0.05365, -0.01373, 0.14723), hum.pointToGlobal(Vec3(-0.02714, -0.11441, -0.00664)),
+      hum.pointToGlobal(Vec3(-0.03184, -0.22637, -0.01217)), hum.pointToGlobal(Vec3(-0.01743, -0.26757, -0.01208)),
+      ulna.pointToGlobal(Vec3(-0.0219, 0.01046, -0.00078))};
   double length = 0.0;
   for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
   EXPECT_NEAR(states[0].length, length, 1e-12);
@@ -138,7 +140,8 @@ TEST(OsimMuscleReader, MillardMusclesComeInWithOpenSimsCurves) {
   const OsimModel osim = readOsimFile(kFile);
   std::vector<std::string> thelen_warnings, millard_warnings;
   const std::vector<MuscleSegment> thelen = readOsimMusclesFile(kFile, osim, {}, thelen_warnings);
-  const std::vector<MuscleSegment> millard = readOsimMuscles(xml, "arm26 with Millard muscles", osim, {}, millard_warnings);
+  const std::vector<MuscleSegment> millard =
+      readOsimMuscles(xml, "arm26 with Millard muscles", osim, {}, millard_warnings);
   ASSERT_EQ(millard.size(), thelen.size());
   for (std::size_t i = 0; i < millard.size(); ++i) {
     EXPECT_EQ(millard[i].name, thelen[i].name);
@@ -155,8 +158,9 @@ TEST(OsimMuscleReader, MillardMusclesComeInWithOpenSimsCurves) {
     EXPECT_NEAR(c.forceVelocity(1.0).value, 1.4, 1e-15);
   }
   const auto note = std::find_if(millard_warnings.begin(), millard_warnings.end(), [](const std::string& w) {
-    return w.find("Millard2012EquilibriumMuscle (TRIlong, TRIlat, TRImed, BIClong, BICshort, BRA): "
-                  "ActiveForceLengthCurve minimum_value 0.1 -> 0") != std::string::npos;
+    return w.find(
+               "Millard2012EquilibriumMuscle (TRIlong, TRIlat, TRImed, BIClong, BICshort, BRA): "
+               "ActiveForceLengthCurve minimum_value 0.1 -> 0") != std::string::npos;
   });
   EXPECT_NE(note, millard_warnings.end());
   for (const std::string& w : millard_warnings) EXPECT_EQ(w.find("De Groote"), std::string::npos) << w;
@@ -167,9 +171,9 @@ TEST(OsimMuscleReader, MillardMusclesComeInWithOpenSimsCurves) {
     no_min.erase(at, std::string("<min_control>0.00001</min_control>").size());
   std::vector<std::string> w2;
   EXPECT_DOUBLE_EQ(readOsimMuscles(no_min, "no min_control", osim, {}, w2)[0].parameters.min_activation, 0.01);
-  const std::string other = errorOf(replaced(replaced(fileText(), "<Thelen2003Muscle name=\"TRIlong\">",
-                                                      "<McKibbenActuator name=\"TRIlong\">"),
-                                             "</Thelen2003Muscle>", "</McKibbenActuator>"));
+  const std::string other = errorOf(
+      replaced(replaced(fileText(), "<Thelen2003Muscle name=\"TRIlong\">", "<McKibbenActuator name=\"TRIlong\">"),
+               "</Thelen2003Muscle>", "</McKibbenActuator>"));
   EXPECT_NE(other.find("McKibbenActuator TRIlong"), std::string::npos) << other;
   EXPECT_NE(other.find("girdle imports Thelen2003Muscle, Millard2012EquilibriumMuscle and CoordinateActuator forces"),
             std::string::npos)
@@ -189,13 +193,16 @@ TEST(OsimMuscleReader, MillardCurveObjectsOverrideTheDefaults) {
       "</FiberForceLengthCurve><fiber_damping>0</fiber_damping>"
       "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">";
   // TRIlong's own min_control and minimum_activation are the first in the file.
-  std::string xml = replaced(asMillard(fileText()), "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">", curves);
+  std::string xml =
+      replaced(asMillard(fileText()),
+               "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">", curves);
   xml = replaced(xml, "<min_control>0.00001</min_control>", "<min_control>0.02</min_control>");
-  xml = replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.01</minimum_activation>");
+  xml =
+      replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.01</minimum_activation>");
   std::vector<std::string> warnings;
   const std::vector<MuscleSegment> segments = readOsimMuscles(xml, "edited", osim, {}, warnings);
   const Millard2012Curves& tri_long = *segments[0].parameters.curves.millard();
-  EXPECT_NEAR(tri_long.activeForceLength(1.6).value, 0.2, 1e-15);   // the file's l3 and floor (classic model)
+  EXPECT_NEAR(tri_long.activeForceLength(1.6).value, 0.2, 1e-15);  // the file's l3 and floor (classic model)
   EXPECT_NEAR(tri_long.activeForceLength(2.0).value, 0.2, 1e-15);
   EXPECT_NEAR(tri_long.forceVelocity(1.0).value, 1.8, 1e-15);
   EXPECT_NEAR(tri_long.passiveForceLength(1.5).value, 1.0, 1e-15);
@@ -213,16 +220,16 @@ TEST(OsimMuscleReader, MillardCurveObjectsOverrideTheDefaults) {
 TEST(OsimMuscleReader, MillardBadParametersAreRefusedByName) {
   const std::string xml = asMillard(fileText());
   const std::string at = "</Millard2012EquilibriumMuscle>\n\t\t\t\t<Millard2012EquilibriumMuscle name=\"TRIlat\">";
-  const std::string slope = errorOf(replaced(
-      xml, at, "<ForceVelocityCurve><isometric_slope>0.5</isometric_slope></ForceVelocityCurve>" + at));
+  const std::string slope = errorOf(
+      replaced(xml, at, "<ForceVelocityCurve><isometric_slope>0.5</isometric_slope></ForceVelocityCurve>" + at));
   EXPECT_NE(slope.find("Millard2012EquilibriumMuscle TRIlong"), std::string::npos) << slope;
   EXPECT_NE(slope.find("ForceVelocityCurve.isometric_slope"), std::string::npos) << slope;
   EXPECT_NE(slope.find("line"), std::string::npos) << slope;
-  const std::string partial = errorOf(replaced(
-      xml, at, "<FiberForceLengthCurve><curviness>0.5</curviness></FiberForceLengthCurve>" + at));
+  const std::string partial =
+      errorOf(replaced(xml, at, "<FiberForceLengthCurve><curviness>0.5</curviness></FiberForceLengthCurve>" + at));
   EXPECT_NE(partial.find("all three or none"), std::string::npos) << partial;
-  const std::string control =
-      errorOf(replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.05</minimum_activation>"));
+  const std::string control = errorOf(
+      replaced(xml, "<minimum_activation> 0.0 </minimum_activation>", "<minimum_activation>0.05</minimum_activation>"));
   EXPECT_NE(control.find("min_control"), std::string::npos) << control;
   const std::string flag = errorOf(replaced(xml, at, "<ignore_tendon_compliance>yes</ignore_tendon_compliance>" + at));
   EXPECT_NE(flag.find("ignore_tendon_compliance"), std::string::npos) << flag;

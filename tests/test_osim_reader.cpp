@@ -135,10 +135,12 @@ TEST(OsimReader, RejectionsNameTheElementAndSayWhatToDo) {
       </SpatialTransform></CustomJoint>)"),
               "Coordinate q.*drives 2 transform axes");
   // A coordinate no axis uses.
-  expectError(model4(custom_head + R"(</SpatialTransform></CustomJoint>)"), "Coordinate q.*drives 0 transform axes.*exactly one axis");
+  expectError(model4(custom_head + R"(</SpatialTransform></CustomJoint>)"),
+              "Coordinate q.*drives 0 transform axes.*exactly one axis");
   // OpenSim constraints other than PointConstraint.
-  expectError(model4(kPin4, R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="cc"/></objects></ConstraintSet>)"),
-              "CoordinateCouplerConstraint cc.*PointConstraint only");
+  expectError(
+      model4(kPin4, R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="cc"/></objects></ConstraintSet>)"),
+      "CoordinateCouplerConstraint cc.*PointConstraint only");
   // A body without joint, a missing parent, bad numbers, and broken XML, with their lines.
   expectError(model4(""), "Body rod.*no joint");
   expectError(model4(R"(<PinJoint name="p"><socket_parent_frame>/bodyset/arm</socket_parent_frame>

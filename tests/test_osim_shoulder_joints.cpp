@@ -53,8 +53,9 @@ std::string shoulderModel(const std::string& extra = "", const std::string& extr
       R"(<CustomJoint name="ground_thorax"><socket_parent_frame>ground_offset</socket_parent_frame><socket_child_frame>thorax_offset</socket_child_frame><coordinates>)" +
       coordinate("rx", 0.05) + coordinate("ry", -0.04) + coordinate("rz", 0.1) + coordinate("tx", 0.01) +
       coordinate("ty", 1.2) + coordinate("tz", -0.02) + "</coordinates><frames>" +
-      frame("ground_offset", "/ground", "0 0 0", "0 0 0") + frame("thorax_offset", "/bodyset/thorax", "0 0 0", "0 0 0") +
-      "</frames><SpatialTransform>" + axis("rotation1", "rx", "1 0 0", kLinear) + axis("rotation2", "ry", "0 1 0", kLinear) +
+      frame("ground_offset", "/ground", "0 0 0", "0 0 0") +
+      frame("thorax_offset", "/bodyset/thorax", "0 0 0", "0 0 0") + "</frames><SpatialTransform>" +
+      axis("rotation1", "rx", "1 0 0", kLinear) + axis("rotation2", "ry", "0 1 0", kLinear) +
       axis("rotation3", "rz", "0 0 1", kLinear) + axis("translation1", "tx", "1 0 0", kLinear) +
       axis("translation2", "ty", "0 1 0", kLinear) + axis("translation3", "tz", "0 0 1", kLinear) +
       "</SpatialTransform></CustomJoint>";
@@ -99,7 +100,8 @@ std::vector<BodyFrame> framesOf(const Model& model, const Eigen::VectorXd& q) {
 Eigen::VectorXd randomCoordinates(const OsimModel& m, std::mt19937& rng, double spread) {
   std::uniform_real_distribution<double> u(-spread, spread);
   Eigen::VectorXd x = m.joints.defaultValues();
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += m.joints.coordinates[static_cast<std::size_t>(i)].rotational ? u(rng) : 0.05 * u(rng);
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    x[i] += m.joints.coordinates[static_cast<std::size_t>(i)].rotational ? u(rng) : 0.05 * u(rng);
   return x;
 }
 
@@ -155,11 +157,14 @@ TEST(OsimShoulderJoints, VelocitiesAndAccelerationsAreTheDerivativesOfThePoses) 
   std::mt19937 rng(11);
   const int nc = 12;
   for (int trial = 0; trial < 10; ++trial) {
-    const Eigen::VectorXd x = randomCoordinates(m, rng, 0.5), xd = Eigen::VectorXd::Random(nc), xdd = Eigen::VectorXd::Random(nc);
+    const Eigen::VectorXd x = randomCoordinates(m, rng, 0.5), xd = Eigen::VectorXd::Random(nc),
+                          xdd = Eigen::VectorXd::Random(nc);
     const CartesianState s = composeState(m.model, m.joints, x, xd, xdd);
     // Along x(t) = x + xd t + xdd t²/2: v = d/dt of the poses, v̇ = d/dt of v.
     const double h = 1e-5;
-    const auto at = [&](double t) { return composeState(m.model, m.joints, x + xd * t + 0.5 * xdd * t * t, xd + xdd * t, xdd); };
+    const auto at = [&](double t) {
+      return composeState(m.model, m.joints, x + xd * t + 0.5 * xdd * t * t, xd + xdd * t, xdd);
+    };
     const CartesianState a = at(-h), b = at(h);
     const std::vector<BodyFrame> fa = framesOf(m.model, a.q), fb = framesOf(m.model, b.q), f0 = framesOf(m.model, s.q);
     for (int i = 0; i < 3; ++i) {
@@ -191,7 +196,8 @@ TEST(OsimShoulderJoints, DefaultCoordinatesAreAssembledOntoThePointConstraint) {
   const OsimModel m = readOsimString(shoulderModel(kAcClosure), "shoulder.osim");
   EXPECT_EQ(m.model.velocityConstraintCount(), 9);  // + 3 rows of the closure
   bool noted = false;
-  for (const std::string& w : m.warnings) noted = noted || w.find("assembled onto the model's constraints") != std::string::npos;
+  for (const std::string& w : m.warnings)
+    noted = noted || w.find("assembled onto the model's constraints") != std::string::npos;
   EXPECT_TRUE(noted);
   // The reference pose closes every joint and the AC loop.
   Workspace ws(m.model);

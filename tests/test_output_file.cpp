@@ -62,7 +62,8 @@ TEST(OutputFile, RefusesWhatCannotTakeAFile) {
   EXPECT_NE(messageOf([&] { requireWritableFile(d.path); }).find("it is a folder"), std::string::npos);
   EXPECT_NE(messageOf([&] { requireWritableFolder(file / "sub"); }).find("cannot write to the output folder"),
             std::string::npos);
-  EXPECT_NE(messageOf([&] { writeFileAtomically(d.path / "missing" / "x.csv", "x"); }).find("x.csv"), std::string::npos);
+  EXPECT_NE(messageOf([&] { writeFileAtomically(d.path / "missing" / "x.csv", "x"); }).find("x.csv"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(d.path / "missing"));
   requireWritableFolder(d.path / "made" / "here");
   EXPECT_TRUE(fs::is_directory(d.path / "made" / "here"));

@@ -36,7 +36,9 @@ double analyticPenetration(const BonePrimitive& prim, const Vec3& p0, const Vec3
         v = (u - Vec3(0, 0, z)).norm() - prim.radius;
         break;
       }
-      case BonePrimitive::Shape::kEllipsoid: v = (u.cwiseQuotient(prim.semi_axes).norm() - 1.0) * prim.semi_axes.minCoeff(); break;
+      case BonePrimitive::Shape::kEllipsoid:
+        v = (u.cwiseQuotient(prim.semi_axes).norm() - 1.0) * prim.semi_axes.minCoeff();
+        break;
     }
     best = std::min(best, v);
   }
@@ -58,7 +60,8 @@ TEST(PathCollision, SegmentsAgainstPrimitivesAgreeWithGeometry) {
       case 2: prim = BonePrimitive::ellipsoid("ribs", 0, Vec3::Zero(), Q, Vec3(0.0768, 0.0972, 0.2174)); break;
     }
     const double scale = i % 3 == 2 ? 0.25 : 0.06;
-    const Vec3 p0 = scale * Vec3(uni(rng), uni(rng), uni(rng)) * 1.5, p1 = scale * Vec3(uni(rng), uni(rng), uni(rng)) * 1.5;
+    const Vec3 p0 = scale * Vec3(uni(rng), uni(rng), uni(rng)) * 1.5,
+               p1 = scale * Vec3(uni(rng), uni(rng), uni(rng)) * 1.5;
     const double pen = analyticPenetration(prim, p0, p1);
     if (std::abs(pen) < 2e-4) continue;  // too close to call for either method
     PathDefinition path;
@@ -121,7 +124,7 @@ TEST(PathCollision, OwnObstacleOnlyWhenTheAnalyticPathCrossesIt) {
     const Vec3 a = 3 * R * test::randomVec3(rng).normalized(), b = 3 * R * test::randomVec3(rng).normalized();
     for (int kind = 0; kind < 3; ++kind) {
       PathDefinition q;
-      PathElement o = kind == 0 ? PathElement(SphereObstacle{0, Vec3::Zero(), 2 * R})
+      PathElement o = kind == 0   ? PathElement(SphereObstacle{0, Vec3::Zero(), 2 * R})
                       : kind == 1 ? PathElement(CylinderObstacle{0, Vec3::Zero(), Mat3::Identity(), 2 * R})
                                   : PathElement(StubObstacle{0, Vec3::Zero(), Mat3::Identity(), 2 * R});
       q.elements = {FixedPoint{0, a}, o, FixedPoint{0, b}};
@@ -163,7 +166,8 @@ TEST(PathCollision, ShoulderPrimitivesOfTheQuentalModel) {
   // A straight line from the sternum through the humeral head is caught.
   const Vec3 head = ws.frames[prims[0].body].pointToGlobal(prims[0].p_BC_B);
   PathDefinition p;
-  p.elements = {FixedPoint{kGround, Vec3(0.02, -0.05, 0.03)}, FixedPoint{kGround, head + (head - Vec3(0.02, -0.05, 0.03)).normalized() * 0.05}};
+  p.elements = {FixedPoint{kGround, Vec3(0.02, -0.05, 0.03)},
+                FixedPoint{kGround, head + (head - Vec3(0.02, -0.05, 0.03)).normalized() * 0.05}};
   const PathState s = evaluatePath(p, ws.frames);
   const auto x = findPathIntersections(p, s, ws.frames, prims);
   bool head_hit = false;

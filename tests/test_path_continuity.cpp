@@ -40,9 +40,9 @@ bool jumpAllowed(const PathState& a, const PathState& b) {
 }
 
 struct SweepReport {
-  double max_trapezoid_error = 0.0;  // m
-  double max_rate_change = 0.0;      // m/rad per step
-  double max_rate_spike = 0.0;       // a step's rate change above both neighbours' (m/rad): kinks
+  double max_trapezoid_error = 0.0;   // m
+  double max_rate_change = 0.0;       // m/rad per step
+  double max_rate_spike = 0.0;        // a step's rate change above both neighbours' (m/rad): kinks
   std::vector<std::string> sequence;  // regimes in order of appearance
   int reported_jumps = 0;
 };
@@ -112,11 +112,13 @@ TEST(PathContinuity, CylinderLiftOffHelical) {
   const double R = 0.025;
   for (double sense : {+1.0, -1.0}) {
     PathDefinition p;
-    p.elements = {FixedPoint{0, Vec3(-3 * R, 0.0, -0.03)}, CylinderObstacle{0, Vec3::Zero(), Mat3::Identity(), sense * 2 * R},
+    p.elements = {FixedPoint{0, Vec3(-3 * R, 0.0, -0.03)},
+                  CylinderObstacle{0, Vec3::Zero(), Mat3::Identity(), sense * 2 * R},
                   FixedPoint{1, Vec3(3 * R, 0.0, 0.05)}};
     test::RotatingBody m{1, Vec3::UnitZ(), Vec3::Zero(), BodyFrame{}};
     // For + the allowed side is θ < 0 (the axis left of the path): lift-off near −39°.
-    const SweepReport r = analyse(test::sweep(p, twoBodies(), m, sense > 0 ? -1.2 : -0.3, sense > 0 ? 0.3 : 1.2, kStep));
+    const SweepReport r =
+        analyse(test::sweep(p, twoBodies(), m, sense > 0 ? -1.2 : -0.3, sense > 0 ? 0.3 : 1.2, kStep));
     print(sense > 0 ? "cylinder +" : "cylinder −", r);
     expectContinuous(r);
     EXPECT_TRUE(contains(r, "no_contact") && contains(r, "wrapped"));
@@ -144,7 +146,8 @@ TEST(PathContinuity, CylinderHalfTurnJumpIsReported) {
 
 PathDefinition deltoidLikeStub(double R, double sense, double origin_y, double insertion_y) {
   PathDefinition p;
-  p.elements = {FixedPoint{1, Vec3(0.0, origin_y, 2.2 * R)}, StubObstacle{0, Vec3::Zero(), Mat3::Identity(), sense * 2 * R},
+  p.elements = {FixedPoint{1, Vec3(0.0, origin_y, 2.2 * R)},
+                StubObstacle{0, Vec3::Zero(), Mat3::Identity(), sense * 2 * R},
                 FixedPoint{0, Vec3(1.3 * R, insertion_y, -3.0 * R)}};
   return p;
 }

@@ -14,7 +14,8 @@ namespace {
 PathDefinition simple() {
   PathDefinition p;
   p.name = "DLTa";
-  p.elements = {FixedPoint{0, Vec3(0.07, 0.02, 0.02)}, StubObstacle{0, Vec3(0.05, -0.02, 0.0), Mat3::Identity(), 0.0926},
+  p.elements = {FixedPoint{0, Vec3(0.07, 0.02, 0.02)},
+                StubObstacle{0, Vec3(0.05, -0.02, 0.0), Mat3::Identity(), 0.0926},
                 FixedPoint{1, Vec3(-0.006, 0.037, 0.034)}};
   return p;
 }
@@ -87,7 +88,8 @@ TEST(PathDefinition, ViaPointsOnlyIsTheSumOfSegments) {
   EXPECT_NEAR(s.length, sum, 1e-16);
   EXPECT_EQ(s.points.size(), 4u);
   EXPECT_TRUE(s.obstacles.empty());
-  EXPECT_NEAR(s.length, std::sqrt(0.1 * 0.1 + 0.1 * 0.1) + (s.points[2].p_GP_G - s.points[1].p_GP_G).norm() + 0.05, 1e-16);
+  EXPECT_NEAR(s.length, std::sqrt(0.1 * 0.1 + 0.1 * 0.1) + (s.points[2].p_GP_G - s.points[1].p_GP_G).norm() + 0.05,
+              1e-16);
   // Terms on the ground are dropped.
   for (const LengthGradientTerm& t : s.gradient) EXPECT_GE(t.body, 0);
 }

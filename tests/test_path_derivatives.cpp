@@ -151,13 +151,14 @@ void checkKind(Kind kind, double quaternion_norm, int poses, int min_wrapped) {
       worst = std::max(worst, err);
       worst_rel = std::max(worst_rel, err / std::max(1.0, std::abs(r.analytic)));
       EXPECT_LT(err, 1e-6 * std::max(1.0, std::abs(r.analytic)))
-          << kindName(kind) << " pose " << i << " regime " << regimeOf(s) << " analytic " << r.analytic
-          << " numeric " << r.numeric;
+          << kindName(kind) << " pose " << i << " regime " << regimeOf(s) << " analytic " << r.analytic << " numeric "
+          << r.numeric;
     }
   }
-  std::printf("%-16s |p|=%.1f: %d directions compared, max |analytic − central difference| = %.2e (rel %.2e);"
-              " regimes:",
-              kindName(kind), quaternion_norm, compared, worst, worst_rel);
+  std::printf(
+      "%-16s |p|=%.1f: %d directions compared, max |analytic − central difference| = %.2e (rel %.2e);"
+      " regimes:",
+      kindName(kind), quaternion_norm, compared, worst, worst_rel);
   for (const auto& [name, count] : regimes) std::printf(" %s %d,", name.c_str(), count);
   std::printf("\n");
   EXPECT_GT(compared, 2 * poses);
@@ -212,18 +213,25 @@ TEST(PathDerivatives, EndPointInsideDerivativeIsExactToo) {
       const FixedPoint& a = std::get<FixedPoint>(sc.path.elements[1]);
       Vec3 centre_G, axis_G;
       int ob = 0;
-      std::visit([&](const auto& o) {
-        using T = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<T, SphereObstacle>) { ob = o.body; centre_G = sc.frames[ob].pointToGlobal(o.p_BO_B); axis_G = Vec3::UnitZ(); }
-        if constexpr (std::is_same_v<T, CylinderObstacle> || std::is_same_v<T, StubObstacle>) {
-          ob = o.body;
-          centre_G = sc.frames[ob].pointToGlobal(o.p_BO_B);
-          axis_G = sc.frames[ob].R_GB * o.R_BO.col(2);
-        }
-      }, sc.path.elements[2]);
+      std::visit(
+          [&](const auto& o) {
+            using T = std::decay_t<decltype(o)>;
+            if constexpr (std::is_same_v<T, SphereObstacle>) {
+              ob = o.body;
+              centre_G = sc.frames[ob].pointToGlobal(o.p_BO_B);
+              axis_G = Vec3::UnitZ();
+            }
+            if constexpr (std::is_same_v<T, CylinderObstacle> || std::is_same_v<T, StubObstacle>) {
+              ob = o.body;
+              centre_G = sc.frames[ob].pointToGlobal(o.p_BO_B);
+              axis_G = sc.frames[ob].R_GB * o.R_BO.col(2);
+            }
+          },
+          sc.path.elements[2]);
       const Vec3 a_G = a.body == kGround ? a.p_BP_B : sc.frames[a.body].pointToGlobal(a.p_BP_B);
       // Halfway towards the centre (for the stub along the axis direction below the cap).
-      const Vec3 inside = centre_G + 0.4 * (a_G - centre_G) - (kind == Kind::kStub ? Vec3(0.01 * axis_G) : Vec3(Vec3::Zero()));
+      const Vec3 inside =
+          centre_G + 0.4 * (a_G - centre_G) - (kind == Kind::kStub ? Vec3(0.01 * axis_G) : Vec3(Vec3::Zero()));
       sc.path.elements[1] = test::fixedAt(sc.frames, a.body, inside);
       const PathState s = evaluatePath(sc.path, sc.frames);
       if (s.obstacles[0].status != ObstacleStatus::kEndPointInside) continue;
@@ -252,7 +260,8 @@ TEST(PathDerivatives, LengtheningVelocityAndForceBlocksAgree) {
       EXPECT_NEAR(lengtheningVelocity(s, twists), grad.dot(v), 1e-12);
       // L̇ against the central difference along v itself.
       const test::FdResult r = test::lengthDerivativeCheck(sc.path, sc.frames, v);
-      if (r.comparable) EXPECT_NEAR(lengtheningVelocity(s, twists), r.numeric, 1e-6 * std::max(1.0, std::abs(r.numeric)));
+      if (r.comparable)
+        EXPECT_NEAR(lengtheningVelocity(s, twists), r.numeric, 1e-6 * std::max(1.0, std::abs(r.numeric)));
       // Sparse blocks = dense vector; a tension F scales it.
       Eigen::VectorXd dense = Eigen::VectorXd::Zero(6 * n);
       for (const BodyForceBlock& b : unitTensionForce(s)) dense.segment<6>(6 * b.body) += b.force;
@@ -274,11 +283,15 @@ TEST(PathDerivatives, TensionIsAnInternalForce) {
       const Scenario sc = makeScenario(kind, rng, 1.0);
       bool grounded = false;
       for (const PathElement& e : sc.path.elements)
-        std::visit([&](const auto& x) {
-          using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, DoubleCylinderObstacle>) grounded |= x.first.body < 0 || x.second.body < 0;
-          else grounded |= x.body < 0;
-        }, e);
+        std::visit(
+            [&](const auto& x) {
+              using T = std::decay_t<decltype(x)>;
+              if constexpr (std::is_same_v<T, DoubleCylinderObstacle>)
+                grounded |= x.first.body < 0 || x.second.body < 0;
+              else
+                grounded |= x.body < 0;
+            },
+            e);
       if (grounded) continue;
       const PathState s = evaluatePath(sc.path, sc.frames);
       Vec3 force = Vec3::Zero(), moment = Vec3::Zero();

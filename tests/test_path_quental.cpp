@@ -30,15 +30,14 @@ struct Quental {
   Quental() {
     PathDefinition bicl;
     bicl.name = "BICl";
-    bicl.elements = {
-        FixedPoint{scapula, Vec3(0.044350, 0.007356, -0.005102)},
-        SphereObstacle{humerus, Vec3(-0.005207, 0.137592, 0.007898), 0.04850},
-        FixedPoint{humerus, Vec3(0.018847, 0.136860, 0.0130018)},
-        CylinderObstacle{humerus, Vec3(-0.031815, -0.137995, 0.028451),
-                         axes(Vec3(0.098752, 0.857697, 0.504583), Vec3(0.944683, 0.078567, -0.318433),
-                              Vec3(-0.312763, 0.508117, -0.802494)),
-                         0.1029},
-        FixedPoint{radius, Vec3(0.011267, 0.062358, -0.006852)}};
+    bicl.elements = {FixedPoint{scapula, Vec3(0.044350, 0.007356, -0.005102)},
+                     SphereObstacle{humerus, Vec3(-0.005207, 0.137592, 0.007898), 0.04850},
+                     FixedPoint{humerus, Vec3(0.018847, 0.136860, 0.0130018)},
+                     CylinderObstacle{humerus, Vec3(-0.031815, -0.137995, 0.028451),
+                                      axes(Vec3(0.098752, 0.857697, 0.504583), Vec3(0.944683, 0.078567, -0.318433),
+                                           Vec3(-0.312763, 0.508117, -0.802494)),
+                                      0.1029},
+                     FixedPoint{radius, Vec3(0.011267, 0.062358, -0.006852)}};
     PathDefinition dlta;
     dlta.name = "DLTa";
     dlta.elements = {FixedPoint{scapula, Vec3(0.075220, 0.018783, 0.019865)},
@@ -156,7 +155,7 @@ TEST(PathQuental, AbductionSweepIsContinuousExceptAtReportedChanges) {
   for (const PathDefinition& p : q.paths) {
     std::vector<double> L, rate;
     std::vector<std::string> regime;
-    for (int i = 0; i <= 900; ++i) {  // 0° to 90°
+    for (int i = 0; i <= 900; ++i) {   // 0° to 90°
       const double theta = -i * step;  // about +x, negative turns −y towards +z (lateral)
       std::vector<BodyFrame> f = start;
       Eigen::VectorXd v = Eigen::VectorXd::Zero(6 * n);
@@ -188,9 +187,10 @@ TEST(PathQuental, AbductionSweepIsContinuousExceptAtReportedChanges) {
       }
       worst = std::max(worst, std::abs(trap));
     }
-    std::printf("%-6s abduction 0–90°: L %.4f → %.4f m, %d regime changes (%d to/from wrong_side), "
-                "max trapezoid error %.1e m; start%s, end%s\n",
-                p.name.c_str(), L.front(), L.back(), changes, reported, worst, regime.front().c_str(), regime.back().c_str());
+    std::printf(
+        "%-6s abduction 0–90°: L %.4f → %.4f m, %d regime changes (%d to/from wrong_side), "
+        "max trapezoid error %.1e m; start%s, end%s\n",
+        p.name.c_str(), L.front(), L.back(), changes, reported, worst, regime.front().c_str(), regime.back().c_str());
     EXPECT_LT(worst, 1e-6) << p.name;
   }
 }
@@ -264,9 +264,10 @@ TEST(PathQuental, AllModelSegmentsAlongAbduction) {
       }
     }
   }
-  std::printf("37 segments, abduction 0–90° in 0.1° steps: FD max error at the reference pose %.1e (%d directions); "
-              "max trapezoid error %.1e m; %d reported jumps, %d unreported, %d no_solution samples\n",
-              worst_fd, compared, worst, reported, unreported, no_solution);
+  std::printf(
+      "37 segments, abduction 0–90° in 0.1° steps: FD max error at the reference pose %.1e (%d directions); "
+      "max trapezoid error %.1e m; %d reported jumps, %d unreported, %d no_solution samples\n",
+      worst_fd, compared, worst, reported, unreported, no_solution);
   EXPECT_EQ(unreported, 0);
   EXPECT_EQ(no_solution, 0);
 }

@@ -3,8 +3,8 @@
 // at the reference pose every path is plausible, regular and clear of its own obstacles; over
 // the default abduction (motion/abduction.hpp, 13° → 109°) every l̃ stays in the model's working
 // range 0.65–1.1, and a segment whose l̃ is not 1 at the reference pose (parameter rule 3) has
-// its tendon shifted so that one end of that range is met exactly; the generalised force of a unit tension agrees with central differences
-// of the length on the constraint manifold; and the lengths are continuous along the motion.
+// its tendon shifted so that one end of that range is met exactly; the generalised force of a unit tension agrees with
+// central differences of the length on the constraint manifold; and the lengths are continuous along the motion.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
@@ -278,33 +278,33 @@ TEST(QuentalMuscles, NormalisedFibreLengthsStayInTheWorkingRangeOverTheAbduction
   double closest = std::numeric_limits<double>::infinity();
   std::set<std::string> irregular_elbow;
   for (const motion::Motion* mp : {&abduction(), &elbow})
-  for (int k = 0; k < mp->frames(); ++k) {
-    const motion::Motion& m = *mp;
-    ASSERT_TRUE(motion::isConsistent(m.status[static_cast<std::size_t>(k)])) << "frame " << k;
-    setPositions(model, ws, m.q.col(k));
-    evaluateMusclePaths(mm, ws.frames, states);
-    for (int i = 0; i < n; ++i) {
-      const std::size_t u = static_cast<std::size_t>(i);
-      const MuscleState ms = muscleState(mm.segment(i).parameters, states[u].length, 0.0);
-      ASSERT_TRUE(ms.ok()) << mm.segment(i).name << " frame " << k;
-      lo[u] = std::min(lo[u], ms.norm_fibre_length);
-      hi[u] = std::max(hi[u], ms.norm_fibre_length);
-      if (mp == &elbow) {
-        // Table 5's elbow obstacles do not hold the triceps off them at full extension: its
-        // three heads cut up to 1.5 mm into their elbow cylinder below 8 deg of flexion (the
-        // elbow range's first 4 frames, 2 deg apart); nothing else is irregular.
-        if (!states[u].regular()) {
-          irregular_elbow.insert(mm.segment(i).name + " at " + std::to_string(k));
-          EXPECT_TRUE(mm.segment(i).name.rfind("TRC", 0) == 0 && k <= 3) << mm.segment(i).name << " frame " << k;
+    for (int k = 0; k < mp->frames(); ++k) {
+      const motion::Motion& m = *mp;
+      ASSERT_TRUE(motion::isConsistent(m.status[static_cast<std::size_t>(k)])) << "frame " << k;
+      setPositions(model, ws, m.q.col(k));
+      evaluateMusclePaths(mm, ws.frames, states);
+      for (int i = 0; i < n; ++i) {
+        const std::size_t u = static_cast<std::size_t>(i);
+        const MuscleState ms = muscleState(mm.segment(i).parameters, states[u].length, 0.0);
+        ASSERT_TRUE(ms.ok()) << mm.segment(i).name << " frame " << k;
+        lo[u] = std::min(lo[u], ms.norm_fibre_length);
+        hi[u] = std::max(hi[u], ms.norm_fibre_length);
+        if (mp == &elbow) {
+          // Table 5's elbow obstacles do not hold the triceps off them at full extension: its
+          // three heads cut up to 1.5 mm into their elbow cylinder below 8 deg of flexion (the
+          // elbow range's first 4 frames, 2 deg apart); nothing else is irregular.
+          if (!states[u].regular()) {
+            irregular_elbow.insert(mm.segment(i).name + " at " + std::to_string(k));
+            EXPECT_TRUE(mm.segment(i).name.rfind("TRC", 0) == 0 && k <= 3) << mm.segment(i).name << " frame " << k;
+          }
+          continue;
         }
-        continue;
+        EXPECT_TRUE(states[u].regular()) << mm.segment(i).name << " frame " << k;
+        const Clearance c = clearance(mm.segment(i).path, states[u], ws.frames);
+        expectClear(mm.segment(i), c, "frame " + std::to_string(k));
+        closest = std::min(closest, c.own);
       }
-      EXPECT_TRUE(states[u].regular()) << mm.segment(i).name << " frame " << k;
-      const Clearance c = clearance(mm.segment(i).path, states[u], ws.frames);
-      expectClear(mm.segment(i), c, "frame " + std::to_string(k));
-      closest = std::min(closest, c.own);
     }
-  }
   // The model's working range (models/quental2012/README.md §6): f_L ≥ 0.52 and f_PE ≤ 1.8 % F0
   // on the De Groote curves. L0 and LTs are written to 0.1 µm, hence the tolerance.
   constexpr double kModelRangeMin = 0.65, kModelRangeMax = 1.1, kWritten = 1e-5;

@@ -116,8 +116,9 @@ TEST(ReportSvg, LinePlotIsOneSvgWithLabelsAndFiniteCoordinates) {
   o.x_label = "time (s)";
   o.y_label = "force (N)";
   o.y_from_zero = true;
-  const std::string svg = linePlot(o, {{"DLTa", {0, 1, 2, 3}, {0, 5, kNaN, 2}, "", false},
-                                       {"DLTs", {0, 1, 2, 3}, {1, 1, 1, std::numeric_limits<double>::infinity()}, "", true}});
+  const std::string svg =
+      linePlot(o, {{"DLTa", {0, 1, 2, 3}, {0, 5, kNaN, 2}, "", false},
+                   {"DLTs", {0, 1, 2, 3}, {1, 1, 1, std::numeric_limits<double>::infinity()}, "", true}});
   EXPECT_EQ(count(svg, "<svg"), 1);
   EXPECT_EQ(count(svg, "</svg>"), 1);
   EXPECT_NE(svg.find("time (s)"), std::string::npos);
@@ -146,9 +147,9 @@ TEST(ReportSvg, GlenoidPlotHasThePolygonAndOnePointPerFiniteFrame) {
 }
 
 TEST(ReportSvg, IntervalChartDrawsEveryInterval) {
-  const std::string svg =
-      intervalChart({{"Deltoid <a>", {{1.0, 2.0}, {3.0, 4.0}}, {{1.2, 2.5}}, "80 % agreement"}, {"Pec", {}, {{0.0, 7.0}}, ""}},
-                    0.0, 7.0);
+  const std::string svg = intervalChart(
+      {{"Deltoid <a>", {{1.0, 2.0}, {3.0, 4.0}}, {{1.2, 2.5}}, "80 % agreement"}, {"Pec", {}, {{0.0, 7.0}}, ""}}, 0.0,
+      7.0);
   EXPECT_EQ(count(svg, "<svg"), 1);
   EXPECT_EQ(count(svg, "<rect") - 2, 4);  // two legend swatches + 4 bars
   EXPECT_NE(svg.find("Deltoid &lt;a&gt;"), std::string::npos);

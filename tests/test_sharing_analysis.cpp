@@ -47,7 +47,8 @@ TEST(SharingAnalysis, SizesReactionsAndSummary) {
   EXPECT_NEAR(j["peak_reaction_BW"]["GH"].get<double>(),
               a.reactionMagnitude(static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") -
                                                    a.joint_names.begin()))
-                      .maxCoeff() / a.body_weight_N * 100.0,
+                      .maxCoeff() /
+                  a.body_weight_N * 100.0,
               1e-12);
 }
 
@@ -73,7 +74,8 @@ TEST(SharingAnalysis, MuscleWorkEqualsPotentialEnergyGained) {
   const Model& skel = s.model.skeleton();
   double gained = 0.0;
   for (int b = 0; b < skel.bodyCount(); ++b) {
-    const Vec3 rise = m.q.col(m.frames() - 1).segment<3>(kPositionCoordinatesPerBody * b) - m.q.col(0).segment<3>(kPositionCoordinatesPerBody * b);
+    const Vec3 rise = m.q.col(m.frames() - 1).segment<3>(kPositionCoordinatesPerBody * b) -
+                      m.q.col(0).segment<3>(kPositionCoordinatesPerBody * b);
     gained -= skel.body(b).mass_kg * skel.gravity_G().dot(rise);
   }
   // The ligament's work (trapezoidal rule, like the muscles').
@@ -88,7 +90,8 @@ TEST(SharingAnalysis, MuscleWorkEqualsPotentialEnergyGained) {
   }
   double ligament = 0.0;
   for (int k = 0; k + 1 < m.frames(); ++k)
-    ligament += 0.5 * (power[static_cast<std::size_t>(k)] + power[static_cast<std::size_t>(k) + 1]) * (m.time[k + 1] - m.time[k]);
+    ligament += 0.5 * (power[static_cast<std::size_t>(k)] + power[static_cast<std::size_t>(k) + 1]) *
+                (m.time[k + 1] - m.time[k]);
   double net = ligament, positive = 0.0, negative = 0.0;
   for (const WorkSummary& w : a.work) {
     EXPECT_GE(w.positive, 0.0);
@@ -97,8 +100,8 @@ TEST(SharingAnalysis, MuscleWorkEqualsPotentialEnergyGained) {
     net += w.net, positive += w.positive, negative += w.negative;
   }
   ASSERT_GT(gained, 1.0);  // J: the arm rises by centimetres
-  EXPECT_NEAR(net, gained, 1e-4 * gained) << "positive " << positive << " J, negative " << negative << " J, ligament "
-                                          << ligament << " J";
+  EXPECT_NEAR(net, gained, 1e-4 * gained)
+      << "positive " << positive << " J, negative " << negative << " J, ligament " << ligament << " J";
   const nlohmann::json j = analysisSummary(a);
   EXPECT_NEAR(j["muscle_work_J"]["DLTa"]["net"].get<double>(), a.work[*s.model.findSegment("DLTa")].net, 1e-12);
 }

@@ -62,7 +62,8 @@ TEST(SharingKnownAnswers, EnergyCostClosedForm) {
   // J = Σ q a² + l_i a, q = c3, l_i = c1 V K/PCSA + c2 V; KKT: 2 q a_i + l_i = μ b_i.
   std::vector<double> l(3), b(3);
   for (int i = 0; i < 3; ++i) {
-    l[i] = w.c1 * p.muscles[i].volume * p.frames[0].active_fibre_coefficient[i] / p.muscles[i].pcsa + w.c2 * p.muscles[i].volume;
+    l[i] = w.c1 * p.muscles[i].volume * p.frames[0].active_fibre_coefficient[i] / p.muscles[i].pcsa +
+           w.c2 * p.muscles[i].volume;
     b[i] = C[i] * r[i];
   }
   const double q = w.c3, tau = 12.0;
@@ -93,7 +94,8 @@ TEST(SharingKnownAnswers, DefaultEnergyWeightsAreTheDecidedOnes) {
   // The energy per frame as the muscles module defines it.
   double J = 0;
   for (int i = 0; i < 2; ++i)
-    J += energyCostTerm(w, p.muscles[i].volume, p.muscles[i].pcsa, p.frames[0].active_tendon_coefficient[i]).value(s.activations(i, 0));
+    J += energyCostTerm(w, p.muscles[i].volume, p.muscles[i].pcsa, p.frames[0].active_tendon_coefficient[i])
+             .value(s.activations(i, 0));
   EXPECT_NEAR(s.objective, J, 1e-9 * J);
   EXPECT_NEAR(frameObjective(p, s, 0), J, 1e-9 * J);
 }

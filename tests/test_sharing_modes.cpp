@@ -15,7 +15,8 @@ using namespace girdle;
 namespace {
 
 /// The 1-DOF joint of sharing_fixtures.hpp with Σ a² (closed-form optima).
-SharingProblem oneDof(const std::vector<double>& C, const std::vector<double>& r, const std::vector<double>& e, double dt) {
+SharingProblem oneDof(const std::vector<double>& C, const std::vector<double>& r, const std::vector<double>& e,
+                      double dt) {
   SharingProblem p = test::oneDofProblem(C, r, e, dt);
   p.objective.kind = ObjectiveKind::kActivationPower;
   return p;
@@ -29,11 +30,13 @@ SolverOptions options(SharingMode mode, double tol = 1e-10) {
 }
 
 /// Largest violation of the activation-dynamics bounds by a solution (activation units).
-double couplingViolation(const SharingProblem& p, const Eigen::MatrixXd& A, int* t_act = nullptr, int* t_deact = nullptr) {
+double couplingViolation(const SharingProblem& p, const Eigen::MatrixXd& A, int* t_act = nullptr,
+                         int* t_deact = nullptr) {
   double worst = -1e300;
   for (int t = 1; t < p.frameCount(); ++t)
     for (int i = 0; i < p.muscleCount(); ++i) {
-      const ActivationStep st = activationStep(p.muscles[i], p.frames[t].time_s - p.frames[t - 1].time_s, p.coupling.discretisation);
+      const ActivationStep st =
+          activationStep(p.muscles[i], p.frames[t].time_s - p.frames[t - 1].time_s, p.coupling.discretisation);
       const double up = (1 - st.activation) * A(i, t - 1) + st.activation * p.muscles[i].max_activation;
       const double lo = (1 - st.deactivation) * A(i, t - 1) + st.deactivation * p.muscles[i].min_activation;
       if (A(i, t) - up > worst) worst = A(i, t) - up, t_act && (*t_act = t);
@@ -92,7 +95,8 @@ TEST(SharingModes, FullAndReducedFormulationsAgree) {
   EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / a.multipliers.lpNorm<Eigen::Infinity>(), 1e-5);
   EXPECT_NEAR(a.objective, b.objective, 1e-8 * a.objective);
   // Auto picks the reduced one (full row rank), the full one with a multiplier regularisation.
-  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::kGlobal)).solves[0].formulation, SharingFormulation::kReduced);
+  EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::kGlobal)).solves[0].formulation,
+            SharingFormulation::kReduced);
   sp.problem.objective.multiplier_regularisation = 1e-9;
   const SharingSolution c = solveSharing(sp.problem, options(SharingMode::kGlobal));
   EXPECT_EQ(c.solves[0].formulation, SharingFormulation::kFull);
@@ -115,7 +119,8 @@ TEST(SharingModes, SchurAndMumpsLinearSolversGiveTheSameOptimum) {
     EXPECT_EQ(b.solves[0].linear_solver, "mumps");
     EXPECT_NEAR(a.objective, b.objective, 1e-9 * std::abs(b.objective)) << toString(mode);
     EXPECT_LT((a.activations - b.activations).lpNorm<Eigen::Infinity>(), 1e-6) << toString(mode);
-    EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / b.multipliers.lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_LT((a.multipliers - b.multipliers).lpNorm<Eigen::Infinity>() / b.multipliers.lpNorm<Eigen::Infinity>(),
+              1e-6);
   }
   // "auto" (the default) takes it for the reduced formulation.
   EXPECT_EQ(solveSharing(sp.problem, options(SharingMode::kGlobal)).solves[0].linear_solver, "schur");
@@ -127,7 +132,7 @@ TEST(SharingModes, SchurFallsBackToMumpsWhereItDoesNotApply) {
   SolverOptions o = options(SharingMode::kGlobal);
   o.formulation = SharingFormulation::kFull;
   EXPECT_EQ(solveSharing(sp.problem, o).solves[0].linear_solver, "mumps");  // auto knows
-  o.ipopt.linear_solver = "schur";                                             // forced
+  o.ipopt.linear_solver = "schur";                                          // forced
   const SharingSolution s = solveSharing(sp.problem, o);
   ASSERT_TRUE(s.success());
   EXPECT_EQ(s.solves[0].linear_solver, "mumps");
@@ -359,7 +364,8 @@ TEST(SharingModes, IpoptDerivativeCheckerFindsNoErrors) {
     const SharingSolution s = solveSharing(p, o);
     const std::string& log = s.solves[0].log;
     EXPECT_NE(log.find("Starting derivative checker"), std::string::npos) << toString(form);
-    EXPECT_NE(log.find("No errors detected by derivative checker"), std::string::npos) << toString(form) << "\n" << log.substr(0, 3000);
+    EXPECT_NE(log.find("No errors detected by derivative checker"), std::string::npos) << toString(form) << "\n"
+                                                                                       << log.substr(0, 3000);
     EXPECT_EQ(log.find("Derivative Checker detected"), std::string::npos);
   }
 }

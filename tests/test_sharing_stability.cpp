@@ -66,7 +66,7 @@ TEST(GlenohumeralPolygon, RejectsANonConvexSetOfRatios) {
 
 TEST(GlenoidFrame, ZeroDirectionIsProjectedAndTheSenseIsRightHandedAboutTheNormal) {
   GlenoidFrame g;
-  g.normal_G = Vec3(0, 0, 2);               // lateral (right shoulder), not unit
+  g.normal_G = Vec3(0, 0, 2);                // lateral (right shoulder), not unit
   g.zero_direction_G = Vec3(0.1, 1.0, 0.3);  // roughly superior, not in the plane
   const GlenoidFrame o = g.orthonormalised();
   EXPECT_NEAR(o.normal_G.norm(), 1.0, 1e-15);
@@ -172,7 +172,7 @@ SharingProblem headOnGlenoid(double theta_rad, bool stability) {
   f.applied_force = Eigen::Vector4d(0, 0, 0, -12.0);  // the moment to balance: 12 N·m
   f.unit_tension_force.resize(4, 2);
   for (int c = 0; c < 3; ++c) {
-    f.unit_tension_force.insert(c, 0) = shear_dir[c];     // the shear muscle pulls the head along θ
+    f.unit_tension_force.insert(c, 0) = shear_dir[c];    // the shear muscle pulls the head along θ
     f.unit_tension_force.insert(c, 1) = -o.normal_G[c];  // the compressor pulls it into the glenoid
   }
   f.unit_tension_force.insert(3, 0) = 0.03;
@@ -265,8 +265,10 @@ Model glenohumeralModel(bool humerus_child) {
   b.addBody("Scapula", 1.0, Mat3::Identity() * 0.01, Vec3(0.0, 0.1, 0.0), Mat3::Identity());
   b.addBody("Humerus", 2.0, Mat3::Identity() * 0.02, Vec3(0.0, 0.0, 0.0), Mat3::Identity());
   b.addWeldJoint("fix", "ground", "Scapula");
-  if (humerus_child) b.addSphericalJoint("GH", "Scapula", Vec3(0.0, -0.1, 0.0), "Humerus", Vec3::Zero());
-  else b.addSphericalJoint("GH", "Humerus", Vec3::Zero(), "Scapula", Vec3(0.0, -0.1, 0.0));
+  if (humerus_child)
+    b.addSphericalJoint("GH", "Scapula", Vec3(0.0, -0.1, 0.0), "Humerus", Vec3::Zero());
+  else
+    b.addSphericalJoint("GH", "Humerus", Vec3::Zero(), "Scapula", Vec3(0.0, -0.1, 0.0));
   return std::move(b).build();
 }
 
@@ -339,8 +341,10 @@ TEST(ScapulothoracicCompression, FreeBodySignWithTheMultibodyConstraint) {
     ASSERT_TRUE(s0.success());
     const double lambda0 = s0.multipliers(model.rowOffset(ts), 0);
     EXPECT_NEAR(std::abs(lambda0) * s_per_lambda, weight, 1e-6);
-    if (side > 0) EXPECT_LT(lambda0, 0.0);  // resting on top: compression, λ < 0
-    else EXPECT_GT(lambda0, 0.0);           // hanging below: adhesion, λ > 0
+    if (side > 0)
+      EXPECT_LT(lambda0, 0.0);  // resting on top: compression, λ < 0
+    else
+      EXPECT_GT(lambda0, 0.0);  // hanging below: adhesion, λ > 0
 
     // With the compression bound.
     SharingProblem p = staticProblem(model);

@@ -117,7 +117,8 @@ TEST(SimmSpline, RefusesBadKnots) {
 
 // MultiplierFunction(SimmSpline), nested scales, LinearFunction and Constant.
 TEST(CoordinateFunction, OpenSimFunctions) {
-  const CoordinateFunction f = CoordinateFunction::spline(SimmSpline({0.0, 3.14159}, {0.101016, 0.114972})).scaled(1.0652527801472091);
+  const CoordinateFunction f =
+      CoordinateFunction::spline(SimmSpline({0.0, 3.14159}, {0.101016, 0.114972})).scaled(1.0652527801472091);
   const double slope = (0.114972 - 0.101016) / 3.14159 * 1.0652527801472091;
   EXPECT_NEAR(f.value(1.0), 1.0652527801472091 * 0.101016 + slope, 1e-15);
   EXPECT_NEAR(f.derivative(2.0), slope, 1e-15);

@@ -70,9 +70,9 @@ TEST(Storage, ReadsSpreadsheetSavedFileWithFewerRowsThanDeclared) {
   EXPECT_EQ(t.columns(), 28);
   EXPECT_EQ(t.rows(), 301);
   EXPECT_TRUE(hasWarningContaining(t, "302 rows, the file has 301"));
-  EXPECT_NE(std::find(t.description.begin(), t.description.end(),
-                      "Units are S.I. units (seconds, meters, Newtons, ...)"),
-            t.description.end());
+  EXPECT_NE(
+      std::find(t.description.begin(), t.description.end(), "Units are S.I. units (seconds, meters, Newtons, ...)"),
+      t.description.end());
   EXPECT_EQ(t.labels[1], "pin1_on_rod1_in_rod1_fx");
   EXPECT_EQ(t.labels.back(), "pin1_on_rod1_in_ground_pz");
   EXPECT_EQ(t.data(300, 0), 3.0);
@@ -106,13 +106,13 @@ TEST(Storage, DegreesRuleOfOpenSim4) {
     bool degrees;
   };
   const Case cases[] = {
-      {"legacy\n", "a.mot", true},                          // version 0 .mot: degrees
-      {"legacy\ninDegrees=no\n", "a.mot", true},            // ... even when it says no
-      {"legacy\n", "a.MOT", true},                          // extension case does not matter
-      {"legacy\n", "a.sto", false},                         // version 0 .sto: radians
-      {"legacy\ninDegrees=yes\n", "a.sto", true},           // ... unless it says yes
+      {"legacy\n", "a.mot", true},                 // version 0 .mot: degrees
+      {"legacy\ninDegrees=no\n", "a.mot", true},   // ... even when it says no
+      {"legacy\n", "a.MOT", true},                 // extension case does not matter
+      {"legacy\n", "a.sto", false},                // version 0 .sto: radians
+      {"legacy\ninDegrees=yes\n", "a.sto", true},  // ... unless it says yes
       {"legacy\ninDegrees=Y\n", "a.sto", true},
-      {"named\nversion=1\n", "a.mot", false},               // version 1: only inDegrees counts
+      {"named\nversion=1\n", "a.mot", false},  // version 1: only inDegrees counts
       {"named\nversion=1\ninDegrees=yes\n", "a.mot", true},
       {"named\nversion=1\ninDegrees=no\n", "a.mot", false},
       {"version=3\ninDegrees=yes\nDataType=double\n", "a.sto", true},
@@ -174,7 +174,8 @@ TEST(Storage, MissingEndheaderIsAnError) {
 // ---- short files, NaN, bad rows, time -------------------------------------------------------
 
 TEST(Storage, ShortFileIsReadToTheEnd) {
-  const Table t = readStorageString("short\nnRows=5\nnColumns=2\nendheader\ntime\tq\n0\t1\n0.1\t2\n\n0.2\t3\n\n", "s.sto");
+  const Table t =
+      readStorageString("short\nnRows=5\nnColumns=2\nendheader\ntime\tq\n0\t1\n0.1\t2\n\n0.2\t3\n\n", "s.sto");
   EXPECT_EQ(t.rows(), 3);
   EXPECT_EQ(t.data(2, 1), 3.0);
   EXPECT_TRUE(hasWarningContaining(t, "5 rows, the file has 3"));
@@ -187,8 +188,9 @@ TEST(Storage, ShortFileIsReadToTheEnd) {
 
 TEST(Storage, NaNNamesRowAndColumn) {
   for (const std::string nan : {"NaN", "nan", "-nan", "NAN"}) {
-    const StorageError e = readError(kLegacyHeader + "time\tr1_z\tr1_z_u\n0\t1\t0\n0.01\t" + nan + "\t-0.1\n0.02\t0.9\t-0.2\n",
-                                     "SinglePin_states.sto");
+    const StorageError e =
+        readError(kLegacyHeader + "time\tr1_z\tr1_z_u\n0\t1\t0\n0.01\t" + nan + "\t-0.1\n0.02\t0.9\t-0.2\n",
+                  "SinglePin_states.sto");
     EXPECT_EQ(e.file(), "SinglePin_states.sto");
     EXPECT_EQ(e.line(), 7);
     EXPECT_EQ(e.dataRow(), 2);
@@ -243,9 +245,7 @@ TEST(Storage, ColumnLookup) {
   }
 }
 
-TEST(Storage, UnreadableFileIsAnError) {
-  EXPECT_THROW(readStorage(kDir + "no_such_file.sto"), StorageError);
-}
+TEST(Storage, UnreadableFileIsAnError) { EXPECT_THROW(readStorage(kDir + "no_such_file.sto"), StorageError); }
 
 // ---- writing --------------------------------------------------------------------------------
 
@@ -253,8 +253,8 @@ TEST(Storage, RoundTripIsExact) {
   Table t;
   t.labels = {"time", "r1_z", "pin1_on_rod1_in_ground_fx"};
   t.data.resize(4, 3);
-  t.data << 0.0, 1.0 / 3.0, -0.0,                                                     //
-      0.01, std::numbers::pi, 1e-300,                                                 //
+  t.data << 0.0, 1.0 / 3.0, -0.0,                                                         //
+      0.01, std::numbers::pi, 1e-300,                                                     //
       2.99999999999998, -123456789.123456789, std::numeric_limits<double>::denorm_min(),  //
       3.0, 5e-324, -1.7976931348623157e308;
   t.in_degrees = true;

@@ -35,7 +35,8 @@ outputs:
   curves: [reactions_N.GH_f, forces.*]
   at_elevation_deg: [30, 50]
 timeout_s: 60
-)", "s.yaml", "/base");
+)",
+                                 "s.yaml", "/base");
   EXPECT_EQ(s.name, "pop");
   EXPECT_EQ(s.model, "quental2012");
   ASSERT_EQ(s.motions.size(), 1u);
@@ -63,7 +64,8 @@ subjects:
   - {id: intact}
   - {id: no_cuff, --disable: SUPR}
   - rsa: grammont
-)", "s.yaml", "/base");
+)",
+                                 "s.yaml", "/base");
   EXPECT_EQ(s.model, "/base/models/my.yaml");
   EXPECT_EQ(s.motions[1], "/base/motions/abd.sto");
   ASSERT_EQ(s.variants.size(), 3u);
@@ -75,25 +77,34 @@ subjects:
 }
 
 TEST(StudyFile, ErrorsNameKeyAndLine) {
-  EXPECT_NE(errorOf("subjects: [{}]\nmotoin: abduction\n").find("s.yaml line 2: key 'motoin': unknown key"), std::string::npos);
-  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {uniform: [2, 1]}\n").find("line 3: key 'inputs.h.uniform': MIN must be below MAX"),
+  EXPECT_NE(errorOf("subjects: [{}]\nmotoin: abduction\n").find("s.yaml line 2: key 'motoin': unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {uniform: [2, 1]}\n")
+                .find("line 3: key 'inputs.h.uniform': MIN must be below MAX"),
             std::string::npos)
       << errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {uniform: [2, 1]}\n");
-  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {gamma: [2, 1]}\n").find("key 'inputs.h.gamma': unknown distribution"),
+  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {gamma: [2, 1]}\n")
+                .find("key 'inputs.h.gamma': unknown distribution"),
             std::string::npos);
-  EXPECT_NE(errorOf("sampling: {count: 2.5, seed: 1}\ninputs: {h: {uniform: [0, 1]}}\n").find("line 1: key 'sampling.count'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("sampling: {count: 2.5, seed: 1}\ninputs: {h: {uniform: [0, 1]}}\n").find("line 1: key 'sampling.count'"),
+      std::string::npos);
   EXPECT_NE(errorOf("sampling: {count: 2000000, seed: 1}\ninputs: {h: {uniform: [0, 1]}}\n").find("from 1 to 10^6"),
             std::string::npos);
-  EXPECT_NE(errorOf("sampling:\n  count: 3\n  seed: x\ninputs: {h: {uniform: [0, 1]}}\n").find("line 3: key 'sampling.seed'"),
+  EXPECT_NE(
+      errorOf("sampling:\n  count: 3\n  seed: x\ninputs: {h: {uniform: [0, 1]}}\n").find("line 3: key 'sampling.seed'"),
+      std::string::npos);
+  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {normal: {mean: 1, sd: -2}}\n")
+                .find("line 3: key 'inputs.h.normal.sd': must be > 0"),
             std::string::npos);
-  EXPECT_NE(errorOf("sampling: {count: 3, seed: 1}\ninputs:\n  h: {normal: {mean: 1, sd: -2}}\n").find("line 3: key 'inputs.h.normal.sd': must be > 0"),
+  EXPECT_NE(errorOf("subjects:\n  - {id: a}\n  - {id: a}\n").find("line 3: key 'subjects[1].id': 'a' is used twice"),
             std::string::npos);
-  EXPECT_NE(errorOf("subjects:\n  - {id: a}\n  - {id: a}\n").find("line 3: key 'subjects[1].id': 'a' is used twice"), std::string::npos);
-  EXPECT_NE(errorOf("subjects: [{}]\nsampling: {count: 3, seed: 1}\n").find("either a subjects list or sampling"), std::string::npos);
+  EXPECT_NE(errorOf("subjects: [{}]\nsampling: {count: 3, seed: 1}\n").find("either a subjects list or sampling"),
+            std::string::npos);
   EXPECT_NE(errorOf("name: x\n").find("has no subjects"), std::string::npos);
-  EXPECT_NE(errorOf("subjects: [{}]\noutputs: {curves: [GH]}\n").find("key 'outputs.curves': 'GH': expected TABLE.COLUMN"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("subjects: [{}]\noutputs: {curves: [GH]}\n").find("key 'outputs.curves': 'GH': expected TABLE.COLUMN"),
+      std::string::npos);
   // A misspelt table (issue 18: its curve was silently empty for every subject).
   EXPECT_NE(errorOf("subjects: [{}]\noutputs:\n  curves: [reaction_N.GH_f]\n")
                 .find("line 3: key 'outputs.curves': 'reaction_N.GH_f': no table 'reaction_N'"),

@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "study/sha256.hpp"
-#include "study/subject_result.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_run.hpp"
+#include "study/subject_result.hpp"
 #include "study/text_table.hpp"
 
 using namespace girdle::study;
@@ -52,9 +52,11 @@ TEST(StudyFiles, ShardsCoverEverySubjectOnce) {
 }
 
 TEST(StudyFiles, SettingsBecomeSolveArguments) {
-  const std::vector<std::string> args = solveArguments(
-      {{"height_m", "1.75"}, {"--body-mass-kg", "70"}, {"--no-stability", "true"}, {"--no-passive", "false"},
-       {"weaken.SUPR", "0.5"}});
+  const std::vector<std::string> args = solveArguments({{"height_m", "1.75"},
+                                                        {"--body-mass-kg", "70"},
+                                                        {"--no-stability", "true"},
+                                                        {"--no-passive", "false"},
+                                                        {"weaken.SUPR", "0.5"}});
   EXPECT_EQ(args, (std::vector<std::string>{"--set", "height_m=1.75", "--body-mass-kg", "70", "--no-stability", "--set",
                                             "weaken.SUPR=0.5"}));
 }

@@ -35,7 +35,9 @@ TEST(StudyRegression, RecoversKnownCoefficients) {
   EXPECT_NEAR(g.coefficient[1], -4.0, 0.1);
   EXPECT_NEAR(g.intercept, 100.0, 6.0);
   // Standardised: β sd(x)/sd(y), computed by hand here.
-  const auto sd = [](const Eigen::VectorXd& v) { return std::sqrt((v.array() - v.mean()).square().sum() / (v.size() - 1)); };
+  const auto sd = [](const Eigen::VectorXd& v) {
+    return std::sqrt((v.array() - v.mean()).square().sum() / (v.size() - 1));
+  };
   EXPECT_NEAR(g.standardised[0], g.coefficient[0] * sd(x.col(0)) / sd(y), 1e-12);
   EXPECT_NEAR(g.standardised[1], g.coefficient[1] * sd(x.col(1)) / sd(y), 1e-12);
   EXPECT_GT(g.standardised[0], 0.0);

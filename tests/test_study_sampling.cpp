@@ -13,7 +13,8 @@ TEST(StudySampling, NormalQuantileInvertsTheCdf) {
   // Φ⁻¹(0.975) = 1.959963984540054 (tables); Φ⁻¹ is odd about 0.5.
   EXPECT_NEAR(normalQuantile(0.975), 1.959963984540054, 1e-12);
   EXPECT_NEAR(normalQuantile(0.5), 0.0, 1e-15);
-  for (double p : {1e-12, 1e-6, 0.01, 0.3, 0.77, 0.999999}) EXPECT_NEAR(normalCdf(normalQuantile(p)), p, 1e-14 + 1e-12 * p) << p;
+  for (double p : {1e-12, 1e-6, 0.01, 0.3, 0.77, 0.999999})
+    EXPECT_NEAR(normalCdf(normalQuantile(p)), p, 1e-14 + 1e-12 * p) << p;
   // Symmetry where 1 − p is exact in binary.
   for (double p : {0.0078125, 0.25, 0.3125}) EXPECT_NEAR(normalQuantile(p), -normalQuantile(1.0 - p), 1e-12) << p;
   EXPECT_NEAR(normalQuantile(1e-12), -7.034483825301131, 1e-9);  // tables: Φ⁻¹(10⁻¹²)
@@ -44,8 +45,10 @@ TEST(StudySampling, LatinHypercubePutsOneSubjectInEachStratum) {
     std::set<int> strata;
     for (int i = 0; i < n; ++i) {
       double u = 0.0;
-      if (j < 2) u = (x[i][j] - in[j].distribution.min) / (in[j].distribution.max - in[j].distribution.min);
-      else u = normalCdf((x[i][j] - 79.0) / 10.0);
+      if (j < 2)
+        u = (x[i][j] - in[j].distribution.min) / (in[j].distribution.max - in[j].distribution.min);
+      else
+        u = normalCdf((x[i][j] - 79.0) / 10.0);
       strata.insert(static_cast<int>(std::floor(u * n)));
     }
     EXPECT_EQ(strata.size(), static_cast<std::size_t>(n)) << "input " << j;

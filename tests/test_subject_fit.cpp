@@ -46,7 +46,8 @@ double medianRms(const MarkerMotion& m) {
 std::string notes(const subject::SubjectFit& f) {
   std::string s;
   for (const auto& n : f.notes) s += "  note: " + n + "\n";
-  for (const auto& sc : f.scales) s += "  scale " + sc.segment + " " + std::to_string(sc.factor) + ": " + sc.from + "\n";
+  for (const auto& sc : f.scales)
+    s += "  scale " + sc.segment + " " + std::to_string(sc.factor) + ": " + sc.from + "\n";
   s += "  GH: " + f.gh_source + "\n";
   return s;
 }
@@ -61,8 +62,9 @@ const subject::SegmentScale& scaleOf(const subject::SubjectFit& f, const std::st
 
 // Per-body length factors of the synthetic subject (the thorax and rib cage share one, the
 // ulna and radius one, as fitSubject's segments do).
-const std::map<std::string, double> kFactors{{"Thorax", 1.10},   {"RibCage", 1.10}, {"Clavicle", 1.05}, {"Scapula", 0.95},
-                                             {"Humerus", 1.08},  {"Ulna", 0.92},    {"Radius", 0.92}};
+const std::map<std::string, double> kFactors{{"Thorax", 1.10},  {"RibCage", 1.10}, {"Clavicle", 1.05},
+                                             {"Scapula", 0.95}, {"Humerus", 1.08}, {"Ulna", 0.92},
+                                             {"Radius", 0.92}};
 
 /// quental2012 with the factors above: scaleDocument, bodies re-placed so that the joints meet,
 /// then the reference pose seated on the constraints. With different trunk, clavicle and
@@ -96,7 +98,6 @@ variants::ModelDocument scaledDocument() {
   }
   return doc;
 }
-
 
 /// The scaled subject's landmarks along its own default abduction (141 frames, 20 Hz,
 /// 13° → 109°), in a laboratory frame; built once.
@@ -214,7 +215,8 @@ TEST(SubjectFit, MissingSegmentTakesTheGeometricMeanAndAStaticTrialScales) {
   EXPECT_NEAR(forearm.factor, std::exp(log_sum / 4.0), 1e-12);
   EXPECT_NEAR(scaleOf(fit, "humerus").factor, 1.08, 1e-3);
   bool noted = false;
-  for (const std::string& n : fit.notes) noted = noted || n.find("segment forearm: the file has none of its landmark pairs") == 0;
+  for (const std::string& n : fit.notes)
+    noted = noted || n.find("segment forearm: the file has none of its landmark pairs") == 0;
   EXPECT_TRUE(noted) << notes(fit);
 
   const subject::SubjectFit st = subject::fitSubject(scaledTrial(), &static_trial, o);
@@ -235,7 +237,9 @@ TEST(SubjectFit, GhLimitDecidesWhetherAFarScapulaFixedCentreIsUsed) {
   MarkerTable trial = scaledTrial();
   const int ac = trial.find("AC"), ts = trial.find("TS"), ai = trial.find("AI"), gh = trial.find("GH");
   for (int k = 0; k < trial.frames(); ++k) {
-    const Vec3 x = (trial.position(k, ts) - trial.position(k, ai)).cross(trial.position(k, ac) - trial.position(k, ai)).normalized();
+    const Vec3 x = (trial.position(k, ts) - trial.position(k, ai))
+                       .cross(trial.position(k, ac) - trial.position(k, ai))
+                       .normalized();
     const Vec3 z = (trial.position(k, ac) - trial.position(k, ts)).normalized();
     const Vec3 d = 0.018 * x + 0.0126 * z.cross(x);  // 21.97 mm, fixed in the scapula
     trial.xyz.row(k).segment<3>(3 * gh) += d.transpose();
@@ -317,22 +321,25 @@ TEST(SubjectFit, OrthoLoadS8rThroughThePipeline) {
   const Motion& m = mm.motion;
   ASSERT_EQ(m.frames(), trial.frames());
   EXPECT_EQ(m.count(FrameStatus::kUnassembled), 0);
-  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged), m.frames());
+  EXPECT_EQ(m.count(FrameStatus::kOk) + m.count(FrameStatus::kInterpolated) + m.count(FrameStatus::kBridged),
+            m.frames());
   Workspace ws(subject_model);
   double worst_residual = 0.0;
-  for (int k = 0; k < m.frames(); ++k) worst_residual = std::max(worst_residual, checkFrame(subject_model, ws, m, k).position_m);
+  for (int k = 0; k < m.frames(); ++k)
+    worst_residual = std::max(worst_residual, checkFrame(subject_model, ws, m, k).position_m);
   const double med = medianRms(mm);
   std::vector<double> rms;
   for (Eigen::Index k = 0; k < mm.residuals.rms_mm.size(); ++k) rms.push_back(mm.residuals.rms_mm[k]);
   std::sort(rms.begin(), rms.end());
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "[S8R] motion on the subject model (" << elapsed << " s in all): ok " << m.count(FrameStatus::kOk)
-            << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged " << m.count(FrameStatus::kBridged)
-            << "; marker RMS median " << med << " mm, 90th percentile " << rms[rms.size() * 9 / 10] << " mm, largest "
-            << rms.back() << " mm; largest |Phi| " << worst_residual << " m\n";
+            << ", interpolated " << m.count(FrameStatus::kInterpolated) << ", bridged "
+            << m.count(FrameStatus::kBridged) << "; marker RMS median " << med << " mm, 90th percentile "
+            << rms[rms.size() * 9 / 10] << " mm, largest " << rms.back() << " mm; largest |Phi| " << worst_residual
+            << " m\n";
   EXPECT_LT(worst_residual, 1e-9);
   EXPECT_NEAR(med, fit.rms_after_mm, 0.05);  // the model file is the fit's model
-  EXPECT_LE(med, 10.0);  // issue 16's bound; measured 8.27 mm on the full trial (566 frames)
+  EXPECT_LE(med, 10.0);                      // issue 16's bound; measured 8.27 mm on the full trial (566 frames)
 }
 
 namespace {
@@ -372,7 +379,7 @@ TEST(SubjectFit, OrthoLoadS8rAt10HzWithA3HzCutOff) {
   for (const auto& s : fit.scales) std::cout << " " << s.segment << " " << s.factor;
   std::cout << "\n";
   EXPECT_NEAR(scaleOf(fit, "humerus").factor, 0.9428, 0.005);  // the 50 Hz trial's 0.9428
-  EXPECT_NEAR(scaleOf(fit, "thorax").factor, 1.1381, 0.005);    // the 50 Hz trial's 1.1381
+  EXPECT_NEAR(scaleOf(fit, "thorax").factor, 1.1381, 0.005);   // the 50 Hz trial's 1.1381
   EXPECT_LT(fit.rms_after_mm, 12.5);
   EXPECT_LT(fit.rms_after_mm, 0.5 * fit.rms_before_mm);
 }

@@ -54,7 +54,7 @@ TEST(Text, ParseNumberReadsTheWholeText) {
   EXPECT_EQ(parseNumber("-0.25"), -0.25);
   EXPECT_TRUE(std::isnan(*parseNumber("nan")));
   EXPECT_EQ(parseNumber("-inf"), -kInf);
-  EXPECT_EQ(parseNumber("1e999"), kInf);        // beyond double: strtod's answer
+  EXPECT_EQ(parseNumber("1e999"), kInf);  // beyond double: strtod's answer
   EXPECT_EQ(parseNumber("1e-999"), 0.0);
   for (const char* bad : {"", " 1", "1 ", "1,5", "0x1p3", "abc", "1e", "+", "--1"})
     EXPECT_FALSE(parseNumber(bad).has_value()) << bad;
@@ -78,8 +78,7 @@ TEST(Text, FormatNumberShortestRoundTrips) {
   EXPECT_EQ(formatNumber(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(formatNumber(kNaN), "nan");
   EXPECT_EQ(formatNumber(-kInf), "-inf");
-  for (double x : {0.1 + 0.2, 1.0 / 7.0, 6.02214076e23, 5e-324})
-    EXPECT_EQ(*parseNumber(formatNumber(x)), x);
+  for (double x : {0.1 + 0.2, 1.0 / 7.0, 6.02214076e23, 5e-324}) EXPECT_EQ(*parseNumber(formatNumber(x)), x);
 }
 
 TEST(Text, FormatNumberSignificantDigitsIsWhatAStreamWrites) {

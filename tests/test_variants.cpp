@@ -165,7 +165,7 @@ TEST(Variants, AnthropometricScalingFollowsTableI) {
     EXPECT_NEAR(s.body(i).mass_kg, b.body(i).mass_kg * M / M0, 1e-12) << b.body(i).name;
     const double f = b.body(i).name == "Humerus" ? (0.211 * H - 0.0642) / (0.211 * H0 - 0.0642)
                      : (b.body(i).name == "Ulna" || b.body(i).name == "Radius") ? s_lower
-                                                                                 : H / H0;
+                                                                                : H / H0;
     EXPECT_TRUE(s.body(i).inertia_B.isApprox(b.body(i).inertia_B * (M / M0) * f * f, 1e-12)) << b.body(i).name;
   }
   // L0 and LTs keep their ratio to the reference path length; F0 is not scaled.
@@ -305,7 +305,7 @@ TEST(Variants, RhythmScaleZeroHoldsTheScapula) {
 TEST(Variants, MomentArmIsMinusTheLengthSlope) {
   Eigen::VectorXd th = Eigen::VectorXd::LinSpaced(7, 0.2, 1.4);
   Eigen::MatrixXd L(2, 7);
-  L.row(0) = (0.2 - 0.03 * th.array()).matrix().transpose();              // r = 30 mm, elevates
+  L.row(0) = (0.2 - 0.03 * th.array()).matrix().transpose();               // r = 30 mm, elevates
   L.row(1) = (0.1 + 0.01 * th.array() * th.array()).matrix().transpose();  // r = −0.02 θ
   const Eigen::MatrixXd r = elevationMomentArms(L, th);
   for (int k = 0; k < 7; ++k) EXPECT_NEAR(r(0, k), 0.03, 1e-12);
@@ -398,7 +398,6 @@ TEST(VariantSolves, ImpingementDistancesAlongTheMotion) {
   EXPECT_LT(s.distance_m.row(1)[0], s.distance_m.row(1)[m.frames() - 1]);
 }
 
-
 // Implant placement against impingement: more medialisation, more impinged frames; more
 // distalisation, fewer (validation/reports/rsa-what-if.md has the full table at 20 Hz).
 TEST(VariantSolves, ImpingementGrowsWithMedialisationAndShrinksWithDistalisation) {
@@ -409,7 +408,8 @@ TEST(VariantSolves, ImpingementGrowsWithMedialisationAndShrinksWithDistalisation
     const VariantModel v = applyVariant("quental2012", spec);
     motion::AbductionOptions o;
     o.rate_hz = 4.0;
-    const ImpingementSeries s = reverseImpingement(v.model, *v.reverse, motion::generateAbduction(v.model.skeleton(), o));
+    const ImpingementSeries s =
+        reverseImpingement(v.model, *v.reverse, motion::generateAbduction(v.model.skeleton(), o));
     return std::pair{static_cast<int>(s.contact_frames.size()), s.min_distance_m.minCoeff()};
   };
   const auto m10 = impinged("rsa.medialise_mm=10", "rsa.distalise_mm=0");
@@ -439,7 +439,8 @@ TEST(VariantSolves, ReverseProsthesisLowersDeltoidAndGhForceInAbduction) {
     Eigen::VectorXd deltoid = Eigen::VectorXd::Zero(a.frames());
     for (const char* seg : {"DLTc", "DLTa", "DLTs"})
       deltoid += a.forces.tendon.row(*v.model.findSegment(seg)).transpose();
-    const int gh = static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") - a.joint_names.begin());
+    const int gh =
+        static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") - a.joint_names.begin());
     return std::pair{deltoid.maxCoeff(), a.reactionMagnitude(gh).mean()};
   };
   // With the stability constraints (the default): the reverse cone replaces the glenoid polygon.

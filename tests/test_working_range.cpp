@@ -101,6 +101,7 @@ TEST(WorkingRange, BuiltInModelElbowMusclesWorkOverTheElbowRange) {
     EXPECT_LE(hi[static_cast<std::size_t>(i)], 1.1 + 1e-3) << n;
   }
   const int bra = *mm.findSegment("BRA");
-  std::cout << "[elbow range] BRA l~ " << lo[static_cast<std::size_t>(bra)] << " to " << hi[static_cast<std::size_t>(bra)] << "\n";
+  std::cout << "[elbow range] BRA l~ " << lo[static_cast<std::size_t>(bra)] << " to "
+            << hi[static_cast<std::size_t>(bra)] << "\n";
   EXPECT_LT(lo[static_cast<std::size_t>(bra)], 0.8);  // the elbow range really moves the brachialis
 }

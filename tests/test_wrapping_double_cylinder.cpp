@@ -32,9 +32,9 @@ double lengthThrough(const Vec3& a, const Vec3& b, const CylinderPlacement& u, c
                      const Vec3& t_U) {
   const Vec3 t_G = u.origin_G + u.R_GO * t_U;
   const double lu = wrapCylinderOutside(u.R_GO.transpose() * (a - u.origin_G), t_U, u.radius, u.sense).length;
-  const double lv = wrapCylinder(v.R_GO.transpose() * (t_G - v.origin_G), v.R_GO.transpose() * (b - v.origin_G),
-                                 v.radius, v.sense)
-                        .length;
+  const double lv =
+      wrapCylinder(v.R_GO.transpose() * (t_G - v.origin_G), v.R_GO.transpose() * (b - v.origin_G), v.radius, v.sense)
+          .length;
   return lu + lv;
 }
 
@@ -59,7 +59,8 @@ TEST(WrappingDoubleCylinder, BeltOverTwoPulleys) {
     EXPECT_NEAR(wh.length, std::hypot(planar, h), 1e-13) << h;
   }
   // The sign matters: counter-clockwise on both forces the path under both pulleys.
-  const DoubleCylinderWrap ccw = wrapDoubleCylinder(a, b, placed(u.origin_G, u.R_GO, R, 1), placed(v.origin_G, v.R_GO, R, 1));
+  const DoubleCylinderWrap ccw =
+      wrapDoubleCylinder(a, b, placed(u.origin_G, u.R_GO, R, 1), placed(v.origin_G, v.R_GO, R, 1));
   EXPECT_LT(ccw.length, w.length);
 }
 
@@ -97,9 +98,11 @@ TEST(WrappingDoubleCylinder, CoupledSolutionMinimisesOverTheTransferPoint) {
       for (double dz : {-0.02 * R, -0.002 * R, 0.0, 0.002 * R, 0.02 * R}) {
         const Vec3 t(R * std::cos(theta + dth), R * std::sin(theta + dth), t_U.z() + dz);
         const Vec3 t_G = u.R_GO * t + u.origin_G;
-        const SurfaceWrap wv = wrapCylinder(v.R_GO.transpose() * (t_G - v.origin_G), v.R_GO.transpose() * (b - v.origin_G),
-                                            v.radius, v.sense);
-        const Vec3 g_U = u.R_GO.transpose() * (v.origin_G + v.R_GO * (wv.contact ? wv.first : Vec3(v.R_GO.transpose() * (b - v.origin_G))) - u.origin_G);
+        const SurfaceWrap wv = wrapCylinder(v.R_GO.transpose() * (t_G - v.origin_G),
+                                            v.R_GO.transpose() * (b - v.origin_G), v.radius, v.sense);
+        const Vec3 g_U =
+            u.R_GO.transpose() *
+            (v.origin_G + v.R_GO * (wv.contact ? wv.first : Vec3(v.R_GO.transpose() * (b - v.origin_G))) - u.origin_G);
         // Closest approach of t → g_U to U's axis (projected).
         const Eigen::Vector2d p0(t.x(), t.y()), d(g_U.x() - t.x(), g_U.y() - t.y());
         const double tau = std::clamp(-p0.dot(d) / d.squaredNorm(), 0.0, 1.0);
@@ -115,7 +118,8 @@ TEST(WrappingDoubleCylinder, CoupledSolutionMinimisesOverTheTransferPoint) {
 TEST(WrappingDoubleCylinder, OneCylinderOnlyIsTheSingleCylinder) {
   const CylinderPlacement u = placed(Vec3::Zero(), Mat3::Identity(), R, 1);
   const CylinderPlacement v = placed(Vec3(0.0, 10 * R, 0.0), Mat3::Identity(), R, 1);  // far away
-  const Vec3 a(-2 * R * std::cos(0.35), -2 * R * std::sin(0.35), 0.01), b(2 * R * std::cos(0.35), -2 * R * std::sin(0.35), -0.02);
+  const Vec3 a(-2 * R * std::cos(0.35), -2 * R * std::sin(0.35), 0.01),
+      b(2 * R * std::cos(0.35), -2 * R * std::sin(0.35), -0.02);
   const DoubleCylinderWrap w = wrapDoubleCylinder(a, b, u, v);
   EXPECT_EQ(w.status[0], ObstacleStatus::kWrapped);
   EXPECT_EQ(w.status[1], ObstacleStatus::kNoContact);
@@ -126,7 +130,8 @@ TEST(WrappingDoubleCylinder, OneCylinderOnlyIsTheSingleCylinder) {
   EXPECT_EQ(w2.status[1], ObstacleStatus::kWrapped);
   EXPECT_NEAR(w2.length, w.length, 1e-16);
   // Neither.
-  const DoubleCylinderWrap w3 = wrapDoubleCylinder(Vec3(-3 * R, -3 * R, 0), Vec3(3 * R, -3 * R, 0), u, placed(Vec3(0, 10 * R, 0), Mat3::Identity(), R, 1));
+  const DoubleCylinderWrap w3 = wrapDoubleCylinder(Vec3(-3 * R, -3 * R, 0), Vec3(3 * R, -3 * R, 0), u,
+                                                   placed(Vec3(0, 10 * R, 0), Mat3::Identity(), R, 1));
   EXPECT_EQ(w3.status[0], ObstacleStatus::kNoContact);
   EXPECT_NEAR(w3.length, 6 * R, 1e-16);
 }
@@ -142,7 +147,8 @@ TEST(WrappingDoubleCylinder, CylindersOnDifferentBodiesThroughEvaluatePath) {
   DoubleCylinderObstacle dc;
   dc.first = test::cylinderAt(frames, 1, G(Vec3(-3 * R, 0, 0)), Q, -2 * R);
   dc.second = test::cylinderAt(frames, 2, G(Vec3(3 * R, 0, 0)), Q, -2 * R);
-  path.elements = {test::fixedAt(frames, 0, G(Vec3(-4 * R, -3 * R, 0))), dc, test::fixedAt(frames, 2, G(Vec3(4 * R, -3 * R, 0.05)))};
+  path.elements = {test::fixedAt(frames, 0, G(Vec3(-4 * R, -3 * R, 0))), dc,
+                   test::fixedAt(frames, 2, G(Vec3(4 * R, -3 * R, 0.05)))};
   validatePath(path, 3);
   const PathState s = evaluatePath(path, frames);
   EXPECT_NEAR(s.length, std::hypot(12 * R + kPi * R, 0.05), 1e-13);

@@ -49,7 +49,10 @@ double seamFamilyMinimum(const Vec3& lo, const Vec3& hi, int sense) {
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
     for (int k = 0; k < 80; ++k) {
       const double a = x1 - g * (x1 - x0), b = x0 + g * (x1 - x0);
-      if (length(a) < length(b)) x1 = b; else x0 = a;
+      if (length(a) < length(b))
+        x1 = b;
+      else
+        x0 = a;
     }
     best = std::min(best, length(0.5 * (x0 + x1)));
   }
@@ -121,8 +124,8 @@ TEST(WrappingStub, CylinderThenCapIsTheShortestPathThroughTheSeam) {
       if (w.stub_contact == StubContact::kCylinder) EXPECT_LE(std::max(w.first.z(), w.last.z()), 1e-9 * R);
     }
   }
-  std::printf("stub contacts: none %d, cylinder %d, cap %d, cylinder+cap %d; |L − brute force| ≤ %.2e m\n",
-              counts[0], counts[1], counts[2], counts[3], worst);
+  std::printf("stub contacts: none %d, cylinder %d, cap %d, cylinder+cap %d; |L − brute force| ≤ %.2e m\n", counts[0],
+              counts[1], counts[2], counts[3], worst);
   EXPECT_GT(counts[1], 50);
   EXPECT_GT(counts[2], 50);
   EXPECT_GT(counts[3], 50);

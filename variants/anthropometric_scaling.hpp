@@ -30,11 +30,11 @@
 namespace girdle::variants {
 
 struct BodyScaleFactors {
-  double reference_height_m = 0.0;   ///< H0
-  double height_m = 0.0;             ///< H
-  double mass_factor = 1.0;          ///< k = M/M0
+  double reference_height_m = 0.0;                       ///< H0
+  double height_m = 0.0;                                 ///< H
+  double mass_factor = 1.0;                              ///< k = M/M0
   double trunk = 1.0, upper_arm = 1.0, lower_arm = 1.0;  ///< length factors
-  std::map<std::string, double> per_body;  ///< overrides by body name (a subject's measured factors)
+  std::map<std::string, double> per_body;                ///< overrides by body name (a subject's measured factors)
   double lengthFactor(const std::string& body) const;
 };
 

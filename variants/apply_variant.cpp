@@ -54,7 +54,8 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
     try {
       if (scaled) {
         const double M = spec.body_mass_kg.value_or(base_body_mass_kg);
-        const BodyScaleFactors f = scaleFactors(doc, spec.height_m.value_or(referenceHeight(doc)), M / base_body_mass_kg);
+        const BodyScaleFactors f =
+            scaleFactors(doc, spec.height_m.value_or(referenceHeight(doc)), M / base_body_mass_kg);
         const ModelDocument before = doc.clone();
         scaleDocument(doc, f);
         doc.replaceBodies(before, [&](const std::string& child) { return f.lengthFactor(child); });
@@ -128,9 +129,9 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
     if (scaled) edited = rescaleMuscleLengths(out.model, edited);
     out.model = std::move(edited);
   }
-  if (!spec.weaken.empty() || !spec.remove.empty())
-    out.model = weakenSegments(out.model, spec.weaken, spec.remove);
-  if (spec.height_m || spec.body_mass_kg || head || spec.rsa) out.notes.push_back("model built and checked by the model reader");
+  if (!spec.weaken.empty() || !spec.remove.empty()) out.model = weakenSegments(out.model, spec.weaken, spec.remove);
+  if (spec.height_m || spec.body_mass_kg || head || spec.rsa)
+    out.notes.push_back("model built and checked by the model reader");
   return out;
 }
 
@@ -141,7 +142,8 @@ void applyToAbduction(const VariantSpec& spec, motion::AbductionOptions& o) {
 
 void applyToMotion(const VariantModel& v, motion::Motion& m) {
   if (v.spec.rhythm_scale)
-    throw VariantError("rhythm_scale", "applies to the built-in abduction only: a motion file's scapula is given, not generated");
+    throw VariantError("rhythm_scale",
+                       "applies to the built-in abduction only: a motion file's scapula is given, not generated");
   if (v.spec.hand_load_kg && *v.spec.hand_load_kg > 0.0) {
     motion::HandLoadOptions h;
     h.mass_kg = *v.spec.hand_load_kg;

@@ -32,8 +32,8 @@ struct VariantModel {
   MusculoskeletalModel model;
   VariantSpec spec;
   double body_mass_kg = AnalysisOptions{}.body_mass_kg;  ///< the subject's mass, for % BW
-  std::optional<ReverseJoint> reverse;                    ///< set by rsa
-  std::vector<std::string> notes;                         ///< what each edit did, for summary.json
+  std::optional<ReverseJoint> reverse;                   ///< set by rsa
+  std::vector<std::string> notes;                        ///< what each edit did, for summary.json
 };
 
 /// Applies every model key of `spec` (check(spec) first). `base_body_mass_kg` is the mass the

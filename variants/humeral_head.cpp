@@ -62,7 +62,6 @@ HumeralHead findHumeralHead(ModelDocument& doc) {
   return h;
 }
 
-
 double acromiohumeralInterval(const ModelDocument& doc, double radius_m) {
   // Along the scapula's own y axis (superior in the scapular plane): (0, 1, 0) in its frame.
   return (doc.landmark("Scapula", "AC") - doc.landmark("Scapula", "GH")).y() - radius_m;

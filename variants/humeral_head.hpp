@@ -38,11 +38,11 @@ struct ObstacleRef {
 };
 
 struct HumeralHead {
-  double radius_m = 0.0;                    ///< R0
-  Vec3 centre_humerus_B = Vec3::Zero();     ///< Humerus/GH
-  Vec3 centre_scapula_B = Vec3::Zero();     ///< Scapula/GH
-  std::vector<std::string> obstacles;       ///< "INFR stub (Humerus)", ...
-  std::vector<ObstacleRef> refs;            ///< the same obstacles
+  double radius_m = 0.0;                 ///< R0
+  Vec3 centre_humerus_B = Vec3::Zero();  ///< Humerus/GH
+  Vec3 centre_scapula_B = Vec3::Zero();  ///< Scapula/GH
+  std::vector<std::string> obstacles;    ///< "INFR stub (Humerus)", ...
+  std::vector<ObstacleRef> refs;         ///< the same obstacles
 };
 
 /// Finds the head (throws std::runtime_error naming what is missing).

@@ -69,11 +69,13 @@ const std::vector<std::string>& ImpingementSeries::pairNames() {
   return n;
 }
 
-ImpingementSeries reverseImpingement(const MusculoskeletalModel& model, const ReverseJoint& j, const motion::Motion& mot) {
+ImpingementSeries reverseImpingement(const MusculoskeletalModel& model, const ReverseJoint& j,
+                                     const motion::Motion& mot) {
   const Model& skel = model.skeleton();
   const auto hum = skel.findBody("Humerus"), scap = skel.findBody("Scapula");
   const auto ai = skel.findLandmark("Scapula", "AI");
-  if (!hum || !scap || !ai) throw std::runtime_error("impingement: the model needs bodies Humerus, Scapula and landmark Scapula/AI");
+  if (!hum || !scap || !ai)
+    throw std::runtime_error("impingement: the model needs bodies Humerus, Scapula and landmark Scapula/AI");
   const double mm = 1e-3;
   const double R = j.spec.cup_radius_mm * mm, d = j.spec.cup_depth_mm * mm, wall = 3.0 * mm;
   const Vec3 c = j.centre_humerus_B, a = j.cup_axis_humerus_B.normalized();

@@ -32,7 +32,8 @@ ModelDocument ModelDocument::load(const std::string& path_or_name) {
   return ModelDocument(YAML::Load(s.str()), path_or_name);
 }
 
-ModelDocument::ModelDocument(YAML::Node root, std::string source_name) : root_(std::move(root)), source_(std::move(source_name)) {}
+ModelDocument::ModelDocument(YAML::Node root, std::string source_name)
+    : root_(std::move(root)), source_(std::move(source_name)) {}
 
 YAML::Node ModelDocument::body(const std::string& name) const {
   for (YAML::Node b : root_["bodies"])
@@ -141,7 +142,8 @@ void ModelDocument::forEachObstacle(
   }
 }
 
-void ModelDocument::replaceBodies(const ModelDocument& before, const std::function<double(const std::string&)>& weld_scale) {
+void ModelDocument::replaceBodies(const ModelDocument& before,
+                                  const std::function<double(const std::string&)>& weld_scale) {
   std::set<std::string> placed = {"ground"};
   // Each child moves by its parent's displacement plus the change of the joint's two points
   // (global): a joint whose points and parent did not change leaves its child exactly where it
@@ -181,6 +183,8 @@ std::string ModelDocument::emit() const {
   return out.c_str();
 }
 
-MusculoskeletalModel ModelDocument::build() const { return readMusculoskeletalModelString(emit(), source_ + " (variant)"); }
+MusculoskeletalModel ModelDocument::build() const {
+  return readMusculoskeletalModelString(emit(), source_ + " (variant)");
+}
 
 }  // namespace girdle::variants

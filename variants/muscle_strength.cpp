@@ -7,7 +7,8 @@ namespace girdle::variants {
 MusculoskeletalModel weakenSegments(const MusculoskeletalModel& model, const std::map<std::string, double>& factors,
                                     const std::vector<std::string>& removed) {
   for (const std::string& s : removed)
-    if (!model.findSegment(s)) throw VariantError("remove", "model " + model.name() + " has no muscle segment '" + s + "'");
+    if (!model.findSegment(s))
+      throw VariantError("remove", "model " + model.name() + " has no muscle segment '" + s + "'");
   std::vector<MuscleSegment> segs = model.segments();
   for (const auto& [name, f] : factors) {
     const auto i = model.findSegment(name);

@@ -26,7 +26,8 @@ std::optional<Vec3> fixedPoint(const ModelDocument& doc, const YAML::Node& e) {
 }  // namespace
 
 std::vector<std::string> keepObstaclesOffTheirPoints(ModelDocument& edited, const MusculoskeletalModel& edited_model,
-                                                     const ModelDocument& base, const MusculoskeletalModel& base_model) {
+                                                     const ModelDocument& base,
+                                                     const MusculoskeletalModel& base_model) {
   std::vector<std::string> notes;
   if (!edited.root()["muscles"]) return notes;
   const BodyPoses poses1(edited.bodyFrames(edited_model.skeleton())), poses0(base.bodyFrames(base_model.skeleton()));
@@ -57,7 +58,8 @@ std::vector<std::string> keepObstaclesOffTheirPoints(ModelDocument& edited, cons
         YAML::Node o1 = parts ? path1[e][part] : path1[e];
         const double d = o1[schema::kDiameter].as<double>();
         const double r = std::abs(d) / 2.0 - cut;
-        if (!(r > 0.0)) throw std::runtime_error("the " + kind + " of " + seg + " cannot keep its path's points outside");
+        if (!(r > 0.0))
+          throw std::runtime_error("the " + kind + " of " + seg + " cannot keep its path's points outside");
         o1[schema::kDiameter] = (d < 0.0 ? -2.0 : 2.0) * r;
         std::ostringstream n;
         n << seg << " " << kind << (parts ? std::string(" (") + part + ")" : "") << " radius reduced by " << cut * 1e3

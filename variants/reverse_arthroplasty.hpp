@@ -29,12 +29,12 @@ class ModelDocument;
 /// The implant as placed in the model (body frames, m).
 struct ReverseJoint {
   ReverseArthroplastySpec spec;
-  Vec3 centre_scapula_B = Vec3::Zero();        ///< new COR, scapula frame
-  Vec3 centre_humerus_B = Vec3::Zero();        ///< the same point, humerus frame
-  Vec3 native_centre_scapula_B = Vec3::Zero(); ///< the anatomical COR
-  Vec3 glenoid_centre_scapula_B = Vec3::Zero();///< native glenoid face: native COR − R_head·x
-  Vec3 cup_axis_humerus_B = Vec3::UnitY();     ///< unit, out of the cup opening
-  double half_angle_rad = 0.0;                 ///< θ_cup
+  Vec3 centre_scapula_B = Vec3::Zero();          ///< new COR, scapula frame
+  Vec3 centre_humerus_B = Vec3::Zero();          ///< the same point, humerus frame
+  Vec3 native_centre_scapula_B = Vec3::Zero();   ///< the anatomical COR
+  Vec3 glenoid_centre_scapula_B = Vec3::Zero();  ///< native glenoid face: native COR − R_head·x
+  Vec3 cup_axis_humerus_B = Vec3::UnitY();       ///< unit, out of the cup opening
+  double half_angle_rad = 0.0;                   ///< θ_cup
   double native_head_radius_m = 0.0;
 
   ReverseGlenohumeralStability stability() const;

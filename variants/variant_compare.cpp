@@ -83,7 +83,8 @@ PathComparison comparePaths(const MusculoskeletalModel& base, const Musculoskele
     std::vector<int> keep;
     for (int k = 0, j = 0; k < variant_motion.frames(); ++k) {
       while (j < base_motion.frames() && base_motion.time[j] < variant_motion.time[k] - 1e-12) ++j;
-      if (j < base_motion.frames() && std::abs(base_motion.time[j] - variant_motion.time[k]) <= 1e-12) keep.push_back(j);
+      if (j < base_motion.frames() && std::abs(base_motion.time[j] - variant_motion.time[k]) <= 1e-12)
+        keep.push_back(j);
     }
     if (static_cast<int>(keep.size()) != variant_motion.frames())
       throw std::invalid_argument("variant comparison: the base motion lacks some of the variant motion's frame times");
@@ -112,8 +113,8 @@ PathComparison comparePaths(const MusculoskeletalModel& base, const Musculoskele
 void writePathComparison(const PathComparison& c, const std::filesystem::path& csv) {
   CsvWriter f(significantDigits(6));
   for (const char* label : {"segment", "muscle", "ref_length_base_mm", "ref_length_variant_mm", "ref_length_change_mm",
-                            "mean_length_base_mm", "mean_length_variant_mm", "mean_length_change_mm", "mean_arm_base_mm",
-                            "mean_arm_variant_mm", "mean_arm_change_mm"})
+                            "mean_length_base_mm", "mean_length_variant_mm", "mean_length_change_mm",
+                            "mean_arm_base_mm", "mean_arm_variant_mm", "mean_arm_change_mm"})
     f.field(label);
   const double at[] = {30.0, 60.0, 90.0};
   for (double e : at) {
@@ -131,8 +132,10 @@ void writePathComparison(const PathComparison& c, const std::filesystem::path& c
       f.field(1e3 * v);
     for (double e : at) {
       const int k = nearestFrame(c.elevation_deg, e);
-      if (k < 0) f.field("nan").field("nan");
-      else f.field(1e3 * c.arm_base(r, k)).field(1e3 * c.arm_variant(r, k));
+      if (k < 0)
+        f.field("nan").field("nan");
+      else
+        f.field(1e3 * c.arm_base(r, k)).field(1e3 * c.arm_variant(r, k));
     }
     f.endRecord();
   }
@@ -142,7 +145,8 @@ void writePathComparison(const PathComparison& c, const std::filesystem::path& c
 nlohmann::json pathComparisonSummary(const PathComparison& c) {
   nlohmann::json j;
   j["file"] = "variant_paths.csv";
-  j["moment_arms"] = c.has_moment_arms ? "elevation moment arm -dL/d(elevation), mm" : "not available (no joint angles)";
+  j["moment_arms"] =
+      c.has_moment_arms ? "elevation moment arm -dL/d(elevation), mm" : "not available (no joint angles)";
   nlohmann::json seg = nlohmann::json::object();
   for (std::size_t i = 0; i < c.segments.size(); ++i) {
     const int r = static_cast<int>(i);

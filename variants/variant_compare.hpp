@@ -25,9 +25,9 @@ namespace girdle::variants {
 
 struct PathComparison {
   std::vector<std::string> segments, muscles;
-  Eigen::VectorXd elevation_deg;              ///< frames (of the variant motion)
-  Eigen::MatrixXd length_base, length_variant;  ///< segments × frames (m)
-  Eigen::MatrixXd arm_base, arm_variant;        ///< segments × frames (m)
+  Eigen::VectorXd elevation_deg;                                    ///< frames (of the variant motion)
+  Eigen::MatrixXd length_base, length_variant;                      ///< segments × frames (m)
+  Eigen::MatrixXd arm_base, arm_variant;                            ///< segments × frames (m)
   Eigen::VectorXd reference_length_base, reference_length_variant;  ///< at the reference pose (m)
   bool has_moment_arms = false;
 };

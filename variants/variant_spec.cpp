@@ -68,8 +68,8 @@ double parseInRange(const std::string& key, const std::string& text) {
   const bool below = r.lo_open ? v <= r.lo : v < r.lo;
   if (below || v > r.hi) {
     const std::string unit = *r.unit ? std::string(" ") + r.unit : "";
-    throw VariantError(key, std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
-                                "]" + unit + ", got " + fmt(v));
+    throw VariantError(key, std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + "]" +
+                                unit + ", got " + fmt(v));
   }
   return v;
 }
@@ -164,9 +164,12 @@ void setVariantKey(VariantSpec& spec, const std::string& raw_key, const std::str
     spec.head_offset_mm = parseInRange(key, value);
   } else if (key == "rsa") {
     const std::string v = trim(value);
-    if (v == "grammont") spec.rsa = ReverseArthroplastySpec{};
-    else if (v == "none") spec.rsa.reset();
-    else throw VariantError(key, "expected 'grammont' (the preset) or 'none', got '" + value + "'");
+    if (v == "grammont")
+      spec.rsa = ReverseArthroplastySpec{};
+    else if (v == "none")
+      spec.rsa.reset();
+    else
+      throw VariantError(key, "expected 'grammont' (the preset) or 'none', got '" + value + "'");
   } else if (key == "rsa.medialise_mm") {
     rsaOf(spec).medialise_mm = parseInRange(key, value);
   } else if (key == "rsa.distalise_mm") {
@@ -215,8 +218,10 @@ void flatten(VariantSpec& spec, const YAML::Node& node, const std::string& prefi
         setVariantKey(spec, key, joined);
       } else if (v.IsScalar()) {
         // `rsa: {preset: grammont, ...}` reads as rsa=grammont followed by the overrides.
-        if (name == "preset" && !prefix.empty()) setVariantKey(spec, prefix, v.as<std::string>());
-        else setVariantKey(spec, key, v.as<std::string>());
+        if (name == "preset" && !prefix.empty())
+          setVariantKey(spec, prefix, v.as<std::string>());
+        else
+          setVariantKey(spec, key, v.as<std::string>());
       } else {
         throw VariantError(key, "has no value");
       }
@@ -261,8 +266,8 @@ void check(const VariantSpec& spec) {
     const ReverseArthroplastySpec& r = *spec.rsa;
     if (r.cup_radius_mm < r.glenosphere_radius_mm)
       throw VariantError("rsa.cup_radius_mm, rsa.glenosphere_radius_mm",
-                         "the humeral cup (" + fmt(r.cup_radius_mm) + " mm) must not be smaller than the glenosphere (" +
-                             fmt(r.glenosphere_radius_mm) + " mm)");
+                         "the humeral cup (" + fmt(r.cup_radius_mm) +
+                             " mm) must not be smaller than the glenosphere (" + fmt(r.glenosphere_radius_mm) + " mm)");
     if (r.cup_depth_mm >= r.cup_radius_mm)
       throw VariantError("rsa.cup_depth_mm",
                          "a cup deeper than its radius (" + fmt(r.cup_depth_mm) + " >= " + fmt(r.cup_radius_mm) +

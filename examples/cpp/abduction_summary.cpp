@@ -15,9 +15,9 @@ int main() {
     if (without_supraspinatus) options.disabled_segments = {"SUPR"};
     const girdle::SharingAnalysis a = girdle::analyseSharing(model, motion, options);
     const nlohmann::json s = girdle::analysisSummary(a);
-    std::printf("%-18s status %s, peak DLTa %.1f N, peak GH %.1f %% BW\n", without_supraspinatus ? "without SUPR" : "intact",
-                s["status"].get<std::string>().c_str(), s["peak_muscle_force_N"]["DLTa"].get<double>(),
-                s["peak_reaction_BW"]["GH"].get<double>());
+    std::printf("%-18s status %s, peak DLTa %.1f N, peak GH %.1f %% BW\n",
+                without_supraspinatus ? "without SUPR" : "intact", s["status"].get<std::string>().c_str(),
+                s["peak_muscle_force_N"]["DLTa"].get<double>(), s["peak_reaction_BW"]["GH"].get<double>());
     if (!a.solution.success()) return 1;
   }
   return 0;
