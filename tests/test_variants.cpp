@@ -18,6 +18,7 @@
 #include "multibody/workspace.hpp"
 #include "optim/sharing_analysis.hpp"
 #include "optim/sharing_results.hpp"
+#include "quental_fixtures.hpp"
 #include "variants/anthropometric_scaling.hpp"
 #include "variants/apply_variant.hpp"
 #include "variants/impingement.hpp"
@@ -332,22 +333,13 @@ TEST(Variants, PathComparisonOfTheBaseWithItselfIsZeroAndRsaLengthensTheDeltoid)
 
 // ------------------------------------------------------------------ solves (6 frames)
 
-motion::AbductionOptions shortAbduction() {
-  motion::AbductionOptions o;
-  o.start_deg = 40.0;
-  o.end_deg = 60.0;
-  o.duration_s = 0.5;
-  o.rate_hz = 10.0;
-  return o;
-}
-
 double peakGh(const SharingAnalysis& a) {
   const int gh = static_cast<int>(std::find(a.joint_names.begin(), a.joint_names.end(), "GH") - a.joint_names.begin());
   return a.reactionMagnitude(gh).maxCoeff();
 }
 
 TEST(VariantSolves, HandLoadRaisesTheGhForceAndStaysBalanced) {
-  const motion::AbductionOptions o = shortAbduction();
+  const motion::AbductionOptions o = test::shortAbductionOptions();
   const SharingAnalysis a0 = analyseSharing(base(), motion::generateAbduction(base().skeleton(), o));
   VariantSpec spec = specOf({"hand_load_kg=2"});
   const VariantModel v = applyVariant("quental2012", spec);
@@ -367,7 +359,7 @@ TEST(VariantSolves, ReverseProsthesisKeepsTheForceInTheCone) {
   const VariantModel v = applyVariant("quental2012", specOf({"rsa=grammont"}));
   AnalysisOptions ao;
   applyToAnalysis(v, ao);
-  const motion::Motion m = motion::generateAbduction(v.model.skeleton(), shortAbduction());
+  const motion::Motion m = motion::generateAbduction(v.model.skeleton(), test::shortAbductionOptions());
   const SharingAnalysis a = analyseSharing(v.model, m, ao);
   ASSERT_TRUE(a.solution.success());
   const auto gh = glenohumeralStates(a.problem, a.solution);
