@@ -26,7 +26,7 @@ struct SolveOptions {
   std::string model = "quental2012";
   std::string motion = "abduction";
   std::string rhythm = "ludewig2009";
-  std::string out;  // default: results/<motion>-<model> (defaultOutputFolder)
+  std::string out;  // default: results/<motion>-<model> (runSolve)
   bool force = false;
   std::string mode = "global";
   std::string linear_solver = "auto";
