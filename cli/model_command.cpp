@@ -51,7 +51,7 @@ void printJointCoordinates(const JointCoordinates& joints, std::ostream& os) {
 
 int runCheck(const CheckOptions& o) {
   pipeline::requireKnownModel(o.model);
-  const bool osim = std::filesystem::path(o.model).extension() == ".osim";
+  const bool osim = isOsimFile(o.model);
   const OsimModel imported = osim ? readOsimFile(o.model) : OsimModel{};
   const Model model = osim ? imported.model : loadModel(o.model);
   const ModelSummary s = summariseModel(model);

@@ -328,7 +328,7 @@ void addMotionCommands(CLI::App& app) {
     pipeline::requireKnownModel(ck->c.model);
     Common c = ck->c;
     c.out.clear();
-    const bool osim = std::filesystem::path(c.model).extension() == ".osim";
+    const bool osim = isOsimFile(c.model);
     const OsimModel imported = osim ? readOsimFile(c.model) : OsimModel{};
     const Model model = osim ? imported.model : loadModel(c.model);
     const Motion m =

@@ -69,7 +69,7 @@ int runPaths(const PathsOptions& o) {
   const Model& model = mm.skeleton();
   const int n = mm.segmentCount();
   if (n == 0) throw std::runtime_error("model " + model.name() + " has no muscles");
-  const bool osim = std::filesystem::path(o.model).extension() == ".osim";
+  const bool osim = isOsimFile(o.model);
   if (osim && (o.motion == "abduction" || o.motion == "sweep" || o.motion == "elbow"))
     throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto)");
   const motion::Motion m =

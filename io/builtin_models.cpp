@@ -9,10 +9,7 @@
 
 namespace girdle {
 
-namespace {
-/// OpenSim model files are recognised by their extension (docs/osim-import.md).
-bool isOsim(const std::string& path) { return std::filesystem::path(path).extension() == ".osim"; }
-}  // namespace
+bool isOsimFile(const std::string& path) { return std::filesystem::path(path).extension() == ".osim"; }
 
 std::vector<std::string> builtinModelNames() {
   std::vector<std::string> names;
@@ -30,7 +27,7 @@ Model loadModel(const std::string& path_or_name) {
   if (!std::filesystem::exists(path_or_name))
     if (const auto text = builtinModelText(path_or_name))
       return readModelString(*text, "built-in model " + path_or_name);
-  if (isOsim(path_or_name)) return readOsimFile(path_or_name).model;
+  if (isOsimFile(path_or_name)) return readOsimFile(path_or_name).model;
   return readModelFile(path_or_name);
 }
 
@@ -38,7 +35,7 @@ MusculoskeletalModel loadMusculoskeletalModel(const std::string& path_or_name) {
   if (!std::filesystem::exists(path_or_name))
     if (const auto text = builtinModelText(path_or_name))
       return readMusculoskeletalModelString(*text, "built-in model " + path_or_name);
-  if (isOsim(path_or_name)) {
+  if (isOsimFile(path_or_name)) {
     OsimModel osim = readOsimFile(path_or_name);
     std::vector<std::string> warnings;
     OsimForceSet forces = readOsimForceSetFile(path_or_name, osim, {}, warnings);

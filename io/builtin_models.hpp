@@ -15,6 +15,8 @@ namespace girdle {
 std::vector<std::string> builtinModelNames();
 /// The YAML text of a built-in model, if `name` is one.
 std::optional<std::string> builtinModelText(const std::string& name);
+/// True for an OpenSim model file, recognised by its extension (docs/osim-import.md).
+bool isOsimFile(const std::string& path);
 /// A model given either as a file path or as the name of a built-in model.
 Model loadModel(const std::string& path_or_name);
 /// The same with the model's muscles (an empty segment list if the file has none).

@@ -20,8 +20,6 @@ namespace girdle::motion {
 
 namespace {
 
-bool isOsim(const std::string& path) { return std::filesystem::path(path).extension() == ".osim"; }
-
 Table forcesAlong(const Model& model, const GeneralisedCoordinates& coordinates, const Motion& m,
                   const std::vector<double>& time_range, std::vector<std::string>& notes) {
   std::vector<std::string> labels = {"time"};
@@ -104,7 +102,7 @@ InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
   const std::string motion_spec = !request.motion.empty()                     ? request.motion
                                   : setup && !setup->coordinates_file.empty() ? setup->coordinates_file
                                                                               : "abduction";
-  if (setup && !isOsim(model_spec))
+  if (setup && !isOsimFile(model_spec))
     throw std::invalid_argument("an OpenSim setup needs an OpenSim model (.osim); the model is " + model_spec);
   if (request.time_range.size() == 2 && !(request.time_range[0] <= request.time_range[1]))
     throw std::invalid_argument("--time-range: the first time must not exceed the second");
@@ -118,7 +116,7 @@ InverseDynamicsRun runInverseDynamics(const InverseDynamicsRequest& request) {
                                   ": <forces_to_exclude> does not name the muscles; girdle's inverse dynamics always "
                                   "leaves muscle forces out: add 'muscles' to it");
   }
-  if (isOsim(model_spec)) {
+  if (isOsimFile(model_spec)) {
     if (motion_spec == "abduction")
       throw std::invalid_argument("--motion: an OpenSim model needs an OpenSim coordinates file (.mot or .sto)");
     const OsimModel osim = readOsimFile(model_spec);

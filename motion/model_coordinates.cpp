@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/builtin_models.hpp"
 #include "io/osim_reader.hpp"
 #include "motion/arm_coordinates.hpp"
 #include "multibody/joint_coordinate_set.hpp"
@@ -10,8 +11,7 @@ namespace girdle::motion {
 
 std::unique_ptr<GeneralisedCoordinates> modelCoordinates(const std::string& model_spec, const Model& skeleton,
                                                          std::string* reason) {
-  if (std::filesystem::path(model_spec).extension() == ".osim")
-    return std::make_unique<JointCoordinateSet>(skeleton, readOsimFile(model_spec).joints);
+  if (isOsimFile(model_spec)) return std::make_unique<JointCoordinateSet>(skeleton, readOsimFile(model_spec).joints);
   try {
     return std::make_unique<ArmCoordinates>(skeleton);
   } catch (const MotionError& e) {

@@ -18,14 +18,12 @@ namespace girdle::pipeline {
 
 namespace {
 
-bool isOsimModel(const std::string& model) { return std::filesystem::path(model).extension() == ".osim"; }
-
 void applySetupFile(SolveRequest& r) {
   if (r.opensim_setup.empty()) return;
   const OpenSimSetup setup = readOpenSimSetup(r.opensim_setup);
   if (r.model.empty() && !setup.model_file.empty()) r.model = setup.model_file;
   if (r.motion.empty() && !setup.coordinates_file.empty()) r.motion = setup.coordinates_file;
-  if (!isOsimModel(r.model))
+  if (!isOsimFile(r.model))
     throw std::invalid_argument("--opensim-setup needs an OpenSim model (.osim); the model is " +
                                 (r.model.empty() ? std::string("quental2012") : r.model));
 }
@@ -159,7 +157,7 @@ SolveRequest resolveRequest(const SolveRequest& given) {
   applySetupFile(r);
   if (r.model.empty()) r.model = r.loaded_model ? r.loaded_model->name() : "quental2012";
   if (r.motion.empty()) r.motion = r.loaded_motion ? std::string("(a Motion object)") : "abduction";
-  const bool osim = isOsimModel(r.model);
+  const bool osim = isOsimFile(r.model);
   if (!osim && r.lowpass_hz)
     throw std::invalid_argument("--lowpass-hz applies to an OpenSim model's coordinates file only");
   if (r.time_range && !((*r.time_range)[0] <= (*r.time_range)[1]))
@@ -185,7 +183,7 @@ PreparedSolve prepareSolve(const SolveRequest& resolved) {
   const auto started = std::chrono::steady_clock::now();
   std::optional<OpenSimSetup> setup;
   if (!resolved.opensim_setup.empty()) setup = readOpenSimSetup(resolved.opensim_setup);
-  const bool osim = isOsimModel(resolved.model);
+  const bool osim = isOsimFile(resolved.model);
   const variants::VariantSpec spec = variantSpec(resolved);
   PreparedSolve p{.request = resolved,
                   .setup = setup,
