@@ -34,6 +34,7 @@ struct SolveOptions {
   bool no_coupling = false;
   bool no_stability = false, no_gh_stability = false, no_st_compression = false;
   bool no_reserves = false;
+  bool weighted_reserves = false;
   bool no_passive = false;
   double reserve_weight = AnalysisOptions{}.reserve_weight;
   double body_mass_kg = AnalysisOptions{}.body_mass_kg;
@@ -87,6 +88,7 @@ pipeline::SolveRequest requestOf(const SolveOptions& o) {
   a.st_compression = !o.no_st_compression;
   a.reserves = !o.no_reserves;
   a.reserve_weight = o.reserve_weight;
+  a.refine_reserves = !o.weighted_reserves;
   a.passive = !o.no_passive;
   a.body_mass_kg = o.body_mass_kg;
   a.glenoid.version_deg = o.glenoid_version_deg;
@@ -187,6 +189,9 @@ void addSolveCommands(CLI::App& app) {
   solve->add_flag("--no-reserves", o->no_reserves, "no reserve moments (an unbalanced frame then fails)");
   solve->add_option("--reserve-weight", o->reserve_weight, "cost of a reserve, J per (N m)^2 (default 1e8)")
       ->check(positiveNumber());
+  solve->add_flag("--weighted-reserves", o->weighted_reserves,
+                  "keep the weighted solve where it stops at Ipopt's acceptable level with reserves in use "
+                  "(default: solved again lexicographically, reserves least first; docs/sharing-problem.md)");
   solve->add_flag("--no-passive", o->no_passive,
                   "leave out the passive muscle force (as OpenSim's static optimisation)");
   solve

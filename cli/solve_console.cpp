@@ -86,6 +86,20 @@ void printPeaks(std::ostream& os, const SharingAnalysis& a, int segments, bool b
          << "\n";
 }
 
+/// What the lexicographic refinement of the reserves did (SolverOptions::refine_reserves).
+void printReserveRefinement(std::ostream& os, const SharingAnalysis& a) {
+  const SharingSolution& sol = a.solution;
+  if (sol.reserve_refinement == ReserveRefinement::kNotNeeded) return;
+  const double slack = SolverOptions{}.reserve_refinement_slack;  // analyseSharing keeps the default
+  if (sol.reserve_refinement == ReserveRefinement::kAdopted) {
+    os << "note        reserves in use: solved lexicographically, the reserves at their least, then the muscles' "
+          "optimum with the reserves held within "
+       << std::defaultfloat << slack << std::fixed << " N m of them\n";
+  } else {
+    os << "note        the lexicographic solve of the reserves did not reach optimal; the weighted solve is kept\n";
+  }
+}
+
 }  // namespace
 
 void printSolveResults(std::ostream& os, const pipeline::SolveRun& run, const pipeline::WrittenResults& written,
@@ -104,6 +118,7 @@ void printSolveResults(std::ostream& os, const pipeline::SolveRun& run, const pi
      << " Ipopt iterations, linear solver " << joined(j["linear_solver"]) << ")\n"
      << "residual    " << std::scientific << a.summary.max_equation_residual << std::fixed << " N or N m\n";
   for (const auto& note : j["linear_solver_notes"]) os << "note        " << note.get<std::string>() << "\n";
+  printReserveRefinement(os, a);
   printFailedFrames(os, a, mot);
   const std::string reserves = reservesText(a, run.prepared.variant.model, mot);
   // A frame at Ipopt's acceptable level is a result, not a failure: its reserves belong

@@ -61,6 +61,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
   sopt.mode = o.mode;
   sopt.progress = o.progress;
   sopt.ipopt.linear_solver = o.linear_solver;
+  sopt.refine_reserves = o.refine_reserves;
   a.solution = solveSharing(a.problem, sopt);
   a.summary = summarise(a.problem, a.solution);
   a.forces = muscleForces(a.problem, a.solution);
@@ -157,6 +158,7 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["total_seconds"] = a.seconds;
   j["body_weight_N"] = a.body_weight_N;
   j["reserves_max"] = summary.max_reserve;
+  j["reserve_refinement"] = toString(sol.reserve_refinement);
   j["disabled_segments"] = a.options.disabled_segments;
   if (a.glenoid) {
     // The glenoid frame in the scapula body (optim/glenoid_frame.hpp), unit vectors and m.

@@ -35,6 +35,9 @@ struct AnalysisOptions {
   bool st_compression = true;  ///< with `stability`: the ST compression rows
   bool reserves = true;
   double reserve_weight = ModelProblemOptions{}.reserve_weight;
+  /// Solve lexicographically where the weighted problem stops at Ipopt's acceptable level
+  /// with reserves in use (SolverOptions::refine_reserves).
+  bool refine_reserves = SolverOptions{}.refine_reserves;
   /// The model's coordinate actuators (ModelProblemOptions::model_actuators).
   bool model_actuators = true;
   bool passive = true;  ///< the passive muscle force

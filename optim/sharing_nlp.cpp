@@ -138,8 +138,8 @@ void SharingNlp::setVariableBounds(int s, const Eigen::VectorXd* prev) {
       if (f.multiplier_upper.size() == k_) x_u_[o + m_ + j] = f.multiplier_upper[j];
     }
   for (int j = 0; j < r_; ++j) {
-    x_l_[o + reserveOffset() + j] = p_.reserves[j].lower();
-    x_u_[o + reserveOffset() + j] = p_.reserves[j].upper();
+    x_l_[o + reserveOffset() + j] = reserveLower(p_, f, j);
+    x_u_[o + reserveOffset() + j] = reserveUpper(p_, f, j);
   }
 }
 

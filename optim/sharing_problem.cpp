@@ -227,6 +227,12 @@ void validateFrameValues(const SharingProblem& p, int t) {
     for (int j = 0; j < k; ++j)
       if (!(f.multiplier_lower[j] <= f.multiplier_upper[j]))
         fail(t, "multiplier bounds", "lower > upper for multiplier " + std::to_string(j));
+  for (const auto* bounds : {&f.reserve_lower, &f.reserve_upper})
+    if (bounds->size() != 0 && bounds->size() != r)
+      fail(t, bounds == &f.reserve_lower ? "reserve_lower" : "reserve_upper", "size must be 0 or " + std::to_string(r));
+  for (int j = 0; j < r; ++j)
+    if (!(reserveLower(p, f, j) <= reserveUpper(p, f, j)))
+      fail(t, "reserve bounds", "lower > upper for reserve " + p.reserves[j].name);
   for (int row = 0; row < f.inequalities.rows(); ++row)
     for (int c : f.inequalities.columns(row))
       if (c >= m + k)
@@ -255,6 +261,16 @@ EnergyCostWeights effectiveEnergyWeights(const SharingProblem& p) {
   for (const SharingMuscle& m : p.muscles) vbar += m.volume;
   if (!p.muscles.empty()) vbar /= static_cast<double>(p.muscles.size());
   return decidedEnergyCostWeights(vbar);
+}
+
+double reserveLower(const SharingProblem& p, const SharingFrame& f, int j) {
+  const double own = p.reserves[j].lower();
+  return f.reserve_lower.size() == p.reserveCount() ? std::max(own, f.reserve_lower[j]) : own;
+}
+
+double reserveUpper(const SharingProblem& p, const SharingFrame& f, int j) {
+  const double own = p.reserves[j].upper();
+  return f.reserve_upper.size() == p.reserveCount() ? std::min(own, f.reserve_upper[j]) : own;
 }
 
 Eigen::VectorXd equationRightHandSide(const SharingFrame& f) {

@@ -143,6 +143,9 @@ struct SharingFrame {
       reserve_directions;  ///< n_v × r: column j = d_j for reserves with coordinate −1 (else ignored; may be empty)
   Eigen::VectorXd multiplier_lower;  ///< k, or empty (free)
   Eigen::VectorXd multiplier_upper;  ///< k, or empty (free)
+  /// r, or empty: this frame's bounds on the reserves u, within each actuator's own
+  /// (ReserveActuator::lower/upper); the lexicographic refinement of solveSharing sets them.
+  Eigen::VectorXd reserve_lower, reserve_upper;
   FrameInequalities inequalities;
   std::vector<GlenohumeralStabilitySpec> glenohumeral;      ///< recorded by addGlenohumeralStability
   std::vector<ScapulothoracicContactSpec> scapulothoracic;  ///< recorded by addScapulothoracicCompression
@@ -196,6 +199,10 @@ EnergyCostWeights effectiveEnergyWeights(const SharingProblem& problem);
 
 /// coordinate_labels[c], or "q<c>" without labels.
 std::string coordinateLabel(const SharingProblem& problem, int coordinate);
+
+/// The bounds of reserve j in frame f: the actuator's own, narrowed by the frame's.
+double reserveLower(const SharingProblem& problem, const SharingFrame& frame, int reserve);
+double reserveUpper(const SharingProblem& problem, const SharingFrame& frame, int reserve);
 
 /// Right-hand side e_t = g − M v̇ + Σ P_i Q_i of frame t (n_v).
 Eigen::VectorXd equationRightHandSide(const SharingFrame& frame);

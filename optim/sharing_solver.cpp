@@ -24,6 +24,15 @@ const char* toString(SolveStatus s) {
   return "unknown";
 }
 
+const char* toString(ReserveRefinement r) {
+  switch (r) {
+    case ReserveRefinement::kNotNeeded: return "not_needed";
+    case ReserveRefinement::kAdopted: return "adopted";
+    case ReserveRefinement::kRejected: return "rejected";
+  }
+  return "unknown";
+}
+
 const char* toString(SharingMode m) { return m == SharingMode::kGlobal ? "global" : "per-frame"; }
 
 bool SharingSolution::success() const {
@@ -99,7 +108,7 @@ void checkFrame(const SharingProblem& p, const SharingSolution& sol, int t, bool
     if (f.multiplier_lower.size() == k) bv = std::max(bv, f.multiplier_lower[j] - lam[j]);
     if (f.multiplier_upper.size() == k) bv = std::max(bv, lam[j] - f.multiplier_upper[j]);
   }
-  for (int j = 0; j < r; ++j) bv = std::max({bv, p.reserves[j].lower() - u[j], u[j] - p.reserves[j].upper()});
+  for (int j = 0; j < r; ++j) bv = std::max({bv, reserveLower(p, f, j) - u[j], u[j] - reserveUpper(p, f, j)});
   fr.max_bound_violation = bv;
 
   std::vector<int> bad_coupling;
@@ -434,10 +443,8 @@ SolveStatus worstFrameStatus(const SharingSolution& sol) {
   return worst;
 }
 
-}  // namespace
-
-SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
-  validate(p);
+/// One solve of the problem as posed (validated by the caller).
+SharingSolution solveOnce(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
   const int n = p.frameCount();
   const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::kGlobal);
   SharingSolution sol = emptySolution(p, opt.mode, dyn);
@@ -462,6 +469,84 @@ SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, 
   }
   sol.objective = 0.0;
   for (const FrameResult& f : sol.frames) sol.objective += f.objective;
+  return sol;
+}
+
+
+/// The largest reserve in use, |u| S in N·m or N (activation-like actuators aside: they are
+/// part of the muscles' cost, not a last resort).
+double largestReserve(const SharingProblem& p, const Eigen::MatrixXd& u) {
+  double largest = 0.0;
+  for (int j = 0; j < p.reserveCount(); ++j)
+    if (!p.reserves[j].activation_like)
+      largest = std::max(largest, u.row(j).lpNorm<Eigen::Infinity>() * p.reserves[j].strength);
+  return largest;
+}
+
+bool refinementApplies(const SharingProblem& p, const SharingSolution& sol, const SolverOptions& opt) {
+  return opt.refine_reserves && sol.status == SolveStatus::kAcceptable && !sol.used_fallback &&
+         std::all_of(sol.frames.begin(), sol.frames.end(),
+                     [](const FrameResult& f) { return usable(f.status) && f.within_tolerance; }) &&
+         largestReserve(p, sol.reserves) > opt.reserve_refinement_slack;
+}
+
+/// The problem of the refinement: in every frame each reserve the weighted solution u uses
+/// (|u| S above the slack) held within the slack of its value, at the refined weight; the
+/// others fixed at their value (else the cheap band would draw them all to its edge).
+SharingProblem reserveHeldProblem(const SharingProblem& p, const Eigen::MatrixXd& u, const SolverOptions& opt) {
+  SharingProblem held = p;
+  const int r = p.reserveCount();
+  for (int j = 0; j < r; ++j) {
+    ReserveActuator& a = held.reserves[j];
+    if (!a.activation_like) a.weight = opt.refined_reserve_weight * a.strength * a.strength;
+  }
+  for (int t = 0; t < p.frameCount(); ++t) {
+    SharingFrame& f = held.frames[t];
+    f.reserve_lower.resize(r);
+    f.reserve_upper.resize(r);
+    for (int j = 0; j < r; ++j) {
+      const ReserveActuator& a = p.reserves[j];
+      const double slack = opt.reserve_refinement_slack / a.strength;
+      const double band = a.activation_like ? kUnbounded : std::abs(u(j, t)) > slack ? slack : 0.0;
+      // Within the original bounds (the weighted solution may sit on one).
+      f.reserve_lower[j] = std::min(reserveUpper(p, p.frames[t], j), std::max(reserveLower(p, p.frames[t], j), u(j, t) - band));
+      f.reserve_upper[j] = std::max(f.reserve_lower[j], std::min(reserveUpper(p, p.frames[t], j), u(j, t) + band));
+    }
+  }
+  return held;
+}
+
+/// Solves the refinement and adopts it if it is optimal; its solves are recorded either way.
+void refineReserves(const SharingProblem& p, const SolverOptions& opt, SharingSolution& sol) {
+  const SharingProblem held = reserveHeldProblem(p, sol.reserves, opt);
+  SolverOptions o = opt;
+  o.per_frame_fallback = false;  // a failed refinement keeps the weighted solve
+  SharingSolution refined = solveOnce(held, o, nullptr);
+  if (!refined.success()) {
+    sol.reserve_refinement = ReserveRefinement::kRejected;
+    for (SolveReport& rep : refined.solves) sol.solves.push_back(std::move(rep));
+    return;
+  }
+  const bool dyn = p.coupling.activation_dynamics.value_or(opt.mode == SharingMode::kGlobal);
+  refined.solves.insert(refined.solves.begin(), sol.solves.begin(), sol.solves.end());
+  refined.objective = 0.0;
+  for (int t = 0; t < p.frameCount(); ++t) {
+    FrameResult& fr = refined.frames[t];
+    checkFrame(p, refined, t, dyn, opt, fr);  // against the problem as posed
+    for (int j = 0; j < p.reserveCount(); ++j)  // the objective at the posed weights
+      fr.objective += (p.reserves[j].weight - held.reserves[j].weight) * refined.reserves(j, t) * refined.reserves(j, t);
+    refined.objective += fr.objective;
+  }
+  refined.reserve_refinement = ReserveRefinement::kAdopted;
+  sol = std::move(refined);
+}
+
+}  // namespace
+
+SharingSolution solveSharing(const SharingProblem& p, const SolverOptions& opt, const SharingSolution* start) {
+  validate(p);
+  SharingSolution sol = solveOnce(p, opt, start);
+  if (refinementApplies(p, sol, opt)) refineReserves(p, opt, sol);
   return sol;
 }
 

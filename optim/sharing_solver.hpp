@@ -150,6 +150,17 @@ struct SolverOptions {
   /// Start each round at the previous one's primal and duals (measured: an interior-point
   /// warm start from an optimal point took up to 10× the iterations of a cold start).
   bool active_set_warm_start = false;
+  /// Reserves as a last resort, solved lexicographically when the weighted problem cannot be
+  /// certified. Where muscles cannot balance a frame, the reserve cost (weight ~1e8) dwarfs the
+  /// muscles' by ten orders, and Ipopt's dual infeasibility, absolute, cannot fall below
+  /// dual_inf_tol in double precision: the solve stops at its acceptable level. Such a solve
+  /// (Acceptable, every frame within tolerance, a reserve above the slack) is solved again with
+  /// every reserve held within `reserve_refinement_slack` of its value and weighted
+  /// `refined_reserve_weight`, so that the muscles' optimum is certified. The refined solution
+  /// is kept if it is optimal (SharingSolution::reserve_refinement).
+  bool refine_reserves = true;
+  double reserve_refinement_slack = 1e-6;  ///< N·m or N: the band each reserve is held in
+  double refined_reserve_weight = 1.0;     ///< J per (N·m)² or N² inside the band
   /// Tolerances of our own check after the solve (N or N·m; activation units).
   double residual_tolerance = 1e-6;
   double feasibility_tolerance = 1e-7;  ///< inequality rows, bounds (in their units)
@@ -211,6 +222,14 @@ struct NlpDuals {
   Eigen::VectorXd bound_lower, bound_upper, constraints;
 };
 
+/// What became of the lexicographic refinement of the reserves (SolverOptions::refine_reserves).
+enum class ReserveRefinement {
+  kNotNeeded,  ///< the weighted solve was optimal, failed, or used no reserve
+  kAdopted,    ///< the refined solve was optimal and is the solution
+  kRejected,   ///< the refined solve was not optimal; the weighted solve is kept
+};
+const char* toString(ReserveRefinement r);
+
 struct SharingSolution {
   SharingMode mode = SharingMode::kGlobal;
   SolveStatus status = SolveStatus::kNotSolved;  ///< overall: the global solve's, or the worst frame's
@@ -224,6 +243,7 @@ struct SharingSolution {
   std::vector<NlpDuals> duals;                                              ///< per solve
   int variables = 0, equality_constraints = 0, inequality_constraints = 0;  ///< of the all-frames problem
   bool used_fallback = false;
+  ReserveRefinement reserve_refinement = ReserveRefinement::kNotNeeded;  ///< its solves are in `solves`, last
 
   /// Optimal and every frame within tolerance.
   bool success() const;

@@ -160,7 +160,7 @@ using MotionArg = std::variant<std::string, motion::Motion>;
 /// and with `out` the same result folder.
 py::dict solve(const ModelArg& model, const MotionArg& mot, const std::string& mode, const std::string& objective,
                bool coupling, bool stability, bool gh_stability, bool st_compression, bool reserves,
-               double reserve_weight, bool passive, std::optional<double> body_mass_kg,
+               double reserve_weight, bool refine_reserves, bool passive, std::optional<double> body_mass_kg,
                const std::vector<std::string>& disabled_segments, const std::vector<std::string>& variant,
                const std::string& linear_solver, const std::string& rhythm,
                std::optional<std::array<double, 2>> time_range, std::optional<double> lowpass_hz,
@@ -188,6 +188,7 @@ py::dict solve(const ModelArg& model, const MotionArg& mot, const std::string& m
   o.st_compression = st_compression;
   o.reserves = reserves;
   o.reserve_weight = reserve_weight;
+  o.refine_reserves = refine_reserves;
   o.passive = passive;
   o.body_mass_kg = body_mass_kg.value_or(o.body_mass_kg);
   o.disabled_segments = disabled_segments;
@@ -338,7 +339,7 @@ PYBIND11_MODULE(_core, m) {
       py::arg("final_time"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
         py::arg("coupling"), py::arg("stability"), py::arg("gh_stability"), py::arg("st_compression"),
-        py::arg("reserves"), py::arg("reserve_weight"), py::arg("passive"), py::arg("body_mass_kg"),
+        py::arg("reserves"), py::arg("reserve_weight"), py::arg("refine_reserves"), py::arg("passive"), py::arg("body_mass_kg"),
         py::arg("disabled_segments"), py::arg("variant"), py::arg("linear_solver"), py::arg("rhythm"),
         py::arg("time_range"), py::arg("lowpass_hz"), py::arg("glenoid_version_deg"),
         py::arg("glenoid_inclination_deg"), py::arg("out"), py::arg("report"));

@@ -242,7 +242,7 @@ def variant_model(model, variant, body_mass_kg=_core.default_body_mass_kg):
 
 def solve(model, motion="abduction", *, mode="global", objective="energy", coupling=True, stability=True,
           gh_stability=True, st_compression=True, reserves=True, reserve_weight=_core.default_reserve_weight,
-          passive=True, body_mass_kg=None, disabled_segments=(), variant=None, linear_solver="auto", rhythm="",
+          refine_reserves=True, passive=True, body_mass_kg=None, disabled_segments=(), variant=None, linear_solver="auto", rhythm="",
           time_range=None, lowpass_hz=None, glenoid_version_deg=_core.default_glenoid_version_deg,
           glenoid_inclination_deg=_core.default_glenoid_inclination_deg, out=None, report=True):
     """Muscle-force sharing along a motion, as `girdle solve` (the same library steps, so the
@@ -253,6 +253,9 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     "per-frame"; objective: a name `girdle solve --help` lists (optim/objective_kind.hpp);
     coupling: activation dynamics between frames; stability: GH stability and ST compression
     (gh_stability and st_compression each alone); reserves and reserve_weight (J per (N m)^2);
+    refine_reserves: where the weighted solve stops at Ipopt's acceptable level with reserves in
+    use, solve again lexicographically (reserves least, then the muscles; summary
+    ["reserve_refinement"] says what happened; False keeps the weighted solve);
     passive: the passive muscle force; body_mass_kg for % body weight (default 77.5 kg for a
     girdle model);
     disabled_segments: segments that carry no force, as if removed (e.g. ["SUPR"]).
@@ -284,7 +287,8 @@ def solve(model, motion="abduction", *, mode="global", objective="energy", coupl
     if isinstance(disabled_segments, str):
         disabled_segments = [disabled_segments]
     raw = _core.solve(model, motion, mode, objective, bool(coupling), bool(stability), bool(gh_stability),
-                      bool(st_compression), bool(reserves), float(reserve_weight), bool(passive),
+                      bool(st_compression), bool(reserves), float(reserve_weight),
+                      bool(refine_reserves), bool(passive),
                       None if body_mass_kg is None else float(body_mass_kg), list(disabled_segments), assignments,
                       str(linear_solver), str(rhythm), None if time_range is None else tuple(map(float, time_range)),
                       None if lowpass_hz is None else float(lowpass_hz), float(glenoid_version_deg),

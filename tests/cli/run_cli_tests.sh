@@ -723,16 +723,35 @@ assert nst["min_st_compression_N"] is None and nst["min_gh_stability_margin"] is
 assert nst["max_gh_utilisation"] > 0.99 and ngh["max_gh_utilisation"] == 0.0
 PY
 
-# A solve that ends at Ipopt's acceptable level with every frame within tolerance is a result:
-# exit 0, status "acceptable", acceptable_frames counted, no failed frame (a population subject
-# with a 0.6 mm acromiohumeral interval).
-"$girdle" solve --set body_mass_kg=79 --set height_m=1.5726 --set rhythm_scale=0.1428 --set head_radius_mm=24.99 \
-  --set ahi_mm=0.6024 --out "$tmp/acc" --progress none --no-report >"$tmp/acc.txt" 2>&1 ||
+# A population subject with a 0.6 mm acromiohumeral interval, whose muscles cannot balance the
+# last frames: the weighted solve stops at Ipopt's acceptable level (the reserve cost dwarfs the
+# muscles'), and the lexicographic solve that follows it is optimal, says so, and keeps the
+# reserves (within its 1e-6 N m band).
+acc_subject=(--set body_mass_kg=79 --set height_m=1.5726 --set rhythm_scale=0.1428 --set head_radius_mm=24.99
+  --set ahi_mm=0.6024)
+"$girdle" solve "${acc_subject[@]}" --out "$tmp/lex" --progress none --no-report >"$tmp/lex.txt" 2>&1 ||
+  fail "the lexicographic solve should exit 0: $(tail -3 "$tmp/lex.txt")"
+grep -q "^status      optimal$" "$tmp/lex.txt" || fail "lexicographic solve not optimal: $(head -3 "$tmp/lex.txt")"
+grep -q "^note        reserves in use: solved lexicographically" "$tmp/lex.txt" ||
+  fail "lexicographic solve without its note: $(head -8 "$tmp/lex.txt")"
+# With --weighted-reserves the weighted solve is kept. At Ipopt's acceptable level with every
+# frame within tolerance it is a result: exit 0, status "acceptable", acceptable_frames
+# counted, no failed frame; its reserves agree with the lexicographic ones.
+"$girdle" solve "${acc_subject[@]}" --weighted-reserves --out "$tmp/acc" --progress none --no-report >"$tmp/acc.txt" 2>&1 ||
   fail "an acceptable solve should exit 0: $(tail -3 "$tmp/acc.txt")"
 python3 - "$tmp/acc/summary.json" <<'PY' || fail "acceptable solve summary"
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["status"] == "acceptable" and j["failed_frames"] == 0 and j["acceptable_frames"] == j["frames"], j["status"]
+assert j["reserve_refinement"] == "not_needed", j["reserve_refinement"]
+PY
+python3 - "$tmp/acc/summary.json" "$tmp/lex/summary.json" <<'PY' || fail "lexicographic against weighted solve"
+import json, sys
+w, lex = (json.load(open(p)) for p in sys.argv[1:3])
+assert lex["status"] == "optimal" and lex["reserve_refinement"] == "adopted", lex["status"]
+assert w["reserves_max"] > 0.1 and abs(lex["reserves_max"] - w["reserves_max"]) <= 1e-3, (w["reserves_max"], lex["reserves_max"])
+gh_w, gh_l = w["peak_reaction_N"]["GH"], lex["peak_reaction_N"]["GH"]
+assert abs(gh_w - gh_l) <= 0.02 * gh_w, (gh_w, gh_l)
 PY
 grep -q "^acceptable  141 of 141 frames" "$tmp/acc.txt" || fail "acceptable frames line: $(head -8 "$tmp/acc.txt")"
 # What "acceptable" means is said where it is printed; its frames are not failures; the

@@ -12,7 +12,8 @@ SUMMARY_KEYS = {"status", "success", "mode", "objective_kind", "frames", "variab
                 "min_gh_stability_margin", "max_gh_utilisation", "min_st_compression_N", "solve_seconds",
                 "total_seconds", "body_weight_N", "reserves_max", "peak_muscle_force_N", "peak_reaction_BW",
                 "disabled_segments", "segment_muscle", "muscle_work_J", "linear_solver", "linear_solver_notes",
-                "glenoid_frame", "failed_frames", "acceptable_frames", "body_mass_kg", "peak_reaction_N", "run"}
+                "glenoid_frame", "failed_frames", "acceptable_frames", "body_mass_kg", "peak_reaction_N", "run",
+                "reserve_refinement"}
 
 
 def test_model_names(model):
@@ -93,6 +94,7 @@ def test_summary_keys(default_results):
     assert set(s) == SUMMARY_KEYS
     assert s["frames"] == 141 and s["mode"] == "global" and s["objective_kind"] == "energy"
     assert s["linear_solver"] == ["schur"] and s["linear_solver_notes"] == []
+    assert s["reserve_refinement"] == "not_needed"
     assert len(s["peak_muscle_force_N"]) == 37
     assert len(s["segment_muscle"]) == 37 and s["segment_muscle"]["DLTa"] == "deltoid"
     dlta = default_results.forces[:, default_results.segment("DLTa")]

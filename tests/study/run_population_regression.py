@@ -1,10 +1,9 @@
 #!/usr/bin/env python3
 """Population regression (issue 18): 100 subjects of seed 002's population study
-(examples/studies/seed002_population.yaml, count 100) on 2 workers must all give a result
-(status ok or acceptable: within girdle's own tolerances), and their peak GH force and DLTa force
-at 90 deg must equal the stored ones (tests/data/population/seed002_100.csv) within 1e-3
-relative + 0.5 N. A status may move between ok and acceptable (Ipopt's last iterations differ
-with the BLAS), never to failed. A model or solver change that moves the numbers regenerates the
+(examples/studies/seed002_population.yaml, count 100) on 2 workers must all be solved to
+optimal (status ok: the subjects whose muscles need reserves too, through the lexicographic
+refinement of optim/sharing_solver.hpp), and their peak GH force and DLTa force at 90 deg must
+equal the stored ones (tests/data/population/seed002_100.csv) within 1e-3 relative + 0.5 N. A model or solver change that moves the numbers regenerates the
 stored table (--update), and the commit says why.
 
 Usage: python3 tests/study/run_population_regression.py GIRDLE ROOT [--update]
@@ -16,7 +15,7 @@ import sys
 import tempfile
 
 STORED = "tests/data/population/seed002_100.csv"
-RESULTS = ("ok", "acceptable")
+RESULTS = ("ok",)
 
 
 def run(girdle, *args):
