@@ -44,6 +44,7 @@ struct SolveOptions {
   std::string variant_file;
   std::vector<std::string> set;
   bool no_variant_paths = false;
+  std::vector<std::string> tables;
   bool json = false;
   bool quiet = false;
   bool no_report = false;
@@ -101,6 +102,7 @@ pipeline::SolveRequest requestOf(const SolveOptions& o) {
 
 int runSolve(const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  pipeline::checkTableNames(o.tables);
   const pipeline::SolveRequest request = pipeline::resolveRequest(requestOf(o));
   const variants::VariantSpec spec = pipeline::variantSpec(request);
   const std::filesystem::path dir(o.out.empty() ? "results/" + runName(request.motion) + "-" + runName(request.model)
@@ -120,7 +122,8 @@ int runSolve(const SolveOptions& o) {
   const pipeline::SolveRun run = pipeline::solvePrepared(std::move(prepared));
   reporter.endLine();  // before the results are printed
   new_folder.keep();
-  const pipeline::WrittenResults written = pipeline::writeResultFolder(dir, run, {!o.no_report, !o.no_variant_paths});
+  const pipeline::WrittenResults written =
+      pipeline::writeResultFolder(dir, run, {!o.no_report, !o.no_variant_paths, o.tables});
   for (const std::string& note : written.notes) reporter.note(note, false);
   if (o.json)
     std::cout << written.summary.dump(2) << "\n";
@@ -218,6 +221,11 @@ void addSolveCommands(CLI::App& app) {
                         choiceLines(variants::variantKeyHelp()));
   solve->add_flag("--no-variant-paths", o->no_variant_paths,
                   "with a variant, skip variant_paths.csv (the base model's path lengths along the same motion)");
+  solve
+      ->add_option("--tables", o->tables,
+                   "write only these result tables besides summary.json, e.g. forces,reactions_N (and muscle_work "
+                   "for muscle_work.csv; no report then); default: every file")
+      ->delimiter(',');
   solve->add_flag("--json", o->json, "print the summary as JSON");
   solve->add_flag("--quiet", o->quiet, "print nothing but errors");
   solve->add_flag("--no-report", o->no_report, "do not write report.html (`girdle report DIR` writes it later)");

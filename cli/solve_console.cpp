@@ -5,6 +5,9 @@
 #include <sstream>
 #include <vector>
 
+#include "motion/euler_angles.hpp"
+#include "motion/shoulder_kinematics.hpp"
+
 namespace girdle::cli {
 
 namespace {
@@ -14,6 +17,31 @@ std::string joined(const nlohmann::json& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
   return out;
+}
+
+/// Why the infeasible frames have no solution, a line per cause: how many, when, at which
+/// humeral elevation (the built-in motions' angles).
+void printInfeasibility(std::ostream& os, const SharingAnalysis& a, const motion::Motion& mot) {
+  const bool elevation = mot.angles.rows() == motion::kJointAngleCount && mot.angles.cols() == mot.frames();
+  for (const InfeasibilityCause cause :
+       {InfeasibilityCause::kGlenohumeralStability, InfeasibilityCause::kScapulothoracicCompression,
+        InfeasibilityCause::kStabilityAndCompression, InfeasibilityCause::kUnbalanced}) {
+    std::vector<int> frames;
+    for (const FrameInfeasibility& d : a.infeasibility)
+      if (d.cause == cause) frames.push_back(d.frame);
+    if (frames.empty()) continue;
+    os << "infeasible  " << frames.size() << " frames, t = " << std::setprecision(2) << mot.time[frames.front()]
+       << " to " << mot.time[frames.back()] << " s";
+    if (elevation) {
+      double lo = 1e9, hi = -1e9;
+      for (int t : frames) {
+        const double e = motion::degrees(mot.angles(motion::kHumerusElevation, t));
+        lo = std::min(lo, e), hi = std::max(hi, e);
+      }
+      os << std::setprecision(0) << " (humeral elevation " << lo << " to " << hi << " deg)";
+    }
+    os << ": " << explanation(cause) << "\n";
+  }
 }
 
 /// A failed frame is named with the equation it could not meet; the others are kept.
@@ -30,6 +58,7 @@ void printFailedFrames(std::ostream& os, const SharingAnalysis& a, const motion:
     os << ")";
   }
   os << "; the other frames' results are kept\n";
+  printInfeasibility(os, a, mot);
 }
 
 /// Reserves are not muscles: when and where the model needed them, plainly.

@@ -305,7 +305,8 @@ double Reader::numberAt(const Element& e, const std::string& field, const YAML::
   const std::string& s = node.Scalar();
   const std::string& tag = node.Tag();
   if (tag == "!") fail(e, field, line, prefix + "expected a number, got the quoted string \"" + s + "\"");
-  if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")
+  // "" is a scalar set in code (a variant's edited document), never one parsed from a file.
+  if (tag != "?" && !tag.empty() && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")
     fail(e, field, line, prefix + "expected a number, got a value tagged '" + tag + "'");
   // YAML's spellings of infinity and not-a-number.
   const std::string folded = lower(s);
@@ -1147,9 +1148,14 @@ std::string readWholeFile(const std::string& path) {
 }  // namespace
 
 MusculoskeletalModel readMusculoskeletalModelString(const std::string& yaml, const std::string& source_name) {
+  const YAML::Node root = withReadErrors(source_name, [&] { return loadSingleDocument(yaml, source_name); });
+  return readMusculoskeletalModelNode(root, source_name);
+}
+
+MusculoskeletalModel readMusculoskeletalModelNode(const YAML::Node& root, const std::string& source_name) {
   return withReadErrors(source_name, [&] {
     Reader reader(source_name);
-    Model skeleton = reader.read(loadSingleDocument(yaml, source_name));
+    Model skeleton = reader.read(root);
     std::vector<MuscleSegment> segments = reader.readMuscles(skeleton);
     return reader.assemble(std::move(skeleton), std::move(segments));
   });

@@ -32,6 +32,10 @@
 #include "multibody/model.hpp"
 #include "muscles/musculoskeletal_model.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace girdle {
 
 /// Reads the model file at `path`. Throws ModelError (with file and line) on any problem,
@@ -44,5 +48,8 @@ Model readModelString(const std::string& yaml, const std::string& source_name);
 /// Reads the skeleton and the `muscles:` list (none if the file has no such list).
 MusculoskeletalModel readMusculoskeletalModelFile(const std::string& path);
 MusculoskeletalModel readMusculoskeletalModelString(const std::string& yaml, const std::string& source_name);
+/// The same from a parsed document (a variant's edited model, without writing it out and
+/// parsing it again); lines in messages are those the nodes carry.
+MusculoskeletalModel readMusculoskeletalModelNode(const YAML::Node& root, const std::string& source_name);
 
 }  // namespace girdle

@@ -36,6 +36,15 @@ inline constexpr const char* kView = "view.json";
 inline constexpr const char* kReport = "report.html";
 inline constexpr const char* kEmgCompare = "emg_compare.json";  ///< written by `girdle emg compare`
 
+/// The tables, in the order a solve writes them.
+inline const std::vector<const char*>& tables() {
+  static const std::vector<const char*> t = {kActivations, kForces,          kForcesActive,    kForcesPassive,
+                                             kFrames,      kMuscleLengths,   kMuscleVelocities, kMomentArms,
+                                             kIsbAngles,   kReserves,        kReserveControls, kReactionsN,
+                                             kReactionsBW, kReactionsBodyFrame, kGhStability};
+  return t;
+}
+
 /// `name`.csv of a table.
 inline std::string csv(const char* table) { return std::string(table) + ".csv"; }
 
@@ -47,10 +56,7 @@ struct ResultFile {
 inline const std::vector<ResultFile>& resultFiles() {
   static const std::vector<ResultFile> files = [] {
     std::vector<ResultFile> f;
-    for (const char* t :
-         {kActivations, kForces, kForcesActive, kForcesPassive, kFrames, kMuscleLengths, kMuscleVelocities, kMomentArms,
-          kIsbAngles, kReserves, kReserveControls, kReactionsN, kReactionsBW, kReactionsBodyFrame, kGhStability})
-      f.push_back({t, true});
+    for (const char* t : tables()) f.push_back({t, true});
     for (const char* n : {kMuscleWork, kVariantPaths, kImpingement, kSummary, kView, kReport, kEmgCompare})
       f.push_back({n, false});
     return f;

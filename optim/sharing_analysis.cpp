@@ -1,6 +1,7 @@
 #include "optim/sharing_analysis.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <chrono>
 #include <cmath>
@@ -91,6 +92,7 @@ SharingAnalysis analyseSharing(const MusculoskeletalModel& model, const motion::
     else
       a.failed_frames.push_back(t);
   }
+  a.infeasibility = diagnoseInfeasibleFrames(a.problem, a.solution, sopt);
 
   // Joint reactions on each joint's body B, global frame.
   a.body_weight_N = o.body_mass_kg * skel.gravity_G().norm();
@@ -159,6 +161,16 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["body_weight_N"] = a.body_weight_N;
   j["reserves_max"] = summary.max_reserve;
   j["reserve_refinement"] = toString(sol.reserve_refinement);
+  // Infeasible frames by cause: how many, the first and last time.
+  std::map<InfeasibilityCause, std::vector<int>> by_cause;
+  for (const FrameInfeasibility& d : a.infeasibility) by_cause[d.cause].push_back(d.frame);
+  j["infeasibility"] = nlohmann::json::array();
+  for (const auto& [cause, frames] : by_cause)
+    j["infeasibility"].push_back({{"cause", toString(cause)},
+                                  {"explanation", explanation(cause)},
+                                  {"frames", frames.size()},
+                                  {"first_time_s", a.time[frames.front()]},
+                                  {"last_time_s", a.time[frames.back()]}});
   j["disabled_segments"] = a.options.disabled_segments;
   if (a.glenoid) {
     // The glenoid frame in the scapula body (optim/glenoid_frame.hpp), unit vectors and m.

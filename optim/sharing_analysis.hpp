@@ -18,6 +18,7 @@
 #include "muscles/musculoskeletal_model.hpp"
 #include "optim/model_sharing_problem.hpp"
 #include "optim/sharing_results.hpp"
+#include "optim/infeasibility.hpp"
 #include "optim/sharing_solver.hpp"
 
 namespace girdle {
@@ -93,6 +94,8 @@ struct SharingAnalysis {
   /// acceptable level only: usable results whose optimality is proven to Ipopt's acceptable
   /// tolerances, not to its tol. In a global solve every frame shares the NLP's status.
   std::vector<int> acceptable_frames;
+  /// Why each frame Ipopt found infeasible has no solution (optim/infeasibility.hpp).
+  std::vector<FrameInfeasibility> infeasibility;
   double seconds = 0.0;  ///< wall time of the analysis (build, solve, post-processing)
 
   int frames() const { return static_cast<int>(time.size()); }

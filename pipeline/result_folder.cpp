@@ -16,6 +16,7 @@
 #include "motion/model_coordinates.hpp"
 #include "muscles/moment_arms.hpp"
 #include "optim/sharing_results.hpp"
+#include "pipeline/nearest_name.hpp"
 #include "report/html_report.hpp"
 #include "report/view_geometry.hpp"
 #include "variants/impingement.hpp"
@@ -34,18 +35,22 @@ std::string describeRun(const nlohmann::json& run) {
   return v.empty() ? d : d + ", variant " + v;
 }
 
-/// The tables of one solve, each written as NAME.sto and NAME.csv (io/table_files.hpp).
+/// The tables of one solve, each written as NAME.sto and NAME.csv (io/table_files.hpp), if
+/// the options ask for it.
 class TableWriter {
  public:
-  TableWriter(const std::filesystem::path& dir, const Eigen::VectorXd& time) : dir_(dir), time_(time) {}
+  TableWriter(const std::filesystem::path& dir, const Eigen::VectorXd& time, const ResultFolderOptions& options)
+      : dir_(dir), time_(time), options_(options) {}
   void operator()(const char* name, const std::vector<std::string>& labels, const Eigen::MatrixXd& by_frame) const {
-    writeTableFiles(dir_ / name, tableOfFrames(time_, labels, by_frame), name);
+    if (wants(name)) writeTableFiles(dir_ / name, tableOfFrames(time_, labels, by_frame), name);
   }
+  bool wants(const char* name) const { return options_.writes(name); }
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
   std::filesystem::path dir_;
   const Eigen::VectorXd& time_;
+  const ResultFolderOptions& options_;
 };
 
 /// Per-frame solver state (and the humeral elevation, for the report's plots over it).
@@ -72,10 +77,12 @@ void writeFrames(const TableWriter& write, const SharingAnalysis& a, const motio
 void writeKinematics(const TableWriter& write, const PreparedSolve& p) {
   const MusculoskeletalModel& model = p.variant.model;
   const motion::Motion& mot = p.motion;
-  if (const auto coordinates = motion::modelCoordinates(p.request.model, model.skeleton())) {
+  if (const auto coordinates = motion::modelCoordinates(p.request.model, model.skeleton());
+      coordinates && write.wants(rf::kMomentArms)) {
     const MomentArmTable arms = momentArmTable(model, *coordinates, momentArmsAlong(model, *coordinates, mot.q));
     write(rf::kMomentArms, arms.labels, arms.values);
   }
+  if (!write.wants(rf::kIsbAngles)) return;
   if (Eigen::MatrixXd isb = motion::isbAngleMatrixIfShoulder(model.skeleton(), mot.q);
       isb.rows() == motion::kIsbAngleCount) {
     motion::unwrapAlongFrames(isb);
@@ -125,6 +132,7 @@ void writeReactions(const TableWriter& write, const SharingAnalysis& a, bool bod
 /// The GH reaction in the glenoid frame, per frame, for the report's stability plot (only when
 /// the problem has the GH stability spec, i.e. without --no-stability).
 void writeGlenohumeralStability(const TableWriter& write, const SharingAnalysis& a, std::vector<std::string>& notes) {
+  if (!write.wants(rf::kGhStability)) return;
   const auto gh = glenohumeralStates(a.problem, a.solution);
   if (gh.empty() || !std::all_of(gh.begin(), gh.end(), [](const auto& f) { return !f.empty(); })) return;
   Eigen::MatrixXd g(12, a.frames());
@@ -194,6 +202,19 @@ std::string writeViewAndReport(const std::filesystem::path& dir, const SolveRun&
 
 }  // namespace
 
+bool ResultFolderOptions::writes(const std::string& table) const {
+  return tables.empty() || std::find(tables.begin(), tables.end(), table) != tables.end();
+}
+
+void checkTableNames(const std::vector<std::string>& names) {
+  std::vector<std::string> known(rf::tables().begin(), rf::tables().end());
+  known.push_back("muscle_work");
+  for (const std::string& n : names)
+    if (std::find(known.begin(), known.end(), n) == known.end())
+      throw std::invalid_argument("--tables: no table '" + n + "'" + didYouMean(n, known) + "; the tables are " +
+                                  joinNames(known));
+}
+
 void requireSameRunOrForce(const std::filesystem::path& dir, const nlohmann::json& run, bool force) {
   const std::filesystem::path summary = dir / rf::kSummary;
   if (force || !std::filesystem::exists(summary)) return;
@@ -212,7 +233,7 @@ void requireSameRunOrForce(const std::filesystem::path& dir, const nlohmann::jso
 WrittenResults writeResultFolder(const std::filesystem::path& dir, const SolveRun& run, const ResultFolderOptions& o) {
   const PreparedSolve& p = run.prepared;
   const SharingAnalysis& a = run.analysis;
-  const TableWriter write(dir, p.motion.time);
+  const TableWriter write(dir, p.motion.time, o);
   WrittenResults out;
   write(rf::kActivations, a.segment_names, a.solution.activations);
   write(rf::kForces, a.segment_names, a.forces.tendon);
@@ -222,7 +243,7 @@ WrittenResults writeResultFolder(const std::filesystem::path& dir, const SolveRu
   write(rf::kMuscleLengths, a.segment_names, a.musculotendon_length_m);
   write(rf::kMuscleVelocities, a.segment_names, a.musculotendon_velocity_m_s);
   writeKinematics(write, p);
-  writeMuscleWork(dir, a);
+  if (o.writes("muscle_work")) writeMuscleWork(dir, a);
   if (!a.reserve_names.empty()) {
     // S·u (N·m or N; an OpenSim model's CoordinateActuator forces, as OpenSim's _force.sto) and
     // u itself (their controls, as OpenSim's _activation.sto).
@@ -234,7 +255,7 @@ WrittenResults writeResultFolder(const std::filesystem::path& dir, const SolveRu
   out.summary = runSummary(run);
   writeVariantFiles(dir, p, o, out.summary);
   writeFileAtomically(dir / rf::kSummary, out.summary.dump(2) + "\n");
-  if (o.report) {
+  if (o.report && o.tables.empty()) {
     try {
       out.report_path = writeViewAndReport(dir, run);
     } catch (const std::exception& e) {

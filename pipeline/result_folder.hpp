@@ -15,7 +15,16 @@ namespace girdle::pipeline {
 struct ResultFolderOptions {
   bool report = true;         ///< view.json and report.html
   bool variant_paths = true;  ///< with a variant, variant_paths.csv (the base model along the same motion)
+  /// Only these tables (result_files::tables()) and muscle_work.csv if named "muscle_work",
+  /// besides summary.json; no report then (it shows every table). Empty: every file.
+  std::vector<std::string> tables;
+
+  bool writes(const std::string& table) const;
 };
+
+/// Throws std::invalid_argument for a name that is neither a table nor "muscle_work",
+/// naming it and the nearest.
+void checkTableNames(const std::vector<std::string>& names);
 
 struct WrittenResults {
   nlohmann::json summary;   ///< as written to summary.json

@@ -250,12 +250,7 @@ class Reader {
             fail(lineOf(item), "outputs.curves", "'" + name + "': expected TABLE.COLUMN, e.g. reactions_N.GH_f");
           // The per-frame tables `girdle solve` writes (cli/solve_command.cpp): a misspelt table
           // would otherwise give every subject an empty curve.
-          static const std::vector<std::string> kTables = [] {
-            std::vector<std::string> t;
-            for (const result_files::ResultFile& f : result_files::resultFiles())
-              if (f.table) t.push_back(f.name);
-            return t;
-          }();
+          static const std::vector<std::string> kTables(result_files::tables().begin(), result_files::tables().end());
           const std::string table = name.substr(0, dot);
           if (std::find(kTables.begin(), kTables.end(), table) == kTables.end()) {
             std::string known;

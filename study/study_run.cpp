@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "io/result_files.hpp"
 #include "study/process_pool.hpp"
 #include "study/subject_result.hpp"
 #include "study/text_table.hpp"
@@ -118,17 +120,30 @@ std::optional<StatusRow> earlierResult(const fs::path& result) {
   return std::nullopt;
 }
 
+/// The result tables the reduction reads (reduceSolveOutput): forces, and each curve's table.
+std::string tablesToWrite(const std::vector<std::string>& curves) {
+  std::vector<std::string> tables = {result_files::kForces};
+  for (const std::string& c : curves) {
+    const std::string t = c.substr(0, c.find('.'));
+    if (std::find(tables.begin(), tables.end(), t) == tables.end()) tables.push_back(t);
+  }
+  std::string list;
+  for (const std::string& t : tables) list += (list.empty() ? "" : ",") + t;
+  return list;
+}
+
 /// The `girdle solve` of one subject, in a fresh folder per attempt (this process's pid in its
-/// name): nothing left over from an earlier, interrupted attempt can mix into it.
+/// name): nothing left over from an earlier, interrupted attempt can mix into it. It writes only
+/// what the reduction reads (the folder is removed after it), without the base model's paths.
 ProcessJob solveJob(const Subject& s, const RunOptions& o, const std::string& model, const fs::path& work,
-                    double timeout) {
+                    double timeout, const std::string& tables) {
   const fs::path out = work / (s.id + "." + std::to_string(getpid()));
   fs::remove_all(out);
   fs::create_directories(out);
   ProcessJob job;
   job.id = s.id;
   job.argv = {o.girdle_exe,  "solve",   "--model",    model, "--motion", s.motion, "--out", (out / "solve").string(),
-              "--no-report", "--quiet", "--progress", "none"};
+              "--no-report", "--quiet", "--progress", "none", "--no-variant-paths", "--tables", tables};
   for (auto& a : solveArguments(s.settings)) job.argv.push_back(std::move(a));
   job.log_path = (out / "log.txt").string();
   job.timeout_s = timeout;
@@ -224,6 +239,7 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
   removeStaleWork(work, subjects, first, last);
   const double timeout = o.timeout_s > 0.0 ? o.timeout_s : manifest.value("timeout_s", 600.0);
   const std::vector<std::string> curves = manifest.at("curves").get<std::vector<std::string>>();
+  const std::string tables = tablesToWrite(curves);
   const std::vector<double> at_deg = manifest.at("at_elevation_deg").get<std::vector<double>>();
   const std::map<std::string, ElevationCurve> elevation = readElevationCurves(dir);
   const std::string model = manifest.at("model").get<std::string>();
@@ -242,7 +258,7 @@ RunCounts runStudy(const std::string& run_dir, const RunOptions& o, std::ostream
       ++counts.skipped;
       continue;
     }
-    jobs.push_back(solveJob(s, o, model, work, timeout));
+    jobs.push_back(solveJob(s, o, model, work, timeout, tables));
   }
 
   ProgressLine progress(log, o.progress);

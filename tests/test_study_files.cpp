@@ -102,6 +102,14 @@ TEST(StudyFiles, SolveOutcomesAreClassifiedByWhatGirdleChecks) {
   EXPECT_EQ(girdle::study::classifySolve(3, false, 60.0, dir, dir / "log").status, "failed");  // a failed frame
   withStatus("infeasible");
   EXPECT_EQ(girdle::study::classifySolve(3, false, 60.0, dir, dir / "log").status, "infeasible");
+  // The physical reason the solve found goes into the subject's message.
+  std::ofstream(dir / "summary.json") << R"({"status": "infeasible", "infeasibility": [{"cause": "gh_stability",
+    "explanation": "no muscle forces keep the GH force inside", "frames": 22, "first_time_s": 5.9, "last_time_s": 7}]})";
+  const girdle::study::SubjectOutcome inf = girdle::study::classifySolve(3, false, 60.0, dir, dir / "log");
+  EXPECT_EQ(inf.status, "infeasible");
+  EXPECT_NE(inf.message.find("22 frames infeasible (t = 5.9 to 7 s): no muscle forces keep the GH force inside"),
+            std::string::npos)
+      << inf.message;
   EXPECT_EQ(girdle::study::classifySolve(0, true, 60.0, dir, dir / "log").status, "timeout");
   fs::remove_all(dir);
 }

@@ -184,7 +184,7 @@ std::string ModelDocument::emit() const {
 }
 
 MusculoskeletalModel ModelDocument::build() const {
-  return readMusculoskeletalModelString(emit(), source_ + " (variant)");
+  return readMusculoskeletalModelNode(root_, source_ + " (variant)");
 }
 
 }  // namespace girdle::variants

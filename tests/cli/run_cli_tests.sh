@@ -762,6 +762,32 @@ grep -q "^FAILED" "$tmp/acc.txt" && fail "acceptable frames printed as FAILED: $
 grep -Eq "^acceptable  141 of 141 frames .*; reserves (none used|[0-9.]+ N m at most)" "$tmp/acc.txt" ||
   fail "acceptable line without its reserves: $(grep ^acceptable "$tmp/acc.txt")"
 
+# --tables: only the tables asked for, and summary.json (what a study's worker writes); a
+# misspelt table is refused with the nearest name, before the solve.
+"$girdle" solve --motion shrug --tables forces,reactions_N --out "$tmp/tables" --progress none >/dev/null 2>&1 ||
+  fail "solve --tables"
+[ "$(cd "$tmp/tables" && ls | tr '\n' ' ')" = "forces.csv forces.sto reactions_N.csv reactions_N.sto summary.json " ] ||
+  fail "solve --tables wrote: $(ls "$tmp/tables")"
+"$girdle" solve --motion shrug --tables force --out "$tmp/tables2" >"$tmp/tables2.txt" 2>&1 && fail "--tables force accepted"
+grep -q "no table 'force' (did you mean 'forces'?)" "$tmp/tables2.txt" || fail "--tables error: $(cat "$tmp/tables2.txt")"
+[ -e "$tmp/tables2" ] && fail "a refused --tables left its folder behind"
+
+# A population subject without scapular rotation (rhythm_scale 0.003) at 106 deg of elevation:
+# no muscle forces keep the GH force in the glenoid. Exit 3, and the reason is named per cause,
+# in the console and in summary.json (the frames solve without the GH stability rows).
+"$girdle" solve --set height_m=1.868 --set rhythm_scale=0.0033 --set head_radius_mm=24.28 --set ahi_mm=2.817 \
+  --body-mass-kg 79 --time-range 5.8 6.1 --out "$tmp/infeasible" --progress none --no-report >"$tmp/inf.txt" 2>&1
+[ $? -eq 3 ] || fail "an infeasible solve should exit 3: $(tail -3 "$tmp/inf.txt")"
+grep -Eq "^infeasible  [1-9][0-9]* frames, t = .* deg\): no muscle forces within their bounds keep the GH force" "$tmp/inf.txt" ||
+  fail "infeasible frames without their cause: $(cat "$tmp/inf.txt")"
+python3 - "$tmp/infeasible/summary.json" <<'PY' || fail "infeasibility in summary.json"
+import json, sys
+j = json.load(open(sys.argv[1]))
+causes = {e["cause"]: e for e in j["infeasibility"]}
+assert list(causes) == ["gh_stability"], j["infeasibility"]
+assert causes["gh_stability"]["frames"] >= 1 and causes["gh_stability"]["first_time_s"] >= 5.8, causes
+PY
+
 # subject fit on the lab's landmark file (empty declared columns, US2/RS2): a model file that
 # model check reads, and JSON with the scale factors and the ellipsoid.
 "$girdle" subject fit "$src/tests/data/orthoload-s8r/transformed_MSffkg1.trc" --body-mass-kg 84.6 --marker-map US2=US,RS2=RS \

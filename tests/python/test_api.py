@@ -13,7 +13,7 @@ SUMMARY_KEYS = {"status", "success", "mode", "objective_kind", "frames", "variab
                 "total_seconds", "body_weight_N", "reserves_max", "peak_muscle_force_N", "peak_reaction_BW",
                 "disabled_segments", "segment_muscle", "muscle_work_J", "linear_solver", "linear_solver_notes",
                 "glenoid_frame", "failed_frames", "acceptable_frames", "body_mass_kg", "peak_reaction_N", "run",
-                "reserve_refinement"}
+                "reserve_refinement", "infeasibility"}
 
 
 def test_model_names(model):
