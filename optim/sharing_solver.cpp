@@ -490,9 +490,8 @@ bool refinementApplies(const SharingProblem& p, const SharingSolution& sol, cons
          largestReserve(p, sol.reserves) > opt.reserve_refinement_slack;
 }
 
-/// The problem of the refinement: in every frame each reserve the weighted solution u uses
-/// (|u| S above the slack) held within the slack of its value, at the refined weight; the
-/// others fixed at their value (else the cheap band would draw them all to its edge).
+/// The problem of the refinement: in every frame each reserve held within the slack of the
+/// weighted solution's value u, at the refined weight (activation-like actuators as posed).
 SharingProblem reserveHeldProblem(const SharingProblem& p, const Eigen::MatrixXd& u, const SolverOptions& opt) {
   SharingProblem held = p;
   const int r = p.reserveCount();
@@ -506,11 +505,11 @@ SharingProblem reserveHeldProblem(const SharingProblem& p, const Eigen::MatrixXd
     f.reserve_upper.resize(r);
     for (int j = 0; j < r; ++j) {
       const ReserveActuator& a = p.reserves[j];
-      const double slack = opt.reserve_refinement_slack / a.strength;
-      const double band = a.activation_like ? kUnbounded : std::abs(u(j, t)) > slack ? slack : 0.0;
+      const double band = a.activation_like ? kUnbounded : opt.reserve_refinement_slack / a.strength;
       // Within the original bounds (the weighted solution may sit on one).
-      f.reserve_lower[j] = std::min(reserveUpper(p, p.frames[t], j), std::max(reserveLower(p, p.frames[t], j), u(j, t) - band));
-      f.reserve_upper[j] = std::max(f.reserve_lower[j], std::min(reserveUpper(p, p.frames[t], j), u(j, t) + band));
+      const double lo = reserveLower(p, p.frames[t], j), hi = reserveUpper(p, p.frames[t], j);
+      f.reserve_lower[j] = std::min(hi, std::max(lo, u(j, t) - band));
+      f.reserve_upper[j] = std::max(f.reserve_lower[j], std::min(hi, u(j, t) + band));
     }
   }
   return held;
@@ -521,6 +520,10 @@ void refineReserves(const SharingProblem& p, const SolverOptions& opt, SharingSo
   const SharingProblem held = reserveHeldProblem(p, sol.reserves, opt);
   SolverOptions o = opt;
   o.per_frame_fallback = false;  // a failed refinement keeps the weighted solve
+  // It starts from a nearly solved problem: a refinement that does not converge soon will not
+  // (bounded, so that a rejected one costs little).
+  o.ipopt.max_iter = opt.reserve_refinement_max_iter;
+  o.ipopt.retry_without_mehrotra = false;
   SharingSolution refined = solveOnce(held, o, nullptr);
   if (!refined.success()) {
     sol.reserve_refinement = ReserveRefinement::kRejected;

@@ -156,11 +156,15 @@ struct SolverOptions {
   /// dual_inf_tol in double precision: the solve stops at its acceptable level. Such a solve
   /// (Acceptable, every frame within tolerance, a reserve above the slack) is solved again with
   /// every reserve held within `reserve_refinement_slack` of its value and weighted
-  /// `refined_reserve_weight`, so that the muscles' optimum is certified. The refined solution
+  /// `refined_reserve_weight` (the muscles may use the band: at most the slack more reserve),
+  /// so that the muscles' optimum is certified. The refined solution
   /// is kept if it is optimal (SharingSolution::reserve_refinement).
   bool refine_reserves = true;
   double reserve_refinement_slack = 1e-6;  ///< N·m or N: the band each reserve is held in
   double refined_reserve_weight = 1.0;     ///< J per (N·m)² or N² inside the band
+  /// Ipopt iterations of the refinement (Mehrotra, no retry); measured: 22–26 on the population
+  /// subjects that need reserves.
+  int reserve_refinement_max_iter = 60;
   /// Tolerances of our own check after the solve (N or N·m; activation units).
   double residual_tolerance = 1e-6;
   double feasibility_tolerance = 1e-7;  ///< inequality rows, bounds (in their units)
