@@ -38,10 +38,10 @@ inline constexpr const char* kEmgCompare = "emg_compare.json";  ///< written by 
 
 /// The tables, in the order a solve writes them.
 inline const std::vector<const char*>& tables() {
-  static const std::vector<const char*> t = {kActivations, kForces,          kForcesActive,    kForcesPassive,
-                                             kFrames,      kMuscleLengths,   kMuscleVelocities, kMomentArms,
-                                             kIsbAngles,   kReserves,        kReserveControls, kReactionsN,
-                                             kReactionsBW, kReactionsBodyFrame, kGhStability};
+  static const std::vector<const char*> t = {
+      kActivations,     kForces,           kForcesActive, kForcesPassive,      kFrames,
+      kMuscleLengths,   kMuscleVelocities, kMomentArms,   kIsbAngles,          kReserves,
+      kReserveControls, kReactionsN,       kReactionsBW,  kReactionsBodyFrame, kGhStability};
   return t;
 }
 

@@ -16,9 +16,9 @@
 #include "motion/motion.hpp"
 #include "muscles/muscle_work.hpp"
 #include "muscles/musculoskeletal_model.hpp"
+#include "optim/infeasibility.hpp"
 #include "optim/model_sharing_problem.hpp"
 #include "optim/sharing_results.hpp"
-#include "optim/infeasibility.hpp"
 #include "optim/sharing_solver.hpp"
 
 namespace girdle {

@@ -472,7 +472,6 @@ SharingSolution solveOnce(const SharingProblem& p, const SolverOptions& opt, con
   return sol;
 }
 
-
 /// The largest reserve in use, |u| S in N·m or N (activation-like actuators aside: they are
 /// part of the muscles' cost, not a last resort).
 double largestReserve(const SharingProblem& p, const Eigen::MatrixXd& u) {
@@ -535,9 +534,10 @@ void refineReserves(const SharingProblem& p, const SolverOptions& opt, SharingSo
   refined.objective = 0.0;
   for (int t = 0; t < p.frameCount(); ++t) {
     FrameResult& fr = refined.frames[t];
-    checkFrame(p, refined, t, dyn, opt, fr);  // against the problem as posed
+    checkFrame(p, refined, t, dyn, opt, fr);    // against the problem as posed
     for (int j = 0; j < p.reserveCount(); ++j)  // the objective at the posed weights
-      fr.objective += (p.reserves[j].weight - held.reserves[j].weight) * refined.reserves(j, t) * refined.reserves(j, t);
+      fr.objective +=
+          (p.reserves[j].weight - held.reserves[j].weight) * refined.reserves(j, t) * refined.reserves(j, t);
     refined.objective += fr.objective;
   }
   refined.reserve_refinement = ReserveRefinement::kAdopted;

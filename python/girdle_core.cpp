@@ -339,9 +339,9 @@ PYBIND11_MODULE(_core, m) {
       py::arg("final_time"));
   m.def("solve", &solve, py::arg("model"), py::arg("motion"), py::arg("mode"), py::arg("objective"),
         py::arg("coupling"), py::arg("stability"), py::arg("gh_stability"), py::arg("st_compression"),
-        py::arg("reserves"), py::arg("reserve_weight"), py::arg("refine_reserves"), py::arg("passive"), py::arg("body_mass_kg"),
-        py::arg("disabled_segments"), py::arg("variant"), py::arg("linear_solver"), py::arg("rhythm"),
-        py::arg("time_range"), py::arg("lowpass_hz"), py::arg("glenoid_version_deg"),
+        py::arg("reserves"), py::arg("reserve_weight"), py::arg("refine_reserves"), py::arg("passive"),
+        py::arg("body_mass_kg"), py::arg("disabled_segments"), py::arg("variant"), py::arg("linear_solver"),
+        py::arg("rhythm"), py::arg("time_range"), py::arg("lowpass_hz"), py::arg("glenoid_version_deg"),
         py::arg("glenoid_inclination_deg"), py::arg("out"), py::arg("report"));
   m.attr("default_reserve_weight") = AnalysisOptions{}.reserve_weight;
   m.attr("default_body_mass_kg") = AnalysisOptions{}.body_mass_kg;

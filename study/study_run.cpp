@@ -142,8 +142,10 @@ ProcessJob solveJob(const Subject& s, const RunOptions& o, const std::string& mo
   fs::create_directories(out);
   ProcessJob job;
   job.id = s.id;
-  job.argv = {o.girdle_exe,  "solve",   "--model",    model, "--motion", s.motion, "--out", (out / "solve").string(),
-              "--no-report", "--quiet", "--progress", "none", "--no-variant-paths", "--tables", tables};
+  job.argv = {o.girdle_exe,         "solve",    "--model",    model,
+              "--motion",           s.motion,   "--out",      (out / "solve").string(),
+              "--no-report",        "--quiet",  "--progress", "none",
+              "--no-variant-paths", "--tables", tables};
   for (auto& a : solveArguments(s.settings)) job.argv.push_back(std::move(a));
   job.log_path = (out / "log.txt").string();
   job.timeout_s = timeout;

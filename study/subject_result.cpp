@@ -163,9 +163,9 @@ SubjectOutcome classifySolve(int exit_code, bool timed_out, double timeout_s, co
     o.message = "solver status " + st;
     // The physical reason, where the solve found one (optim/infeasibility.hpp).
     for (const auto& e : s.value("infeasibility", nlohmann::json::array()))
-      o.message += "; " + std::to_string(e.value("frames", 0)) + " frames infeasible (t = " +
-                   formatValue(e.value("first_time_s", 0.0)) + " to " + formatValue(e.value("last_time_s", 0.0)) +
-                   " s): " + e.value("explanation", std::string());
+      o.message += "; " + std::to_string(e.value("frames", 0)) +
+                   " frames infeasible (t = " + formatValue(e.value("first_time_s", 0.0)) + " to " +
+                   formatValue(e.value("last_time_s", 0.0)) + " s): " + e.value("explanation", std::string());
     return o;
   }
   o.status = "failed";
