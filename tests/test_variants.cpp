@@ -146,6 +146,19 @@ TEST(Variants, DocumentRoundTripKeepsTheModel) {
     EXPECT_EQ(m.segment(i).parameters.optimal_fibre_length, base().segment(i).parameters.optimal_fibre_length);
 }
 
+TEST(Variants, SkeletonCloneIsADeepCopyOfTheBodiesAndJointsOnly) {
+  ModelDocument doc = ModelDocument::load("quental2012");
+  const ModelDocument skeleton = doc.cloneSkeleton();
+  EXPECT_TRUE(skeleton.root()["bodies"] && skeleton.root()["joints"]);
+  EXPECT_FALSE(skeleton.root()["muscles"]);
+  const double before = doc.body("Humerus")["mass_kg"].as<double>();
+  doc.body("Humerus")["mass_kg"] = before + 0.5;
+  EXPECT_EQ(skeleton.body("Humerus")["mass_kg"].as<double>(), before);  // not a shared reference
+  // An edited document builds with the scalars set in code (no parse in between).
+  const MusculoskeletalModel edited = doc.build();
+  EXPECT_DOUBLE_EQ(edited.skeleton().body(*edited.skeleton().findBody("Humerus")).mass_kg, before + 0.5);
+}
+
 TEST(Variants, AnthropometricScalingFollowsTableI) {
   const double H = 1.90, M = 90.0, M0 = AnalysisOptions{}.body_mass_kg;
   const VariantModel v = applyVariant("quental2012", specOf({"height_m=1.9", "body_mass_kg=90"}));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "io/builtin_models.hpp"
@@ -45,18 +46,26 @@ std::string num(double v) {
 VariantModel applyVariant(const std::string& model_path_or_name, const VariantSpec& spec, double base_body_mass_kg) {
   check(spec);
   const std::string keys = geometryKeys(spec);
-  VariantModel out{loadMusculoskeletalModel(model_path_or_name), spec, base_body_mass_kg, std::nullopt, {}};
   const bool scaled = spec.height_m || spec.body_mass_kg;
   const bool head = spec.head_radius_mm || spec.head_offset_mm || spec.ahi_mm;
-  if (scaled || head || spec.rsa) {
-    ModelDocument doc = ModelDocument::load(model_path_or_name);
+  const bool edits = scaled || head || spec.rsa;
+  // An edited model's base is built from the same parsed document (one parse, not two).
+  std::optional<ModelDocument> loaded;
+  if (edits) loaded = ModelDocument::load(model_path_or_name);
+  VariantModel out{loaded ? loaded->buildUnedited() : loadMusculoskeletalModel(model_path_or_name),
+                   spec,
+                   base_body_mass_kg,
+                   std::nullopt,
+                   {}};
+  if (edits) {
+    ModelDocument& doc = *loaded;
     const ModelDocument original = doc.clone();
     try {
       if (scaled) {
         const double M = spec.body_mass_kg.value_or(base_body_mass_kg);
         const BodyScaleFactors f =
             scaleFactors(doc, spec.height_m.value_or(referenceHeight(doc)), M / base_body_mass_kg);
-        const ModelDocument before = doc.clone();
+        const ModelDocument before = doc.cloneSkeleton();
         scaleDocument(doc, f);
         doc.replaceBodies(before, [&](const std::string& child) { return f.lengthFactor(child); });
         out.body_mass_kg = M;
@@ -65,7 +74,7 @@ VariantModel applyVariant(const std::string& model_path_or_name, const VariantSp
                             num(f.trunk) + ", upper arm " + num(f.upper_arm) + ", lower arm " + num(f.lower_arm) +
                             "; mass factor " + num(f.mass_factor));
       }
-      const ModelDocument before_head = doc.clone();
+      const ModelDocument before_head = doc.cloneSkeleton();
       if (head) {
         const HumeralHead h = findHumeralHead(doc);
         double R = h.radius_m;

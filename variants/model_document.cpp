@@ -1,5 +1,6 @@
 #include "variants/model_document.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -24,7 +25,9 @@ void writeVec3(YAML::Node n, const Vec3& v) {
 }
 
 ModelDocument ModelDocument::load(const std::string& path_or_name) {
-  if (const auto text = builtinModelText(path_or_name)) return ModelDocument(YAML::Load(*text), path_or_name);
+  // A file of that name first, then a built-in model, as loadMusculoskeletalModel.
+  if (!std::filesystem::exists(path_or_name))
+    if (const auto text = builtinModelText(path_or_name)) return ModelDocument(YAML::Load(*text), path_or_name);
   std::ifstream f(path_or_name);
   if (!f) throw std::runtime_error("cannot open the model file " + path_or_name);
   std::stringstream s;
@@ -185,6 +188,15 @@ std::string ModelDocument::emit() const {
 
 MusculoskeletalModel ModelDocument::build() const {
   return readMusculoskeletalModelNode(root_, source_ + " (variant)");
+}
+
+MusculoskeletalModel ModelDocument::buildUnedited() const { return readMusculoskeletalModelNode(root_, source_); }
+
+ModelDocument ModelDocument::cloneSkeleton() const {
+  YAML::Node skeleton(YAML::NodeType::Map);
+  for (const char* key : {"bodies", "joints"})
+    if (root_[key]) skeleton[key] = YAML::Clone(root_[key]);
+  return ModelDocument(skeleton, source_);
 }
 
 }  // namespace girdle::variants

@@ -62,10 +62,15 @@ class ModelDocument {
 
   /// A deep copy (YAML nodes are shared references otherwise).
   ModelDocument clone() const { return ModelDocument(YAML::Clone(root_), source_); }
+  /// A deep copy of the bodies and joints only: what `replaceBodies` reads of its `before`
+  /// (the muscles are most of the document, and a clone costs about as much as a parse).
+  ModelDocument cloneSkeleton() const;
 
   std::string emit() const;
   /// Reads the edited document back (model reader: all its checks).
   MusculoskeletalModel build() const;
+  /// The model as loaded, before any edit (the variant's base, without a second parse).
+  MusculoskeletalModel buildUnedited() const;
 
  private:
   YAML::Node root_;
