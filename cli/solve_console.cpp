@@ -23,13 +23,7 @@ std::string joined(const nlohmann::json& names) {
 /// humeral elevation (the built-in motions' angles).
 void printInfeasibility(std::ostream& os, const SharingAnalysis& a, const motion::Motion& mot) {
   const bool elevation = mot.angles.rows() == motion::kJointAngleCount && mot.angles.cols() == mot.frames();
-  for (const InfeasibilityCause cause :
-       {InfeasibilityCause::kGlenohumeralStability, InfeasibilityCause::kScapulothoracicCompression,
-        InfeasibilityCause::kStabilityAndCompression, InfeasibilityCause::kUnbalanced}) {
-    std::vector<int> frames;
-    for (const FrameInfeasibility& d : a.infeasibility)
-      if (d.cause == cause) frames.push_back(d.frame);
-    if (frames.empty()) continue;
+  for (const auto& [cause, frames] : framesByCause(a.infeasibility)) {
     os << "infeasible  " << frames.size() << " frames, t = " << std::setprecision(2) << mot.time[frames.front()]
        << " to " << mot.time[frames.back()] << " s";
     if (elevation) {

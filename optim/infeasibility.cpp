@@ -60,6 +60,12 @@ SharingProblem relaxedFrame(const SharingProblem& p, int t, bool keep_gh, bool k
 
 }  // namespace
 
+std::map<InfeasibilityCause, std::vector<int>> framesByCause(const std::vector<FrameInfeasibility>& diagnosed) {
+  std::map<InfeasibilityCause, std::vector<int>> by_cause;
+  for (const FrameInfeasibility& d : diagnosed) by_cause[d.cause].push_back(d.frame);
+  return by_cause;
+}
+
 std::vector<FrameInfeasibility> diagnoseInfeasibleFrames(const SharingProblem& p, const SharingSolution& s,
                                                          const SolverOptions& options) {
   SolverOptions o = options;

@@ -4,6 +4,7 @@
 // ST compression: they add moments, and those requirements are on joint forces.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct FrameInfeasibility {
   int frame = 0;
   InfeasibilityCause cause = InfeasibilityCause::kUnbalanced;
 };
+
+/// The frames of each cause (in frame order), causes in the enum's order.
+std::map<InfeasibilityCause, std::vector<int>> framesByCause(const std::vector<FrameInfeasibility>& diagnosed);
 
 /// The cause for each frame of `solution` whose status is Infeasible (frame order).
 std::vector<FrameInfeasibility> diagnoseInfeasibleFrames(const SharingProblem& problem, const SharingSolution& solution,

@@ -1,8 +1,6 @@
 #include "optim/sharing_analysis.hpp"
 
 #include <algorithm>
-#include <map>
-
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -162,10 +160,8 @@ nlohmann::json analysisSummary(const SharingAnalysis& a) {
   j["reserves_max"] = summary.max_reserve;
   j["reserve_refinement"] = toString(sol.reserve_refinement);
   // Infeasible frames by cause: how many, the first and last time.
-  std::map<InfeasibilityCause, std::vector<int>> by_cause;
-  for (const FrameInfeasibility& d : a.infeasibility) by_cause[d.cause].push_back(d.frame);
   j["infeasibility"] = nlohmann::json::array();
-  for (const auto& [cause, frames] : by_cause)
+  for (const auto& [cause, frames] : framesByCause(a.infeasibility))
     j["infeasibility"].push_back({{"cause", toString(cause)},
                                   {"explanation", explanation(cause)},
                                   {"frames", frames.size()},
